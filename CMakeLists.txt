@@ -1,0 +1,56 @@
+cmake_minimum_required(VERSION 3.25)
+project(erlangen VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+
+option(ERLANGEN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(ERLANGEN_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(ERLANGEN_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+
+if(ERLANGEN_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(CLI11 CONFIG REQUIRED)
+find_package(nlohmann_json 3.10 CONFIG REQUIRED)
+find_package(CGAL 5.5 CONFIG REQUIRED)
+
+set(ERLANGEN_WARNINGS -Wall -Wextra -Wpedantic -Wswitch -Wshadow=local)
+
+add_library(erlangen STATIC
+  src/core/error.cpp
+  src/mesh/polygon_soup.cpp
+)
+target_include_directories(erlangen PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(erlangen PUBLIC Eigen3::Eigen)
+target_compile_options(erlangen PRIVATE ${ERLANGEN_WARNINGS})
+
+# CGAL's headers are heavy: only the one translation unit that meshes implicit surfaces sees them.
+add_library(erlangen_cgal OBJECT src/generate/implicit_surface_mesher.cpp)
+target_include_directories(erlangen_cgal PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(erlangen_cgal PRIVATE CGAL::CGAL Eigen3::Eigen)
+target_link_libraries(erlangen PRIVATE erlangen_cgal CGAL::CGAL)
+
+add_executable(erlangen_cli
+  app/main.cpp
+)
+set_target_properties(erlangen_cli PROPERTIES OUTPUT_NAME erlangen RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+target_link_libraries(erlangen_cli PRIVATE erlangen CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_compile_options(erlangen_cli PRIVATE ${ERLANGEN_WARNINGS})
+
+if(ERLANGEN_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(ERLANGEN_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,34 @@
+// Strict mesh readers. Each reader turns a file's bytes into a PolygonSoup or throws InputError
+// with a one-line message naming the file, the line (text formats) or element (binary formats) and
+// the problem. Nothing is repaired silently: polygons with more than three sides are
+// fan-triangulated and reported in PolygonSoup::warnings.
+#pragma once
+
+#include "erlangen/mesh/polygon_soup.hpp"
+
+#include <string>
+#include <string_view>
+
+namespace erlangen {
+
+enum class MeshFormat { Obj, Off, Ply, Stl };
+
+// The format named by the file's extension (case-insensitive: .obj .off .ply .stl).
+// \throw InputError for any other extension.
+MeshFormat mesh_format_from_path(const std::string& path);
+
+// Reads the whole file and dispatches on the extension.
+// \throw InputError when the file cannot be opened, is empty or is not a valid mesh of its format.
+PolygonSoup read_mesh(const std::string& path);
+
+// Readers from memory; `source` names the data in messages. OFF accepts "OFF" headers with the
+// counts on the header line or the next one, '#' comments and CRLF line ends; OBJ accepts v/vt/vn
+// face indices and negative (relative) indices; PLY accepts ascii, binary_little_endian and
+// binary_big_endian with any scalar property types; STL accepts ascii and binary and welds
+// vertices whose coordinates are bitwise equal.
+PolygonSoup read_obj(std::string_view text, const std::string& source);
+PolygonSoup read_off(std::string_view text, const std::string& source);
+PolygonSoup read_ply(std::string_view bytes, const std::string& source);
+PolygonSoup read_stl(std::string_view bytes, const std::string& source);
+
+}  // namespace erlangen
