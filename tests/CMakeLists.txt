@@ -3,9 +3,9 @@ include(GoogleTest)
 
 # Each test file mirrors a source file; all are linked into one runner to keep build time low.
 add_executable(erlangen_tests
-  test_main.cpp
+  test_support.cpp
 )
-target_link_libraries(erlangen_tests PRIVATE erlangen GTest::gtest nlohmann_json::nlohmann_json)
+target_link_libraries(erlangen_tests PRIVATE erlangen GTest::gtest_main nlohmann_json::nlohmann_json)
 target_compile_definitions(erlangen_tests PRIVATE
   ERLANGEN_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   ERLANGEN_SHARED_MESH_DIR="${CMAKE_SOURCE_DIR}/../shared/data/meshes"

@@ -1,0 +1,29 @@
+// Helpers shared by the tests: where the data lives and how to run the CLI.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace erlangen::test {
+
+// tests/data in the source tree.
+std::filesystem::path test_data_dir();
+
+// ../shared/data/meshes beside the checkout, or an empty path when it is absent (tests that need
+// it call GTEST_SKIP()).
+std::filesystem::path shared_mesh_dir();
+
+// A fresh, empty temporary directory for one test.
+std::filesystem::path temp_dir(const std::string& name);
+
+struct CliResult {
+  int exit_code = -1;
+  std::string out;  // stdout
+  std::string err;  // stderr
+};
+
+// Runs build/erlangen with the given arguments (no shell quoting needed).
+CliResult run_cli(const std::vector<std::string>& args);
+
+}  // namespace erlangen::test
