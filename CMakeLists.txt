@@ -28,7 +28,14 @@ set(ERLANGEN_WARNINGS -Wall -Wextra -Wpedantic -Wswitch -Wshadow=local)
 
 add_library(erlangen STATIC
   src/core/error.cpp
+  src/geometry/edge_length_geometry.cpp
+  src/geometry/triangle_geometry.cpp
+  src/mesh/halfedge_mesh.cpp
   src/mesh/polygon_soup.cpp
+  src/mesh/surface_builder.cpp
+  src/mesh/surgery.cpp
+  src/topology/mesh_report.cpp
+  src/topology/soup_topology.cpp
 )
 target_include_directories(erlangen PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(erlangen PUBLIC Eigen3::Eigen)
@@ -41,6 +48,10 @@ target_link_libraries(erlangen_cgal PRIVATE CGAL::CGAL Eigen3::Eigen)
 target_link_libraries(erlangen PRIVATE erlangen_cgal CGAL::CGAL)
 
 add_executable(erlangen_cli
+  app/check_command.cpp
+  app/cli_support.cpp
+  app/generate_command.cpp
+  app/info_command.cpp
   app/main.cpp
 )
 set_target_properties(erlangen_cli PROPERTIES OUTPUT_NAME erlangen RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

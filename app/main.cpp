@@ -1,1 +1,62 @@
-int main() { return 0; }
+// erlangen: the command-line tool. Exit status 0 on success, 1 when the input cannot be used (with
+// a one-line message naming the problem and where), 2 for usage errors.
+#include "commands.hpp"
+
+#include "erlangen/core/error.hpp"
+
+#include <CLI/CLI.hpp>
+
+#include <iostream>
+#include <map>
+#include <new>
+
+int main(int argc, char** argv) {
+  using namespace erlangen;
+  CLI::App app{"Erlangen: uniformization metrics, fundamental groups and geometric structures of surfaces"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "erlangen 0.1.0");
+  cli::GlobalOptions global;
+  app.add_flag("-q,--quiet", global.quiet, "Print no warnings or progress");
+
+  std::map<CLI::App*, cli::Action> actions;
+  auto add = [&](const char* name, const char* help, auto adder) {
+    CLI::App* sub = app.add_subcommand(name, help);
+    sub->add_flag("-q,--quiet", global.quiet, "Print no warnings or progress");
+    actions[sub] = adder(*sub, global);
+  };
+  add("info", "Report counts, topology and quality of a mesh file", cli::add_info_command);
+  add("check", "Validate a mesh as a surface the algorithms can use", cli::add_check_command);
+  add("generate", "Write a built-in surface (sphere, torus, genus, disk, annulus, pants)",
+      cli::add_generate_command);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "erlangen: usage error: " << e.what() << " (see erlangen --help)\n";
+    return 2;
+  }
+
+  try {
+    for (auto& [sub, action] : actions)
+      if (sub->parsed()) return action();
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "erlangen: usage error: " << e.what() << "\n";
+    return 2;
+  } catch (const Error& e) {
+    std::cerr << "erlangen: error: " << e.what() << "\n";
+    return 1;
+  } catch (const std::bad_alloc&) {
+    std::cerr << "erlangen: error: out of memory\n";
+    return 1;
+  } catch (const std::exception& e) {
+    std::cerr << "erlangen: internal error: " << e.what() << "\n";
+    return 1;
+  }
+  return 2;
+}

@@ -1,0 +1,22 @@
+// One function per subcommand: each adds its flags to the CLI11 app and maps them onto the
+// library's options structs; the work itself is in the library.
+#pragma once
+
+#include <CLI/App.hpp>
+
+#include <functional>
+
+namespace erlangen::cli {
+
+struct GlobalOptions {
+  bool quiet = false;
+};
+
+// A subcommand's action; returns the process exit status.
+using Action = std::function<int()>;
+
+Action add_info_command(CLI::App& app, const GlobalOptions& global);
+Action add_check_command(CLI::App& app, const GlobalOptions& global);
+Action add_generate_command(CLI::App& app, const GlobalOptions& global);
+
+}  // namespace erlangen::cli

@@ -1,0 +1,68 @@
+// Small meshes built by hand for unit tests, independent of the library's generator.
+#pragma once
+
+#include "erlangen/mesh/polygon_soup.hpp"
+
+#include <cmath>
+#include <numbers>
+
+namespace erlangen::test {
+
+// A torus of revolution sampled on an n x m grid, each quad split in two, outward oriented.
+inline PolygonSoup grid_torus(int n, int m, double R = 1.0, double r = 0.4) {
+  PolygonSoup soup;
+  soup.source = "grid_torus";
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < m; ++j) {
+      const double u = 2 * std::numbers::pi * i / n, v = 2 * std::numbers::pi * j / m;
+      soup.positions.emplace_back((R + r * std::cos(v)) * std::cos(u), (R + r * std::cos(v)) * std::sin(u),
+                                  r * std::sin(v));
+    }
+  auto id = [&](int i, int j) { return Index(((i + n) % n) * m + (j + m) % m); };
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < m; ++j) {
+      soup.triangles.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1)});
+      soup.triangles.push_back({id(i, j), id(i + 1, j + 1), id(i, j + 1)});
+    }
+  for (Index t = 0; t < Index(soup.triangles.size()); ++t) {
+    soup.triangle_polygon.push_back(t);
+    soup.triangle_line.push_back(0);
+  }
+  soup.polygon_count = Index(soup.triangles.size());
+  return soup;
+}
+
+// The planar square [0,1]^2 on an n x n grid: a disk with one boundary loop.
+inline PolygonSoup grid_square(int n) {
+  PolygonSoup soup;
+  soup.source = "grid_square";
+  for (int i = 0; i <= n; ++i)
+    for (int j = 0; j <= n; ++j) soup.positions.emplace_back(double(i) / n, double(j) / n, 0.0);
+  auto id = [&](int i, int j) { return Index(i * (n + 1) + j); };
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) {
+      soup.triangles.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1)});
+      soup.triangles.push_back({id(i, j), id(i + 1, j + 1), id(i, j + 1)});
+    }
+  for (Index t = 0; t < Index(soup.triangles.size()); ++t) {
+    soup.triangle_polygon.push_back(t);
+    soup.triangle_line.push_back(0);
+  }
+  soup.polygon_count = Index(soup.triangles.size());
+  return soup;
+}
+
+inline PolygonSoup octahedron() {
+  PolygonSoup soup;
+  soup.source = "octahedron";
+  soup.positions = {Vec3(1, 0, 0), Vec3(-1, 0, 0), Vec3(0, 1, 0), Vec3(0, -1, 0), Vec3(0, 0, 1), Vec3(0, 0, -1)};
+  soup.triangles = {{0, 2, 4}, {2, 1, 4}, {1, 3, 4}, {3, 0, 4}, {2, 0, 5}, {1, 2, 5}, {3, 1, 5}, {0, 3, 5}};
+  for (Index t = 0; t < 8; ++t) {
+    soup.triangle_polygon.push_back(t);
+    soup.triangle_line.push_back(t + 1);
+  }
+  soup.polygon_count = 8;
+  return soup;
+}
+
+}  // namespace erlangen::test
