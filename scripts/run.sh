@@ -1,0 +1,66 @@
+#!/usr/bin/env bash
+# Set-up and the two jobs of README.md, for a fresh Debian 12 machine.
+#   bash scripts/run.sh demo   install what is missing, build, run the main job into out/
+#   bash scripts/run.sh test   install what is missing, build, run the whole test suite (also
+#                              under AddressSanitizer + UndefinedBehaviorSanitizer)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+job=${1:-demo}
+jobs=$(nproc 2>/dev/null || echo 2)
+
+# Debian packages the build needs; the README's dependency section says why each is here.
+packages=(cmake g++ make libeigen3-dev libcli11-dev nlohmann-json3-dev libcgal-dev libgmp-dev libmpfr-dev
+          libgtest-dev libbenchmark-dev)
+
+install_missing() {
+  local missing=()
+  for p in "${packages[@]}"; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+  done
+  [ ${#missing[@]} -eq 0 ] && return 0
+  echo "installing: ${missing[*]}"
+  local sudo=""
+  [ "$(id -u)" -eq 0 ] || sudo="sudo"
+  $sudo apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
+}
+
+build() {  # build DIR [cmake args...]
+  local dir=$1; shift
+  cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=Release "$@" > "$dir.configure.log" 2>&1 ||
+    { cat "$dir.configure.log"; exit 1; }
+  cmake --build "$dir" -j "$jobs"
+}
+
+install_missing
+mkdir -p build
+
+case "$job" in
+  demo)
+    build build -DERLANGEN_BUILD_TESTS=OFF -DERLANGEN_BUILD_BENCHMARKS=OFF
+    mkdir -p out
+    # The main job on the built-in default surface (genus 2). It becomes `erlangen structure`
+    # once the pipeline exists; today it is the most complete command available.
+    ./build/erlangen generate genus --genus 2 --faces 20000 -o out/genus2.obj
+    ./build/erlangen check out/genus2.obj
+    ./build/erlangen info out/genus2.obj --json > out/info.json
+    echo "wrote out/genus2.obj and out/info.json"
+    ;;
+  test)
+    build build
+    (cd build && ctest --output-on-failure -j "$jobs")
+    # The same suite under AddressSanitizer + UndefinedBehaviorSanitizer (debug info, -O1).
+    mkdir -p build-sanitize
+    cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DERLANGEN_SANITIZE=ON \
+      -DERLANGEN_BUILD_BENCHMARKS=OFF > build-sanitize.configure.log 2>&1 ||
+      { cat build-sanitize.configure.log; exit 1; }
+    cmake --build build-sanitize -j "$jobs"
+    (cd build-sanitize && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+      ERLANGEN_SANITIZED=1 ctest --output-on-failure -j "$jobs")
+    ;;
+  *)
+    echo "usage: bash scripts/run.sh demo|test" >&2
+    exit 2
+    ;;
+esac
