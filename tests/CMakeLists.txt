@@ -3,12 +3,14 @@ include(GoogleTest)
 
 # Each test file mirrors a source file; all are linked into one runner to keep build time low.
 add_executable(erlangen_tests
+  app/cli_test.cpp
   geometry/triangle_geometry_test.cpp
   mesh/halfedge_mesh_test.cpp
   mesh/surface_builder_test.cpp
   mesh/surgery_test.cpp
   test_support.cpp
   topology/mesh_report_test.cpp
+  topology/shared_meshes_test.cpp
 )
 target_link_libraries(erlangen_tests PRIVATE erlangen GTest::gtest_main nlohmann_json::nlohmann_json)
 target_compile_definitions(erlangen_tests PRIVATE
