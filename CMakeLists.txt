@@ -29,6 +29,13 @@ set(ERLANGEN_WARNINGS -Wall -Wextra -Wpedantic -Wswitch -Wshadow=local)
 add_library(erlangen STATIC
   src/core/error.cpp
   src/mesh/polygon_soup.cpp
+  src/generate/builtin_surface.cpp
+  src/generate/genus_surface.cpp
+  src/generate/pants.cpp
+  src/generate/planar.cpp
+  src/generate/sphere.cpp
+  src/generate/subdivide.cpp
+  src/generate/torus.cpp
 )
 target_include_directories(erlangen PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(erlangen PUBLIC Eigen3::Eigen)

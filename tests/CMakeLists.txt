@@ -4,6 +4,7 @@ include(GoogleTest)
 # Each test file mirrors a source file; all are linked into one runner to keep build time low.
 add_executable(erlangen_tests
   test_support.cpp
+  generate/builtin_surface_test.cpp
 )
 target_link_libraries(erlangen_tests PRIVATE erlangen GTest::gtest_main nlohmann_json::nlohmann_json)
 target_compile_definitions(erlangen_tests PRIVATE

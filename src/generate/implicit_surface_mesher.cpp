@@ -1,1 +1,82 @@
-// placeholder, replaced by the generator work
+// The only translation unit that includes CGAL.
+#include "implicit_surface_mesher.hpp"
+
+#include <CGAL/Complex_2_in_triangulation_3.h>
+#include <CGAL/Implicit_surface_3.h>
+#include <CGAL/Surface_mesh_default_criteria_3.h>
+#include <CGAL/Surface_mesh_default_triangulation_3.h>
+#include <CGAL/make_surface_mesh.h>
+
+#include <cmath>
+#include <map>
+#include <numbers>
+#include <stdexcept>
+
+namespace erlangen::generate {
+
+namespace {
+
+using Tr = CGAL::Surface_mesh_default_triangulation_3;
+using C2t3 = CGAL::Complex_2_in_triangulation_3<Tr>;
+using Gt = Tr::Geom_traits;
+using Point = Gt::Point_3;
+
+// A surface point on the segment from an inside point a to an outside point b, by bisection.
+Vec3 bisect(const std::function<double(const Vec3&)>& f, Vec3 a, Vec3 b) {
+  for (int i = 0; i < 60; ++i) {
+    const Vec3 m = 0.5 * (a + b);
+    (f(m) < 0 ? a : b) = m;
+  }
+  return 0.5 * (a + b);
+}
+
+}  // namespace
+
+TriangleMesh mesh_implicit_surface(const ImplicitSurface& surface, double facet_size) {
+  const auto& f = surface.value;
+  auto function = [&f](const Point& p) { return f(Vec3(p.x(), p.y(), p.z())); };
+  using Function = decltype(function);
+  const Point c(surface.center.x(), surface.center.y(), surface.center.z());
+  const CGAL::Implicit_surface_3<Gt, Function> implicit(
+      function, Gt::Sphere_3(c, surface.bounding_radius * surface.bounding_radius), 1e-6);
+
+  // CGAL would pick initial points with its global random generator, so results would depend
+  // on earlier calls; fixed rays (a Fibonacci set of directions) from every inside point instead.
+  Tr triangulation;
+  std::vector<Vec3> starts{surface.center};
+  starts.insert(starts.end(), surface.seeds.begin(), surface.seeds.end());
+  const int rays = 24;
+  for (const Vec3& start : starts) {
+    for (int k = 0; k < rays; ++k) {
+      const double z = 1.0 - (2.0 * k + 1.0) / rays;
+      const double phi = k * std::numbers::pi * (3.0 - std::sqrt(5.0));
+      const Vec3 dir(std::sqrt(1.0 - z * z) * std::cos(phi), std::sqrt(1.0 - z * z) * std::sin(phi), z);
+      // Twice the diameter away is outside the ball, hence outside the surface.
+      const Vec3 p = bisect(f, start, surface.center + 2.0 * surface.bounding_radius * dir);
+      triangulation.insert(Point(p.x(), p.y(), p.z()));
+    }
+  }
+
+  C2t3 complex(triangulation);
+  const CGAL::Surface_mesh_default_criteria_3<Tr> criteria(30.0, facet_size, 0.1 * facet_size);
+  CGAL::make_surface_mesh(complex, implicit, criteria, CGAL::Manifold_tag(), 0);
+
+  TriangleMesh mesh;
+  std::map<Tr::Vertex_handle, Index> index;
+  for (auto v = complex.vertices_begin(); v != complex.vertices_end(); ++v) {
+    index.emplace(v, Index(mesh.positions.size()));
+    const Point& p = v->point();
+    mesh.positions.emplace_back(p.x(), p.y(), p.z());
+  }
+  for (auto facet = complex.facets_begin(); facet != complex.facets_end(); ++facet) {
+    const Tr::Cell_handle cell = facet->first;
+    const int opposite = facet->second;
+    Triangle t{};
+    for (int k = 0; k < 3; ++k) t[k] = index.at(cell->vertex(Tr::vertex_triple_index(opposite, k)));
+    mesh.triangles.push_back(t);
+  }
+  if (mesh.triangles.empty()) throw std::runtime_error("implicit surface mesher produced no facets");
+  return mesh;
+}
+
+}  // namespace erlangen::generate
