@@ -138,8 +138,8 @@ TriangleMesh make_genus_surface(long target_faces, int genus) {
   // Final count = coarse count * n^2. The coarse mesh needs ~1500 faces per handle to resolve
   // the tubes and junctions well; n is the largest refinement that keeps at least that, and
   // the coarse facet size is adjusted until coarse * n^2 is within 3% of the target.
-  const double coarse_preferred = 1500.0 * (genus + 1);
-  const int n = std::max(1, int(std::sqrt(double(target_faces) / coarse_preferred)));
+  const double coarse_preferred = 800.0 * (genus + 1);
+  const int n = std::max(1, int(std::lround(std::sqrt(double(target_faces) / coarse_preferred))));
   const double coarse_wanted = double(target_faces) / (double(n) * n);
 
   ImplicitSurface surface;

@@ -58,7 +58,7 @@ TriangleMesh mesh_implicit_surface(const ImplicitSurface& surface, double facet_
   }
 
   C2t3 complex(triangulation);
-  const CGAL::Surface_mesh_default_criteria_3<Tr> criteria(30.0, facet_size, 0.1 * facet_size);
+  const CGAL::Surface_mesh_default_criteria_3<Tr> criteria(30.0, facet_size, 0.3 * facet_size);
   CGAL::make_surface_mesh(complex, implicit, criteria, CGAL::Manifold_tag(), 0);
 
   TriangleMesh mesh;
