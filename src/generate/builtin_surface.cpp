@@ -11,7 +11,8 @@
 //            faces per handle, so for g >= 6 targets under ~1700 come out larger than asked.
 //   disk     6 n^2: within 10% for targets >= 600.
 //   annulus  2 columns bands: within ~1%.
-//   pants    20 n^2 - 15 k^2 with 0.3 n <= k <= 0.5 n: within a few percent for targets >= 1000.
+//   pants    20 n^2 - 15 k^2 with 0.3 n <= k <= 0.5 n: within 10% for targets >= 1000 (9% at
+//            1259 is the worst seen), within ~1% from 10k faces.
 #include "erlangen/generate/builtin_surface.hpp"
 
 #include "surface_kinds.hpp"
