@@ -28,6 +28,13 @@ set(ERLANGEN_WARNINGS -Wall -Wextra -Wpedantic -Wswitch -Wshadow=local)
 
 add_library(erlangen STATIC
   src/core/error.cpp
+  src/generate/builtin_surface.cpp
+  src/generate/genus_surface.cpp
+  src/generate/pants.cpp
+  src/generate/planar.cpp
+  src/generate/sphere.cpp
+  src/generate/subdivide.cpp
+  src/generate/torus.cpp
   src/geometry/edge_length_geometry.cpp
   src/geometry/triangle_geometry.cpp
   src/mesh/halfedge_mesh.cpp
