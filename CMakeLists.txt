@@ -29,6 +29,12 @@ set(ERLANGEN_WARNINGS -Wall -Wextra -Wpedantic -Wswitch -Wshadow=local)
 add_library(erlangen STATIC
   src/core/error.cpp
   src/mesh/polygon_soup.cpp
+  src/io/read_mesh.cpp
+  src/io/read_obj.cpp
+  src/io/read_off.cpp
+  src/io/read_ply.cpp
+  src/io/read_stl.cpp
+  src/io/write_mesh.cpp
 )
 target_include_directories(erlangen PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(erlangen PUBLIC Eigen3::Eigen)
