@@ -4,7 +4,11 @@ include(GoogleTest)
 # Each test file mirrors a source file; all are linked into one runner to keep build time low.
 add_executable(erlangen_tests
   test_support.cpp
+  io/bad_input_test.cpp
+  io/read_mesh_test.cpp
+  io/write_mesh_test.cpp
 )
+target_include_directories(erlangen_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(erlangen_tests PRIVATE erlangen GTest::gtest_main nlohmann_json::nlohmann_json)
 target_compile_definitions(erlangen_tests PRIVATE
   ERLANGEN_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
