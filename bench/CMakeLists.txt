@@ -1,1 +1,7 @@
 find_package(benchmark REQUIRED)
+
+add_executable(bench_io bench_io.cpp)
+target_link_libraries(bench_io PRIVATE erlangen benchmark::benchmark)
+target_compile_options(bench_io PRIVATE ${ERLANGEN_WARNINGS})
+target_compile_definitions(bench_io PRIVATE
+  ERLANGEN_BENCH_DEFAULT_MESH="${CMAKE_SOURCE_DIR}/../shared/data/meshes/feline_900k.ply")
