@@ -268,6 +268,7 @@ void read_binary_body(std::string_view body, const Header& h, const Layout& l, S
   BinaryReader in(body, file_little != (std::endian::native == std::endian::little));
   for (std::size_t ei = 0; ei < h.elements.size(); ++ei) {
     const Element& e = h.elements[ei];
+    if (e.properties.empty()) continue;  // holds no bytes, however large its count
     const bool is_vertex = int(ei) == l.vertex_element, is_face = int(ei) == l.face_element;
     auto truncated = [&](long long i) {
       fail(source, 0, "file ends in " + element_name(e, i) + " of " + std::to_string(e.count) + " (truncated?)");
@@ -319,6 +320,7 @@ void read_ascii_body(std::string_view body, const Header& h, const Layout& l, Si
   };
   for (std::size_t ei = 0; ei < h.elements.size(); ++ei) {
     const Element& e = h.elements[ei];
+    if (e.properties.empty()) continue;  // would be blank lines, which are skipped anyway
     const bool is_vertex = int(ei) == l.vertex_element, is_face = int(ei) == l.face_element;
     for (long long i = 0; i < e.count; ++i) {
       if (!next_line())

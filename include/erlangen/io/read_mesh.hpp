@@ -1,7 +1,9 @@
 // Strict mesh readers. Each reader turns a file's bytes into a PolygonSoup or throws InputError
 // with a one-line message naming the file, the line (text formats) or element (binary formats) and
 // the problem. Nothing is repaired silently: polygons with more than three sides are
-// fan-triangulated and reported in PolygonSoup::warnings.
+// fan-triangulated and reported in PolygonSoup::warnings. Messages number elements (vertex, face,
+// facet) from 0 in file order, like PolygonSoup::describe_triangle, and quote index values as
+// written in the file (so OBJ indices read 1-based).
 #pragma once
 
 #include "erlangen/mesh/polygon_soup.hpp"

@@ -26,6 +26,8 @@ struct MeshAttributes {
 
 enum class PlyEncoding { BinaryLittleEndian, Ascii };
 
+// Attributes a format cannot store are not written (OBJ: colours; OFF: everything but the mesh).
+// Text output prints doubles in the shortest form that reads back bitwise equal.
 // Each throws InputError when the file cannot be written or the attributes do not match the mesh.
 void write_obj(const std::string& path, const std::vector<Vec3>& positions,
                const std::vector<Triangle>& triangles, const MeshAttributes& attributes = {});
