@@ -10,6 +10,8 @@
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
+#include <memory>
+#include <string_view>
 
 namespace erlangen {
 namespace {
@@ -20,34 +22,49 @@ std::string lower_extension(const std::string& path) {
   return ext;
 }
 
-// The whole file in one string: one fstat and (for regular files) one read.
-std::string read_file(const std::string& path) {
+// A file's bytes. Not a std::string: its zero fill costs as much as the read itself for large
+// meshes, and the readers only need a string_view.
+struct FileBytes {
+  std::unique_ptr<char[]> data;
+  std::size_t size = 0;
+  std::string_view view() const { return {data.get(), size}; }
+};
+
+[[noreturn]] void fail_errno(const std::string& path, const char* what, int error) {
+  throw InputError(location_prefix(path) + what + " (" + std::strerror(error) + ")");
+}
+
+// The whole file: one fstat and, for a regular file, one read.
+FileBytes read_file(const std::string& path) {
   const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-  if (fd < 0) throw InputError(location_prefix(path) + "cannot open (" + std::strerror(errno) + ")");
+  if (fd < 0) fail_errno(path, "cannot open", errno);
   struct Closer {
     int fd;
     ~Closer() { ::close(fd); }
   } closer{fd};
   struct stat st {};
-  if (::fstat(fd, &st) != 0) throw InputError(location_prefix(path) + "cannot open (" + std::strerror(errno) + ")");
-  if (S_ISDIR(st.st_mode)) throw InputError(location_prefix(path) + "cannot open (" + std::strerror(EISDIR) + ")");
-  std::string bytes(static_cast<std::size_t>(std::max<off_t>(st.st_size, 0)), '\0');
-  std::size_t got = 0;
-  // read() may return less than asked (signals, pipes, very large files), and a file may grow
-  // after fstat; keep reading until EOF, probing with a small buffer once the size is reached.
-  char probe[4096];
+  if (::fstat(fd, &st) != 0) fail_errno(path, "cannot open", errno);
+  if (S_ISDIR(st.st_mode)) fail_errno(path, "cannot open", EISDIR);
+  FileBytes bytes;
+  std::size_t capacity = static_cast<std::size_t>(std::max<off_t>(st.st_size, 0)) + 1;
+  bytes.data.reset(new char[capacity]);  // uninitialized on purpose
+  // read() may return less than asked (signals, pipes, very large files) and the file may have
+  // grown since fstat, so read until EOF; the spare byte detects growth without a second buffer.
   for (;;) {
-    const bool full = got == bytes.size();
-    const ssize_t n = full ? ::read(fd, probe, sizeof probe) : ::read(fd, bytes.data() + got, bytes.size() - got);
+    if (bytes.size == capacity) {
+      capacity *= 2;
+      std::unique_ptr<char[]> bigger(new char[capacity]);
+      std::memcpy(bigger.get(), bytes.data.get(), bytes.size);
+      bytes.data = std::move(bigger);
+    }
+    const ssize_t n = ::read(fd, bytes.data.get() + bytes.size, capacity - bytes.size);
     if (n < 0) {
       if (errno == EINTR) continue;
-      throw InputError(location_prefix(path) + "cannot read (" + std::strerror(errno) + ")");
+      fail_errno(path, "cannot read", errno);
     }
     if (n == 0) break;
-    if (full) bytes.append(probe, std::size_t(n));
-    got += std::size_t(n);
+    bytes.size += std::size_t(n);
   }
-  bytes.resize(got);
   return bytes;
 }
 
@@ -64,7 +81,8 @@ MeshFormat mesh_format_from_path(const std::string& path) {
 
 PolygonSoup read_mesh(const std::string& path) {
   const MeshFormat format = mesh_format_from_path(path);
-  const std::string bytes = read_file(path);
+  const FileBytes file = read_file(path);
+  const std::string_view bytes = file.view();
   switch (format) {
     case MeshFormat::Obj: return read_obj(bytes, path);
     case MeshFormat::Off: return read_off(bytes, path);

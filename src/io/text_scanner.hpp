@@ -8,6 +8,7 @@
 #include <array>
 #include <charconv>
 #include <cstdint>
+#include <cstring>
 #include <string>
 #include <string_view>
 #include <system_error>
@@ -42,6 +43,26 @@ inline constexpr std::array<bool, 256> kBinaryByte = [] {
   return t;
 }();
 
+// True when [p, p + n) holds a byte of kBinaryByte. Eight bytes at a time: a word without bytes
+// below 0x20 or equal to 0x7f (the common case) needs no per-byte look-up.
+inline bool has_binary_byte(const char* p, std::size_t n) {
+  constexpr std::uint64_t kOnes = ~std::uint64_t(0) / 255, kHigh = kOnes * 0x80;
+  std::size_t i = 0;
+  for (; i + 8 <= n; i += 8) {
+    std::uint64_t w;
+    std::memcpy(&w, p + i, 8);
+    const std::uint64_t below_space = (w - kOnes * 0x20) & ~w & kHigh;
+    const std::uint64_t d = w ^ (kOnes * 0x7f);
+    const std::uint64_t del = (d - kOnes) & ~d & kHigh;
+    if ((below_space | del) == 0) continue;
+    for (std::size_t k = i; k < i + 8; ++k)
+      if (kBinaryByte[static_cast<unsigned char>(p[k])]) return true;
+  }
+  for (; i < n; ++i)
+    if (kBinaryByte[static_cast<unsigned char>(p[i])]) return true;
+  return false;
+}
+
 // Splits text into lines (LF or CRLF, last line may lack its newline) and rejects binary bytes.
 class LineScanner {
  public:
@@ -51,15 +72,11 @@ class LineScanner {
   // The next line without its line end; false at the end of the text.
   bool next(std::string_view& line) {
     if (pos_ >= text_.size()) return false;
-    const std::size_t begin = pos_;
-    std::size_t i = begin;
-    const std::size_t n = text_.size();
     const char* data = text_.data();
-    for (; i < n; ++i) {
-      const unsigned char c = static_cast<unsigned char>(data[i]);
-      if (c == '\n') break;
-      if (kBinaryByte[c]) fail(source_, next_line_, "binary data in a text file");
-    }
+    const std::size_t begin = pos_, n = text_.size();
+    const void* nl = std::memchr(data + begin, '\n', n - begin);
+    const std::size_t i = nl ? std::size_t(static_cast<const char*>(nl) - data) : n;
+    if (has_binary_byte(data + begin, i - begin)) fail(source_, next_line_, "binary data in a text file");
     std::size_t end = i;
     if (end > begin && data[end - 1] == '\r') --end;
     line = text_.substr(begin, end - begin);
