@@ -37,6 +37,12 @@ add_library(erlangen STATIC
   src/generate/torus.cpp
   src/geometry/edge_length_geometry.cpp
   src/geometry/triangle_geometry.cpp
+  src/io/read_mesh.cpp
+  src/io/read_obj.cpp
+  src/io/read_off.cpp
+  src/io/read_ply.cpp
+  src/io/read_stl.cpp
+  src/io/write_mesh.cpp
   src/mesh/halfedge_mesh.cpp
   src/mesh/polygon_soup.cpp
   src/mesh/surface_builder.cpp

@@ -6,6 +6,9 @@ add_executable(erlangen_tests
   app/cli_test.cpp
   generate/builtin_surface_test.cpp
   geometry/triangle_geometry_test.cpp
+  io/bad_input_test.cpp
+  io/read_mesh_test.cpp
+  io/write_mesh_test.cpp
   mesh/halfedge_mesh_test.cpp
   mesh/surface_builder_test.cpp
   mesh/surgery_test.cpp
@@ -13,6 +16,7 @@ add_executable(erlangen_tests
   topology/mesh_report_test.cpp
   topology/shared_meshes_test.cpp
 )
+target_include_directories(erlangen_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(erlangen_tests PRIVATE erlangen GTest::gtest_main nlohmann_json::nlohmann_json)
 target_compile_definitions(erlangen_tests PRIVATE
   ERLANGEN_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
