@@ -82,7 +82,7 @@ Surface build_surface(const PolygonSoup& soup, const SurfaceBuildOptions& option
   // Components, then the chosen one.
   Surface surface;
   surface.source = soup.source;
-  const Components components = face_components(soup.triangles, vertex_count);
+  const Components components = face_components(soup.triangles, all_edges);
   const Index component_count = Index(components.face_counts.size());
   Index keep = 0;
   if (component_count > 1) {

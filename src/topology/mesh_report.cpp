@@ -69,9 +69,9 @@ MeshReport analyze_mesh(const PolygonSoup& soup) {
 
   const Orientation orientation = orient_faces(tris, edges);
   r.orientable = orientation.orientable;
-  r.consistently_oriented = orientation.consistently_oriented;
+  r.consistently_oriented = orientation.consistently_oriented && !has_repeated_directed_edge(tris, edges);
 
-  const Components components = face_components(tris, vertex_count);
+  const Components components = face_components(tris, edges);
   r.component_faces = components.face_counts;
 
   const std::vector<BoundaryLoop> loops = boundary_loops(edges, vertex_count);

@@ -66,14 +66,17 @@ SoupEdges build_soup_edges(const std::vector<Triangle>& triangles, Index vertex_
   return result;
 }
 
-Components face_components(const std::vector<Triangle>& triangles, Index vertex_count) {
-  DisjointSets sets(vertex_count);
-  for (const Triangle& t : triangles) sets.unite(t[0], t[1]), sets.unite(t[1], t[2]);
-  std::vector<Index> root_component(vertex_count, kInvalidIndex);
+Components face_components(const std::vector<Triangle>& triangles, const SoupEdges& edges) {
+  const Index face_count = Index(triangles.size());
+  DisjointSets sets(face_count);
+  for (Index e = 0; e < edges.edge_count(); ++e)
+    for (Index i = edges.corner_offsets[e] + 1; i < edges.corner_offsets[e + 1]; ++i)
+      sets.unite(edges.corners[edges.corner_offsets[e]] / 3, edges.corners[i] / 3);
+  std::vector<Index> root_component(face_count, kInvalidIndex);
   std::vector<Index> raw(triangles.size());
   std::vector<Index> counts;
-  for (std::size_t t = 0; t < triangles.size(); ++t) {
-    const Index r = sets.find(triangles[t][0]);
+  for (Index t = 0; t < face_count; ++t) {
+    const Index r = sets.find(t);
     if (root_component[r] == kInvalidIndex) {
       root_component[r] = Index(counts.size());
       counts.push_back(0);
@@ -144,6 +147,17 @@ Orientation orient_faces(const std::vector<Triangle>& triangles, const SoupEdges
     result.flip_count = 0;
   }
   return result;
+}
+
+bool has_repeated_directed_edge(const std::vector<Triangle>& triangles, const SoupEdges& edges) {
+  auto tail = [&](Index c) { return triangles[c / 3][c % 3]; };
+  for (Index e = 0; e < edges.edge_count(); ++e) {
+    Index forward = 0, backward = 0;
+    for (Index i = edges.corner_offsets[e]; i < edges.corner_offsets[e + 1]; ++i)
+      (tail(edges.corners[i]) == edges.vertices[e][0] ? forward : backward) += 1;
+    if (forward > 1 || backward > 1) return true;
+  }
+  return false;
 }
 
 std::vector<Index> vertex_fan_counts(const std::vector<Triangle>& triangles, const SoupEdges& edges,

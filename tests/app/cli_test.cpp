@@ -57,7 +57,7 @@ TEST(CliBadInput, ReadErrorsAreRefusedByEveryCommand) {
 
 TEST(CliBadInput, TopologyProblemsAreRefusedOrRepaired) {
   const auto entries = read_manifest("topology_expected.tsv");
-  ASSERT_GE(entries.size(), 9u);
+  ASSERT_GE(entries.size(), 10u);
   for (const CorpusEntry& e : entries) {
     const std::string path = (test::test_data_dir() / "bad" / e.file).string();
     const test::CliResult check = test::run_cli({"check", path});
@@ -73,7 +73,7 @@ TEST(CliBadInput, TopologyProblemsAreRefusedOrRepaired) {
     // `info` describes these files instead of refusing them.
     const test::CliResult info = test::run_cli({"info", "--json", path});
     EXPECT_EQ(info.exit_code, 0) << e.file << ": " << info.err;
-    EXPECT_NO_THROW((void)nlohmann::json::parse(info.out)) << e.file;
+    EXPECT_TRUE(nlohmann::json::accept(info.out)) << e.file;
   }
 }
 

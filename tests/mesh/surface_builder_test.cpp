@@ -72,13 +72,25 @@ TEST(BuildSurface, NonManifoldEdge) {
 }
 
 TEST(BuildSurface, PinchedVertex) {
-  // Two octahedra sharing vertex 0: one vertex-connected component with two fans at 0.
+  // A torus with two far-apart vertices merged: one component, two fans at the merged vertex.
+  PolygonSoup soup = test::grid_torus(8, 6);
+  for (Triangle& t : soup.triangles)
+    for (Index& v : t)
+      if (v == 27) v = 0;
+  const std::string e = error_of(soup);
+  EXPECT_NE(e.find("non-manifold vertex 0: its faces form 2 separate fans"), std::string::npos) << e;
+}
+
+TEST(BuildSurface, PiecesTouchingAtAVertexAreTwoComponents) {
   PolygonSoup soup = two_octahedra(2.0);
   for (Triangle& t : soup.triangles)
     for (Index& v : t)
       if (v == 7) v = 0;  // vertex 7 = (-1,0,0) + (2,0,0) = (1,0,0), the same point as vertex 0
-  const std::string e = error_of(soup);
-  EXPECT_NE(e.find("non-manifold vertex 0: its faces form 2 separate fans"), std::string::npos) << e;
+  EXPECT_NE(error_of(soup).find("2 connected components (faces: 8, 8)"), std::string::npos);
+  SurfaceBuildOptions second;
+  second.component = 1;
+  const Surface s = build_surface(soup, second);
+  EXPECT_EQ(s.mesh.euler_characteristic(), 2);
 }
 
 TEST(BuildSurface, SeveralComponentsNeedAChoice) {

@@ -15,7 +15,7 @@ struct MeshReport {
   Index edges = 0;                  // undirected, unique
   Index faces = 0;                  // triangles after fan triangulation
   Index polygons = 0;               // faces as stored in the file
-  std::vector<Index> component_faces;  // faces per component (vertex-connected), largest first
+  std::vector<Index> component_faces;  // faces per component (edge-connected), largest first
   std::vector<double> boundary_loop_lengths;
   std::vector<Index> boundary_loop_edges;
   int euler_characteristic = 0;     // referenced vertices - edges + faces

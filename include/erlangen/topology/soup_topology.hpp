@@ -25,13 +25,19 @@ struct SoupEdges {
 
 SoupEdges build_soup_edges(const std::vector<Triangle>& triangles, Index vertex_count);
 
-// Labels faces by connected component; faces are connected when they share a vertex.
-// Components are numbered by decreasing size (0 is the largest).
+// Labels faces by connected component; faces are connected when they share an edge, so two
+// pieces touching at a single vertex are two components (with a non-manifold vertex between
+// them). Components are numbered by decreasing size (0 is the largest).
 struct Components {
   std::vector<Index> face_component;
   std::vector<Index> face_counts;  // per component
 };
-Components face_components(const std::vector<Triangle>& triangles, Index vertex_count);
+Components face_components(const std::vector<Triangle>& triangles, const SoupEdges& edges);
+
+// True when some directed edge is used by two faces: then the faces are not consistently
+// oriented whatever the rest of the mesh looks like (a duplicated face, or a non-manifold edge
+// with two faces on the same side).
+bool has_repeated_directed_edge(const std::vector<Triangle>& triangles, const SoupEdges& edges);
 
 // Tries to orient every face consistently with its neighbours across manifold edges (edges with
 // exactly two faces). `flip[t]` says which faces must be reversed; within each component the
