@@ -1,37 +1,82 @@
-// Reading speed of one mesh file (the read only: bytes to PolygonSoup). The file is named by
-// ERLANGEN_BENCH_MESH, else the 900k-face feline beside the checkout.
+// Reading and validating a large mesh: bytes -> PolygonSoup (read) and PolygonSoup -> validated
+// HalfedgeMesh (build_surface), for OBJ and binary PLY. The mesh is the built-in genus-2 surface
+// at ERLANGEN_BENCH_FACES faces (default 1,000,000), written once to a temporary folder; set
+// ERLANGEN_BENCH_MESH to measure a file of your own instead.
+#include "erlangen/generate/builtin_surface.hpp"
 #include "erlangen/io/read_mesh.hpp"
+#include "erlangen/io/write_mesh.hpp"
+#include "erlangen/mesh/surface_builder.hpp"
 
 #include <benchmark/benchmark.h>
 
 #include <cstdlib>
+#include <filesystem>
+#include <map>
 #include <string>
 
 namespace {
 
-std::string bench_mesh() {
-  if (const char* path = std::getenv("ERLANGEN_BENCH_MESH"); path && *path) return path;
-  return ERLANGEN_BENCH_DEFAULT_MESH;
+// Path of the benchmark mesh in the given format, written on first use.
+const std::string& bench_mesh(const std::string& extension) {
+  static std::map<std::string, std::string> paths;
+  if (auto it = paths.find(extension); it != paths.end()) return it->second;
+  if (const char* path = std::getenv("ERLANGEN_BENCH_MESH"); path && *path) return paths[extension] = path;
+  static const erlangen::PolygonSoup soup = [] {
+    erlangen::SurfaceOptions options;
+    options.kind = erlangen::SurfaceKind::Genus;
+    options.genus = 2;
+    const char* faces = std::getenv("ERLANGEN_BENCH_FACES");
+    options.target_faces = faces ? std::atol(faces) : 1000000;
+    return erlangen::generate_surface(options);
+  }();
+  const auto path = std::filesystem::temp_directory_path() / ("erlangen_bench_io" + extension);
+  erlangen::write_mesh(path.string(), soup.positions, soup.triangles);
+  return paths[extension] = path.string();
 }
 
-void BM_ReadMesh(benchmark::State& state) {
-  const std::string path = bench_mesh();
+void report(benchmark::State& state, const std::string& path, std::size_t triangles) {
+  state.SetLabel(path);
+  state.counters["faces"] = double(triangles);
+  state.counters["MB"] = double(std::filesystem::file_size(path)) / 1e6;
+}
+
+void BM_Read(benchmark::State& state, const std::string& extension) {
+  const std::string& path = bench_mesh(extension);
   std::size_t triangles = 0;
-  try {
-    triangles = erlangen::read_mesh(path).triangles.size();
-  } catch (const std::exception& e) {
-    state.SkipWithError(e.what());
-    return;
-  }
   for (auto _ : state) {
     erlangen::PolygonSoup soup = erlangen::read_mesh(path);
+    triangles = soup.triangles.size();
     benchmark::DoNotOptimize(soup.triangles.data());
   }
-  state.SetLabel(path);
-  state.counters["triangles"] = double(triangles);
-  state.counters["triangles/s"] = benchmark::Counter(double(triangles), benchmark::Counter::kIsIterationInvariantRate);
+  report(state, path, triangles);
 }
-BENCHMARK(BM_ReadMesh)->Unit(benchmark::kMillisecond);
+
+void BM_Validate(benchmark::State& state, const std::string& extension) {
+  const std::string& path = bench_mesh(extension);
+  const erlangen::PolygonSoup soup = erlangen::read_mesh(path);
+  for (auto _ : state) {
+    erlangen::Surface surface = erlangen::build_surface(soup);
+    benchmark::DoNotOptimize(surface.mesh.halfedge_count());
+  }
+  report(state, path, soup.triangles.size());
+}
+
+void BM_ReadAndValidate(benchmark::State& state, const std::string& extension) {
+  const std::string& path = bench_mesh(extension);
+  std::size_t triangles = 0;
+  for (auto _ : state) {
+    erlangen::Surface surface = erlangen::build_surface(erlangen::read_mesh(path));
+    triangles = surface.mesh.face_count();
+    benchmark::DoNotOptimize(surface.mesh.halfedge_count());
+  }
+  report(state, path, triangles);
+}
+
+BENCHMARK_CAPTURE(BM_Read, obj, std::string(".obj"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Read, ply, std::string(".ply"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Validate, ply, std::string(".ply"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ReadAndValidate, obj, std::string(".obj"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ReadAndValidate, ply, std::string(".ply"))->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

@@ -68,12 +68,12 @@ Surface build_surface(const PolygonSoup& soup, const SurfaceBuildOptions& option
       throw TopologyError(at_face(soup, t) + " repeats vertex " + std::to_string(v) + " (degenerate face)");
     }
   }
-  if (const auto duplicates = duplicate_faces(soup.triangles); !duplicates.empty())
+  const SoupEdges all_edges = build_soup_edges(soup.triangles, vertex_count);
+  if (const auto duplicates = duplicate_faces(soup.triangles, all_edges); !duplicates.empty())
     throw TopologyError(at_face(soup, duplicates[0][1]) + " duplicates " +
                         soup.describe_triangle(duplicates[0][0]) + " (" +
                         std::to_string(duplicates.size()) + " duplicate faces in all)");
 
-  const SoupEdges all_edges = build_soup_edges(soup.triangles, vertex_count);
   for (Index e = 0; e < all_edges.edge_count(); ++e)
     if (all_edges.face_count(e) > 2)
       throw TopologyError(file + "non-manifold edge " + edge_text(all_edges, e) + " is shared by " +
@@ -115,7 +115,8 @@ Surface build_surface(const PolygonSoup& soup, const SurfaceBuildOptions& option
     surface.input_triangle.push_back(t);
   }
 
-  const SoupEdges edges = build_soup_edges(triangles, vertex_count);
+  // With one component the edge table is already at hand.
+  const SoupEdges edges = component_count == 1 ? all_edges : build_soup_edges(triangles, vertex_count);
   const Orientation orientation = orient_faces(triangles, edges);
   if (!orientation.orientable) {
     const Index c = edges.corners[edges.corner_offsets[orientation.conflict_edge]];
@@ -175,7 +176,15 @@ Surface build_surface(const PolygonSoup& soup, const SurfaceBuildOptions& option
     }
   }
 
-  surface.mesh = HalfedgeMesh::from_triangles(triangles, Index(surface.input_vertex.size()));
+  // The edge table already pairs the corners. Renumbering vertices keeps corner numbers;
+  // reversing face t = (a, b, c) into (a, c, b) moves its corner k to 2 - k.
+  const Index corner_count = 3 * Index(triangles.size());
+  const std::vector<Index> twin = manifold_corner_twins(edges, corner_count);
+  auto oriented_corner = [&](Index c) { return orientation.flip[c / 3] ? 3 * (c / 3) + 2 - c % 3 : c; };
+  std::vector<Index> oriented_twin(corner_count, kInvalidIndex);
+  for (Index c = 0; c < corner_count; ++c)
+    if (twin[c] != kInvalidIndex) oriented_twin[oriented_corner(c)] = oriented_corner(twin[c]);
+  surface.mesh = HalfedgeMesh::from_glued_corners(triangles, Index(surface.input_vertex.size()), oriented_twin);
   return surface;
 }
 

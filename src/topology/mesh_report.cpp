@@ -45,7 +45,7 @@ MeshReport analyze_mesh(const PolygonSoup& soup) {
   for (Index e = 0; e < edges.edge_count(); ++e) r.non_manifold_edges += edges.face_count(e) > 2;
   const std::vector<Index> fans = vertex_fan_counts(tris, edges, vertex_count);
   for (Index f : fans) r.non_manifold_vertices += f > 1;
-  r.duplicate_faces = Index(duplicate_faces(tris).size());
+  r.duplicate_faces = Index(duplicate_faces(tris, edges).size());
 
   double min_angle = std::numeric_limits<double>::infinity(), max_angle = 0;
   for (const Triangle& t : tris) {

@@ -26,21 +26,26 @@ struct DisjointSets {
 
 SoupEdges build_soup_edges(const std::vector<Triangle>& triangles, Index vertex_count) {
   const Index corner_count = 3 * Index(triangles.size());
-  auto tail = [&](Index c) { return triangles[c / 3][c % 3]; };
-  auto head = [&](Index c) { return triangles[c / 3][(c % 3 + 1) % 3]; };
-  auto low = [&](Index c) { return std::min(tail(c), head(c)); };
-  auto high = [&](Index c) { return std::max(tail(c), head(c)); };
+  // Each corner's smaller and larger endpoint, once, in flat arrays (the hot loops below then
+  // touch no triangle data).
+  std::vector<Index> low(corner_count), high(corner_count);
+  for (Index t = 0, c = 0; t < Index(triangles.size()); ++t)
+    for (int k = 0; k < 3; ++k, ++c) {
+      const Index a = triangles[t][k], b = triangles[t][k == 2 ? 0 : k + 1];
+      low[c] = a < b ? a : b;
+      high[c] = a < b ? b : a;
+    }
 
   // Counting sort of the corners by their smaller endpoint, then a small sort per bucket.
   std::vector<Index> start(vertex_count + 1, 0);
   for (Index c = 0; c < corner_count; ++c)
-    if (tail(c) != head(c)) ++start[low(c) + 1];
+    if (low[c] != high[c]) ++start[low[c] + 1];
   for (Index v = 0; v < vertex_count; ++v) start[v + 1] += start[v];
   std::vector<Index> order(start[vertex_count]);
   {
     std::vector<Index> fill(start.begin(), start.end() - 1);
     for (Index c = 0; c < corner_count; ++c)
-      if (tail(c) != head(c)) order[fill[low(c)]++] = c;
+      if (low[c] != high[c]) order[fill[low[c]]++] = c;
   }
 
   SoupEdges result;
@@ -50,13 +55,22 @@ SoupEdges build_soup_edges(const std::vector<Triangle>& triangles, Index vertex_
   result.vertices.reserve(order.size() / 2 + 2);
   for (Index v = 0; v < vertex_count; ++v) {
     auto first = order.begin() + start[v], last = order.begin() + start[v + 1];
-    std::sort(first, last, [&](Index x, Index y) { return high(x) != high(y) ? high(x) < high(y) : x < y; });
+    // Buckets hold a vertex's few edges: insertion sort by (high, corner).
+    for (auto it = first + (first != last); it < last; ++it) {
+      const Index c = *it;
+      auto hole = it;
+      while (hole != first && (high[*(hole - 1)] > high[c] || (high[*(hole - 1)] == high[c] && *(hole - 1) > c))) {
+        *hole = *(hole - 1);
+        --hole;
+      }
+      *hole = c;
+    }
     for (auto it = first; it != last;) {
-      const Index other = high(*it);
+      const Index other = high[*it];
       const Index e = Index(result.vertices.size());
       result.vertices.push_back({v, other});
       result.corner_offsets.push_back(Index(result.corners.size()));
-      for (; it != last && high(*it) == other; ++it) {
+      for (; it != last && high[*it] == other; ++it) {
         result.corners.push_back(*it);
         result.corner_edge[*it] = e;
       }
@@ -208,23 +222,41 @@ std::vector<BoundaryLoop> boundary_loops(const SoupEdges& edges, Index vertex_co
   return loops;
 }
 
-std::vector<std::array<Index, 2>> duplicate_faces(const std::vector<Triangle>& triangles) {
-  std::vector<std::pair<Triangle, Index>> keyed(triangles.size());
-  for (std::size_t t = 0; t < triangles.size(); ++t) {
+std::vector<std::array<Index, 2>> duplicate_faces(const std::vector<Triangle>& triangles, const SoupEdges& edges) {
+  auto sorted = [&](Index t) {
     Triangle key = triangles[t];
     std::sort(key.begin(), key.end());
-    keyed[t] = {key, Index(t)};
-  }
-  std::sort(keyed.begin(), keyed.end());
+    return key;
+  };
   std::vector<std::array<Index, 2>> result;
-  for (std::size_t i = 1; i < keyed.size(); ++i) {
-    if (keyed[i].first != keyed[i - 1].first) continue;
-    std::size_t j = i - 1;
-    while (j > 0 && keyed[j - 1].first == keyed[i].first) --j;
-    result.push_back({keyed[j].second, keyed[i].second});
+  for (Index e = 0; e < edges.edge_count(); ++e) {
+    const Index begin = edges.corner_offsets[e], end = edges.corner_offsets[e + 1];
+    for (Index i = begin + 1; i < end; ++i) {
+      const Index t = edges.corners[i] / 3;
+      for (Index j = begin; j < i; ++j) {
+        const Index s = edges.corners[j] / 3;
+        // Report each pair once: at the smallest edge of the pair's shared triangle.
+        if (s == t || sorted(s) != sorted(t)) continue;
+        const Triangle key = sorted(t);
+        if (edges.vertices[e][0] != key[0] || edges.vertices[e][1] != key[1]) continue;
+        result.push_back({std::min(s, t), std::max(s, t)});
+      }
+    }
   }
-  std::sort(result.begin(), result.end(), [](auto& a, auto& b) { return a[1] < b[1]; });
+  std::sort(result.begin(), result.end(), [](auto& a, auto& b) { return a[1] != b[1] ? a[1] < b[1] : a[0] < b[0]; });
+  // A face repeated three times gives pairs (a,b), (a,c), (b,c): keep one pair per duplicate.
+  result.erase(std::unique(result.begin(), result.end(), [](auto& a, auto& b) { return a[1] == b[1]; }), result.end());
   return result;
+}
+
+std::vector<Index> manifold_corner_twins(const SoupEdges& edges, Index corner_count) {
+  std::vector<Index> twin(corner_count, kInvalidIndex);
+  for (Index e = 0; e < edges.edge_count(); ++e) {
+    if (edges.face_count(e) != 2) continue;
+    const Index c0 = edges.corners[edges.corner_offsets[e]], c1 = edges.corners[edges.corner_offsets[e] + 1];
+    twin[c0] = c1, twin[c1] = c0;
+  }
+  return twin;
 }
 
 }  // namespace erlangen

@@ -64,7 +64,14 @@ struct BoundaryLoop {
 };
 std::vector<BoundaryLoop> boundary_loops(const SoupEdges& edges, Index vertex_count);
 
-// Pairs (first, duplicate) of triangles with the same vertex set, in any order or orientation.
-std::vector<std::array<Index, 2>> duplicate_faces(const std::vector<Triangle>& triangles);
+// Pairs (first, duplicate) of triangles with the same vertex set, in any order or orientation,
+// ordered by the duplicate. Duplicates share every edge, so only faces meeting at an edge are
+// compared: linear time.
+std::vector<std::array<Index, 2>> duplicate_faces(const std::vector<Triangle>& triangles, const SoupEdges& edges);
+
+// The gluing of an oriented manifold: corner_twin[c] is the other corner on c's edge, or
+// kInvalidIndex on the boundary (input for HalfedgeMesh::from_glued_corners). Requires every
+// edge to have at most two faces.
+std::vector<Index> manifold_corner_twins(const SoupEdges& edges, Index corner_count);
 
 }  // namespace erlangen
