@@ -23,11 +23,14 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(CLI11 CONFIG REQUIRED)
 find_package(nlohmann_json 3.10 CONFIG REQUIRED)
 find_package(CGAL 5.5 CONFIG REQUIRED)
+find_package(CHOLMOD REQUIRED)
 
 set(ERLANGEN_WARNINGS -Wall -Wextra -Wpedantic -Wswitch -Wshadow=local)
 
 add_library(erlangen STATIC
   src/core/error.cpp
+  src/flow/circle_packing.cpp
+  src/flow/ricci_flow.cpp
   src/generate/builtin_surface.cpp
   src/generate/genus_surface.cpp
   src/generate/pants.cpp
@@ -43,6 +46,7 @@ add_library(erlangen STATIC
   src/io/read_ply.cpp
   src/io/read_stl.cpp
   src/io/write_mesh.cpp
+  src/linalg/sparse_cholesky.cpp
   src/mesh/halfedge_mesh.cpp
   src/mesh/polygon_soup.cpp
   src/mesh/surface_builder.cpp
@@ -51,7 +55,8 @@ add_library(erlangen STATIC
   src/topology/soup_topology.cpp
 )
 target_include_directories(erlangen PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(erlangen PUBLIC Eigen3::Eigen)
+target_link_libraries(erlangen PUBLIC Eigen3::Eigen PRIVATE CHOLMOD::CHOLMOD)
+set_source_files_properties(src/linalg/sparse_cholesky.cpp PROPERTIES COMPILE_DEFINITIONS ERLANGEN_HAVE_CHOLMOD)
 target_compile_options(erlangen PRIVATE ${ERLANGEN_WARNINGS})
 
 # CGAL's headers are heavy: only the one translation unit that meshes implicit surfaces sees them.

@@ -4,6 +4,7 @@ include(GoogleTest)
 # Each test file mirrors a source file; all are linked into one runner to keep build time low.
 add_executable(erlangen_tests
   app/cli_test.cpp
+  flow/ricci_flow_test.cpp
   generate/builtin_surface_test.cpp
   geometry/triangle_geometry_test.cpp
   io/bad_input_test.cpp

@@ -1,0 +1,49 @@
+// Circle-packing metrics (Thurston; Chow and Luo 2003; Jin, Luo and Gu, "Computing surface
+// hyperbolic structure and real projective structure", §3.1): a circle of radius gamma_i at every
+// vertex and an intersection angle Phi_ij in [0, pi/2] at every edge (0: tangent circles, pi/2:
+// orthogonal ones). The lengths follow from the cosine law of the background,
+//   Euclidean:  l^2     = g_i^2 + g_j^2 + 2 g_i g_j cos Phi                       (paper eq. 2)
+//   hyperbolic: cosh l  = cosh g_i cosh g_j + sinh g_i sinh g_j cos Phi
+// A discrete conformal map keeps Phi and changes only the radii.
+//
+// Departures from the paper: (1) the paper writes only the Euclidean law (eq. 2) although its
+// flow is hyperbolic; Erlangen uses each background's own law during the flow, so the flowed
+// triangles are true hyperbolic triangles. (2) Phi is fitted to the input with the Euclidean law,
+// because the input metric is Euclidean: Phi then captures the input's conformal structure and
+// does not depend on the input's scale (the paper's least-squares fit leaves this open).
+#pragma once
+
+#include "erlangen/geometry/triangle_geometry.hpp"
+#include "erlangen/mesh/halfedge_mesh.hpp"
+#include "erlangen/mesh/mesh_data.hpp"
+
+namespace erlangen {
+
+struct CirclePacking {
+  EdgeData<double> phi;       // intersection angles, in [0, pi/2]
+  VertexData<double> radius;  // Euclidean radii fitted to the input, in the input's length unit
+  // How far the fitted Euclidean circle-packing lengths are from the input lengths: Phi must be
+  // clamped to [0, pi/2] where the radii cannot reproduce an edge (obtuse and sliver triangles).
+  double max_relative_length_error = 0;
+  double mean_relative_length_error = 0;
+  Index clamped_edges = 0;
+};
+
+// Radii: the mean over a vertex's corners of the tangent-circle radius (l_ij + l_ik - l_jk) / 2 of
+// each face; then Phi from the Euclidean cosine law, clamped to [0, pi/2].
+CirclePacking fit_circle_packing(const HalfedgeMesh& mesh, const EdgeData<double>& lengths);
+
+// The length of an edge between circles of radii gi, gj meeting at angle phi, written without
+// cancellation: l^2 = (gi + gj)^2 - 4 gi gj sin^2(phi/2) and
+// sinh^2(l/2) = sinh^2((gi + gj)/2) - sinh gi sinh gj sin^2(phi/2).
+double circle_packing_length(double gi, double gj, double phi, Background background);
+
+// d l / d u_i for the flow variable u_i of the circle at i (see radius_from_u).
+double circle_packing_length_derivative(double gi, double gj, double phi, double length, Background background);
+
+// The flow variables: u = ln gamma (Euclidean) and u = ln tanh(gamma / 2) (hyperbolic, paper
+// §3.3; u < 0), under which the flow is du/dt = -K and K is the gradient of a convex energy.
+double radius_from_u(double u, Background background);
+double u_from_radius(double radius, Background background);
+
+}  // namespace erlangen

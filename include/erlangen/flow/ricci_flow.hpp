@@ -1,0 +1,115 @@
+// Discrete variational Ricci flow on circle-packing metrics (Jin, Luo and Gu, "Computing surface
+// hyperbolic structure and real projective structure", §3; Chow and Luo 2003): the radii change,
+// the intersection angles Phi stay, until every vertex curvature is zero. With u as in
+// circle_packing.hpp, the curvature K is the gradient of a strictly convex energy (up to the
+// global scale in the Euclidean case), so the flow du/dt = -K (paper eq. 5) is gradient descent
+// and Newton's method finds the same unique minimizer quadratically.
+//
+// Newton's steps use a line search that keeps every triangle valid and the energy decreasing. The
+// energy itself, f(u) = integral of K . du (paper §3.3), is evaluated as a path integral along
+// each step with Gauss-Legendre quadrature rather than through Lobachevsky functions; K is smooth
+// along the segment, so the two-point rule is accurate far below the acceptance thresholds.
+#pragma once
+
+#include "erlangen/flow/circle_packing.hpp"
+
+#include <Eigen/Core>
+#include <Eigen/SparseCore>
+
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace erlangen {
+
+enum class FlowMethod { Newton, Gradient };
+const char* flow_method_name(FlowMethod method);  // "newton", "gradient"
+
+enum class FlowStatus {
+  Converged,
+  MaxIterations,        // the iteration limit was reached first
+  TimeLimit,            // the time limit was reached first
+  LineSearchFailed,     // no step along the search direction decreased the energy
+  NotPositiveDefinite,  // the Newton system could not be factorized
+  NoSolution,           // no metric of this background exists on this surface (Gauss-Bonnet)
+};
+const char* flow_status_name(FlowStatus status);
+
+// One row of the convergence history.
+struct FlowIterate {
+  int iteration = 0;
+  double max_curvature_error = 0;  // max_i |K_i|, radians
+  double energy = 0;               // f(u) - f(u_0)
+  double step = 0;                 // accepted step length t (Newton: fraction of the full step)
+  double seconds = 0;              // since the start of the flow
+};
+
+struct FlowOptions {
+  FlowMethod method = FlowMethod::Newton;
+  // Converged when max_i |K_i| <= tolerance * 2 pi.
+  double tolerance = 1e-10;
+  // 0 means the method's default: 100 Newton steps, 200000 gradient steps.
+  int max_iterations = 0;
+  // Wall-clock limit in seconds; 0 means none.
+  double max_seconds = 0;
+  // Gradient descent's time step; 0 means 1 / (Gershgorin bound of the Hessian's largest
+  // eigenvalue at the start), which keeps explicit Euler stable.
+  double gradient_step = 0;
+  // Called after every iteration (progress display).
+  std::function<void(const FlowIterate&)> on_iteration;
+};
+
+struct FlowResult {
+  FlowStatus status = FlowStatus::MaxIterations;
+  std::string reason;  // human-readable: why it stopped
+  Background background = Background::Hyperbolic;
+  FlowMethod method = FlowMethod::Newton;
+  VertexData<double> u;
+  VertexData<double> radius;
+  EdgeData<double> lengths;       // the uniformization metric
+  VertexData<double> curvature;   // at the final iterate
+  std::vector<FlowIterate> history;
+  double max_curvature_error = 0;
+  double total_area = 0;          // in the background's geometry
+  double seconds = 0;
+  int iterations = 0;
+  std::string linear_solver;      // Newton: the Cholesky backend
+  bool converged() const { return status == FlowStatus::Converged; }
+};
+
+// Lengths, curvature and Hessian of a circle-packing metric as functions of u; exposed for the
+// solver and for tests of its formulas.
+class CirclePackingProblem {
+ public:
+  CirclePackingProblem(const HalfedgeMesh& mesh, const EdgeData<double>& phi, Background background);
+
+  const HalfedgeMesh& mesh() const { return *mesh_; }
+  Background background() const { return background_; }
+
+  // False when u is outside the domain of the variables (hyperbolic: u < 0).
+  bool valid(const Eigen::VectorXd& u) const;
+  EdgeData<double> lengths(const Eigen::VectorXd& u) const;
+  // K_i = 2 pi - angle sum (interior), pi - angle sum (boundary).
+  Eigen::VectorXd curvature(const Eigen::VectorXd& u) const;
+  double total_area(const Eigen::VectorXd& u) const;
+  // dK_i / du_j, assembled from closed-form per-face derivatives of the angles; full symmetric.
+  Eigen::SparseMatrix<double> hessian(const Eigen::VectorXd& u) const;
+
+ private:
+  friend class CirclePackingSolver;
+  // Adds the per-face blocks of the Hessian: visit(face vertices, 3x3 block dK/du).
+  template <typename Visit>
+  void for_each_face_block(const Eigen::VectorXd& u, Visit&& visit) const;
+
+  const HalfedgeMesh* mesh_;
+  EdgeData<double> phi_;
+  Background background_;
+};
+
+// Runs the flow from `initial_u` (empty: the fitted radii, rescaled so the area matches the
+// background's Gauss-Bonnet area). Never returns an unconverged metric as converged: check
+// `status`.
+FlowResult circle_packing_flow(const HalfedgeMesh& mesh, const CirclePacking& packing, Background background,
+                               const FlowOptions& options, const Eigen::VectorXd& initial_u = {});
+
+}  // namespace erlangen

@@ -1,0 +1,41 @@
+// Sparse Cholesky factorization of symmetric positive definite matrices for repeated solves with
+// one sparsity pattern (Newton's method): the symbolic analysis (fill-reducing ordering, supernode
+// structure) is done once by analyze() and reused by every factorize(). Backed by CHOLMOD's
+// supernodal LLᵀ when Erlangen is built with SuiteSparse, else by Eigen's SimplicialLDLT.
+#pragma once
+
+#include <Eigen/SparseCore>
+
+#include <memory>
+#include <string>
+
+namespace erlangen {
+
+class SparseCholesky {
+ public:
+  SparseCholesky();
+  ~SparseCholesky();
+  SparseCholesky(const SparseCholesky&) = delete;
+  SparseCholesky& operator=(const SparseCholesky&) = delete;
+
+  // Symbolic analysis of the lower triangle's pattern of `matrix` (values are ignored).
+  void analyze(const Eigen::SparseMatrix<double>& matrix);
+  bool analyzed() const;
+
+  // Numeric factorization with the analyzed pattern. Returns false when the matrix is not
+  // (numerically) positive definite; `failure()` then says why.
+  bool factorize(const Eigen::SparseMatrix<double>& matrix);
+
+  Eigen::VectorXd solve(const Eigen::VectorXd& rhs) const;
+
+  // "cholmod-supernodal" or "eigen-simplicial-ldlt".
+  std::string backend() const;
+  const std::string& failure() const { return failure_; }
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+  std::string failure_;
+};
+
+}  // namespace erlangen

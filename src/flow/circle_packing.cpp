@@ -1,0 +1,96 @@
+#include "erlangen/flow/circle_packing.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace erlangen {
+
+CirclePacking fit_circle_packing(const HalfedgeMesh& mesh, const EdgeData<double>& lengths) {
+  CirclePacking fit;
+  fit.radius = VertexData<double>(mesh, 0.0);
+  VertexData<double> corners(mesh, 0.0);
+  for (Index h = 0; h < mesh.halfedge_count(); ++h) {
+    if (mesh.is_boundary_halfedge(h)) continue;
+    // Corner at tail(h): tangent radius = (|h| + |prev h| - |next h|) / 2.
+    const double r = 0.5 * (lengths[HalfedgeMesh::edge(h)] + lengths[HalfedgeMesh::edge(mesh.prev(h))] -
+                            lengths[HalfedgeMesh::edge(mesh.next(h))]);
+    fit.radius[mesh.tail(h)] += r;
+    corners[mesh.tail(h)] += 1;
+  }
+  for (Index v = 0; v < mesh.vertex_count(); ++v) fit.radius[v] /= corners[v];
+
+  fit.phi = EdgeData<double>(mesh, 0.0);
+  double sum_error = 0;
+  for (Index e = 0; e < mesh.edge_count(); ++e) {
+    const Index h = HalfedgeMesh::edge_halfedge(e);
+    const double gi = fit.radius[mesh.tail(h)], gj = fit.radius[mesh.head(h)], l = lengths[e];
+    const double cos_phi = (l * l - gi * gi - gj * gj) / (2 * gi * gj);
+    const double clamped = std::clamp(cos_phi, 0.0, 1.0);
+    if (clamped != cos_phi) ++fit.clamped_edges;
+    fit.phi[e] = std::acos(clamped);
+    const double error = std::abs(circle_packing_length(gi, gj, fit.phi[e], Background::Euclidean) - l) / l;
+    fit.max_relative_length_error = std::max(fit.max_relative_length_error, error);
+    sum_error += error;
+  }
+  fit.mean_relative_length_error = mesh.edge_count() ? sum_error / mesh.edge_count() : 0;
+  return fit;
+}
+
+double circle_packing_length(double gi, double gj, double phi, Background background) {
+  const double s = std::sin(0.5 * phi);
+  switch (background) {
+    case Background::Euclidean: {
+      const double sum = gi + gj;
+      return std::sqrt(std::max(0.0, sum * sum - 4 * gi * gj * s * s));
+    }
+    case Background::Hyperbolic: {
+      const double half = std::sinh(0.5 * (gi + gj));
+      const double q = half * half - std::sinh(gi) * std::sinh(gj) * s * s;
+      return 2 * std::asinh(std::sqrt(std::max(0.0, q)));
+    }
+    case Background::Spherical: {
+      // cos l = cos gi cos gj - sin gi sin gj cos phi; sin^2(l/2) = sin^2((gi+gj)/2) - sin gi sin gj sin^2(phi/2).
+      const double half = std::sin(0.5 * (gi + gj));
+      const double q = half * half - std::sin(gi) * std::sin(gj) * s * s;
+      return 2 * std::asin(std::sqrt(std::clamp(q, 0.0, 1.0)));
+    }
+  }
+  return 0;
+}
+
+double circle_packing_length_derivative(double gi, double gj, double phi, double length, Background background) {
+  const double c = std::cos(phi);
+  switch (background) {
+    case Background::Euclidean:
+      // l dl = (gi + gj cos phi) dgi, dgi = gi du.
+      return gi * (gi + gj * c) / length;
+    case Background::Hyperbolic:
+      // sinh l dl = (sinh gi cosh gj + cosh gi sinh gj cos phi) dgi, dgi = sinh gi du.
+      return std::sinh(gi) * (std::sinh(gi) * std::cosh(gj) + std::cosh(gi) * std::sinh(gj) * c) / std::sinh(length);
+    case Background::Spherical:
+      // sin l dl = (sin gi cos gj + cos gi sin gj cos phi) dgi, dgi = sin gi du (u = ln tan(g/2)).
+      return std::sin(gi) * (std::sin(gi) * std::cos(gj) + std::cos(gi) * std::sin(gj) * c) / std::sin(length);
+  }
+  return 0;
+}
+
+double radius_from_u(double u, Background background) {
+  switch (background) {
+    case Background::Euclidean: return std::exp(u);
+    case Background::Hyperbolic: return 2 * std::atanh(std::exp(u));
+    case Background::Spherical: return 2 * std::atan(std::exp(u));
+  }
+  return 0;
+}
+
+double u_from_radius(double radius, Background background) {
+  switch (background) {
+    case Background::Euclidean: return std::log(radius);
+    case Background::Hyperbolic: return std::log(std::tanh(0.5 * radius));
+    case Background::Spherical: return std::log(std::tan(0.5 * radius));
+  }
+  return 0;
+}
+
+}  // namespace erlangen

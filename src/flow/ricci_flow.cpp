@@ -1,0 +1,381 @@
+#include "erlangen/flow/ricci_flow.hpp"
+
+#include "erlangen/geometry/triangle_geometry.hpp"
+#include "erlangen/linalg/sparse_cholesky.hpp"
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <numbers>
+
+namespace erlangen {
+
+const char* flow_method_name(FlowMethod method) {
+  switch (method) {
+    case FlowMethod::Newton: return "newton";
+    case FlowMethod::Gradient: return "gradient";
+  }
+  return "unknown";
+}
+
+const char* flow_status_name(FlowStatus status) {
+  switch (status) {
+    case FlowStatus::Converged: return "converged";
+    case FlowStatus::MaxIterations: return "max_iterations";
+    case FlowStatus::TimeLimit: return "time_limit";
+    case FlowStatus::LineSearchFailed: return "line_search_failed";
+    case FlowStatus::NotPositiveDefinite: return "not_positive_definite";
+    case FlowStatus::NoSolution: return "no_solution";
+  }
+  return "unknown";
+}
+
+CirclePackingProblem::CirclePackingProblem(const HalfedgeMesh& mesh, const EdgeData<double>& phi, Background background)
+    : mesh_(&mesh), phi_(phi), background_(background) {}
+
+bool CirclePackingProblem::valid(const Eigen::VectorXd& u) const {
+  if (!u.allFinite()) return false;
+  if (background_ == Background::Hyperbolic) return (u.array() < 0).all();
+  return true;
+}
+
+EdgeData<double> CirclePackingProblem::lengths(const Eigen::VectorXd& u) const {
+  const HalfedgeMesh& m = *mesh_;
+  std::vector<double> radius(m.vertex_count());
+  for (Index v = 0; v < m.vertex_count(); ++v) radius[v] = radius_from_u(u[v], background_);
+  EdgeData<double> l(m);
+  for (Index e = 0; e < m.edge_count(); ++e) {
+    const Index h = HalfedgeMesh::edge_halfedge(e);
+    l[e] = circle_packing_length(radius[m.tail(h)], radius[m.head(h)], phi_[e], background_);
+  }
+  return l;
+}
+
+Eigen::VectorXd CirclePackingProblem::curvature(const Eigen::VectorXd& u) const {
+  const HalfedgeMesh& m = *mesh_;
+  const EdgeData<double> l = lengths(u);
+  Eigen::VectorXd k(m.vertex_count());
+  for (Index v = 0; v < m.vertex_count(); ++v) k[v] = m.is_boundary_vertex(v) ? std::numbers::pi : 2 * std::numbers::pi;
+  for (Index f = 0; f < m.face_count(); ++f) {
+    const Index h0 = m.face_halfedge(f), h1 = m.next(h0), h2 = m.next(h1);
+    // Side k is opposite vertex k = tail(h_k): it is edge(h_{k+1}).
+    const auto angles = corner_angles_from_lengths(l[HalfedgeMesh::edge(h1)], l[HalfedgeMesh::edge(h2)],
+                                                   l[HalfedgeMesh::edge(h0)], background_);
+    k[m.tail(h0)] -= angles[0];
+    k[m.tail(h1)] -= angles[1];
+    k[m.tail(h2)] -= angles[2];
+  }
+  return k;
+}
+
+double CirclePackingProblem::total_area(const Eigen::VectorXd& u) const {
+  const HalfedgeMesh& m = *mesh_;
+  const EdgeData<double> l = lengths(u);
+  double area = 0;
+  for (Index f = 0; f < m.face_count(); ++f) {
+    const Index h0 = m.face_halfedge(f), h1 = m.next(h0), h2 = m.next(h1);
+    area += triangle_area_from_lengths(l[HalfedgeMesh::edge(h0)], l[HalfedgeMesh::edge(h1)], l[HalfedgeMesh::edge(h2)],
+                                       background_);
+  }
+  return area;
+}
+
+template <typename Visit>
+void CirclePackingProblem::for_each_face_block(const Eigen::VectorXd& u, Visit&& visit) const {
+  const HalfedgeMesh& m = *mesh_;
+  const Background bg = background_;
+  std::vector<double> radius(m.vertex_count());
+  for (Index v = 0; v < m.vertex_count(); ++v) radius[v] = radius_from_u(u[v], bg);
+  const EdgeData<double> l = lengths(u);
+  auto F = [bg](double x) { return bg == Background::Hyperbolic ? std::sinh(x) : x; };
+  for (Index f = 0; f < m.face_count(); ++f) {
+    const Index h[3] = {m.face_halfedge(f), m.next(m.face_halfedge(f)), m.prev(m.face_halfedge(f))};
+    const std::array<Index, 3> v = {m.tail(h[0]), m.tail(h[1]), m.tail(h[2])};
+    std::array<double, 3> side, phi;
+    for (int k = 0; k < 3; ++k) {
+      const Index e = HalfedgeMesh::edge(h[(k + 1) % 3]);
+      side[k] = l[e];
+      phi[k] = phi_[e];
+    }
+    const auto theta = corner_angles_from_lengths(side[0], side[1], side[2], bg);
+    // dtheta_i/dl_i = F(l_i) / (F(l_j) F(l_k) sin theta_i), the denominator being the same for
+    // every i (sine law); dtheta_i/dl_j = -dtheta_i/dl_i cos theta_k.
+    const double A = F(side[1]) * F(side[2]) * std::sin(theta[0]);
+    double D[3][3];
+    for (int i = 0; i < 3; ++i) {
+      D[i][i] = F(side[i]) / A;
+      for (int j = 0; j < 3; ++j)
+        if (j != i) D[i][j] = -D[i][i] * std::cos(theta[3 - i - j]);
+    }
+    // dl_s/du: side s joins local vertices s+1 and s+2.
+    double L[3][3] = {};
+    for (int s = 0; s < 3; ++s) {
+      const int a = (s + 1) % 3, b = (s + 2) % 3;
+      L[s][a] = circle_packing_length_derivative(radius[v[a]], radius[v[b]], phi[s], side[s], bg);
+      L[s][b] = circle_packing_length_derivative(radius[v[b]], radius[v[a]], phi[s], side[s], bg);
+    }
+    // dK_i/du_j = -dtheta_i/du_j, symmetrized against rounding.
+    double J[3][3];
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) J[i][j] = -(D[i][0] * L[0][j] + D[i][1] * L[1][j] + D[i][2] * L[2][j]);
+    double block[3][3];
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) block[i][j] = 0.5 * (J[i][j] + J[j][i]);
+    visit(f, v, block);
+  }
+}
+
+Eigen::SparseMatrix<double> CirclePackingProblem::hessian(const Eigen::VectorXd& u) const {
+  std::vector<Eigen::Triplet<double>> triplets;
+  triplets.reserve(9 * mesh_->face_count());
+  for_each_face_block(u, [&](Index, const std::array<Index, 3>& v, const double (&b)[3][3]) {
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) triplets.emplace_back(v[i], v[j], b[i][j]);
+  });
+  Eigen::SparseMatrix<double> H(mesh_->vertex_count(), mesh_->vertex_count());
+  H.setFromTriplets(triplets.begin(), triplets.end());
+  return H;
+}
+
+// Newton's and gradient descent's shared machinery: the free variables (the Euclidean energy is
+// invariant under a global scale, so one vertex is pinned there), the lower-triangular Hessian
+// whose pattern is built once with a slot per face entry, and the energy path integral.
+class CirclePackingSolver {
+ public:
+  CirclePackingSolver(const CirclePackingProblem& problem) : problem_(problem) {
+    const HalfedgeMesh& m = problem.mesh();
+    free_index_.assign(m.vertex_count(), 0);
+    Index next = 0;
+    const bool pin = problem.background() == Background::Euclidean;
+    for (Index v = 0; v < m.vertex_count(); ++v) free_index_[v] = (pin && v == 0) ? kInvalidIndex : next++;
+    free_count_ = next;
+  }
+
+  Index free_count() const { return free_count_; }
+  Index free_index(Index v) const { return free_index_[v]; }
+
+  // Lower triangle of the Hessian over the free variables.
+  const Eigen::SparseMatrix<double>& hessian(const Eigen::VectorXd& u) {
+    if (slots_.empty()) build_pattern();
+    std::fill(lower_.valuePtr(), lower_.valuePtr() + lower_.nonZeros(), 0.0);
+    double* values = lower_.valuePtr();
+    problem_.for_each_face_block(u, [&](Index f, const std::array<Index, 3>&, const double (&b)[3][3]) {
+      const Index* slot = &slots_[6 * f];
+      for (int i = 0; i < 3; ++i)
+        if (slot[i] >= 0) values[slot[i]] += b[i][i];
+      // Off-diagonal pairs (1,2), (2,0), (0,1).
+      for (int k = 0; k < 3; ++k)
+        if (slot[3 + k] >= 0) values[slot[3 + k]] += b[(k + 1) % 3][(k + 2) % 3];
+    });
+    return lower_;
+  }
+
+  // The largest eigenvalue's Gershgorin bound: max row sum of |H|.
+  double gershgorin_bound(const Eigen::VectorXd& u) {
+    const Eigen::SparseMatrix<double> full = problem_.hessian(u);
+    double bound = 0;
+    Eigen::VectorXd row_sums = Eigen::VectorXd::Zero(full.rows());
+    for (int k = 0; k < full.outerSize(); ++k)
+      for (Eigen::SparseMatrix<double>::InnerIterator it(full, k); it; ++it) row_sums[it.row()] += std::abs(it.value());
+    bound = row_sums.maxCoeff();
+    return bound;
+  }
+
+ private:
+  void build_pattern() {
+    const HalfedgeMesh& m = problem_.mesh();
+    std::vector<Eigen::Triplet<double>> triplets;
+    triplets.reserve(6 * m.face_count());
+    auto lower_entry = [&](Index a, Index b) {
+      const Index i = free_index_[a], j = free_index_[b];
+      if (i == kInvalidIndex || j == kInvalidIndex) return std::array<Index, 2>{-1, -1};
+      return std::array<Index, 2>{std::max(i, j), std::min(i, j)};
+    };
+    std::vector<std::array<Index, 2>> entries(6 * m.face_count());
+    for (Index f = 0; f < m.face_count(); ++f) {
+      const Index h0 = m.face_halfedge(f);
+      const std::array<Index, 3> v = {m.tail(h0), m.tail(m.next(h0)), m.tail(m.prev(h0))};
+      for (int i = 0; i < 3; ++i) entries[6 * f + i] = lower_entry(v[i], v[i]);
+      for (int k = 0; k < 3; ++k) entries[6 * f + 3 + k] = lower_entry(v[(k + 1) % 3], v[(k + 2) % 3]);
+    }
+    for (const auto& e : entries)
+      if (e[0] >= 0) triplets.emplace_back(e[0], e[1], 0.0);
+    lower_.resize(free_count_, free_count_);
+    lower_.setFromTriplets(triplets.begin(), triplets.end());
+    lower_.makeCompressed();
+    slots_.resize(entries.size());
+    for (std::size_t s = 0; s < entries.size(); ++s) {
+      const auto& e = entries[s];
+      if (e[0] < 0) {
+        slots_[s] = -1;
+        continue;
+      }
+      const int* begin = lower_.innerIndexPtr() + lower_.outerIndexPtr()[e[1]];
+      const int* end = lower_.innerIndexPtr() + lower_.outerIndexPtr()[e[1] + 1];
+      slots_[s] = Index(std::lower_bound(begin, end, e[0]) - lower_.innerIndexPtr());
+    }
+  }
+
+  const CirclePackingProblem& problem_;
+  std::vector<Index> free_index_;
+  Index free_count_ = 0;
+  Eigen::SparseMatrix<double> lower_;
+  std::vector<Index> slots_;
+};
+
+namespace {
+
+double max_abs(const Eigen::VectorXd& k) { return k.size() ? k.cwiseAbs().maxCoeff() : 0.0; }
+
+// The initial u: the fitted radii; in the hyperbolic case scaled so that the Euclidean area of
+// the fitted metric equals the hyperbolic target area (a start of the right size).
+Eigen::VectorXd initial_variables(const HalfedgeMesh& mesh, const CirclePacking& packing, Background background,
+                                  double target_area) {
+  Eigen::VectorXd euclidean_u(mesh.vertex_count());
+  for (Index v = 0; v < mesh.vertex_count(); ++v) euclidean_u[v] = std::log(packing.radius[v]);
+  if (background == Background::Euclidean) return euclidean_u;
+  const CirclePackingProblem flat(mesh, packing.phi, Background::Euclidean);
+  const double area = flat.total_area(euclidean_u);
+  const double scale = std::sqrt(target_area / area);
+  Eigen::VectorXd u(mesh.vertex_count());
+  for (Index v = 0; v < mesh.vertex_count(); ++v) u[v] = u_from_radius(scale * packing.radius[v], background);
+  return u;
+}
+
+}  // namespace
+
+FlowResult circle_packing_flow(const HalfedgeMesh& mesh, const CirclePacking& packing, Background background,
+                               const FlowOptions& options, const Eigen::VectorXd& initial_u) {
+  using clock = std::chrono::steady_clock;
+  const auto start = clock::now();
+  auto elapsed = [&] { return std::chrono::duration<double>(clock::now() - start).count(); };
+
+  FlowResult result;
+  result.background = background;
+  result.method = options.method;
+  // Gauss-Bonnet with geodesic boundary: the total curvature 2 pi chi equals -kappa * area.
+  const double chi = mesh.euler_characteristic();
+  const double target_area = -2 * std::numbers::pi * chi;
+  if ((background == Background::Hyperbolic && chi >= 0) || (background == Background::Euclidean && chi != 0) ||
+      background == Background::Spherical) {
+    result.status = FlowStatus::NoSolution;
+    result.reason = std::string("no ") + background_name(background) + " circle-packing metric with zero curvature exists on a surface with Euler characteristic " +
+                    std::to_string(int(chi));
+    return result;
+  }
+
+  const CirclePackingProblem problem(mesh, packing.phi, background);
+  CirclePackingSolver solver(problem);
+  const int max_iterations =
+      options.max_iterations > 0 ? options.max_iterations : (options.method == FlowMethod::Newton ? 100 : 200000);
+  const double threshold = options.tolerance * 2 * std::numbers::pi;
+
+  Eigen::VectorXd u = initial_u.size() == mesh.vertex_count() ? initial_u
+                                                              : initial_variables(mesh, packing, background, target_area);
+  Eigen::VectorXd k = problem.curvature(u);
+  double energy = 0;
+  double step = 0;
+  double gradient_step = options.gradient_step;
+  if (options.method == FlowMethod::Gradient && gradient_step <= 0) gradient_step = 1.0 / solver.gershgorin_bound(u);
+  SparseCholesky cholesky;
+  if (options.method == FlowMethod::Newton) result.linear_solver = cholesky.backend();
+
+  // Restricts a full vector to the free variables and back.
+  auto restrict = [&](const Eigen::VectorXd& full) {
+    Eigen::VectorXd r(solver.free_count());
+    for (Index v = 0; v < mesh.vertex_count(); ++v)
+      if (solver.free_index(v) != kInvalidIndex) r[solver.free_index(v)] = full[v];
+    return r;
+  };
+  auto extend = [&](const Eigen::VectorXd& free) {
+    Eigen::VectorXd full = Eigen::VectorXd::Zero(mesh.vertex_count());
+    for (Index v = 0; v < mesh.vertex_count(); ++v)
+      if (solver.free_index(v) != kInvalidIndex) full[v] = free[solver.free_index(v)];
+    return full;
+  };
+
+  int iteration = 0;
+  for (;; ++iteration) {
+    const double error = max_abs(k);
+    result.history.push_back({iteration, error, energy, step, elapsed()});
+    if (options.on_iteration) options.on_iteration(result.history.back());
+    if (error <= threshold) {
+      result.status = FlowStatus::Converged;
+      result.reason = "max |K| below " + std::to_string(threshold);
+      break;
+    }
+    if (iteration >= max_iterations) {
+      result.status = FlowStatus::MaxIterations;
+      result.reason = "stopped after " + std::to_string(max_iterations) + " iterations with max |K| = " + std::to_string(error);
+      break;
+    }
+    if (options.max_seconds > 0 && elapsed() > options.max_seconds) {
+      result.status = FlowStatus::TimeLimit;
+      result.reason = "stopped after " + std::to_string(options.max_seconds) + " s with max |K| = " + std::to_string(error);
+      break;
+    }
+
+    // Search direction over the free variables, extended by zero at a pinned vertex.
+    Eigen::VectorXd direction;
+    double t = 1.0;
+    if (options.method == FlowMethod::Newton) {
+      const Eigen::SparseMatrix<double>& H = solver.hessian(u);
+      if (!cholesky.analyzed()) cholesky.analyze(H);
+      if (!cholesky.factorize(H)) {
+        result.status = FlowStatus::NotPositiveDefinite;
+        result.reason = "Newton step " + std::to_string(iteration) + ": " + cholesky.failure();
+        break;
+      }
+      direction = extend(cholesky.solve(-restrict(k)));
+    } else {
+      direction = -extend(restrict(k));
+      t = gradient_step;
+    }
+    const double slope = k.dot(direction);  // directional derivative of the energy, < 0
+
+    // Backtracking: keep u valid, decrease the energy (Armijo), or, once the decrease is below
+    // what rounding can resolve, at least halve the curvature error.
+    bool accepted = false;
+    for (int trial = 0; trial < 60; ++trial, t *= 0.5) {
+      const Eigen::VectorXd candidate = u + t * direction;
+      if (!problem.valid(candidate)) continue;
+      // Two-point Gauss-Legendre on the segment: f(u + t d) - f(u) = int_0^t K(u + s d) . d ds.
+      const double a = 0.5 * t * (1 - 1 / std::sqrt(3.0)), b = 0.5 * t * (1 + 1 / std::sqrt(3.0));
+      const Eigen::VectorXd ua = u + a * direction, ub = u + b * direction;
+      if (!problem.valid(ua) || !problem.valid(ub)) continue;
+      const double delta = 0.5 * t * (problem.curvature(ua).dot(direction) + problem.curvature(ub).dot(direction));
+      const Eigen::VectorXd k_candidate = problem.curvature(candidate);
+      const bool armijo = delta <= 1e-4 * t * slope;
+      const bool below_rounding = std::abs(t * slope) < 1e-20 * (1 + std::abs(energy)) || max_abs(k_candidate) <= 0.5 * error;
+      if (armijo || (options.method == FlowMethod::Newton && below_rounding)) {
+        u = candidate;
+        k = k_candidate;
+        energy += delta;
+        step = t;
+        accepted = true;
+        break;
+      }
+      if (options.method == FlowMethod::Gradient) gradient_step = 0.5 * t;  // keep the smaller step
+    }
+    if (!accepted) {
+      result.status = FlowStatus::LineSearchFailed;
+      result.reason = "iteration " + std::to_string(iteration) + ": no step decreased the energy (max |K| = " +
+                      std::to_string(error) + ")";
+      break;
+    }
+  }
+
+  result.iterations = iteration;
+  result.u = VertexData<double>(std::vector<double>(u.data(), u.data() + u.size()));
+  result.radius = VertexData<double>(std::vector<double>(u.size()));
+  for (Index v = 0; v < mesh.vertex_count(); ++v) result.radius[v] = radius_from_u(u[v], background);
+  result.lengths = problem.lengths(u);
+  result.curvature = VertexData<double>(std::vector<double>(k.data(), k.data() + k.size()));
+  result.max_curvature_error = max_abs(k);
+  result.total_area = problem.total_area(u);
+  result.seconds = elapsed();
+  return result;
+}
+
+}  // namespace erlangen

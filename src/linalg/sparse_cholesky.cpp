@@ -1,0 +1,59 @@
+#include "erlangen/linalg/sparse_cholesky.hpp"
+
+#ifdef ERLANGEN_HAVE_CHOLMOD
+#include <Eigen/CholmodSupport>
+#else
+#include <Eigen/SparseCholesky>
+#endif
+
+namespace erlangen {
+
+struct SparseCholesky::Impl {
+#ifdef ERLANGEN_HAVE_CHOLMOD
+  // Lower triangle only: the caller assembles only i >= j.
+  Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>, Eigen::Lower> solver;
+#else
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower> solver;
+#endif
+  bool analyzed = false;
+};
+
+SparseCholesky::SparseCholesky() : impl_(std::make_unique<Impl>()) {}
+SparseCholesky::~SparseCholesky() = default;
+
+void SparseCholesky::analyze(const Eigen::SparseMatrix<double>& matrix) {
+  impl_->solver.analyzePattern(matrix);
+  impl_->analyzed = true;
+}
+
+bool SparseCholesky::analyzed() const { return impl_->analyzed; }
+
+bool SparseCholesky::factorize(const Eigen::SparseMatrix<double>& matrix) {
+  if (!impl_->analyzed) analyze(matrix);
+  impl_->solver.factorize(matrix);
+  if (impl_->solver.info() != Eigen::Success) {
+    failure_ = "the matrix is not positive definite (Cholesky factorization failed)";
+    return false;
+  }
+#ifndef ERLANGEN_HAVE_CHOLMOD
+  // LDLT succeeds on indefinite matrices: positive definiteness is a positive diagonal D.
+  if ((impl_->solver.vectorD().array() <= 0).any()) {
+    failure_ = "the matrix is not positive definite (non-positive pivot)";
+    return false;
+  }
+#endif
+  failure_.clear();
+  return true;
+}
+
+Eigen::VectorXd SparseCholesky::solve(const Eigen::VectorXd& rhs) const { return impl_->solver.solve(rhs); }
+
+std::string SparseCholesky::backend() const {
+#ifdef ERLANGEN_HAVE_CHOLMOD
+  return "cholmod-supernodal";
+#else
+  return "eigen-simplicial-ldlt";
+#endif
+}
+
+}  // namespace erlangen

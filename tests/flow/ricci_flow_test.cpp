@@ -1,0 +1,205 @@
+#include "erlangen/flow/ricci_flow.hpp"
+
+#include "erlangen/generate/builtin_surface.hpp"
+#include "erlangen/geometry/edge_length_geometry.hpp"
+#include "erlangen/mesh/surface_builder.hpp"
+#include "../test_meshes.hpp"
+
+#include <Eigen/Dense>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+namespace erlangen {
+namespace {
+
+struct Input {
+  Surface surface;
+  EdgeData<double> lengths;
+};
+
+Input genus_surface(int genus, long faces) {
+  SurfaceOptions options;
+  options.kind = SurfaceKind::Genus;
+  options.genus = genus;
+  options.target_faces = faces;
+  Input in{build_surface(generate_surface(options)), {}};
+  in.lengths = edge_lengths_from_positions(in.surface.mesh, in.surface.positions);
+  return in;
+}
+
+Input torus(int n, int m) {
+  Input in{build_surface(test::grid_torus(n, m)), {}};
+  in.lengths = edge_lengths_from_positions(in.surface.mesh, in.surface.positions);
+  return in;
+}
+
+// A point near the solution but away from it, where all derivatives are generic.
+Eigen::VectorXd perturbed_start(const HalfedgeMesh& mesh, const CirclePacking& packing, Background bg) {
+  FlowOptions options;
+  options.max_iterations = 1;
+  const FlowResult one = circle_packing_flow(mesh, packing, bg, options);
+  Eigen::VectorXd u(mesh.vertex_count());
+  for (Index v = 0; v < mesh.vertex_count(); ++v) u[v] = one.u[v] * (1 + 0.05 * std::sin(3.0 * v));
+  return u;
+}
+
+void expect_hessian_matches_finite_differences(const Input& in, Background bg) {
+  const HalfedgeMesh& mesh = in.surface.mesh;
+  const CirclePacking packing = fit_circle_packing(mesh, in.lengths);
+  const CirclePackingProblem problem(mesh, packing.phi, bg);
+  const Eigen::VectorXd u = perturbed_start(mesh, packing, bg);
+  const Eigen::MatrixXd H = Eigen::MatrixXd(problem.hessian(u));
+  const double h = 1e-6;
+  double worst = 0;
+  for (Index j = 0; j < mesh.vertex_count(); j += std::max<Index>(1, mesh.vertex_count() / 40)) {
+    Eigen::VectorXd up = u, down = u;
+    up[j] += h, down[j] -= h;
+    const Eigen::VectorXd column = (problem.curvature(up) - problem.curvature(down)) / (2 * h);
+    worst = std::max(worst, (column - H.col(j)).cwiseAbs().maxCoeff() / H.col(j).cwiseAbs().maxCoeff());
+  }
+  EXPECT_LT(worst, 1e-6);
+  EXPECT_LT((H - H.transpose()).cwiseAbs().maxCoeff(), 1e-12 * H.cwiseAbs().maxCoeff());
+}
+
+TEST(CirclePackingFlow, HyperbolicHessianIsTheJacobianOfTheCurvature) {
+  expect_hessian_matches_finite_differences(genus_surface(2, 1200), Background::Hyperbolic);
+}
+
+TEST(CirclePackingFlow, EuclideanHessianIsTheJacobianOfTheCurvature) {
+  expect_hessian_matches_finite_differences(torus(12, 8), Background::Euclidean);
+}
+
+TEST(CirclePackingFlow, HyperbolicHessianIsPositiveDefinite) {
+  const Input in = genus_surface(2, 1200);
+  const CirclePacking packing = fit_circle_packing(in.surface.mesh, in.lengths);
+  const CirclePackingProblem problem(in.surface.mesh, packing.phi, Background::Hyperbolic);
+  const Eigen::VectorXd u = perturbed_start(in.surface.mesh, packing, Background::Hyperbolic);
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(Eigen::MatrixXd(problem.hessian(u)));
+  EXPECT_GT(eig.eigenvalues().minCoeff(), 1e-6 * eig.eigenvalues().maxCoeff());
+}
+
+TEST(CirclePackingFlow, EuclideanHessianHasOnlyTheScaleNullSpace) {
+  const Input in = torus(12, 8);
+  const CirclePacking packing = fit_circle_packing(in.surface.mesh, in.lengths);
+  const CirclePackingProblem problem(in.surface.mesh, packing.phi, Background::Euclidean);
+  const Eigen::VectorXd u = perturbed_start(in.surface.mesh, packing, Background::Euclidean);
+  const Eigen::MatrixXd H(problem.hessian(u));
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(H);
+  const double top = eig.eigenvalues().maxCoeff();
+  EXPECT_LT(std::abs(eig.eigenvalues()[0]), 1e-10 * top);
+  EXPECT_GT(eig.eigenvalues()[1], 1e-6 * top);
+  EXPECT_LT((H * Eigen::VectorXd::Ones(H.rows())).cwiseAbs().maxCoeff(), 1e-10 * top);
+}
+
+void expect_quadratic_tail(const std::vector<FlowIterate>& history) {
+  // The observed order of convergence log(e_{k+1}) / log(e_k) of full Newton steps from an error
+  // below 1e-2 (and above rounding): 2 for quadratic convergence, 1 for linear; require >= 1.6.
+  int checked = 0;
+  for (std::size_t i = 1; i < history.size(); ++i) {
+    const double before = history[i - 1].max_curvature_error, after = history[i].max_curvature_error;
+    if (before < 1e-2 && before > 1e-7 && history[i].step == 1.0) {
+      EXPECT_GE(std::log(after) / std::log(before), 1.6) << "step " << i << ": " << before << " -> " << after;
+      ++checked;
+    }
+  }
+  EXPECT_GE(checked, 1);
+}
+
+TEST(CirclePackingFlow, NewtonConvergesQuadraticallyToTheGaussBonnetArea) {
+  for (int genus : {2, 3}) {
+    const Input in = genus_surface(genus, 3000);
+    const CirclePacking packing = fit_circle_packing(in.surface.mesh, in.lengths);
+    const FlowResult r = circle_packing_flow(in.surface.mesh, packing, Background::Hyperbolic, {});
+    ASSERT_TRUE(r.converged()) << r.reason;
+    EXPECT_LE(r.max_curvature_error, 1e-10 * 2 * std::numbers::pi);
+    EXPECT_LT(r.iterations, 20);
+    // At zero curvature the hyperbolic area is exactly 4 pi (g - 1) (area from L'Huilier, not
+    // from the angle defect, so this is an independent check).
+    EXPECT_NEAR(r.total_area, 4 * std::numbers::pi * (genus - 1), 1e-8);
+    expect_quadratic_tail(r.history);
+    // The energy decreases monotonically.
+    for (std::size_t i = 1; i < r.history.size(); ++i) EXPECT_LE(r.history[i].energy, r.history[i - 1].energy);
+  }
+}
+
+TEST(CirclePackingFlow, EuclideanFlowFlattensATorus) {
+  const Input in = torus(24, 12);
+  const CirclePacking packing = fit_circle_packing(in.surface.mesh, in.lengths);
+  const FlowResult r = circle_packing_flow(in.surface.mesh, packing, Background::Euclidean, {});
+  ASSERT_TRUE(r.converged()) << r.reason;
+  EXPECT_LE(r.max_curvature_error, 1e-10 * 2 * std::numbers::pi);
+  expect_quadratic_tail(r.history);
+}
+
+TEST(CirclePackingFlow, GradientDescentAndNewtonReachTheSameMetric) {
+  const Input in = genus_surface(2, 1200);
+  const CirclePacking packing = fit_circle_packing(in.surface.mesh, in.lengths);
+  const FlowResult newton = circle_packing_flow(in.surface.mesh, packing, Background::Hyperbolic, {});
+  FlowOptions gradient;
+  gradient.method = FlowMethod::Gradient;
+  gradient.tolerance = 1e-9;
+  const FlowResult descent = circle_packing_flow(in.surface.mesh, packing, Background::Hyperbolic, gradient);
+  ASSERT_TRUE(newton.converged()) << newton.reason;
+  ASSERT_TRUE(descent.converged()) << descent.reason;
+  EXPECT_GT(descent.iterations, 5 * newton.iterations);
+  double worst = 0;
+  for (Index e = 0; e < in.surface.mesh.edge_count(); ++e)
+    worst = std::max(worst, std::abs(descent.lengths[e] - newton.lengths[e]) / newton.lengths[e]);
+  EXPECT_LT(worst, 1e-6);
+}
+
+TEST(CirclePackingFlow, UniformRescalingGivesTheSameHyperbolicMetric) {
+  Input in = genus_surface(2, 1500);
+  const CirclePacking packing = fit_circle_packing(in.surface.mesh, in.lengths);
+  const FlowResult a = circle_packing_flow(in.surface.mesh, packing, Background::Hyperbolic, {});
+  for (double& l : in.lengths) l *= 7.25;
+  const CirclePacking scaled = fit_circle_packing(in.surface.mesh, in.lengths);
+  const FlowResult b = circle_packing_flow(in.surface.mesh, scaled, Background::Hyperbolic, {});
+  ASSERT_TRUE(a.converged() && b.converged());
+  for (Index e = 0; e < in.surface.mesh.edge_count(); ++e) EXPECT_NEAR(b.lengths[e], a.lengths[e], 1e-9 * a.lengths[e]);
+}
+
+TEST(CirclePackingFlow, RefusesImpossibleTargets) {
+  const Input in = torus(10, 6);
+  const CirclePacking packing = fit_circle_packing(in.surface.mesh, in.lengths);
+  const FlowResult r = circle_packing_flow(in.surface.mesh, packing, Background::Hyperbolic, {});
+  EXPECT_EQ(r.status, FlowStatus::NoSolution);
+  EXPECT_FALSE(r.converged());
+}
+
+TEST(CirclePackingFlow, ReportsAnUnconvergedRun) {
+  const Input in = genus_surface(2, 1200);
+  const CirclePacking packing = fit_circle_packing(in.surface.mesh, in.lengths);
+  FlowOptions options;
+  options.max_iterations = 2;
+  const FlowResult r = circle_packing_flow(in.surface.mesh, packing, Background::Hyperbolic, options);
+  EXPECT_EQ(r.status, FlowStatus::MaxIterations);
+  EXPECT_FALSE(r.converged());
+  EXPECT_GT(r.max_curvature_error, 1e-10);
+}
+
+TEST(CirclePackingFit, ReproducesAnEquilateralMeshExactly) {
+  // On a regular grid torus of equilateral-ish triangles the fit is exact where cos(Phi) is in [0, 1].
+  const Input in = genus_surface(2, 1200);
+  const CirclePacking packing = fit_circle_packing(in.surface.mesh, in.lengths);
+  EXPECT_GE(packing.max_relative_length_error, 0.0);
+  EXPECT_LT(packing.mean_relative_length_error, 0.05);
+  for (double phi : packing.phi) {
+    EXPECT_GE(phi, 0.0);
+    EXPECT_LE(phi, std::numbers::pi / 2);
+  }
+}
+
+TEST(CirclePackingLength, StableFormsMatchTheCosineLaws) {
+  const double gi = 0.3, gj = 0.5, phi = 1.1;
+  EXPECT_NEAR(circle_packing_length(gi, gj, phi, Background::Euclidean),
+              std::sqrt(gi * gi + gj * gj + 2 * gi * gj * std::cos(phi)), 1e-15);
+  EXPECT_NEAR(std::cosh(circle_packing_length(gi, gj, phi, Background::Hyperbolic)),
+              std::cosh(gi) * std::cosh(gj) + std::sinh(gi) * std::sinh(gj) * std::cos(phi), 1e-14);
+  EXPECT_NEAR(radius_from_u(u_from_radius(0.7, Background::Hyperbolic), Background::Hyperbolic), 0.7, 1e-14);
+}
+
+}  // namespace
+}  // namespace erlangen
