@@ -23,6 +23,8 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(CLI11 CONFIG REQUIRED)
 find_package(nlohmann_json 3.10 CONFIG REQUIRED)
 find_package(CGAL 5.5 CONFIG REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 
 set(ERLANGEN_WARNINGS -Wall -Wextra -Wpedantic -Wswitch -Wshadow=local)
 
@@ -41,6 +43,7 @@ add_library(erlangen STATIC
   src/mesh/polygon_soup.cpp
   src/mesh/surface_builder.cpp
   src/mesh/surgery.cpp
+  src/render/canvas.cpp
   src/topology/mesh_report.cpp
   src/topology/soup_topology.cpp
 )
@@ -53,6 +56,8 @@ add_library(erlangen_cgal OBJECT src/generate/implicit_surface_mesher.cpp)
 target_include_directories(erlangen_cgal PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(erlangen_cgal PRIVATE CGAL::CGAL Eigen3::Eigen)
 target_link_libraries(erlangen PRIVATE erlangen_cgal CGAL::CGAL)
+# cairo rasterizes PNG figures; only src/render/*.cpp include it.
+target_link_libraries(erlangen PRIVATE PkgConfig::CAIRO)
 
 add_executable(erlangen_cli
   app/check_command.cpp

@@ -9,13 +9,27 @@ add_executable(erlangen_tests
   mesh/halfedge_mesh_test.cpp
   mesh/surface_builder_test.cpp
   mesh/surgery_test.cpp
+  render/canvas_test.cpp
   test_support.cpp
   topology/mesh_report_test.cpp
   topology/shared_meshes_test.cpp
 )
-target_link_libraries(erlangen_tests PRIVATE erlangen GTest::gtest_main nlohmann_json::nlohmann_json)
+target_link_libraries(erlangen_tests PRIVATE erlangen GTest::gtest_main nlohmann_json::nlohmann_json PkgConfig::CAIRO)
 target_compile_definitions(erlangen_tests PRIVATE
   ERLANGEN_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   ERLANGEN_SHARED_MESH_DIR="${CMAKE_SOURCE_DIR}/../shared/data/meshes"
   ERLANGEN_CLI="$<TARGET_FILE:erlangen_cli>")
 gtest_discover_tests(erlangen_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+
+# The render tests alone, runnable while the full runner cannot link on this branch (read_mesh
+# lives in the separately merged IO module). Remove once erlangen_tests links everywhere.
+add_executable(erlangen_render_tests
+  render/canvas_test.cpp
+  test_support.cpp
+)
+# cairo here only to read PNGs back in the pixel tests.
+target_link_libraries(erlangen_render_tests PRIVATE erlangen GTest::gtest_main PkgConfig::CAIRO)
+target_compile_definitions(erlangen_render_tests PRIVATE
+  ERLANGEN_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  ERLANGEN_SHARED_MESH_DIR="${CMAKE_SOURCE_DIR}/../shared/data/meshes"
+  ERLANGEN_CLI="$<TARGET_FILE:erlangen_cli>")

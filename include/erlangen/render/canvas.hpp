@@ -1,0 +1,118 @@
+// A small retained-mode 2D scene with two back-ends: SVG written as text by our own code (exact,
+// diffable) and PNG rasterized with cairo. Both walk the same item list through the same
+// world-to-pixel map, so the two files always show the same drawing.
+#pragma once
+
+#include <Eigen/Core>
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <variant>
+#include <vector>
+
+namespace erlangen::render {
+
+// The same type as `Color` in io/write_mesh.hpp, so palette colours go straight into mesh
+// attributes (vertex and face colours).
+using Rgb = std::array<std::uint8_t, 3>;
+
+using Vec2 = Eigen::Vector2d;  // world coordinates, y up
+
+struct Style {
+  Rgb stroke = {0, 0, 0};
+  Rgb fill = {255, 255, 255};
+  double stroke_width = 1.0;  // pixels, independent of the view-box scale; 0 draws no outline
+  double opacity = 1.0;       // 0..1, applied to stroke and fill separately
+  bool filled = false;        // fill the (implicitly closed) shape with `fill`
+  std::vector<double> dash;   // on/off lengths in pixels; empty = solid
+};
+
+// Open chain of segments (filling it closes it implicitly).
+struct Polyline {
+  std::vector<Vec2> points;
+  Style style;
+};
+
+// Closed chain.
+struct Polygon {
+  std::vector<Vec2> points;
+  Style style;
+};
+
+struct Circle {
+  Vec2 center = Vec2::Zero();
+  double radius = 1.0;  // world units
+  Style style;
+};
+
+// Circular arc from start_angle to end_angle (radians, measured counterclockwise from +x in
+// world coordinates). It runs counterclockwise when end_angle > start_angle and clockwise
+// otherwise; sweeps beyond one full turn are clamped to a full circle. Filling closes it with
+// the chord.
+struct Arc {
+  Vec2 center = Vec2::Zero();
+  double radius = 1.0;  // world units
+  double start_angle = 0.0;
+  double end_angle = 0.0;
+  Style style;
+};
+
+enum class TextAnchor { Start, Middle, End };           // along the text direction
+enum class TextBaseline { Baseline, Middle, Top, Bottom };  // across it: Middle/Top/Bottom use
+                                                        // the capital height, Bottom the descent
+
+struct Text {
+  Vec2 position = Vec2::Zero();  // world coordinates of the anchor point
+  std::string text;              // UTF-8
+  double size = 12.0;            // font size in pixels
+  TextAnchor anchor = TextAnchor::Start;
+  TextBaseline baseline = TextBaseline::Baseline;
+  Rgb color = {0, 0, 0};
+  double rotation = 0.0;  // degrees, counterclockwise as seen on the page
+  bool bold = false;
+};
+
+using Item = std::variant<Polyline, Polygon, Circle, Arc, Text>;
+
+// The rectangle of world coordinates shown in the image.
+struct ViewBox {
+  double x_min = 0.0, y_min = 0.0, x_max = 1.0, y_max = 1.0;
+};
+
+// Items are drawn in order, later ones on top. The view box is scaled uniformly (circles stay
+// round) to fit the image and centred in it; when the aspect ratios agree, its corners land on
+// the image corners.
+struct Scene {
+  ViewBox view;
+  int width = 800, height = 600;  // pixels
+  Rgb background = {255, 255, 255};
+  std::vector<Item> items;
+};
+
+// The world-to-pixel map of `scene`: pixel x to the right, pixel y down, origin at the top-left
+// corner of the image. \throw std::invalid_argument for a non-positive image size or an empty
+// or non-finite view box.
+Vec2 to_pixel(const Scene& scene, const Vec2& world);
+double pixels_per_unit(const Scene& scene);
+
+// Width in pixels of `text` set at `size` pixels in the font both back-ends use (DejaVu Sans),
+// as cairo measures it; for layout.
+double text_width(const std::string& text, double size, bool bold = false);
+
+// The scene as a standalone SVG document (no XML declaration), pixel coordinates, 3 decimals.
+std::string to_svg(const Scene& scene);
+
+// \throw InputError naming `path` when the file cannot be written; std::invalid_argument as
+// to_pixel.
+void write_svg(const Scene& scene, const std::string& path);
+void write_png(const Scene& scene, const std::string& path);
+
+// A fixed 10-colour qualitative palette (Tableau 10); i wraps around, negative i too.
+Rgb categorical_color(int i);
+
+// Viridis, a perceptually uniform ramp from dark purple (t = 0) to yellow (t = 1), interpolated
+// between 9 control points; t is clamped to [0, 1] and NaN gives the t = 0 colour.
+Rgb sequential_color(double t);
+
+}  // namespace erlangen::render
