@@ -45,6 +45,35 @@ PixelMap pixel_map(const Scene& scene) {
   return {s, 0.5 * (scene.width - s * w), 0.5 * (scene.height - s * h), v.x_min, v.y_max};
 }
 
+// Both back-ends refuse the same bad items up front rather than drawing something else.
+bool finite_style(const Style& s) {
+  return std::isfinite(s.stroke_width) && s.stroke_width >= 0 && std::isfinite(s.opacity) &&
+         std::all_of(s.dash.begin(), s.dash.end(), [](double d) { return std::isfinite(d) && d >= 0; });
+}
+bool finite_points(const std::vector<Vec2>& points) {
+  return std::all_of(points.begin(), points.end(), [](const Vec2& p) { return p.allFinite(); });
+}
+bool valid(const Polyline& p) { return finite_points(p.points) && finite_style(p.style); }
+bool valid(const Polygon& p) { return finite_points(p.points) && finite_style(p.style); }
+bool valid(const Circle& c) {
+  return c.center.allFinite() && std::isfinite(c.radius) && c.radius >= 0 && finite_style(c.style);
+}
+bool valid(const Arc& a) {
+  return a.center.allFinite() && std::isfinite(a.radius) && a.radius >= 0 && std::isfinite(a.start_angle) &&
+         std::isfinite(a.end_angle) && finite_style(a.style);
+}
+bool valid(const Text& t) { return t.position.allFinite() && std::isfinite(t.size) && t.size > 0 && std::isfinite(t.rotation); }
+
+// The pixel map of a scene whose items are all drawable.
+PixelMap checked_pixel_map(const Scene& scene) {
+  const PixelMap map = pixel_map(scene);
+  for (std::size_t i = 0; i < scene.items.size(); ++i)
+    if (!std::visit([](const auto& x) { return valid(x); }, scene.items[i]))
+      throw std::invalid_argument("scene item " + std::to_string(i) +
+                                  " has a non-finite coordinate or a negative size");
+  return map;
+}
+
 // Signed sweep of an arc, clamped to one full turn.
 double arc_sweep(const Arc& a) {
   const double turn = 2 * std::numbers::pi;
@@ -326,7 +355,7 @@ double text_width(const std::string& text, double size, bool bold) {
 }
 
 std::string to_svg(const Scene& scene) {
-  const PixelMap map = pixel_map(scene);
+  const PixelMap map = checked_pixel_map(scene);
   const std::string w = std::to_string(scene.width), h = std::to_string(scene.height);
   std::string out;
   put(out, "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"", w, "\" height=\"", h, "\" viewBox=\"0 0 ", w,
@@ -348,7 +377,7 @@ void write_svg(const Scene& scene, const std::string& path) {
 }
 
 void write_png(const Scene& scene, const std::string& path) {
-  const PixelMap map = pixel_map(scene);
+  const PixelMap map = checked_pixel_map(scene);
   SurfacePtr surface(cairo_image_surface_create(CAIRO_FORMAT_ARGB32, scene.width, scene.height),
                      cairo_surface_destroy);
   check(cairo_surface_status(surface.get()), "creating the image");

@@ -120,6 +120,17 @@ TEST(RenderCanvas, InvalidScenesAreRejected) {
   EXPECT_THROW(to_svg(scene), std::invalid_argument);
   scene.view = {0, 0, 1, std::nan("")};
   EXPECT_THROW(to_pixel(scene, {0, 0}), std::invalid_argument);
+  scene.view = {0, 0, 1, 1};
+  EXPECT_NO_THROW(to_svg(scene));
+  // Bad items are refused by both back-ends, not drawn as something else.
+  const auto path = test::temp_dir("canvas_invalid") / "bad.png";
+  for (const Item& bad : {Item{Polyline{{{0, 0}, {std::nan(""), 1}}, Style{}}}, Item{Circle{{0, 0}, -1.0, Style{}}},
+                          Item{Arc{{0, 0}, 1.0, 0.0, INFINITY, Style{}}}, Item{Text{{0, 0}, "t", 0.0}}}) {
+    scene.items = {bad};
+    EXPECT_THROW(to_svg(scene), std::invalid_argument);
+    EXPECT_THROW(write_png(scene, path.string()), std::invalid_argument);
+  }
+  EXPECT_FALSE(std::filesystem::exists(path));
 }
 
 TEST(RenderCanvas, UnwritablePathsThrowInputErrorNamingThePath) {

@@ -58,9 +58,10 @@ struct Arc {
   Style style;
 };
 
-enum class TextAnchor { Start, Middle, End };           // along the text direction
-enum class TextBaseline { Baseline, Middle, Top, Bottom };  // across it: Middle/Top/Bottom use
-                                                        // the capital height, Bottom the descent
+// Where the text's position sits: along the text direction (Start/Middle/End), and across it
+// (on the baseline, or at the middle or top of the capitals, or at the bottom of descenders).
+enum class TextAnchor { Start, Middle, End };
+enum class TextBaseline { Baseline, Middle, Top, Bottom };
 
 struct Text {
   Vec2 position = Vec2::Zero();  // world coordinates of the anchor point
@@ -101,10 +102,12 @@ double pixels_per_unit(const Scene& scene);
 double text_width(const std::string& text, double size, bool bold = false);
 
 // The scene as a standalone SVG document (no XML declaration), pixel coordinates, 3 decimals.
+// \throw std::invalid_argument as to_pixel, or for an item with a non-finite coordinate, a
+// negative radius or stroke width, or a non-positive text size.
 std::string to_svg(const Scene& scene);
 
 // \throw InputError naming `path` when the file cannot be written; std::invalid_argument as
-// to_pixel.
+// to_svg.
 void write_svg(const Scene& scene, const std::string& path);
 void write_png(const Scene& scene, const std::string& path);
 
