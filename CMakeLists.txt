@@ -44,6 +44,7 @@ add_library(erlangen STATIC
   src/mesh/surface_builder.cpp
   src/mesh/surgery.cpp
   src/render/canvas.cpp
+  src/render/line_plot.cpp
   src/topology/mesh_report.cpp
   src/topology/soup_topology.cpp
 )

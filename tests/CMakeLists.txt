@@ -10,6 +10,7 @@ add_executable(erlangen_tests
   mesh/surface_builder_test.cpp
   mesh/surgery_test.cpp
   render/canvas_test.cpp
+  render/line_plot_test.cpp
   test_support.cpp
   topology/mesh_report_test.cpp
   topology/shared_meshes_test.cpp
@@ -25,6 +26,7 @@ gtest_discover_tests(erlangen_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 # lives in the separately merged IO module). Remove once erlangen_tests links everywhere.
 add_executable(erlangen_render_tests
   render/canvas_test.cpp
+  render/line_plot_test.cpp
   test_support.cpp
 )
 # cairo here only to read PNGs back in the pixel tests.
