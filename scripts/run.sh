@@ -10,7 +10,8 @@ job=${1:-demo}
 jobs=$(nproc 2>/dev/null || echo 2)
 
 # Debian packages the build needs; the README's dependency section says why each is here.
-packages=(cmake g++ make libeigen3-dev libcli11-dev nlohmann-json3-dev libcgal-dev libgmp-dev libmpfr-dev
+packages=(cmake g++ make pkg-config libeigen3-dev libsuitesparse-dev libopenblas-dev libcli11-dev
+          nlohmann-json3-dev libcgal-dev libgmp-dev libmpfr-dev libcairo2-dev fonts-dejavu-core
           libgtest-dev libbenchmark-dev)
 
 install_missing() {

@@ -13,12 +13,14 @@ add_executable(erlangen_tests
   mesh/halfedge_mesh_test.cpp
   mesh/surface_builder_test.cpp
   mesh/surgery_test.cpp
+  render/canvas_test.cpp
+  render/line_plot_test.cpp
   test_support.cpp
   topology/mesh_report_test.cpp
   topology/shared_meshes_test.cpp
 )
 target_include_directories(erlangen_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(erlangen_tests PRIVATE erlangen GTest::gtest_main nlohmann_json::nlohmann_json)
+target_link_libraries(erlangen_tests PRIVATE erlangen GTest::gtest_main nlohmann_json::nlohmann_json PkgConfig::CAIRO)  # cairo: the pixel tests read PNGs back
 target_compile_definitions(erlangen_tests PRIVATE
   ERLANGEN_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   ERLANGEN_SHARED_MESH_DIR="${CMAKE_SOURCE_DIR}/../shared/data/meshes"
