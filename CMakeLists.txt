@@ -33,6 +33,7 @@ add_library(erlangen STATIC
   src/core/error.cpp
   src/flow/circle_packing.cpp
   src/flow/ricci_flow.cpp
+  src/flow/uniformization.cpp
   src/generate/builtin_surface.cpp
   src/generate/genus_surface.cpp
   src/generate/pants.cpp
@@ -42,6 +43,7 @@ add_library(erlangen STATIC
   src/generate/torus.cpp
   src/geometry/edge_length_geometry.cpp
   src/geometry/triangle_geometry.cpp
+  src/io/edge_lengths.cpp
   src/io/read_mesh.cpp
   src/io/read_obj.cpp
   src/io/read_off.cpp
@@ -54,6 +56,7 @@ add_library(erlangen STATIC
   src/mesh/surface_builder.cpp
   src/mesh/surgery.cpp
   src/render/canvas.cpp
+  src/render/convergence_plot.cpp
   src/render/line_plot.cpp
   src/topology/mesh_report.cpp
   src/topology/soup_topology.cpp
@@ -74,6 +77,7 @@ target_link_libraries(erlangen PRIVATE PkgConfig::CAIRO)
 add_executable(erlangen_cli
   app/check_command.cpp
   app/cli_support.cpp
+  app/flow_command.cpp
   app/generate_command.cpp
   app/info_command.cpp
   app/main.cpp

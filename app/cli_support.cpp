@@ -1,8 +1,16 @@
 #include "cli_support.hpp"
 
+#include "erlangen/geometry/edge_length_geometry.hpp"
+#include "erlangen/io/edge_lengths.hpp"
 #include "erlangen/io/read_mesh.hpp"
 
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
 #include <iostream>
+#include <numbers>
+#include <stdexcept>
 
 namespace erlangen::cli {
 
@@ -17,14 +25,123 @@ void add_surface_input_flags(CLI::App& command, SurfaceInput& input) {
                      "Use one connected component of a mesh with several: N (0 is the largest) or 'largest'");
 }
 
-Surface load_surface(const SurfaceInput& input, const GlobalOptions& global) {
+Surface load_surface(const SurfaceInput& input, const GlobalOptions& global, bool reject_degenerate_faces) {
   const PolygonSoup soup = read_mesh(input.mesh_path);
   print_warnings(soup.warnings, global);
   SurfaceBuildOptions options;
   if (!input.component.empty()) options = component_choice_from_string(input.component);
+  options.reject_degenerate_faces = reject_degenerate_faces;
   Surface surface = build_surface(soup, options);
   print_warnings(surface.warnings, global);
   return surface;
+}
+
+void add_flow_flags(CLI::App& command, FlowFlags& flags) {
+  command.add_option("--scheme", flags.scheme, "Discretization: circle-packing")
+      ->check(CLI::IsMember({"circle-packing"}))
+      ->capture_default_str();
+  command.add_option("--method", flags.method, "newton or gradient (the paper's eq. 5)")
+      ->check(CLI::IsMember({"newton", "gradient"}))
+      ->capture_default_str();
+  command.add_option("--tolerance", flags.tolerance, "Converged when max |K_i| <= T * 2 pi")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  command.add_option("--max-iterations", flags.max_iterations, "0: 100 for Newton, 200000 for gradient descent")
+      ->check(CLI::NonNegativeNumber);
+  command.add_option("--lengths", flags.lengths_path,
+                     "Edge lengths 'i j length' per line (0-based vertex indices): the metric instead of the positions");
+}
+
+namespace {
+bool progress_drawn = false;
+}
+
+FlowOptions flow_options(const FlowFlags& flags, const GlobalOptions& global) {
+  FlowOptions options;
+  options.method = flags.method == "gradient" ? FlowMethod::Gradient : FlowMethod::Newton;
+  options.tolerance = flags.tolerance;
+  options.max_iterations = flags.max_iterations;
+  if (!global.quiet && ::isatty(STDERR_FILENO)) {
+    const std::string method = flags.method;
+    options.on_iteration = [method](const FlowIterate& it) {
+      // Gradient descent takes many cheap steps: redraw about every 0.2 s only.
+      static double last = -1;
+      if (it.iteration > 0 && it.seconds - last < 0.2 && method == "gradient") return;
+      last = it.seconds;
+      std::fprintf(stderr, "\rflow (%s): iteration %d, max |K| %.3e, %.1f s   ", method.c_str(), it.iteration,
+                   it.max_curvature_error, it.seconds);
+      std::fflush(stderr);
+      progress_drawn = true;
+    };
+  }
+  return options;
+}
+
+void end_progress(const GlobalOptions&) {
+  if (progress_drawn) std::fprintf(stderr, "\n");
+  progress_drawn = false;
+}
+
+SurfaceWithMetric load_surface_with_metric(const SurfaceInput& input, const FlowFlags& flags,
+                                           const GlobalOptions& global) {
+  // With --lengths the positions are ignored, so flat faces in them are no error.
+  SurfaceWithMetric result{load_surface(input, global, flags.lengths_path.empty()), {}};
+  result.lengths = flags.lengths_path.empty()
+                       ? edge_lengths_from_positions(result.surface.mesh, result.surface.positions)
+                       : read_edge_lengths(flags.lengths_path, result.surface);
+  return result;
+}
+
+nlohmann::json flow_summary_json(const FlowResult& flow) {
+  nlohmann::json j;
+  j["method"] = flow_method_name(flow.method);
+  j["converged"] = flow.converged();
+  j["status"] = flow_status_name(flow.status);
+  j["reason"] = flow.reason;
+  j["iterations"] = flow.iterations;
+  j["max_curvature_error"] = flow.max_curvature_error;
+  j["total_area"] = flow.total_area;
+  j["seconds"] = flow.seconds;
+  if (!flow.linear_solver.empty()) j["linear_solver"] = flow.linear_solver;
+  nlohmann::json history = nlohmann::json::array();
+  for (const FlowIterate& it : flow.history)
+    history.push_back({{"iteration", it.iteration},
+                       {"max_curvature_error", it.max_curvature_error},
+                       {"energy", it.energy},
+                       {"step", it.step},
+                       {"seconds", it.seconds}});
+  j["history"] = std::move(history);
+  return j;
+}
+
+nlohmann::json uniformization_json(const Uniformization& u, const FlowFlags& flags) {
+  nlohmann::json j = flow_summary_json(u.flow);
+  j["geometry"] = background_name(u.background);
+  j["scheme"] = flags.scheme;
+  j["tolerance"] = flags.tolerance;
+  j["metric_source"] = flags.lengths_path.empty() ? "positions" : "lengths";
+  const double chi = u.mesh.euler_characteristic();
+  if (u.background == Background::Hyperbolic) j["expected_area"] = -2 * std::numbers::pi * chi;
+  j["surface"] = {{"vertices", u.mesh.vertex_count()},
+                  {"edges", u.mesh.edge_count()},
+                  {"faces", u.mesh.face_count()},
+                  {"genus", u.genus},
+                  {"euler_characteristic", int(chi)}};
+  j["fit"] = {{"max_relative_length_error", u.packing.max_relative_length_error},
+              {"mean_relative_length_error", u.packing.mean_relative_length_error},
+              {"clamped_edges", u.packing.clamped_edges},
+              {"reduced_vertices", u.packing.reduced_vertices}};
+  if (u.double_report) {
+    const DoubleCoverReport& d = *u.double_report;
+    j["double_cover"] = {{"genus", d.genus},
+                         {"original_faces", d.original_faces},
+                         {"mirror_symmetry_error", d.mirror_symmetry_error},
+                         {"boundary_geodesic_curvature", d.boundary_geodesic_curvature}};
+  } else {
+    j["double_cover"] = nullptr;
+  }
+  j["files"] = nlohmann::json::array();
+  return j;
 }
 
 }  // namespace erlangen::cli

@@ -26,6 +26,8 @@ int main(int argc, char** argv) {
   };
   add("info", "Report counts, topology and quality of a mesh file", cli::add_info_command);
   add("check", "Validate a mesh as a surface the algorithms can use", cli::add_check_command);
+  add("flow", "Compute the uniformization metric by discrete Ricci flow (metric.json, lengths.txt)",
+      cli::add_flow_command);
   add("generate", "Write a built-in surface (sphere, torus, genus, disk, annulus, pants)",
       cli::add_generate_command);
 

@@ -7,18 +7,35 @@
 namespace erlangen {
 
 CirclePacking fit_circle_packing(const HalfedgeMesh& mesh, const EdgeData<double>& lengths) {
+  // An edge is reproduced exactly iff g_i^2 + g_j^2 <= l^2 <= (g_i + g_j)^2. Small Phi is the safe
+  // side: as g_i -> 0 the angle sum at i tends to d pi - 2 sum Phi over its d edges, so a zero
+  // curvature solution needs sum Phi < (d - 2) pi / 2 at every vertex (mean Phi < 60 degrees at
+  // degree 6, < 30 at degree 3); radii near l / sqrt(3) (Phi = 60) would sit on that limit. So
+  // start from the mean tangent radius (l_ij + l_ik - l_jk) / 2 of each corner (Phi = 0 where it
+  // fits) and grow radii just enough that the circles of every edge overlap (g_i + g_j >= l).
   CirclePacking fit;
   fit.radius = VertexData<double>(mesh, 0.0);
   VertexData<double> corners(mesh, 0.0);
   for (Index h = 0; h < mesh.halfedge_count(); ++h) {
     if (mesh.is_boundary_halfedge(h)) continue;
-    // Corner at tail(h): tangent radius = (|h| + |prev h| - |next h|) / 2.
     const double r = 0.5 * (lengths[HalfedgeMesh::edge(h)] + lengths[HalfedgeMesh::edge(mesh.prev(h))] -
                             lengths[HalfedgeMesh::edge(mesh.next(h))]);
     fit.radius[mesh.tail(h)] += r;
     corners[mesh.tail(h)] += 1;
   }
   for (Index v = 0; v < mesh.vertex_count(); ++v) fit.radius[v] /= corners[v];
+  for (int sweep = 0; sweep < 20; ++sweep) {
+    bool changed = false;
+    for (Index e = 0; e < mesh.edge_count(); ++e) {
+      const Index h = HalfedgeMesh::edge_halfedge(e);
+      const Index a = mesh.tail(h), b = mesh.head(h);
+      const double deficit = lengths[e] * (1 + 1e-9) - fit.radius[a] - fit.radius[b];
+      if (deficit <= 0) continue;
+      fit.radius[a] += 0.5 * deficit, fit.radius[b] += 0.5 * deficit;
+      changed = true;
+    }
+    if (!changed) break;
+  }
 
   fit.phi = EdgeData<double>(mesh, 0.0);
   double sum_error = 0;
@@ -29,6 +46,29 @@ CirclePacking fit_circle_packing(const HalfedgeMesh& mesh, const EdgeData<double
     const double clamped = std::clamp(cos_phi, 0.0, 1.0);
     if (clamped != cos_phi) ++fit.clamped_edges;
     fit.phi[e] = std::acos(clamped);
+  }
+  // Thurston's condition at each interior vertex (see above): sum Phi < (d - 2) pi / 2, with a
+  // margin. Where the fit breaks it (typically at degree-3 and degree-4 vertices) the vertex's
+  // angles are scaled down; lowering Phi never breaks the condition elsewhere, so one pass does.
+  for (Index v = 0; v < mesh.vertex_count(); ++v) {
+    if (mesh.is_boundary_vertex(v)) continue;
+    const double limit = 0.9 * (mesh.degree(v) - 2) * std::numbers::pi / 2;
+    double sum = 0;
+    Index h = mesh.vertex_halfedge(v);
+    do {
+      sum += fit.phi[HalfedgeMesh::edge(h)];
+      h = mesh.next_outgoing(h);
+    } while (h != mesh.vertex_halfedge(v));
+    if (sum <= limit) continue;
+    ++fit.reduced_vertices;
+    do {
+      fit.phi[HalfedgeMesh::edge(h)] *= limit / sum;
+      h = mesh.next_outgoing(h);
+    } while (h != mesh.vertex_halfedge(v));
+  }
+  for (Index e = 0; e < mesh.edge_count(); ++e) {
+    const Index h = HalfedgeMesh::edge_halfedge(e);
+    const double gi = fit.radius[mesh.tail(h)], gj = fit.radius[mesh.head(h)], l = lengths[e];
     const double error = std::abs(circle_packing_length(gi, gj, fit.phi[e], Background::Euclidean) - l) / l;
     fit.max_relative_length_error = std::max(fit.max_relative_length_error, error);
     sum_error += error;

@@ -328,6 +328,9 @@ FlowResult circle_packing_flow(const HalfedgeMesh& mesh, const CirclePacking& pa
         break;
       }
       direction = extend(cholesky.solve(-restrict(k)));
+      // Far from the solution a full step can change a radius by orders of magnitude, beyond
+      // where the quadrature of the energy is reliable: cap any |du| at 1 (radius ratio e).
+      t = std::min(1.0, 1.0 / direction.cwiseAbs().maxCoeff());
     } else {
       direction = -extend(restrict(k));
       t = gradient_step;

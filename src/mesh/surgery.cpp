@@ -120,6 +120,21 @@ DoubleCover double_cover(const HalfedgeMesh& mesh) {
   }
   result.mesh = HalfedgeMesh::from_glued_corners(triangles, Index(result.original_vertex.size()), corner_twin);
   result.original_face_count = mesh.face_count();
+  // Corner c of the double (from_glued_corners starts face g at its corner 0) lies on the edge
+  // of the input corner it was made from.
+  std::vector<Index> corner_edge(3 * F);
+  for (Index f = 0; f < F; ++f) {
+    Index h = mesh.face_halfedge(f);
+    for (int k = 0; k < 3; ++k, h = mesh.next(h)) corner_edge[3 * f + k] = HalfedgeMesh::edge(h);
+  }
+  result.original_edge.assign(result.mesh.edge_count(), kInvalidIndex);
+  for (Index g = 0; g < 2 * F; ++g) {
+    Index h = result.mesh.face_halfedge(g);
+    for (int k = 0; k < 3; ++k, h = result.mesh.next(h)) {
+      const Index input_corner = g < F ? 3 * g + k : 3 * (g - F) + (2 - k);
+      result.original_edge[HalfedgeMesh::edge(h)] = corner_edge[input_corner];
+    }
+  }
   result.original_face.resize(2 * mesh.face_count());
   result.face_is_mirror.assign(2 * mesh.face_count(), 0);
   for (Index f = 0; f < mesh.face_count(); ++f) {

@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <set>
+
 namespace erlangen {
 namespace {
 
@@ -85,6 +87,17 @@ TEST(DoubleCover, SquareDoublesToASphere) {
     const Triangle t = doubled.mesh.face_vertices(f), o = square.face_vertices(doubled.original_face[f]);
     for (int k = 0; k < 3; ++k) EXPECT_EQ(doubled.original_vertex[t[k]], o[doubled.face_is_mirror[f] ? (3 - k) % 3 : k]);
   }
+  // Every edge maps to the input edge with the same (original) endpoints; each interior input
+  // edge has two copies, each boundary edge one.
+  std::vector<int> copies(square.edge_count(), 0);
+  for (Index e = 0; e < doubled.mesh.edge_count(); ++e) {
+    const Index h = HalfedgeMesh::edge_halfedge(e), o = HalfedgeMesh::edge_halfedge(doubled.original_edge[e]);
+    const std::set<Index> a = {doubled.original_vertex[doubled.mesh.tail(h)], doubled.original_vertex[doubled.mesh.head(h)]};
+    const std::set<Index> b = {square.tail(o), square.head(o)};
+    EXPECT_EQ(a, b);
+    ++copies[doubled.original_edge[e]];
+  }
+  for (Index e = 0; e < square.edge_count(); ++e) EXPECT_EQ(copies[e], square.is_boundary_edge(e) ? 1 : 2);
 }
 
 TEST(DoubleCover, AnnulusDoublesToATorus) {

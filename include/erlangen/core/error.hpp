@@ -34,6 +34,13 @@ class GeometryError : public Error {
   using Error::Error;
 };
 
+// A computation did not reach its goal (a flow that did not converge); its partial result is
+// reported, never passed on as good.
+class SolverError : public Error {
+ public:
+  using Error::Error;
+};
+
 // "FILE:LINE: " when the line is known (line > 0), "FILE: " otherwise; used as the prefix of
 // every message about a place in a file.
 std::string location_prefix(const std::string& file, long line = 0);

@@ -27,10 +27,14 @@ struct CirclePacking {
   double max_relative_length_error = 0;
   double mean_relative_length_error = 0;
   Index clamped_edges = 0;
+  // Vertices whose Phi were scaled down to meet Thurston's vertex condition (a zero-curvature
+  // solution cannot exist otherwise).
+  Index reduced_vertices = 0;
 };
 
-// Radii: the mean over a vertex's corners of the tangent-circle radius (l_ij + l_ik - l_jk) / 2 of
-// each face; then Phi from the Euclidean cosine law, clamped to [0, pi/2].
+// Radii: the mean tangent radius of each vertex's corners, grown until the circles of every edge
+// overlap (small Phi: see the .cpp for why); then Phi from the Euclidean cosine law, clamped to
+// [0, pi/2].
 CirclePacking fit_circle_packing(const HalfedgeMesh& mesh, const EdgeData<double>& lengths);
 
 // The length of an edge between circles of radii gi, gj meeting at angle phi, written without

@@ -25,6 +25,7 @@ struct DoubleCover {
   HalfedgeMesh mesh;
   std::vector<Index> original_vertex;  // double vertex -> vertex of the input
   std::vector<Index> original_face;    // double face -> face of the input
+  std::vector<Index> original_edge;    // double edge -> edge of the input
   std::vector<char> face_is_mirror;    // 1 for the faces of the reversed copy
   Index original_face_count = 0;       // faces [0, n) are the original half, [n, 2n) the mirror
 };

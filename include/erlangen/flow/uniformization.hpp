@@ -1,0 +1,46 @@
+// The uniformization metric of a surface given by its edge lengths: the background is chosen by
+// the Euler characteristic (hyperbolic for chi < 0, flat for chi = 0), and a surface with boundary
+// is replaced by its double cover (paper §4; Gu and Yau 2003) so that its boundary becomes
+// geodesic. The flow itself is circle_packing_flow (ricci_flow.hpp).
+#pragma once
+
+#include "erlangen/flow/ricci_flow.hpp"
+#include "erlangen/mesh/surgery.hpp"
+
+#include <optional>
+
+namespace erlangen {
+
+struct UniformizationOptions {
+  FlowOptions flow;
+};
+
+// How well the double's metric restricts to the original half.
+struct DoubleCoverReport {
+  int genus = 0;                       // of the double: 2g + b - 1
+  Index original_faces = 0;            // faces [0, original_faces) of the double are the input
+  double mirror_symmetry_error = 0;    // max relative difference of an edge's two copies
+  double boundary_geodesic_curvature = 0;  // max |pi - angle sum| over the input's boundary vertices
+};
+
+struct Uniformization {
+  Background background = Background::Hyperbolic;
+  HalfedgeMesh mesh;                // the closed surface the flow ran on: the input or its double
+  EdgeData<double> input_lengths;   // on `mesh`
+  int genus = 0;                    // of `mesh`
+  std::optional<DoubleCover> double_cover;
+  std::optional<DoubleCoverReport> double_report;
+  CirclePacking packing;
+  FlowResult flow;
+  // The uniformization lengths on the input's own edges (for a double, its original half).
+  EdgeData<double> lengths_on_input;
+};
+
+// Background for a closed orientable surface with Euler characteristic chi.
+Background uniformization_background(int euler_characteristic);
+
+// Never returns an unconverged metric as converged: check `flow.status`.
+Uniformization uniformize(const HalfedgeMesh& mesh, const EdgeData<double>& lengths,
+                          const UniformizationOptions& options = {});
+
+}  // namespace erlangen

@@ -1,0 +1,78 @@
+#include "erlangen/flow/uniformization.hpp"
+
+#include "erlangen/geometry/triangle_geometry.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace erlangen {
+
+Background uniformization_background(int euler_characteristic) {
+  if (euler_characteristic < 0) return Background::Hyperbolic;
+  if (euler_characteristic == 0) return Background::Euclidean;
+  return Background::Spherical;
+}
+
+Uniformization uniformize(const HalfedgeMesh& mesh, const EdgeData<double>& lengths, const UniformizationOptions& options) {
+  Uniformization result;
+  if (mesh.boundary_loop_count() > 0) {
+    result.double_cover = double_cover(mesh);
+    result.mesh = result.double_cover->mesh;
+    result.input_lengths = EdgeData<double>(result.mesh);
+    for (Index e = 0; e < result.mesh.edge_count(); ++e)
+      result.input_lengths[e] = lengths[result.double_cover->original_edge[e]];
+  } else {
+    result.mesh = mesh;
+    result.input_lengths = lengths;
+  }
+  const int chi = result.mesh.euler_characteristic();
+  result.genus = (2 - chi) / 2;
+  result.background = uniformization_background(chi);
+  result.packing = fit_circle_packing(result.mesh, result.input_lengths);
+  result.flow = circle_packing_flow(result.mesh, result.packing, result.background, options.flow);
+  if (result.flow.status == FlowStatus::NoSolution && result.background == Background::Spherical)
+    result.flow.reason = "genus 0: the spherical uniformization (conformal map to the sphere) is not implemented yet";
+
+  result.lengths_on_input = EdgeData<double>(mesh, 0.0);
+  if (!result.double_cover) {
+    result.lengths_on_input = result.flow.lengths;
+    return result;
+  }
+  // Restrict to the original half: edges of faces [0, F) of the double; compare with the mirror.
+  const DoubleCover& dc = *result.double_cover;
+  if (result.flow.lengths.size() == 0) return result;
+  DoubleCoverReport report;
+  report.genus = result.genus;
+  report.original_faces = dc.original_face_count;
+  std::vector<double> mirror(mesh.edge_count(), -1.0);
+  for (Index f = 0; f < result.mesh.face_count(); ++f) {
+    Index h = result.mesh.face_halfedge(f);
+    for (int k = 0; k < 3; ++k, h = result.mesh.next(h)) {
+      const Index e = HalfedgeMesh::edge(h), o = dc.original_edge[e];
+      if (!dc.face_is_mirror[f]) result.lengths_on_input[o] = result.flow.lengths[e];
+      else mirror[o] = result.flow.lengths[e];
+    }
+  }
+  for (Index o = 0; o < mesh.edge_count(); ++o)
+    report.mirror_symmetry_error = std::max(report.mirror_symmetry_error,
+                                            std::abs(mirror[o] - result.lengths_on_input[o]) / result.lengths_on_input[o]);
+  if (result.background != Background::Spherical) {
+    // Angles in the background's geometry on the original half.
+    VertexData<double> sums(mesh, 0.0);
+    for (Index f = 0; f < mesh.face_count(); ++f) {
+      const Index h0 = mesh.face_halfedge(f), h1 = mesh.next(h0), h2 = mesh.next(h1);
+      const auto& l = result.lengths_on_input;
+      const auto a = corner_angles_from_lengths(l[HalfedgeMesh::edge(h1)], l[HalfedgeMesh::edge(h2)],
+                                                l[HalfedgeMesh::edge(h0)], result.background);
+      sums[mesh.tail(h0)] += a[0], sums[mesh.tail(h1)] += a[1], sums[mesh.tail(h2)] += a[2];
+    }
+    for (Index v = 0; v < mesh.vertex_count(); ++v)
+      if (mesh.is_boundary_vertex(v))
+        report.boundary_geodesic_curvature = std::max(report.boundary_geodesic_curvature, std::abs(std::numbers::pi - sums[v]));
+  }
+  result.double_report = report;
+  return result;
+}
+
+}  // namespace erlangen
