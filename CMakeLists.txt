@@ -41,6 +41,10 @@ add_library(erlangen STATIC
   src/mesh/polygon_soup.cpp
   src/mesh/surface_builder.cpp
   src/mesh/surgery.cpp
+  src/topology/basis_check.cpp
+  src/topology/canonical_basis.cpp
+  src/topology/fundamental_domain.cpp
+  src/topology/homotopy_basis.cpp
   src/topology/mesh_report.cpp
   src/topology/soup_topology.cpp
 )

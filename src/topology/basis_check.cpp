@@ -1,0 +1,142 @@
+#include "erlangen/topology/basis_check.hpp"
+
+#include "erlangen/mesh/surgery.hpp"
+
+#include <stdexcept>
+#include <unordered_map>
+
+namespace erlangen {
+
+namespace {
+
+// One pass of a loop through a vertex: the outgoing halfedges towards where it came from and
+// where it goes.
+struct Passage {
+  Index back;  // twin of the incoming halfedge
+  Index out;
+};
+
+std::unordered_map<Index, std::vector<Passage>> passages(const SurfaceLoop& loop) {
+  std::unordered_map<Index, std::vector<Passage>> result;
+  const std::size_t n = loop.halfedges.size();
+  for (std::size_t k = 0; k < n; ++k) {
+    const Index in = loop.halfedges[(k + n - 1) % n];
+    result[loop.vertices[k]].push_back({HalfedgeMesh::twin(in), loop.halfedges[k]});
+  }
+  return result;
+}
+
+}  // namespace
+
+int algebraic_intersection(const HalfedgeMesh& mesh, const SurfaceLoop& a, const SurfaceLoop& b) {
+  const auto pa = passages(a), pb = passages(b);
+  int total = 0;
+  for (const auto& [v, list_b] : pb) {
+    const auto it = pa.find(v);
+    if (it == pa.end()) continue;
+    for (const Passage& x : it->second) {
+      for (const Passage& y : list_b) {
+        // Positions counter-clockwise from x.out; the left of x is strictly between x.out and x.back.
+        Index pos_back = -1, pos_y_out = -1, pos_y_back = -1, k = 0;
+        Index h = x.out;
+        do {
+          if (h == x.back) pos_back = k;
+          if (h == y.out) pos_y_out = k;
+          if (h == y.back) pos_y_back = k;
+          ++k;
+          h = mesh.next_outgoing(h);
+        } while (h != x.out);
+        if (y.out == x.out || y.out == x.back || y.back == x.out || y.back == x.back)
+          throw std::invalid_argument("algebraic_intersection: the loops share an edge at vertex " +
+                                      std::to_string(v));
+        const bool out_left = pos_y_out < pos_back, back_left = pos_y_back < pos_back;
+        if (out_left && !back_left) total += 1;   // from the right (back) to the left (out)
+        if (!out_left && back_left) total -= 1;
+      }
+    }
+  }
+  return total;
+}
+
+std::string loop_system_defect(const HalfedgeMesh& mesh, const std::vector<SurfaceLoop>& loops, Index base) {
+  std::unordered_map<Index, int> vertex_owner;
+  std::unordered_map<Index, int> edge_owner;
+  for (int i = 0; i < int(loops.size()); ++i) {
+    const SurfaceLoop& loop = loops[i];
+    const std::string name = "loop " + std::to_string(i);
+    if (loop.halfedges.empty() || loop.vertices.size() != loop.halfedges.size() + 1)
+      return name + " is empty or malformed";
+    if (loop.vertices.front() != base || loop.vertices.back() != base) return name + " does not start and end at the base";
+    for (std::size_t k = 0; k < loop.halfedges.size(); ++k) {
+      const Index h = loop.halfedges[k];
+      if (mesh.tail(h) != loop.vertices[k] || mesh.head(h) != loop.vertices[k + 1])
+        return name + " is not an edge path at step " + std::to_string(k);
+      const auto [it, fresh] = edge_owner.emplace(HalfedgeMesh::edge(h), i);
+      if (!fresh) return name + " reuses edge " + std::to_string(HalfedgeMesh::edge(h)) + " of loop " + std::to_string(it->second);
+    }
+    for (std::size_t k = 1; k + 1 < loop.vertices.size(); ++k) {
+      const Index v = loop.vertices[k];
+      if (v == base) return name + " passes through the base in its interior";
+      const auto [it, fresh] = vertex_owner.emplace(v, i);
+      if (!fresh)
+        return name + " meets " + (it->second == i ? "itself" : "loop " + std::to_string(it->second)) +
+               " at vertex " + std::to_string(v);
+    }
+  }
+  return {};
+}
+
+CutReading read_cut_along_loops(const HalfedgeMesh& mesh, const std::vector<SurfaceLoop>& loops,
+                                const std::vector<std::string>& names, Index base) {
+  EdgeData<char> cut(mesh, 0);
+  // Which loop, and in which direction, runs along each halfedge.
+  std::unordered_map<Index, std::string> token;
+  for (std::size_t i = 0; i < loops.size(); ++i)
+    for (Index h : loops[i].halfedges) {
+      cut[HalfedgeMesh::edge(h)] = 1;
+      token[h] = names[i];
+      token[HalfedgeMesh::twin(h)] = names[i] + "^-1";
+    }
+  const CutMesh cm = cut_along_edges(mesh, cut);
+  CutReading reading;
+  reading.euler_characteristic = cm.mesh.euler_characteristic();
+  reading.boundary_loop_count = cm.mesh.boundary_loop_count();
+  connected_components(cm.mesh, &reading.component_count);
+  if (reading.boundary_loop_count != 1) return reading;
+
+  // Counter-clockwise: the interior halfedges along the boundary, against the boundary's next().
+  std::vector<Index> ccw;
+  const Index start = cm.mesh.boundary_loop_halfedge(0);
+  Index h = start;
+  do {
+    ccw.push_back(HalfedgeMesh::twin(h));
+    h = cm.mesh.prev(h);
+  } while (h != start);
+  // Start at a base copy, then cut into sides at every base copy.
+  std::size_t first = 0;
+  while (first < ccw.size() && cm.original_vertex[cm.mesh.tail(ccw[first])] != base) ++first;
+  if (first == ccw.size()) return reading;
+  std::vector<std::string> word;
+  for (std::size_t k = 0; k < ccw.size(); ++k) {
+    const Index g = ccw[(first + k) % ccw.size()];
+    const auto it = token.find(cm.original_halfedge[g]);
+    const std::string t = it == token.end() ? "?" : it->second;
+    if (cm.original_vertex[cm.mesh.tail(g)] == base)
+      word.push_back(t);
+    else if (word.back() != t)
+      word.back() = "?";  // a side that changes loops midway: not a polygon of loops
+
+  }
+  std::size_t rotation = 0;
+  if (!names.empty())
+    for (std::size_t k = 0; k < word.size(); ++k)
+      if (word[k] == names[0]) {
+        rotation = k;
+        break;
+      }
+  for (std::size_t k = 0; k < word.size(); ++k) reading.word.push_back(word[(rotation + k) % word.size()]);
+  for (const auto& t : reading.word) reading.word_string += (reading.word_string.empty() ? "" : " ") + t;
+  return reading;
+}
+
+}  // namespace erlangen

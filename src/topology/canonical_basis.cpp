@@ -1,0 +1,574 @@
+#include "erlangen/topology/canonical_basis.hpp"
+
+#include "erlangen/mesh/surgery.hpp"
+#include "erlangen/topology/basis_check.hpp"
+#include "mesh_dijkstra.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <numeric>
+#include <queue>
+#include <set>
+#include <stdexcept>
+#include <unordered_map>
+
+namespace erlangen {
+
+std::vector<std::string> generator_names(int genus) {
+  std::vector<std::string> names;
+  for (int i = 1; i <= genus; ++i) {
+    names.push_back("a" + std::to_string(i));
+    names.push_back("b" + std::to_string(i));
+  }
+  return names;
+}
+
+std::string relation_string(int genus) {
+  std::string s;
+  for (int i = 1; i <= genus; ++i) {
+    const std::string a = "a" + std::to_string(i), b = "b" + std::to_string(i);
+    s += (s.empty() ? "" : " ") + a + " " + b + " " + a + "^-1 " + b + "^-1";
+  }
+  return s;
+}
+
+std::string canonical_basis_status_message(CanonicalBasisStatus status) {
+  switch (status) {
+    case CanonicalBasisStatus::Ok: return "ok";
+    case CanonicalBasisStatus::NotClosed: return "the surface has boundary; take its double cover first";
+    case CanonicalBasisStatus::GenusZero: return "the surface is a sphere: its fundamental group is trivial";
+    case CanonicalBasisStatus::InvalidBaseVertex: return "the base vertex is out of range";
+    case CanonicalBasisStatus::NotConnected: return "the surface is not connected";
+    case CanonicalBasisStatus::Failed: return "the canonical basis could not be built";
+  }
+  return "unknown status";
+}
+
+namespace {
+
+struct Failure : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// The input mesh under edge splits, with the maps back to the input and the wall/blocked flags
+// of the current loop system: loop edges are walls, loop vertices (and the base) are blocked.
+class Refiner {
+ public:
+  Refiner(const HalfedgeMesh& input, const EdgeData<double>& lengths) : input_(input) {
+    r.mesh = input;
+    r.lengths = lengths;
+    r.input_face.resize(input.face_count());
+    std::iota(r.input_face.begin(), r.input_face.end(), 0);
+    r.input_point.resize(input.vertex_count());
+    for (Index v = 0; v < input.vertex_count(); ++v) {
+      SurfacePoint& p = r.input_point[v];
+      p.input_vertex = v;
+      p.face = input.face(input.vertex_halfedge(v));
+      const Triangle t = input.face_vertices(p.face);
+      for (int k = 0; k < 3; ++k) p.bary[k] = t[k] == v ? 1.0 : 0.0;
+    }
+    wall.assign(input.edge_count(), 0);
+    blocked.assign(input.vertex_count(), 0);
+  }
+
+  // Splits edge e at its midpoint in the flat metric of its triangles; returns the new vertex.
+  // Edge e keeps its tail half, edge_count() before the call becomes the other half.
+  Index split(Index e) {
+    const HalfedgeMesh& m = r.mesh;
+    const Index h = 2 * e, t = 2 * e + 1;
+    const Index a = m.tail(h), b = m.head(h);
+    auto len = [&](Index g) { return r.lengths[HalfedgeMesh::edge(g)]; };
+    const double l = r.lengths[e];
+    auto median = [l](double x, double y) { return 0.5 * std::sqrt(std::max(0.0, 2 * x * x + 2 * y * y - l * l)); };
+    const double to_c = median(len(m.prev(h)), len(m.next(h)));
+    const double to_d = median(len(m.next(t)), len(m.prev(t)));
+    const Index f1 = r.input_face[m.face(h)], f2 = r.input_face[m.face(t)];
+    const Index e0 = m.edge_count();
+    const std::array<double, 3> ba = bary_in(r.input_point[a], f1), bb = bary_in(r.input_point[b], f1);
+
+    const Index v = r.mesh.split_edge(e);
+    r.lengths.values.resize(r.mesh.edge_count());
+    r.lengths[e] = r.lengths[e0] = 0.5 * l;
+    r.lengths[e0 + 1] = to_c;
+    r.lengths[e0 + 2] = to_d;
+    r.input_face.push_back(f1);
+    r.input_face.push_back(f2);
+    wall.resize(r.mesh.edge_count(), 0);
+    wall[e0] = wall[e];
+    blocked.push_back(0);
+
+    SurfacePoint p;
+    p.face = f1;
+    int zero = -1, zeros = 0;
+    for (int k = 0; k < 3; ++k) {
+      p.bary[k] = 0.5 * (ba[k] + bb[k]);
+      if (p.bary[k] == 0.0) zero = k, ++zeros;
+    }
+    if (zeros == 1) {  // on the input edge opposite corner `zero`
+      const int k1 = (zero + 1) % 3, k2 = (zero + 2) % 3;
+      const Index h0 = input_.face_halfedge(f1);
+      p.input_halfedge = k1 == 0 ? h0 : k1 == 1 ? input_.next(h0) : input_.prev(h0);
+      p.t = p.bary[k2];
+    }
+    r.input_point.push_back(p);
+    return v;
+  }
+
+  // Splits every non-wall edge at the given vertices whose both ends are blocked, so the disk
+  // left by the walls has no chord and its interior stays connected.
+  void split_chords(const std::vector<Index>& vertices) {
+    std::vector<Index> edges;
+    for (Index v : vertices) {
+      if (!blocked[v]) continue;
+      const Index start = r.mesh.vertex_halfedge(v);
+      Index h = start;
+      do {
+        if (!wall[HalfedgeMesh::edge(h)] && blocked[r.mesh.head(h)]) edges.push_back(HalfedgeMesh::edge(h));
+        h = r.mesh.next_outgoing(h);
+      } while (h != start);
+    }
+    for (Index e : edges) {
+      const Index h = 2 * e;
+      if (!wall[e] && blocked[r.mesh.tail(h)] && blocked[r.mesh.head(h)]) split(e);
+    }
+  }
+
+  // Shortest path through unblocked vertices from one of the `sources` halfedges (leaving a
+  // blocked start) to one of the `targets` halfedges (entering a blocked end).
+  std::vector<Index> route(const std::vector<Index>& sources, const std::vector<Index>& targets) const {
+    const HalfedgeMesh& m = r.mesh;
+    const double inf = std::numeric_limits<double>::infinity();
+    std::vector<double> dist(m.vertex_count(), inf);
+    std::vector<Index> parent(m.vertex_count(), kInvalidIndex);
+    std::unordered_map<Index, Index> target_of;  // free vertex -> best final halfedge
+    for (Index g : targets) {
+      const Index w = m.tail(g);
+      if (blocked[w]) continue;
+      auto [it, fresh] = target_of.emplace(w, g);
+      if (!fresh && r.lengths[HalfedgeMesh::edge(g)] < r.lengths[HalfedgeMesh::edge(it->second)]) it->second = g;
+    }
+    using Item = std::pair<double, Index>;
+    std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
+    for (Index s : sources) {
+      const Index w = m.head(s);
+      if (blocked[w]) continue;
+      const double d = r.lengths[HalfedgeMesh::edge(s)];
+      if (d < dist[w]) dist[w] = d, parent[w] = s, queue.push({d, w});
+    }
+    double best = inf;
+    Index best_vertex = kInvalidIndex;
+    while (!queue.empty()) {
+      const auto [d, v] = queue.top();
+      queue.pop();
+      if (d > dist[v]) continue;
+      if (d >= best) break;
+      if (const auto it = target_of.find(v); it != target_of.end()) {
+        const double total = d + r.lengths[HalfedgeMesh::edge(it->second)];
+        if (total < best) best = total, best_vertex = v;
+      }
+      const Index start = m.vertex_halfedge(v);
+      Index h = start;
+      do {
+        const Index w = m.head(h);
+        const double dw = d + r.lengths[HalfedgeMesh::edge(h)];
+        if (!blocked[w] && dw < dist[w]) dist[w] = dw, parent[w] = h, queue.push({dw, w});
+        h = m.next_outgoing(h);
+      } while (h != start);
+    }
+    if (best_vertex == kInvalidIndex) return {};
+    std::vector<Index> path{target_of.at(best_vertex)};
+    for (Index v = best_vertex;;) {
+      const Index h = parent[v];
+      path.push_back(h);
+      if (blocked[m.tail(h)]) break;
+      v = m.tail(h);
+    }
+    std::reverse(path.begin(), path.end());
+    return path;
+  }
+
+  // Makes the path a wall and blocks its vertices, then removes the chords this creates.
+  void raise(const std::vector<Index>& path) {
+    std::vector<Index> vertices;
+    for (Index h : path) {
+      wall[HalfedgeMesh::edge(h)] = 1;
+      vertices.push_back(r.mesh.head(h));
+      blocked[r.mesh.head(h)] = 1;
+    }
+    vertices.push_back(r.mesh.tail(path.front()));
+    split_chords(vertices);
+  }
+
+  void lower(const std::vector<Index>& path) {
+    for (Index h : path) wall[HalfedgeMesh::edge(h)] = 0;
+    for (std::size_t k = 0; k + 1 < path.size(); ++k) blocked[r.mesh.head(path[k])] = 0;
+  }
+
+  RefinedMesh r;
+  std::vector<char> wall;
+  std::vector<char> blocked;
+
+ private:
+  std::array<double, 3> bary_in(const SurfacePoint& p, Index f) const {
+    if (p.face == f) return p.bary;
+    const Triangle t = input_.face_vertices(f);
+    std::array<double, 3> out{0, 0, 0};
+    auto corner = [&](Index v) {
+      for (int k = 0; k < 3; ++k)
+        if (t[k] == v) return k;
+      throw Failure("refinement: vertex " + std::to_string(v) + " is not a corner of input face " + std::to_string(f));
+    };
+    if (p.input_vertex != kInvalidIndex) {
+      out[corner(p.input_vertex)] = 1;
+      return out;
+    }
+    if (p.input_halfedge != kInvalidIndex) {
+      const Index h = p.input_halfedge;
+      if (input_.face(h) != f && input_.face(HalfedgeMesh::twin(h)) != f)
+        throw Failure("refinement: a split point is not on input face " + std::to_string(f));
+      out[corner(input_.tail(h))] = 1 - p.t;
+      out[corner(input_.head(h))] = p.t;
+      return out;
+    }
+    throw Failure("refinement: a split point inside one input face is used from another");
+  }
+
+  const HalfedgeMesh& input_;
+};
+
+// The polygonal schema of a one-vertex system of loops, read from the cyclic order of the loop
+// ends around the base. Letter +(i+1) is loop i forwards, -(i+1) backwards.
+struct Schema {
+  std::vector<int> word;
+  std::vector<Index> out_dart;  // per side: the halfedge it leaves the base by
+  std::unordered_map<Index, int> dart;
+};
+
+Schema trace_schema(const HalfedgeMesh& m, const std::vector<std::vector<Index>>& loops) {
+  Schema s;
+  for (int i = 0; i < int(loops.size()); ++i) {
+    s.dart[loops[i].front()] = i + 1;
+    s.dart[HalfedgeMesh::twin(loops[i].back())] = -(i + 1);
+  }
+  const Index start = loops[0].front();
+  Index out = start;
+  do {
+    const int letter = s.dart.at(out);
+    s.word.push_back(letter);
+    s.out_dart.push_back(out);
+    const auto& loop = loops[std::abs(letter) - 1];
+    const Index arrive = letter > 0 ? HalfedgeMesh::twin(loop.back()) : loop.front();
+    // Keep the disk on the left: leave by the next loop end clockwise from the arrival.
+    out = m.prev_outgoing(arrive);
+    while (!s.dart.count(out)) out = m.prev_outgoing(out);
+  } while (out != start && s.word.size() <= 4 * loops.size());
+  return s;
+}
+
+// The halfedges leaving the base strictly inside the corner that starts at out_dart.
+std::vector<Index> corner_halfedges(const HalfedgeMesh& m, const Schema& s, Index out_dart) {
+  std::vector<Index> result;
+  for (Index h = m.next_outgoing(out_dart); !s.dart.count(h); h = m.next_outgoing(h)) result.push_back(h);
+  return result;
+}
+
+int position(const std::vector<int>& word, int letter) {
+  const auto it = std::find(word.begin(), word.end(), letter);
+  if (it == word.end()) throw Failure("schema: letter missing");
+  return int(it - word.begin());
+}
+
+std::vector<int> rotated(const std::vector<int>& word, int r) {
+  std::vector<int> out(word.size());
+  for (std::size_t k = 0; k < word.size(); ++k) out[k] = word[(k + r) % word.size()];
+  return out;
+}
+
+bool cyclically_equal(const std::vector<int>& a, const std::vector<int>& b) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t r = 0; r < a.size(); ++r)
+    if (rotated(a, int(r)) == b) return true;
+  return a.empty();
+}
+
+std::string word_text(const std::vector<int>& w) {
+  std::string s;
+  for (int x : w) s += (s.empty() ? "" : " ") + std::to_string(x);
+  return s;
+}
+
+void append(std::vector<int>& w, const std::vector<int>& word, int from, int to) {
+  for (int k = from; k < to; ++k) w.push_back(word[k]);
+}
+
+}  // namespace
+
+CanonicalBasis canonical_basis(const HalfedgeMesh& mesh, const EdgeData<double>& lengths,
+                               const CanonicalBasisOptions& options) {
+  CanonicalBasis result;
+  auto fail = [&](CanonicalBasisStatus status, const std::string& detail = {}) {
+    result.status = status;
+    result.reason = canonical_basis_status_message(status) + (detail.empty() ? "" : ": " + detail);
+    result.loops.clear();
+    result.names.clear();
+    return result;
+  };
+  const HomotopyBasis hb = homotopy_basis(mesh, lengths, {options.base_vertex});
+  switch (hb.status) {
+    case HomotopyBasisStatus::Ok: break;
+    case HomotopyBasisStatus::NotClosed: return fail(CanonicalBasisStatus::NotClosed);
+    case HomotopyBasisStatus::InvalidBaseVertex: return fail(CanonicalBasisStatus::InvalidBaseVertex, hb.reason);
+    case HomotopyBasisStatus::NotConnected: return fail(CanonicalBasisStatus::NotConnected);
+  }
+  if (hb.genus == 0) return fail(CanonicalBasisStatus::GenusZero);
+  result.genus = hb.genus;
+  const Index base = result.base_vertex = hb.base_vertex;
+  const int g = hb.genus;
+
+  try {
+    Refiner R(mesh, lengths);
+    HalfedgeMesh& m = R.r.mesh;
+    auto outgoing = [&](Index v) {
+      std::vector<Index> out;
+      const Index start = m.vertex_halfedge(v);
+      Index h = start;
+      do out.push_back(h), h = m.next_outgoing(h);
+      while (h != start);
+      return out;
+    };
+
+    // 1. The cut graph: tree and generator edges, pruned of the tree branches that lead nowhere.
+    std::vector<Index> degree(m.vertex_count(), 0);
+    for (Index e = 0; e < m.edge_count(); ++e) {
+      R.wall[e] = hb.tree_edge[e] || !hb.cotree_edge[e];
+      if (R.wall[e]) ++degree[m.tail(2 * e)], ++degree[m.head(2 * e)];
+    }
+    std::vector<Index> leaves;
+    for (Index v = 0; v < m.vertex_count(); ++v)
+      if (degree[v] == 1) leaves.push_back(v);
+    while (!leaves.empty()) {
+      const Index v = leaves.back();
+      leaves.pop_back();
+      if (degree[v] != 1) continue;
+      for (Index h : outgoing(v))
+        if (R.wall[HalfedgeMesh::edge(h)]) {
+          R.wall[HalfedgeMesh::edge(h)] = 0;
+          --degree[v];
+          if (--degree[m.head(h)] == 1) leaves.push_back(m.head(h));
+          break;
+        }
+    }
+
+    // 2. A target point in the middle of each generator edge; each loop of the starting system
+    // will cross the cut graph there once.
+    std::vector<Index> target_vertex, target_halfedge;  // target_halfedge: a wall half leaving it
+    for (Index e : hb.generator_edges) {
+      const Index e0 = m.edge_count();
+      target_vertex.push_back(R.split(e));
+      target_halfedge.push_back(2 * e0);
+    }
+
+    // 3. Push the cut graph off the base: split the edges at the base, then replace the wall
+    // edges at the base by the arc of its link that skips the widest gap between them.
+    bool base_on_cut = false;
+    for (Index h : outgoing(base)) base_on_cut = base_on_cut || R.wall[HalfedgeMesh::edge(h)];
+    if (base_on_cut) {
+      for (Index h : outgoing(base)) R.split(HalfedgeMesh::edge(h));
+      const std::vector<Index> ring = outgoing(base);
+      const int n = int(ring.size());
+      std::vector<int> walls;
+      for (int j = 0; j < n; ++j)
+        if (R.wall[HalfedgeMesh::edge(ring[j])]) walls.push_back(j);
+      int widest = 0, width = -1;
+      for (int s = 0; s < int(walls.size()); ++s) {
+        const int next = walls[(s + 1) % walls.size()];
+        const int gap = ((next - walls[s]) % n + n) % n + (walls.size() == 1 ? n : 0);
+        if (gap > width) width = gap, widest = s;
+      }
+      const int from = walls[(widest + 1) % walls.size()], to = walls[widest];
+      for (int j : walls) R.wall[HalfedgeMesh::edge(ring[j])] = 0;
+      for (int j = from; j % n != to; ++j) R.wall[HalfedgeMesh::edge(m.next(ring[j % n]))] = 1;
+    }
+    for (Index e = 0; e < m.edge_count(); ++e)
+      if (R.wall[e]) R.blocked[m.tail(2 * e)] = R.blocked[m.head(2 * e)] = 1;
+    if (R.blocked[base]) throw Failure("the cut graph still passes through the base vertex");
+    R.blocked[base] = 1;
+
+    // 4. The order of the target sides along the boundary of the disk left by the cut graph.
+    std::vector<std::pair<int, int>> order;  // (target, side): side 0 left of target_halfedge
+    {
+      const CutMesh cm = cut_along_edges(m, EdgeData<char>(R.wall));
+      if (cm.mesh.euler_characteristic() != 1 || cm.mesh.boundary_loop_count() != 1)
+        throw Failure("the tree-cotree cut graph does not cut the surface into one disk");
+      std::unordered_map<Index, std::pair<int, int>> side_of;
+      for (int i = 0; i < int(target_halfedge.size()); ++i) {
+        side_of[target_halfedge[i]] = {i, 0};
+        side_of[HalfedgeMesh::twin(target_halfedge[i])] = {i, 1};
+      }
+      const Index start = cm.mesh.boundary_loop_halfedge(0);
+      Index h = start;
+      do {
+        const auto it = side_of.find(cm.original_halfedge[HalfedgeMesh::twin(h)]);
+        if (it != side_of.end()) order.push_back(it->second);
+        h = cm.mesh.prev(h);
+      } while (h != start);
+      if (order.size() != 2 * target_vertex.size()) throw Failure("a generator edge is missing from the cut boundary");
+    }
+
+    // 5. Disjoint rays from the base to both sides of every target, routed in boundary order so
+    // each one runs in the sector the earlier ones left with all remaining targets.
+    std::vector<Index> all_blocked;
+    for (Index v = 0; v < m.vertex_count(); ++v)
+      if (R.blocked[v]) all_blocked.push_back(v);
+    R.split_chords(all_blocked);
+    std::vector<std::array<std::vector<Index>, 2>> rays(target_vertex.size());
+    for (const auto& [i, side] : order) {
+      const Index t = target_vertex[i];
+      std::vector<Index> targets;
+      if (side == 0) {
+        for (Index h = m.next_outgoing(target_halfedge[i]); !R.wall[HalfedgeMesh::edge(h)]; h = m.next_outgoing(h))
+          targets.push_back(HalfedgeMesh::twin(h));
+      } else {
+        for (Index h = m.prev_outgoing(target_halfedge[i]); !R.wall[HalfedgeMesh::edge(h)]; h = m.prev_outgoing(h))
+          targets.push_back(HalfedgeMesh::twin(h));
+      }
+      (void)t;
+      auto path = R.route(outgoing(base), targets);
+      if (path.empty()) throw Failure("no route from the base to a side of generator " + std::to_string(i));
+      R.raise(path);
+      rays[i][side] = std::move(path);
+    }
+
+    // 6. The starting one-vertex system: ray to the left side, back from the right side.
+    std::vector<std::vector<Index>> loops(target_vertex.size());
+    for (std::size_t i = 0; i < loops.size(); ++i) {
+      loops[i] = rays[i][0];
+      for (auto it = rays[i][1].rbegin(); it != rays[i][1].rend(); ++it) loops[i].push_back(HalfedgeMesh::twin(*it));
+    }
+    std::fill(R.wall.begin(), R.wall.end(), 0);
+    std::fill(R.blocked.begin(), R.blocked.end(), 0);
+    R.blocked[base] = 1;
+    for (const auto& loop : loops) R.raise(loop);
+
+    // 7. Cut and paste until the schema is a product of commutators.
+    const int n = 4 * g;
+    auto schema = [&]() {
+      Schema s = trace_schema(m, loops);
+      if (int(s.word.size()) != n)
+        throw Failure("the loop system does not cut the surface into one disk (" + std::to_string(s.word.size()) +
+                      " sides on the first face, expected " + std::to_string(n) + ")");
+      return s;
+    };
+    // Replaces loop `slot` by a new loop from corner i to corner j (indices into s.out_dart).
+    auto paste = [&](const Schema& s, int i, int j, int slot, const std::vector<int>& predicted) {
+      auto path = R.route(corner_halfedges(m, s, s.out_dart[i]), [&] {
+        std::vector<Index> in;
+        for (Index h : corner_halfedges(m, s, s.out_dart[j])) in.push_back(HalfedgeMesh::twin(h));
+        return in;
+      }());
+      if (path.empty()) throw Failure("no diagonal between two corners of the disk");
+      R.lower(loops[slot]);
+      R.blocked[base] = 1;
+      loops[slot] = std::move(path);
+      R.raise(loops[slot]);
+      ++result.cut_and_paste_steps;
+      Schema after = schema();
+      if (!cyclically_equal(after.word, predicted))
+        throw Failure("cut and paste gave the schema " + word_text(after.word) + ", expected " + word_text(predicted));
+      return after;
+    };
+    std::set<int> done;  // slots already in a commutator block
+    std::vector<std::pair<int, int>> blocks;
+    for (Schema s = schema();;) {
+      int p = 0;
+      while (p < n && done.count(std::abs(s.word[p]) - 1)) ++p;
+      if (p == n) break;
+      std::vector<int> w = rotated(s.word, p);
+      const int x = w[0], q = position(w, -x);
+      int sy = -1;
+      for (int k = 1; k < q && sy < 0; ++k)
+        if (position(w, -w[k]) > q) sy = k;
+      if (sy < 0) throw Failure("schema " + word_text(s.word) + " has an unlinked letter");
+      if (!(sy == 1 && q == 2)) {
+        // x B y C x^-1 D y^-1 E: diagonal d from after x to before x^-1, glued along y, gives
+        // x d x^-1 D C d^-1 B E.
+        const int y = w[sy], qy = position(w, -y), slot = std::abs(y) - 1, d = slot + 1;
+        std::vector<int> predicted{x, d, -x};
+        append(predicted, w, q + 1, qy);
+        append(predicted, w, sy + 1, q);
+        predicted.push_back(-d);
+        append(predicted, w, 1, sy);
+        append(predicted, w, qy + 1, n);
+        s = paste(s, (1 + p) % n, (q + p) % n, slot, predicted);
+      }
+      // x d x^-1 F d^-1 G: diagonal e from before x^-1 to after d^-1, glued along x, gives
+      // F d^-1 e^-1 d e G.
+      p = position(s.word, x);
+      w = rotated(s.word, p);
+      if (w[2] != -x) throw Failure("schema " + word_text(s.word) + " lost the x d x^-1 pattern");
+      const int d = w[1], qd = position(w, -d);
+      if (qd == 3) {
+        blocks.push_back({x, d});
+      } else {
+        const int slot = std::abs(x) - 1, e = slot + 1;
+        std::vector<int> predicted;
+        append(predicted, w, 3, qd);
+        for (int letter : {-d, -e, d, e}) predicted.push_back(letter);
+        append(predicted, w, qd + 1, n);
+        s = paste(s, (2 + p) % n, (qd + 1 + p) % n, slot, predicted);
+        blocks.push_back({-d, -e});
+      }
+      done.insert(std::abs(blocks.back().first) - 1);
+      done.insert(std::abs(blocks.back().second) - 1);
+    }
+
+    // 8. Name the loops in the order their blocks appear on the boundary.
+    const Schema s = schema();
+    int start = -1;
+    for (int k = 0; k < n && start < 0; ++k)
+      for (const auto& [a, b] : blocks)
+        if (s.word[k] == a && s.word[(k + 1) % n] == b && s.word[(k + 2) % n] == -a && s.word[(k + 3) % n] == -b)
+          start = k;
+    if (start < 0) throw Failure("final schema " + word_text(s.word) + " is not a product of commutators");
+    const std::vector<int> w = rotated(s.word, start);
+    const std::vector<std::string> names = generator_names(g);
+    for (int k = 0; k < n / 2; ++k) {
+      const int letter = w[4 * (k / 2) + k % 2];
+      SurfaceLoop loop;
+      loop.vertices.push_back(base);
+      for (Index h : loops[std::abs(letter) - 1]) {
+        loop.halfedges.push_back(h);
+        loop.vertices.push_back(m.head(h));
+        loop.length += R.r.lengths[HalfedgeMesh::edge(h)];
+      }
+      result.loops.push_back(letter > 0 ? loop : reversed(loop));
+      result.names.push_back(names[k]);
+    }
+    result.refined = std::move(R.r);
+  } catch (const Failure& failure) {
+    return fail(CanonicalBasisStatus::Failed, failure.what());
+  }
+
+  // 9. Independent verification before anything is returned as canonical.
+  const HalfedgeMesh& rm = result.refined.mesh;
+  if (const std::string defect = loop_system_defect(rm, result.loops, base); !defect.empty())
+    return fail(CanonicalBasisStatus::Failed, defect);
+  const CutReading reading = read_cut_along_loops(rm, result.loops, result.names, base);
+  if (reading.euler_characteristic != 1 || reading.boundary_loop_count != 1 || reading.component_count != 1)
+    return fail(CanonicalBasisStatus::Failed, "cutting along the loops does not leave one disk");
+  if (reading.word_string != relation_string(g))
+    return fail(CanonicalBasisStatus::Failed, "the cut boundary reads " + reading.word_string);
+  for (int i = 0; i < 2 * g; ++i)
+    for (int j = i + 1; j < 2 * g; ++j) {
+      const int expected = (i % 2 == 0 && j == i + 1) ? 1 : 0;
+      const int got = algebraic_intersection(rm, result.loops[i], result.loops[j]);
+      if (got != expected)
+        return fail(CanonicalBasisStatus::Failed, "<" + result.names[i] + ", " + result.names[j] + "> = " +
+                                                      std::to_string(got) + ", expected " + std::to_string(expected));
+    }
+  return result;
+}
+
+}  // namespace erlangen

@@ -1,0 +1,138 @@
+#include "erlangen/topology/homotopy_basis.hpp"
+
+#include "mesh_dijkstra.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+namespace erlangen {
+
+SurfaceLoop reversed(const SurfaceLoop& loop) {
+  SurfaceLoop r;
+  r.vertices.assign(loop.vertices.rbegin(), loop.vertices.rend());
+  r.halfedges.reserve(loop.halfedges.size());
+  for (auto it = loop.halfedges.rbegin(); it != loop.halfedges.rend(); ++it)
+    r.halfedges.push_back(HalfedgeMesh::twin(*it));
+  r.length = loop.length;
+  return r;
+}
+
+std::string homotopy_basis_status_message(HomotopyBasisStatus status) {
+  switch (status) {
+    case HomotopyBasisStatus::Ok: return "ok";
+    case HomotopyBasisStatus::NotClosed: return "the surface has boundary; take its double cover first";
+    case HomotopyBasisStatus::InvalidBaseVertex: return "the base vertex is out of range";
+    case HomotopyBasisStatus::NotConnected: return "the surface is not connected";
+  }
+  return "unknown status";
+}
+
+Index default_base_vertex(const HalfedgeMesh& mesh, const EdgeData<double>& lengths) {
+  if (mesh.vertex_count() == 0) return kInvalidIndex;
+  auto farthest = [](const std::vector<double>& d) {
+    Index best = 0;
+    for (Index v = 0; v < Index(d.size()); ++v)
+      if (std::isfinite(d[v]) && d[v] > d[best]) best = v;
+    return best;
+  };
+  const Index p = farthest(detail::shortest_path_tree(mesh, lengths, 0).distance);
+  const auto dp = detail::shortest_path_tree(mesh, lengths, p).distance;
+  const Index q = farthest(dp);
+  const auto dq = detail::shortest_path_tree(mesh, lengths, q).distance;
+  Index best = p;
+  double best_value = std::numeric_limits<double>::infinity();
+  for (Index v = 0; v < mesh.vertex_count(); ++v) {
+    const double value = std::max(dp[v], dq[v]);
+    if (value < best_value) best_value = value, best = v;
+  }
+  return best;
+}
+
+namespace {
+
+struct UnionFind {
+  std::vector<Index> parent;
+  explicit UnionFind(Index n) : parent(n) { std::iota(parent.begin(), parent.end(), 0); }
+  Index find(Index x) {
+    while (parent[x] != x) x = parent[x] = parent[parent[x]];
+    return x;
+  }
+  bool unite(Index a, Index b) {
+    a = find(a), b = find(b);
+    if (a == b) return false;
+    parent[a] = b;
+    return true;
+  }
+};
+
+}  // namespace
+
+HomotopyBasis homotopy_basis(const HalfedgeMesh& mesh, const EdgeData<double>& lengths,
+                             const HomotopyBasisOptions& options) {
+  HomotopyBasis result;
+  auto fail = [&](HomotopyBasisStatus status, std::string detail = {}) {
+    result.status = status;
+    result.reason = homotopy_basis_status_message(status) + (detail.empty() ? "" : ": " + detail);
+    return result;
+  };
+  if (mesh.boundary_loop_count() > 0) return fail(HomotopyBasisStatus::NotClosed);
+  if (options.base_vertex && (*options.base_vertex < 0 || *options.base_vertex >= mesh.vertex_count()))
+    return fail(HomotopyBasisStatus::InvalidBaseVertex, std::to_string(*options.base_vertex));
+  result.base_vertex = options.base_vertex ? *options.base_vertex : default_base_vertex(mesh, lengths);
+  const Index base = result.base_vertex;
+
+  const auto spt = detail::shortest_path_tree(mesh, lengths, base);
+  for (double d : spt.distance)
+    if (!std::isfinite(d)) return fail(HomotopyBasisStatus::NotConnected);
+  result.distance = VertexData<double>(spt.distance);
+  result.tree_edge = EdgeData<char>(mesh, 0);
+  for (Index v = 0; v < mesh.vertex_count(); ++v)
+    if (v != base) result.tree_edge[HalfedgeMesh::edge(spt.parent_halfedge[v])] = 1;
+
+  // Dual maximum spanning tree by Kruskal: the longest loops are the ones kept out of the
+  // generators, which is what makes the greedy system shortest (Erickson-Whittlesey, Lemma 3).
+  std::vector<Index> candidates;
+  std::vector<double> weight(mesh.edge_count(), 0.0);
+  for (Index e = 0; e < mesh.edge_count(); ++e) {
+    if (result.tree_edge[e]) continue;
+    const Index h = HalfedgeMesh::edge_halfedge(e);
+    weight[e] = spt.distance[mesh.tail(h)] + lengths[e] + spt.distance[mesh.head(h)];
+    candidates.push_back(e);
+  }
+  std::stable_sort(candidates.begin(), candidates.end(), [&](Index a, Index b) { return weight[a] > weight[b]; });
+  result.cotree_edge = EdgeData<char>(mesh, 0);
+  UnionFind faces(mesh.face_count());
+  for (Index e : candidates) {
+    const Index h = HalfedgeMesh::edge_halfedge(e);
+    if (faces.unite(mesh.face(h), mesh.face(HalfedgeMesh::twin(h))))
+      result.cotree_edge[e] = 1;
+    else
+      result.generator_edges.push_back(e);
+  }
+  result.genus = int(result.generator_edges.size()) / 2;
+
+  // Loops in order of increasing length, as the greedy system lists them.
+  std::stable_sort(result.generator_edges.begin(), result.generator_edges.end(),
+                   [&](Index a, Index b) { return weight[a] < weight[b]; });
+  for (Index e : result.generator_edges) {
+    const Index h = HalfedgeMesh::edge_halfedge(e);
+    SurfaceLoop loop;
+    std::vector<Index> to_tail;  // base -> tail(h), collected backwards
+    for (Index v = mesh.tail(h); v != base; v = mesh.tail(spt.parent_halfedge[v]))
+      to_tail.push_back(spt.parent_halfedge[v]);
+    loop.halfedges.assign(to_tail.rbegin(), to_tail.rend());
+    loop.halfedges.push_back(h);
+    for (Index v = mesh.head(h); v != base; v = mesh.tail(spt.parent_halfedge[v]))
+      loop.halfedges.push_back(HalfedgeMesh::twin(spt.parent_halfedge[v]));
+    loop.vertices.push_back(base);
+    for (Index g : loop.halfedges) {
+      loop.vertices.push_back(mesh.head(g));
+      loop.length += lengths[HalfedgeMesh::edge(g)];
+    }
+    result.loops.push_back(std::move(loop));
+  }
+  return result;
+}
+
+}  // namespace erlangen
