@@ -5,6 +5,7 @@
 #include "mesh_dijkstra.hpp"
 
 #include <algorithm>
+#include <cstdint>
 #include <cmath>
 #include <functional>
 #include <limits>
@@ -140,6 +141,36 @@ class Refiner {
   std::vector<Index> route(const std::vector<Index>& sources, const std::vector<Index>& targets) const {
     const HalfedgeMesh& m = r.mesh;
     const double inf = std::numeric_limits<double>::infinity();
+    // Hop distance to the walls, capped. A pure shortest path hugs the walls, and every loop
+    // routed right beside an earlier one forces chord splits between them, so later loops
+    // squeeze into ever thinner gaps (exponentially small edges after a few cut-and-paste steps).
+    // Weighting each step by 1 + kRepulsion / hops^2 keeps new loops a few rings away from the
+    // old ones wherever the disk has room.
+    constexpr int kCap = 8;
+    constexpr double kRepulsion = 8.0;
+    std::vector<std::uint8_t> hops(m.vertex_count(), kCap);
+    {
+      std::vector<Index> frontier, next;
+      for (Index v = 0; v < m.vertex_count(); ++v)
+        if (blocked[v]) hops[v] = 0, frontier.push_back(v);
+      for (int level = 1; level < kCap && !frontier.empty(); ++level) {
+        next.clear();
+        for (Index v : frontier) {
+          const Index start = m.vertex_halfedge(v);
+          Index h = start;
+          do {
+            const Index w = m.head(h);
+            if (hops[w] > level) hops[w] = std::uint8_t(level), next.push_back(w);
+            h = m.next_outgoing(h);
+          } while (h != start);
+        }
+        std::swap(frontier, next);
+      }
+    }
+    auto cost = [&](Index h) {
+      const double k = hops[m.head(h)] == 0 ? hops[m.tail(h)] : hops[m.head(h)];
+      return r.lengths[HalfedgeMesh::edge(h)] * (1.0 + kRepulsion / (k * k));
+    };
     std::vector<double> dist(m.vertex_count(), inf);
     std::vector<Index> parent(m.vertex_count(), kInvalidIndex);
     std::unordered_map<Index, Index> target_of;  // free vertex -> best final halfedge
@@ -147,14 +178,14 @@ class Refiner {
       const Index w = m.tail(g);
       if (blocked[w]) continue;
       auto [it, fresh] = target_of.emplace(w, g);
-      if (!fresh && r.lengths[HalfedgeMesh::edge(g)] < r.lengths[HalfedgeMesh::edge(it->second)]) it->second = g;
+      if (!fresh && cost(g) < cost(it->second)) it->second = g;
     }
     using Item = std::pair<double, Index>;
     std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
     for (Index s : sources) {
       const Index w = m.head(s);
       if (blocked[w]) continue;
-      const double d = r.lengths[HalfedgeMesh::edge(s)];
+      const double d = cost(s);
       if (d < dist[w]) dist[w] = d, parent[w] = s, queue.push({d, w});
     }
     double best = inf;
@@ -165,15 +196,19 @@ class Refiner {
       if (d > dist[v]) continue;
       if (d >= best) break;
       if (const auto it = target_of.find(v); it != target_of.end()) {
-        const double total = d + r.lengths[HalfedgeMesh::edge(it->second)];
+        const double total = d + cost(it->second);
         if (total < best) best = total, best_vertex = v;
       }
       const Index start = m.vertex_halfedge(v);
       Index h = start;
       do {
         const Index w = m.head(h);
-        const double dw = d + r.lengths[HalfedgeMesh::edge(h)];
-        if (!blocked[w] && dw < dist[w]) dist[w] = dw, parent[w] = h, queue.push({dw, w});
+        if (blocked[w]) {
+          h = m.next_outgoing(h);
+          continue;
+        }
+        const double dw = d + cost(h);
+        if (dw < dist[w]) dist[w] = dw, parent[w] = h, queue.push({dw, w});
         h = m.next_outgoing(h);
       } while (h != start);
     }
@@ -327,6 +362,16 @@ CanonicalBasis canonical_basis(const HalfedgeMesh& mesh, const EdgeData<double>&
   const Index base = result.base_vertex = hb.base_vertex;
   const int g = hb.genus;
 
+  // The cut graph that seeds the starting system comes from a tree-cotree rooted as far from the
+  // base as possible: every ray of the starting system leaves the base, and a cut graph passing
+  // next to the base would funnel all of them through one thin lane beside it.
+  Index root = 0;
+  for (Index v = 0; v < mesh.vertex_count(); ++v)
+    if (hb.distance[v] > hb.distance[root]) root = v;
+  const HomotopyBasis seed = homotopy_basis(mesh, lengths, {root});
+  if (seed.status != HomotopyBasisStatus::Ok || seed.genus != g)
+    return fail(CanonicalBasisStatus::Failed, "the seed tree-cotree failed: " + seed.reason);
+
   try {
     Refiner R(mesh, lengths);
     HalfedgeMesh& m = R.r.mesh;
@@ -342,7 +387,7 @@ CanonicalBasis canonical_basis(const HalfedgeMesh& mesh, const EdgeData<double>&
     // 1. The cut graph: tree and generator edges, pruned of the tree branches that lead nowhere.
     std::vector<Index> degree(m.vertex_count(), 0);
     for (Index e = 0; e < m.edge_count(); ++e) {
-      R.wall[e] = hb.tree_edge[e] || !hb.cotree_edge[e];
+      R.wall[e] = seed.tree_edge[e] || !seed.cotree_edge[e];
       if (R.wall[e]) ++degree[m.tail(2 * e)], ++degree[m.head(2 * e)];
     }
     std::vector<Index> leaves;
@@ -364,7 +409,7 @@ CanonicalBasis canonical_basis(const HalfedgeMesh& mesh, const EdgeData<double>&
     // 2. A target point in the middle of each generator edge; each loop of the starting system
     // will cross the cut graph there once.
     std::vector<Index> target_vertex, target_halfedge;  // target_halfedge: a wall half leaving it
-    for (Index e : hb.generator_edges) {
+    for (Index e : seed.generator_edges) {
       const Index e0 = m.edge_count();
       target_vertex.push_back(R.split(e));
       target_halfedge.push_back(2 * e0);
@@ -424,6 +469,7 @@ CanonicalBasis canonical_basis(const HalfedgeMesh& mesh, const EdgeData<double>&
       if (R.blocked[v]) all_blocked.push_back(v);
     R.split_chords(all_blocked);
     std::vector<std::array<std::vector<Index>, 2>> rays(target_vertex.size());
+    Index previous_first = kInvalidIndex;
     for (const auto& [i, side] : order) {
       const Index t = target_vertex[i];
       std::vector<Index> targets;
@@ -435,9 +481,24 @@ CanonicalBasis canonical_basis(const HalfedgeMesh& mesh, const EdgeData<double>&
           targets.push_back(HalfedgeMesh::twin(h));
       }
       (void)t;
-      auto path = R.route(outgoing(base), targets);
+      // Leave the base right after the previous ray (counter-clockwise, the boundary order), so
+      // the wedge left for the remaining rays loses one slot instead of being halved each time
+      // (halving made edges exponentially short near the base).
+      std::vector<Index> sources = outgoing(base);
+      if (previous_first != kInvalidIndex) {
+        sources.clear();
+        for (Index h = m.next_outgoing(previous_first); h != previous_first; h = m.next_outgoing(h)) {
+          if (R.wall[HalfedgeMesh::edge(h)]) break;
+          if (!R.blocked[m.head(h)]) {
+            sources.push_back(h);
+            break;
+          }
+        }
+      }
+      auto path = R.route(sources, targets);
       if (path.empty()) throw Failure("no route from the base to a side of generator " + std::to_string(i));
       R.raise(path);
+      previous_first = path.front();
       rays[i][side] = std::move(path);
     }
 
@@ -482,15 +543,29 @@ CanonicalBasis canonical_basis(const HalfedgeMesh& mesh, const EdgeData<double>&
     std::set<int> done;  // slots already in a commutator block
     std::vector<std::pair<int, int>> blocks;
     for (Schema s = schema();;) {
-      int p = 0;
-      while (p < n && done.count(std::abs(s.word[p]) - 1)) ++p;
-      if (p == n) break;
+      // Every new loop runs beside the sides it replaces, so loops grow and crowd with each
+      // step: pick the linked pair x ... y ... x^-1 ... y^-1 that needs the fewest pastes, then
+      // the one with the fewest sides under the first diagonal.
+      int p = -1, sy = -1, best_score = std::numeric_limits<int>::max();
+      for (int start = 0; start < n; ++start) {
+        if (done.count(std::abs(s.word[start]) - 1)) continue;
+        const std::vector<int> v = rotated(s.word, start);
+        const int qx = position(v, -v[0]);
+        for (int k = 1; k < qx; ++k) {
+          const int qk = position(v, -v[k]);
+          if (qk < qx) continue;
+          const bool first = !(k == 1 && qx == 2);
+          const bool second = first ? (qk - qx - 1) + (qx - k - 1) > 0 : qk > 3;
+          const int score = 1000 * (int(first) + int(second)) + (first ? qx - 2 : 0);
+          if (score < best_score) best_score = score, p = start, sy = k;
+        }
+      }
+      if (p < 0) {
+        if (done.size() == std::size_t(2 * g)) break;
+        throw Failure("schema " + word_text(s.word) + " has an unlinked letter");
+      }
       std::vector<int> w = rotated(s.word, p);
       const int x = w[0], q = position(w, -x);
-      int sy = -1;
-      for (int k = 1; k < q && sy < 0; ++k)
-        if (position(w, -w[k]) > q) sy = k;
-      if (sy < 0) throw Failure("schema " + word_text(s.word) + " has an unlinked letter");
       if (!(sy == 1 && q == 2)) {
         // x B y C x^-1 D y^-1 E: diagonal d from after x to before x^-1, glued along y, gives
         // x d x^-1 D C d^-1 B E.
