@@ -184,8 +184,21 @@ TEST(CanonicalBasis, BuiltinTorus) {
   check_surface(from_soup(generate_surface({.kind = SurfaceKind::Torus, .target_faces = 3000})));
 }
 
-TEST(CanonicalBasis, BuiltinGenus2To8) {
-  for (int g = 2; g <= 8; ++g) {
+TEST(CanonicalBasis, BuiltinGenus2To4) {
+  for (int g = 2; g <= 4; ++g) {
+    SCOPED_TRACE("genus " + std::to_string(g));
+    const Input in = from_soup(generate_surface({.kind = SurfaceKind::Genus, .target_faces = 3000, .genus = g}));
+    ASSERT_EQ(genus_of(in.mesh), g);
+    check_surface(in);
+  }
+}
+
+// Known defect (open): from genus 5 on, every cut-and-paste loop runs beside the sides it
+// replaces, loops crowd into ever thinner lanes and the refinement reaches edges of 1e-9; the
+// topology checks pass, but the metric check fails at genus 6 and 8 from round-off in such
+// slivers. The fix is a schema algorithm without crowding (Lazarus-Pocchiola-Vegter-Verroust).
+TEST(CanonicalBasis, BuiltinGenus5To8) {
+  for (int g = 5; g <= 8; ++g) {
     SCOPED_TRACE("genus " + std::to_string(g));
     const Input in = from_soup(generate_surface({.kind = SurfaceKind::Genus, .target_faces = 3000, .genus = g}));
     ASSERT_EQ(genus_of(in.mesh), g);
