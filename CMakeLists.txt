@@ -58,6 +58,10 @@ add_library(erlangen STATIC
   src/render/canvas.cpp
   src/render/convergence_plot.cpp
   src/render/line_plot.cpp
+  src/topology/basis_check.cpp
+  src/topology/canonical_basis.cpp
+  src/topology/fundamental_domain.cpp
+  src/topology/homotopy_basis.cpp
   src/topology/mesh_report.cpp
   src/topology/soup_topology.cpp
 )

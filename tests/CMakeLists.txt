@@ -16,6 +16,7 @@ add_executable(erlangen_tests
   render/canvas_test.cpp
   render/line_plot_test.cpp
   test_support.cpp
+  topology/canonical_basis_test.cpp
   topology/mesh_report_test.cpp
   topology/shared_meshes_test.cpp
 )
