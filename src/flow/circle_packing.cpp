@@ -52,7 +52,7 @@ CirclePacking fit_circle_packing(const HalfedgeMesh& mesh, const EdgeData<double
   // angles are scaled down; lowering Phi never breaks the condition elsewhere, so one pass does.
   for (Index v = 0; v < mesh.vertex_count(); ++v) {
     if (mesh.is_boundary_vertex(v)) continue;
-    const double limit = 0.9 * (mesh.degree(v) - 2) * std::numbers::pi / 2;
+    const double limit = 0.75 * (mesh.degree(v) - 2) * std::numbers::pi / 2;
     double sum = 0;
     Index h = mesh.vertex_halfedge(v);
     do {

@@ -310,6 +310,27 @@ FlowResult circle_packing_flow(const HalfedgeMesh& mesh, const CirclePacking& pa
       result.reason = "stopped after " + std::to_string(max_iterations) + " iterations with max |K| = " + std::to_string(error);
       break;
     }
+    // A circle whose radius collapses (a ratio of e^-30 to the median) means the flow runs to the
+    // boundary of its domain: no zero-curvature pattern with these angles exists, and the
+    // Hessian is about to lose definiteness in floating point.
+    if (iteration > 0) {
+      Eigen::VectorXd sorted = u;
+      std::nth_element(sorted.data(), sorted.data() + sorted.size() / 2, sorted.data() + sorted.size());
+      const double median = sorted[sorted.size() / 2];
+      Index smallest = 0;
+      u.minCoeff(&smallest);
+      const double log_ratio = background == Background::Hyperbolic
+                                   ? std::log(radius_from_u(u[smallest], background) / radius_from_u(median, background))
+                                   : u[smallest] - median;
+      if (log_ratio < -30) {
+        result.status = FlowStatus::NoSolution;
+        result.reason = "the circle at vertex " + std::to_string(smallest) +
+                        " shrinks to a point: no circle pattern with the fitted intersection angles has zero "
+                        "curvature on this triangulation (Thurston's condition fails; max |K| = " +
+                        std::to_string(error) + ")";
+        break;
+      }
+    }
     if (options.max_seconds > 0 && elapsed() > options.max_seconds) {
       result.status = FlowStatus::TimeLimit;
       result.reason = "stopped after " + std::to_string(options.max_seconds) + " s with max |K| = " + std::to_string(error);

@@ -18,7 +18,12 @@ struct SparseCholesky::Impl {
   bool analyzed = false;
 };
 
-SparseCholesky::SparseCholesky() : impl_(std::make_unique<Impl>()) {}
+SparseCholesky::SparseCholesky() : impl_(std::make_unique<Impl>()) {
+#ifdef ERLANGEN_HAVE_CHOLMOD
+  // Failures are reported through factorize()'s result, not printed by CHOLMOD.
+  impl_->solver.cholmod().print = 0;
+#endif
+}
 SparseCholesky::~SparseCholesky() = default;
 
 void SparseCholesky::analyze(const Eigen::SparseMatrix<double>& matrix) {
