@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -42,8 +43,14 @@ Action add_flow_command(CLI::App& app, const GlobalOptions& global) {
     nlohmann::json j = uniformization_json(u, o->flow);
     if (o->compare) {
       // The other method from the same start, for the paper's Fig. 9.
+      // Gradient descent converges linearly: it runs to max(tolerance, 1e-8) (the paper's
+      // comparison) and for at most max(10 s, 50 x the Newton time).
       UniformizationOptions other = options;
       other.flow.method = options.flow.method == FlowMethod::Newton ? FlowMethod::Gradient : FlowMethod::Newton;
+      if (other.flow.method == FlowMethod::Gradient) {
+        other.flow.tolerance = std::max(other.flow.tolerance, 1e-8);
+        other.flow.max_seconds = std::max(10.0, 50 * u.flow.seconds);
+      }
       const Uniformization v = uniformize(input.surface.mesh, input.lengths, other);
       end_progress(global);
       std::vector<FlowResult> runs = {u.flow, v.flow};

@@ -4,7 +4,9 @@ include(GoogleTest)
 # Each test file mirrors a source file; all are linked into one runner to keep build time low.
 add_executable(erlangen_tests
   app/cli_test.cpp
+  app/flow_command_test.cpp
   flow/ricci_flow_test.cpp
+  flow/shared_meshes_flow_test.cpp
   generate/builtin_surface_test.cpp
   geometry/triangle_geometry_test.cpp
   io/bad_input_test.cpp
@@ -27,3 +29,4 @@ target_compile_definitions(erlangen_tests PRIVATE
   ERLANGEN_SHARED_MESH_DIR="${CMAKE_SOURCE_DIR}/../shared/data/meshes"
   ERLANGEN_CLI="$<TARGET_FILE:erlangen_cli>")
 gtest_discover_tests(erlangen_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+add_dependencies(erlangen_tests erlangen_cli)  # the CLI tests run it

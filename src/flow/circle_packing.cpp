@@ -24,17 +24,21 @@ CirclePacking fit_circle_packing(const HalfedgeMesh& mesh, const EdgeData<double
     corners[mesh.tail(h)] += 1;
   }
   for (Index v = 0; v < mesh.vertex_count(); ++v) fit.radius[v] /= corners[v];
+  // Jacobi sweeps (every edge sees the same radii), so the result does not depend on the edge
+  // order and a mirror-symmetric mesh (a double cover) gets mirror-symmetric radii.
   for (int sweep = 0; sweep < 20; ++sweep) {
+    VertexData<double> grow(mesh, 0.0);
     bool changed = false;
     for (Index e = 0; e < mesh.edge_count(); ++e) {
       const Index h = HalfedgeMesh::edge_halfedge(e);
       const Index a = mesh.tail(h), b = mesh.head(h);
       const double deficit = lengths[e] * (1 + 1e-9) - fit.radius[a] - fit.radius[b];
       if (deficit <= 0) continue;
-      fit.radius[a] += 0.5 * deficit, fit.radius[b] += 0.5 * deficit;
+      grow[a] = std::max(grow[a], 0.5 * deficit), grow[b] = std::max(grow[b], 0.5 * deficit);
       changed = true;
     }
     if (!changed) break;
+    for (Index v = 0; v < mesh.vertex_count(); ++v) fit.radius[v] += grow[v];
   }
 
   fit.phi = EdgeData<double>(mesh, 0.0);
@@ -49,7 +53,9 @@ CirclePacking fit_circle_packing(const HalfedgeMesh& mesh, const EdgeData<double
   }
   // Thurston's condition at each interior vertex (see above): sum Phi < (d - 2) pi / 2, with a
   // margin. Where the fit breaks it (typically at degree-3 and degree-4 vertices) the vertex's
-  // angles are scaled down; lowering Phi never breaks the condition elsewhere, so one pass does.
+  // angles are scaled down by a factor f_v; an edge takes the smaller factor of its ends, which
+  // only lowers sums elsewhere and does not depend on the order of the vertices.
+  VertexData<double> factor(mesh, 1.0);
   for (Index v = 0; v < mesh.vertex_count(); ++v) {
     if (mesh.is_boundary_vertex(v)) continue;
     const double limit = 0.75 * (mesh.degree(v) - 2) * std::numbers::pi / 2;
@@ -60,11 +66,12 @@ CirclePacking fit_circle_packing(const HalfedgeMesh& mesh, const EdgeData<double
       h = mesh.next_outgoing(h);
     } while (h != mesh.vertex_halfedge(v));
     if (sum <= limit) continue;
+    factor[v] = limit / sum;
     ++fit.reduced_vertices;
-    do {
-      fit.phi[HalfedgeMesh::edge(h)] *= limit / sum;
-      h = mesh.next_outgoing(h);
-    } while (h != mesh.vertex_halfedge(v));
+  }
+  for (Index e = 0; e < mesh.edge_count(); ++e) {
+    const Index h = HalfedgeMesh::edge_halfedge(e);
+    fit.phi[e] *= std::min(factor[mesh.tail(h)], factor[mesh.head(h)]);
   }
   for (Index e = 0; e < mesh.edge_count(); ++e) {
     const Index h = HalfedgeMesh::edge_halfedge(e);

@@ -161,6 +161,17 @@ TEST(CirclePackingFlow, UniformRescalingGivesTheSameHyperbolicMetric) {
   for (Index e = 0; e < in.surface.mesh.edge_count(); ++e) EXPECT_NEAR(b.lengths[e], a.lengths[e], 1e-9 * a.lengths[e]);
 }
 
+TEST(CirclePackingFlow, BuiltinGenusTwoToSixConverge) {
+  for (int genus = 2; genus <= 6; ++genus) {
+    SCOPED_TRACE("genus " + std::to_string(genus));
+    const Input in = genus_surface(genus, 1500 * genus);
+    const CirclePacking packing = fit_circle_packing(in.surface.mesh, in.lengths);
+    const FlowResult r = circle_packing_flow(in.surface.mesh, packing, Background::Hyperbolic, {});
+    ASSERT_TRUE(r.converged()) << r.reason;
+    EXPECT_NEAR(r.total_area, 4 * std::numbers::pi * (genus - 1), 1e-9 * in.surface.mesh.vertex_count());
+  }
+}
+
 TEST(CirclePackingFlow, RefusesImpossibleTargets) {
   const Input in = torus(10, 6);
   const CirclePacking packing = fit_circle_packing(in.surface.mesh, in.lengths);
@@ -180,15 +191,38 @@ TEST(CirclePackingFlow, ReportsAnUnconvergedRun) {
   EXPECT_GT(r.max_curvature_error, 1e-10);
 }
 
-TEST(CirclePackingFit, ReproducesAnEquilateralMeshExactly) {
-  // On a regular grid torus of equilateral-ish triangles the fit is exact where cos(Phi) is in [0, 1].
-  const Input in = genus_surface(2, 1200);
+TEST(CirclePackingFit, ReproducesAnEquilateralTorusExactly) {
+  // The regular triangular lattice on a torus with unit edges: tangent circles of radius 1/2 fit
+  // every edge exactly, and the flat metric is the input itself (zero curvature at the start).
+  const Surface s = build_surface(test::grid_torus(9, 7));
+  const EdgeData<double> unit(s.mesh, 1.0);
+  const CirclePacking packing = fit_circle_packing(s.mesh, unit);
+  EXPECT_LT(packing.max_relative_length_error, 1e-8);
+  EXPECT_EQ(packing.clamped_edges, 0);
+  EXPECT_EQ(packing.reduced_vertices, 0);
+  for (Index v = 0; v < s.mesh.vertex_count(); ++v) EXPECT_NEAR(packing.radius[v], 0.5, 1e-8);
+  const FlowResult r = circle_packing_flow(s.mesh, packing, Background::Euclidean, {});
+  ASSERT_TRUE(r.converged());
+  EXPECT_LE(r.iterations, 1);
+  for (Index e = 0; e < s.mesh.edge_count(); ++e) EXPECT_NEAR(r.lengths[e] / r.lengths[0], 1.0, 1e-8);
+}
+
+TEST(CirclePackingFit, AnglesStayInRangeAndMeetThurstonsVertexCondition) {
+  const Input in = genus_surface(3, 3000);
   const CirclePacking packing = fit_circle_packing(in.surface.mesh, in.lengths);
-  EXPECT_GE(packing.max_relative_length_error, 0.0);
-  EXPECT_LT(packing.mean_relative_length_error, 0.05);
+  const HalfedgeMesh& m = in.surface.mesh;
   for (double phi : packing.phi) {
     EXPECT_GE(phi, 0.0);
     EXPECT_LE(phi, std::numbers::pi / 2);
+  }
+  for (Index v = 0; v < m.vertex_count(); ++v) {
+    double sum = 0;
+    Index h = m.vertex_halfedge(v);
+    do {
+      sum += packing.phi[HalfedgeMesh::edge(h)];
+      h = m.next_outgoing(h);
+    } while (h != m.vertex_halfedge(v));
+    EXPECT_LT(sum, (m.degree(v) - 2) * std::numbers::pi / 2) << "vertex " << v;
   }
 }
 

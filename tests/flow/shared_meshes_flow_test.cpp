@@ -1,0 +1,56 @@
+// The flow on the real meshes of ../shared/data/meshes (skipped when absent): the ones the
+// circle-packing scheme can represent converge to zero curvature with the Gauss-Bonnet area; on
+// the others (scans whose fitted angles break Thurston's condition: no circle pattern with those
+// angles exists) the flow must stop with a reason, never report a metric.
+#include "erlangen/flow/uniformization.hpp"
+#include "erlangen/geometry/edge_length_geometry.hpp"
+#include "erlangen/io/read_mesh.hpp"
+#include "erlangen/mesh/surface_builder.hpp"
+#include "../test_support.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+namespace erlangen {
+namespace {
+
+Uniformization flow_file(const std::string& file) {
+  const Surface s = build_surface(read_mesh((test::shared_mesh_dir() / file).string()));
+  return uniformize(s.mesh, edge_lengths_from_positions(s.mesh, s.positions));
+}
+
+TEST(SharedMeshesFlow, ConvergeWhereACirclePatternExists) {
+  if (test::shared_mesh_dir().empty()) GTEST_SKIP() << "../shared/data/meshes is absent";
+  // Closed meshes of genus >= 1 and meshes with boundary whose double has genus >= 1, up to
+  // ~50k faces for test time (kitten.obj, 106k faces, converges too: see BENCHMARKS.md).
+  for (const std::string file :
+       {"kitten_20k.off", "bob.obj", "torus.obj", "torus_knot.obj", "eight.off", "eight_11k.off",
+        "double_torus.obj", "genus2.off", "amphora.off", "vase.off", "joint.off", "cup.off", "3holes.off", "genus3.off",
+        "triple_torus.off", "fertility.off", "fertility_46k.off", "9handles.off", "casting.off",
+        "boot.obj", "punctured_torus.obj", "eight_hole.off"}) {
+    SCOPED_TRACE(file);
+    const Uniformization u = flow_file(file);
+    ASSERT_TRUE(u.flow.converged()) << u.flow.reason;
+    EXPECT_LE(u.flow.max_curvature_error, 1e-10 * 2 * std::numbers::pi);
+    if (u.background == Background::Hyperbolic)
+      EXPECT_NEAR(u.flow.total_area, 4 * std::numbers::pi * (u.genus - 1), 1e-9 * u.mesh.vertex_count());
+    if (u.double_report) EXPECT_LT(u.double_report->mirror_symmetry_error, 1e-8);
+  }
+}
+
+TEST(SharedMeshesFlow, FailCleanlyWhereNoCirclePatternExists) {
+  if (test::shared_mesh_dir().empty()) GTEST_SKIP() << "../shared/data/meshes is absent";
+  // Known failures of the paper's scheme (issue 7's vertex scaling with flips is the remedy).
+  for (const std::string file : {"dancer.off", "rocker_arm.off"}) {
+    SCOPED_TRACE(file);
+    const Uniformization u = flow_file(file);
+    EXPECT_FALSE(u.flow.converged());
+    EXPECT_EQ(u.flow.status, FlowStatus::NoSolution);
+    EXPECT_NE(u.flow.reason.find("shrinks to a point"), std::string::npos) << u.flow.reason;
+  }
+}
+
+}  // namespace
+}  // namespace erlangen
