@@ -5,3 +5,7 @@ target_link_libraries(bench_io PRIVATE erlangen benchmark::benchmark)
 target_compile_options(bench_io PRIVATE ${ERLANGEN_WARNINGS})
 target_compile_definitions(bench_io PRIVATE
   ERLANGEN_BENCH_DEFAULT_MESH="${CMAKE_SOURCE_DIR}/../shared/data/meshes/feline_900k.ply")
+
+add_executable(bench_flow bench_flow.cpp)
+target_link_libraries(bench_flow PRIVATE erlangen benchmark::benchmark)
+target_compile_options(bench_flow PRIVATE ${ERLANGEN_WARNINGS})

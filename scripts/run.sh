@@ -42,11 +42,11 @@ case "$job" in
     build build -DERLANGEN_BUILD_TESTS=OFF -DERLANGEN_BUILD_BENCHMARKS=OFF
     mkdir -p out
     # The main job on the built-in default surface (genus 2). It becomes `erlangen structure`
-    # once the pipeline exists; today it is the most complete command available.
+    # once the pipeline exists; today the most complete command is the Ricci flow.
     ./build/erlangen generate genus --genus 2 --faces 20000 -o out/genus2.obj
-    ./build/erlangen check out/genus2.obj
     ./build/erlangen info out/genus2.obj --json > out/info.json
-    echo "wrote out/genus2.obj and out/info.json"
+    ./build/erlangen flow out/genus2.obj --compare -o out
+    echo "wrote out/: genus2.obj, info.json, metric.json, lengths.txt, convergence.svg, convergence.png"
     ;;
   test)
     build build
