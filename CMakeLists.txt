@@ -32,8 +32,10 @@ set(ERLANGEN_WARNINGS -Wall -Wextra -Wpedantic -Wswitch -Wshadow=local)
 add_library(erlangen STATIC
   src/core/error.cpp
   src/flow/circle_packing.cpp
+  src/flow/conformal_problem.cpp
   src/flow/ricci_flow.cpp
   src/flow/uniformization.cpp
+  src/flow/vertex_scaling.cpp
   src/generate/builtin_surface.cpp
   src/generate/genus_surface.cpp
   src/generate/pants.cpp

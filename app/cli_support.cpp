@@ -37,8 +37,9 @@ Surface load_surface(const SurfaceInput& input, const GlobalOptions& global, boo
 }
 
 void add_flow_flags(CLI::App& command, FlowFlags& flags) {
-  command.add_option("--scheme", flags.scheme, "Discretization: circle-packing")
-      ->check(CLI::IsMember({"circle-packing"}))
+  command.add_option("--scheme", flags.scheme,
+                     "circle-packing (the paper's) or vertex-scaling (exactly discretely conformal, fixed triangulation)")
+      ->check(CLI::IsMember({"circle-packing", "vertex-scaling"}))
       ->capture_default_str();
   command.add_option("--method", flags.method, "newton or gradient (the paper's eq. 5)")
       ->check(CLI::IsMember({"newton", "gradient"}))
@@ -117,7 +118,7 @@ nlohmann::json flow_summary_json(const FlowResult& flow) {
 nlohmann::json uniformization_json(const Uniformization& u, const FlowFlags& flags) {
   nlohmann::json j = flow_summary_json(u.flow);
   j["geometry"] = background_name(u.background);
-  j["scheme"] = flags.scheme;
+  j["scheme"] = conformal_scheme_name(u.scheme);
   j["tolerance"] = flags.tolerance;
   j["metric_source"] = flags.lengths_path.empty() ? "positions" : "lengths";
   const double chi = u.mesh.euler_characteristic();
@@ -127,10 +128,13 @@ nlohmann::json uniformization_json(const Uniformization& u, const FlowFlags& fla
                   {"faces", u.mesh.face_count()},
                   {"genus", u.genus},
                   {"euler_characteristic", int(chi)}};
-  j["fit"] = {{"max_relative_length_error", u.packing.max_relative_length_error},
-              {"mean_relative_length_error", u.packing.mean_relative_length_error},
-              {"clamped_edges", u.packing.clamped_edges},
-              {"reduced_vertices", u.packing.reduced_vertices}};
+  if (u.scheme == ConformalScheme::CirclePacking)
+    j["fit"] = {{"max_relative_length_error", u.packing.max_relative_length_error},
+                {"mean_relative_length_error", u.packing.mean_relative_length_error},
+                {"clamped_edges", u.packing.clamped_edges},
+                {"reduced_vertices", u.packing.reduced_vertices}};
+  else
+    j["fit"] = nullptr;  // vertex scaling starts from the input metric itself
   if (u.double_report) {
     const DoubleCoverReport& d = *u.double_report;
     j["double_cover"] = {{"genus", d.genus},

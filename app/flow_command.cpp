@@ -36,6 +36,7 @@ Action add_flow_command(CLI::App& app, const GlobalOptions& global) {
     const std::filesystem::path out(o->output);
 
     UniformizationOptions options;
+    options.scheme = o->flow.scheme == "vertex-scaling" ? ConformalScheme::VertexScaling : ConformalScheme::CirclePacking;
     options.flow = flow_options(o->flow, global);
     const Uniformization u = uniformize(input.surface.mesh, input.lengths, options);
     end_progress(global);

@@ -7,6 +7,7 @@ add_executable(erlangen_tests
   app/flow_command_test.cpp
   flow/ricci_flow_test.cpp
   flow/shared_meshes_flow_test.cpp
+  flow/vertex_scaling_test.cpp
   generate/builtin_surface_test.cpp
   geometry/triangle_geometry_test.cpp
   io/bad_input_test.cpp

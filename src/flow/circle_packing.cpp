@@ -140,4 +140,46 @@ double u_from_radius(double radius, Background background) {
   return 0;
 }
 
+CirclePackingProblem::CirclePackingProblem(const HalfedgeMesh& mesh, const EdgeData<double>& phi, Background background)
+    : ConformalMetricProblem(mesh, background), phi_(phi) {}
+
+bool CirclePackingProblem::valid(const Eigen::VectorXd& u) const {
+  if (!u.allFinite()) return false;
+  if (background() == Background::Hyperbolic) return (u.array() < 0).all();
+  return true;
+}
+
+EdgeData<double> CirclePackingProblem::lengths(const Eigen::VectorXd& u) const {
+  const HalfedgeMesh& m = mesh();
+  std::vector<double> radius(m.vertex_count());
+  for (Index v = 0; v < m.vertex_count(); ++v) radius[v] = radius_from_u(u[v], background());
+  EdgeData<double> l(m);
+  for (Index e = 0; e < m.edge_count(); ++e) {
+    const Index h = HalfedgeMesh::edge_halfedge(e);
+    l[e] = circle_packing_length(radius[m.tail(h)], radius[m.head(h)], phi_[e], background());
+  }
+  return l;
+}
+
+std::array<double, 2> CirclePackingProblem::length_derivatives(const Eigen::VectorXd& u, const EdgeData<double>& l,
+                                                               Index e) const {
+  const HalfedgeMesh& m = mesh();
+  const Index h = HalfedgeMesh::edge_halfedge(e);
+  const double gi = radius_from_u(u[m.tail(h)], background()), gj = radius_from_u(u[m.head(h)], background());
+  return {circle_packing_length_derivative(gi, gj, phi_[e], l[e], background()),
+          circle_packing_length_derivative(gj, gi, phi_[e], l[e], background())};
+}
+
+Eigen::VectorXd circle_packing_initial_u(const HalfedgeMesh& mesh, const CirclePacking& packing, Background background,
+                                         double target_area) {
+  Eigen::VectorXd euclidean_u(mesh.vertex_count());
+  for (Index v = 0; v < mesh.vertex_count(); ++v) euclidean_u[v] = std::log(packing.radius[v]);
+  if (background == Background::Euclidean || target_area <= 0) return euclidean_u;
+  const CirclePackingProblem flat(mesh, packing.phi, Background::Euclidean);
+  const double scale = std::sqrt(target_area / flat.total_area(euclidean_u));
+  Eigen::VectorXd u(mesh.vertex_count());
+  for (Index v = 0; v < mesh.vertex_count(); ++v) u[v] = u_from_radius(scale * packing.radius[v], background);
+  return u;
+}
+
 }  // namespace erlangen

@@ -31,123 +31,16 @@ const char* flow_status_name(FlowStatus status) {
   return "unknown";
 }
 
-CirclePackingProblem::CirclePackingProblem(const HalfedgeMesh& mesh, const EdgeData<double>& phi, Background background)
-    : mesh_(&mesh), phi_(phi), background_(background) {}
-
-bool CirclePackingProblem::valid(const Eigen::VectorXd& u) const {
-  if (!u.allFinite()) return false;
-  if (background_ == Background::Hyperbolic) return (u.array() < 0).all();
-  return true;
-}
-
-EdgeData<double> CirclePackingProblem::lengths(const Eigen::VectorXd& u) const {
-  const HalfedgeMesh& m = *mesh_;
-  std::vector<double> radius(m.vertex_count());
-  for (Index v = 0; v < m.vertex_count(); ++v) radius[v] = radius_from_u(u[v], background_);
-  EdgeData<double> l(m);
-  for (Index e = 0; e < m.edge_count(); ++e) {
-    const Index h = HalfedgeMesh::edge_halfedge(e);
-    l[e] = circle_packing_length(radius[m.tail(h)], radius[m.head(h)], phi_[e], background_);
-  }
-  return l;
-}
-
-Eigen::VectorXd CirclePackingProblem::curvature(const Eigen::VectorXd& u) const {
-  const HalfedgeMesh& m = *mesh_;
-  const EdgeData<double> l = lengths(u);
-  Eigen::VectorXd k(m.vertex_count());
-  for (Index v = 0; v < m.vertex_count(); ++v) k[v] = m.is_boundary_vertex(v) ? std::numbers::pi : 2 * std::numbers::pi;
-  for (Index f = 0; f < m.face_count(); ++f) {
-    const Index h0 = m.face_halfedge(f), h1 = m.next(h0), h2 = m.next(h1);
-    // Side k is opposite vertex k = tail(h_k): it is edge(h_{k+1}).
-    const auto angles = corner_angles_from_lengths(l[HalfedgeMesh::edge(h1)], l[HalfedgeMesh::edge(h2)],
-                                                   l[HalfedgeMesh::edge(h0)], background_);
-    k[m.tail(h0)] -= angles[0];
-    k[m.tail(h1)] -= angles[1];
-    k[m.tail(h2)] -= angles[2];
-  }
-  return k;
-}
-
-double CirclePackingProblem::total_area(const Eigen::VectorXd& u) const {
-  const HalfedgeMesh& m = *mesh_;
-  const EdgeData<double> l = lengths(u);
-  double area = 0;
-  for (Index f = 0; f < m.face_count(); ++f) {
-    const Index h0 = m.face_halfedge(f), h1 = m.next(h0), h2 = m.next(h1);
-    area += triangle_area_from_lengths(l[HalfedgeMesh::edge(h0)], l[HalfedgeMesh::edge(h1)], l[HalfedgeMesh::edge(h2)],
-                                       background_);
-  }
-  return area;
-}
-
-template <typename Visit>
-void CirclePackingProblem::for_each_face_block(const Eigen::VectorXd& u, Visit&& visit) const {
-  const HalfedgeMesh& m = *mesh_;
-  const Background bg = background_;
-  std::vector<double> radius(m.vertex_count());
-  for (Index v = 0; v < m.vertex_count(); ++v) radius[v] = radius_from_u(u[v], bg);
-  const EdgeData<double> l = lengths(u);
-  auto F = [bg](double x) { return bg == Background::Hyperbolic ? std::sinh(x) : x; };
-  for (Index f = 0; f < m.face_count(); ++f) {
-    const Index h[3] = {m.face_halfedge(f), m.next(m.face_halfedge(f)), m.prev(m.face_halfedge(f))};
-    const std::array<Index, 3> v = {m.tail(h[0]), m.tail(h[1]), m.tail(h[2])};
-    std::array<double, 3> side, phi;
-    for (int k = 0; k < 3; ++k) {
-      const Index e = HalfedgeMesh::edge(h[(k + 1) % 3]);
-      side[k] = l[e];
-      phi[k] = phi_[e];
-    }
-    const auto theta = corner_angles_from_lengths(side[0], side[1], side[2], bg);
-    // dtheta_i/dl_i = F(l_i) / (F(l_j) F(l_k) sin theta_i), the denominator being the same for
-    // every i (sine law); dtheta_i/dl_j = -dtheta_i/dl_i cos theta_k.
-    const double A = F(side[1]) * F(side[2]) * std::sin(theta[0]);
-    double D[3][3];
-    for (int i = 0; i < 3; ++i) {
-      D[i][i] = F(side[i]) / A;
-      for (int j = 0; j < 3; ++j)
-        if (j != i) D[i][j] = -D[i][i] * std::cos(theta[3 - i - j]);
-    }
-    // dl_s/du: side s joins local vertices s+1 and s+2.
-    double L[3][3] = {};
-    for (int s = 0; s < 3; ++s) {
-      const int a = (s + 1) % 3, b = (s + 2) % 3;
-      L[s][a] = circle_packing_length_derivative(radius[v[a]], radius[v[b]], phi[s], side[s], bg);
-      L[s][b] = circle_packing_length_derivative(radius[v[b]], radius[v[a]], phi[s], side[s], bg);
-    }
-    // dK_i/du_j = -dtheta_i/du_j, symmetrized against rounding.
-    double J[3][3];
-    for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 3; ++j) J[i][j] = -(D[i][0] * L[0][j] + D[i][1] * L[1][j] + D[i][2] * L[2][j]);
-    double block[3][3];
-    for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 3; ++j) block[i][j] = 0.5 * (J[i][j] + J[j][i]);
-    visit(f, v, block);
-  }
-}
-
-Eigen::SparseMatrix<double> CirclePackingProblem::hessian(const Eigen::VectorXd& u) const {
-  std::vector<Eigen::Triplet<double>> triplets;
-  triplets.reserve(9 * mesh_->face_count());
-  for_each_face_block(u, [&](Index, const std::array<Index, 3>& v, const double (&b)[3][3]) {
-    for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 3; ++j) triplets.emplace_back(v[i], v[j], b[i][j]);
-  });
-  Eigen::SparseMatrix<double> H(mesh_->vertex_count(), mesh_->vertex_count());
-  H.setFromTriplets(triplets.begin(), triplets.end());
-  return H;
-}
-
 // Newton's and gradient descent's shared machinery: the free variables (the Euclidean energy is
 // invariant under a global scale, so one vertex is pinned there), the lower-triangular Hessian
 // whose pattern is built once with a slot per face entry, and the energy path integral.
-class CirclePackingSolver {
+class FlowSolver {
  public:
-  CirclePackingSolver(const CirclePackingProblem& problem) : problem_(problem) {
+  explicit FlowSolver(const ConformalMetricProblem& problem) : problem_(problem) {
     const HalfedgeMesh& m = problem.mesh();
     free_index_.assign(m.vertex_count(), 0);
     Index next = 0;
-    const bool pin = problem.background() == Background::Euclidean;
+    const bool pin = problem.scale_invariant();
     for (Index v = 0; v < m.vertex_count(); ++v) free_index_[v] = (pin && v == 0) ? kInvalidIndex : next++;
     free_count_ = next;
   }
@@ -217,7 +110,7 @@ class CirclePackingSolver {
     }
   }
 
-  const CirclePackingProblem& problem_;
+  const ConformalMetricProblem& problem_;
   std::vector<Index> free_index_;
   Index free_count_ = 0;
   Eigen::SparseMatrix<double> lower_;
@@ -228,25 +121,11 @@ namespace {
 
 double max_abs(const Eigen::VectorXd& k) { return k.size() ? k.cwiseAbs().maxCoeff() : 0.0; }
 
-// The initial u: the fitted radii; in the hyperbolic case scaled so that the Euclidean area of
-// the fitted metric equals the hyperbolic target area (a start of the right size).
-Eigen::VectorXd initial_variables(const HalfedgeMesh& mesh, const CirclePacking& packing, Background background,
-                                  double target_area) {
-  Eigen::VectorXd euclidean_u(mesh.vertex_count());
-  for (Index v = 0; v < mesh.vertex_count(); ++v) euclidean_u[v] = std::log(packing.radius[v]);
-  if (background == Background::Euclidean) return euclidean_u;
-  const CirclePackingProblem flat(mesh, packing.phi, Background::Euclidean);
-  const double area = flat.total_area(euclidean_u);
-  const double scale = std::sqrt(target_area / area);
-  Eigen::VectorXd u(mesh.vertex_count());
-  for (Index v = 0; v < mesh.vertex_count(); ++v) u[v] = u_from_radius(scale * packing.radius[v], background);
-  return u;
-}
-
 }  // namespace
 
-FlowResult circle_packing_flow(const HalfedgeMesh& mesh, const CirclePacking& packing, Background background,
-                               const FlowOptions& options, const Eigen::VectorXd& initial_u) {
+FlowResult ricci_flow(const ConformalMetricProblem& problem, const Eigen::VectorXd& initial_u, const FlowOptions& options) {
+  const HalfedgeMesh& mesh = problem.mesh();
+  const Background background = problem.background();
   using clock = std::chrono::steady_clock;
   const auto start = clock::now();
   auto elapsed = [&] { return std::chrono::duration<double>(clock::now() - start).count(); };
@@ -256,7 +135,6 @@ FlowResult circle_packing_flow(const HalfedgeMesh& mesh, const CirclePacking& pa
   result.method = options.method;
   // Gauss-Bonnet with geodesic boundary: the total curvature 2 pi chi equals -kappa * area.
   const double chi = mesh.euler_characteristic();
-  const double target_area = -2 * std::numbers::pi * chi;
   if ((background == Background::Hyperbolic && chi >= 0) || (background == Background::Euclidean && chi != 0) ||
       background == Background::Spherical) {
     result.status = FlowStatus::NoSolution;
@@ -265,14 +143,17 @@ FlowResult circle_packing_flow(const HalfedgeMesh& mesh, const CirclePacking& pa
     return result;
   }
 
-  const CirclePackingProblem problem(mesh, packing.phi, background);
-  CirclePackingSolver solver(problem);
+  FlowSolver solver(problem);
   const int max_iterations =
       options.max_iterations > 0 ? options.max_iterations : (options.method == FlowMethod::Newton ? 100 : 200000);
   const double threshold = options.tolerance * 2 * std::numbers::pi;
 
-  Eigen::VectorXd u = initial_u.size() == mesh.vertex_count() ? initial_u
-                                                              : initial_variables(mesh, packing, background, target_area);
+  Eigen::VectorXd u = initial_u;
+  if (!problem.valid(u)) {
+    result.status = FlowStatus::NoSolution;
+    result.reason = "the starting metric is not valid (a triangle violates the triangle inequality)";
+    return result;
+  }
   Eigen::VectorXd k = problem.curvature(u);
   double energy = 0;
   double step = 0;
@@ -296,6 +177,7 @@ FlowResult circle_packing_flow(const HalfedgeMesh& mesh, const CirclePacking& pa
   };
 
   int iteration = 0;
+  int blocked_steps = 0;  // consecutive Newton steps cut below 1e-4 of the full step
   for (;; ++iteration) {
     const double error = max_abs(k);
     result.history.push_back({iteration, error, energy, step, elapsed()});
@@ -319,14 +201,13 @@ FlowResult circle_packing_flow(const HalfedgeMesh& mesh, const CirclePacking& pa
       const double median = sorted[sorted.size() / 2];
       Index smallest = 0;
       u.minCoeff(&smallest);
-      const double log_ratio = background == Background::Hyperbolic
-                                   ? std::log(radius_from_u(u[smallest], background) / radius_from_u(median, background))
-                                   : u[smallest] - median;
+      const double log_ratio = u[smallest] - median;
       if (log_ratio < -30) {
         result.status = FlowStatus::NoSolution;
-        result.reason = "the circle at vertex " + std::to_string(smallest) +
-                        " shrinks to a point: no circle pattern with the fitted intersection angles has zero "
-                        "curvature on this triangulation (Thurston's condition fails; max |K| = " +
+        result.reason = "the scale factor at vertex " + std::to_string(smallest) +
+                        " shrinks to zero (the circle there shrinks to a point): no metric of this family has zero "
+                        "curvature on this triangulation (for circle packing: Thurston's condition fails for the "
+                        "fitted angles; max |K| = " +
                         std::to_string(error) + ")";
         break;
       }
@@ -382,6 +263,17 @@ FlowResult circle_packing_flow(const HalfedgeMesh& mesh, const CirclePacking& pa
       }
       if (options.method == FlowMethod::Gradient) gradient_step = 0.5 * t;  // keep the smaller step
     }
+    if (accepted && options.method == FlowMethod::Newton) {
+      blocked_steps = step < 1e-4 ? blocked_steps + 1 : 0;
+      if (blocked_steps >= 8) {
+        result.status = FlowStatus::LineSearchFailed;
+        result.reason = "Newton's steps are blocked (8 steps below 1e-4 of the full step, max |K| = " + std::to_string(max_abs(k)) +
+                        "): triangles are about to degenerate on this fixed triangulation";
+        ++iteration;
+        result.history.push_back({iteration, max_abs(k), energy, step, elapsed()});
+        break;
+      }
+    }
     if (!accepted) {
       result.status = FlowStatus::LineSearchFailed;
       result.reason = "iteration " + std::to_string(iteration) + ": no step decreased the energy (max |K| = " +
@@ -392,14 +284,36 @@ FlowResult circle_packing_flow(const HalfedgeMesh& mesh, const CirclePacking& pa
 
   result.iterations = iteration;
   result.u = VertexData<double>(std::vector<double>(u.data(), u.data() + u.size()));
-  result.radius = VertexData<double>(std::vector<double>(u.size()));
-  for (Index v = 0; v < mesh.vertex_count(); ++v) result.radius[v] = radius_from_u(u[v], background);
   result.lengths = problem.lengths(u);
+  result.radius = VertexData<double>(std::vector<double>(u.size(), 0.0));
   result.curvature = VertexData<double>(std::vector<double>(k.data(), k.data() + k.size()));
   result.max_curvature_error = max_abs(k);
   result.total_area = problem.total_area(u);
   result.seconds = elapsed();
   return result;
+}
+
+FlowResult circle_packing_flow(const HalfedgeMesh& mesh, const CirclePacking& packing, Background background,
+                               const FlowOptions& options, const Eigen::VectorXd& initial_u) {
+  const CirclePackingProblem problem(mesh, packing.phi, background);
+  const double target_area = -2 * std::numbers::pi * mesh.euler_characteristic();
+  const Eigen::VectorXd u = initial_u.size() == mesh.vertex_count()
+                                ? initial_u
+                                : circle_packing_initial_u(mesh, packing, background, target_area);
+  FlowResult result = ricci_flow(problem, u, options);
+  if (result.u.size() == mesh.vertex_count())
+    for (Index v = 0; v < mesh.vertex_count(); ++v) result.radius[v] = radius_from_u(result.u[v], background);
+  return result;
+}
+
+FlowResult vertex_scaling_flow(const HalfedgeMesh& mesh, const EdgeData<double>& euclidean_lengths, Background background,
+                               const FlowOptions& options) {
+  const double target_area = -2 * std::numbers::pi * mesh.euler_characteristic();
+  const EdgeData<double> start = background == Background::Hyperbolic && target_area > 0
+                                     ? hyperbolic_lengths_in_conformal_class(mesh, euclidean_lengths, target_area)
+                                     : euclidean_lengths;
+  const VertexScalingProblem problem(mesh, start, background);
+  return ricci_flow(problem, Eigen::VectorXd::Zero(mesh.vertex_count()), options);
 }
 
 }  // namespace erlangen

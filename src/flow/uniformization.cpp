@@ -8,6 +8,14 @@
 
 namespace erlangen {
 
+const char* conformal_scheme_name(ConformalScheme scheme) {
+  switch (scheme) {
+    case ConformalScheme::CirclePacking: return "circle-packing";
+    case ConformalScheme::VertexScaling: return "vertex-scaling";
+  }
+  return "unknown";
+}
+
 Background uniformization_background(int euler_characteristic) {
   if (euler_characteristic < 0) return Background::Hyperbolic;
   if (euler_characteristic == 0) return Background::Euclidean;
@@ -29,8 +37,13 @@ Uniformization uniformize(const HalfedgeMesh& mesh, const EdgeData<double>& leng
   const int chi = result.mesh.euler_characteristic();
   result.genus = (2 - chi) / 2;
   result.background = uniformization_background(chi);
-  result.packing = fit_circle_packing(result.mesh, result.input_lengths);
-  result.flow = circle_packing_flow(result.mesh, result.packing, result.background, options.flow);
+  result.scheme = options.scheme;
+  if (options.scheme == ConformalScheme::CirclePacking) {
+    result.packing = fit_circle_packing(result.mesh, result.input_lengths);
+    result.flow = circle_packing_flow(result.mesh, result.packing, result.background, options.flow);
+  } else {
+    result.flow = vertex_scaling_flow(result.mesh, result.input_lengths, result.background, options.flow);
+  }
   if (result.flow.status == FlowStatus::NoSolution && result.background == Background::Spherical)
     result.flow.reason = "genus 0: the spherical uniformization (conformal map to the sphere) is not implemented yet";
 

@@ -13,9 +13,7 @@
 // does not depend on the input's scale (the paper's least-squares fit leaves this open).
 #pragma once
 
-#include "erlangen/geometry/triangle_geometry.hpp"
-#include "erlangen/mesh/halfedge_mesh.hpp"
-#include "erlangen/mesh/mesh_data.hpp"
+#include "erlangen/flow/conformal_problem.hpp"
 
 namespace erlangen {
 
@@ -49,5 +47,23 @@ double circle_packing_length_derivative(double gi, double gj, double phi, double
 // §3.3; u < 0), under which the flow is du/dt = -K and K is the gradient of a convex energy.
 double radius_from_u(double u, Background background);
 double u_from_radius(double radius, Background background);
+
+// Circle-packing metrics with fixed Phi as functions of u.
+class CirclePackingProblem : public ConformalMetricProblem {
+ public:
+  CirclePackingProblem(const HalfedgeMesh& mesh, const EdgeData<double>& phi, Background background);
+  EdgeData<double> lengths(const Eigen::VectorXd& u) const override;
+  std::array<double, 2> length_derivatives(const Eigen::VectorXd& u, const EdgeData<double>& l, Index e) const override;
+  // Hyperbolic: u < 0. Triangles are always valid for Phi in [0, pi/2] (Thurston).
+  bool valid(const Eigen::VectorXd& u) const override;
+
+ private:
+  EdgeData<double> phi_;
+};
+
+// The fitted radii as a start for the flow; in the hyperbolic case scaled so that the Euclidean
+// area of the fitted metric equals `target_area` (a start of the right size).
+Eigen::VectorXd circle_packing_initial_u(const HalfedgeMesh& mesh, const CirclePacking& packing, Background background,
+                                         double target_area);
 
 }  // namespace erlangen

@@ -1,9 +1,9 @@
-// Discrete variational Ricci flow on circle-packing metrics (Jin, Luo and Gu, "Computing surface
-// hyperbolic structure and real projective structure", §3; Chow and Luo 2003): the radii change,
-// the intersection angles Phi stay, until every vertex curvature is zero. With u as in
-// circle_packing.hpp, the curvature K is the gradient of a strictly convex energy (up to the
-// global scale in the Euclidean case), so the flow du/dt = -K (paper eq. 5) is gradient descent
-// and Newton's method finds the same unique minimizer quadratically.
+// Discrete variational Ricci flow (Jin, Luo and Gu, "Computing surface hyperbolic structure and
+// real projective structure", §3; Chow and Luo 2003) on a family of conformal metrics
+// (conformal_problem.hpp): u changes until every vertex curvature is zero. The curvature K is the
+// gradient of a convex energy (strictly, up to the global scale in the Euclidean case), so the
+// flow du/dt = -K (paper eq. 5) is gradient descent and Newton's method finds the same unique
+// minimizer quadratically.
 //
 // Newton's steps use a line search that keeps every triangle valid and the energy decreasing. The
 // energy itself, f(u) = integral of K . du (paper §3.3), is evaluated as a path integral along
@@ -12,6 +12,7 @@
 #pragma once
 
 #include "erlangen/flow/circle_packing.hpp"
+#include "erlangen/flow/vertex_scaling.hpp"
 
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
@@ -77,39 +78,16 @@ struct FlowResult {
   bool converged() const { return status == FlowStatus::Converged; }
 };
 
-// Lengths, curvature and Hessian of a circle-packing metric as functions of u; exposed for the
-// solver and for tests of its formulas.
-class CirclePackingProblem {
- public:
-  CirclePackingProblem(const HalfedgeMesh& mesh, const EdgeData<double>& phi, Background background);
+// Runs the flow of `problem` from `initial_u` to zero curvature. Never returns an unconverged
+// metric as converged: check `status`.
+FlowResult ricci_flow(const ConformalMetricProblem& problem, const Eigen::VectorXd& initial_u, const FlowOptions& options);
 
-  const HalfedgeMesh& mesh() const { return *mesh_; }
-  Background background() const { return background_; }
-
-  // False when u is outside the domain of the variables (hyperbolic: u < 0).
-  bool valid(const Eigen::VectorXd& u) const;
-  EdgeData<double> lengths(const Eigen::VectorXd& u) const;
-  // K_i = 2 pi - angle sum (interior), pi - angle sum (boundary).
-  Eigen::VectorXd curvature(const Eigen::VectorXd& u) const;
-  double total_area(const Eigen::VectorXd& u) const;
-  // dK_i / du_j, assembled from closed-form per-face derivatives of the angles; full symmetric.
-  Eigen::SparseMatrix<double> hessian(const Eigen::VectorXd& u) const;
-
- private:
-  friend class CirclePackingSolver;
-  // Adds the per-face blocks of the Hessian: visit(face vertices, 3x3 block dK/du).
-  template <typename Visit>
-  void for_each_face_block(const Eigen::VectorXd& u, Visit&& visit) const;
-
-  const HalfedgeMesh* mesh_;
-  EdgeData<double> phi_;
-  Background background_;
-};
-
-// Runs the flow from `initial_u` (empty: the fitted radii, rescaled so the area matches the
-// background's Gauss-Bonnet area). Never returns an unconverged metric as converged: check
-// `status`.
+// The circle-packing scheme (paper §3): from `initial_u` (empty: circle_packing_initial_u).
 FlowResult circle_packing_flow(const HalfedgeMesh& mesh, const CirclePacking& packing, Background background,
                                const FlowOptions& options, const Eigen::VectorXd& initial_u = {});
+
+// The vertex-scaling scheme (vertex_scaling.hpp) from the Euclidean input lengths.
+FlowResult vertex_scaling_flow(const HalfedgeMesh& mesh, const EdgeData<double>& euclidean_lengths, Background background,
+                               const FlowOptions& options);
 
 }  // namespace erlangen

@@ -11,7 +11,14 @@
 
 namespace erlangen {
 
+enum class ConformalScheme {
+  CirclePacking,  // the paper's: radii with fixed intersection angles fitted to the input
+  VertexScaling,  // discrete conformal equivalence, exact for the input (fixed triangulation)
+};
+const char* conformal_scheme_name(ConformalScheme scheme);  // "circle-packing", "vertex-scaling"
+
 struct UniformizationOptions {
+  ConformalScheme scheme = ConformalScheme::CirclePacking;
   FlowOptions flow;
 };
 
@@ -30,7 +37,8 @@ struct Uniformization {
   int genus = 0;                    // of `mesh`
   std::optional<DoubleCover> double_cover;
   std::optional<DoubleCoverReport> double_report;
-  CirclePacking packing;
+  ConformalScheme scheme = ConformalScheme::CirclePacking;
+  CirclePacking packing;  // circle-packing scheme only
   FlowResult flow;
   // The uniformization lengths on the input's own edges (for a double, its original half).
   EdgeData<double> lengths_on_input;

@@ -1,0 +1,76 @@
+#include "erlangen/flow/vertex_scaling.hpp"
+
+#include <cmath>
+
+namespace erlangen {
+
+namespace {
+
+// lambda = 2 ln l (Euclidean), 2 ln sinh(l/2) (hyperbolic), 2 ln sin(l/2) (spherical).
+double log_length(double l, Background bg) {
+  switch (bg) {
+    case Background::Euclidean: return 2 * std::log(l);
+    case Background::Hyperbolic: return 2 * std::log(std::sinh(0.5 * l));
+    case Background::Spherical: return 2 * std::log(std::sin(0.5 * l));
+  }
+  return 0;
+}
+
+double length_from_log(double lambda, Background bg) {
+  switch (bg) {
+    case Background::Euclidean: return std::exp(0.5 * lambda);
+    case Background::Hyperbolic: return 2 * std::asinh(std::exp(0.5 * lambda));
+    case Background::Spherical: return 2 * std::asin(std::min(1.0, std::exp(0.5 * lambda)));
+  }
+  return 0;
+}
+
+}  // namespace
+
+VertexScalingProblem::VertexScalingProblem(const HalfedgeMesh& mesh, const EdgeData<double>& lengths, Background background)
+    : ConformalMetricProblem(mesh, background), lambda_(mesh) {
+  for (Index e = 0; e < mesh.edge_count(); ++e) lambda_[e] = log_length(lengths[e], background);
+}
+
+EdgeData<double> VertexScalingProblem::lengths(const Eigen::VectorXd& u) const {
+  const HalfedgeMesh& m = mesh();
+  EdgeData<double> l(m);
+  for (Index e = 0; e < m.edge_count(); ++e) {
+    const Index h = HalfedgeMesh::edge_halfedge(e);
+    l[e] = length_from_log(lambda_[e] + u[m.tail(h)] + u[m.head(h)], background());
+  }
+  return l;
+}
+
+std::array<double, 2> VertexScalingProblem::length_derivatives(const Eigen::VectorXd&, const EdgeData<double>& l,
+                                                               Index e) const {
+  // lambda~ = lambda + u_i + u_j: Euclidean l = e^{lambda/2} gives dl/du_i = l/2; hyperbolic
+  // sinh(l/2) = e^{lambda/2} gives dl/du_i = tanh(l/2); spherical sin(l/2) gives tan(l/2).
+  double d = 0;
+  switch (background()) {
+    case Background::Euclidean: d = 0.5 * l[e]; break;
+    case Background::Hyperbolic: d = std::tanh(0.5 * l[e]); break;
+    case Background::Spherical: d = std::tan(0.5 * l[e]); break;
+  }
+  return {d, d};
+}
+
+bool VertexScalingProblem::valid(const Eigen::VectorXd& u) const {
+  return u.allFinite() && triangles_valid(lengths(u));
+}
+
+EdgeData<double> hyperbolic_lengths_in_conformal_class(const HalfedgeMesh& mesh, const EdgeData<double>& euclidean,
+                                                       double target_area) {
+  double area = 0;
+  for (Index f = 0; f < mesh.face_count(); ++f) {
+    const Index h0 = mesh.face_halfedge(f), h1 = mesh.next(h0), h2 = mesh.next(h1);
+    area += triangle_area_from_lengths(euclidean[HalfedgeMesh::edge(h0)], euclidean[HalfedgeMesh::edge(h1)],
+                                       euclidean[HalfedgeMesh::edge(h2)]);
+  }
+  const double s = std::sqrt(target_area / area);
+  EdgeData<double> hyperbolic(mesh);
+  for (Index e = 0; e < mesh.edge_count(); ++e) hyperbolic[e] = 2 * std::asinh(s * euclidean[e]);
+  return hyperbolic;
+}
+
+}  // namespace erlangen
