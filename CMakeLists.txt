@@ -79,6 +79,7 @@ target_link_libraries(erlangen PRIVATE erlangen_cgal CGAL::CGAL)
 target_link_libraries(erlangen PRIVATE PkgConfig::CAIRO)
 
 add_executable(erlangen_cli
+  app/basis_command.cpp
   app/check_command.cpp
   app/cli_support.cpp
   app/flow_command.cpp

@@ -28,6 +28,8 @@ int main(int argc, char** argv) {
   add("check", "Validate a mesh as a surface the algorithms can use", cli::add_check_command);
   add("flow", "Compute the uniformization metric by discrete Ricci flow (metric.json, lengths.txt)",
       cli::add_flow_command);
+  add("basis", "Compute a canonical fundamental-group basis (basis.json, loops.ply, fundamental_domain.obj)",
+      cli::add_basis_command);
   add("generate", "Write a built-in surface (sphere, torus, genus, disk, annulus, pants)",
       cli::add_generate_command);
 

@@ -3,6 +3,7 @@ include(GoogleTest)
 
 # Each test file mirrors a source file; all are linked into one runner to keep build time low.
 add_executable(erlangen_tests
+  app/basis_command_test.cpp
   app/cli_test.cpp
   flow/ricci_flow_test.cpp
   generate/builtin_surface_test.cpp
