@@ -196,6 +196,19 @@ TEST(CanonicalBasis, BuiltinGenus2To4) {
 // topology checks pass, but the metric check fails at genus 6 and 8 from round-off in such
 // slivers. The fix is a schema algorithm without crowding (Lazarus-Pocchiola-Vegter-Verroust).
 // Disabled until then (issue 4 stays open); run it with --gtest_also_run_disabled_tests.
+//
+// Measured on the built-in surfaces of ~3000 faces (faces after refinement / before, shortest
+// refined edge / mean input edge): genus 4 x5.9, 5.5e-4; genus 5 x10, 2.7e-5; genus 6 x23,
+// 7.8e-7; genus 8 x87, 4.8e-9. Two sources, found by locating the shortest edges:
+// (a) at the base: its ~7 spokes cannot hold the 4g ray ends, so each further end halves a wedge
+//     (base ring edges below 1e-6 of the mean edge at genus 6). Splitting the base's ring up to
+//     16g + 8 spokes and starting each ray a fixed stride of free spokes after the previous one
+//     removes this, but not the growth.
+// (b) away from the base: the 4g rays of the starting system alone already give x10 at genus 6
+//     (28.5k faces before the first paste), each pasted loop adds 1-4k edges, and strands added
+//     one at a time between two adjacent ones halve the lane each time. Other repulsion weights
+//     (hugging instead of centring) and a graded refinement around the base changed nothing or
+//     made it worse, so it is the one-strand-at-a-time construction, not a tuning matter.
 TEST(CanonicalBasis, DISABLED_BuiltinGenus5To8) {
   for (int g = 5; g <= 8; ++g) {
     SCOPED_TRACE("genus " + std::to_string(g));
