@@ -52,12 +52,14 @@ add_library(erlangen STATIC
   src/io/read_ply.cpp
   src/io/read_stl.cpp
   src/io/write_mesh.cpp
+  src/layout/hyperbolic_layout.cpp
   src/linalg/sparse_cholesky.cpp
   src/mesh/halfedge_mesh.cpp
   src/mesh/polygon_soup.cpp
   src/mesh/surface_builder.cpp
   src/mesh/surgery.cpp
   src/render/canvas.cpp
+  src/structure/fuchsian_group.cpp
   src/render/convergence_plot.cpp
   src/render/line_plot.cpp
   src/topology/basis_check.cpp

@@ -7,6 +7,7 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 
 namespace erlangen {
@@ -177,6 +178,7 @@ FlowResult ricci_flow(const ConformalMetricProblem& problem, const Eigen::Vector
   };
 
   int iteration = 0;
+  int polish_left = options.method == FlowMethod::Newton ? options.polish_steps : 0;
   int blocked_steps = 0;  // consecutive Newton steps cut below 1e-4 of the full step
   for (;; ++iteration) {
     const double error = max_abs(k);
@@ -184,8 +186,22 @@ FlowResult ricci_flow(const ConformalMetricProblem& problem, const Eigen::Vector
     if (options.on_iteration) options.on_iteration(result.history.back());
     if (error <= threshold) {
       result.status = FlowStatus::Converged;
-      result.reason = "max |K| below " + std::to_string(threshold);
-      break;
+      char text[80];
+      std::snprintf(text, sizeof text, "max |K| = %.3g <= %.3g", error, threshold);
+      result.reason = text;
+      if (polish_left-- <= 0) break;
+      // One more full Newton step, kept only if it lowers the error.
+      const Eigen::SparseMatrix<double>& H = solver.hessian(u);
+      if (!cholesky.analyzed()) cholesky.analyze(H);
+      if (!cholesky.factorize(H)) break;
+      const Eigen::VectorXd candidate = u + extend(cholesky.solve(-restrict(k)));
+      if (!problem.valid(candidate)) break;
+      const Eigen::VectorXd k_candidate = problem.curvature(candidate);
+      if (max_abs(k_candidate) >= error) break;
+      u = candidate;
+      k = k_candidate;
+      step = 1;
+      continue;
     }
     if (iteration >= max_iterations) {
       result.status = FlowStatus::MaxIterations;

@@ -56,6 +56,10 @@ struct FlowOptions {
   // Gradient descent's time step; 0 means 1 / (Gershgorin bound of the Hessian's largest
   // eigenvalue at the start), which keeps explicit Euler stable.
   double gradient_step = 0;
+  // Newton steps taken after convergence, each kept only when it lowers max |K|: they bring the
+  // curvature from the tolerance down to rounding level at the cost of one factorization, which
+  // the layout needs (the residual curvature accumulates in the developing map).
+  int polish_steps = 1;
   // Called after every iteration (progress display).
   std::function<void(const FlowIterate&)> on_iteration;
 };

@@ -1,0 +1,45 @@
+// Isometric embedding of a topological disk with a hyperbolic metric (edge lengths) in the
+// hyperbolic plane (paper §4.2). The paper intersects Euclidean images of hyperbolic circles in
+// the Poincaré disk, which loses precision as points approach the ideal boundary; here every
+// vertex is placed in the hyperboloid model {X : <X, X> = -1, t > 0} with
+// <X, Y> = x x' + y y' - t t', from an orthonormal frame at an already placed neighbour, which
+// keeps relative precision at any distance, and the result is re-centred so that its centre of
+// mass is the origin. Poincaré coordinates are z = (x + i y) / (1 + t); Klein ones (x, y) / t.
+#pragma once
+
+#include "erlangen/mesh/halfedge_mesh.hpp"
+
+#include <Eigen/Core>
+
+#include <complex>
+#include <functional>
+#include <vector>
+
+namespace erlangen {
+
+using HyperboloidPoint = Eigen::Vector3d;  // (x, y, t)
+
+double minkowski_dot(const HyperboloidPoint& a, const HyperboloidPoint& b);
+std::complex<double> hyperboloid_to_poincare(const HyperboloidPoint& p);
+HyperboloidPoint poincare_to_hyperboloid(std::complex<double> z);
+// Hyperbolic distance, stable for nearby points (2 asinh of half the Minkowski chord).
+double hyperbolic_distance(const HyperboloidPoint& a, const HyperboloidPoint& b);
+
+struct HyperbolicLayout {
+  std::vector<HyperboloidPoint> hyperboloid;  // per disk vertex
+  std::vector<std::complex<double>> poincare;  // per disk vertex
+  // max over edges of |distance of the placed endpoints - edge length| / edge length
+  double max_relative_edge_error = 0;
+};
+
+// Lays out every face of `disk` (which must be simply connected: a disk) breadth-first from a
+// central face; `length(h)` gives the hyperbolic length of the edge of disk halfedge h.
+HyperbolicLayout layout_hyperbolic_disk(const HalfedgeMesh& disk, const std::function<double(Index)>& length);
+
+// The orientation-preserving isometry (a Lorentz matrix in SO+(2,1), acting on hyperboloid
+// points) taking p0 to q0 and the direction of p1 at p0 to that of q1 at q0. When d(p0, p1) =
+// d(q0, q1) it takes p1 to q1.
+Eigen::Matrix3d isometry_taking(const HyperboloidPoint& p0, const HyperboloidPoint& p1, const HyperboloidPoint& q0,
+                                const HyperboloidPoint& q1);
+
+}  // namespace erlangen

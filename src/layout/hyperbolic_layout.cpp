@@ -1,0 +1,165 @@
+#include "erlangen/layout/hyperbolic_layout.hpp"
+
+#include "erlangen/geometry/triangle_geometry.hpp"
+
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <cmath>
+#include <queue>
+
+namespace erlangen {
+
+double minkowski_dot(const HyperboloidPoint& a, const HyperboloidPoint& b) { return a.x() * b.x() + a.y() * b.y() - a.z() * b.z(); }
+
+std::complex<double> hyperboloid_to_poincare(const HyperboloidPoint& p) {
+  return {p.x() / (1 + p.z()), p.y() / (1 + p.z())};
+}
+
+HyperboloidPoint poincare_to_hyperboloid(std::complex<double> z) {
+  const double r2 = std::norm(z);
+  return HyperboloidPoint(2 * z.real(), 2 * z.imag(), 1 + r2) / (1 - r2);
+}
+
+double hyperbolic_distance(const HyperboloidPoint& a, const HyperboloidPoint& b) {
+  // <a - b, a - b> = 2 cosh d - 2 = 4 sinh^2(d/2).
+  const HyperboloidPoint d = a - b;
+  const double chord2 = std::max(0.0, minkowski_dot(d, d));
+  return 2 * std::asinh(0.5 * std::sqrt(chord2));
+}
+
+namespace {
+
+// Orthonormal frame at p: columns (e1, e2, p) with e1 the unit tangent towards q and e2 the
+// tangent a quarter turn counter-clockwise from it. J (u x v), J = diag(1, 1, -1), is the
+// Lorentzian cross product: Minkowski-orthogonal to u and v.
+Eigen::Matrix3d frame(const HyperboloidPoint& point, const HyperboloidPoint& q) {
+  // Project onto the hyperboloid first: rounding moves far points off it.
+  const HyperboloidPoint p = point / std::sqrt(-minkowski_dot(point, point));
+  HyperboloidPoint e1 = q + minkowski_dot(p, q) * p;
+  e1 += minkowski_dot(p, e1) * p;  // second Gram-Schmidt pass against cancellation
+  e1 /= std::sqrt(std::max(1e-300, minkowski_dot(e1, e1)));
+  HyperboloidPoint e2 = p.cross(e1);
+  e2.z() = -e2.z();
+  Eigen::Matrix3d f;
+  f.col(0) = e1;
+  f.col(1) = e2;
+  f.col(2) = p;
+  return f;
+}
+
+// Lorentz inverse of a frame: F^{-1} = J F^T J for F in O(2,1).
+Eigen::Matrix3d lorentz_inverse(const Eigen::Matrix3d& f) {
+  const Eigen::Matrix3d J = Eigen::Vector3d(1, 1, -1).asDiagonal();
+  return J * f.transpose() * J;
+}
+
+}  // namespace
+
+Eigen::Matrix3d isometry_taking(const HyperboloidPoint& p0, const HyperboloidPoint& p1, const HyperboloidPoint& q0,
+                                const HyperboloidPoint& q1) {
+  return frame(q0, q1) * lorentz_inverse(frame(p0, p1));
+}
+
+HyperbolicLayout layout_hyperbolic_disk(const HalfedgeMesh& disk, const std::function<double(Index)>& length) {
+  HyperbolicLayout layout;
+  const Index V = disk.vertex_count();
+  layout.hyperboloid.assign(V, HyperboloidPoint::Zero());
+  std::vector<char> placed(V, 0);
+
+  // A central face: the last one reached by a breadth-first search from the boundary.
+  Index root = 0;
+  {
+    std::vector<char> seen(disk.face_count(), 0);
+    std::queue<Index> queue;
+    for (Index f = 0; f < disk.face_count(); ++f) {
+      Index h = disk.face_halfedge(f);
+      for (int k = 0; k < 3; ++k, h = disk.next(h))
+        if (disk.is_boundary_halfedge(HalfedgeMesh::twin(h)) && !seen[f]) seen[f] = 1, queue.push(f);
+    }
+    if (queue.empty()) queue.push(0), seen[0] = 1;
+    while (!queue.empty()) {
+      root = queue.front();
+      queue.pop();
+      Index h = disk.face_halfedge(root);
+      for (int k = 0; k < 3; ++k, h = disk.next(h)) {
+        const Index g = disk.face(HalfedgeMesh::twin(h));
+        if (g != kInvalidIndex && !seen[g]) seen[g] = 1, queue.push(g);
+      }
+    }
+  }
+
+  auto place_third = [&](Index h) {
+    // Face of h: a = tail(h), b = head(h) placed; c = tail(prev(h)) to the left of a -> b.
+    const Index a = disk.tail(h), b = disk.head(h), c = disk.tail(disk.prev(h));
+    const double lab = length(h), lbc = length(disk.next(h)), lca = length(disk.prev(h));
+    const double alpha = corner_angle_from_lengths(lbc, lca, lab, Background::Hyperbolic);
+    const Eigen::Matrix3d f = frame(layout.hyperboloid[a], layout.hyperboloid[b]);
+    const HyperboloidPoint local(std::sinh(lca) * std::cos(alpha), std::sinh(lca) * std::sin(alpha), std::cosh(lca));
+    const HyperboloidPoint x = f * local;
+    layout.hyperboloid[c] = x / std::sqrt(-minkowski_dot(x, x));
+    placed[c] = 1;
+  };
+
+  {
+    const Index h = disk.face_halfedge(root);
+    const Index a = disk.tail(h), b = disk.head(h);
+    layout.hyperboloid[a] = HyperboloidPoint(0, 0, 1);
+    layout.hyperboloid[b] = HyperboloidPoint(std::sinh(length(h)), 0, std::cosh(length(h)));
+    placed[a] = placed[b] = 1;
+    place_third(h);
+  }
+  std::vector<char> done(disk.face_count(), 0);
+  std::queue<Index> queue;
+  done[root] = 1;
+  queue.push(root);
+  while (!queue.empty()) {
+    const Index f = queue.front();
+    queue.pop();
+    Index h = disk.face_halfedge(f);
+    for (int k = 0; k < 3; ++k, h = disk.next(h)) {
+      const Index t = HalfedgeMesh::twin(h);
+      const Index g = disk.face(t);
+      if (g == kInvalidIndex || done[g]) continue;
+      done[g] = 1;
+      if (!placed[disk.tail(disk.prev(t))]) place_third(t);
+      queue.push(g);
+    }
+  }
+
+  // Re-centre: the boost taking the normalized centre of mass to (0, 0, 1).
+  HyperboloidPoint centre = HyperboloidPoint::Zero();
+  for (const auto& p : layout.hyperboloid) centre += p;
+  centre /= std::sqrt(-minkowski_dot(centre, centre));
+  const HyperboloidPoint origin(0, 0, 1);
+  if ((centre - origin).norm() > 1e-12) {
+    // Frame at the centre pointing away from the origin, mapped to the frame at the origin
+    // pointing in the same spatial direction, then continued: a pure boost.
+    const HyperboloidPoint towards = HyperboloidPoint(centre.x(), centre.y(), 0).normalized();
+    const Eigen::Matrix3d from = [&] {
+      Eigen::Matrix3d m;
+      const double s = std::sqrt(centre.x() * centre.x() + centre.y() * centre.y());
+      m.col(0) = HyperboloidPoint(towards.x() * centre.z(), towards.y() * centre.z(), s);  // tangent at centre
+      m.col(1) = HyperboloidPoint(-towards.y(), towards.x(), 0);
+      m.col(2) = centre;
+      return m;
+    }();
+    Eigen::Matrix3d to;
+    to.col(0) = HyperboloidPoint(towards.x(), towards.y(), 0);
+    to.col(1) = HyperboloidPoint(-towards.y(), towards.x(), 0);
+    to.col(2) = origin;
+    const Eigen::Matrix3d boost = to * lorentz_inverse(from);
+    for (auto& p : layout.hyperboloid) p = boost * p;
+  }
+  layout.poincare.resize(V);
+  for (Index v = 0; v < V; ++v) layout.poincare[v] = hyperboloid_to_poincare(layout.hyperboloid[v]);
+  for (Index e = 0; e < disk.edge_count(); ++e) {
+    const Index h = HalfedgeMesh::edge_halfedge(e);
+    const double l = length(disk.is_boundary_halfedge(h) ? HalfedgeMesh::twin(h) : h);
+    const double d = hyperbolic_distance(layout.hyperboloid[disk.tail(h)], layout.hyperboloid[disk.head(h)]);
+    layout.max_relative_edge_error = std::max(layout.max_relative_edge_error, std::abs(d - l) / l);
+  }
+  return layout;
+}
+
+}  // namespace erlangen

@@ -1,0 +1,78 @@
+#include "erlangen/structure/fuchsian_group.hpp"
+
+#include "erlangen/flow/uniformization.hpp"
+#include "erlangen/generate/builtin_surface.hpp"
+#include "erlangen/geometry/edge_length_geometry.hpp"
+#include "erlangen/mesh/surface_builder.hpp"
+
+#include <Eigen/LU>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+namespace erlangen {
+namespace {
+
+struct Pipeline {
+  CanonicalBasis basis;
+  Uniformization metric;
+  FundamentalDomain domain;
+  HyperbolicLayout layout;
+  FuchsianGroup group;
+};
+
+Pipeline run(int genus, long faces, ConformalScheme scheme = ConformalScheme::CirclePacking) {
+  SurfaceOptions options;
+  options.kind = SurfaceKind::Genus;
+  options.genus = genus;
+  options.target_faces = faces;
+  const Surface s = build_surface(generate_surface(options));
+  Pipeline p;
+  p.basis = canonical_basis(s.mesh, edge_lengths_from_positions(s.mesh, s.positions));
+  EXPECT_EQ(p.basis.status, CanonicalBasisStatus::Ok) << p.basis.reason;
+  UniformizationOptions u;
+  u.scheme = scheme;
+  p.metric = uniformize(p.basis.refined.mesh, p.basis.refined.lengths, u);
+  EXPECT_TRUE(p.metric.flow.converged()) << p.metric.flow.reason;
+  p.domain = fundamental_domain(p.basis);
+  const auto& surface_halfedge = p.domain.surface_halfedge;
+  const EdgeData<double>& lengths = p.metric.flow.lengths;
+  p.layout = layout_hyperbolic_disk(p.domain.disk, [&](Index h) { return lengths[HalfedgeMesh::edge(surface_halfedge[h])]; });
+  p.group = fuchsian_group(p.domain, p.layout);
+  return p;
+}
+
+TEST(HyperbolicLayout, EmbedsTheDomainIsometrically) {
+  const Pipeline p = run(2, 3000);
+  EXPECT_LT(p.layout.max_relative_edge_error, 1e-10);
+  for (const auto& z : p.layout.poincare) EXPECT_LT(std::abs(z), 1.0);
+  // Every face keeps its orientation: counter-clockwise in the Klein model (straight triangles).
+  const HalfedgeMesh& d = p.domain.disk;
+  for (Index f = 0; f < d.face_count(); ++f) {
+    const Triangle t = d.face_vertices(f);
+    auto klein = [&](Index v) { return Eigen::Vector2d(p.layout.hyperboloid[v].x(), p.layout.hyperboloid[v].y()) / p.layout.hyperboloid[v].z(); };
+    const Eigen::Vector2d a = klein(t[0]), b = klein(t[1]), c = klein(t[2]);
+    EXPECT_GT((b - a).x() * (c - a).y() - (b - a).y() * (c - a).x(), 0.0) << "face " << f;
+  }
+}
+
+TEST(FuchsianGroup, SidesPairAndTheCanonicalRelationHolds) {
+  for (int genus : {2, 3}) {
+    SCOPED_TRACE("genus " + std::to_string(genus));
+    const Pipeline p = run(genus, 2500 * genus);
+    EXPECT_LT(p.group.max_side_mismatch, 1e-9);
+    EXPECT_LT(p.group.relation_residual, 1e-9);
+    ASSERT_EQ(p.group.generators.size(), std::size_t(2 * genus));
+    const Eigen::Matrix3d J = Eigen::Vector3d(1, 1, -1).asDiagonal();
+    for (const Eigen::Matrix3d& g : p.group.generators) {
+      EXPECT_LT((g.transpose() * J * g - J).cwiseAbs().maxCoeff() / g.squaredNorm(), 1e-12);  // in O(2,1)
+      EXPECT_NEAR(g.determinant(), 1.0, 1e-9);
+      EXPECT_GT(g(2, 2), 0.0);                                               // preserves t > 0
+      EXPECT_GT(su11_trace_of_lorentz(g), 2.0);                              // hyperbolic
+    }
+  }
+}
+
+}  // namespace
+}  // namespace erlangen
