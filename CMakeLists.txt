@@ -43,6 +43,9 @@ add_library(erlangen STATIC
   src/generate/torus.cpp
   src/geometry/edge_length_geometry.cpp
   src/geometry/triangle_geometry.cpp
+  src/hyperbolic/klein.cpp
+  src/hyperbolic/mobius.cpp
+  src/hyperbolic/poincare.cpp
   src/io/edge_lengths.cpp
   src/io/read_mesh.cpp
   src/io/read_obj.cpp

@@ -9,6 +9,8 @@ add_executable(erlangen_tests
   flow/shared_meshes_flow_test.cpp
   generate/builtin_surface_test.cpp
   geometry/triangle_geometry_test.cpp
+  hyperbolic/klein_test.cpp
+  hyperbolic/mobius_test.cpp
   io/bad_input_test.cpp
   io/read_mesh_test.cpp
   io/write_mesh_test.cpp
