@@ -86,6 +86,7 @@ add_executable(erlangen_cli
   app/cli_support.cpp
   app/flow_command.cpp
   app/generate_command.cpp
+  app/group_command.cpp
   app/info_command.cpp
   app/main.cpp
 )

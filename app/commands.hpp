@@ -19,5 +19,6 @@ Action add_info_command(CLI::App& app, const GlobalOptions& global);
 Action add_check_command(CLI::App& app, const GlobalOptions& global);
 Action add_generate_command(CLI::App& app, const GlobalOptions& global);
 Action add_flow_command(CLI::App& app, const GlobalOptions& global);
+Action add_group_command(CLI::App& app, const GlobalOptions& global);
 
 }  // namespace erlangen::cli

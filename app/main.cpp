@@ -28,6 +28,7 @@ int main(int argc, char** argv) {
   add("check", "Validate a mesh as a surface the algorithms can use", cli::add_check_command);
   add("flow", "Compute the uniformization metric by discrete Ricci flow (metric.json, lengths.txt)",
       cli::add_flow_command);
+  add("group", "Complete a Fuchsian group given as (e^{i theta}, z0): SU(1,1), Klein matrices, relation", cli::add_group_command);
   add("generate", "Write a built-in surface (sphere, torus, genus, disk, annulus, pants)",
       cli::add_generate_command);
 

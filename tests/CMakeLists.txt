@@ -5,6 +5,7 @@ include(GoogleTest)
 add_executable(erlangen_tests
   app/cli_test.cpp
   app/flow_command_test.cpp
+  app/group_command_test.cpp
   flow/ricci_flow_test.cpp
   flow/shared_meshes_flow_test.cpp
   generate/builtin_surface_test.cpp
