@@ -84,7 +84,7 @@ std::vector<Generator> read_generators(const std::string& file, std::vector<std:
       fail(file, at + ".poincare.rotation", "|rotation| = " + std::to_string(r) + ", must be e^{i theta} (unit length)");
     if (std::abs(r - 1) > 1e-6) {
       char buf[64];
-      std::snprintf(buf, sizeof buf, "%.3g", r);
+      std::snprintf(buf, sizeof buf, "%.9g", r);
       warnings.push_back(location_prefix(file) + at + ".poincare.rotation: |rotation| = " + buf + ", renormalized to 1");
     }
     gen.rotation /= r;
@@ -93,7 +93,7 @@ std::vector<Generator> read_generators(const std::string& file, std::vector<std:
   return result;
 }
 
-nlohmann::json pair(Complex c) { return {c.real(), c.imag()}; }
+nlohmann::ordered_json pair(Complex c) { return {c.real(), c.imag()}; }
 
 // a1, b1, …, ag, bg in that order, or an explanation.
 std::string canonical_names_problem(const std::vector<Generator>& gens) {
@@ -117,13 +117,13 @@ Action add_group_command(CLI::App& app, const GlobalOptions& global) {
     const std::vector<Generator> gens = read_generators(*file, warnings);
     print_warnings(warnings, global);
 
-    nlohmann::json out;
+    nlohmann::ordered_json out;
     out["source"] = *file;
     std::vector<Mobius> maps;
     for (const Generator& g : gens) {
       const Mobius m = Mobius::from_paper(g.rotation, g.z0);
       maps.push_back(m);
-      nlohmann::json j;
+      nlohmann::ordered_json j;
       j["name"] = g.name;
       j["poincare"] = {{"rotation", pair(g.rotation)}, {"z0", pair(g.z0)}};
       const auto s = m.matrix();
