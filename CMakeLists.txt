@@ -45,6 +45,9 @@ add_library(erlangen STATIC
   src/generate/torus.cpp
   src/geometry/edge_length_geometry.cpp
   src/geometry/triangle_geometry.cpp
+  src/hyperbolic/klein.cpp
+  src/hyperbolic/mobius.cpp
+  src/hyperbolic/poincare.cpp
   src/io/edge_lengths.cpp
   src/io/read_mesh.cpp
   src/io/read_obj.cpp
@@ -88,6 +91,7 @@ add_executable(erlangen_cli
   app/cli_support.cpp
   app/flow_command.cpp
   app/generate_command.cpp
+  app/group_command.cpp
   app/info_command.cpp
   app/main.cpp
 )

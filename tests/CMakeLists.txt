@@ -6,11 +6,14 @@ add_executable(erlangen_tests
   app/basis_command_test.cpp
   app/cli_test.cpp
   app/flow_command_test.cpp
+  app/group_command_test.cpp
   flow/ricci_flow_test.cpp
   flow/shared_meshes_flow_test.cpp
   flow/vertex_scaling_test.cpp
   generate/builtin_surface_test.cpp
   geometry/triangle_geometry_test.cpp
+  hyperbolic/klein_test.cpp
+  hyperbolic/mobius_test.cpp
   io/bad_input_test.cpp
   io/read_mesh_test.cpp
   io/write_mesh_test.cpp
