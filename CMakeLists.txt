@@ -94,6 +94,7 @@ add_executable(erlangen_cli
   app/group_command.cpp
   app/info_command.cpp
   app/main.cpp
+  app/structure_command.cpp
 )
 set_target_properties(erlangen_cli PROPERTIES OUTPUT_NAME erlangen RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 target_link_libraries(erlangen_cli PRIVATE erlangen CLI11::CLI11 nlohmann_json::nlohmann_json)

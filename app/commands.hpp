@@ -21,5 +21,6 @@ Action add_generate_command(CLI::App& app, const GlobalOptions& global);
 Action add_flow_command(CLI::App& app, const GlobalOptions& global);
 Action add_basis_command(CLI::App& app, const GlobalOptions& global);
 Action add_group_command(CLI::App& app, const GlobalOptions& global);
+Action add_structure_command(CLI::App& app, const GlobalOptions& global);
 
 }  // namespace erlangen::cli

@@ -41,12 +41,13 @@ case "$job" in
   demo)
     build build -DERLANGEN_BUILD_TESTS=OFF -DERLANGEN_BUILD_BENCHMARKS=OFF
     mkdir -p out
-    # The main job on the built-in default surface (genus 2). It becomes `erlangen structure`
-    # once the pipeline exists; today the most complete command is the Ricci flow.
+    # The main job on the built-in default surface (genus 2): the whole pipeline.
     ./build/erlangen generate genus --genus 2 --faces 20000 -o out/genus2.obj
     ./build/erlangen info out/genus2.obj --json > out/info.json
-    ./build/erlangen flow out/genus2.obj --compare -o out
-    echo "wrote out/: genus2.obj, info.json, metric.json, lengths.txt, convergence.svg, convergence.png"
+    ./build/erlangen flow out/genus2.obj --compare -o out/flow
+    ./build/erlangen structure out/genus2.obj -o out
+    echo "wrote out/: genus2.obj, info.json, structure.json, poincare.svg/.png, klein.svg/.png,"
+    echo "            domain_poincare.obj, domain_klein.obj, flow/ (metric.json, lengths.txt, convergence.svg/.png)"
     ;;
   test)
     build build

@@ -6,6 +6,7 @@ add_executable(erlangen_tests
   app/basis_command_test.cpp
   app/cli_test.cpp
   app/flow_command_test.cpp
+  app/structure_command_test.cpp
   app/group_command_test.cpp
   flow/ricci_flow_test.cpp
   flow/shared_meshes_flow_test.cpp

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <queue>
 
 namespace erlangen {
@@ -22,10 +23,10 @@ HyperboloidPoint poincare_to_hyperboloid(std::complex<double> z) {
 }
 
 double hyperbolic_distance(const HyperboloidPoint& a, const HyperboloidPoint& b) {
-  // <a - b, a - b> = 2 cosh d - 2 = 4 sinh^2(d/2).
-  const HyperboloidPoint d = a - b;
-  const double chord2 = std::max(0.0, minkowski_dot(d, d));
-  return 2 * std::asinh(0.5 * std::sqrt(chord2));
+  // In the Poincaré disk, 2 atanh(|z - w| / |1 - conj(w) z|): no cancellation for nearby points
+  // (the Minkowski chord <a - b, a - b> cancels badly away from the origin).
+  const std::complex<double> z = hyperboloid_to_poincare(a), w = hyperboloid_to_poincare(b);
+  return 2 * std::atanh(std::min(1.0, std::abs(z - w) / std::abs(1.0 - std::conj(w) * z)));
 }
 
 namespace {
@@ -48,13 +49,24 @@ Eigen::Matrix3d frame(const HyperboloidPoint& point, const HyperboloidPoint& q) 
   return f;
 }
 
-// Lorentz inverse of a frame: F^{-1} = J F^T J for F in O(2,1).
+}  // namespace
+
 Eigen::Matrix3d lorentz_inverse(const Eigen::Matrix3d& f) {
   const Eigen::Matrix3d J = Eigen::Vector3d(1, 1, -1).asDiagonal();
   return J * f.transpose() * J;
 }
 
-}  // namespace
+Eigen::Matrix3d lorentz_translation_x(double d) {
+  Eigen::Matrix3d m;
+  m << std::cosh(d), 0, std::sinh(d), 0, 1, 0, std::sinh(d), 0, std::cosh(d);
+  return m;
+}
+
+Eigen::Matrix3d lorentz_rotation(double theta) {
+  Eigen::Matrix3d m;
+  m << std::cos(theta), -std::sin(theta), 0, std::sin(theta), std::cos(theta), 0, 0, 0, 1;
+  return m;
+}
 
 Eigen::Matrix3d isometry_taking(const HyperboloidPoint& p0, const HyperboloidPoint& p1, const HyperboloidPoint& q0,
                                 const HyperboloidPoint& q1) {
@@ -89,29 +101,29 @@ HyperbolicLayout layout_hyperbolic_disk(const HalfedgeMesh& disk, const std::fun
     }
   }
 
-  auto place_third = [&](Index h) {
-    // Face of h: a = tail(h), b = head(h) placed; c = tail(prev(h)) to the left of a -> b.
-    const Index a = disk.tail(h), b = disk.head(h), c = disk.tail(disk.prev(h));
-    const double lab = length(h), lbc = length(disk.next(h)), lca = length(disk.prev(h));
-    const double alpha = corner_angle_from_lengths(lbc, lca, lab, Background::Hyperbolic);
-    const Eigen::Matrix3d f = frame(layout.hyperboloid[a], layout.hyperboloid[b]);
-    const HyperboloidPoint local(std::sinh(lca) * std::cos(alpha), std::sinh(lca) * std::sin(alpha), std::cosh(lca));
-    const HyperboloidPoint x = f * local;
-    layout.hyperboloid[c] = x / std::sqrt(-minkowski_dot(x, x));
-    placed[c] = 1;
+  // Frames: F(next h) = F(h) T(l_h) R(pi - angle at head(h)) within a face, and across an edge
+  // F(twin h) = F(h) T(l_h) R(pi).
+  layout.halfedge_frame.assign(disk.halfedge_count(), Eigen::Matrix3d::Zero());
+  auto set_face_frames = [&](Index h, const Eigen::Matrix3d& frame_h) {
+    const Index hn = disk.next(h), hp = disk.prev(h);
+    const double la = length(h), lb = length(hn), lc = length(hp);
+    // Angles at head(h) (opposite prev(h)) and at head(next h) (opposite h).
+    const double at_b = corner_angle_from_lengths(lc, la, lb, Background::Hyperbolic);
+    const double at_c = corner_angle_from_lengths(la, lb, lc, Background::Hyperbolic);
+    layout.halfedge_frame[h] = frame_h;
+    layout.halfedge_frame[hn] = frame_h * lorentz_translation_x(la) * lorentz_rotation(std::numbers::pi - at_b);
+    layout.halfedge_frame[hp] = layout.halfedge_frame[hn] * lorentz_translation_x(lb) * lorentz_rotation(std::numbers::pi - at_c);
+    for (Index g : {h, hn, hp}) {
+      const Index v = disk.tail(g);
+      if (placed[v]) continue;
+      layout.hyperboloid[v] = layout.halfedge_frame[g].col(2);
+      placed[v] = 1;
+    }
   };
-
-  {
-    const Index h = disk.face_halfedge(root);
-    const Index a = disk.tail(h), b = disk.head(h);
-    layout.hyperboloid[a] = HyperboloidPoint(0, 0, 1);
-    layout.hyperboloid[b] = HyperboloidPoint(std::sinh(length(h)), 0, std::cosh(length(h)));
-    placed[a] = placed[b] = 1;
-    place_third(h);
-  }
   std::vector<char> done(disk.face_count(), 0);
   std::queue<Index> queue;
   done[root] = 1;
+  set_face_frames(disk.face_halfedge(root), Eigen::Matrix3d::Identity());
   queue.push(root);
   while (!queue.empty()) {
     const Index f = queue.front();
@@ -122,7 +134,7 @@ HyperbolicLayout layout_hyperbolic_disk(const HalfedgeMesh& disk, const std::fun
       const Index g = disk.face(t);
       if (g == kInvalidIndex || done[g]) continue;
       done[g] = 1;
-      if (!placed[disk.tail(disk.prev(t))]) place_third(t);
+      set_face_frames(t, layout.halfedge_frame[h] * lorentz_translation_x(length(h)) * lorentz_rotation(std::numbers::pi));
       queue.push(g);
     }
   }
@@ -150,6 +162,8 @@ HyperbolicLayout layout_hyperbolic_disk(const HalfedgeMesh& disk, const std::fun
     to.col(2) = origin;
     const Eigen::Matrix3d boost = to * lorentz_inverse(from);
     for (auto& p : layout.hyperboloid) p = boost * p;
+    for (auto& f : layout.halfedge_frame)
+      if (f(2, 2) != 0) f = boost * f;
   }
   layout.poincare.resize(V);
   for (Index v = 0; v < V; ++v) layout.poincare[v] = hyperboloid_to_poincare(layout.hyperboloid[v]);

@@ -5,16 +5,13 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <numbers>
 #include <cstdio>
 
 namespace erlangen {
 
 namespace {
 
-Eigen::Matrix3d lorentz_inverse(const Eigen::Matrix3d& m) {
-  const Eigen::Matrix3d J = Eigen::Vector3d(1, 1, -1).asDiagonal();
-  return J * m.transpose() * J;
-}
 
 }  // namespace
 
@@ -43,7 +40,8 @@ double relation_residual(const FuchsianGroup& group) {
   return worst;
 }
 
-FuchsianGroup fuchsian_group(const FundamentalDomain& domain, const HyperbolicLayout& layout) {
+FuchsianGroup fuchsian_group(const FundamentalDomain& domain, const HyperbolicLayout& layout,
+                             const std::function<double(Index)>& edge_length) {
   FuchsianGroup group;
   const HalfedgeMesh& disk = domain.disk;
   const auto& P = layout.hyperboloid;
@@ -59,7 +57,11 @@ FuchsianGroup fuchsian_group(const FundamentalDomain& domain, const HyperbolicLa
     const std::vector<Index> s = side_vertices(side), p = side_vertices(partner);
     // Both sides run counter-clockwise around the disk, so the partner is traversed backwards:
     // its last vertex is glued to this side's first.
-    const Eigen::Matrix3d T = isometry_taking(P[p.back()], P[p.front()], P[s.front()], P[s.back()]);
+    // The frame of the partner's last halfedge, turned round (base at its head, pointing back,
+    // its face on the right), is carried onto the frame of this side's first halfedge.
+    const Index hp = partner.halfedges.back(), hs = side.halfedges.front();
+    const Eigen::Matrix3d turned = layout.halfedge_frame[hp] * lorentz_translation_x(edge_length(hp)) * lorentz_rotation(std::numbers::pi);
+    const Eigen::Matrix3d T = layout.halfedge_frame[hs] * lorentz_inverse(turned);
     double mismatch = 0;
     for (std::size_t k = 0; k < s.size() && k < p.size(); ++k)
       mismatch = std::max(mismatch, hyperbolic_distance(T * P[p[p.size() - 1 - k]], P[s[k]]));
@@ -72,8 +74,8 @@ FuchsianGroup fuchsian_group(const FundamentalDomain& domain, const HyperbolicLa
   group.names = generator_names(genus);
   for (int i = 1; i <= genus; ++i) {
     const std::string a = "a" + std::to_string(i), b = "b" + std::to_string(i);
-    group.generators.push_back(by_label.at(b + "^-1"));  // eta(a_i) = T_{b_i^-1}
-    group.generators.push_back(by_label.at(a));          // eta(b_i) = T_{a_i}
+    group.generators.push_back(by_label.at(b));          // eta(a_i) = T_{b_i}
+    group.generators.push_back(by_label.at(a + "^-1"));  // eta(b_i) = T_{a_i^-1}
   }
   group.relation_residual = relation_residual(group);
   return group;

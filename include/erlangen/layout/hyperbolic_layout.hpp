@@ -1,9 +1,12 @@
 // Isometric embedding of a topological disk with a hyperbolic metric (edge lengths) in the
 // hyperbolic plane (paper §4.2). The paper intersects Euclidean images of hyperbolic circles in
-// the Poincaré disk, which loses precision as points approach the ideal boundary; here every
-// vertex is placed in the hyperboloid model {X : <X, X> = -1, t > 0} with
-// <X, Y> = x x' + y y' - t t', from an orthonormal frame at an already placed neighbour, which
-// keeps relative precision at any distance, and the result is re-centred so that its centre of
+// the Poincaré disk, which loses precision as points approach the ideal boundary. Here each face
+// carries a frame, a Lorentz matrix in SO+(2,1) taking the face's canonical position (first
+// vertex at the origin, second on the positive x axis) to its place on the hyperboloid
+// {X : <X, X> = -1, t > 0}, <X, Y> = x x' + y y' - t t'. A neighbour's frame is the parent's times
+// a translation and a rotation computed at the origin, where they are exact to rounding, so the
+// error grows with the number of faces crossed, not with the distance from the origin as
+// frames rebuilt from far-away coordinates would. The result is re-centred so that its centre of
 // mass is the origin. Poincaré coordinates are z = (x + i y) / (1 + t); Klein ones (x, y) / t.
 #pragma once
 
@@ -28,6 +31,9 @@ double hyperbolic_distance(const HyperboloidPoint& a, const HyperboloidPoint& b)
 struct HyperbolicLayout {
   std::vector<HyperboloidPoint> hyperboloid;  // per disk vertex
   std::vector<std::complex<double>> poincare;  // per disk vertex
+  // Per interior halfedge h: the frame with tail(h) at the origin and head(h) on the positive x
+  // axis, face(h) on the left (upper half plane).
+  std::vector<Eigen::Matrix3d> halfedge_frame;
   // max over edges of |distance of the placed endpoints - edge length| / edge length
   double max_relative_edge_error = 0;
 };
@@ -41,5 +47,11 @@ HyperbolicLayout layout_hyperbolic_disk(const HalfedgeMesh& disk, const std::fun
 // d(q0, q1) it takes p1 to q1.
 Eigen::Matrix3d isometry_taking(const HyperboloidPoint& p0, const HyperboloidPoint& p1, const HyperboloidPoint& q0,
                                 const HyperboloidPoint& q1);
+
+// Lorentz translation by d along the x axis and rotation by theta about the origin.
+Eigen::Matrix3d lorentz_translation_x(double d);
+Eigen::Matrix3d lorentz_rotation(double theta);
+// F^{-1} = J F^T J for F in O(2,1), J = diag(1, 1, -1).
+Eigen::Matrix3d lorentz_inverse(const Eigen::Matrix3d& f);
 
 }  // namespace erlangen

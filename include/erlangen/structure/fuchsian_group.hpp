@@ -4,10 +4,13 @@
 // Klein coordinates (x, y, t): it is the generator's Klein-model (real projective) matrix.
 //
 // Side pairings: T_X is the isometry carrying the side labelled X^-1 onto the side X (the tile
-// T_X(D) is D's neighbour across X). The paper assigns eta(a_i) = T_{b_i^-1} and eta(b_i) =
-// T_{a_i} (§4.3) and multiplies words right to left, eta(g1 g2 ... gn) = eta(gn) o ... o eta(g1);
-// with these, the canonical relation a1 b1 a1^-1 b1^-1 ... must give the identity, which
-// `relation_residual` measures (it is checked by the tests, not assumed).
+// T_X(D) is D's neighbour across X). The paper multiplies words right to left,
+// eta(g1 g2 ... gn) = eta(gn) o ... o eta(g1), and assigns eta(a_i) = T_{b_i^-1}, eta(b_i) = T_{a_i}
+// (§4.3). Checked numerically, these two do not go together: with the paper's assignment the
+// canonical relation a1 b1 a1^-1 b1^-1 ... holds only when words are multiplied left to right.
+// Erlangen keeps the paper's word convention (which the paper's own eight-model table obeys) and
+// takes eta(a_i) = T_{b_i}, eta(b_i) = T_{a_i^-1}, the inverses of the paper's side maps; the
+// relation then holds to rounding, which `relation_residual` measures and the tests check.
 #pragma once
 
 #include "erlangen/layout/hyperbolic_layout.hpp"
@@ -15,6 +18,7 @@
 
 #include <Eigen/Core>
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -34,7 +38,9 @@ struct FuchsianGroup {
 
 double relation_residual(const FuchsianGroup& group);
 
-FuchsianGroup fuchsian_group(const FundamentalDomain& domain, const HyperbolicLayout& layout);
+// `edge_length(h)`: the hyperbolic length of disk halfedge h's edge, as given to the layout.
+FuchsianGroup fuchsian_group(const FundamentalDomain& domain, const HyperbolicLayout& layout,
+                             const std::function<double(Index)>& edge_length);
 
 // Trace of the SU(1,1) lift of a Lorentz matrix L: tr(L) = |tr A|^2 - 1, so |tr A| = sqrt(tr L + 1).
 double su11_trace_of_lorentz(const Eigen::Matrix3d& lorentz);

@@ -1,0 +1,59 @@
+// `erlangen structure` end to end on the built-in genus-2 surface (the main job).
+#include "../test_support.hpp"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+
+namespace erlangen {
+namespace {
+
+namespace fs = std::filesystem;
+
+TEST(StructureCommand, GenusTwoPipeline) {
+  const fs::path dir = test::temp_dir("structure");
+  const fs::path mesh = dir / "genus2.obj";
+  ASSERT_EQ(test::run_cli({"generate", "genus", "--genus", "2", "--faces", "20000", "-o", mesh.string(), "-q"}).exit_code, 0);
+  const auto r = test::run_cli({"structure", mesh.string(), "-o", (dir / "out").string(), "-q"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::ifstream in(dir / "out" / "structure.json");
+  const auto j = nlohmann::json::parse(in);
+  EXPECT_EQ(j["geometry"], "hyperbolic");
+  EXPECT_EQ(j["topology"]["genus"], 2);
+  EXPECT_EQ(j["fundamental_group"]["relation"], "a1 b1 a1^-1 b1^-1 a2 b2 a2^-1 b2^-1");
+  EXPECT_EQ(j["fundamental_group"]["generators"], nlohmann::json({"a1", "b1", "a2", "b2"}));
+  EXPECT_LT(j["relation_residual"].get<double>(), 1e-9);
+  EXPECT_LT(j["layout"]["max_side_mismatch"].get<double>(), 1e-9);
+  EXPECT_NEAR(j["layout"]["domain_area"].get<double>(), 4 * std::numbers::pi, 1e-8);
+  ASSERT_EQ(j["fuchsian_group"].size(), 4u);
+  for (const auto& g : j["fuchsian_group"]) {
+    EXPECT_GT(std::abs(g["trace"].get<double>()), 2.0) << g["name"];
+    const double c = g["poincare"]["rotation"][0], s = g["poincare"]["rotation"][1];
+    EXPECT_NEAR(c * c + s * s, 1.0, 1e-12);
+    const double x = g["poincare"]["z0"][0], y = g["poincare"]["z0"][1];
+    EXPECT_LT(x * x + y * y, 1.0);
+    EXPECT_NEAR(g["translation_length"].get<double>(), 2 * std::acosh(std::abs(g["trace"].get<double>()) / 2), 1e-9);
+  }
+  for (const auto& f : j["files"]) EXPECT_TRUE(fs::exists(dir / "out" / f.get<std::string>())) << f;
+  // The group read back by `erlangen group` has the same relation residual scale.
+  std::ofstream(dir / "group.json") << nlohmann::json({{"fuchsian_group", j["fuchsian_group"]}}).dump();
+  const auto g = test::run_cli({"group", (dir / "group.json").string()});
+  ASSERT_EQ(g.exit_code, 0) << g.err;
+  EXPECT_LT(nlohmann::json::parse(g.out)["relation_residual"].get<double>(), 1e-8);
+}
+
+TEST(StructureCommand, RefusesLowGenus) {
+  const fs::path dir = test::temp_dir("structure_torus");
+  const fs::path mesh = dir / "torus.obj";
+  ASSERT_EQ(test::run_cli({"generate", "torus", "--faces", "2000", "-o", mesh.string(), "-q"}).exit_code, 0);
+  const auto r = test::run_cli({"structure", mesh.string(), "-o", (dir / "out").string()});
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("genus >= 2"), std::string::npos) << r.err;
+}
+
+}  // namespace
+}  // namespace erlangen
