@@ -64,9 +64,8 @@ FlowOptions flow_options(const FlowFlags& flags, const GlobalOptions& global) {
   options.max_iterations = flags.max_iterations;
   if (!global.quiet && ::isatty(STDERR_FILENO)) {
     const std::string method = flags.method;
-    options.on_iteration = [method](const FlowIterate& it) {
+    options.on_iteration = [method, last = -1.0](const FlowIterate& it) mutable {
       // Gradient descent takes many cheap steps: redraw about every 0.2 s only.
-      static double last = -1;
       if (it.iteration > 0 && it.seconds - last < 0.2 && method == "gradient") return;
       last = it.seconds;
       std::fprintf(stderr, "\rflow (%s): iteration %d, max |K| %.3e, %.1f s   ", method.c_str(), it.iteration,

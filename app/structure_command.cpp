@@ -224,11 +224,8 @@ Action add_structure_command(CLI::App& app, const GlobalOptions& global) {
     // is its texture image (the disk [-1.05, 1.05]^2 maps to [0, 1]^2).
     {
       std::vector<Vec3> positions;
-      for (Index v = 0; v < domain.disk.vertex_count(); ++v) {
-        const SurfacePoint& p = basis.refined.input_point[domain.surface_vertex[v]];
-        (void)p;
+      for (Index v = 0; v < domain.disk.vertex_count(); ++v)
         positions.push_back(Vec3(layout.poincare[v].real(), layout.poincare[v].imag(), 0));
-      }
       for (bool klein : {false, true}) {
         MeshAttributes attributes;
         for (Index v = 0; v < domain.disk.vertex_count(); ++v) {
