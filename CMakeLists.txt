@@ -24,6 +24,7 @@ find_package(CLI11 CONFIG REQUIRED)
 find_package(nlohmann_json 3.10 CONFIG REQUIRED)
 find_package(CGAL 5.5 CONFIG REQUIRED)
 find_package(CHOLMOD REQUIRED)
+find_package(OpenMP REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 
@@ -73,7 +74,7 @@ add_library(erlangen STATIC
   src/topology/soup_topology.cpp
 )
 target_include_directories(erlangen PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(erlangen PUBLIC Eigen3::Eigen PRIVATE CHOLMOD::CHOLMOD)
+target_link_libraries(erlangen PUBLIC Eigen3::Eigen PRIVATE CHOLMOD::CHOLMOD OpenMP::OpenMP_CXX)
 set_source_files_properties(src/linalg/sparse_cholesky.cpp PROPERTIES COMPILE_DEFINITIONS ERLANGEN_HAVE_CHOLMOD)
 target_compile_options(erlangen PRIVATE ${ERLANGEN_WARNINGS})
 

@@ -22,16 +22,22 @@ bool ConformalMetricProblem::valid(const Eigen::VectorXd& u) const { return u.al
 Eigen::VectorXd ConformalMetricProblem::curvature(const Eigen::VectorXd& u) const {
   const HalfedgeMesh& m = *mesh_;
   const EdgeData<double> l = lengths(u);
+  // The angles in parallel (the costly part), then a serial scatter to the vertices.
+  std::vector<std::array<double, 3>> angles(m.face_count());
+#pragma omp parallel for schedule(static)
+  for (Index f = 0; f < m.face_count(); ++f) {
+    const Index h0 = m.face_halfedge(f), h1 = m.next(h0), h2 = m.next(h1);
+    // Side k is opposite vertex k = tail(h_k): it is edge(h_{k+1}).
+    angles[f] = corner_angles_from_lengths(l[HalfedgeMesh::edge(h1)], l[HalfedgeMesh::edge(h2)], l[HalfedgeMesh::edge(h0)],
+                                           background_);
+  }
   Eigen::VectorXd k(m.vertex_count());
   for (Index v = 0; v < m.vertex_count(); ++v) k[v] = m.is_boundary_vertex(v) ? std::numbers::pi : 2 * std::numbers::pi;
   for (Index f = 0; f < m.face_count(); ++f) {
     const Index h0 = m.face_halfedge(f), h1 = m.next(h0), h2 = m.next(h1);
-    // Side k is opposite vertex k = tail(h_k): it is edge(h_{k+1}).
-    const auto angles = corner_angles_from_lengths(l[HalfedgeMesh::edge(h1)], l[HalfedgeMesh::edge(h2)],
-                                                   l[HalfedgeMesh::edge(h0)], background_);
-    k[m.tail(h0)] -= angles[0];
-    k[m.tail(h1)] -= angles[1];
-    k[m.tail(h2)] -= angles[2];
+    k[m.tail(h0)] -= angles[f][0];
+    k[m.tail(h1)] -= angles[f][1];
+    k[m.tail(h2)] -= angles[f][2];
   }
   return k;
 }
@@ -53,11 +59,17 @@ void ConformalMetricProblem::for_each_face_block(const Eigen::VectorXd& u, const
   const Background bg = background_;
   const EdgeData<double> l = lengths(u);
   std::vector<std::array<double, 2>> dl(m.edge_count());
+#pragma omp parallel for schedule(static)
   for (Index e = 0; e < m.edge_count(); ++e) dl[e] = length_derivatives(u, l, e);
+  // Blocks in parallel into a buffer, then visited in face order (the visitor accumulates).
+  struct Block {
+    double b[3][3];
+  };
+  std::vector<Block> blocks(m.face_count());
   auto F = [bg](double x) { return bg == Background::Hyperbolic ? std::sinh(x) : bg == Background::Spherical ? std::sin(x) : x; };
+#pragma omp parallel for schedule(static)
   for (Index f = 0; f < m.face_count(); ++f) {
     const Index h[3] = {m.face_halfedge(f), m.next(m.face_halfedge(f)), m.prev(m.face_halfedge(f))};
-    const std::array<Index, 3> v = {m.tail(h[0]), m.tail(h[1]), m.tail(h[2])};
     std::array<double, 3> side;
     for (int k = 0; k < 3; ++k) side[k] = l[HalfedgeMesh::edge(h[(k + 1) % 3])];
     const auto theta = corner_angles_from_lengths(side[0], side[1], side[2], bg);
@@ -82,10 +94,12 @@ void ConformalMetricProblem::for_each_face_block(const Eigen::VectorXd& u, const
     double J[3][3];
     for (int i = 0; i < 3; ++i)
       for (int j = 0; j < 3; ++j) J[i][j] = -(D[i][0] * L[0][j] + D[i][1] * L[1][j] + D[i][2] * L[2][j]);
-    double block[3][3];
     for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 3; ++j) block[i][j] = 0.5 * (J[i][j] + J[j][i]);
-    visit(f, v, block);
+      for (int j = 0; j < 3; ++j) blocks[f].b[i][j] = 0.5 * (J[i][j] + J[j][i]);
+  }
+  for (Index f = 0; f < m.face_count(); ++f) {
+    const Index h0 = m.face_halfedge(f);
+    visit(f, {m.tail(h0), m.tail(m.next(h0)), m.tail(m.prev(h0))}, blocks[f].b);
   }
 }
 

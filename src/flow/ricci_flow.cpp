@@ -190,10 +190,14 @@ FlowResult ricci_flow(const ConformalMetricProblem& problem, const Eigen::Vector
       std::snprintf(text, sizeof text, "max |K| = %.3g <= %.3g", error, threshold);
       result.reason = text;
       if (polish_left-- <= 0) break;
-      // One more full Newton step, kept only if it lowers the error.
-      const Eigen::SparseMatrix<double>& H = solver.hessian(u);
-      if (!cholesky.analyzed()) cholesky.analyze(H);
-      if (!cholesky.factorize(H)) break;
+      // One more full step, kept only if it lowers the error. It reuses the last Newton step's
+      // factorization (a chord step): from an error at the tolerance that is as good as a fresh
+      // Hessian, at the cost of one solve instead of one factorization.
+      if (!cholesky.factorized()) {
+        const Eigen::SparseMatrix<double>& H = solver.hessian(u);
+        if (!cholesky.analyzed()) cholesky.analyze(H);
+        if (!cholesky.factorize(H)) break;
+      }
       const Eigen::VectorXd candidate = u + extend(cholesky.solve(-restrict(k)));
       if (!problem.valid(candidate)) break;
       const Eigen::VectorXd k_candidate = problem.curvature(candidate);

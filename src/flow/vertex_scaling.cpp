@@ -35,6 +35,7 @@ VertexScalingProblem::VertexScalingProblem(const HalfedgeMesh& mesh, const EdgeD
 EdgeData<double> VertexScalingProblem::lengths(const Eigen::VectorXd& u) const {
   const HalfedgeMesh& m = mesh();
   EdgeData<double> l(m);
+#pragma omp parallel for schedule(static)
   for (Index e = 0; e < m.edge_count(); ++e) {
     const Index h = HalfedgeMesh::edge_halfedge(e);
     l[e] = length_from_log(lambda_[e] + u[m.tail(h)] + u[m.head(h)], background());

@@ -16,6 +16,7 @@ struct SparseCholesky::Impl {
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower> solver;
 #endif
   bool analyzed = false;
+  bool factorized = false;
 };
 
 SparseCholesky::SparseCholesky() : impl_(std::make_unique<Impl>()) {
@@ -32,10 +33,12 @@ void SparseCholesky::analyze(const Eigen::SparseMatrix<double>& matrix) {
 }
 
 bool SparseCholesky::analyzed() const { return impl_->analyzed; }
+bool SparseCholesky::factorized() const { return impl_->factorized; }
 
 bool SparseCholesky::factorize(const Eigen::SparseMatrix<double>& matrix) {
   if (!impl_->analyzed) analyze(matrix);
   impl_->solver.factorize(matrix);
+  impl_->factorized = false;
   if (impl_->solver.info() != Eigen::Success) {
     failure_ = "the matrix is not positive definite (Cholesky factorization failed)";
     return false;
@@ -48,6 +51,7 @@ bool SparseCholesky::factorize(const Eigen::SparseMatrix<double>& matrix) {
   }
 #endif
   failure_.clear();
+  impl_->factorized = true;
   return true;
 }
 

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <stdexcept>
 #include <numbers>
 #include <cstdio>
 
@@ -57,9 +58,12 @@ FuchsianGroup fuchsian_group(const FundamentalDomain& domain, const HyperbolicLa
     const std::vector<Index> s = side_vertices(side), p = side_vertices(partner);
     // Both sides run counter-clockwise around the disk, so the partner is traversed backwards:
     // its last vertex is glued to this side's first.
-    // The frame of the partner's last halfedge, turned round (base at its head, pointing back,
-    // its face on the right), is carried onto the frame of this side's first halfedge.
-    const Index hp = partner.halfedges.back(), hs = side.halfedges.front();
+    // The frame of a partner halfedge, turned round (base at its head, pointing back, its face on
+    // the right), is carried onto the frame of the side halfedge glued to it. The middle of the
+    // side is used: it lies closest to the domain's centre, where the frames are most accurate.
+    const std::size_t n = side.halfedges.size(), mid = n / 2;
+    if (partner.halfedges.size() != n) throw std::logic_error("paired sides of different lengths");
+    const Index hs = side.halfedges[mid], hp = partner.halfedges[n - 1 - mid];
     const Eigen::Matrix3d turned = layout.halfedge_frame[hp] * lorentz_translation_x(edge_length(hp)) * lorentz_rotation(std::numbers::pi);
     const Eigen::Matrix3d T = layout.halfedge_frame[hs] * lorentz_inverse(turned);
     double mismatch = 0;

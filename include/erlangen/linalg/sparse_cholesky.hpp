@@ -21,6 +21,8 @@ class SparseCholesky {
   // Symbolic analysis of the lower triangle's pattern of `matrix` (values are ignored).
   void analyze(const Eigen::SparseMatrix<double>& matrix);
   bool analyzed() const;
+  // A numeric factorization is at hand (the last factorize() succeeded).
+  bool factorized() const;
 
   // Numeric factorization with the analyzed pattern. Returns false when the matrix is not
   // (numerically) positive definite; `failure()` then says why.
