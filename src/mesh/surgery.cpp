@@ -144,6 +144,17 @@ DoubleCover double_cover(const HalfedgeMesh& mesh) {
   return result;
 }
 
+std::vector<Index> boundary_loop_interior_halfedges(const HalfedgeMesh& mesh, Index loop) {
+  std::vector<Index> ccw;
+  const Index start = mesh.boundary_loop_halfedge(loop);
+  Index h = start;
+  do {
+    ccw.push_back(HalfedgeMesh::twin(h));
+    h = mesh.prev(h);
+  } while (h != start);
+  return ccw;
+}
+
 FaceData<Index> connected_components(const HalfedgeMesh& mesh, Index* component_count) {
   FaceData<Index> label(mesh, kInvalidIndex);
   Index count = 0;

@@ -105,13 +105,7 @@ CutReading read_cut_along_loops(const HalfedgeMesh& mesh, const std::vector<Surf
   if (reading.boundary_loop_count != 1) return reading;
 
   // Counter-clockwise: the interior halfedges along the boundary, against the boundary's next().
-  std::vector<Index> ccw;
-  const Index start = cm.mesh.boundary_loop_halfedge(0);
-  Index h = start;
-  do {
-    ccw.push_back(HalfedgeMesh::twin(h));
-    h = cm.mesh.prev(h);
-  } while (h != start);
+  const std::vector<Index> ccw = boundary_loop_interior_halfedges(cm.mesh, 0);
   // Start at a base copy, then cut into sides at every base copy.
   std::size_t first = 0;
   while (first < ccw.size() && cm.original_vertex[cm.mesh.tail(ccw[first])] != base) ++first;

@@ -24,13 +24,7 @@ FundamentalDomain fundamental_domain(const CanonicalBasis& basis) {
   if (cm.mesh.boundary_loop_count() != 1 || cm.mesh.euler_characteristic() != 1)
     throw std::invalid_argument("fundamental_domain: the cut is not a disk");
 
-  std::vector<Index> ccw;
-  const Index start = cm.mesh.boundary_loop_halfedge(0);
-  Index h = start;
-  do {
-    ccw.push_back(HalfedgeMesh::twin(h));
-    h = cm.mesh.prev(h);
-  } while (h != start);
+  const std::vector<Index> ccw = boundary_loop_interior_halfedges(cm.mesh, 0);
   std::vector<DomainSide> sides;
   const std::size_t L = ccw.size();
   std::size_t first = 0;

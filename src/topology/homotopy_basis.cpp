@@ -1,5 +1,7 @@
 #include "erlangen/topology/homotopy_basis.hpp"
 
+#include "erlangen/core/disjoint_sets.hpp"
+
 #include "mesh_dijkstra.hpp"
 
 #include <algorithm>
@@ -49,24 +51,6 @@ Index default_base_vertex(const HalfedgeMesh& mesh, const EdgeData<double>& leng
   return best;
 }
 
-namespace {
-
-struct UnionFind {
-  std::vector<Index> parent;
-  explicit UnionFind(Index n) : parent(n) { std::iota(parent.begin(), parent.end(), 0); }
-  Index find(Index x) {
-    while (parent[x] != x) x = parent[x] = parent[parent[x]];
-    return x;
-  }
-  bool unite(Index a, Index b) {
-    a = find(a), b = find(b);
-    if (a == b) return false;
-    parent[a] = b;
-    return true;
-  }
-};
-
-}  // namespace
 
 HomotopyBasis homotopy_basis(const HalfedgeMesh& mesh, const EdgeData<double>& lengths,
                              const HomotopyBasisOptions& options) {
@@ -102,7 +86,7 @@ HomotopyBasis homotopy_basis(const HalfedgeMesh& mesh, const EdgeData<double>& l
   }
   std::stable_sort(candidates.begin(), candidates.end(), [&](Index a, Index b) { return weight[a] > weight[b]; });
   result.cotree_edge = EdgeData<char>(mesh, 0);
-  UnionFind faces(mesh.face_count());
+  DisjointSets faces(mesh.face_count());
   for (Index e : candidates) {
     const Index h = HalfedgeMesh::edge_halfedge(e);
     if (faces.unite(mesh.face(h), mesh.face(HalfedgeMesh::twin(h))))

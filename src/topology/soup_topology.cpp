@@ -1,28 +1,12 @@
 #include "erlangen/topology/soup_topology.hpp"
 
+#include "erlangen/core/disjoint_sets.hpp"
+
 #include <algorithm>
 #include <numeric>
 #include <queue>
 
 namespace erlangen {
-
-namespace {
-
-// Union-find with path halving; sizes keep the trees shallow.
-struct DisjointSets {
-  std::vector<Index> parent;
-  explicit DisjointSets(Index n) : parent(n) { std::iota(parent.begin(), parent.end(), 0); }
-  Index find(Index x) {
-    while (parent[x] != x) x = parent[x] = parent[parent[x]];
-    return x;
-  }
-  void unite(Index a, Index b) {
-    a = find(a), b = find(b);
-    if (a != b) parent[std::max(a, b)] = std::min(a, b);
-  }
-};
-
-}  // namespace
 
 SoupEdges build_soup_edges(const std::vector<Triangle>& triangles, Index vertex_count) {
   const Index corner_count = 3 * Index(triangles.size());

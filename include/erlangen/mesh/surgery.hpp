@@ -35,6 +35,10 @@ struct DoubleCover {
 // both copies. \throw TopologyError when the mesh has no boundary.
 DoubleCover double_cover(const HalfedgeMesh& mesh);
 
+// The interior halfedges along boundary loop `loop` (the twins of its boundary halfedges), in
+// counter-clockwise order around the surface they bound (against the loop's next()).
+std::vector<Index> boundary_loop_interior_halfedges(const HalfedgeMesh& mesh, Index loop);
+
 // Face labels 0..n-1 of the edge-connected components of a mesh.
 FaceData<Index> connected_components(const HalfedgeMesh& mesh, Index* component_count = nullptr);
 
