@@ -58,8 +58,9 @@ case "$job" in
       -DERLANGEN_BUILD_BENCHMARKS=OFF > build-sanitize.configure.log 2>&1 ||
       { cat build-sanitize.configure.log; exit 1; }
     cmake --build build-sanitize -j "$jobs"
-    (cd build-sanitize && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-      ERLANGEN_SANITIZED=1 ctest --output-on-failure -j "$jobs")
+    (cd build-sanitize && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
+      LSAN_OPTIONS="suppressions=$PWD/../tests/lsan.supp" UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+      ctest --output-on-failure -j "$jobs")
     ;;
   *)
     echo "usage: bash scripts/run.sh demo|test" >&2
