@@ -6,11 +6,24 @@
 
 #include <CLI/CLI.hpp>
 
+#include <unistd.h>
+
+#include <cstdlib>
 #include <iostream>
 #include <map>
 #include <new>
 
 int main(int argc, char** argv) {
+  // Large meshes allocate a few hundred MB of arrays that are touched once; on virtual machines
+  // the first-touch page faults cost as much as the work (measured: 2.05 s -> 1.33 s for
+  // `check` on a 1M-face PLY). glibc's malloc backs its large chunks with transparent huge pages
+  // when GLIBC_TUNABLES asks for it, and a tunable is read at start-up only: re-execute once with
+  // it set, unless the user set GLIBC_TUNABLES (or the re-execution fails: then run as is).
+  if (!std::getenv("GLIBC_TUNABLES") && !std::getenv("ERLANGEN_NO_REEXEC")) {
+    ::setenv("GLIBC_TUNABLES", "glibc.malloc.hugetlb=1", 1);
+    ::execv("/proc/self/exe", argv);
+    ::unsetenv("GLIBC_TUNABLES");
+  }
   using namespace erlangen;
   CLI::App app{"Erlangen: uniformization metrics, fundamental groups and geometric structures of surfaces"};
   app.require_subcommand(1);

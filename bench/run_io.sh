@@ -4,7 +4,8 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build=${1:-build}
-"$build/bench/bench_io" --benchmark_repetitions=3 --benchmark_report_aggregates_only=true
+# As the CLI does for itself (app/main.cpp): transparent huge pages for malloc's large chunks.
+GLIBC_TUNABLES=glibc.malloc.hugetlb=1 "$build/bench/bench_io" --benchmark_repetitions=3 --benchmark_report_aggregates_only=true
 tmp=$(mktemp -d)
 "$build/erlangen" generate genus --genus 2 --faces 1000000 -o "$tmp/g2.obj" -q
 "$build/erlangen" generate genus --genus 2 --faces 1000000 -o "$tmp/g2.ply" -q
