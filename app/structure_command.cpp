@@ -220,29 +220,22 @@ Action add_structure_command(CLI::App& app, const GlobalOptions& global) {
       files.push_back(stem + ".svg");
       files.push_back(stem + ".png");
     }
-    // The domain with texture coordinates in the Poincaré and Klein disks; the Poincaré figure
-    // is its texture image (the disk [-1.05, 1.05]^2 maps to [0, 1]^2).
-    {
-      std::vector<Vec3> positions;
-      for (Index v = 0; v < domain.disk.vertex_count(); ++v)
-        positions.push_back(Vec3(layout.poincare[v].real(), layout.poincare[v].imag(), 0));
-      for (bool klein : {false, true}) {
-        MeshAttributes attributes;
-        for (Index v = 0; v < domain.disk.vertex_count(); ++v) {
-          const HyperboloidPoint& p = layout.hyperboloid[v];
-          const double x = klein ? p.x() / p.z() : layout.poincare[v].real();
-          const double y = klein ? p.y() / p.z() : layout.poincare[v].imag();
-          attributes.texcoords.push_back({(x + 1.05) / 2.1, (y + 1.05) / 2.1});
-        }
-        attributes.texture_image = klein ? "klein.png" : "poincare.png";
-        std::vector<Vec3> planar = positions;
-        if (klein)
-          for (Index v = 0; v < domain.disk.vertex_count(); ++v)
-            planar[v] = Vec3(layout.hyperboloid[v].x() / layout.hyperboloid[v].z(), layout.hyperboloid[v].y() / layout.hyperboloid[v].z(), 0);
-        const std::string name = klein ? "domain_klein.obj" : "domain_poincare.obj";
-        write_obj((out / name).string(), planar, domain.disk.triangles(), attributes);
-        files.push_back(name);
+    // The domain as a planar mesh in each disk, textured with that disk's figure (the figure's
+    // square [-1.05, 1.05]^2 is the texture's [0, 1]^2).
+    for (bool klein : {false, true}) {
+      std::vector<Vec3> planar;
+      MeshAttributes attributes;
+      for (Index v = 0; v < domain.disk.vertex_count(); ++v) {
+        const HyperboloidPoint& p = layout.hyperboloid[v];
+        const double x = klein ? p.x() / p.z() : layout.poincare[v].real();
+        const double y = klein ? p.y() / p.z() : layout.poincare[v].imag();
+        planar.push_back(Vec3(x, y, 0));
+        attributes.texcoords.push_back({(x + 1.05) / 2.1, (y + 1.05) / 2.1});
       }
+      attributes.texture_image = klein ? "klein.png" : "poincare.png";
+      const std::string name = klein ? "domain_klein.obj" : "domain_poincare.obj";
+      write_obj((out / name).string(), planar, domain.disk.triangles(), attributes);
+      files.push_back(name);
     }
     seconds["figures"] = since(t);
 

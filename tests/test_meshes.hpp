@@ -8,6 +8,14 @@
 
 namespace erlangen::test {
 
+// One polygon per triangle, no line numbers (as a binary file would give).
+inline void number_faces(PolygonSoup& soup) {
+  soup.triangle_polygon.clear();
+  soup.triangle_line.assign(soup.triangles.size(), 0);
+  for (Index t = 0; t < Index(soup.triangles.size()); ++t) soup.triangle_polygon.push_back(t);
+  soup.polygon_count = Index(soup.triangles.size());
+}
+
 // A torus of revolution sampled on an n x m grid, each quad split in two, outward oriented.
 inline PolygonSoup grid_torus(int n, int m, double R = 1.0, double r = 0.4) {
   PolygonSoup soup;
@@ -24,11 +32,7 @@ inline PolygonSoup grid_torus(int n, int m, double R = 1.0, double r = 0.4) {
       soup.triangles.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1)});
       soup.triangles.push_back({id(i, j), id(i + 1, j + 1), id(i, j + 1)});
     }
-  for (Index t = 0; t < Index(soup.triangles.size()); ++t) {
-    soup.triangle_polygon.push_back(t);
-    soup.triangle_line.push_back(0);
-  }
-  soup.polygon_count = Index(soup.triangles.size());
+  number_faces(soup);
   return soup;
 }
 
@@ -44,11 +48,7 @@ inline PolygonSoup grid_square(int n) {
       soup.triangles.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1)});
       soup.triangles.push_back({id(i, j), id(i + 1, j + 1), id(i, j + 1)});
     }
-  for (Index t = 0; t < Index(soup.triangles.size()); ++t) {
-    soup.triangle_polygon.push_back(t);
-    soup.triangle_line.push_back(0);
-  }
-  soup.polygon_count = Index(soup.triangles.size());
+  number_faces(soup);
   return soup;
 }
 

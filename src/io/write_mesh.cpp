@@ -75,6 +75,17 @@ std::string lower_extension(const std::string& path) {
   return ext;
 }
 
+// "PREFIXx y z\n" with round-trip precision.
+void append_position_line(std::string& out, const char* prefix, const Vec3& p) {
+  out += prefix;
+  append_number(out, p.x());
+  out += ' ';
+  append_number(out, p.y());
+  out += ' ';
+  append_number(out, p.z());
+  out += '\n';
+}
+
 }  // namespace
 
 void write_obj(const std::string& path, const std::vector<Vec3>& positions, const std::vector<Triangle>& triangles,
@@ -107,15 +118,7 @@ void write_obj(const std::string& path, const std::vector<Vec3>& positions, cons
     write_file(mtl.string(), material);
     out += "mtllib " + mtl.filename().string() + "\n";
   }
-  for (const Vec3& p : positions) {
-    out += "v ";
-    append_number(out, p.x());
-    out += ' ';
-    append_number(out, p.y());
-    out += ' ';
-    append_number(out, p.z());
-    out += '\n';
-  }
+  for (const Vec3& p : positions) append_position_line(out, "v ", p);
   for (const auto& uv : tc) {
     out += "vt ";
     append_number(out, uv[0]);
@@ -204,14 +207,7 @@ void write_off(const std::string& path, const std::vector<Vec3>& positions, cons
   std::string out;
   out.reserve(positions.size() * 60 + triangles.size() * 30 + 64);
   out += "OFF\n" + std::to_string(positions.size()) + " " + std::to_string(triangles.size()) + " 0\n";
-  for (const Vec3& p : positions) {
-    append_number(out, p.x());
-    out += ' ';
-    append_number(out, p.y());
-    out += ' ';
-    append_number(out, p.z());
-    out += '\n';
-  }
+  for (const Vec3& p : positions) append_position_line(out, "", p);
   for (const Triangle& t : triangles) {
     out += '3';
     for (Index v : t) {

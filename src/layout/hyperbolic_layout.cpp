@@ -1,6 +1,7 @@
 #include "erlangen/layout/hyperbolic_layout.hpp"
 
 #include "erlangen/geometry/triangle_geometry.hpp"
+#include "erlangen/hyperbolic/poincare.hpp"
 
 #include <Eigen/Geometry>
 
@@ -23,33 +24,11 @@ HyperboloidPoint poincare_to_hyperboloid(std::complex<double> z) {
 }
 
 double hyperbolic_distance(const HyperboloidPoint& a, const HyperboloidPoint& b) {
-  // In the Poincaré disk, 2 atanh(|z - w| / |1 - conj(w) z|): no cancellation for nearby points
-  // (the Minkowski chord <a - b, a - b> cancels badly away from the origin).
-  const std::complex<double> z = hyperboloid_to_poincare(a), w = hyperboloid_to_poincare(b);
-  return 2 * std::atanh(std::min(1.0, std::abs(z - w) / std::abs(1.0 - std::conj(w) * z)));
+  // In the Poincaré disk: the Minkowski chord <a - b, a - b> cancels badly away from the origin.
+  return hyperbolic::distance(hyperbolic::PoincarePoint(hyperboloid_to_poincare(a)),
+                              hyperbolic::PoincarePoint(hyperboloid_to_poincare(b)));
 }
 
-namespace {
-
-// Orthonormal frame at p: columns (e1, e2, p) with e1 the unit tangent towards q and e2 the
-// tangent a quarter turn counter-clockwise from it. J (u x v), J = diag(1, 1, -1), is the
-// Lorentzian cross product: Minkowski-orthogonal to u and v.
-Eigen::Matrix3d frame(const HyperboloidPoint& point, const HyperboloidPoint& q) {
-  // Project onto the hyperboloid first: rounding moves far points off it.
-  const HyperboloidPoint p = point / std::sqrt(-minkowski_dot(point, point));
-  HyperboloidPoint e1 = q + minkowski_dot(p, q) * p;
-  e1 += minkowski_dot(p, e1) * p;  // second Gram-Schmidt pass against cancellation
-  e1 /= std::sqrt(std::max(1e-300, minkowski_dot(e1, e1)));
-  HyperboloidPoint e2 = p.cross(e1);
-  e2.z() = -e2.z();
-  Eigen::Matrix3d f;
-  f.col(0) = e1;
-  f.col(1) = e2;
-  f.col(2) = p;
-  return f;
-}
-
-}  // namespace
 
 Eigen::Matrix3d lorentz_inverse(const Eigen::Matrix3d& f) {
   const Eigen::Matrix3d J = Eigen::Vector3d(1, 1, -1).asDiagonal();
@@ -68,10 +47,6 @@ Eigen::Matrix3d lorentz_rotation(double theta) {
   return m;
 }
 
-Eigen::Matrix3d isometry_taking(const HyperboloidPoint& p0, const HyperboloidPoint& p1, const HyperboloidPoint& q0,
-                                const HyperboloidPoint& q1) {
-  return frame(q0, q1) * lorentz_inverse(frame(p0, p1));
-}
 
 HyperbolicLayout layout_hyperbolic_disk(const HalfedgeMesh& disk, const std::function<double(Index)>& length) {
   HyperbolicLayout layout;

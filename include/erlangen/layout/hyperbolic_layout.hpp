@@ -25,7 +25,7 @@ using HyperboloidPoint = Eigen::Vector3d;  // (x, y, t)
 double minkowski_dot(const HyperboloidPoint& a, const HyperboloidPoint& b);
 std::complex<double> hyperboloid_to_poincare(const HyperboloidPoint& p);
 HyperboloidPoint poincare_to_hyperboloid(std::complex<double> z);
-// Hyperbolic distance, stable for nearby points (2 asinh of half the Minkowski chord).
+// Hyperbolic distance (hyperbolic::distance on the Poincaré images).
 double hyperbolic_distance(const HyperboloidPoint& a, const HyperboloidPoint& b);
 
 struct HyperbolicLayout {
@@ -41,12 +41,6 @@ struct HyperbolicLayout {
 // Lays out every face of `disk` (which must be simply connected: a disk) breadth-first from a
 // central face; `length(h)` gives the hyperbolic length of the edge of disk halfedge h.
 HyperbolicLayout layout_hyperbolic_disk(const HalfedgeMesh& disk, const std::function<double(Index)>& length);
-
-// The orientation-preserving isometry (a Lorentz matrix in SO+(2,1), acting on hyperboloid
-// points) taking p0 to q0 and the direction of p1 at p0 to that of q1 at q0. When d(p0, p1) =
-// d(q0, q1) it takes p1 to q1.
-Eigen::Matrix3d isometry_taking(const HyperboloidPoint& p0, const HyperboloidPoint& p1, const HyperboloidPoint& q0,
-                                const HyperboloidPoint& q1);
 
 // Lorentz translation by d along the x axis and rotation by theta about the origin.
 Eigen::Matrix3d lorentz_translation_x(double d);
