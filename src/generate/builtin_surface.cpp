@@ -7,8 +7,9 @@
 //            when closer. Within 10% for every target >= 1000.
 //   torus    2 columns rows, rows even: within ~1% (rounding of one count).
 //   genus    coarse * n^2, n = round(sqrt(target / (800 (g + 1)))), the coarse CGAL mesh resized
-//            until within 3% (else the closest of 8 attempts). CGAL cannot go below ~190
-//            faces per handle, so for g >= 6 targets under ~1700 come out larger than asked.
+//            until within 3% (else the closest of 14 attempts); the angle bound drops from
+//            30 to 25 degrees where 30 cannot get that coarse (genus 6-8 near 1000 faces).
+//            Within 4% for every genus at 1000 faces.
 //   disk     6 n^2: within 10% for targets >= 600.
 //   annulus  2 columns bands: within ~1%.
 //   pants    20 n^2 - 15 k^2 with 0.3 n <= k <= 0.5 n: within 10% for targets >= 1000 (9% at

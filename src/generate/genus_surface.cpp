@@ -159,10 +159,15 @@ TriangleMesh make_genus_surface(long target_faces, int genus) {
   // bound s. Only the starting guess depends on these constants.
   const double area = 0.9 * genus * 4.0 * std::numbers::pi * std::numbers::pi * chain.major * chain.minor;
   double facet_size = std::sqrt(area / (0.6 * coarse_wanted));
+  // With a 30 degree angle bound the mesher needs ~190 facets per handle however large the
+  // facets may be (the bound, not the size, then drives refinement), so coarse meshes of genus
+  // 6-8 near 1000 faces would come out 20-50% too large. When the count stops falling while
+  // still above the target, the bound drops to 25 degrees, which reaches ~130 per handle.
+  double min_angle = 30.0;
   TriangleMesh best;
-  double best_error = 1e300;
-  for (int attempt = 0; attempt < 8; ++attempt) {
-    TriangleMesh coarse = mesh_implicit_surface(surface, facet_size);
+  double best_error = 1e300, previous = 0;
+  for (int attempt = 0; attempt < 14; ++attempt) {
+    TriangleMesh coarse = mesh_implicit_surface(surface, facet_size, min_angle);
     const double got = double(coarse.triangles.size());
     const double error = std::abs(got - coarse_wanted) / coarse_wanted;
     if (error < best_error) {
@@ -170,6 +175,12 @@ TriangleMesh make_genus_surface(long target_faces, int genus) {
       best = std::move(coarse);
     }
     if (best_error <= 0.03) break;
+    if (got > coarse_wanted && previous > 0 && got > 0.98 * previous && min_angle > 25.0) {
+      min_angle = 25.0;
+      previous = 0;
+      continue;
+    }
+    previous = got;
     facet_size *= std::sqrt(got / coarse_wanted);
   }
 

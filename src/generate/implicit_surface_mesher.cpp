@@ -32,7 +32,7 @@ Vec3 bisect(const std::function<double(const Vec3&)>& f, Vec3 a, Vec3 b) {
 
 }  // namespace
 
-TriangleMesh mesh_implicit_surface(const ImplicitSurface& surface, double facet_size) {
+TriangleMesh mesh_implicit_surface(const ImplicitSurface& surface, double facet_size, double min_angle_degrees) {
   const auto& f = surface.value;
   auto function = [&f](const Point& p) { return f(Vec3(p.x(), p.y(), p.z())); };
   using Function = decltype(function);
@@ -58,7 +58,7 @@ TriangleMesh mesh_implicit_surface(const ImplicitSurface& surface, double facet_
   }
 
   C2t3 complex(triangulation);
-  const CGAL::Surface_mesh_default_criteria_3<Tr> criteria(30.0, facet_size, 0.3 * facet_size);
+  const CGAL::Surface_mesh_default_criteria_3<Tr> criteria(min_angle_degrees, facet_size, 0.3 * facet_size);
   CGAL::make_surface_mesh(complex, implicit, criteria, CGAL::Manifold_tag(), 0);
 
   TriangleMesh mesh;

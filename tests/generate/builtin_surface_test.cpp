@@ -202,8 +202,15 @@ TEST(BuiltinSurface, GenusSurfacesHaveTheRightEulerCharacteristic) {
   }
 }
 
-TEST(BuiltinSurface, GenusSurfaceSmallTarget) {
-  expect_good_surface(options(SurfaceKind::Genus, 1000), -2, 0);
+// 1000 faces is the smallest size the generator promises for every genus; for g >= 6 the coarse
+// mesher must relax its angle bound to get there, and the quality checks still apply.
+TEST(BuiltinSurface, GenusSurfacesFromOneThousandFaces) {
+  for (int g = 2; g <= 8; ++g) {
+    SurfaceOptions o = options(SurfaceKind::Genus, 1000);
+    o.genus = g;
+    const SoupStats s = expect_good_surface(o, 2 - 2 * g, 0);
+    EXPECT_NEAR(double(s.faces), 1000.0, 50.0) << "genus " << g;
+  }
 }
 
 TEST(BuiltinSurface, GenusTwoRefinedTo200kFaces) {

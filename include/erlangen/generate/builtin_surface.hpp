@@ -28,8 +28,7 @@ struct SurfaceOptions {
 
 // Positions and consistently (outward) oriented triangles; `source` describes the surface.
 // Each kind has a family of resolutions and the one closest to target_faces is used; the
-// per-kind rules (within 10% from 1000 faces, except genus >= 6 below ~1700 faces) are listed
-// in src/generate/builtin_surface.cpp.
+// per-kind rules (within 10% from 1000 faces) are listed in src/generate/builtin_surface.cpp.
 // \throw std::invalid_argument for options out of range.
 PolygonSoup generate_surface(const SurfaceOptions& options);
 
