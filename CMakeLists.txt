@@ -72,6 +72,7 @@ add_library(erlangen STATIC
   src/topology/homotopy_basis.cpp
   src/topology/mesh_report.cpp
   src/topology/soup_topology.cpp
+  src/topology/tutte_chord.cpp
 )
 target_include_directories(erlangen PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(erlangen PUBLIC Eigen3::Eigen PRIVATE CHOLMOD::CHOLMOD OpenMP::OpenMP_CXX)

@@ -28,6 +28,7 @@ add_executable(erlangen_tests
   topology/canonical_basis_test.cpp
   topology/mesh_report_test.cpp
   topology/shared_meshes_test.cpp
+  topology/tutte_chord_test.cpp
 )
 target_include_directories(erlangen_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(erlangen_tests PRIVATE erlangen GTest::gtest_main nlohmann_json::nlohmann_json PkgConfig::CAIRO)  # cairo: the pixel tests read PNGs back

@@ -48,10 +48,36 @@ Eigen::Matrix3d lorentz_rotation(double theta) {
 }
 
 
+namespace {
+
+// The developing map multiplies a frame by a translation and a rotation per face crossed, with
+// frames of norm up to cosh^2 of the distance from the root face: in double precision the
+// rounding of these products, not the metric, limited the layout (relative edge errors ~4e-11
+// and relation residuals ~1e-9 on a 20k-face genus-2 domain). The frames are therefore
+// developed in extended precision (x87 long double, 64-bit significand) and rounded once.
+using Frame = Eigen::Matrix<long double, 3, 3>;
+using Point3 = Eigen::Matrix<long double, 3, 1>;
+
+Frame translation_x(long double d) {
+  Frame m;
+  m << std::cosh(d), 0, std::sinh(d), 0, 1, 0, std::sinh(d), 0, std::cosh(d);
+  return m;
+}
+
+Frame rotation(long double theta) {
+  Frame m;
+  m << std::cos(theta), -std::sin(theta), 0, std::sin(theta), std::cos(theta), 0, 0, 0, 1;
+  return m;
+}
+
+long double minkowski(const Point3& a, const Point3& b) { return a.x() * b.x() + a.y() * b.y() - a.z() * b.z(); }
+
+}  // namespace
+
 HyperbolicLayout layout_hyperbolic_disk(const HalfedgeMesh& disk, const std::function<double(Index)>& length) {
   HyperbolicLayout layout;
   const Index V = disk.vertex_count();
-  layout.hyperboloid.assign(V, HyperboloidPoint::Zero());
+  std::vector<Point3> position(V, Point3::Zero());
   std::vector<char> placed(V, 0);
 
   // A central face: the last one reached by a breadth-first search from the boundary.
@@ -78,27 +104,28 @@ HyperbolicLayout layout_hyperbolic_disk(const HalfedgeMesh& disk, const std::fun
 
   // Frames: F(next h) = F(h) T(l_h) R(pi - angle at head(h)) within a face, and across an edge
   // F(twin h) = F(h) T(l_h) R(pi).
-  layout.halfedge_frame.assign(disk.halfedge_count(), Eigen::Matrix3d::Zero());
-  auto set_face_frames = [&](Index h, const Eigen::Matrix3d& frame_h) {
+  const long double pi = std::numbers::pi_v<long double>;
+  std::vector<Frame> frame(disk.halfedge_count(), Frame::Zero());
+  auto set_face_frames = [&](Index h, const Frame& frame_h) {
     const Index hn = disk.next(h), hp = disk.prev(h);
     const double la = length(h), lb = length(hn), lc = length(hp);
     // Angles at head(h) (opposite prev(h)) and at head(next h) (opposite h).
     const double at_b = corner_angle_from_lengths(lc, la, lb, Background::Hyperbolic);
     const double at_c = corner_angle_from_lengths(la, lb, lc, Background::Hyperbolic);
-    layout.halfedge_frame[h] = frame_h;
-    layout.halfedge_frame[hn] = frame_h * lorentz_translation_x(la) * lorentz_rotation(std::numbers::pi - at_b);
-    layout.halfedge_frame[hp] = layout.halfedge_frame[hn] * lorentz_translation_x(lb) * lorentz_rotation(std::numbers::pi - at_c);
+    frame[h] = frame_h;
+    frame[hn] = frame_h * translation_x(la) * rotation(pi - at_b);
+    frame[hp] = frame[hn] * translation_x(lb) * rotation(pi - at_c);
     for (Index g : {h, hn, hp}) {
       const Index v = disk.tail(g);
       if (placed[v]) continue;
-      layout.hyperboloid[v] = layout.halfedge_frame[g].col(2);
+      position[v] = frame[g].col(2);
       placed[v] = 1;
     }
   };
   std::vector<char> done(disk.face_count(), 0);
   std::queue<Index> queue;
   done[root] = 1;
-  set_face_frames(disk.face_halfedge(root), Eigen::Matrix3d::Identity());
+  set_face_frames(disk.face_halfedge(root), Frame::Identity());
   queue.push(root);
   while (!queue.empty()) {
     const Index f = queue.front();
@@ -109,37 +136,39 @@ HyperbolicLayout layout_hyperbolic_disk(const HalfedgeMesh& disk, const std::fun
       const Index g = disk.face(t);
       if (g == kInvalidIndex || done[g]) continue;
       done[g] = 1;
-      set_face_frames(t, layout.halfedge_frame[h] * lorentz_translation_x(length(h)) * lorentz_rotation(std::numbers::pi));
+      set_face_frames(t, frame[h] * translation_x(length(h)) * rotation(pi));
       queue.push(g);
     }
   }
 
   // Re-centre: the boost taking the normalized centre of mass to (0, 0, 1).
-  HyperboloidPoint centre = HyperboloidPoint::Zero();
-  for (const auto& p : layout.hyperboloid) centre += p;
-  centre /= std::sqrt(-minkowski_dot(centre, centre));
-  const HyperboloidPoint origin(0, 0, 1);
-  if ((centre - origin).norm() > 1e-12) {
+  Point3 centre = Point3::Zero();
+  for (const auto& p : position) centre += p;
+  centre /= std::sqrt(-minkowski(centre, centre));
+  const Point3 origin(0, 0, 1);
+  if ((centre - origin).norm() > 1e-12L) {
     // Frame at the centre pointing away from the origin, mapped to the frame at the origin
     // pointing in the same spatial direction, then continued: a pure boost.
-    const HyperboloidPoint towards = HyperboloidPoint(centre.x(), centre.y(), 0).normalized();
-    const Eigen::Matrix3d from = [&] {
-      Eigen::Matrix3d m;
-      const double s = std::sqrt(centre.x() * centre.x() + centre.y() * centre.y());
-      m.col(0) = HyperboloidPoint(towards.x() * centre.z(), towards.y() * centre.z(), s);  // tangent at centre
-      m.col(1) = HyperboloidPoint(-towards.y(), towards.x(), 0);
-      m.col(2) = centre;
-      return m;
-    }();
-    Eigen::Matrix3d to;
-    to.col(0) = HyperboloidPoint(towards.x(), towards.y(), 0);
-    to.col(1) = HyperboloidPoint(-towards.y(), towards.x(), 0);
+    const Point3 towards = Point3(centre.x(), centre.y(), 0).normalized();
+    Frame from;
+    const long double s = std::sqrt(centre.x() * centre.x() + centre.y() * centre.y());
+    from.col(0) = Point3(towards.x() * centre.z(), towards.y() * centre.z(), s);  // tangent at centre
+    from.col(1) = Point3(-towards.y(), towards.x(), 0);
+    from.col(2) = centre;
+    Frame to;
+    to.col(0) = Point3(towards.x(), towards.y(), 0);
+    to.col(1) = Point3(-towards.y(), towards.x(), 0);
     to.col(2) = origin;
-    const Eigen::Matrix3d boost = to * lorentz_inverse(from);
-    for (auto& p : layout.hyperboloid) p = boost * p;
-    for (auto& f : layout.halfedge_frame)
+    const Frame J = Point3(1, 1, -1).asDiagonal();
+    const Frame boost = to * (J * from.transpose() * J);
+    for (auto& p : position) p = boost * p;
+    for (auto& f : frame)
       if (f(2, 2) != 0) f = boost * f;
   }
+  layout.hyperboloid.resize(V);
+  for (Index v = 0; v < V; ++v) layout.hyperboloid[v] = position[v].cast<double>();
+  layout.halfedge_frame.resize(disk.halfedge_count());
+  for (Index h = 0; h < disk.halfedge_count(); ++h) layout.halfedge_frame[h] = frame[h].cast<double>();
   layout.poincare.resize(V);
   for (Index v = 0; v < V; ++v) layout.poincare[v] = hyperboloid_to_poincare(layout.hyperboloid[v]);
   for (Index e = 0; e < disk.edge_count(); ++e) {

@@ -3,6 +3,7 @@
 #include "erlangen/mesh/surgery.hpp"
 #include "erlangen/topology/basis_check.hpp"
 #include "mesh_dijkstra.hpp"
+#include "tutte_chord.hpp"
 
 #include <algorithm>
 #include <cstdint>
@@ -53,6 +54,9 @@ struct Failure : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+using Point = Eigen::Vector2d;
+double cross2(const Point& a, const Point& b) { return a.x() * b.y() - a.y() * b.x(); }
+
 // The input mesh under edge splits, with the maps back to the input and the wall/blocked flags
 // of the current loop system: loop edges are walls, loop vertices (and the base) are blocked.
 class Refiner {
@@ -74,24 +78,30 @@ class Refiner {
     blocked.assign(input.vertex_count(), 0);
   }
 
-  // Splits edge e at its midpoint in the flat metric of its triangles; returns the new vertex.
-  // Edge e keeps its tail half, edge_count() before the call becomes the other half.
-  Index split(Index e) {
+  // Splits edge e at parameter s from tail(2e) in the flat metric of its triangles (Stewart's
+  // theorem for the new edges); returns the new vertex. Edge e keeps its tail part,
+  // edge_count() before the call becomes the other part. Corner positions, when tracked, are
+  // interpolated: the split does not move anything in the plane.
+  Index split(Index e, double s = 0.5) {
     const HalfedgeMesh& m = r.mesh;
     const Index h = 2 * e, t = 2 * e + 1;
+    const Index hn = m.next(h), hp = m.prev(h), tn = m.next(t), tp = m.prev(t);
     const Index a = m.tail(h), b = m.head(h);
     auto len = [&](Index g) { return r.lengths[HalfedgeMesh::edge(g)]; };
     const double l = r.lengths[e];
-    auto median = [l](double x, double y) { return 0.5 * std::sqrt(std::max(0.0, 2 * x * x + 2 * y * y - l * l)); };
-    const double to_c = median(len(m.prev(h)), len(m.next(h)));
-    const double to_d = median(len(m.next(t)), len(m.prev(t)));
+    auto stewart = [l, s](double to_a, double to_b) {
+      return std::sqrt(std::max(0.0, (1 - s) * to_a * to_a + s * to_b * to_b - s * (1 - s) * l * l));
+    };
+    const double to_c = stewart(len(hp), len(hn));
+    const double to_d = stewart(len(tn), len(tp));
     const Index f1 = r.input_face[m.face(h)], f2 = r.input_face[m.face(t)];
     const Index e0 = m.edge_count();
     const std::array<double, 3> ba = bary_in(r.input_point[a], f1), bb = bary_in(r.input_point[b], f1);
 
     const Index v = r.mesh.split_edge(e);
     r.lengths.values.resize(r.mesh.edge_count());
-    r.lengths[e] = r.lengths[e0] = 0.5 * l;
+    r.lengths[e] = s * l;
+    r.lengths[e0] = (1 - s) * l;
     r.lengths[e0 + 1] = to_c;
     r.lengths[e0 + 2] = to_d;
     r.input_face.push_back(f1);
@@ -99,12 +109,24 @@ class Refiner {
     wall.resize(r.mesh.edge_count(), 0);
     wall[e0] = wall[e];
     blocked.push_back(0);
+    if (!corner.empty()) {
+      // split_edge's faces: (a, v, c) = h n1 hp, (v, b, c) = h1 hn n1t, (v, a, d) = t tn n2,
+      // (b, v, d) = t1 n2t tp, with h1 = 2 e0, n1 = 2 (e0 + 1), n2 = 2 (e0 + 2) + 0 (d -> v).
+      const Point pa = corner[h], pb = corner[hn], pc = corner[hp], pd = corner[tp];
+      const Point pv = (1 - s) * pa + s * pb;
+      corner.resize(r.mesh.halfedge_count());
+      const Index h1 = 2 * e0, t1 = h1 + 1, n1 = 2 * (e0 + 1), n1t = n1 + 1, n2 = 2 * (e0 + 2), n2t = n2 + 1;
+      corner[h] = pa, corner[n1] = pv, corner[hp] = pc;
+      corner[h1] = pv, corner[hn] = pb, corner[n1t] = pc;
+      corner[t] = pv, corner[tn] = pa, corner[n2] = pd;
+      corner[t1] = pb, corner[n2t] = pv, corner[tp] = pd;
+    }
 
     SurfacePoint p;
     p.face = f1;
     int zero = -1, zeros = 0;
     for (int k = 0; k < 3; ++k) {
-      p.bary[k] = 0.5 * (ba[k] + bb[k]);
+      p.bary[k] = (1 - s) * ba[k] + s * bb[k];
       if (p.bary[k] == 0.0) zero = k, ++zeros;
     }
     if (zeros == 1) {  // on the input edge opposite corner `zero`
@@ -117,6 +139,135 @@ class Refiner {
     return v;
   }
 
+  // Positions every corner (halfedge h: tail(h) in face(h)) by the Tutte embedding of the disk
+  // the walls cut the surface into, so straight segments can be walked and inserted.
+  void embed_corners() {
+    const CutMesh cm = cut_along_edges(r.mesh, EdgeData<char>(wall));
+    const detail::DiskEmbedding embedding = detail::tutte_embedding(
+        cm.mesh, 0, [&](Index k) { return r.lengths[HalfedgeMesh::edge(cm.original_halfedge[k])]; });
+    if (!embedding.failure.empty()) throw Failure("embedding the cut disk: " + embedding.failure);
+    corner.assign(r.mesh.halfedge_count(), Point::Zero());
+    for (Index k = 0; k < cm.mesh.halfedge_count(); ++k)
+      if (!cm.mesh.is_boundary_halfedge(k)) corner[cm.original_halfedge[k]] = embedding.position[cm.mesh.tail(k)];
+  }
+
+  // Inserts the straight segment of the corner embedding from vertex `from` (inside the disk) to
+  // the corner `to_corner` (a halfedge leaving the end vertex, on the disk's boundary) by
+  // splitting every edge it crosses where it crosses it; returns its halfedges. Segments from
+  // one inside point never cross each other, so rays inserted one after another stay disjoint,
+  // and each runs straight rather than beside the previous one.
+  std::vector<Index> straight_ray(Index from, Index to_corner) {
+    const HalfedgeMesh& m = r.mesh;
+    const Index to = m.tail(to_corner);
+    const Point target = corner[to_corner];
+    const Point p0 = corner[outgoing_of(from).front()], dir = target - p0;
+    auto side = [&](Index h) { return cross2(dir, corner[h] - p0); };
+    // The face around vertex v (on the line) the segment enters: its halfedge leaving v.
+    auto fan_face = [&](Index v) {
+      Index first = kInvalidIndex;
+      double best = -1e300;
+      for (Index h : outgoing_of(v)) {
+        if (m.is_boundary_halfedge(h)) continue;
+        const Point pf = corner[h], d = dir.normalized();
+        const double score = std::min(cross2((corner[m.next(h)] - pf).normalized(), d),
+                                      cross2(d, (corner[m.prev(h)] - pf).normalized()));
+        if (score > best) best = score, first = h;
+      }
+      return first;
+    };
+    // Snapping onto a vertex near the segment instead of crossing an edge right beside it avoids
+    // slivers. The vertex moves onto the segment (so later rays still cannot cross this one),
+    // which is allowed when it is free and its triangles stay positively oriented.
+    constexpr double kSnap = 0.2;
+    auto try_snap = [&](Index v) {
+      if (blocked[v]) return false;
+      const Point d = dir.normalized();
+      const Point moved = p0 + (corner[outgoing_of(v).front()] - p0).dot(d) * d;
+      for (Index h : outgoing_of(v)) {
+        const Point b = corner[m.next(h)], c = corner[m.prev(h)];
+        const double before = cross2(b - corner[h], c - corner[h]), after = cross2(b - moved, c - moved);
+        if (!(after > 0.25 * before)) return false;
+      }
+      for (Index h : outgoing_of(v)) corner[h] = moved;
+      return true;
+    };
+    // Events: a crossing (halfedge on the side the segment comes from, parameter from its tail)
+    // or a vertex the segment passes (with the halfedge of the face it leaves the vertex into).
+    struct Event {
+      Index halfedge;
+      double s;  // < 0: a vertex event, halfedge = its fan halfedge
+    };
+    std::vector<Event> events;
+    Index fan = fan_face(from);
+    Index g = m.next(fan);
+    for (Index guard = 0;; ++guard) {
+      if (guard > m.face_count()) throw Failure("a ray did not reach its end");
+      // In the face of g: does it hold the end? (Only right after leaving a vertex.)
+      if (fan != kInvalidIndex) {
+        if (m.head(fan) == to && corner[m.next(fan)] == target) break;
+        if (m.tail(m.prev(fan)) == to && corner[m.prev(fan)] == target) break;
+      }
+      if (wall[HalfedgeMesh::edge(g)]) throw Failure("a ray met a wall before its end");
+      const double da = side(g), db = side(m.next(g));
+      if (da * db > 0 || da == db) throw Failure("a ray lost its way (degenerate embedding)");
+      const double t = da / (da - db);
+      const Index near = t < kSnap ? m.tail(g) : t > 1 - kSnap ? m.head(g) : kInvalidIndex;
+      const Index previous_edge = events.empty() || events.back().s < 0 ? kInvalidIndex
+                                                                         : HalfedgeMesh::edge(events.back().halfedge);
+      const bool near_previous = previous_edge != kInvalidIndex &&
+                                 (m.tail(2 * previous_edge) == near || m.head(2 * previous_edge) == near);
+      if (near != kInvalidIndex && near != to && !near_previous && try_snap(near)) {
+        fan = fan_face(near);
+        events.push_back({fan, -1});
+        g = m.next(fan);
+        continue;
+      }
+      events.push_back({g, t});
+      fan = kInvalidIndex;
+      // gt runs head(g) -> tail(g) in the next face, n1 from tail(g) to its third vertex, n2 back.
+      const Index gt = HalfedgeMesh::twin(g), n1 = m.next(gt), n2 = m.next(n1);
+      if (m.tail(n2) == to && corner[n2] == target) break;
+      // The line separates tail(g) from head(g); it leaves between the third vertex and the one
+      // of those two on the other side of it.
+      g = (side(n2) > 0) == (side(gt) > 0) ? n1 : n2;
+    }
+    // Realize: split at the crossings in order; each new point is joined to the previous one
+    // (the vertex opposite the crossed halfedge in its face at that time).
+    std::vector<Index> path;
+    Index previous = from, far_edge = kInvalidIndex, last_fan = fan_face(from);
+    auto halfedge_between = [&](Index u, Index w) {
+      Index found = kInvalidIndex;
+      for (Index h : outgoing_of(u))
+        if (m.head(h) == w) {
+          if (found != kInvalidIndex) throw Failure("a ray passes two vertices joined twice");
+          found = h;
+        }
+      if (found == kInvalidIndex) throw Failure("a ray's consecutive points are not joined");
+      return found;
+    };
+    for (const Event& event : events) {
+      if (event.s < 0) {
+        const Index w = m.tail(event.halfedge);
+        path.push_back(far_edge != kInvalidIndex ? (m.tail(2 * far_edge) == previous ? 2 * far_edge : 2 * far_edge + 1)
+                                                 : halfedge_between(previous, w));
+        previous = w, far_edge = kInvalidIndex, last_fan = event.halfedge;
+        continue;
+      }
+      const Index h = event.halfedge, e = HalfedgeMesh::edge(h);
+      const bool even = h == 2 * e;
+      const Index e0 = m.edge_count();
+      const Index v = split(e, even ? event.s : 1 - event.s);
+      const Index back = even ? e0 + 1 : e0 + 2;  // split's new edge to the vertex opposite h
+      path.push_back(m.tail(2 * back) == previous ? 2 * back : 2 * back + 1);
+      if (m.head(path.back()) != v) throw Failure("a ray's crossing is not joined to its previous point");
+      previous = v, far_edge = even ? e0 + 2 : e0 + 1, last_fan = kInvalidIndex;
+    }
+    (void)last_fan;
+    path.push_back(far_edge != kInvalidIndex ? (m.tail(2 * far_edge) == previous ? 2 * far_edge : 2 * far_edge + 1)
+                                             : halfedge_between(previous, to));
+    if (m.head(path.back()) != to) throw Failure("a ray's last edge is missing");
+    return path;
+  }
   // Splits every non-wall edge at the given vertices whose both ends are blocked, so the disk
   // left by the walls has no chord and its interior stays connected.
   void split_chords(const std::vector<Index>& vertices) {
@@ -136,92 +287,23 @@ class Refiner {
     }
   }
 
-  // Shortest path through unblocked vertices from one of the `sources` halfedges (leaving a
-  // blocked start) to one of the `targets` halfedges (entering a blocked end).
-  std::vector<Index> route(const std::vector<Index>& sources, const std::vector<Index>& targets) const {
-    const HalfedgeMesh& m = r.mesh;
-    const double inf = std::numeric_limits<double>::infinity();
-    // Hop distance to the walls, capped. A pure shortest path hugs the walls, and every loop
-    // routed right beside an earlier one forces chord splits between them, so later loops
-    // squeeze into ever thinner gaps (exponentially small edges after a few cut-and-paste steps).
-    // Weighting each step by 1 + kRepulsion / hops^2 keeps new loops a few rings away from the
-    // old ones wherever the disk has room.
-    constexpr int kCap = 8;
-    constexpr double kRepulsion = 8.0;
-    std::vector<std::uint8_t> hops(m.vertex_count(), kCap);
-    {
-      std::vector<Index> frontier, next;
-      for (Index v = 0; v < m.vertex_count(); ++v)
-        if (blocked[v]) hops[v] = 0, frontier.push_back(v);
-      for (int level = 1; level < kCap && !frontier.empty(); ++level) {
-        next.clear();
-        for (Index v : frontier) {
-          const Index start = m.vertex_halfedge(v);
-          Index h = start;
-          do {
-            const Index w = m.head(h);
-            if (hops[w] > level) hops[w] = std::uint8_t(level), next.push_back(w);
-            h = m.next_outgoing(h);
-          } while (h != start);
-        }
-        std::swap(frontier, next);
-      }
-    }
-    auto cost = [&](Index h) {
-      const double k = hops[m.head(h)] == 0 ? hops[m.tail(h)] : hops[m.head(h)];
-      return r.lengths[HalfedgeMesh::edge(h)] * (1.0 + kRepulsion / (k * k));
-    };
-    std::vector<double> dist(m.vertex_count(), inf);
-    std::vector<Index> parent(m.vertex_count(), kInvalidIndex);
-    std::unordered_map<Index, Index> target_of;  // free vertex -> best final halfedge
-    for (Index g : targets) {
-      const Index w = m.tail(g);
-      if (blocked[w]) continue;
-      auto [it, fresh] = target_of.emplace(w, g);
-      if (!fresh && cost(g) < cost(it->second)) it->second = g;
-    }
-    using Item = std::pair<double, Index>;
-    std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
-    for (Index s : sources) {
-      const Index w = m.head(s);
-      if (blocked[w]) continue;
-      const double d = cost(s);
-      if (d < dist[w]) dist[w] = d, parent[w] = s, queue.push({d, w});
-    }
-    double best = inf;
-    Index best_vertex = kInvalidIndex;
-    while (!queue.empty()) {
-      const auto [d, v] = queue.top();
-      queue.pop();
-      if (d > dist[v]) continue;
-      if (d >= best) break;
-      if (const auto it = target_of.find(v); it != target_of.end()) {
-        const double total = d + cost(it->second);
-        if (total < best) best = total, best_vertex = v;
-      }
-      const Index start = m.vertex_halfedge(v);
-      Index h = start;
-      do {
-        const Index w = m.head(h);
-        if (blocked[w]) {
-          h = m.next_outgoing(h);
-          continue;
-        }
-        const double dw = d + cost(h);
-        if (dw < dist[w]) dist[w] = dw, parent[w] = h, queue.push({dw, w});
-        h = m.next_outgoing(h);
-      } while (h != start);
-    }
-    if (best_vertex == kInvalidIndex) return {};
-    std::vector<Index> path{target_of.at(best_vertex)};
-    for (Index v = best_vertex;;) {
-      const Index h = parent[v];
-      path.push_back(h);
-      if (blocked[m.tail(h)]) break;
-      v = m.tail(h);
-    }
-    std::reverse(path.begin(), path.end());
-    return path;
+  // A new path across the region left by the walls, from the corner of one of `from_corners` to
+  // the corner of `to_corner` (halfedges with a face, leaving the vertex: the corner is the
+  // wedge of faces between walls that contains their face), along a Tutte chord of that region.
+  std::vector<Index> chord(const std::vector<Index>& from_corners, Index to_corner) const {
+    const CutMesh cm = cut_along_edges(r.mesh, EdgeData<char>(wall));
+    std::vector<Index> cut_of(r.mesh.halfedge_count(), kInvalidIndex);
+    for (Index k = 0; k < cm.mesh.halfedge_count(); ++k)
+      if (!cm.mesh.is_boundary_halfedge(k)) cut_of[cm.original_halfedge[k]] = k;
+    std::vector<Index> from;
+    for (Index h : from_corners) from.push_back(cm.mesh.tail(cut_of[h]));
+    const detail::ChordPath path =
+        detail::tutte_chord_path(cm.mesh, from, cm.mesh.tail(cut_of[to_corner]),
+                                 [&](Index k) { return r.lengths[HalfedgeMesh::edge(cm.original_halfedge[k])]; });
+    if (path.halfedges.empty()) throw Failure("routing a loop: " + path.failure);
+    std::vector<Index> out;
+    for (Index k : path.halfedges) out.push_back(cm.original_halfedge[k]);
+    return out;
   }
 
   // Makes the path a wall and blocks its vertices, then removes the chords this creates.
@@ -241,9 +323,19 @@ class Refiner {
     for (std::size_t k = 0; k + 1 < path.size(); ++k) blocked[r.mesh.head(path[k])] = 0;
   }
 
+  std::vector<Index> outgoing_of(Index v) const {
+    std::vector<Index> out;
+    const Index start = r.mesh.vertex_halfedge(v);
+    Index h = start;
+    do out.push_back(h), h = r.mesh.next_outgoing(h);
+    while (h != start);
+    return out;
+  }
+
   RefinedMesh r;
   std::vector<char> wall;
   std::vector<char> blocked;
+  std::vector<Point> corner;  // per halfedge when tracked: its tail's position in the disk
 
  private:
   std::array<double, 3> bary_in(const SurfacePoint& p, Index f) const {
@@ -300,13 +392,6 @@ Schema trace_schema(const HalfedgeMesh& m, const std::vector<std::vector<Index>>
     while (!s.dart.count(out)) out = m.prev_outgoing(out);
   } while (out != start && s.word.size() <= 4 * loops.size());
   return s;
-}
-
-// The halfedges leaving the base strictly inside the corner that starts at out_dart.
-std::vector<Index> corner_halfedges(const HalfedgeMesh& m, const Schema& s, Index out_dart) {
-  std::vector<Index> result;
-  for (Index h = m.next_outgoing(out_dart); !s.dart.count(h); h = m.next_outgoing(h)) result.push_back(h);
-  return result;
 }
 
 int position(const std::vector<int>& word, int letter) {
@@ -462,45 +547,22 @@ CanonicalBasis canonical_basis(const HalfedgeMesh& mesh, const EdgeData<double>&
       if (order.size() != 2 * target_vertex.size()) throw Failure("a generator edge is missing from the cut boundary");
     }
 
-    // 5. Disjoint rays from the base to both sides of every target, routed in boundary order so
-    // each one runs in the sector the earlier ones left with all remaining targets.
+    // 5. Disjoint rays from the base to both sides of every target: straight segments of one
+    // Tutte embedding of the disk, which fan out from the base instead of running side by side.
     std::vector<Index> all_blocked;
     for (Index v = 0; v < m.vertex_count(); ++v)
       if (R.blocked[v]) all_blocked.push_back(v);
     R.split_chords(all_blocked);
+    R.embed_corners();
     std::vector<std::array<std::vector<Index>, 2>> rays(target_vertex.size());
-    Index previous_first = kInvalidIndex;
     for (const auto& [i, side] : order) {
-      const Index t = target_vertex[i];
-      std::vector<Index> targets;
-      if (side == 0) {
-        for (Index h = m.next_outgoing(target_halfedge[i]); !R.wall[HalfedgeMesh::edge(h)]; h = m.next_outgoing(h))
-          targets.push_back(HalfedgeMesh::twin(h));
-      } else {
-        for (Index h = m.prev_outgoing(target_halfedge[i]); !R.wall[HalfedgeMesh::edge(h)]; h = m.prev_outgoing(h))
-          targets.push_back(HalfedgeMesh::twin(h));
-      }
-      (void)t;
-      // Leave the base right after the previous ray (counter-clockwise, the boundary order), so
-      // the wedge left for the remaining rays loses one slot instead of being halved each time
-      // (halving made edges exponentially short near the base).
-      std::vector<Index> sources = outgoing(base);
-      if (previous_first != kInvalidIndex) {
-        sources.clear();
-        for (Index h = m.next_outgoing(previous_first); h != previous_first; h = m.next_outgoing(h)) {
-          if (R.wall[HalfedgeMesh::edge(h)]) break;
-          if (!R.blocked[m.head(h)]) {
-            sources.push_back(h);
-            break;
-          }
-        }
-      }
-      auto path = R.route(sources, targets);
-      if (path.empty()) throw Failure("no route from the base to a side of generator " + std::to_string(i));
+      // Side 0 is the wedge counter-clockwise from target_halfedge, side 1 the one clockwise.
+      const Index corner = side == 0 ? target_halfedge[i] : m.next(HalfedgeMesh::twin(target_halfedge[i]));
+      std::vector<Index> path = R.straight_ray(base, corner);
       R.raise(path);
-      previous_first = path.front();
       rays[i][side] = std::move(path);
     }
+    R.corner.clear();
 
     // 6. The starting one-vertex system: ray to the left side, back from the right side.
     std::vector<std::vector<Index>> loops(target_vertex.size());
@@ -524,12 +586,7 @@ CanonicalBasis canonical_basis(const HalfedgeMesh& mesh, const EdgeData<double>&
     };
     // Replaces loop `slot` by a new loop from corner i to corner j (indices into s.out_dart).
     auto paste = [&](const Schema& s, int i, int j, int slot, const std::vector<int>& predicted) {
-      auto path = R.route(corner_halfedges(m, s, s.out_dart[i]), [&] {
-        std::vector<Index> in;
-        for (Index h : corner_halfedges(m, s, s.out_dart[j])) in.push_back(HalfedgeMesh::twin(h));
-        return in;
-      }());
-      if (path.empty()) throw Failure("no diagonal between two corners of the disk");
+      std::vector<Index> path = R.chord({s.out_dart[i]}, s.out_dart[j]);
       R.lower(loops[slot]);
       R.blocked[base] = 1;
       loops[slot] = std::move(path);

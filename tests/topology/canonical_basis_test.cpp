@@ -191,25 +191,12 @@ TEST(CanonicalBasis, BuiltinGenus2To4) {
   }
 }
 
-// Known defect (open): from genus 5 on, every cut-and-paste loop runs beside the sides it
-// replaces, loops crowd into ever thinner lanes and the refinement reaches edges of 1e-9; the
-// topology checks pass, but the metric check fails at genus 6 and 8 from round-off in such
-// slivers. The fix is a schema algorithm without crowding (Lazarus-Pocchiola-Vegter-Verroust).
-// Disabled until then (issue 4 stays open); run it with --gtest_also_run_disabled_tests.
-//
-// Measured on the built-in surfaces of ~3000 faces (faces after refinement / before, shortest
-// refined edge / mean input edge): genus 4 x5.9, 5.5e-4; genus 5 x10, 2.7e-5; genus 6 x23,
-// 7.8e-7; genus 8 x87, 4.8e-9. Two sources, found by locating the shortest edges:
-// (a) at the base: its ~7 spokes cannot hold the 4g ray ends, so each further end halves a wedge
-//     (base ring edges below 1e-6 of the mean edge at genus 6). Splitting the base's ring up to
-//     16g + 8 spokes and starting each ray a fixed stride of free spokes after the previous one
-//     removes this, but not the growth.
-// (b) away from the base: the 4g rays of the starting system alone already give x10 at genus 6
-//     (28.5k faces before the first paste), each pasted loop adds 1-4k edges, and strands added
-//     one at a time between two adjacent ones halve the lane each time. Other repulsion weights
-//     (hugging instead of centring) and a graded refinement around the base changed nothing or
-//     made it worse, so it is the one-strand-at-a-time construction, not a tuning matter.
-TEST(CanonicalBasis, DISABLED_BuiltinGenus5To8) {
+// High genus was where routing loops as shortest paths failed: each new loop ran beside the
+// ones before it, loops crowded into ever thinner lanes, and at genus 8 the refinement reached
+// edges of 1e-9 of the mean and 87 times the input's faces. Rays and diagonals now follow straight
+// chords of a Tutte embedding (tutte_chord.hpp); measured on these ~3000-face surfaces: refined
+// faces / input faces 2.3 (genus 4), 5.6 (genus 6), 8.3 (genus 8).
+TEST(CanonicalBasis, BuiltinGenus5To8) {
   for (int g = 5; g <= 8; ++g) {
     SCOPED_TRACE("genus " + std::to_string(g));
     const Input in = from_soup(generate_surface({.kind = SurfaceKind::Genus, .target_faces = 3000, .genus = g}));
@@ -303,8 +290,7 @@ TEST(CanonicalBasis, SharedClosedMeshesOfPositiveGenus) {
       "eight.off", "eight_11k.off", "double_torus.obj", "genus2.off", "amphora.off", "vase.off",
       "joint.off", "cup.off", "3holes.off", "genus3.off", "triple_torus.off", "fertility.off",
       "fertility_46k.off"};
-  // 9handles.off, casting.off and boot.obj (genus 9, 9, 12) hit the defect described at
-  // BuiltinGenus5To8; they are in DISABLED_SharedClosedMeshesOfHighGenus.
+  // 9handles.off, casting.off and boot.obj (genus 9, 9, 12) are in SharedClosedMeshesOfHighGenus.
   for (const std::string& file : files) {
     SCOPED_TRACE(file);
     const Input in = from_soup(read_mesh((dir / file).string()));
@@ -313,7 +299,7 @@ TEST(CanonicalBasis, SharedClosedMeshesOfPositiveGenus) {
   }
 }
 
-TEST(CanonicalBasis, DISABLED_SharedClosedMeshesOfHighGenus) {
+TEST(CanonicalBasis, SharedClosedMeshesOfHighGenus) {
   const auto dir = test::shared_mesh_dir();
   if (dir.empty()) GTEST_SKIP() << "../shared/data/meshes is absent";
   for (const std::string file : {"9handles.off", "casting.off", "boot.obj"}) {
@@ -327,9 +313,9 @@ TEST(CanonicalBasis, DoublesOfSharedMeshesWithBoundary) {
   if (dir.empty()) GTEST_SKIP() << "../shared/data/meshes is absent";
   // The meshes with boundary up to ~30k faces (doubles up to ~60k); the genus of the double is
   // 2g + b - 1. Skipped: beetle.obj, bunny_open.obj, mask.off, face.obj (doubles > 100k faces)
-  // and pizza.obj (double of genus 146 at 100k faces). Also skipped for now: plane_holes.obj,
-  // whose double has genus 26 and runs out of memory under the crowding defect described at
-  // BuiltinGenus5To8 (6 GB after two minutes); put it back once that is fixed.
+  // and pizza.obj (double of genus 146 at 100k faces), and plane_holes.obj (double of genus 26:
+  // 33k faces refined to 243k in 12 s, too slow for a unit test; it ran out of memory before
+  // the loops followed Tutte chords).
   const std::vector<std::string> files = {"punctured_torus.obj", "eight_hole.off", "lion_head.off",
                                           "camel_head.off", "cow_head.obj", "demosthenes.obj"};
   for (const std::string& file : files) {
