@@ -7,36 +7,37 @@
 #include <map>
 #include <stdexcept>
 #include <numbers>
-#include <cstdio>
+#include <limits>
 
 namespace erlangen {
-
-namespace {
-
-
-}  // namespace
 
 double relation_residual(const FuchsianGroup& group) {
   // The relator's matrix product has entries far larger than its value (the identity), so
   // multiplying matrices loses every digit; instead follow sample points through the word, one
-  // generator at a time (they stay among the tiles around a corner of the domain), and measure
-  // how far each lands from where it started.
+  // generator at a time, and measure how far each lands from where it started. Points pass
+  // through distances up to the generators' translation lengths (over 15 at genus 5), where a
+  // double hyperboloid point keeps only ~1e-16 e^d of its position, so they are carried in
+  // extended precision.
+  using Point = Eigen::Matrix<long double, 3, 1>;
   const int genus = int(group.generators.size()) / 2;
-  std::vector<Eigen::Matrix3d> word;  // in the paper's order of application: eta(g1) first
+  std::vector<Eigen::Matrix<long double, 3, 3>> word;  // in the paper's order of application: eta(g1) first
   for (int i = 0; i < genus; ++i) {
     const Eigen::Matrix3d& A = group.generators[2 * i];
     const Eigen::Matrix3d& B = group.generators[2 * i + 1];
-    for (const Eigen::Matrix3d& m : {A, B, lorentz_inverse(A), lorentz_inverse(B)}) word.push_back(m);
+    for (const Eigen::Matrix3d& m : {A, B, lorentz_inverse(A), lorentz_inverse(B)}) word.push_back(m.cast<long double>());
   }
+  auto lorentz_norm = [](const Point& x) { return std::sqrt(x.z() * x.z() - x.x() * x.x() - x.y() * x.y()); };
   double worst = 0;
   for (const HyperboloidPoint& start : {HyperboloidPoint(0, 0, 1), HyperboloidPoint(std::sinh(1.0), 0, std::cosh(1.0)),
                                         HyperboloidPoint(0, std::sinh(1.0), std::cosh(1.0))}) {
-    HyperboloidPoint x = start;
-    for (const Eigen::Matrix3d& m : word) {
+    Point x = start.cast<long double>();
+    for (const auto& m : word) {
       x = m * x;
-      x /= std::sqrt(-minkowski_dot(x, x));
+      x /= lorentz_norm(x);
     }
-    worst = std::max(worst, hyperbolic_distance(x, start));
+    const double d = hyperbolic_distance(x.cast<double>(), start);
+    // A NaN (a point pushed off the hyperboloid) must not vanish in std::max.
+    worst = std::isfinite(d) ? std::max(worst, d) : std::numeric_limits<double>::infinity();
   }
   return worst;
 }

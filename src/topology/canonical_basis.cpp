@@ -306,6 +306,92 @@ class Refiner {
     return out;
   }
 
+  // Shortest path through unblocked vertices from one of the `sources` halfedges (leaving a
+  // blocked start) to one of the `targets` halfedges (entering a blocked end).
+  std::vector<Index> route(const std::vector<Index>& sources, const std::vector<Index>& targets) const {
+    const HalfedgeMesh& m = r.mesh;
+    const double inf = std::numeric_limits<double>::infinity();
+    // Hop distance to the walls, capped. A pure shortest path hugs the walls, and a loop routed
+    // right beside another forces chord splits between them; weighting each step by
+    // 1 + kRepulsion / hops^2 keeps it a few rings away wherever there is room.
+    constexpr int kCap = 8;
+    constexpr double kRepulsion = 8.0;
+    std::vector<std::uint8_t> hops(m.vertex_count(), kCap);
+    {
+      std::vector<Index> frontier, next;
+      for (Index v = 0; v < m.vertex_count(); ++v)
+        if (blocked[v]) hops[v] = 0, frontier.push_back(v);
+      for (int level = 1; level < kCap && !frontier.empty(); ++level) {
+        next.clear();
+        for (Index v : frontier) {
+          const Index start = m.vertex_halfedge(v);
+          Index h = start;
+          do {
+            const Index w = m.head(h);
+            if (hops[w] > level) hops[w] = std::uint8_t(level), next.push_back(w);
+            h = m.next_outgoing(h);
+          } while (h != start);
+        }
+        std::swap(frontier, next);
+      }
+    }
+    auto cost = [&](Index h) {
+      const double k = hops[m.head(h)] == 0 ? hops[m.tail(h)] : hops[m.head(h)];
+      return r.lengths[HalfedgeMesh::edge(h)] * (1.0 + kRepulsion / (k * k));
+    };
+    std::vector<double> dist(m.vertex_count(), inf);
+    std::vector<Index> parent(m.vertex_count(), kInvalidIndex);
+    std::unordered_map<Index, Index> target_of;  // free vertex -> best final halfedge
+    for (Index g : targets) {
+      const Index w = m.tail(g);
+      if (blocked[w]) continue;
+      auto [it, fresh] = target_of.emplace(w, g);
+      if (!fresh && cost(g) < cost(it->second)) it->second = g;
+    }
+    using Item = std::pair<double, Index>;
+    std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
+    for (Index s : sources) {
+      const Index w = m.head(s);
+      if (blocked[w]) continue;
+      const double d = cost(s);
+      if (d < dist[w]) dist[w] = d, parent[w] = s, queue.push({d, w});
+    }
+    double best = inf;
+    Index best_vertex = kInvalidIndex;
+    while (!queue.empty()) {
+      const auto [d, v] = queue.top();
+      queue.pop();
+      if (d > dist[v]) continue;
+      if (d >= best) break;
+      if (const auto it = target_of.find(v); it != target_of.end()) {
+        const double total = d + cost(it->second);
+        if (total < best) best = total, best_vertex = v;
+      }
+      const Index start = m.vertex_halfedge(v);
+      Index h = start;
+      do {
+        const Index w = m.head(h);
+        if (blocked[w]) {
+          h = m.next_outgoing(h);
+          continue;
+        }
+        const double dw = d + cost(h);
+        if (dw < dist[w]) dist[w] = dw, parent[w] = h, queue.push({dw, w});
+        h = m.next_outgoing(h);
+      } while (h != start);
+    }
+    if (best_vertex == kInvalidIndex) return {};
+    std::vector<Index> path{target_of.at(best_vertex)};
+    for (Index v = best_vertex;;) {
+      const Index h = parent[v];
+      path.push_back(h);
+      if (blocked[m.tail(h)]) break;
+      v = m.tail(h);
+    }
+    std::reverse(path.begin(), path.end());
+    return path;
+  }
+
   // Makes the path a wall and blocks its vertices, then removes the chords this creates.
   void raise(const std::vector<Index>& path) {
     std::vector<Index> vertices;
@@ -654,6 +740,50 @@ CanonicalBasis canonical_basis(const HalfedgeMesh& mesh, const EdgeData<double>&
       }
       done.insert(std::abs(blocks.back().first) - 1);
       done.insert(std::abs(blocks.back().second) - 1);
+    }
+
+    // 7b. Shorten. Cut-and-paste lengthens loops (each diagonal runs along the sides it
+    // replaces), and long generators have translation lengths over 15 at genus 5, out of reach
+    // of double precision in the Fuchsian group. The other 2g - 1 loops cut the surface into an
+    // annulus that this loop crosses from a corner on one boundary to a corner on the other; any
+    // simple path between the same two corners gives the same schema, so the shortest one may
+    // replace it. It differs from the old loop by twists about the annulus' core (for b_i that is
+    // a_i, and vice versa), so alternating over the two loops of a handle acts like Euclid's
+    // algorithm on the pair. A path is kept only when shorter.
+    auto loop_length = [&](const std::vector<Index>& path) {
+      double l = 0;
+      for (Index h : path) l += R.r.lengths[HalfedgeMesh::edge(h)];
+      return l;
+    };
+    auto wedge = [&](Index out) {  // the halfedges leaving the base between the walls around `out`
+      std::vector<Index> w{out};
+      for (Index h = m.next_outgoing(out); h != out && !R.wall[HalfedgeMesh::edge(h)]; h = m.next_outgoing(h)) w.push_back(h);
+      for (Index h = m.prev_outgoing(out); h != out && !R.wall[HalfedgeMesh::edge(h)]; h = m.prev_outgoing(h)) w.push_back(h);
+      return w;
+    };
+    {
+      const std::vector<int> word_before = schema().word;
+      for (int pass = 0; pass < 3; ++pass) {
+        bool shortened = false;
+        for (int slot = 0; slot < 2 * g; ++slot) {
+          const std::vector<Index> old = loops[slot];
+          R.lower(old);
+          R.blocked[base] = 1;
+          const std::vector<Index> sources = wedge(old.front());
+          std::vector<Index> targets;
+          for (Index h : wedge(HalfedgeMesh::twin(old.back()))) targets.push_back(HalfedgeMesh::twin(h));
+          std::vector<Index> path = R.route(sources, targets);
+          if (!path.empty() && loop_length(path) < (1 - 1e-9) * loop_length(old)) {
+            loops[slot] = std::move(path);
+            shortened = true;
+          }
+          R.raise(loops[slot]);
+        }
+        if (!shortened) break;
+      }
+      const Schema after = schema();
+      if (!cyclically_equal(after.word, word_before))
+        throw Failure("shortening the loops changed the schema " + word_text(word_before) + " into " + word_text(after.word));
     }
 
     // 8. Name the loops in the order their blocks appear on the boundary.
