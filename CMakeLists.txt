@@ -56,6 +56,7 @@ add_library(erlangen STATIC
   src/io/read_ply.cpp
   src/io/read_stl.cpp
   src/io/write_mesh.cpp
+  src/layout/flat_layout.cpp
   src/layout/hyperbolic_layout.cpp
   src/linalg/sparse_cholesky.cpp
   src/mesh/halfedge_mesh.cpp
@@ -63,7 +64,10 @@ add_library(erlangen STATIC
   src/mesh/surface_builder.cpp
   src/mesh/surgery.cpp
   src/render/canvas.cpp
+  src/structure/affine_atlas.cpp
+  src/structure/flat_lattice.cpp
   src/structure/fuchsian_group.cpp
+  src/structure/holomorphic_form.cpp
   src/render/convergence_plot.cpp
   src/render/line_plot.cpp
   src/topology/basis_check.cpp
@@ -96,6 +100,7 @@ add_executable(erlangen_cli
   app/info_command.cpp
   app/main.cpp
   app/structure_command.cpp
+  app/structure_flat.cpp
 )
 set_target_properties(erlangen_cli PROPERTIES OUTPUT_NAME erlangen RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 target_link_libraries(erlangen_cli PRIVATE erlangen CLI11::CLI11 nlohmann_json::nlohmann_json)

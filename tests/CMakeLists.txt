@@ -7,6 +7,7 @@ add_executable(erlangen_tests
   app/cli_test.cpp
   app/flow_command_test.cpp
   app/structure_command_test.cpp
+  app/structure_flat_test.cpp
   app/group_command_test.cpp
   flow/ricci_flow_test.cpp
   flow/shared_meshes_flow_test.cpp
@@ -23,6 +24,7 @@ add_executable(erlangen_tests
   mesh/surgery_test.cpp
   render/canvas_test.cpp
   render/line_plot_test.cpp
+  structure/flat_structure_test.cpp
   structure/fuchsian_group_test.cpp
   test_support.cpp
   topology/canonical_basis_test.cpp

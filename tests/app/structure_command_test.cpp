@@ -47,9 +47,9 @@ TEST(StructureCommand, GenusTwoPipeline) {
 }
 
 TEST(StructureCommand, RefusesLowGenus) {
-  const fs::path dir = test::temp_dir("structure_torus");
-  const fs::path mesh = dir / "torus.obj";
-  ASSERT_EQ(test::run_cli({"generate", "torus", "--faces", "2000", "-o", mesh.string(), "-q"}).exit_code, 0);
+  const fs::path dir = test::temp_dir("structure_sphere");
+  const fs::path mesh = dir / "sphere.obj";
+  ASSERT_EQ(test::run_cli({"generate", "sphere", "--faces", "2000", "-o", mesh.string(), "-q"}).exit_code, 0);
   const auto r = test::run_cli({"structure", mesh.string(), "-o", (dir / "out").string()});
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.err.find("genus >= 2"), std::string::npos) << r.err;

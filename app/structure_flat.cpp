@@ -1,0 +1,341 @@
+// The genus-1 pipeline of `erlangen structure`: canonical basis, flat uniformization metric, the
+// fundamental parallelogram laid out in the plane, deck translations and the modulus, the modulus
+// again from the holomorphic 1-form, the affine atlas, a 3x3 block of the universal cover.
+#include "structure_flat.hpp"
+
+#include "erlangen/core/error.hpp"
+#include "erlangen/geometry/triangle_geometry.hpp"
+#include "erlangen/io/write_mesh.hpp"
+#include "erlangen/layout/flat_layout.hpp"
+#include "erlangen/mesh/surgery.hpp"
+#include "erlangen/render/canvas.hpp"
+#include "erlangen/structure/affine_atlas.hpp"
+#include "erlangen/structure/flat_lattice.hpp"
+#include "erlangen/structure/holomorphic_form.hpp"
+#include "erlangen/topology/canonical_basis.hpp"
+#include "erlangen/topology/fundamental_domain.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+
+namespace erlangen::cli {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+nlohmann::json complex_json(std::complex<double> z) { return {z.real(), z.imag()}; }
+nlohmann::json matrix_json(const std::array<std::array<long long, 2>, 2>& m) {
+  return {{m[0][0], m[0][1]}, {m[1][0], m[1][1]}};
+}
+nlohmann::json matrix_json(const Eigen::Matrix3d& m) {
+  nlohmann::json rows = nlohmann::json::array();
+  for (int i = 0; i < 3; ++i) rows.push_back({m(i, 0), m(i, 1), m(i, 2)});
+  return rows;
+}
+nlohmann::json matrix_json(const std::array<std::array<double, 2>, 2>& m) { return {{m[0][0], m[0][1]}, {m[1][0], m[1][1]}}; }
+
+// A curve of the original half's boundary on the refined double: its halfedges (original half
+// on the left), in order.
+struct BoundaryCurve {
+  std::vector<Index> halfedges;
+};
+
+std::vector<BoundaryCurve> original_boundary_curves(const HalfedgeMesh& mesh, const std::vector<char>& original_face) {
+  std::vector<Index> outgoing(mesh.vertex_count(), kInvalidIndex);
+  for (Index h = 0; h < mesh.halfedge_count(); ++h) {
+    const Index f = mesh.face(h), g = mesh.face(HalfedgeMesh::twin(h));
+    if (original_face[f] && !original_face[g]) outgoing[mesh.tail(h)] = h;
+  }
+  std::vector<char> used(mesh.halfedge_count(), 0);
+  std::vector<BoundaryCurve> curves;
+  for (Index h0 = 0; h0 < mesh.halfedge_count(); ++h0) {
+    if (used[h0] || !original_face[mesh.face(h0)] || original_face[mesh.face(HalfedgeMesh::twin(h0))]) continue;
+    BoundaryCurve curve;
+    for (Index h = h0; h != kInvalidIndex && !used[h]; h = outgoing[mesh.head(h)]) {
+      used[h] = 1;
+      curve.halfedges.push_back(h);
+    }
+    curves.push_back(curve);
+  }
+  return curves;
+}
+
+// The domain's boundary vertices in counter-clockwise order.
+std::vector<Index> boundary_cycle(const FundamentalDomain& domain) {
+  std::vector<Index> cycle;
+  for (const DomainSide& side : domain.sides)
+    for (Index h : side.halfedges) cycle.push_back(domain.disk.tail(h));
+  return cycle;
+}
+
+}  // namespace
+
+int run_flat_structure(const SurfaceWithMetric& input, const FlowFlags& flow_flags, const FlatStructureRequest& request,
+                       const GlobalOptions& global) {
+  auto progress = [&](const std::string& stage) {
+    if (!global.quiet) std::fprintf(stderr, "structure: %s\n", stage.c_str());
+  };
+  const Clock::time_point start = Clock::now();
+  nlohmann::json seconds = request.seconds;
+  const std::filesystem::path out(request.output);
+  std::filesystem::create_directories(out);
+
+  // A surface with boundary (an annulus) is replaced by its double, a torus.
+  const HalfedgeMesh& original = input.surface.mesh;
+  const bool doubled = original.boundary_loop_count() > 0;
+  std::optional<DoubleCover> dc;
+  HalfedgeMesh closed = original;
+  EdgeData<double> lengths = input.lengths;
+  if (doubled) {
+    dc = double_cover(original);
+    closed = dc->mesh;
+    lengths = EdgeData<double>(closed);
+    for (Index e = 0; e < closed.edge_count(); ++e) lengths[e] = input.lengths[dc->original_edge[e]];
+  }
+
+  progress("canonical basis");
+  Clock::time_point t = Clock::now();
+  CanonicalBasisOptions basis_options;
+  if (request.base_vertex) basis_options.base_vertex = Index(*request.base_vertex);
+  const CanonicalBasis basis = canonical_basis(closed, lengths, basis_options);
+  if (basis.status != CanonicalBasisStatus::Ok)
+    throw SolverError("canonical basis: " + canonical_basis_status_message(basis.status) + ": " + basis.reason);
+  const FundamentalDomain domain = fundamental_domain(basis);
+  seconds["basis"] = since(t);
+
+  progress("Ricci flow (flat)");
+  t = Clock::now();
+  UniformizationOptions uniform;
+  uniform.scheme = flow_flags.scheme == "vertex-scaling" ? ConformalScheme::VertexScaling : ConformalScheme::CirclePacking;
+  uniform.flow = flow_options(flow_flags, global);
+  const Uniformization metric = uniformize(basis.refined.mesh, basis.refined.lengths, uniform);
+  end_progress(global);
+  seconds["flow"] = since(t);
+  if (!metric.flow.converged())
+    throw SolverError("the flow did not converge (" + std::string(flow_status_name(metric.flow.status)) + "): " +
+                      metric.flow.reason);
+
+  progress("layout and lattice");
+  t = Clock::now();
+  const auto edge_length = [&](Index h) { return metric.flow.lengths[HalfedgeMesh::edge(domain.surface_halfedge[h])]; };
+  const FlatLayout layout = layout_flat_disk(domain.disk, edge_length);
+  const FlatLattice lattice = flat_lattice(domain, layout, edge_length);
+  seconds["layout_and_lattice"] = since(t);
+
+  progress("holomorphic 1-form");
+  t = Clock::now();
+  const HolomorphicFormModulus holomorphic = holomorphic_form_modulus(basis, domain);
+  seconds["holomorphic_form"] = since(t);
+
+  progress("affine atlas");
+  t = Clock::now();
+  const AffineAtlas atlas = affine_atlas(domain, layout, lattice);
+  seconds["atlas"] = since(t);
+
+  // The original half of a double: refined faces whose double face is not a mirror one.
+  std::vector<char> original_face(basis.refined.mesh.face_count(), 1);
+  std::vector<BoundaryCurve> curves;
+  if (doubled) {
+    for (Index f = 0; f < basis.refined.mesh.face_count(); ++f)
+      original_face[f] = !dc->face_is_mirror[basis.refined.input_face[f]];
+    curves = original_boundary_curves(basis.refined.mesh, original_face);
+  }
+
+  progress("universal cover and figures");
+  t = Clock::now();
+  nlohmann::json files = nlohmann::json::array();
+  const std::vector<Index> cycle = boundary_cycle(domain);
+  const std::complex<double> w1 = lattice.w1, w2 = lattice.w2;
+  auto shift_of = [&](int m, int n) -> Eigen::Vector2d {
+    const std::complex<double> z = double(m) * w1 + double(n) * w2;
+    return {z.real(), z.imag()};
+  };
+  double x_min = 1e300, x_max = -1e300, y_min = 1e300, y_max = -1e300;
+  for (int m = -1; m <= 1; ++m)
+    for (int n = -1; n <= 1; ++n)
+      for (Index v : cycle) {
+        const Eigen::Vector2d p = layout.position[v] + shift_of(m, n);
+        x_min = std::min(x_min, p.x()), x_max = std::max(x_max, p.x());
+        y_min = std::min(y_min, p.y()), y_max = std::max(y_max, p.y());
+      }
+  // A square view (the image is square), so the texture's [0, 1]^2 is the view box.
+  const double half = 0.52 * std::max(x_max - x_min, y_max - y_min);
+  const double cx = 0.5 * (x_min + x_max), cy = 0.5 * (y_min + y_max);
+  render::Scene scene;
+  scene.view = {cx - half, cy - half, cx + half, cy + half};
+  scene.width = scene.height = 1000;
+  int tile = 0;
+  for (int m = -1; m <= 1; ++m)
+    for (int n = -1; n <= 1; ++n, ++tile) {
+      render::Polygon polygon;
+      for (Index v : cycle) polygon.points.push_back(layout.position[v] + shift_of(m, n));
+      const bool centre = m == 0 && n == 0;
+      polygon.style.filled = true;
+      polygon.style.fill = centre ? render::Rgb{250, 250, 250} : render::categorical_color(tile % 10);
+      polygon.style.opacity = centre ? 1.0 : 0.55;
+      polygon.style.stroke = {40, 40, 40};
+      polygon.style.stroke_width = centre ? 2.5 : 0.8;
+      scene.items.push_back(polygon);
+    }
+  // The original half's boundary curves (geodesics of the double: straight in every tile).
+  for (Index h = 0; h < domain.disk.halfedge_count() && doubled; ++h) {
+    if (domain.disk.is_boundary_halfedge(h)) continue;
+    const Index sh = domain.surface_halfedge[h];
+    const Index f = basis.refined.mesh.face(sh), g = basis.refined.mesh.face(HalfedgeMesh::twin(sh));
+    if (!(original_face[f] && !original_face[g])) continue;
+    for (int m = -1; m <= 1; ++m)
+      for (int n = -1; n <= 1; ++n) {
+        render::Polyline segment;
+        segment.points = {layout.position[domain.disk.tail(h)] + shift_of(m, n),
+                          layout.position[domain.disk.head(h)] + shift_of(m, n)};
+        segment.style.stroke = {200, 30, 30};
+        segment.style.stroke_width = 2.0;
+        scene.items.push_back(segment);
+      }
+  }
+  for (const DomainSide& side : domain.sides) {
+    const Index mid = domain.disk.tail(side.halfedges[side.halfedges.size() / 2]);
+    render::Text label;
+    label.position = layout.position[mid] * 0.85;  // pulled towards the centre of mass (the origin)
+    label.text = side.label;
+    label.size = 16;
+    label.anchor = render::TextAnchor::Middle;
+    label.baseline = render::TextBaseline::Middle;
+    label.bold = true;
+    scene.items.push_back(label);
+  }
+  render::Text title;
+  title.position = {cx - 0.98 * half, cy + 0.96 * half};
+  char text[160];
+  std::snprintf(text, sizeof text, "flat torus: 3x3 tiles of the universal cover, tau = %.6f + %.6f i",
+                lattice.reduced.tau.real(), lattice.reduced.tau.imag());
+  title.text = text;
+  title.size = 18;
+  scene.items.push_back(title);
+  render::write_svg(scene, (out / "flat_cover.svg").string());
+  render::write_png(scene, (out / "flat_cover.png").string());
+  files.push_back("flat_cover.svg");
+  files.push_back("flat_cover.png");
+  {
+    std::vector<Vec3> planar;
+    MeshAttributes attributes;
+    for (Index v = 0; v < domain.disk.vertex_count(); ++v) {
+      const Eigen::Vector2d& p = layout.position[v];
+      planar.push_back(Vec3(p.x(), p.y(), 0));
+      attributes.texcoords.push_back({(p.x() - scene.view.x_min) / (2 * half), (p.y() - scene.view.y_min) / (2 * half)});
+    }
+    attributes.texture_image = "flat_cover.png";
+    write_obj((out / "domain_flat.obj").string(), planar, domain.disk.triangles(), attributes);
+    files.push_back("domain_flat.obj");
+  }
+  seconds["figures"] = since(t);
+
+  nlohmann::json j;
+  j["topology"] = {{"vertices", original.vertex_count()},
+                   {"faces", original.face_count()},
+                   {"genus", basis.genus},
+                   {"boundary_loops", original.boundary_loop_count()},
+                   {"doubled", doubled},
+                   {"refined_faces", basis.refined.mesh.face_count()}};
+  j["geometry"] = background_name(metric.background);
+  nlohmann::json flow = uniformization_json(metric, flow_flags);
+  flow.erase("history");
+  flow.erase("files");
+  j["flow"] = flow;
+  j["fundamental_group"] = {{"generators", basis.names}, {"relation", relation_string(basis.genus)},
+                            {"base_vertex", basis.base_vertex}};
+  const auto& M = lattice.reduced.matrix;
+  const std::complex<double> reduced_w1 = double(M[1][0]) * w2 + double(M[1][1]) * w1;
+  const std::complex<double> reduced_w2 = double(M[0][0]) * w2 + double(M[0][1]) * w1;
+  j["lattice"] = {
+      {"periods", {complex_json(w1), complex_json(w2)}},
+      {"w2_negated", lattice.w2_negated},
+      {"tau_unreduced", complex_json(lattice.tau)},
+      {"tau", complex_json(lattice.reduced.tau)},
+      {"sl2z", matrix_json(lattice.reduced.matrix)},
+      {"reduced_periods", {complex_json(reduced_w1), complex_json(reduced_w2)}},
+      {"tau_holomorphic_form", complex_json(holomorphic.reduced.tau)},
+      {"tau_holomorphic_form_unreduced", complex_json(holomorphic.tau)},
+      {"sl2z_holomorphic_form", matrix_json(holomorphic.reduced.matrix)},
+      {"tau_difference", std::abs(lattice.reduced.tau - holomorphic.reduced.tau)},
+      {"max_side_mismatch", lattice.max_side_mismatch},
+      {"max_rotation_error", lattice.max_rotation_error},
+      {"holomorphic_form", {{"periods", matrix_json(holomorphic.periods)},
+                            {"dirichlet", matrix_json(holomorphic.dirichlet)},
+                            {"wedge", matrix_json(holomorphic.wedge)},
+                            {"harmonic_residual", holomorphic.harmonic_residual}}}};
+  j["layout"] = {{"max_relative_edge_error", layout.max_relative_edge_error},
+                 {"domain_area", metric.flow.total_area},
+                 {"lattice_area", std::abs((std::conj(w1) * w2).imag())},
+                 {"tiles", 9}};
+  nlohmann::json charts = nlohmann::json::array(), transitions = nlohmann::json::array();
+  for (const AffineChart& chart : atlas.charts)
+    charts.push_back({{"name", chart.name}, {"vertices", chart.vertices.size()}, {"faces", chart.faces.size()}});
+  for (const AffineTransition& tr : atlas.transitions)
+    transitions.push_back({{"from", tr.from},
+                           {"to", tr.to},
+                           {"lattice", {tr.lattice[0], tr.lattice[1]}},
+                           {"matrix", matrix_json(tr.matrix)},
+                           {"shared_vertices", tr.shared_vertices},
+                           {"max_residual", tr.max_residual}});
+  j["atlas"] = {{"kind", "affine"},
+                {"charts", charts},
+                {"transitions", transitions},
+                {"max_transition_residual", atlas.max_transition_residual},
+                {"uncovered_faces", atlas.uncovered_faces}};
+  if (doubled) {
+    // Where the input sits in the double: its faces, and its boundary curves with their flat
+    // lengths and geodesic curvature (|pi - angle sum over the original half| at each vertex).
+    VertexData<double> angle_sum(basis.refined.mesh, 0.0);
+    const HalfedgeMesh& rm = basis.refined.mesh;
+    for (Index f = 0; f < rm.face_count(); ++f) {
+      if (!original_face[f]) continue;
+      const Index h0 = rm.face_halfedge(f), h1 = rm.next(h0), h2 = rm.next(h1);
+      const auto& l = metric.flow.lengths;
+      const auto a = corner_angles_from_lengths(l[HalfedgeMesh::edge(h1)], l[HalfedgeMesh::edge(h2)], l[HalfedgeMesh::edge(h0)]);
+      angle_sum[rm.tail(h0)] += a[0], angle_sum[rm.tail(h1)] += a[1], angle_sum[rm.tail(h2)] += a[2];
+    }
+    nlohmann::json curve_json = nlohmann::json::array();
+    for (const BoundaryCurve& curve : curves) {
+      double length = 0, curvature = 0;
+      nlohmann::json vertices = nlohmann::json::array();
+      for (Index h : curve.halfedges) {
+        length += metric.flow.lengths[HalfedgeMesh::edge(h)];
+        const Index v = rm.tail(h);
+        curvature = std::max(curvature, std::abs(std::numbers::pi - angle_sum[v]));
+        if (v < closed.vertex_count()) vertices.push_back(dc->original_vertex[v]);
+      }
+      curve_json.push_back({{"length", length},
+                            {"closed", rm.head(curve.halfedges.back()) == rm.tail(curve.halfedges.front())},
+                            {"max_geodesic_curvature", curvature},
+                            {"vertices", vertices}});
+    }
+    Index refined_original = 0;
+    for (char o : original_face) refined_original += o;
+    j["double"] = {{"genus", basis.genus},
+                   {"faces", closed.face_count()},
+                   {"original_faces", dc->original_face_count},
+                   {"original_half", "faces [0, original_faces) of the double; refined faces by input_face"},
+                   {"refined_original_faces", refined_original},
+                   {"boundary_curves", curve_json}};
+  }
+  files.push_back("structure.json");
+  j["files"] = files;
+  seconds["structure"] = since(start);
+  j["seconds"] = seconds;
+  std::ofstream((out / "structure.json").string()) << j.dump(2) << "\n";
+  if (!global.quiet)
+    std::printf("%s: genus 1 (flat), tau = %.9f + %.9f i, holomorphic form %.9f + %.9f i, side mismatch %.2g, %.2f s\n",
+                request.output.c_str(), lattice.reduced.tau.real(), lattice.reduced.tau.imag(),
+                holomorphic.reduced.tau.real(), holomorphic.reduced.tau.imag(), lattice.max_side_mismatch, since(start));
+  return 0;
+}
+
+}  // namespace erlangen::cli

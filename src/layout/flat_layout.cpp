@@ -1,0 +1,122 @@
+#include "erlangen/layout/flat_layout.hpp"
+
+#include "erlangen/geometry/triangle_geometry.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <queue>
+
+namespace erlangen {
+
+Eigen::Matrix3d affine_translation(const Eigen::Vector2d& t) {
+  Eigen::Matrix3d m = Eigen::Matrix3d::Identity();
+  m(0, 2) = t.x();
+  m(1, 2) = t.y();
+  return m;
+}
+
+Eigen::Matrix3d affine_rotation(double theta) {
+  Eigen::Matrix3d m;
+  m << std::cos(theta), -std::sin(theta), 0, std::sin(theta), std::cos(theta), 0, 0, 0, 1;
+  return m;
+}
+
+Eigen::Matrix3d rigid_inverse(const Eigen::Matrix3d& m) {
+  Eigen::Matrix3d inverse = Eigen::Matrix3d::Identity();
+  const Eigen::Matrix2d rt = m.topLeftCorner<2, 2>().transpose();
+  inverse.topLeftCorner<2, 2>() = rt;
+  inverse.topRightCorner<2, 1>() = -rt * m.topRightCorner<2, 1>();
+  return inverse;
+}
+
+namespace {
+
+// The last face reached by a breadth-first search from the boundary faces: far from every side,
+// so that the frames are most accurate near the middle of the domain.
+Index central_face(const HalfedgeMesh& disk) {
+  std::vector<char> seen(disk.face_count(), 0);
+  std::queue<Index> queue;
+  for (Index f = 0; f < disk.face_count(); ++f) {
+    Index h = disk.face_halfedge(f);
+    for (int k = 0; k < 3; ++k, h = disk.next(h))
+      if (disk.is_boundary_halfedge(HalfedgeMesh::twin(h)) && !seen[f]) seen[f] = 1, queue.push(f);
+  }
+  if (queue.empty()) queue.push(0), seen[0] = 1;
+  Index last = 0;
+  while (!queue.empty()) {
+    last = queue.front();
+    queue.pop();
+    Index h = disk.face_halfedge(last);
+    for (int k = 0; k < 3; ++k, h = disk.next(h)) {
+      const Index g = disk.face(HalfedgeMesh::twin(h));
+      if (g != kInvalidIndex && !seen[g]) seen[g] = 1, queue.push(g);
+    }
+  }
+  return last;
+}
+
+}  // namespace
+
+FlatLayout layout_flat_disk(const HalfedgeMesh& disk, const std::function<double(Index)>& length) {
+  FlatLayout layout;
+  const Index V = disk.vertex_count();
+  layout.position.assign(V, Eigen::Vector2d::Zero());
+  std::vector<char> placed(V, 0);
+  layout.halfedge_frame.assign(disk.halfedge_count(), Eigen::Matrix3d::Zero());
+
+  // Within a face F(next h) = F(h) T(l_h) R(pi - angle at head(h)); across an edge
+  // F(twin h) = F(h) T(l_h) R(pi), as in the hyperbolic layout.
+  auto set_face_frames = [&](Index h, const Eigen::Matrix3d& frame_h) {
+    const Index hn = disk.next(h), hp = disk.prev(h);
+    const double la = length(h), lb = length(hn), lc = length(hp);
+    const double at_b = corner_angle_from_lengths(lc, la, lb);
+    const double at_c = corner_angle_from_lengths(la, lb, lc);
+    layout.halfedge_frame[h] = frame_h;
+    layout.halfedge_frame[hn] = frame_h * affine_translation({la, 0}) * affine_rotation(std::numbers::pi - at_b);
+    layout.halfedge_frame[hp] = layout.halfedge_frame[hn] * affine_translation({lb, 0}) * affine_rotation(std::numbers::pi - at_c);
+    for (Index g : {h, hn, hp}) {
+      const Index v = disk.tail(g);
+      if (placed[v]) continue;
+      layout.position[v] = layout.halfedge_frame[g].topRightCorner<2, 1>();
+      placed[v] = 1;
+    }
+  };
+  const Index root = central_face(disk);
+  std::vector<char> done(disk.face_count(), 0);
+  std::queue<Index> queue;
+  done[root] = 1;
+  set_face_frames(disk.face_halfedge(root), Eigen::Matrix3d::Identity());
+  queue.push(root);
+  while (!queue.empty()) {
+    const Index f = queue.front();
+    queue.pop();
+    Index h = disk.face_halfedge(f);
+    for (int k = 0; k < 3; ++k, h = disk.next(h)) {
+      const Index t = HalfedgeMesh::twin(h);
+      const Index g = disk.face(t);
+      if (g == kInvalidIndex || done[g]) continue;
+      done[g] = 1;
+      set_face_frames(t, layout.halfedge_frame[h] * affine_translation({length(h), 0}) * affine_rotation(std::numbers::pi));
+      queue.push(g);
+    }
+  }
+
+  Eigen::Vector2d centre = Eigen::Vector2d::Zero();
+  for (const Eigen::Vector2d& p : layout.position) centre += p;
+  centre /= double(std::max<Index>(V, 1));
+  const Eigen::Matrix3d shift = affine_translation(-centre);
+  for (Eigen::Vector2d& p : layout.position) p -= centre;
+  for (Eigen::Matrix3d& frame : layout.halfedge_frame)
+    if (frame(2, 2) != 0) frame = shift * frame;
+
+  for (Index e = 0; e < disk.edge_count(); ++e) {
+    const Index h = HalfedgeMesh::edge_halfedge(e);
+    const double l = length(disk.is_boundary_halfedge(h) ? HalfedgeMesh::twin(h) : h);
+    const double d = (layout.position[disk.tail(h)] - layout.position[disk.head(h)]).norm();
+    layout.max_relative_edge_error = std::max(layout.max_relative_edge_error, std::abs(d - l) / l);
+  }
+  return layout;
+}
+
+}  // namespace erlangen

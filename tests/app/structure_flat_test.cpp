@@ -1,0 +1,92 @@
+// `erlangen structure` for genus 1: the built-in torus and the annulus through its double.
+#include "../test_support.hpp"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <complex>
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+
+namespace erlangen {
+namespace {
+
+namespace fs = std::filesystem;
+
+nlohmann::json run_structure(const std::string& name, const std::vector<std::string>& generate) {
+  const fs::path dir = test::temp_dir(name);
+  const fs::path mesh = dir / (name + ".obj");
+  std::vector<std::string> args = {"generate"};
+  args.insert(args.end(), generate.begin(), generate.end());
+  for (const std::string& a : {std::string("-o"), mesh.string(), std::string("-q")}) args.push_back(a);
+  EXPECT_EQ(test::run_cli(args).exit_code, 0);
+  const auto r = test::run_cli({"structure", mesh.string(), "-o", (dir / "out").string(), "-q"});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  std::ifstream in(dir / "out" / "structure.json");
+  nlohmann::json j = nlohmann::json::parse(in);
+  for (const auto& f : j["files"]) EXPECT_TRUE(fs::exists(dir / "out" / f.get<std::string>())) << f;
+  return j;
+}
+
+std::complex<double> as_complex(const nlohmann::json& x) { return {x[0].get<double>(), x[1].get<double>()}; }
+
+TEST(StructureFlat, TorusOfRevolution) {
+  const nlohmann::json j = run_structure("structure_flat_torus", {"torus", "--faces", "3000"});
+  EXPECT_EQ(j["geometry"], "euclidean");
+  EXPECT_EQ(j["topology"]["genus"], 1);
+  EXPECT_EQ(j["fundamental_group"]["relation"], "a1 b1 a1^-1 b1^-1");
+  // R = 1, r = 0.4: tau = i r / sqrt(R^2 - r^2), reduced by S to i sqrt(R^2 - r^2) / r.
+  const std::complex<double> exact(0, std::sqrt(0.84) / 0.4);
+  const std::complex<double> tau = as_complex(j["lattice"]["tau"]), form = as_complex(j["lattice"]["tau_holomorphic_form"]);
+  EXPECT_LT(std::abs(tau - exact) / std::abs(exact), 2e-2) << tau;
+  EXPECT_LT(std::abs(form - exact) / std::abs(exact), 2e-2) << form;
+  EXPECT_LE(std::abs(tau.real()), 0.5 + 1e-12);
+  EXPECT_GE(std::abs(tau), 1 - 1e-12);
+  // The reduced periods give the reduced tau.
+  const auto& rp = j["lattice"]["reduced_periods"];
+  EXPECT_NEAR(std::abs(as_complex(rp[1]) / as_complex(rp[0]) - tau), 0, 1e-12);
+  EXPECT_LT(j["lattice"]["max_side_mismatch"].get<double>(), 1e-9);
+  EXPECT_LT(j["lattice"]["max_rotation_error"].get<double>(), 1e-9);
+  // The flat metric's area is the lattice's covolume.
+  EXPECT_NEAR(j["layout"]["lattice_area"].get<double>() / j["layout"]["domain_area"].get<double>(), 1, 1e-9);
+  EXPECT_EQ(j["atlas"]["kind"], "affine");
+  EXPECT_EQ(j["atlas"]["uncovered_faces"], 0);
+  EXPECT_LT(j["atlas"]["max_transition_residual"].get<double>(), 1e-9);
+  for (const auto& tr : j["atlas"]["transitions"]) {
+    EXPECT_EQ(tr["matrix"][0][0], 1.0);
+    EXPECT_EQ(tr["matrix"][2], nlohmann::json({0.0, 0.0, 1.0}));
+  }
+  EXPECT_FALSE(j.contains("double"));
+}
+
+TEST(StructureFlat, AnnulusThroughItsDouble) {
+  // The annulus 0.4 <= |z| <= 1 is conformal to the cylinder [log 0.4, 0] x S^1 of height
+  // log 2.5 and circumference 2 pi; its double is the torus with periods 2 pi and 2 i log 2.5,
+  // tau = i log(2.5) / pi, reduced by S to i pi / log 2.5.
+  const nlohmann::json j = run_structure("structure_flat_annulus", {"annulus", "--faces", "3000"});
+  EXPECT_EQ(j["topology"]["doubled"], true);
+  EXPECT_EQ(j["topology"]["genus"], 1);
+  const std::complex<double> exact(0, std::numbers::pi / std::log(2.5));
+  const std::complex<double> tau = as_complex(j["lattice"]["tau"]), form = as_complex(j["lattice"]["tau_holomorphic_form"]);
+  EXPECT_LT(std::abs(tau - exact) / std::abs(exact), 1e-2) << tau;
+  EXPECT_LT(std::abs(form - exact) / std::abs(exact), 1e-2) << form;
+  const auto& d = j["double"];
+  EXPECT_EQ(d["original_faces"].get<long>() * 2, d["faces"].get<long>());
+  EXPECT_EQ(d["original_faces"], j["topology"]["faces"]);
+  ASSERT_EQ(d["boundary_curves"].size(), 2u);
+  // Each boundary circle is a closed geodesic around the cylinder: its length is the period
+  // 2 pi of the double, which is Im tau times the short period 2 log 2.5.
+  const double short_period = std::abs(as_complex(j["lattice"]["reduced_periods"][0]));
+  for (const auto& c : d["boundary_curves"]) {
+    EXPECT_TRUE(c["closed"].get<bool>());
+    EXPECT_LT(c["max_geodesic_curvature"].get<double>(), 1e-8);
+    EXPECT_NEAR(c["length"].get<double>() / short_period, tau.imag(), 1e-6);
+  }
+  EXPECT_LT(j["atlas"]["max_transition_residual"].get<double>(), 1e-9);
+  EXPECT_EQ(j["atlas"]["uncovered_faces"], 0);
+}
+
+}  // namespace
+}  // namespace erlangen

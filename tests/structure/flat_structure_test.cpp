@@ -1,0 +1,153 @@
+// The flat structure of a torus against answers derived by hand: flat grid tori (the lattice is
+// the grid's), tori of revolution (tau = i r / sqrt(R^2 - r^2) from the conformal coordinate
+// w = integral r dv / (R + r cos v)), and agreement of the layout's deck translations with the
+// holomorphic 1-form.
+#include "../test_meshes.hpp"
+
+#include "erlangen/flow/uniformization.hpp"
+#include "erlangen/generate/builtin_surface.hpp"
+#include "erlangen/geometry/edge_length_geometry.hpp"
+#include "erlangen/layout/flat_layout.hpp"
+#include "erlangen/mesh/surface_builder.hpp"
+#include "erlangen/structure/affine_atlas.hpp"
+#include "erlangen/structure/flat_lattice.hpp"
+#include "erlangen/structure/holomorphic_form.hpp"
+#include "erlangen/topology/canonical_basis.hpp"
+#include "erlangen/topology/fundamental_domain.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <complex>
+#include <numbers>
+
+namespace erlangen {
+namespace {
+
+using Complex = std::complex<double>;
+
+TEST(ReduceModulus, HandComputedCases) {
+  // i/2 -> -1/(i/2) = 2i by S.
+  ModularReduction r = reduce_modulus({0, 0.5});
+  EXPECT_NEAR(r.tau.real(), 0, 1e-15);
+  EXPECT_NEAR(r.tau.imag(), 2, 1e-15);
+  EXPECT_EQ(r.matrix[0][0], 0), EXPECT_EQ(r.matrix[0][1], -1), EXPECT_EQ(r.matrix[1][0], 1), EXPECT_EQ(r.matrix[1][1], 0);
+  // 1.7 + 0.5i -> -0.3 + 0.5i (T^-2), |.|^2 = 0.34 -> (0.3 + 0.5i) / 0.34 (S) -> minus 1 (T^-1).
+  r = reduce_modulus({1.7, 0.5});
+  EXPECT_NEAR(r.tau.real(), 0.3 / 0.34 - 1, 1e-14);
+  EXPECT_NEAR(r.tau.imag(), 0.5 / 0.34, 1e-14);
+  const auto& m = r.matrix;
+  EXPECT_EQ(m[0][0] * m[1][1] - m[0][1] * m[1][0], 1);
+  const Complex t(1.7, 0.5);
+  const Complex mapped = (double(m[0][0]) * t + double(m[0][1])) / (double(m[1][0]) * t + double(m[1][1]));
+  EXPECT_NEAR(std::abs(mapped - r.tau), 0, 1e-14);
+  EXPECT_THROW(reduce_modulus({0.3, -1}), std::invalid_argument);
+  // Already reduced: untouched.
+  r = reduce_modulus({0.3, 1.2});
+  EXPECT_EQ(r.matrix[0][0], 1), EXPECT_EQ(r.matrix[1][1], 1), EXPECT_EQ(r.matrix[0][1], 0), EXPECT_EQ(r.matrix[1][0], 0);
+}
+
+struct FlatPipeline {
+  CanonicalBasis basis;
+  FundamentalDomain domain;
+  EdgeData<double> flat;  // on basis.refined.mesh
+  FlatLayout layout;
+  FlatLattice lattice;
+  HolomorphicFormModulus holomorphic;
+  AffineAtlas atlas;
+};
+
+// With `flow` false the lengths are taken to be flat already.
+FlatPipeline run_pipeline(const HalfedgeMesh& mesh, const EdgeData<double>& lengths, bool flow) {
+  FlatPipeline p;
+  p.basis = canonical_basis(mesh, lengths);
+  EXPECT_EQ(p.basis.status, CanonicalBasisStatus::Ok) << p.basis.reason;
+  p.domain = fundamental_domain(p.basis);
+  p.flat = p.basis.refined.lengths;
+  if (flow) {
+    const Uniformization u = uniformize(p.basis.refined.mesh, p.basis.refined.lengths);
+    EXPECT_TRUE(u.flow.converged()) << u.flow.reason;
+    EXPECT_EQ(u.background, Background::Euclidean);
+    p.flat = u.flow.lengths;
+  }
+  const auto length = [&](Index h) { return p.flat[HalfedgeMesh::edge(p.domain.surface_halfedge[h])]; };
+  p.layout = layout_flat_disk(p.domain.disk, length);
+  p.lattice = flat_lattice(p.domain, p.layout, length);
+  p.holomorphic = holomorphic_form_modulus(p.basis, p.domain);
+  p.atlas = affine_atlas(p.domain, p.layout, p.lattice);
+  return p;
+}
+
+// The n x m grid torus with the flat metric of the sheared lattice: vertex (i, j) at
+// (i + shear j, j), so the periods are n and m (shear + i) and tau = m (shear + i) / n.
+EdgeData<double> flat_grid_lengths(const Surface& s, int n, int m, double shear) {
+  auto grid_index = [&](const Vec3& p) {
+    const double u = std::atan2(p.y(), p.x());
+    const double v = std::atan2(p.z(), std::hypot(p.x(), p.y()) - 1.0);
+    return std::array<long, 2>{std::lround(u * n / (2 * std::numbers::pi)), std::lround(v * m / (2 * std::numbers::pi))};
+  };
+  EdgeData<double> l(s.mesh, 0.0);
+  for (Index e = 0; e < s.mesh.edge_count(); ++e) {
+    const Index h = HalfedgeMesh::edge_halfedge(e);
+    const auto a = grid_index(s.positions[s.mesh.tail(h)]), b = grid_index(s.positions[s.mesh.head(h)]);
+    auto wrap = [](long d, long k) { return ((d % k) + k + k / 2) % k - k / 2; };  // into [-k/2, k/2)
+    const double di = double(wrap(b[0] - a[0], n)), dj = double(wrap(b[1] - a[1], m));
+    l[e] = std::hypot(di + shear * dj, dj);
+  }
+  return l;
+}
+
+TEST(FlatStructure, GridTorusLatticeIsTheGrid) {
+  for (const auto& [n, m, shear] : {std::tuple{5, 7, 0.0}, std::tuple{8, 3, 0.0}, std::tuple{6, 6, 0.3}}) {
+    SCOPED_TRACE("grid " + std::to_string(n) + " x " + std::to_string(m) + ", shear " + std::to_string(shear));
+    const Surface s = build_surface(test::grid_torus(n, m));
+    const FlatPipeline p = run_pipeline(s.mesh, flat_grid_lengths(s, n, m, shear), false);
+    const ModularReduction expected = reduce_modulus(double(m) * Complex(shear, 1) / double(n));
+    EXPECT_NEAR(std::abs(p.lattice.reduced.tau - expected.tau), 0, 1e-9) << p.lattice.reduced.tau;
+    EXPECT_NEAR(std::abs(p.holomorphic.reduced.tau - expected.tau), 0, 1e-9) << p.holomorphic.reduced.tau;
+    // The period lattice has the grid's covolume n m.
+    EXPECT_NEAR(std::abs((std::conj(p.lattice.w1) * p.lattice.w2).imag()), double(n * m), 1e-9);
+    EXPECT_LT(p.lattice.max_side_mismatch, 1e-12);
+    EXPECT_LT(p.lattice.max_rotation_error, 1e-12);
+    EXPECT_LT(p.layout.max_relative_edge_error, 1e-12);
+    EXPECT_NEAR(p.holomorphic.periods[0][0], 1, 1e-12);
+    EXPECT_NEAR(p.holomorphic.periods[1][1], 1, 1e-12);
+    EXPECT_NEAR(p.holomorphic.periods[0][1], 0, 1e-12);
+    EXPECT_NEAR(p.holomorphic.periods[1][0], 0, 1e-12);
+    EXPECT_NEAR(std::abs(p.holomorphic.wedge[0][1]), 1, 1e-12);
+    EXPECT_LT(p.holomorphic.harmonic_residual, 1e-10);
+    EXPECT_EQ(p.atlas.uncovered_faces, 0);
+    EXPECT_LT(p.atlas.max_transition_residual, 1e-9);
+  }
+}
+
+TEST(FlatStructure, TorusOfRevolutionConvergesToTheConformalModulus) {
+  // Metric (R + r cos v)^2 du^2 + r^2 dv^2 = (R + r cos v)^2 (du^2 + dw^2) with
+  // w = integral_0^v r ds / (R + r cos s); over a full turn w = 2 pi r / sqrt(R^2 - r^2), so the
+  // periods are 2 pi and 2 pi i r / sqrt(R^2 - r^2).
+  const double R = 1.0, r = 0.4;
+  const ModularReduction expected = reduce_modulus({0, r / std::sqrt(R * R - r * r)});
+  double previous_layout = 1, previous_form = 1;
+  for (long faces : {1500L, 6000L}) {
+    const Surface s = build_surface(
+        generate_surface({.kind = SurfaceKind::Torus, .target_faces = faces, .major_radius = R, .minor_radius = r}));
+    const FlatPipeline p = run_pipeline(s.mesh, edge_lengths_from_positions(s.mesh, s.positions), true);
+    const double layout_error = std::abs(p.lattice.reduced.tau - expected.tau) / std::abs(expected.tau);
+    const double form_error = std::abs(p.holomorphic.reduced.tau - expected.tau) / std::abs(expected.tau);
+    std::printf("torus %ld faces: tau %.9f%+.9fi (error %.2e), holomorphic form %.9f%+.9fi (error %.2e), exact %.9fi\n",
+                faces, p.lattice.reduced.tau.real(), p.lattice.reduced.tau.imag(), layout_error,
+                p.holomorphic.reduced.tau.real(), p.holomorphic.reduced.tau.imag(), form_error, expected.tau.imag());
+    EXPECT_LT(layout_error, 2e-2);
+    EXPECT_LT(form_error, 2e-2);
+    EXPECT_LT(layout_error, previous_layout);
+    EXPECT_LT(form_error, previous_form);
+    previous_layout = layout_error, previous_form = form_error;
+    EXPECT_LT(p.lattice.max_side_mismatch, 1e-9);
+    EXPECT_LT(p.lattice.max_rotation_error, 1e-9);
+    EXPECT_EQ(p.atlas.uncovered_faces, 0);
+    EXPECT_LT(p.atlas.max_transition_residual, 1e-9);
+  }
+}
+
+}  // namespace
+}  // namespace erlangen
