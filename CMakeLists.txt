@@ -75,6 +75,7 @@ add_library(erlangen STATIC
   src/topology/fundamental_domain.cpp
   src/topology/homotopy_basis.cpp
   src/topology/mesh_report.cpp
+  src/topology/refined_metric.cpp
   src/topology/soup_topology.cpp
 )
 target_include_directories(erlangen PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

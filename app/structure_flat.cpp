@@ -14,6 +14,7 @@
 #include "erlangen/structure/holomorphic_form.hpp"
 #include "erlangen/topology/canonical_basis.hpp"
 #include "erlangen/topology/fundamental_domain.hpp"
+#include "erlangen/topology/refined_metric.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -87,44 +88,38 @@ int run_flat_structure(const SurfaceWithMetric& input, const FlowFlags& flow_fla
   const std::filesystem::path out(request.output);
   std::filesystem::create_directories(out);
 
-  // A surface with boundary (an annulus) is replaced by its double, a torus.
-  const HalfedgeMesh& original = input.surface.mesh;
-  const bool doubled = original.boundary_loop_count() > 0;
-  std::optional<DoubleCover> dc;
-  HalfedgeMesh closed = original;
-  EdgeData<double> lengths = input.lengths;
-  if (doubled) {
-    dc = double_cover(original);
-    closed = dc->mesh;
-    lengths = EdgeData<double>(closed);
-    for (Index e = 0; e < closed.edge_count(); ++e) lengths[e] = input.lengths[dc->original_edge[e]];
-  }
-
-  progress("canonical basis");
-  Clock::time_point t = Clock::now();
-  CanonicalBasisOptions basis_options;
-  if (request.base_vertex) basis_options.base_vertex = Index(*request.base_vertex);
-  const CanonicalBasis basis = canonical_basis(closed, lengths, basis_options);
-  if (basis.status != CanonicalBasisStatus::Ok)
-    throw SolverError("canonical basis: " + canonical_basis_status_message(basis.status) + ": " + basis.reason);
-  const FundamentalDomain domain = fundamental_domain(basis);
-  seconds["basis"] = since(t);
-
+  // The flat metric on the input itself (uniformize() replaces a surface with boundary, an
+  // annulus, by its double, a torus), then carried over to the mesh the basis refines: a flow on
+  // the refined mesh would see the refinement's asymmetry and bend the double's mirror line.
   progress("Ricci flow (flat)");
-  t = Clock::now();
+  Clock::time_point t = Clock::now();
   UniformizationOptions uniform;
   uniform.scheme = flow_flags.scheme == "vertex-scaling" ? ConformalScheme::VertexScaling : ConformalScheme::CirclePacking;
   uniform.flow = flow_options(flow_flags, global);
-  const Uniformization metric = uniformize(basis.refined.mesh, basis.refined.lengths, uniform);
+  const Uniformization metric = uniformize(input.surface.mesh, input.lengths, uniform);
   end_progress(global);
   seconds["flow"] = since(t);
   if (!metric.flow.converged())
     throw SolverError("the flow did not converge (" + std::string(flow_status_name(metric.flow.status)) + "): " +
                       metric.flow.reason);
+  const HalfedgeMesh& original = input.surface.mesh;
+  const bool doubled = metric.double_cover.has_value();
+  const HalfedgeMesh& closed = metric.mesh;
+
+  progress("canonical basis");
+  t = Clock::now();
+  CanonicalBasisOptions basis_options;
+  if (request.base_vertex) basis_options.base_vertex = Index(*request.base_vertex);
+  const CanonicalBasis basis = canonical_basis(closed, metric.input_lengths, basis_options);
+  if (basis.status != CanonicalBasisStatus::Ok)
+    throw SolverError("canonical basis: " + canonical_basis_status_message(basis.status) + ": " + basis.reason);
+  const FundamentalDomain domain = fundamental_domain(basis);
+  const EdgeData<double> flat = refined_flat_lengths(basis.refined, closed, metric.flow.lengths);
+  seconds["basis"] = since(t);
 
   progress("layout and lattice");
   t = Clock::now();
-  const auto edge_length = [&](Index h) { return metric.flow.lengths[HalfedgeMesh::edge(domain.surface_halfedge[h])]; };
+  const auto edge_length = [&](Index h) { return flat[HalfedgeMesh::edge(domain.surface_halfedge[h])]; };
   const FlatLayout layout = layout_flat_disk(domain.disk, edge_length);
   const FlatLattice lattice = flat_lattice(domain, layout, edge_length);
   seconds["layout_and_lattice"] = since(t);
@@ -144,7 +139,7 @@ int run_flat_structure(const SurfaceWithMetric& input, const FlowFlags& flow_fla
   std::vector<BoundaryCurve> curves;
   if (doubled) {
     for (Index f = 0; f < basis.refined.mesh.face_count(); ++f)
-      original_face[f] = !dc->face_is_mirror[basis.refined.input_face[f]];
+      original_face[f] = !metric.double_cover->face_is_mirror[basis.refined.input_face[f]];
     curves = original_boundary_curves(basis.refined.mesh, original_face);
   }
 
@@ -298,7 +293,7 @@ int run_flat_structure(const SurfaceWithMetric& input, const FlowFlags& flow_fla
     for (Index f = 0; f < rm.face_count(); ++f) {
       if (!original_face[f]) continue;
       const Index h0 = rm.face_halfedge(f), h1 = rm.next(h0), h2 = rm.next(h1);
-      const auto& l = metric.flow.lengths;
+      const auto& l = flat;
       const auto a = corner_angles_from_lengths(l[HalfedgeMesh::edge(h1)], l[HalfedgeMesh::edge(h2)], l[HalfedgeMesh::edge(h0)]);
       angle_sum[rm.tail(h0)] += a[0], angle_sum[rm.tail(h1)] += a[1], angle_sum[rm.tail(h2)] += a[2];
     }
@@ -307,10 +302,10 @@ int run_flat_structure(const SurfaceWithMetric& input, const FlowFlags& flow_fla
       double length = 0, curvature = 0;
       nlohmann::json vertices = nlohmann::json::array();
       for (Index h : curve.halfedges) {
-        length += metric.flow.lengths[HalfedgeMesh::edge(h)];
+        length += flat[HalfedgeMesh::edge(h)];
         const Index v = rm.tail(h);
         curvature = std::max(curvature, std::abs(std::numbers::pi - angle_sum[v]));
-        if (v < closed.vertex_count()) vertices.push_back(dc->original_vertex[v]);
+        if (v < closed.vertex_count()) vertices.push_back(metric.double_cover->original_vertex[v]);
       }
       curve_json.push_back({{"length", length},
                             {"closed", rm.head(curve.halfedges.back()) == rm.tail(curve.halfedges.front())},
@@ -321,7 +316,7 @@ int run_flat_structure(const SurfaceWithMetric& input, const FlowFlags& flow_fla
     for (char o : original_face) refined_original += o;
     j["double"] = {{"genus", basis.genus},
                    {"faces", closed.face_count()},
-                   {"original_faces", dc->original_face_count},
+                   {"original_faces", metric.double_cover->original_face_count},
                    {"original_half", "faces [0, original_faces) of the double; refined faces by input_face"},
                    {"refined_original_faces", refined_original},
                    {"boundary_curves", curve_json}};

@@ -14,6 +14,7 @@
 #include "erlangen/structure/holomorphic_form.hpp"
 #include "erlangen/topology/canonical_basis.hpp"
 #include "erlangen/topology/fundamental_domain.hpp"
+#include "erlangen/topology/refined_metric.hpp"
 
 #include <gtest/gtest.h>
 
@@ -31,7 +32,8 @@ TEST(ReduceModulus, HandComputedCases) {
   ModularReduction r = reduce_modulus({0, 0.5});
   EXPECT_NEAR(r.tau.real(), 0, 1e-15);
   EXPECT_NEAR(r.tau.imag(), 2, 1e-15);
-  EXPECT_EQ(r.matrix[0][0], 0), EXPECT_EQ(r.matrix[0][1], -1), EXPECT_EQ(r.matrix[1][0], 1), EXPECT_EQ(r.matrix[1][1], 0);
+  using Matrix = std::array<std::array<long long, 2>, 2>;
+  EXPECT_EQ(r.matrix, (Matrix{{{0, -1}, {1, 0}}}));
   // 1.7 + 0.5i -> -0.3 + 0.5i (T^-2), |.|^2 = 0.34 -> (0.3 + 0.5i) / 0.34 (S) -> minus 1 (T^-1).
   r = reduce_modulus({1.7, 0.5});
   EXPECT_NEAR(r.tau.real(), 0.3 / 0.34 - 1, 1e-14);
@@ -44,7 +46,7 @@ TEST(ReduceModulus, HandComputedCases) {
   EXPECT_THROW(reduce_modulus({0.3, -1}), std::invalid_argument);
   // Already reduced: untouched.
   r = reduce_modulus({0.3, 1.2});
-  EXPECT_EQ(r.matrix[0][0], 1), EXPECT_EQ(r.matrix[1][1], 1), EXPECT_EQ(r.matrix[0][1], 0), EXPECT_EQ(r.matrix[1][0], 0);
+  EXPECT_EQ(r.matrix, (Matrix{{{1, 0}, {0, 1}}}));
 }
 
 struct FlatPipeline {
@@ -57,19 +59,21 @@ struct FlatPipeline {
   AffineAtlas atlas;
 };
 
-// With `flow` false the lengths are taken to be flat already.
+// With `flow` false the lengths are taken to be flat already; else the flat metric of the input
+// is carried over to the refined mesh, as `erlangen structure` does.
 FlatPipeline run_pipeline(const HalfedgeMesh& mesh, const EdgeData<double>& lengths, bool flow) {
   FlatPipeline p;
+  EdgeData<double> metric = lengths;
+  if (flow) {
+    const Uniformization u = uniformize(mesh, lengths);
+    EXPECT_TRUE(u.flow.converged()) << u.flow.reason;
+    EXPECT_EQ(u.background, Background::Euclidean);
+    metric = u.flow.lengths;
+  }
   p.basis = canonical_basis(mesh, lengths);
   EXPECT_EQ(p.basis.status, CanonicalBasisStatus::Ok) << p.basis.reason;
   p.domain = fundamental_domain(p.basis);
-  p.flat = p.basis.refined.lengths;
-  if (flow) {
-    const Uniformization u = uniformize(p.basis.refined.mesh, p.basis.refined.lengths);
-    EXPECT_TRUE(u.flow.converged()) << u.flow.reason;
-    EXPECT_EQ(u.background, Background::Euclidean);
-    p.flat = u.flow.lengths;
-  }
+  p.flat = refined_flat_lengths(p.basis.refined, mesh, metric);
   const auto length = [&](Index h) { return p.flat[HalfedgeMesh::edge(p.domain.surface_halfedge[h])]; };
   p.layout = layout_flat_disk(p.domain.disk, length);
   p.lattice = flat_lattice(p.domain, p.layout, length);
@@ -95,6 +99,21 @@ EdgeData<double> flat_grid_lengths(const Surface& s, int n, int m, double shear)
     l[e] = std::hypot(di + shear * dj, dj);
   }
   return l;
+}
+
+TEST(RefinedFlatLengths, ReproduceTheRefinementsOwnLengths) {
+  // canonical_basis() computes the refined lengths by its own rule (halves and medians); measuring
+  // the segments inside the input triangles must give the same numbers.
+  const Surface s = build_surface(test::grid_torus(3, 3));  // coarse: the basis has to refine
+  const EdgeData<double> lengths = edge_lengths_from_positions(s.mesh, s.positions);
+  const CanonicalBasis basis = canonical_basis(s.mesh, lengths);
+  ASSERT_EQ(basis.status, CanonicalBasisStatus::Ok);
+  ASSERT_GT(basis.refined.mesh.vertex_count(), s.mesh.vertex_count());
+  const EdgeData<double> carried = refined_flat_lengths(basis.refined, s.mesh, lengths);
+  double worst = 0;
+  for (Index e = 0; e < basis.refined.mesh.edge_count(); ++e)
+    worst = std::max(worst, std::abs(carried[e] - basis.refined.lengths[e]) / basis.refined.lengths[e]);
+  EXPECT_LT(worst, 1e-12);
 }
 
 TEST(FlatStructure, GridTorusLatticeIsTheGrid) {
@@ -128,7 +147,9 @@ TEST(FlatStructure, TorusOfRevolutionConvergesToTheConformalModulus) {
   const double R = 1.0, r = 0.4;
   const ModularReduction expected = reduce_modulus({0, r / std::sqrt(R * R - r * r)});
   double previous_layout = 1, previous_form = 1;
-  for (long faces : {1500L, 6000L}) {
+  // Bounds: a little above the errors observed (4.3e-3 and 1.2e-3 for the layout, 1.7e-3 and
+  // 5.3e-4 for the form), which fall like the square of the edge length.
+  for (const auto& [faces, bound] : {std::pair{1500L, 6e-3}, std::pair{6000L, 2e-3}}) {
     const Surface s = build_surface(
         generate_surface({.kind = SurfaceKind::Torus, .target_faces = faces, .major_radius = R, .minor_radius = r}));
     const FlatPipeline p = run_pipeline(s.mesh, edge_lengths_from_positions(s.mesh, s.positions), true);
@@ -137,8 +158,10 @@ TEST(FlatStructure, TorusOfRevolutionConvergesToTheConformalModulus) {
     std::printf("torus %ld faces: tau %.9f%+.9fi (error %.2e), holomorphic form %.9f%+.9fi (error %.2e), exact %.9fi\n",
                 faces, p.lattice.reduced.tau.real(), p.lattice.reduced.tau.imag(), layout_error,
                 p.holomorphic.reduced.tau.real(), p.holomorphic.reduced.tau.imag(), form_error, expected.tau.imag());
-    EXPECT_LT(layout_error, 2e-2);
-    EXPECT_LT(form_error, 2e-2);
+    EXPECT_LT(layout_error, bound);
+    EXPECT_LT(form_error, bound);
+    // The two methods agree to the discretization error.
+    EXPECT_LT(std::abs(p.lattice.reduced.tau - p.holomorphic.reduced.tau) / std::abs(expected.tau), bound);
     EXPECT_LT(layout_error, previous_layout);
     EXPECT_LT(form_error, previous_form);
     previous_layout = layout_error, previous_form = form_error;
