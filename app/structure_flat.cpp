@@ -128,6 +128,18 @@ int run_flat_structure(const SurfaceWithMetric& input, const FlowFlags& flow_fla
   t = Clock::now();
   const HolomorphicFormModulus holomorphic = holomorphic_form_modulus(basis, domain);
   seconds["holomorphic_form"] = since(t);
+  // The two moduli are independent discretizations of one conformal class; a gap far above
+  // discretization error means the flow's metric is not conformal to the input (a circle packing
+  // fitted badly to skinny triangles does this), not that either computation failed.
+  const double tau_gap = std::abs(lattice.reduced.tau - holomorphic.reduced.tau) / std::abs(holomorphic.reduced.tau);
+  if (tau_gap > 1e-2) {
+    char warning[300];
+    std::snprintf(warning, sizeof warning,
+                  "the modulus of the flat metric (%s scheme) and of the holomorphic 1-form differ by %.2g relative; "
+                  "the metric is not conformal to the input here, try --scheme vertex-scaling",
+                  conformal_scheme_name(metric.scheme), tau_gap);
+    print_warnings({warning}, global);
+  }
 
   progress("affine atlas");
   t = Clock::now();

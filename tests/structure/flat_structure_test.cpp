@@ -3,10 +3,12 @@
 // w = integral r dv / (R + r cos v)), and agreement of the layout's deck translations with the
 // holomorphic 1-form.
 #include "../test_meshes.hpp"
+#include "../test_support.hpp"
 
 #include "erlangen/flow/uniformization.hpp"
 #include "erlangen/generate/builtin_surface.hpp"
 #include "erlangen/geometry/edge_length_geometry.hpp"
+#include "erlangen/io/read_mesh.hpp"
 #include "erlangen/layout/flat_layout.hpp"
 #include "erlangen/mesh/surface_builder.hpp"
 #include "erlangen/structure/affine_atlas.hpp"
@@ -61,11 +63,14 @@ struct FlatPipeline {
 
 // With `flow` false the lengths are taken to be flat already; else the flat metric of the input
 // is carried over to the refined mesh, as `erlangen structure` does.
-FlatPipeline run_pipeline(const HalfedgeMesh& mesh, const EdgeData<double>& lengths, bool flow) {
+FlatPipeline run_pipeline(const HalfedgeMesh& mesh, const EdgeData<double>& lengths, bool flow,
+                          ConformalScheme scheme = ConformalScheme::CirclePacking) {
   FlatPipeline p;
   EdgeData<double> metric = lengths;
   if (flow) {
-    const Uniformization u = uniformize(mesh, lengths);
+    UniformizationOptions options;
+    options.scheme = scheme;
+    const Uniformization u = uniformize(mesh, lengths, options);
     EXPECT_TRUE(u.flow.converged()) << u.flow.reason;
     EXPECT_EQ(u.background, Background::Euclidean);
     metric = u.flow.lengths;
@@ -170,6 +175,40 @@ TEST(FlatStructure, TorusOfRevolutionConvergesToTheConformalModulus) {
     EXPECT_EQ(p.atlas.uncovered_faces, 0);
     EXPECT_LT(p.atlas.max_transition_residual, 1e-9);
   }
+}
+
+// Shared real meshes, with the vertex-scaling scheme: on their skinny triangles the circle
+// packing's metric is not conformal to the input (its fit error reaches 240% on torus.obj), which
+// the holomorphic form exposes (structure warns about it).
+FlatPipeline shared_pipeline(const std::string& file) {
+  const Surface s = build_surface(read_mesh((test::shared_mesh_dir() / file).string()));
+  return run_pipeline(s.mesh, edge_lengths_from_positions(s.mesh, s.positions), true, ConformalScheme::VertexScaling);
+}
+
+TEST(FlatStructure, SharedTorusOfRevolution) {
+  if (test::shared_mesh_dir().empty()) GTEST_SKIP() << "../shared/data/meshes is absent";
+  // torus.obj: distance from the y axis 0.75 .. 1.25 and |y| <= 0.25, so R = 1, r = 0.25 and
+  // tau = i r / sqrt(R^2 - r^2), reduced i sqrt(R^2 - r^2) / r = 3.8730i. Observed relative errors:
+  // 5.3e-4 (layout), 8e-5 (holomorphic form).
+  const FlatPipeline p = shared_pipeline("torus.obj");
+  const std::complex<double> exact(0, std::sqrt(1 - 0.25 * 0.25) / 0.25);
+  EXPECT_LT(std::abs(p.lattice.reduced.tau - exact) / std::abs(exact), 1e-3) << p.lattice.reduced.tau;
+  EXPECT_LT(std::abs(p.holomorphic.reduced.tau - exact) / std::abs(exact), 1e-3) << p.holomorphic.reduced.tau;
+  EXPECT_LT(p.lattice.max_side_mismatch, 1e-9);
+  EXPECT_LT(p.atlas.max_transition_residual, 1e-9);
+  EXPECT_EQ(p.atlas.uncovered_faces, 0);
+}
+
+TEST(FlatStructure, SharedTorusKnotMethodsAgree) {
+  if (test::shared_mesh_dir().empty()) GTEST_SKIP() << "../shared/data/meshes is absent";
+  // No closed form; the methods agree to 5.2e-3 relative on this coarse mesh (2880 faces,
+  // |tau| = 7.1: the domain is long and thin).
+  const FlatPipeline p = shared_pipeline("torus_knot.obj");
+  EXPECT_LT(std::abs(p.lattice.reduced.tau - p.holomorphic.reduced.tau) / std::abs(p.holomorphic.reduced.tau), 1e-2)
+      << p.lattice.reduced.tau << " " << p.holomorphic.reduced.tau;
+  EXPECT_LT(p.lattice.max_side_mismatch, 1e-9);
+  EXPECT_LT(p.atlas.max_transition_residual, 1e-9);
+  EXPECT_EQ(p.atlas.uncovered_faces, 0);
 }
 
 }  // namespace
