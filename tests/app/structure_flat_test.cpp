@@ -33,15 +33,16 @@ nlohmann::json run_structure(const std::string& name, const std::vector<std::str
 std::complex<double> as_complex(const nlohmann::json& x) { return {x[0].get<double>(), x[1].get<double>()}; }
 
 TEST(StructureFlat, TorusOfRevolution) {
-  const nlohmann::json j = run_structure("structure_flat_torus", {"torus", "--faces", "3000"});
+  const nlohmann::json j = run_structure("structure_flat_torus", {"torus", "--faces", "2000"});
   EXPECT_EQ(j["geometry"], "euclidean");
   EXPECT_EQ(j["topology"]["genus"], 1);
   EXPECT_EQ(j["fundamental_group"]["relation"], "a1 b1 a1^-1 b1^-1");
   // R = 1, r = 0.4: tau = i r / sqrt(R^2 - r^2), reduced by S to i sqrt(R^2 - r^2) / r.
   const std::complex<double> exact(0, std::sqrt(0.84) / 0.4);
   const std::complex<double> tau = as_complex(j["lattice"]["tau"]), form = as_complex(j["lattice"]["tau_holomorphic_form"]);
-  EXPECT_LT(std::abs(tau - exact) / std::abs(exact), 2e-2) << tau;
-  EXPECT_LT(std::abs(form - exact) / std::abs(exact), 2e-2) << form;
+  // Observed relative errors at 2000 faces: 3.6e-3 (layout), 1.6e-3 (holomorphic form).
+  EXPECT_LT(std::abs(tau - exact) / std::abs(exact), 1e-2) << tau;
+  EXPECT_LT(std::abs(form - exact) / std::abs(exact), 1e-2) << form;
   EXPECT_LE(std::abs(tau.real()), 0.5 + 1e-12);
   EXPECT_GE(std::abs(tau), 1 - 1e-12);
   // The reduced periods give the reduced tau.
@@ -65,13 +66,14 @@ TEST(StructureFlat, AnnulusThroughItsDouble) {
   // The annulus 0.4 <= |z| <= 1 is conformal to the cylinder [log 0.4, 0] x S^1 of height
   // log 2.5 and circumference 2 pi; its double is the torus with periods 2 pi and 2 i log 2.5,
   // tau = i log(2.5) / pi, reduced by S to i pi / log 2.5.
-  const nlohmann::json j = run_structure("structure_flat_annulus", {"annulus", "--faces", "3000"});
+  const nlohmann::json j = run_structure("structure_flat_annulus", {"annulus", "--faces", "2000"});
   EXPECT_EQ(j["topology"]["doubled"], true);
   EXPECT_EQ(j["topology"]["genus"], 1);
   const std::complex<double> exact(0, std::numbers::pi / std::log(2.5));
   const std::complex<double> tau = as_complex(j["lattice"]["tau"]), form = as_complex(j["lattice"]["tau_holomorphic_form"]);
-  EXPECT_LT(std::abs(tau - exact) / std::abs(exact), 1e-2) << tau;
-  EXPECT_LT(std::abs(form - exact) / std::abs(exact), 1e-2) << form;
+  // Observed relative errors at 2000 faces: 2.8e-4 (layout), 1.1e-3 (holomorphic form).
+  EXPECT_LT(std::abs(tau - exact) / std::abs(exact), 5e-3) << tau;
+  EXPECT_LT(std::abs(form - exact) / std::abs(exact), 5e-3) << form;
   const auto& d = j["double"];
   EXPECT_EQ(d["original_faces"].get<long>() * 2, d["faces"].get<long>());
   EXPECT_EQ(d["original_faces"], j["topology"]["faces"]);
@@ -82,7 +84,7 @@ TEST(StructureFlat, AnnulusThroughItsDouble) {
   for (const auto& c : d["boundary_curves"]) {
     EXPECT_TRUE(c["closed"].get<bool>());
     EXPECT_LT(c["max_geodesic_curvature"].get<double>(), 1e-8);
-    EXPECT_NEAR(c["length"].get<double>() / short_period, tau.imag(), 1e-6);
+    EXPECT_NEAR(c["length"].get<double>() / short_period, tau.imag(), 1e-9);
   }
   EXPECT_LT(j["atlas"]["max_transition_residual"].get<double>(), 1e-9);
   EXPECT_EQ(j["atlas"]["uncovered_faces"], 0);
