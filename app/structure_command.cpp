@@ -176,7 +176,7 @@ Action add_structure_command(CLI::App& app, const GlobalOptions& global) {
     }
     const int genus = (2 - closed.euler_characteristic()) / 2;
     if (genus == 1)
-      return run_flat_structure(input, o->flow, {o->input.mesh_path, o->base_vertex, o->output, seconds}, global);
+      return run_flat_structure(input, o->flow, {o->base_vertex, o->output, seconds}, global);
     if (genus < 2)
       throw TopologyError(location_prefix(o->input.mesh_path) + "structure needs genus >= 2 (hyperbolic), this surface" +
                           (doubled ? "'s double" : "") + " has genus " + std::to_string(genus) +

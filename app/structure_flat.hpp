@@ -13,7 +13,6 @@
 namespace erlangen::cli {
 
 struct FlatStructureRequest {
-  std::string mesh_path;          // for located messages
   std::optional<long long> base_vertex;
   std::string output;             // folder
   nlohmann::json seconds;         // stages timed so far (load)
