@@ -167,8 +167,7 @@ HyperbolicLayout layout_hyperbolic_disk(const HalfedgeMesh& disk, const std::fun
   }
   layout.hyperboloid.resize(V);
   for (Index v = 0; v < V; ++v) layout.hyperboloid[v] = position[v].cast<double>();
-  layout.halfedge_frame.resize(disk.halfedge_count());
-  for (Index h = 0; h < disk.halfedge_count(); ++h) layout.halfedge_frame[h] = frame[h].cast<double>();
+  layout.halfedge_frame = std::move(frame);
   layout.poincare.resize(V);
   for (Index v = 0; v < V; ++v) layout.poincare[v] = hyperboloid_to_poincare(layout.hyperboloid[v]);
   for (Index e = 0; e < disk.edge_count(); ++e) {

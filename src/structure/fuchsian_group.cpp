@@ -11,78 +11,187 @@
 
 namespace erlangen {
 
-double relation_residual(const FuchsianGroup& group) {
-  // The relator's matrix product has entries far larger than its value (the identity), so
-  // multiplying matrices loses every digit; instead follow sample points through the word, one
-  // generator at a time, and measure how far each lands from where it started. Points pass
-  // through distances up to the generators' translation lengths (over 15 at genus 5), where a
-  // double hyperboloid point keeps only ~1e-16 e^d of its position, so they are carried in
-  // extended precision.
-  using Point = Eigen::Matrix<long double, 3, 1>;
-  const int genus = int(group.generators.size()) / 2;
-  std::vector<Eigen::Matrix<long double, 3, 3>> word;  // in the paper's order of application: eta(g1) first
+namespace {
+
+using Frame = Eigen::Matrix<long double, 3, 3>;
+using Point = Eigen::Matrix<long double, 3, 1>;
+
+Frame inverse(const Frame& f) {
+  const Frame J = Point(1, 1, -1).asDiagonal();
+  return J * f.transpose() * J;
+}
+
+Frame translation_x(long double d) {
+  Frame m;
+  m << std::cosh(d), 0, std::sinh(d), 0, 1, 0, std::sinh(d), 0, std::cosh(d);
+  return m;
+}
+
+// Hyperbolic distance of two hyperboloid points from their Minkowski chord: <a - b, a - b> =
+// 4 sinh^2(d / 2), accurate for nearby points in extended precision.
+long double distance(const Point& a, const Point& b) {
+  const Point c = a - b;
+  const long double chord2 = c.x() * c.x() + c.y() * c.y() - c.z() * c.z();
+  return 2 * std::asinh(std::sqrt(std::max(chord2, 0.0L)) / 2);
+}
+
+// The boost taking the hyperboloid point p to the origin (0, 0, 1).
+Frame boost_to_origin(const Point& p) {
+  const long double r = std::hypot(p.x(), p.y());
+  if (r == 0) return Frame::Identity();
+  const long double c = p.x() / r, s = p.y() / r;
+  Frame rotate;  // takes p's direction to the +x axis
+  rotate << c, s, 0, -s, c, 0, 0, 0, 1;
+  Frame back;  // translation by -d along x: (sinh d, 0, cosh d) -> (0, 0, 1)
+  back << p.z(), 0, -r, 0, 1, 0, -r, 0, p.z();
+  return back * rotate;
+}
+
+// How far the canonical word moves points near `corner` (in the paper's order of application,
+// eta(g1) first), with the generators conjugated to put the corner at the origin.
+double relation_residual_at(const std::vector<Frame>& generators, const Point& corner) {
+  const int genus = int(generators.size()) / 2;
+  const Frame C = boost_to_origin(corner), Cinv = inverse(C);
+  std::vector<Frame> word;
   for (int i = 0; i < genus; ++i) {
-    const Eigen::Matrix3d& A = group.generators[2 * i];
-    const Eigen::Matrix3d& B = group.generators[2 * i + 1];
-    for (const Eigen::Matrix3d& m : {A, B, lorentz_inverse(A), lorentz_inverse(B)}) word.push_back(m.cast<long double>());
+    const Frame A = C * generators[2 * i] * Cinv, B = C * generators[2 * i + 1] * Cinv;
+    for (const Frame& m : {A, B, inverse(A), inverse(B)}) word.push_back(m);
   }
-  auto lorentz_norm = [](const Point& x) { return std::sqrt(x.z() * x.z() - x.x() * x.x() - x.y() * x.y()); };
   double worst = 0;
-  for (const HyperboloidPoint& start : {HyperboloidPoint(0, 0, 1), HyperboloidPoint(std::sinh(1.0), 0, std::cosh(1.0)),
-                                        HyperboloidPoint(0, std::sinh(1.0), std::cosh(1.0))}) {
-    Point x = start.cast<long double>();
-    for (const auto& m : word) {
+  const long double s = std::sinh(0.5L), c = std::cosh(0.5L);
+  for (const Point& start : {Point(0, 0, 1), Point(s, 0, c), Point(0, s, c)}) {
+    Point x = start;
+    for (const Frame& m : word) {
       x = m * x;
-      x /= lorentz_norm(x);
+      x /= std::sqrt(x.z() * x.z() - x.x() * x.x() - x.y() * x.y());
     }
-    const double d = hyperbolic_distance(x.cast<double>(), start);
+    const double d = double(distance(x, start));
     // A NaN (a point pushed off the hyperboloid) must not vanish in std::max.
     worst = std::isfinite(d) ? std::max(worst, d) : std::numeric_limits<double>::infinity();
   }
   return worst;
 }
 
+// The same for a group read off a domain, in local terms. Applied one letter at a time, the
+// word carries a lift of the base point from corner to corner of the domain (it walks the 4g
+// tiles around one lift). Each letter is re-expressed between the frames at the corner it
+// starts from and the corner it lands on, L = F_to^-1 T F_from: these are O(1) matrices, and their
+// product is the word's matrix conjugated by F_start. Applying the global matrices to points
+// instead sends them e^13 far out at genus 4 (the domain's corners lie up to 7 from its centre),
+// where even extended precision keeps few digits. Returns infinity when no start corner leads
+// the walk from corner to corner (a broken domain).
+double relation_residual_around_corners(const std::vector<Frame>& generators, const std::vector<Frame>& corners) {
+  const int genus = int(generators.size()) / 2;
+  std::vector<Frame> word;
+  for (int i = 0; i < genus; ++i) {
+    const Frame& A = generators[2 * i];
+    const Frame& B = generators[2 * i + 1];
+    for (const Frame& m : {A, B, inverse(A), inverse(B)}) word.push_back(m);
+  }
+  const Point origin(0, 0, 1);
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t first = 0; first < corners.size(); ++first) {
+    std::size_t at = first;
+    Frame product = Frame::Identity();
+    bool walked = true;
+    for (const Frame& T : word) {
+      const Frame moved = T * corners[at];
+      std::size_t to = corners.size();
+      long double nearest = 1e300L;
+      Frame local;
+      for (std::size_t k = 0; k < corners.size(); ++k) {
+        const Frame L = inverse(corners[k]) * moved;
+        const long double d = distance(L.col(2), origin);
+        if (d < nearest) nearest = d, to = k, local = L;
+      }
+      if (!(nearest < 1e-3L)) {
+        walked = false;
+        break;
+      }
+      product = local * product;
+      at = to;
+    }
+    if (!walked || at != first) continue;
+    double worst = 0;
+    const long double s = std::sinh(0.5L), c = std::cosh(0.5L);
+    for (const Point& start : {Point(0, 0, 1), Point(s, 0, c), Point(0, s, c)}) {
+      const double d = double(distance(product * start, start));
+      worst = std::isfinite(d) ? std::max(worst, d) : std::numeric_limits<double>::infinity();
+    }
+    best = std::min(best, worst);
+  }
+  return best;
+}
+
+}  // namespace
+
+double relation_residual(const FuchsianGroup& group, const HyperboloidPoint& around) {
+  std::vector<Frame> generators;
+  for (const Eigen::Matrix3d& g : group.generators) generators.push_back(g.cast<long double>());
+  Point p = around.cast<long double>();
+  return relation_residual_at(generators, p / std::sqrt(p.z() * p.z() - p.x() * p.x() - p.y() * p.y()));
+}
+
+namespace {
+
+std::vector<Frame> corner_frames(const FundamentalDomain& domain, const HyperbolicLayout& layout) {
+  std::vector<Frame> corners;  // at each corner of the domain: the frame of the side leaving it
+  for (const DomainSide& side : domain.sides) corners.push_back(layout.halfedge_frame[side.halfedges.front()]);
+  return corners;
+}
+
+}  // namespace
+
+double relation_residual_on_domain(const std::vector<Eigen::Matrix3d>& generators, const FundamentalDomain& domain,
+                                   const HyperbolicLayout& layout) {
+  std::vector<Frame> g;
+  for (const Eigen::Matrix3d& m : generators) g.push_back(m.cast<long double>());
+  return relation_residual_around_corners(g, corner_frames(domain, layout));
+}
+
 FuchsianGroup fuchsian_group(const FundamentalDomain& domain, const HyperbolicLayout& layout,
                              const std::function<double(Index)>& edge_length) {
   FuchsianGroup group;
-  const HalfedgeMesh& disk = domain.disk;
-  const auto& P = layout.hyperboloid;
-  auto side_vertices = [&](const DomainSide& side) {
-    std::vector<Index> v;
-    for (Index h : side.halfedges) v.push_back(disk.tail(h));
-    v.push_back(disk.head(side.halfedges.back()));
-    return v;
-  };
-  std::map<std::string, Eigen::Matrix3d> by_label;
+  const auto& F = layout.halfedge_frame;
+  // A vertex's position from the frame of a halfedge leaving it (extended precision).
+  auto tail_point = [&](Index h) -> Point { return F[h].col(2); };
+  auto head_point = [&](Index h) -> Point { return (F[h] * translation_x(edge_length(h))).col(2); };
+  Frame half_turn;  // rotation by pi about the origin
+  half_turn << -1, 0, 0, 0, -1, 0, 0, 0, 1;
+  std::map<std::string, Frame> by_label;
   for (const DomainSide& side : domain.sides) {
     const DomainSide& partner = domain.sides[side.partner];
-    const std::vector<Index> s = side_vertices(side), p = side_vertices(partner);
     // Both sides run counter-clockwise around the disk, so the partner is traversed backwards:
-    // its last vertex is glued to this side's first.
-    // The frame of a partner halfedge, turned round (base at its head, pointing back, its face on
-    // the right), is carried onto the frame of the side halfedge glued to it. The middle of the
-    // side is used: it lies closest to the domain's centre, where the frames are most accurate.
+    // its last vertex is glued to this side's first. The frame of a partner halfedge, turned
+    // round (base at its head, pointing back, its face on the right), is carried onto the frame
+    // of the side halfedge glued to it. The middle of the side is used: it lies closest to the
+    // domain's centre, where the frames are most accurate.
     const std::size_t n = side.halfedges.size(), mid = n / 2;
     if (partner.halfedges.size() != n) throw std::logic_error("paired sides of different lengths");
     const Index hs = side.halfedges[mid], hp = partner.halfedges[n - 1 - mid];
-    const Eigen::Matrix3d turned = layout.halfedge_frame[hp] * lorentz_translation_x(edge_length(hp)) * lorentz_rotation(std::numbers::pi);
-    const Eigen::Matrix3d T = layout.halfedge_frame[hs] * lorentz_inverse(turned);
+    const Frame turned = F[hp] * translation_x(edge_length(hp)) * half_turn;
+    const Frame T = F[hs] * inverse(turned);
     double mismatch = 0;
-    for (std::size_t k = 0; k < s.size() && k < p.size(); ++k)
-      mismatch = std::max(mismatch, hyperbolic_distance(T * P[p[p.size() - 1 - k]], P[s[k]]));
-    if (s.size() != p.size()) mismatch = std::numeric_limits<double>::infinity();
+    for (std::size_t k = 0; k < n; ++k) {
+      const Index s = side.halfedges[k], p = partner.halfedges[n - 1 - k];
+      // Side vertex k is tail(s); it is glued to head(p). The side's last vertex likewise.
+      mismatch = std::max(mismatch, double(distance(T * head_point(p), tail_point(s))));
+      if (k + 1 == n) mismatch = std::max(mismatch, double(distance(T * tail_point(p), head_point(s))));
+    }
     group.max_side_mismatch = std::max(group.max_side_mismatch, mismatch);
-    group.side_maps.push_back(T);
+    group.side_maps.push_back(T.cast<double>());
     by_label[side.label] = T;
   }
   const int genus = int(domain.sides.size()) / 4;
   group.names = generator_names(genus);
+  std::vector<Frame> generators;
   for (int i = 1; i <= genus; ++i) {
     const std::string a = "a" + std::to_string(i), b = "b" + std::to_string(i);
-    group.generators.push_back(by_label.at(b));          // eta(a_i) = T_{b_i}
-    group.generators.push_back(by_label.at(a + "^-1"));  // eta(b_i) = T_{a_i^-1}
+    generators.push_back(by_label.at(a + "^-1"));  // eta(a_i) = T_{a_i^-1}: see the header
+    generators.push_back(by_label.at(b));          // eta(b_i) = T_{b_i}
   }
-  group.relation_residual = relation_residual(group);
+  for (const Frame& g : generators) group.generators.push_back(g.cast<double>());
+  group.relation_residual = relation_residual_around_corners(generators, corner_frames(domain, layout));
   return group;
 }
 

@@ -8,6 +8,8 @@
 #include <Eigen/LU>
 #include <gtest/gtest.h>
 
+#include <map>
+
 #include <cmath>
 #include <numbers>
 
@@ -56,6 +58,29 @@ TEST(HyperbolicLayout, EmbedsTheDomainIsometrically) {
     const Eigen::Vector2d a = klein(t[0]), b = klein(t[1]), c = klein(t[2]);
     EXPECT_GT((b - a).x() * (c - a).y() - (b - a).y() * (c - a).x(), 0.0) << "face " << f;
   }
+}
+
+// At genus 3 the handle order matters: the paper's assignment (eta(a_i) pairing the b_i sides)
+// cannot satisfy a1 b1 a1^-1 b1^-1 a2 ... in its word convention, while pairing each generator's
+// own sides does (fuchsian_group.hpp). Genus 2 cannot tell the two apart.
+TEST(FuchsianGroup, AtGenusThreeEachGeneratorPairsTheSidesOfItsName) {
+  const Pipeline p = run(3, 10000);
+  std::map<std::string, Eigen::Matrix3d> by_label;
+  for (std::size_t k = 0; k < p.domain.sides.size(); ++k) by_label[p.domain.sides[k].label] = p.group.side_maps[k];
+  FuchsianGroup other = p.group;
+  other.generators.clear();
+  for (int i = 1; i <= 3; ++i) {
+    const std::string a = "a" + std::to_string(i), b = "b" + std::to_string(i);
+    EXPECT_LT((p.group.generators[2 * i - 2] - by_label.at(a + "^-1")).norm(), 1e-12 * by_label.at(a + "^-1").norm());
+    EXPECT_LT((p.group.generators[2 * i - 1] - by_label.at(b)).norm(), 1e-12 * by_label.at(b).norm());
+    other.generators.push_back(by_label.at(b));
+    other.generators.push_back(by_label.at(a + "^-1"));
+  }
+  const double ours = relation_residual_on_domain(p.group.generators, p.domain, p.layout);
+  const double theirs = relation_residual_on_domain(other.generators, p.domain, p.layout);
+  EXPECT_NEAR(ours, p.group.relation_residual, 1e-8);
+  EXPECT_LT(ours, 1e-6);
+  EXPECT_GT(theirs, 1e-2);
 }
 
 TEST(FuchsianGroup, SidesPairAndTheCanonicalRelationHolds) {

@@ -32,8 +32,9 @@ struct HyperbolicLayout {
   std::vector<HyperboloidPoint> hyperboloid;  // per disk vertex
   std::vector<std::complex<double>> poincare;  // per disk vertex
   // Per interior halfedge h: the frame with tail(h) at the origin and head(h) on the positive x
-  // axis, face(h) on the left (upper half plane).
-  std::vector<Eigen::Matrix3d> halfedge_frame;
+  // axis, face(h) on the left (upper half plane). Kept in extended precision: side maps are
+  // quotients of two frames whose entries grow like e^d with the distance d from the centre.
+  std::vector<Eigen::Matrix<long double, 3, 3>> halfedge_frame;
   // max over edges of |distance of the placed endpoints - edge length| / edge length
   double max_relative_edge_error = 0;
 };

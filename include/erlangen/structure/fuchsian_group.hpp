@@ -6,11 +6,18 @@
 // Side pairings: T_X is the isometry carrying the side labelled X^-1 onto the side X (the tile
 // T_X(D) is D's neighbour across X). The paper multiplies words right to left,
 // eta(g1 g2 ... gn) = eta(gn) o ... o eta(g1), and assigns eta(a_i) = T_{b_i^-1}, eta(b_i) = T_{a_i}
-// (§4.3). Checked numerically, these two do not go together: with the paper's assignment the
-// canonical relation a1 b1 a1^-1 b1^-1 ... holds only when words are multiplied left to right.
-// Erlangen keeps the paper's word convention (which the paper's own eight-model table obeys) and
-// takes eta(a_i) = T_{b_i}, eta(b_i) = T_{a_i^-1}, the inverses of the paper's side maps; the
-// relation then holds to rounding, which `relation_residual` measures and the tests check.
+// (§4.3). Checked numerically on genus 3 domains, no assignment of that pattern (eta(a_i) a
+// map of the b_i sides) satisfies the canonical relation in either composition order, because
+// the side maps of handle i act around the corner where handle i's sides start, not around one
+// common lift of the base; only the reversed handle order [a_g, b_g] ... [a_1, b_1] would hold.
+// At genus 2 this cannot be seen ([a1,b1][a2,b2] = 1 iff [b1,a1][b2,a2] = 1), which is why the
+// paper's genus-2 tables are consistent. With the paper's word convention the relation holds,
+// in the natural order, for eta(a_i) = T_{a_i^-1} (the map carrying side a_i onto side a_i^-1)
+// and eta(b_i) = T_{b_i} (carrying b_i^-1 onto b_i): each generator pairs the sides of its own
+// name. Measured residuals: ~1e-11 (genus 2 and 3), against 19 for the other assignment at
+// genus 3. As elements of the fundamental group, eta(a_i) is then conjugate to b_i^{+-1} and
+// eta(b_i) to a_i^{+-1} (on a flat torus T_{a^-1} is the translation along b), so a generator's
+// translation length is that of the closed geodesic of the other loop of its handle.
 #pragma once
 
 #include "erlangen/layout/hyperbolic_layout.hpp"
@@ -36,7 +43,14 @@ struct FuchsianGroup {
   double relation_residual = 0;
 };
 
-double relation_residual(const FuchsianGroup& group);
+// How far the canonical word moves sample points near `around` (a lift of the base point, e.g.
+// a corner of the domain, makes the evaluation well conditioned; see fuchsian_group.cpp).
+double relation_residual(const FuchsianGroup& group, const HyperboloidPoint& around = HyperboloidPoint(0, 0, 1));
+// The same for generators that pair the sides of a laid-out domain, evaluated corner to corner in
+// the frames at the domain's corners (well conditioned however far the corners lie); infinity
+// when the word does not walk from corner to corner. fuchsian_group() reports this one.
+double relation_residual_on_domain(const std::vector<Eigen::Matrix3d>& generators, const FundamentalDomain& domain,
+                                   const HyperbolicLayout& layout);
 
 // `edge_length(h)`: the hyperbolic length of disk halfedge h's edge, as given to the layout.
 FuchsianGroup fuchsian_group(const FundamentalDomain& domain, const HyperbolicLayout& layout,
