@@ -35,6 +35,7 @@ add_library(erlangen STATIC
   src/flow/circle_packing.cpp
   src/flow/conformal_problem.cpp
   src/flow/ricci_flow.cpp
+  src/flow/spherical_uniformization.cpp
   src/flow/uniformization.cpp
   src/flow/vertex_scaling.cpp
   src/generate/builtin_surface.cpp
@@ -44,7 +45,9 @@ add_library(erlangen STATIC
   src/generate/sphere.cpp
   src/generate/subdivide.cpp
   src/generate/torus.cpp
+  src/geometry/conformal_distortion.cpp
   src/geometry/edge_length_geometry.cpp
+  src/geometry/mobius_centering.cpp
   src/geometry/triangle_geometry.cpp
   src/hyperbolic/klein.cpp
   src/hyperbolic/mobius.cpp
@@ -57,6 +60,7 @@ add_library(erlangen STATIC
   src/io/read_stl.cpp
   src/io/write_mesh.cpp
   src/layout/hyperbolic_layout.cpp
+  src/layout/planar_layout.cpp
   src/linalg/sparse_cholesky.cpp
   src/mesh/halfedge_mesh.cpp
   src/mesh/polygon_soup.cpp
@@ -64,6 +68,7 @@ add_library(erlangen STATIC
   src/mesh/surgery.cpp
   src/render/canvas.cpp
   src/structure/fuchsian_group.cpp
+  src/structure/projective_cube_atlas.cpp
   src/render/convergence_plot.cpp
   src/render/line_plot.cpp
   src/topology/basis_check.cpp
@@ -95,6 +100,7 @@ add_executable(erlangen_cli
   app/group_command.cpp
   app/info_command.cpp
   app/main.cpp
+  app/spherical_structure.cpp
   app/structure_command.cpp
 )
 set_target_properties(erlangen_cli PROPERTIES OUTPUT_NAME erlangen RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -3,6 +3,7 @@
 // hyperbolic plane, the Fuchsian group, a finite portion of the universal cover, and the figures.
 #include "cli_support.hpp"
 #include "commands.hpp"
+#include "spherical_structure.hpp"
 
 #include "erlangen/core/error.hpp"
 #include "erlangen/geometry/edge_length_geometry.hpp"
@@ -174,6 +175,7 @@ Action add_structure_command(CLI::App& app, const GlobalOptions& global) {
       for (Index e = 0; e < closed.edge_count(); ++e) lengths[e] = input.lengths[dc.original_edge[e]];
     }
     const int genus = (2 - closed.euler_characteristic()) / 2;
+    if (genus == 0) return run_spherical_structure(input, o->input, o->flow, out, global, seconds, start);
     if (genus < 2)
       throw TopologyError(location_prefix(o->input.mesh_path) + "structure needs genus >= 2 (hyperbolic), this surface" +
                           (doubled ? "'s double" : "") + " has genus " + std::to_string(genus) +

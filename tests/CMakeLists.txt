@@ -8,10 +8,13 @@ add_executable(erlangen_tests
   app/flow_command_test.cpp
   app/structure_command_test.cpp
   app/group_command_test.cpp
+  app/spherical_structure_test.cpp
   flow/ricci_flow_test.cpp
   flow/shared_meshes_flow_test.cpp
+  flow/spherical_uniformization_test.cpp
   flow/vertex_scaling_test.cpp
   generate/builtin_surface_test.cpp
+  geometry/mobius_centering_test.cpp
   geometry/triangle_geometry_test.cpp
   hyperbolic/klein_test.cpp
   hyperbolic/mobius_test.cpp
@@ -24,6 +27,7 @@ add_executable(erlangen_tests
   render/canvas_test.cpp
   render/line_plot_test.cpp
   structure/fuchsian_group_test.cpp
+  structure/projective_cube_atlas_test.cpp
   test_support.cpp
   topology/canonical_basis_test.cpp
   topology/mesh_report_test.cpp

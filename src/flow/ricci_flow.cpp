@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <stdexcept>
 
 namespace erlangen {
 
@@ -37,12 +38,14 @@ const char* flow_status_name(FlowStatus status) {
 // whose pattern is built once with a slot per face entry, and the energy path integral.
 class FlowSolver {
  public:
-  explicit FlowSolver(const ConformalMetricProblem& problem) : problem_(problem) {
+  FlowSolver(const ConformalMetricProblem& problem, const std::vector<Index>& fixed_vertices) : problem_(problem) {
     const HalfedgeMesh& m = problem.mesh();
     free_index_.assign(m.vertex_count(), 0);
+    for (Index v : fixed_vertices) free_index_[v] = kInvalidIndex;
     Index next = 0;
-    const bool pin = problem.scale_invariant();
-    for (Index v = 0; v < m.vertex_count(); ++v) free_index_[v] = (pin && v == 0) ? kInvalidIndex : next++;
+    const bool pin = problem.scale_invariant() && fixed_vertices.empty();
+    for (Index v = 0; v < m.vertex_count(); ++v)
+      free_index_[v] = (pin && v == 0) || free_index_[v] == kInvalidIndex ? kInvalidIndex : next++;
     free_count_ = next;
   }
 
@@ -136,15 +139,25 @@ FlowResult ricci_flow(const ConformalMetricProblem& problem, const Eigen::Vector
   result.method = options.method;
   // Gauss-Bonnet with geodesic boundary: the total curvature 2 pi chi equals -kappa * area.
   const double chi = mesh.euler_characteristic();
-  if ((background == Background::Hyperbolic && chi >= 0) || (background == Background::Euclidean && chi != 0) ||
-      background == Background::Spherical) {
+  for (Index v : options.fixed_vertices)
+    if (v < 0 || v >= mesh.vertex_count()) throw std::invalid_argument("ricci_flow: fixed vertex out of range");
+  const bool dirichlet = !options.fixed_vertices.empty();
+  const bool gauss_bonnet_fails = (background == Background::Hyperbolic && chi >= 0) ||
+                                  (background == Background::Euclidean && chi != 0) || background == Background::Spherical;
+  if (!dirichlet && gauss_bonnet_fails) {
     result.status = FlowStatus::NoSolution;
     result.reason = std::string("no ") + background_name(background) + " circle-packing metric with zero curvature exists on a surface with Euler characteristic " +
                     std::to_string(int(chi));
     return result;
   }
 
-  FlowSolver solver(problem);
+  FlowSolver solver(problem, options.fixed_vertices);
+  // The curvature the flow drives to zero: that of the free vertices.
+  auto free_curvature = [&](const Eigen::VectorXd& at) -> Eigen::VectorXd {
+    Eigen::VectorXd k = problem.curvature(at);
+    for (Index v : options.fixed_vertices) k[v] = 0;
+    return k;
+  };
   const int max_iterations =
       options.max_iterations > 0 ? options.max_iterations : (options.method == FlowMethod::Newton ? 100 : 200000);
   const double threshold = options.tolerance * 2 * std::numbers::pi;
@@ -155,7 +168,7 @@ FlowResult ricci_flow(const ConformalMetricProblem& problem, const Eigen::Vector
     result.reason = "the starting metric is not valid (a triangle violates the triangle inequality)";
     return result;
   }
-  Eigen::VectorXd k = problem.curvature(u);
+  Eigen::VectorXd k = free_curvature(u);
   double energy = 0;
   double step = 0;
   double gradient_step = options.gradient_step;
@@ -200,7 +213,7 @@ FlowResult ricci_flow(const ConformalMetricProblem& problem, const Eigen::Vector
       }
       const Eigen::VectorXd candidate = u + extend(cholesky.solve(-restrict(k)));
       if (!problem.valid(candidate)) break;
-      const Eigen::VectorXd k_candidate = problem.curvature(candidate);
+      const Eigen::VectorXd k_candidate = free_curvature(candidate);
       if (max_abs(k_candidate) >= error) break;
       u = candidate;
       k = k_candidate;
@@ -269,8 +282,8 @@ FlowResult ricci_flow(const ConformalMetricProblem& problem, const Eigen::Vector
       const double a = 0.5 * t * (1 - 1 / std::sqrt(3.0)), b = 0.5 * t * (1 + 1 / std::sqrt(3.0));
       const Eigen::VectorXd ua = u + a * direction, ub = u + b * direction;
       if (!problem.valid(ua) || !problem.valid(ub)) continue;
-      const double delta = 0.5 * t * (problem.curvature(ua).dot(direction) + problem.curvature(ub).dot(direction));
-      const Eigen::VectorXd k_candidate = problem.curvature(candidate);
+      const double delta = 0.5 * t * (free_curvature(ua).dot(direction) + free_curvature(ub).dot(direction));
+      const Eigen::VectorXd k_candidate = free_curvature(candidate);
       const bool armijo = delta <= 1e-4 * t * slope;
       const bool below_rounding = std::abs(t * slope) < 1e-20 * (1 + std::abs(energy)) || max_abs(k_candidate) <= 0.5 * error;
       if (armijo || (options.method == FlowMethod::Newton && below_rounding)) {
@@ -306,7 +319,8 @@ FlowResult ricci_flow(const ConformalMetricProblem& problem, const Eigen::Vector
   result.u = VertexData<double>(std::vector<double>(u.data(), u.data() + u.size()));
   result.lengths = problem.lengths(u);
   result.radius = VertexData<double>(std::vector<double>(u.size(), 0.0));
-  result.curvature = VertexData<double>(std::vector<double>(k.data(), k.data() + k.size()));
+  const Eigen::VectorXd all_curvature = dirichlet ? problem.curvature(u) : k;
+  result.curvature = VertexData<double>(std::vector<double>(all_curvature.data(), all_curvature.data() + all_curvature.size()));
   result.max_curvature_error = max_abs(k);
   result.total_area = problem.total_area(u);
   result.seconds = elapsed();

@@ -60,6 +60,11 @@ struct FlowOptions {
   // curvature from the tolerance down to rounding level at the cost of one factorization, which
   // the layout needs (the residual curvature accumulates in the developing map).
   int polish_steps = 1;
+  // Dirichlet boundary condition: these vertices keep their initial u and only the others are
+  // driven to zero curvature (the energy stays strictly convex in the free variables, so no
+  // vertex is pinned and no Gauss-Bonnet condition applies). Used by the map to the sphere,
+  // which solves for a flat metric on a punctured sphere (spherical_uniformization.hpp).
+  std::vector<Index> fixed_vertices;
   // Called after every iteration (progress display).
   std::function<void(const FlowIterate&)> on_iteration;
 };
@@ -72,9 +77,9 @@ struct FlowResult {
   VertexData<double> u;
   VertexData<double> radius;
   EdgeData<double> lengths;       // the uniformization metric
-  VertexData<double> curvature;   // at the final iterate
+  VertexData<double> curvature;   // at the final iterate (also at fixed vertices)
   std::vector<FlowIterate> history;
-  double max_curvature_error = 0;
+  double max_curvature_error = 0;  // over the free vertices
   double total_area = 0;          // in the background's geometry
   double seconds = 0;
   int iterations = 0;

@@ -1,0 +1,269 @@
+#include "spherical_structure.hpp"
+
+#include "erlangen/core/error.hpp"
+#include "erlangen/flow/spherical_uniformization.hpp"
+#include "erlangen/io/write_mesh.hpp"
+#include "erlangen/mesh/surgery.hpp"
+#include "erlangen/render/canvas.hpp"
+#include "erlangen/structure/projective_cube_atlas.hpp"
+
+#include <Eigen/Dense>
+
+#include <algorithm>
+#include <cstdio>
+#include <fstream>
+#include <numeric>
+
+namespace erlangen::cli {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+nlohmann::json vec_json(const Vec3& v) { return {v.x(), v.y(), v.z()}; }
+
+nlohmann::json matrix_json(const Eigen::Matrix3d& m) {
+  nlohmann::json rows = nlohmann::json::array();
+  for (int i = 0; i < 3; ++i) rows.push_back({m(i, 0), m(i, 1), m(i, 2)});
+  return rows;
+}
+
+render::Rgb lighter(render::Rgb c) {
+  for (auto& channel : c) channel = std::uint8_t((int(channel) + 255) / 2);
+  return c;
+}
+
+// Orthographic view from direction `toward_viewer`; faces turned away are culled and the rest
+// drawn far to near (painter's order), coloured by chart; a doubled surface's mirror half is
+// drawn lighter and its boundary curves black.
+render::Scene sphere_figure(const HalfedgeMesh& mesh, const std::vector<Vec3>& x, const ProjectiveCubeAtlas& atlas,
+                            Index original_faces, const std::vector<std::vector<Index>>& curves) {
+  const Vec3 d = Vec3(1.0, 0.8, 0.6).normalized();
+  const Vec3 right = Vec3::UnitZ().cross(d).normalized();
+  const Vec3 up = d.cross(right);
+  auto project = [&](const Vec3& p) { return render::Vec2(right.dot(p), up.dot(p)); };
+  render::Scene scene;
+  scene.view = {-1.2, -1.25, 1.2, 1.35};
+  scene.width = 900;
+  scene.height = 975;
+  std::vector<std::pair<double, Index>> visible;
+  for (Index f = 0; f < mesh.face_count(); ++f) {
+    const Triangle t = mesh.face_vertices(f);
+    const Vec3 normal = (x[t[1]] - x[t[0]]).cross(x[t[2]] - x[t[0]]);
+    if (normal.dot(d) <= 0) continue;
+    visible.emplace_back(d.dot(x[t[0]] + x[t[1]] + x[t[2]]), f);
+  }
+  std::sort(visible.begin(), visible.end());
+  for (const auto& [depth, f] : visible) {
+    render::Polygon face;
+    for (Index v : mesh.face_vertices(f)) face.points.push_back(project(x[v]));
+    render::Rgb colour = render::categorical_color(atlas.face_chart[f]);
+    if (original_faces >= 0 && f >= original_faces) colour = lighter(colour);
+    face.style.filled = true;
+    face.style.fill = colour;
+    face.style.stroke = colour;  // closes the anti-aliasing seams between neighbours
+    face.style.stroke_width = 0.4;
+    scene.items.push_back(face);
+  }
+  for (const std::vector<Index>& curve : curves)
+    for (std::size_t i = 0; i < curve.size(); ++i) {
+      const Vec3& a = x[curve[i]];
+      const Vec3& b = x[curve[(i + 1) % curve.size()]];
+      if (a.dot(d) <= 0 || b.dot(d) <= 0) continue;
+      render::Polyline segment;
+      segment.points = {project(a), project(b)};
+      segment.style.stroke_width = 2.5;
+      scene.items.push_back(segment);
+    }
+  render::Circle rim;
+  rim.radius = 1.0;
+  rim.style.stroke_width = 1.5;
+  scene.items.push_back(rim);
+  render::Text title;
+  title.position = {-1.18, 1.27};
+  title.text = "Spherical image, six projective charts (central projection onto the cube's faces)";
+  title.size = 17;
+  scene.items.push_back(title);
+  for (int k = 0; k < 6; ++k) {
+    render::Text label;
+    label.position = {-1.18 + 0.4 * k, 1.17};
+    label.text = "chart " + atlas.charts[k].name;
+    label.size = 16;
+    label.bold = true;
+    label.color = render::categorical_color(k);
+    scene.items.push_back(label);
+  }
+  if (original_faces >= 0) {
+    render::Text note;
+    note.position = {-1.18, -1.2};
+    note.text = "saturated: the original surface; light: its mirror copy; black: the boundary";
+    note.size = 15;
+    scene.items.push_back(note);
+  }
+  return scene;
+}
+
+}  // namespace
+
+int run_spherical_structure(const SurfaceWithMetric& input, const SurfaceInput& source, const FlowFlags& flags,
+                            const std::filesystem::path& out, const GlobalOptions& global, nlohmann::json seconds,
+                            Clock::time_point start) {
+  auto progress = [&](const std::string& stage) {
+    if (!global.quiet) std::fprintf(stderr, "structure: %s\n", stage.c_str());
+  };
+  const HalfedgeMesh& surface = input.surface.mesh;
+  const bool doubled = surface.boundary_loop_count() > 0;
+  HalfedgeMesh closed = surface;
+  EdgeData<double> lengths = input.lengths;
+  std::optional<DoubleCover> dc;
+  SphericalUniformizationOptions options;
+  options.flow = flow_options(flags, global);
+  if (doubled) {
+    dc = double_cover(surface);
+    closed = dc->mesh;
+    lengths = EdgeData<double>(closed);
+    for (Index e = 0; e < closed.edge_count(); ++e) lengths[e] = input.lengths[dc->original_edge[e]];
+    // A boundary vertex as the puncture keeps the double's mirror symmetry exact (double vertex
+    // v is input vertex v, surgery.hpp).
+    std::vector<Index> boundary;
+    for (Index v = 0; v < surface.vertex_count(); ++v)
+      if (surface.is_boundary_vertex(v)) boundary.push_back(v);
+    options.puncture_vertex = choose_puncture_vertex(closed, lengths, boundary);
+  }
+
+  if (flags.lengths_path.empty()) {
+    options.positions.resize(closed.vertex_count());
+    for (Index v = 0; v < closed.vertex_count(); ++v)
+      options.positions[v] = input.surface.positions[doubled ? dc->original_vertex[v] : v];
+  }
+  progress("conformal map to the sphere");
+  Clock::time_point t = Clock::now();
+  const SphericalUniformization map = uniformize_sphere(closed, lengths, options);
+  end_progress(global);
+  seconds["spherical_map"] = since(t);
+  if (!map.converged())
+    throw SolverError(location_prefix(source.mesh_path) + "the map to the sphere failed: " + map.reason);
+
+  progress("projective atlas");
+  t = Clock::now();
+  const ProjectiveCubeAtlas atlas = projective_cube_atlas(closed, map.positions);
+  seconds["atlas"] = since(t);
+
+  // The boundary curves of a doubled surface (as double vertices) and the plane each lies in.
+  std::vector<std::vector<Index>> curves;
+  nlohmann::json double_json;
+  if (doubled) {
+    nlohmann::json curves_json = nlohmann::json::array();
+    for (Index b = 0; b < surface.boundary_loop_count(); ++b) {
+      std::vector<Index> curve;
+      const Index first = surface.boundary_loop_halfedge(b);
+      Index h = first;
+      do {
+        curve.push_back(surface.tail(h));
+        h = surface.next(h);
+      } while (h != first);
+      Eigen::Matrix3d moment = Eigen::Matrix3d::Zero();
+      for (Index v : curve) moment += map.positions[v] * map.positions[v].transpose();
+      Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(moment);
+      Vec3 normal = eigen.eigenvectors().col(0);
+      // Orient the normal towards the original half.
+      double side = 0;
+      for (Index f = 0; f < dc->original_face_count; ++f)
+        for (Index v : closed.face_vertices(f)) side += normal.dot(map.positions[v]);
+      if (side < 0) normal = -normal;
+      double off_plane = 0;
+      for (Index v : curve) off_plane = std::max(off_plane, std::abs(normal.dot(map.positions[v])));
+      Index faces_on_side = 0;
+      for (Index f = 0; f < dc->original_face_count; ++f) {
+        const Triangle tri = closed.face_vertices(f);
+        faces_on_side += normal.dot(map.positions[tri[0]] + map.positions[tri[1]] + map.positions[tri[2]]) > 0;
+      }
+      // Mirror symmetry: the reflection in that plane should swap each vertex with its copy.
+      const Eigen::Matrix3d reflection = Eigen::Matrix3d::Identity() - 2 * normal * normal.transpose();
+      double mirror_error = 0;
+      for (Index w = surface.vertex_count(); w < closed.vertex_count(); ++w)
+        mirror_error = std::max(mirror_error, (reflection * map.positions[dc->original_vertex[w]] - map.positions[w]).norm());
+      curves_json.push_back({{"vertices", curve},
+                             {"plane_normal", vec_json(normal)},
+                             {"max_distance_from_great_circle", off_plane},
+                             {"original_faces_on_normal_side", faces_on_side},
+                             {"max_mirror_symmetry_error", mirror_error}});
+      curves.push_back(std::move(curve));
+    }
+    double_json = {{"genus", 0},
+                   {"vertices", closed.vertex_count()},
+                   {"faces", closed.face_count()},
+                   {"original_faces", dc->original_face_count},
+                   {"original_face_range", {0, dc->original_face_count}},
+                   {"boundary_curves", curves_json}};
+  }
+
+  progress("figures");
+  t = Clock::now();
+  nlohmann::json files = nlohmann::json::array();
+  const render::Scene figure = sphere_figure(closed, map.positions, atlas, doubled ? dc->original_face_count : -1, curves);
+  render::write_svg(figure, (out / "sphere.svg").string());
+  render::write_png(figure, (out / "sphere.png").string());
+  write_obj((out / "sphere.obj").string(), map.positions, closed.triangles());
+  files.push_back("sphere.svg");
+  files.push_back("sphere.png");
+  files.push_back("sphere.obj");
+  seconds["figures"] = since(t);
+
+  nlohmann::json j;
+  j["topology"] = {{"vertices", surface.vertex_count()},
+                   {"faces", surface.face_count()},
+                   {"genus", 0},
+                   {"boundary_loops", surface.boundary_loop_count()},
+                   {"doubled", doubled}};
+  j["geometry"] = "spherical";
+  nlohmann::json flow = flow_summary_json(map.flow);
+  flow.erase("history");
+  flow["scheme"] = conformal_scheme_name(ConformalScheme::VertexScaling);
+  flow["tolerance"] = flags.tolerance;
+  flow["metric_source"] = flags.lengths_path.empty() ? "positions" : "lengths";
+  flow["puncture_vertex"] = map.puncture_vertex;
+  flow["link_vertices"] = map.link_vertices;
+  j["flow"] = flow;
+  j["conformal_map"] = {{"angle_error", {{"mean", map.angle_distortion.mean},
+                                         {"max", map.angle_distortion.max},
+                                         {"rms", map.angle_distortion.rms}}},
+                        {"max_log_cross_ratio_error", map.max_log_cross_ratio_error},
+                        {"centroid", vec_json(map.centroid)},
+                        {"centroid_norm", map.centroid.norm()},
+                        {"centering_iterations", map.centering_iterations},
+                        {"max_layout_edge_error", map.max_layout_edge_error}};
+  nlohmann::json charts = nlohmann::json::array();
+  for (const CubeChart& chart : atlas.charts)
+    charts.push_back({{"name", chart.name},
+                      {"axis", vec_json(chart.axis)},
+                      {"projection", matrix_json(chart.projection)},
+                      {"faces", chart.faces.size()},
+                      {"vertices", chart.vertex_count},
+                      {"flipped_faces", chart.flipped_faces}});
+  nlohmann::json transitions = nlohmann::json::array();
+  for (const ChartTransition& transition : atlas.transitions)
+    transitions.push_back({{"from", atlas.charts[transition.from].name},
+                           {"to", atlas.charts[transition.to].name},
+                           {"matrix", matrix_json(transition.matrix)},
+                           {"shared_vertices", transition.shared_vertices},
+                           {"max_residual", transition.max_residual}});
+  j["atlas"] = {{"kind", "projective_cube"},
+                {"charts", charts},
+                {"transitions", transitions},
+                {"max_transition_residual", atlas.max_transition_residual}};
+  if (doubled) j["double"] = double_json;
+  files.push_back("structure.json");
+  j["files"] = files;
+  seconds["total"] = since(start);
+  j["seconds"] = seconds;
+  std::ofstream((out / "structure.json").string()) << j.dump(2) << "\n";
+  if (!global.quiet)
+    std::printf("%s: genus 0%s, spherical, angle error mean %.3g max %.3g rad, cross-ratio error %.2g, atlas residual %.2g, %.2f s\n",
+                out.string().c_str(), doubled ? " (double)" : "", map.angle_distortion.mean, map.angle_distortion.max,
+                map.max_log_cross_ratio_error, atlas.max_transition_residual, since(start));
+  return 0;
+}
+
+}  // namespace erlangen::cli

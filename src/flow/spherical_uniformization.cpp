@@ -1,0 +1,192 @@
+#include "erlangen/flow/spherical_uniformization.hpp"
+
+#include "erlangen/core/error.hpp"
+#include "erlangen/flow/vertex_scaling.hpp"
+#include "erlangen/geometry/edge_length_geometry.hpp"
+#include "erlangen/layout/planar_layout.hpp"
+#include "../topology/mesh_dijkstra.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <stdexcept>
+
+namespace erlangen {
+
+std::vector<double> vertex_areas(const HalfedgeMesh& mesh, const EdgeData<double>& lengths) {
+  const FaceData<double> areas = face_areas(mesh, lengths);
+  std::vector<double> result(mesh.vertex_count(), 0.0);
+  for (Index f = 0; f < mesh.face_count(); ++f)
+    for (Index v : mesh.face_vertices(f)) result[v] += areas[f] / 3;
+  return result;
+}
+
+Index choose_puncture_vertex(const HalfedgeMesh& mesh, const EdgeData<double>& lengths,
+                             const std::vector<Index>& candidates) {
+  const HalfedgeData<double> angle = corner_angles(mesh, lengths);
+  auto margin = [&](Index p) {
+    double worst = std::numbers::pi;
+    const Index first = mesh.vertex_halfedge(p);
+    Index h = first;
+    do {  // face (p, i, j) of h = p -> i; link edge i -> j = next(h), its other face (j, i, k)
+      const Index t = HalfedgeMesh::twin(mesh.next(h));
+      if (!mesh.is_boundary_halfedge(t)) worst = std::min(worst, std::numbers::pi - angle[h] - angle[mesh.prev(t)]);
+      h = mesh.next_outgoing(h);
+    } while (h != first);
+    return worst;
+  };
+  Index best = candidates.empty() ? 0 : candidates[0];
+  double best_margin = -std::numeric_limits<double>::infinity();
+  auto consider = [&](Index v) {
+    const double m = margin(v);
+    if (m > best_margin) best = v, best_margin = m;
+  };
+  if (candidates.empty())
+    for (Index v = 0; v < mesh.vertex_count(); ++v) consider(v);
+  else
+    for (Index v : candidates) consider(v);
+  return best;
+}
+
+namespace {
+
+// The mesh without the faces at p, with p's index removed (vertex v > p becomes v - 1), and the
+// input edge of every disk edge.
+struct PuncturedDisk {
+  HalfedgeMesh mesh;
+  std::vector<Index> original_edge;  // disk edge -> input edge
+};
+
+PuncturedDisk puncture(const HalfedgeMesh& mesh, Index p) {
+  std::vector<Triangle> triangles;
+  std::vector<Index> source_face;
+  for (Index f = 0; f < mesh.face_count(); ++f) {
+    Triangle t = mesh.face_vertices(f);
+    if (t[0] == p || t[1] == p || t[2] == p) continue;
+    for (Index& v : t) v -= v > p ? 1 : 0;
+    triangles.push_back(t);
+    source_face.push_back(f);
+  }
+  PuncturedDisk disk;
+  disk.mesh = HalfedgeMesh::from_triangles(triangles, mesh.vertex_count() - 1);
+  disk.original_edge.assign(disk.mesh.edge_count(), kInvalidIndex);
+  for (Index f = 0; f < disk.mesh.face_count(); ++f) {
+    Index h = disk.mesh.face_halfedge(f);
+    for (int k = 0; k < 3; ++k, h = disk.mesh.next(h)) {
+      const Index tail = disk.mesh.tail(h) + (disk.mesh.tail(h) >= p ? 1 : 0);
+      Index g = mesh.face_halfedge(source_face[f]);
+      while (mesh.tail(g) != tail) g = mesh.next(g);
+      disk.original_edge[HalfedgeMesh::edge(h)] = HalfedgeMesh::edge(g);
+    }
+  }
+  return disk;
+}
+
+}  // namespace
+
+SphericalUniformization uniformize_sphere(const HalfedgeMesh& mesh, const EdgeData<double>& lengths,
+                                          const SphericalUniformizationOptions& options) {
+  if (mesh.boundary_loop_count() != 0 || mesh.euler_characteristic() != 2)
+    throw TopologyError("the map to the sphere needs a closed surface of genus 0 (Euler characteristic 2), this one has " +
+                        std::to_string(mesh.boundary_loop_count()) + " boundary loops and Euler characteristic " +
+                        std::to_string(mesh.euler_characteristic()));
+  SphericalUniformization result;
+  const Index p = options.puncture_vertex ? *options.puncture_vertex : choose_puncture_vertex(mesh, lengths);
+  if (p < 0 || p >= mesh.vertex_count()) throw std::invalid_argument("puncture vertex " + std::to_string(p) + " out of range");
+  result.puncture_vertex = p;
+
+  const PuncturedDisk disk = puncture(mesh, p);
+  EdgeData<double> disk_lengths(disk.mesh);
+  for (Index e = 0; e < disk.mesh.edge_count(); ++e) disk_lengths[e] = lengths[disk.original_edge[e]];
+
+  // The start: u_i = -2 ln d_i with d_i the distance from p (see the options), which meets the
+  // Dirichlet condition u_i = -lambda_pi on the link exactly (d_i = l_pi there).
+  const std::vector<double> distance =
+      options.positions.size() == std::size_t(mesh.vertex_count())
+          ? [&] {
+              std::vector<double> d(mesh.vertex_count());
+              for (Index v = 0; v < mesh.vertex_count(); ++v) d[v] = (options.positions[v] - options.positions[p]).norm();
+              return d;
+            }()
+          : detail::shortest_path_tree(mesh, lengths, p).distance;
+  double mean_log = 0;  // a global shift of u keeps the link lengths near the input's
+  for (Index v = 0; v < mesh.vertex_count(); ++v)
+    if (v != p) mean_log += std::log(distance[v]) / double(mesh.vertex_count() - 1);
+  FlowOptions flow = options.flow;
+  flow.fixed_vertices.clear();
+  Eigen::VectorXd u0(disk.mesh.vertex_count());
+  for (Index v = 0; v < mesh.vertex_count(); ++v)
+    if (v != p) u0[v - (v > p ? 1 : 0)] = 2 * (mean_log - std::log(distance[v]));
+  Index h = mesh.vertex_halfedge(p);
+  const Index first = h;
+  do {
+    const Index v = mesh.head(h);
+    u0[v - (v > p ? 1 : 0)] = 2 * (mean_log - std::log(lengths[HalfedgeMesh::edge(h)]));
+    flow.fixed_vertices.push_back(v - (v > p ? 1 : 0));
+    h = mesh.next_outgoing(h);
+  } while (h != first);
+  result.link_vertices = Index(flow.fixed_vertices.size());
+  const VertexScalingProblem problem(disk.mesh, disk_lengths, Background::Euclidean);
+  result.flow = ricci_flow(problem, u0, flow);
+  if (!result.flow.converged()) {
+    result.reason = "the flat metric of the punctured sphere did not converge (" +
+                    std::string(flow_status_name(result.flow.status)) + "): " + result.flow.reason;
+    return result;
+  }
+
+  const PlanarLayout layout = layout_planar_disk(disk.mesh, result.flow.lengths);
+  result.max_layout_edge_error = layout.max_relative_edge_error;
+  result.flipped_layout_faces = layout.flipped_faces;
+  if (layout.flipped_faces > 0) {
+    result.reason = std::to_string(layout.flipped_faces) + " faces of the planar layout are folded over";
+    return result;
+  }
+
+  // A similarity of the plane is a Möbius map of the sphere fixing the pole, so it changes
+  // nothing after centering; it only spreads the points before it: the median vertex to the
+  // origin and the median distance to 1.
+  std::vector<Eigen::Vector2d> z = layout.positions;
+  {
+    const std::size_t n = z.size();
+    std::vector<double> xs(n), ys(n);
+    for (std::size_t i = 0; i < n; ++i) xs[i] = z[i].x(), ys[i] = z[i].y();
+    std::nth_element(xs.begin(), xs.begin() + n / 2, xs.end());
+    std::nth_element(ys.begin(), ys.begin() + n / 2, ys.end());
+    const Eigen::Vector2d median(xs[n / 2], ys[n / 2]);
+    std::vector<double> r(n);
+    for (std::size_t i = 0; i < n; ++i) r[i] = (z[i] - median).norm();
+    std::nth_element(r.begin(), r.begin() + n / 2, r.end());
+    const double scale = r[n / 2] > 0 ? r[n / 2] : 1.0;
+    for (Eigen::Vector2d& w : z) w = (w - median) / scale;
+  }
+  // Inverse stereographic projection from the south pole, which keeps the outward orientation
+  // (near the north pole, z = 0, the map is (2x, 2y, 1)); the puncture goes to the south pole.
+  std::vector<Vec3> sphere(mesh.vertex_count());
+  for (Index v = 0; v < mesh.vertex_count(); ++v) {
+    if (v == p) {
+      sphere[v] = Vec3(0, 0, -1);
+      continue;
+    }
+    const Eigen::Vector2d& w = z[v - (v > p ? 1 : 0)];
+    const double r2 = w.squaredNorm();
+    sphere[v] = Vec3(2 * w.x(), 2 * w.y(), 1 - r2) / (1 + r2);
+  }
+
+  const MobiusCentering centred = mobius_center(sphere, vertex_areas(mesh, lengths), options.centering);
+  result.positions = centred.points;
+  result.centroid = centred.centroid;
+  result.centering_iterations = centred.iterations;
+  result.centered = centred.converged;
+  if (!centred.converged) {
+    result.reason = "Möbius centering did not converge (|centroid| = " + std::to_string(centred.centroid.norm()) + " after " +
+                    std::to_string(centred.iterations) + " iterations)";
+    return result;
+  }
+  result.image_lengths = edge_lengths_from_positions(mesh, result.positions);
+  result.angle_distortion = corner_angle_distortion(mesh, lengths, result.image_lengths);
+  result.max_log_cross_ratio_error = max_log_cross_ratio_change(mesh, lengths, result.image_lengths);
+  return result;
+}
+
+}  // namespace erlangen

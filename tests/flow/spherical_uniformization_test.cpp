@@ -1,0 +1,140 @@
+// The map to the sphere against answers known independently: the round sphere's own vertices
+// (the input is already a discrete conformal image of itself), the exact discrete conformal class
+// (lambda~ - lambda = u_i + u_j), independence of the puncture, and symmetry.
+#include "erlangen/flow/spherical_uniformization.hpp"
+
+#include "../sphere_test_support.hpp"
+#include "../test_support.hpp"
+#include "erlangen/core/error.hpp"
+#include "erlangen/io/read_mesh.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+
+namespace erlangen {
+namespace {
+
+SphericalUniformization map_to_sphere(const test::SphereInput& in, std::optional<Index> puncture = {}) {
+  SphericalUniformizationOptions options;
+  options.puncture_vertex = puncture;
+  options.positions = in.surface.positions;
+  return uniformize_sphere(in.surface.mesh, in.lengths, options);
+}
+
+TEST(SphericalUniformization, RoundSphereMapsToItselfUpToARotation) {
+  // The built-in sphere is inscribed in the unit sphere, so its own vertices are a solution;
+  // the solution is unique up to Möbius maps and the centering leaves only a rotation.
+  const test::SphereInput in = test::ellipsoid(2000);
+  const SphericalUniformization map = map_to_sphere(in);
+  ASSERT_TRUE(map.converged()) << map.reason;
+  const MobiusCentering input_centred = mobius_center(in.surface.positions, vertex_areas(in.surface.mesh, in.lengths));
+  const test::OrthogonalFit fit = test::fit_orthogonal_map(input_centred.points, map.positions);
+  EXPECT_LT(fit.max_residual, 1e-9);
+  EXPECT_NEAR(fit.map.determinant(), 1.0, 1e-12);  // orientation kept
+  EXPECT_LT(map.angle_distortion.max, 1e-8);
+  EXPECT_LT(map.max_log_cross_ratio_error, 1e-9);
+  EXPECT_LE(map.centroid.norm(), 1e-12);
+}
+
+TEST(SphericalUniformization, EggStaysInItsDiscreteConformalClass) {
+  const test::SphereInput in = test::egg(2000);
+  const SphericalUniformization map = map_to_sphere(in);
+  ASSERT_TRUE(map.converged()) << map.reason;
+  const HalfedgeMesh& mesh = in.surface.mesh;
+  for (const Vec3& x : map.positions) EXPECT_NEAR(x.norm(), 1.0, 1e-14);
+  EXPECT_LT(map.max_log_cross_ratio_error, 1e-9);
+  // u_i from one face at each vertex, then lambda~_ij - lambda_ij = u_i + u_j on every edge.
+  auto d = [&](Index h) { return 2 * std::log(map.image_lengths[HalfedgeMesh::edge(h)] / in.lengths[HalfedgeMesh::edge(h)]); };
+  std::vector<double> u(mesh.vertex_count());
+  for (Index v = 0; v < mesh.vertex_count(); ++v) {
+    const Index h = mesh.vertex_halfedge(v);  // v -> j in face v j k
+    u[v] = (d(h) + d(mesh.prev(h)) - d(mesh.next(h))) / 2;
+  }
+  double worst = 0;
+  for (Index e = 0; e < mesh.edge_count(); ++e) {
+    const Index h = HalfedgeMesh::edge_halfedge(e);
+    worst = std::max(worst, std::abs(d(h) - u[mesh.tail(h)] - u[mesh.head(h)]));
+  }
+  EXPECT_LT(worst, 1e-9);
+  // Centred with the input's vertex areas as masses, recomputed here.
+  const std::vector<double> w = vertex_areas(mesh, in.lengths);
+  Vec3 c = Vec3::Zero();
+  double total = 0;
+  for (Index v = 0; v < mesh.vertex_count(); ++v) c += w[v] * map.positions[v], total += w[v];
+  EXPECT_LT((c / total).norm(), 1e-12);
+  EXPECT_GT(map.centering_iterations, 0);
+  EXPECT_GT(map.angle_distortion.mean, 1e-4);  // an egg is not a sphere: angles do change
+}
+
+TEST(SphericalUniformization, AngleErrorShrinksWithRefinement) {
+  // Discrete conformal maps converge to the smooth conformal map, which keeps angles: the
+  // per-corner angle error must fall as the mesh is refined.
+  const SphericalUniformization coarse = map_to_sphere(test::egg(1280));
+  ASSERT_TRUE(coarse.converged()) << coarse.reason;
+  const SphericalUniformization fine = map_to_sphere(test::egg(5120));
+  ASSERT_TRUE(fine.converged()) << fine.reason;
+  EXPECT_LT(fine.angle_distortion.mean, 0.6 * coarse.angle_distortion.mean)
+      << coarse.angle_distortion.mean << " -> " << fine.angle_distortion.mean;
+  EXPECT_LT(fine.angle_distortion.rms, 0.6 * coarse.angle_distortion.rms);
+}
+
+TEST(SphericalUniformization, PunctureDoesNotChangeTheCentredMap) {
+  // The solution is unique up to Möbius maps: another puncture must give the same centred map up
+  // to a rotation.
+  const test::SphereInput in = test::egg(1280);
+  const SphericalUniformization a = map_to_sphere(in);
+  ASSERT_TRUE(a.converged()) << a.reason;
+  const SphericalUniformization b = map_to_sphere(in, 0);
+  ASSERT_TRUE(b.converged()) << b.reason;
+  EXPECT_NE(a.puncture_vertex, b.puncture_vertex);
+  EXPECT_LT(test::fit_orthogonal_map(a.positions, b.positions).max_residual, 1e-9);
+}
+
+TEST(SphericalUniformization, SymmetricInputKeepsItsSymmetry) {
+  // The egg and its mesh are symmetric under x -> -x; the image must be symmetric under a
+  // reflection carrying each vertex to its mirror vertex.
+  const test::SphereInput in = test::egg(1280);
+  const std::vector<Vec3>& p = in.surface.positions;
+  std::map<std::array<long long, 3>, Index> by_position;
+  auto key = [](const Vec3& x) {
+    return std::array<long long, 3>{std::llround(x.x() * 1e9), std::llround(x.y() * 1e9), std::llround(x.z() * 1e9)};
+  };
+  for (Index v = 0; v < Index(p.size()); ++v) by_position[key(p[v])] = v;
+  const SphericalUniformization map = map_to_sphere(in);
+  ASSERT_TRUE(map.converged()) << map.reason;
+  std::vector<Vec3> mirrored;
+  for (Index v = 0; v < Index(p.size()); ++v) {
+    const auto it = by_position.find(key(Vec3(-p[v].x(), p[v].y(), p[v].z())));
+    ASSERT_NE(it, by_position.end());
+    mirrored.push_back(map.positions[it->second]);
+  }
+  const test::OrthogonalFit fit = test::fit_orthogonal_map(map.positions, mirrored, true);
+  EXPECT_LT(fit.max_residual, 1e-9);
+  EXPECT_NEAR(fit.map.determinant(), -1.0, 1e-12);
+}
+
+TEST(SphericalUniformization, RefusesOtherTopologies) {
+  SurfaceOptions options;
+  options.kind = SurfaceKind::Torus;
+  options.target_faces = 1000;
+  const Surface torus = build_surface(generate_surface(options));
+  EXPECT_THROW(uniformize_sphere(torus.mesh, edge_lengths_from_positions(torus.mesh, torus.positions)), TopologyError);
+}
+
+TEST(SphericalUniformization, SharedSpotMesh) {
+  const auto dir = test::shared_mesh_dir();
+  if (dir.empty() || !std::filesystem::exists(dir / "spot.obj")) GTEST_SKIP() << "shared meshes absent";
+  const Surface s = build_surface(read_mesh((dir / "spot.obj").string()));
+  const EdgeData<double> lengths = edge_lengths_from_positions(s.mesh, s.positions);
+  SphericalUniformizationOptions options;
+  options.positions = s.positions;
+  const SphericalUniformization map = uniformize_sphere(s.mesh, lengths, options);
+  ASSERT_TRUE(map.converged()) << map.reason;
+  EXPECT_LT(map.max_log_cross_ratio_error, 1e-8);
+  EXPECT_LE(map.centroid.norm(), 1e-12);
+}
+
+}  // namespace
+}  // namespace erlangen
