@@ -235,5 +235,31 @@ TEST(CirclePackingLength, StableFormsMatchTheCosineLaws) {
   EXPECT_NEAR(radius_from_u(u_from_radius(0.7, Background::Hyperbolic), Background::Hyperbolic), 0.7, 1e-14);
 }
 
+TEST(RicciFlow, DirichletVertexScalingRecoversAnInversion) {
+  // Inversion in the unit circle, x -> x / |x|^2, is conformal and maps the vertices of a flat
+  // square (moved off the origin) to a flat configuration whose straight triangles have lengths
+  // l_ij / (|x_i| |x_j|): vertex scaling with u_i = -2 ln |x_i|. With that boundary data fixed,
+  // the flat interior solution is unique, so the flow must find u_i = -2 ln |x_i| inside too.
+  PolygonSoup soup = test::grid_square(12);
+  for (Vec3& p : soup.positions) p += Vec3(0.5, 0.3, 0);
+  const Surface square = build_surface(soup);
+  const HalfedgeMesh& mesh = square.mesh;
+  const EdgeData<double> lengths = edge_lengths_from_positions(mesh, square.positions);
+  FlowOptions options;
+  Eigen::VectorXd u0 = Eigen::VectorXd::Zero(mesh.vertex_count());
+  for (Index v = 0; v < mesh.vertex_count(); ++v)
+    if (mesh.is_boundary_vertex(v)) {
+      options.fixed_vertices.push_back(v);
+      u0[v] = -2 * std::log(square.positions[v].norm());
+    }
+  const FlowResult r = ricci_flow(VertexScalingProblem(mesh, lengths, Background::Euclidean), u0, options);
+  ASSERT_TRUE(r.converged()) << r.reason;
+  EXPECT_GT(r.iterations, 1);
+  for (Index v = 0; v < mesh.vertex_count(); ++v) {
+    EXPECT_NEAR(r.u[v], -2 * std::log(square.positions[v].norm()), 1e-11) << v;
+    if (!mesh.is_boundary_vertex(v)) EXPECT_LT(std::abs(r.curvature[v]), 1e-11) << v;
+  }
+}
+
 }  // namespace
 }  // namespace erlangen
