@@ -2,7 +2,7 @@
 // spherical structure; the paper cites a heat-flow method, Erlangen uses discrete conformal
 // equivalence instead because it is exact and reuses the convex flow of ricci_flow.hpp).
 //
-// Method (Springborn, Schröder and Pinkall 2008, §5, "mapping to the sphere"): remove one vertex p,
+// Method (as in Springborn, Schröder and Pinkall 2008, for their maps to the sphere): remove one vertex p,
 // the puncture, and compute a flat metric on the remaining disk in the vertex-scaling class of the
 // input (lambda~_ij = lambda_ij + u_i + u_j, lambda = 2 ln l) with the Dirichlet condition
 //   u_i = -lambda_pi + const on the link of p,
