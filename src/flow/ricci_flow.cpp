@@ -142,9 +142,10 @@ FlowResult ricci_flow(const ConformalMetricProblem& problem, const Eigen::Vector
   for (Index v : options.fixed_vertices)
     if (v < 0 || v >= mesh.vertex_count()) throw std::invalid_argument("ricci_flow: fixed vertex out of range");
   const bool dirichlet = !options.fixed_vertices.empty();
-  const bool gauss_bonnet_fails = (background == Background::Hyperbolic && chi >= 0) ||
-                                  (background == Background::Euclidean && chi != 0) || background == Background::Spherical;
-  if (!dirichlet && gauss_bonnet_fails) {
+  // (The flow has no spherical metrics at all; a Dirichlet problem has no Gauss-Bonnet condition.)
+  const bool gauss_bonnet_fails =
+      (background == Background::Hyperbolic && chi >= 0) || (background == Background::Euclidean && chi != 0);
+  if ((!dirichlet && gauss_bonnet_fails) || background == Background::Spherical) {
     result.status = FlowStatus::NoSolution;
     result.reason = std::string("no ") + background_name(background) + " circle-packing metric with zero curvature exists on a surface with Euler characteristic " +
                     std::to_string(int(chi));
