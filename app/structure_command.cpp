@@ -3,6 +3,7 @@
 // hyperbolic plane, the Fuchsian group, a finite portion of the universal cover, and the figures.
 #include "cli_support.hpp"
 #include "commands.hpp"
+#include "spherical_structure.hpp"
 #include "structure_flat.hpp"
 
 #include "erlangen/core/error.hpp"
@@ -175,12 +176,9 @@ Action add_structure_command(CLI::App& app, const GlobalOptions& global) {
       for (Index e = 0; e < closed.edge_count(); ++e) lengths[e] = input.lengths[dc.original_edge[e]];
     }
     const int genus = (2 - closed.euler_characteristic()) / 2;
+    if (genus == 0) return run_spherical_structure(input, o->input, o->flow, out, global, seconds, start);
     if (genus == 1)
       return run_flat_structure(input, o->flow, {o->base_vertex, o->output, seconds}, global);
-    if (genus < 2)
-      throw TopologyError(location_prefix(o->input.mesh_path) + "structure needs genus >= 2 (hyperbolic), this surface" +
-                          (doubled ? "'s double" : "") + " has genus " + std::to_string(genus) +
-                          " (genus 0 and 1 are not implemented yet)");
 
     progress("canonical basis");
     Clock::time_point t = Clock::now();
