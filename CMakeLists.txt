@@ -64,8 +64,13 @@ add_library(erlangen STATIC
   src/mesh/surgery.cpp
   src/render/canvas.cpp
   src/structure/fuchsian_group.cpp
+  src/structure/atlas.cpp
+  src/structure/geodesic_domain.cpp
+  src/structure/universal_cover.cpp
   src/render/convergence_plot.cpp
   src/render/line_plot.cpp
+  src/render/geodesic_domain_figure.cpp
+  src/render/universal_cover_figure.cpp
   src/topology/basis_check.cpp
   src/topology/canonical_basis.cpp
   src/topology/fundamental_domain.cpp

@@ -11,7 +11,12 @@
 #include "erlangen/layout/hyperbolic_layout.hpp"
 #include "erlangen/mesh/surgery.hpp"
 #include "erlangen/render/canvas.hpp"
+#include "erlangen/render/geodesic_domain_figure.hpp"
+#include "erlangen/render/universal_cover_figure.hpp"
+#include "erlangen/structure/atlas.hpp"
 #include "erlangen/structure/fuchsian_group.hpp"
+#include "erlangen/structure/geodesic_domain.hpp"
+#include "erlangen/structure/universal_cover.hpp"
 #include "erlangen/topology/canonical_basis.hpp"
 #include "erlangen/topology/fundamental_domain.hpp"
 
@@ -22,7 +27,6 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <map>
 #include <memory>
 #include <numbers>
 #include <optional>
@@ -34,98 +38,59 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
-// A tile of the universal cover: the domain's image under a group element.
-struct Tile {
-  Eigen::Matrix3d map;
-  std::string word;  // letters applied, e.g. "a1 b2^-1"
-  int layer = 0;
-};
-
-// Group elements of word length <= layers whose tile is not too small (its image of the domain's
-// centre stays within `max_radius` of the Poincaré disk), distinct by where they send the centre.
-std::vector<Tile> cover_tiles(const FuchsianGroup& group, int layers, double max_radius) {
-  std::vector<Tile> tiles = {{Eigen::Matrix3d::Identity(), "", 0}};
-  std::map<std::pair<long long, long long>, int> seen;
-  auto key = [](const Eigen::Matrix3d& m) {
-    const std::complex<double> z = hyperboloid_to_poincare(m.col(2));
-    return std::make_pair((long long)std::llround(z.real() * 1e6), (long long)std::llround(z.imag() * 1e6));
-  };
-  seen[key(tiles[0].map)] = 0;
-  std::size_t begin = 0;
-  for (int layer = 1; layer <= layers; ++layer) {
-    const std::size_t end = tiles.size();
-    for (std::size_t t = begin; t < end; ++t)
-      for (std::size_t g = 0; g < group.generators.size(); ++g)
-        for (bool inverse : {false, true}) {
-          const Eigen::Matrix3d step = inverse ? lorentz_inverse(group.generators[g]) : group.generators[g];
-          const Eigen::Matrix3d m = tiles[t].map * step;
-          if (std::abs(hyperboloid_to_poincare(m.col(2))) > max_radius) continue;
-          if (!seen.emplace(key(m), int(tiles.size())).second) continue;
-          tiles.push_back({m, tiles[t].word + (tiles[t].word.empty() ? "" : " ") + group.names[g] + (inverse ? "^-1" : ""), layer});
-        }
-    begin = end;
-  }
-  return tiles;
-}
-
-// The domain's boundary vertices in counter-clockwise order.
-std::vector<Index> boundary_cycle(const FundamentalDomain& domain) {
-  std::vector<Index> cycle;
-  for (const DomainSide& side : domain.sides)
-    for (Index h : side.halfedges) cycle.push_back(domain.disk.tail(h));
-  return cycle;
-}
-
-render::Scene disk_figure(const std::vector<Tile>& tiles, const FundamentalDomain& domain, const HyperbolicLayout& layout,
-                          bool klein, const FuchsianGroup& group) {
-  render::Scene scene;
-  scene.view = {-1.05, -1.05, 1.05, 1.05};
-  scene.width = scene.height = 1000;
-  render::Circle rim;
-  rim.radius = 1.0;
-  rim.style.stroke_width = 1.5;
-  scene.items.push_back(rim);
-  const std::vector<Index> cycle = boundary_cycle(domain);
-  auto project = [&](const HyperboloidPoint& p) {
-    if (klein) return render::Vec2(p.x() / p.z(), p.y() / p.z());
-    const std::complex<double> z = hyperboloid_to_poincare(p);
-    return render::Vec2(z.real(), z.imag());
-  };
-  for (std::size_t t = tiles.size(); t-- > 0;) {
-    render::Polygon tile;
-    for (Index v : cycle) tile.points.push_back(project(tiles[t].map * layout.hyperboloid[v]));
-    tile.style.filled = true;
-    tile.style.fill = t == 0 ? render::Rgb{250, 250, 250} : render::categorical_color(int(t % 10));
-    tile.style.opacity = t == 0 ? 1.0 : 0.55;
-    tile.style.stroke = {40, 40, 40};
-    tile.style.stroke_width = t == 0 ? 2.5 : 0.6;
-    scene.items.push_back(tile);
-  }
-  // Label the central domain's sides by their generator letters.
-  for (const DomainSide& side : domain.sides) {
-    const Index mid = domain.disk.tail(side.halfedges[side.halfedges.size() / 2]);
-    render::Text label;
-    label.position = project(layout.hyperboloid[mid]) * 0.9;
-    label.text = side.label;
-    label.size = 16;
-    label.anchor = render::TextAnchor::Middle;
-    label.baseline = render::TextBaseline::Middle;
-    label.bold = true;
-    scene.items.push_back(label);
-  }
-  render::Text title;
-  title.position = {-1.03, 1.0};
-  title.text = std::string(klein ? "Klein" : "Poincaré") + " disk: " + std::to_string(tiles.size()) +
-               " tiles of the universal cover, genus " + std::to_string(group.generators.size() / 2);
-  title.size = 18;
-  scene.items.push_back(title);
-  return scene;
-}
-
 nlohmann::json matrix_json(const Eigen::Matrix3d& m) {
   nlohmann::json rows = nlohmann::json::array();
   for (int i = 0; i < 3; ++i) rows.push_back({m(i, 0), m(i, 1), m(i, 2)});
   return rows;
+}
+
+nlohmann::json su11_json(const hyperbolic::Mobius& m) {
+  return {{{m.a().real(), m.a().imag()}, {m.b().real(), m.b().imag()}}, {{m.b().real(), -m.b().imag()}, {m.a().real(), -m.a().imag()}}};
+}
+
+// The summary of one of the two atlases for structure.json; the charts' coordinates go to
+// atlas.json. `klein` picks the real projective atlas (homogeneous Klein coordinates).
+nlohmann::json atlas_summary_json(const HyperbolicAtlas& atlas, const FuchsianGroup& group, bool klein) {
+  nlohmann::json charts = nlohmann::json::array();
+  for (const AtlasChart& c : atlas.charts)
+    charts.push_back({{"name", c.name}, {"faces", c.faces.size()}, {"vertices", c.vertices.size()},
+                      {"injective", c.injective}, {"seam_mismatch", c.seam_mismatch}});
+  nlohmann::json transitions = nlohmann::json::array();
+  for (const AtlasTransition& t : atlas.transitions) {
+    nlohmann::json entry = {{"from", t.from}, {"to", t.to}, {"word", word_string(group, t.word)}};
+    if (klein)
+      entry["klein"] = matrix_json(t.map);
+    else
+      entry["su11"] = su11_json(hyperbolic::mobius_from_klein(t.map));
+    entry["shared_faces"] = t.shared_faces;
+    entry["shared_vertices"] = t.shared_vertices;
+    entry["residual"] = klein ? t.klein_residual : t.residual;
+    transitions.push_back(entry);
+  }
+  return {{"kind", klein ? "klein" : "hyperbolic"},
+          {"charts", charts},
+          {"transitions", transitions},
+          {"covers_every_face", atlas.covers_every_face},
+          {"uncovered_faces", atlas.uncovered_faces},
+          {"base_radius", atlas.base_radius},
+          {"all_injective", atlas.all_injective},
+          {"max_transition_residual", klein ? atlas.max_klein_transition_residual : atlas.max_transition_residual}};
+}
+
+// Per chart: its faces, its vertices and their coordinates in both disks.
+nlohmann::json atlas_coordinates_json(const HyperbolicAtlas& atlas) {
+  nlohmann::json charts = nlohmann::json::array();
+  for (const AtlasChart& c : atlas.charts) {
+    nlohmann::json poincare = nlohmann::json::array(), klein = nlohmann::json::array();
+    for (const HyperboloidPoint& p : c.coordinates) {
+      const std::complex<double> z = hyperboloid_to_poincare(p);
+      const Eigen::Vector3d k = klein_homogeneous(p);
+      poincare.push_back({z.real(), z.imag()});
+      klein.push_back({k.x(), k.y(), k.z()});
+    }
+    charts.push_back({{"name", c.name}, {"faces", c.faces}, {"vertices", c.vertices}, {"poincare", poincare}, {"klein", klein}});
+  }
+  return {{"charts", charts}};
 }
 
 }  // namespace
@@ -208,12 +173,26 @@ Action add_structure_command(CLI::App& app, const GlobalOptions& global) {
     const FuchsianGroup group = fuchsian_group(domain, layout, edge_length);
     seconds["layout_and_group"] = since(t);
 
+    progress("atlases");
+    t = Clock::now();
+    const HyperbolicAtlas atlas = hyperbolic_atlas(domain, layout, group);
+    seconds["atlas"] = since(t);
+
     progress("universal cover and figures");
     t = Clock::now();
-    const std::vector<Tile> tiles = cover_tiles(group, o->layers, 1.0 - o->min_tile_size);
+    const std::vector<CoverTile> tiles = cover_tiles(group, o->layers, 1.0 - o->min_tile_size);
     nlohmann::json files = nlohmann::json::array();
+    const GeodesicDomain geodesic = geodesic_domain(domain, layout, group);
+    {
+      const render::Scene figure = render::geodesic_domain_figure(tiles, geodesic, group);
+      render::write_svg(figure, (out / "poincare_geodesic.svg").string());
+      render::write_png(figure, (out / "poincare_geodesic.png").string());
+      files.push_back("poincare_geodesic.svg");
+      files.push_back("poincare_geodesic.png");
+    }
     for (bool klein : {false, true}) {
-      const render::Scene figure = disk_figure(tiles, domain, layout, klein, group);
+      const render::Scene figure =
+          render::universal_cover_figure(tiles, domain, layout, klein ? render::DiskModel::Klein : render::DiskModel::Poincare, group);
       const std::string stem = klein ? "klein" : "poincare";
       render::write_svg(figure, (out / (stem + ".svg")).string());
       render::write_png(figure, (out / (stem + ".png")).string());
@@ -260,8 +239,7 @@ Action add_structure_command(CLI::App& app, const GlobalOptions& global) {
       generators.push_back({{"name", group.names[g]},
                             {"poincare", {{"rotation", {paper.rotation.real(), paper.rotation.imag()}},
                                           {"z0", {paper.z0.real(), paper.z0.imag()}}}},
-                            {"su11", {{{m.a().real(), m.a().imag()}, {m.b().real(), m.b().imag()}},
-                                      {{m.b().real(), -m.b().imag()}, {m.a().real(), -m.a().imag()}}}},
+                            {"su11", su11_json(m)},
                             {"klein", matrix_json(group.generators[g])},
                             {"trace", m.trace()},
                             {"translation_length", m.translation_length()}});
@@ -272,14 +250,23 @@ Action add_structure_command(CLI::App& app, const GlobalOptions& global) {
                    {"max_relative_edge_error", layout.max_relative_edge_error},
                    {"domain_area", metric.flow.total_area},
                    {"tiles", tiles.size()}};
-    j["atlas"] = nullptr;  // the hyperbolic and real projective atlases are not implemented yet
+    j["geodesic_domain"] = {{"area", geodesic.area},
+                            {"interior_angles", geodesic.interior_angles},
+                            {"max_side_mismatch", geodesic.max_side_mismatch}};
+    // The real projective atlas is `atlas` for every genus (issue 6); for genus >= 2 it is the
+    // Klein atlas induced by the hyperbolic one.
+    j["atlas"] = atlas_summary_json(atlas, group, true);
+    j["hyperbolic_atlas"] = atlas_summary_json(atlas, group, false);
+    std::ofstream((out / "atlas.json").string()) << atlas_coordinates_json(atlas).dump() << "\n";
+    files.push_back("atlas.json");
     files.push_back("structure.json");
     j["files"] = files;
     j["seconds"] = seconds;
     std::ofstream((out / "structure.json").string()) << j.dump(2) << "\n";
     if (!global.quiet)
-      std::printf("%s: genus %d, relation residual %.2g, side mismatch %.2g, %zu tiles, %.2f s\n", o->output.c_str(), genus,
-                  group.relation_residual, group.max_side_mismatch, tiles.size(), since(start));
+      std::printf("%s: genus %d, relation residual %.2g, side mismatch %.2g, %zu charts (transition residual %.2g), %zu tiles, %.2f s\n",
+                  o->output.c_str(), genus, group.relation_residual, group.max_side_mismatch, atlas.charts.size(),
+                  atlas.max_transition_residual, tiles.size(), since(start));
     return 0;
   };
 }

@@ -23,7 +23,10 @@ add_executable(erlangen_tests
   mesh/surgery_test.cpp
   render/canvas_test.cpp
   render/line_plot_test.cpp
+  structure/atlas_test.cpp
   structure/fuchsian_group_test.cpp
+  structure/geodesic_domain_test.cpp
+  structure/group_invariance_test.cpp
   test_support.cpp
   topology/canonical_basis_test.cpp
   topology/mesh_report_test.cpp

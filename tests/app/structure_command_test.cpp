@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -38,6 +39,30 @@ TEST(StructureCommand, GenusTwoPipeline) {
     EXPECT_LT(x * x + y * y, 1.0);
     EXPECT_NEAR(g["translation_length"].get<double>(), 2 * std::acosh(std::abs(g["trace"].get<double>()) / 2), 1e-9);
   }
+  // The real projective (Klein) atlas and the hyperbolic atlas it comes from.
+  EXPECT_EQ(j["atlas"]["kind"], "klein");
+  EXPECT_EQ(j["hyperbolic_atlas"]["kind"], "hyperbolic");
+  for (const auto& atlas : {j["atlas"], j["hyperbolic_atlas"]}) {
+    EXPECT_TRUE(atlas["covers_every_face"].get<bool>());
+    EXPECT_TRUE(atlas["all_injective"].get<bool>());
+    EXPECT_LT(atlas["max_transition_residual"].get<double>(), 1e-9);
+    ASSERT_EQ(atlas["charts"].size(), 6u);
+    EXPECT_GE(atlas["transitions"].size(), 8u);
+  }
+  EXPECT_EQ(j["atlas"]["transitions"][0]["klein"].size(), 3u);
+  EXPECT_EQ(j["hyperbolic_atlas"]["transitions"][0]["su11"].size(), 2u);
+  // atlas.json: per chart the faces, vertices and both coordinates, one per vertex.
+  std::ifstream atlas_in(dir / "out" / "atlas.json");
+  const auto charts = nlohmann::json::parse(atlas_in)["charts"];
+  ASSERT_EQ(charts.size(), 6u);
+  for (const auto& c : charts) {
+    EXPECT_EQ(c["poincare"].size(), c["vertices"].size());
+    EXPECT_EQ(c["klein"].size(), c["vertices"].size());
+    EXPECT_EQ(c["klein"][0][2].get<double>(), 1.0);
+  }
+  EXPECT_NEAR(j["geodesic_domain"]["area"].get<double>(), 4 * std::numbers::pi, 1e-8);
+  EXPECT_LT(j["geodesic_domain"]["max_side_mismatch"].get<double>(), 1e-9);
+  EXPECT_NE(std::find(j["files"].begin(), j["files"].end(), "poincare_geodesic.svg"), j["files"].end());
   for (const auto& f : j["files"]) EXPECT_TRUE(fs::exists(dir / "out" / f.get<std::string>())) << f;
   // The group read back by `erlangen group` has the same relation residual scale.
   std::ofstream(dir / "group.json") << nlohmann::json({{"fuchsian_group", j["fuchsian_group"]}}).dump();

@@ -1,9 +1,6 @@
 #include "erlangen/structure/fuchsian_group.hpp"
 
-#include "erlangen/flow/uniformization.hpp"
-#include "erlangen/generate/builtin_surface.hpp"
-#include "erlangen/geometry/edge_length_geometry.hpp"
-#include "erlangen/mesh/surface_builder.hpp"
+#include "structure_pipeline.hpp"
 
 #include <Eigen/LU>
 #include <gtest/gtest.h>
@@ -14,35 +11,8 @@
 namespace erlangen {
 namespace {
 
-struct Pipeline {
-  CanonicalBasis basis;
-  Uniformization metric;
-  FundamentalDomain domain;
-  HyperbolicLayout layout;
-  FuchsianGroup group;
-};
-
-Pipeline run(int genus, long faces, ConformalScheme scheme = ConformalScheme::CirclePacking) {
-  SurfaceOptions options;
-  options.kind = SurfaceKind::Genus;
-  options.genus = genus;
-  options.target_faces = faces;
-  const Surface s = build_surface(generate_surface(options));
-  Pipeline p;
-  p.basis = canonical_basis(s.mesh, edge_lengths_from_positions(s.mesh, s.positions));
-  EXPECT_EQ(p.basis.status, CanonicalBasisStatus::Ok) << p.basis.reason;
-  UniformizationOptions u;
-  u.scheme = scheme;
-  p.metric = uniformize(p.basis.refined.mesh, p.basis.refined.lengths, u);
-  EXPECT_TRUE(p.metric.flow.converged()) << p.metric.flow.reason;
-  p.domain = fundamental_domain(p.basis);
-  const auto& surface_halfedge = p.domain.surface_halfedge;
-  const EdgeData<double>& lengths = p.metric.flow.lengths;
-  const auto length = [&](Index h) { return lengths[HalfedgeMesh::edge(surface_halfedge[h])]; };
-  p.layout = layout_hyperbolic_disk(p.domain.disk, length);
-  p.group = fuchsian_group(p.domain, p.layout, length);
-  return p;
-}
+using test::Pipeline;
+Pipeline run(int genus, long faces) { return test::run_pipeline(genus, faces); }
 
 TEST(HyperbolicLayout, EmbedsTheDomainIsometrically) {
   const Pipeline p = run(2, 3000);

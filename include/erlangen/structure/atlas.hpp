@@ -1,0 +1,98 @@
+// The hyperbolic atlas of a closed hyperbolic surface and the real projective atlas it induces
+// (paper §4.4, §5.3). Charts are sets of faces of the refined surface with coordinates on the
+// hyperboloid, cut out of the universal cover around the laid-out fundamental domain, 2g + 2 of
+// them:
+//   - "interior": the faces touching vertices at least two edges from the cut (coordinates =
+//     the layout);
+//   - "side X" for each side pair X, X^-1 (X = a_i, b_i): the faces touching the vertices within
+//     one edge of that seam and farther than base_radius from the base vertex, the part beyond the seam
+//     carried across by the side map, so the chart straddles the seam;
+//   - "base point": the faces touching the vertices within `base_radius` (>= 2) edges of the base
+//     vertex, the 4g corner sectors carried round it by the group elements that close them up.
+// Each vertex is a core vertex of some chart and a chart holds the faces touching its core
+// (placed by walking across edges and seams), so every face lies in a chart and neighbouring
+// charts overlap in whole faces. A face whose vertices would get a second position in a chart
+// (the walk came round a loop of the surface) is left out of it; `covers_every_face` checks that
+// other charts hold it. The real projective atlas has the same charts in the Klein disk,
+// homogeneous coordinates (x/t, y/t, 1), and the same Lorentz matrices as transitions (elements
+// of SO+(2,1) in PGL(3,R)).
+#pragma once
+
+#include "erlangen/layout/hyperbolic_layout.hpp"
+#include "erlangen/structure/fuchsian_group.hpp"
+#include "erlangen/topology/fundamental_domain.hpp"
+
+#include <Eigen/Core>
+
+#include <string>
+#include <vector>
+
+namespace erlangen {
+
+// A word in the generators, letter +(g+1) for eta(names[g]) and -(g+1) for its inverse, read
+// with the paper's convention eta(l1 l2 ... ln) = eta(ln) o ... o eta(l1): l1 acts first.
+using GroupWord = std::vector<int>;
+
+// Free reduction (cancels adjacent x x^-1).
+GroupWord reduced(GroupWord word);
+GroupWord inverse(const GroupWord& word);
+// eta(word) as a Lorentz matrix.
+Eigen::Matrix3d word_matrix(const FuchsianGroup& group, const GroupWord& word);
+// Letters joined by spaces ("a1 b2^-1"); "1" for the empty word.
+std::string word_string(const FuchsianGroup& group, const GroupWord& word);
+// The inverse of word_string. \throw std::invalid_argument for an unknown letter.
+GroupWord parse_word(const FuchsianGroup& group, const std::string& text);
+
+// The side map T_X of domain side `side` (it carries the partner side onto it) as a word:
+// T_{b_i} = eta(a_i), T_{a_i^-1} = eta(b_i), T_{a_i} = eta(b_i)^-1, T_{b_i^-1} = eta(a_i)^-1.
+GroupWord side_map_word(const FundamentalDomain& domain, const FuchsianGroup& group, int side);
+struct AtlasChart {
+  std::string name;
+  std::vector<Index> faces;        // faces of the refined surface (= faces of the domain's disk)
+  std::vector<GroupWord> face_words;  // per face: the placement, coordinates = eta(word) * layout
+  std::vector<Index> vertices;     // vertices of the refined surface, ascending
+  std::vector<HyperboloidPoint> coordinates;  // per entry of `vertices`
+  // Largest hyperbolic distance between the coordinates the chart gives one surface vertex from
+  // two different copies of it in the domain (the side pairing's error; 0 without seams).
+  double seam_mismatch = 0;
+  // Smallest signed area of a face in the chart's Klein coordinates (straight triangles, the
+  // same orientation as the geodesic ones); injective = positive for every face: the chart is
+  // single-valued by construction (a face whose vertices would get a second position is left
+  // out), so this makes it an orientation-preserving local homeomorphism onto its image.
+  double min_signed_area = 0;
+  bool injective = false;
+};
+
+// The map from chart `from`'s coordinates to chart `to`'s on one connected piece of their
+// overlap (two charts may overlap in several pieces with different group elements).
+struct AtlasTransition {
+  int from = 0, to = 0;
+  GroupWord word;
+  Eigen::Matrix3d map;              // word_matrix(word): hyperboloid and homogeneous Klein coordinates
+  std::size_t shared_faces = 0;
+  std::size_t shared_vertices = 0;  // the vertices of the shared faces, every one checked
+  double residual = 0;              // max hyperbolic distance between map * z_from and z_to
+  double klein_residual = 0;        // max Euclidean distance of the dehomogenized Klein points
+};
+
+struct HyperbolicAtlas {
+  std::vector<AtlasChart> charts;
+  std::vector<AtlasTransition> transitions;  // from < to
+  bool covers_every_face = false;
+  std::size_t uncovered_faces = 0;
+  // The base-point chart's core: the vertices within this many edges of the base vertex (grown
+  // from 2 until every face is covered, see hyperbolic_atlas).
+  int base_radius = 0;
+  bool all_injective = false;
+  double max_transition_residual = 0;
+  double max_klein_transition_residual = 0;
+};
+
+// Precondition: `group` was computed from `domain` and `layout`.
+HyperbolicAtlas hyperbolic_atlas(const FundamentalDomain& domain, const HyperbolicLayout& layout,
+                                 const FuchsianGroup& group);
+
+// Homogeneous Klein coordinates (x/t, y/t, 1) of a hyperboloid point.
+Eigen::Vector3d klein_homogeneous(const HyperboloidPoint& p);
+
+}  // namespace erlangen

@@ -1,0 +1,29 @@
+// The geodesic fundamental domain (paper Fig. 1 right, Figs. 7-8): the hyperbolic 4g-gon whose
+// vertices are the lifts of the base point (the laid-out domain's corners) and whose sides are
+// the geodesics between consecutive corners. The side maps pair its sides as they pair the
+// domain's, so it is a fundamental domain of the same group.
+#pragma once
+
+#include "erlangen/layout/hyperbolic_layout.hpp"
+#include "erlangen/structure/fuchsian_group.hpp"
+#include "erlangen/topology/fundamental_domain.hpp"
+
+#include <vector>
+
+namespace erlangen {
+
+struct GeodesicDomain {
+  std::vector<HyperboloidPoint> corners;  // 4g, counter-clockwise; corner k starts side k
+  std::vector<double> interior_angles;    // per corner, in (0, 2π)
+  // Gauss-Bonnet for a geodesic polygon: (4g - 2)π - Σ angles; 4π(g - 1) when the corners'
+  // angles close up to 2π around the base point.
+  double area = 0;
+  // max over sides of the hyperbolic distance between the side's endpoints and the partner
+  // side's endpoints mapped by the side's generator word (side_map_word).
+  double max_side_mismatch = 0;
+};
+
+// Precondition: `group` was computed from `domain` and `layout`.
+GeodesicDomain geodesic_domain(const FundamentalDomain& domain, const HyperbolicLayout& layout, const FuchsianGroup& group);
+
+}  // namespace erlangen

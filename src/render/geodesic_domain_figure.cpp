@@ -1,0 +1,54 @@
+#include "erlangen/render/geodesic_domain_figure.hpp"
+
+#include "erlangen/hyperbolic/poincare.hpp"
+
+#include <string>
+
+namespace erlangen::render {
+
+Scene geodesic_domain_figure(const std::vector<CoverTile>& tiles, const GeodesicDomain& domain, const FuchsianGroup& group) {
+  Scene scene;
+  scene.view = {-1.05, -1.05, 1.05, 1.05};
+  scene.width = scene.height = 1000;
+  Circle rim;
+  rim.radius = 1.0;
+  rim.style.stroke_width = 1.5;
+  scene.items.push_back(rim);
+  const std::size_t n = domain.corners.size();
+  for (std::size_t t = tiles.size(); t-- > 0;) {
+    // A filled region bounded by arcs: each geodesic side sampled finely enough (32 pieces,
+    // uniform in hyperbolic length) that the chords are below a pixel even for the central tile.
+    Polygon tile;
+    for (std::size_t k = 0; k < n; ++k) {
+      const hyperbolic::PoincarePoint p(hyperboloid_to_poincare(tiles[t].map * domain.corners[k]));
+      const hyperbolic::PoincarePoint q(hyperboloid_to_poincare(tiles[t].map * domain.corners[(k + 1) % n]));
+      const std::vector<std::complex<double>> arc = hyperbolic::geodesic_arc(p, q).polyline(32);
+      for (std::size_t i = 0; i + 1 < arc.size(); ++i) tile.points.push_back(Vec2(arc[i].real(), arc[i].imag()));
+    }
+    tile.style.filled = true;
+    tile.style.fill = t == 0 ? Rgb{250, 250, 250} : categorical_color(int(t % 10));
+    tile.style.opacity = t == 0 ? 1.0 : 0.55;
+    tile.style.stroke = {40, 40, 40};
+    tile.style.stroke_width = t == 0 ? 2.5 : 0.6;
+    scene.items.push_back(tile);
+  }
+  for (const HyperboloidPoint& c : domain.corners) {
+    Circle dot;
+    const std::complex<double> z = hyperboloid_to_poincare(c);
+    dot.center = Vec2(z.real(), z.imag());
+    dot.radius = 0.008;
+    dot.style.filled = true;
+    dot.style.fill = {200, 30, 30};
+    dot.style.stroke_width = 0;
+    scene.items.push_back(dot);
+  }
+  Text title;
+  title.position = {-1.03, 1.0};
+  title.text = "Geodesic fundamental domain (" + std::to_string(n) + "-gon) and " + std::to_string(tiles.size()) +
+               " tiles, genus " + std::to_string(group.generators.size() / 2);
+  title.size = 18;
+  scene.items.push_back(title);
+  return scene;
+}
+
+}  // namespace erlangen::render

@@ -1,0 +1,319 @@
+#include "erlangen/structure/atlas.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+
+namespace erlangen {
+
+GroupWord reduced(GroupWord word) {
+  GroupWord out;
+  for (int letter : word) {
+    if (!out.empty() && out.back() == -letter)
+      out.pop_back();
+    else
+      out.push_back(letter);
+  }
+  return out;
+}
+
+GroupWord inverse(const GroupWord& word) {
+  GroupWord out(word.rbegin(), word.rend());
+  for (int& letter : out) letter = -letter;
+  return out;
+}
+
+namespace {
+
+GroupWord concat(std::initializer_list<GroupWord> parts) {
+  GroupWord w;
+  for (const GroupWord& p : parts) w.insert(w.end(), p.begin(), p.end());
+  return reduced(std::move(w));
+}
+
+std::string base_name(const std::string& label) {
+  return label.size() > 3 && label.ends_with("^-1") ? label.substr(0, label.size() - 3) : label;
+}
+
+int generator_index(const FuchsianGroup& group, const std::string& name) {
+  const auto it = std::find(group.names.begin(), group.names.end(), name);
+  if (it == group.names.end()) throw std::invalid_argument("unknown generator '" + name + "'");
+  return int(it - group.names.begin());
+}
+
+}  // namespace
+
+Eigen::Matrix3d word_matrix(const FuchsianGroup& group, const GroupWord& word) {
+  Eigen::Matrix3d m = Eigen::Matrix3d::Identity();
+  for (int letter : word) {  // the first letter acts first
+    const Eigen::Matrix3d& g = group.generators.at(std::size_t(std::abs(letter) - 1));
+    m = (letter > 0 ? g : lorentz_inverse(g)) * m;
+  }
+  return m;
+}
+
+std::string word_string(const FuchsianGroup& group, const GroupWord& word) {
+  if (word.empty()) return "1";
+  std::string s;
+  for (int letter : word)
+    s += (s.empty() ? "" : " ") + group.names.at(std::size_t(std::abs(letter) - 1)) + (letter < 0 ? "^-1" : "");
+  return s;
+}
+
+GroupWord parse_word(const FuchsianGroup& group, const std::string& text) {
+  GroupWord w;
+  std::istringstream in(text);
+  for (std::string token; in >> token;) {
+    if (token == "1") continue;
+    const bool inv = token.ends_with("^-1");
+    const int g = generator_index(group, inv ? token.substr(0, token.size() - 3) : token);
+    w.push_back(inv ? -(g + 1) : g + 1);
+  }
+  return w;
+}
+
+GroupWord side_map_word(const FundamentalDomain& domain, const FuchsianGroup& group, int side) {
+  const DomainSide& s = domain.sides.at(std::size_t(side));
+  const std::string name = base_name(s.label);
+  const int g = generator_index(group, name);
+  if (name.front() == 'a') {
+    const int b = generator_index(group, "b" + name.substr(1));
+    return {s.reversed ? b + 1 : -(b + 1)};  // T_{a_i^-1} = eta(b_i), T_{a_i} = eta(b_i)^-1
+  }
+  const int a = generator_index(group, "a" + name.substr(1));
+  (void)g;
+  return {s.reversed ? -(a + 1) : a + 1};  // T_{b_i} = eta(a_i), T_{b_i^-1} = eta(a_i)^-1
+}
+
+Eigen::Vector3d klein_homogeneous(const HyperboloidPoint& p) { return Eigen::Vector3d(p.x() / p.z(), p.y() / p.z(), 1.0); }
+
+namespace {
+
+constexpr int kNoChart = -1;
+// Two positions of one vertex in a chart are the same lift when closer than this (hyperbolic
+// distance): far above the layout's error (~1e-10), far below any edge.
+constexpr double kSeamTolerance = 1e-6;
+
+// Hop distances on the surface (the disk's vertices identified along the seams) from `sources`.
+std::vector<int> hop_distance(const std::vector<std::vector<Index>>& neighbours, const std::vector<Index>& sources) {
+  std::vector<int> distance(neighbours.size(), std::numeric_limits<int>::max());
+  std::vector<Index> queue;
+  for (Index v : sources)
+    if (distance[std::size_t(v)] != 0) {
+      distance[std::size_t(v)] = 0;
+      queue.push_back(v);
+    }
+  for (std::size_t q = 0; q < queue.size(); ++q)
+    for (Index w : neighbours[std::size_t(queue[q])])
+      if (distance[std::size_t(w)] == std::numeric_limits<int>::max()) {
+        distance[std::size_t(w)] = distance[std::size_t(queue[q])] + 1;
+        queue.push_back(w);
+      }
+  return distance;
+}
+
+// A chart's faces are the faces touching its core vertices (surface vertices), placed by a
+// breadth-first walk across their edges: across an interior edge of the disk the placement is
+// kept, across side k's seam it gains T_{side k} (the neighbour lies beyond the partner side).
+// A face is taken only where its vertices land on the positions the chart already gives them:
+// where the walk comes round a loop of the surface to where it started (a chart near two seams
+// that meet at the base vertex can), the face is left out rather than given a second lift, so
+// every chart is single-valued by construction; faces left out are covered by other charts (the
+// atlas checks).
+AtlasChart build_chart(const std::string& name, const std::vector<char>& core, const FundamentalDomain& domain,
+                       const HyperbolicLayout& layout, const FuchsianGroup& group, const std::vector<Index>& glued,
+                       const std::vector<int>& glued_side, std::size_t surface_vertices, Index first_root) {
+  const HalfedgeMesh& disk = domain.disk;
+  AtlasChart chart;
+  chart.name = name;
+  std::vector<char> member(std::size_t(disk.face_count()), 0), placed(std::size_t(disk.face_count()), 0);
+  for (Index f = 0; f < disk.face_count(); ++f)
+    for (Index v : disk.face_vertices(f)) member[std::size_t(f)] |= core[std::size_t(domain.surface_vertex[std::size_t(v)])];
+  std::map<GroupWord, Eigen::Matrix3d> matrices;
+  std::vector<HyperboloidPoint> at(surface_vertices);
+  std::vector<char> known(surface_vertices, 0);
+  // Places f by `word` unless that would move one of its vertices; returns whether it did.
+  auto place = [&](Index f, const GroupWord& word) -> bool {
+    auto it = matrices.find(word);
+    if (it == matrices.end()) it = matrices.emplace(word, word_matrix(group, word)).first;
+    const Triangle t = disk.face_vertices(f);
+    HyperboloidPoint p[3];
+    for (int c = 0; c < 3; ++c) {
+      p[c] = it->second * layout.hyperboloid[std::size_t(t[c])];
+      p[c] /= std::sqrt(-minkowski_dot(p[c], p[c]));
+      const std::size_t s = std::size_t(domain.surface_vertex[std::size_t(t[c])]);
+      if (known[s] && hyperbolic_distance(at[s], p[c]) > kSeamTolerance) return false;
+    }
+    for (int c = 0; c < 3; ++c) {
+      const std::size_t s = std::size_t(domain.surface_vertex[std::size_t(t[c])]);
+      if (known[s])
+        chart.seam_mismatch = std::max(chart.seam_mismatch, hyperbolic_distance(at[s], p[c]));
+      else
+        at[s] = p[c], known[s] = 1;
+    }
+    placed[std::size_t(f)] = 1;
+    chart.faces.push_back(f);
+    chart.face_words.push_back(word);
+    return true;
+  };
+  // The walk starts at `first_root` (its coordinates are the layout's), then at any member face
+  // it did not reach.
+  for (Index r = -1; r < disk.face_count(); ++r) {
+    const Index root = r < 0 ? first_root : r;
+    if (!member[std::size_t(root)] || placed[std::size_t(root)] || !place(root, {})) continue;
+    for (std::size_t q = chart.faces.size() - 1; q < chart.faces.size(); ++q) {
+      const Index f = chart.faces[q];
+      Index h = disk.face_halfedge(f);
+      for (int c = 0; c < 3; ++c, h = disk.next(h)) {
+        const bool seam = glued[std::size_t(h)] != kInvalidIndex;
+        const Index g = seam ? disk.face(glued[std::size_t(h)]) : disk.face(HalfedgeMesh::twin(h));
+        if (g == kInvalidIndex || !member[std::size_t(g)] || placed[std::size_t(g)]) continue;
+        const GroupWord word = seam ? concat({side_map_word(domain, group, glued_side[std::size_t(h)]), chart.face_words[q]})
+                                    : chart.face_words[q];
+        place(g, word);
+      }
+    }
+  }
+  for (std::size_t v = 0; v < surface_vertices; ++v)
+    if (known[v]) {
+      chart.vertices.push_back(Index(v));
+      chart.coordinates.push_back(at[v]);
+    }
+  chart.min_signed_area = std::numeric_limits<double>::infinity();
+  for (Index f : chart.faces) {
+    const Triangle t = disk.face_vertices(f);
+    Eigen::Vector2d k[3];
+    for (int c = 0; c < 3; ++c) k[c] = klein_homogeneous(at[std::size_t(domain.surface_vertex[std::size_t(t[c])])]).head<2>();
+    const Eigen::Vector2d e1 = k[1] - k[0], e2 = k[2] - k[0];
+    chart.min_signed_area = std::min(chart.min_signed_area, 0.5 * (e1.x() * e2.y() - e1.y() * e2.x()));
+  }
+  chart.injective = chart.min_signed_area > 0;
+  return chart;
+}
+
+}  // namespace
+
+HyperbolicAtlas hyperbolic_atlas(const FundamentalDomain& domain, const HyperbolicLayout& layout, const FuchsianGroup& group) {
+  const HalfedgeMesh& disk = domain.disk;
+  Index surface_vertices = 0;
+  for (Index s : domain.surface_vertex) surface_vertices = std::max(surface_vertices, s + 1);
+  const std::size_t nv = static_cast<std::size_t>(surface_vertices);
+  // The surface's vertex adjacency, from the disk's edges.
+  std::vector<std::vector<Index>> neighbours(nv);
+  for (Index h = 0; h < disk.halfedge_count(); ++h)
+    neighbours[std::size_t(domain.surface_vertex[std::size_t(disk.tail(h))])].push_back(domain.surface_vertex[std::size_t(disk.head(h))]);
+  // Seams: side k's halfedge i is glued to the partner's halfedge n - 1 - i (the partner runs
+  // the other way round the disk).
+  std::vector<Index> glued(std::size_t(disk.halfedge_count()), kInvalidIndex);
+  std::vector<int> glued_side(std::size_t(disk.halfedge_count()), -1);
+  const std::size_t n = domain.sides.size();
+  const Index base_vertex = domain.surface_vertex[std::size_t(disk.tail(domain.sides[0].halfedges[0]))];
+  std::vector<std::vector<Index>> seam_vertices(n);  // per side pair (indexed by its X side): inner vertices
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::vector<Index>& hs = domain.sides[k].halfedges;
+    const std::vector<Index>& ps = domain.sides[std::size_t(domain.sides[k].partner)].halfedges;
+    const std::size_t pair = domain.sides[k].reversed ? std::size_t(domain.sides[k].partner) : k;
+    for (std::size_t i = 0; i < hs.size(); ++i) {
+      glued[std::size_t(hs[i])] = ps[ps.size() - 1 - i];
+      glued_side[std::size_t(hs[i])] = int(k);
+      if (i > 0) seam_vertices[pair].push_back(domain.surface_vertex[std::size_t(disk.tail(hs[i]))]);
+    }
+  }
+  const std::vector<int> from_base = hop_distance(neighbours, {base_vertex});
+  std::vector<std::vector<int>> from_seam(n);
+  std::vector<int> from_cut = from_base;
+  for (std::size_t k = 0; k < n; ++k)
+    if (!domain.sides[k].reversed) {
+      from_seam[k] = hop_distance(neighbours, seam_vertices[k]);
+      for (std::size_t v = 0; v < nv; ++v) from_cut[v] = std::min(from_cut[v], from_seam[k][v]);
+    }
+
+  // Core vertices: the base-point chart takes the vertices within `base_radius` edges of the
+  // base vertex, a side chart those within one edge of its seam and farther from the base
+  // vertex, the interior chart those at least two edges from the cut. Every vertex is in a core,
+  // and a chart holds the faces touching its core, so every face is in a chart unless a chart
+  // left it out because its walk came round a loop. That happens to a side chart when its seam's
+  // two ends run close together away from the base vertex (the strip round the seam closes up
+  // into an annulus); a larger ball round the base vertex cuts the annulus, so the radius grows
+  // from 2 until every face is covered (at most kMaxBaseRadius; beyond it the atlas reports the
+  // faces it misses).
+  constexpr int kMaxBaseRadius = 64;
+  std::vector<char> core(nv, 0);
+  for (std::size_t v = 0; v < nv; ++v) core[v] = from_cut[v] >= 2;
+  const AtlasChart interior = build_chart("interior", core, domain, layout, group, glued, glued_side, nv, 0);
+  HyperbolicAtlas atlas;
+  for (int base_radius = 2; base_radius <= kMaxBaseRadius; ++base_radius) {
+    atlas = HyperbolicAtlas{};
+    atlas.base_radius = base_radius;
+    atlas.charts.push_back(interior);
+    for (std::size_t k = 0; k < n; ++k) {
+      if (domain.sides[k].reversed) continue;
+      for (std::size_t v = 0; v < nv; ++v) core[v] = from_base[v] > base_radius && from_seam[k][v] <= 1;
+      const std::vector<Index>& hs = domain.sides[k].halfedges;
+      atlas.charts.push_back(build_chart("side " + domain.sides[k].label, core, domain, layout, group, glued, glued_side, nv,
+                                         disk.face(hs[hs.size() / 2])));
+    }
+    for (std::size_t v = 0; v < nv; ++v) core[v] = from_base[v] <= base_radius;
+    atlas.charts.push_back(build_chart("base point", core, domain, layout, group, glued, glued_side, nv,
+                                       disk.face(domain.sides[0].halfedges[0])));
+    std::vector<char> covered(std::size_t(disk.face_count()), 0);
+    atlas.all_injective = true;
+    for (const AtlasChart& c : atlas.charts) {
+      for (Index f : c.faces) covered[std::size_t(f)] = 1;
+      atlas.all_injective = atlas.all_injective && c.injective;
+    }
+    atlas.uncovered_faces = std::size_t(std::count(covered.begin(), covered.end(), 0));
+    atlas.covers_every_face = atlas.uncovered_faces == 0;
+    if (atlas.covers_every_face) break;
+  }
+
+  // Transitions: per pair of charts, the shared faces grouped by the group element relating the
+  // two placements; every vertex of the shared faces is checked with the charts' own coordinates.
+  for (std::size_t i = 0; i < atlas.charts.size(); ++i)
+    for (std::size_t j = i + 1; j < atlas.charts.size(); ++j) {
+      const AtlasChart &ci = atlas.charts[i], &cj = atlas.charts[j];
+      std::vector<int> in_j(std::size_t(disk.face_count()), kNoChart);
+      for (std::size_t s = 0; s < cj.faces.size(); ++s) in_j[std::size_t(cj.faces[s])] = int(s);
+      std::map<GroupWord, std::vector<Index>> pieces;  // word -> shared faces
+      for (std::size_t s = 0; s < ci.faces.size(); ++s) {
+        const int t = in_j[std::size_t(ci.faces[s])];
+        if (t == kNoChart) continue;
+        pieces[concat({inverse(ci.face_words[s]), cj.face_words[std::size_t(t)]})].push_back(ci.faces[s]);
+      }
+      auto coordinate = [&](const AtlasChart& c, Index v) -> const HyperboloidPoint& {
+        return c.coordinates[std::size_t(std::lower_bound(c.vertices.begin(), c.vertices.end(), v) - c.vertices.begin())];
+      };
+      for (const auto& [word, faces] : pieces) {
+        AtlasTransition tr;
+        tr.from = int(i);
+        tr.to = int(j);
+        tr.word = word;
+        tr.map = word_matrix(group, word);
+        tr.shared_faces = faces.size();
+        std::vector<Index> vertices;
+        for (Index f : faces)
+          for (Index v : disk.face_vertices(f)) vertices.push_back(domain.surface_vertex[std::size_t(v)]);
+        std::sort(vertices.begin(), vertices.end());
+        vertices.erase(std::unique(vertices.begin(), vertices.end()), vertices.end());
+        tr.shared_vertices = vertices.size();
+        for (Index v : vertices) {
+          const HyperboloidPoint& zi = coordinate(ci, v);
+          const HyperboloidPoint& zj = coordinate(cj, v);
+          HyperboloidPoint mapped = tr.map * zi;
+          mapped /= std::sqrt(-minkowski_dot(mapped, mapped));
+          tr.residual = std::max(tr.residual, hyperbolic_distance(mapped, zj));
+          const Eigen::Vector3d k = tr.map * klein_homogeneous(zi);
+          tr.klein_residual = std::max(tr.klein_residual, (k.head<2>() / k.z() - klein_homogeneous(zj).head<2>()).norm());
+        }
+        atlas.max_transition_residual = std::max(atlas.max_transition_residual, tr.residual);
+        atlas.max_klein_transition_residual = std::max(atlas.max_klein_transition_residual, tr.klein_residual);
+        atlas.transitions.push_back(std::move(tr));
+      }
+    }
+  return atlas;
+}
+
+}  // namespace erlangen

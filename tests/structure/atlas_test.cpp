@@ -1,0 +1,124 @@
+// The hyperbolic and real projective atlases on the built-in genus-2 surface: coverage,
+// injectivity, transitions checked on every shared vertex, and the words behind them.
+#include "erlangen/structure/atlas.hpp"
+
+#include "erlangen/hyperbolic/klein.hpp"
+#include "structure_pipeline.hpp"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/LU>
+
+#include <cmath>
+#include <set>
+
+namespace erlangen {
+namespace {
+
+// Genus 2 at 20k faces: the size at which the layout reaches the 1e-9 side mismatch (coarser
+// meshes do not yet, see FuchsianGroup.SidesPairAndTheCanonicalRelationHolds).
+const test::Pipeline& genus_two() {
+  static const test::Pipeline p = test::run_pipeline(2, 20000);
+  return p;
+}
+
+const HyperbolicAtlas& genus_two_atlas() {
+  static const HyperbolicAtlas a = hyperbolic_atlas(genus_two().domain, genus_two().layout, genus_two().group);
+  return a;
+}
+
+TEST(GroupWord, ReducesInvertsAndRoundTrips) {
+  const test::Pipeline& p = genus_two();
+  EXPECT_EQ(reduced({1, 2, -2, -1, 3}), GroupWord({3}));
+  EXPECT_EQ(inverse({1, -2, 3}), GroupWord({-3, 2, -1}));
+  EXPECT_EQ(word_string(p.group, {1, -4}), "a1 b2^-1");
+  EXPECT_EQ(parse_word(p.group, "a1 b2^-1"), GroupWord({1, -4}));
+  EXPECT_EQ(word_string(p.group, {}), "1");
+  EXPECT_THROW(parse_word(p.group, "c1"), std::invalid_argument);
+  // The paper's convention: in "a1 b1" a1 acts first.
+  const Eigen::Matrix3d ab = word_matrix(p.group, {1, 2});
+  EXPECT_LT((ab - p.group.generators[1] * p.group.generators[0]).cwiseAbs().maxCoeff(), 1e-9 * ab.cwiseAbs().maxCoeff());
+  // The canonical relation as a word is the identity.
+  const Eigen::Matrix3d relator = word_matrix(p.group, {1, 2, -1, -2, 3, 4, -3, -4});
+  EXPECT_LT(hyperbolic_distance(relator * HyperboloidPoint(0, 0, 1), HyperboloidPoint(0, 0, 1)), 1e-8);
+}
+
+TEST(HyperbolicAtlas, SideWordsAgreeWithTheLayout) {
+  const test::Pipeline& p = genus_two();
+  const std::size_t n = p.domain.sides.size();
+  for (std::size_t k = 0; k < n; ++k) {
+    // The word's matrix moves the partner side's vertices onto this side's like the side map does.
+    const Eigen::Matrix3d t = word_matrix(p.group, side_map_word(p.domain, p.group, int(k)));
+    const DomainSide& side = p.domain.sides[k];
+    const DomainSide& partner = p.domain.sides[std::size_t(side.partner)];
+    double worst = 0;
+    for (std::size_t i = 0; i < side.halfedges.size(); ++i) {
+      const Index v = p.domain.disk.tail(side.halfedges[i]);
+      const Index w = p.domain.disk.head(partner.halfedges[partner.halfedges.size() - 1 - i]);
+      worst = std::max(worst, hyperbolic_distance(t * p.layout.hyperboloid[std::size_t(w)], p.layout.hyperboloid[std::size_t(v)]));
+    }
+    EXPECT_LT(worst, 1e-9) << side.label;
+  }
+}
+
+TEST(HyperbolicAtlas, ChartsCoverTheSurfaceInjectively) {
+  const test::Pipeline& p = genus_two();
+  const HyperbolicAtlas& atlas = genus_two_atlas();
+  ASSERT_EQ(atlas.charts.size(), 6u);  // interior, 2g side pairs, base point
+  EXPECT_EQ(atlas.charts.front().name, "interior");
+  EXPECT_EQ(atlas.charts.back().name, "base point");
+  std::vector<int> covered(std::size_t(p.basis.refined.mesh.face_count()), 0);
+  for (const AtlasChart& c : atlas.charts) {
+    SCOPED_TRACE(c.name);
+    EXPECT_TRUE(c.injective);
+    EXPECT_GT(c.min_signed_area, 0.0);
+    EXPECT_LT(c.seam_mismatch, 1e-9);
+    EXPECT_EQ(std::set<Index>(c.faces.begin(), c.faces.end()).size(), c.faces.size());
+    for (Index f : c.faces) ++covered[std::size_t(f)];
+    for (const HyperboloidPoint& x : c.coordinates) EXPECT_NEAR(-minkowski_dot(x, x), 1.0, 1e-9 * x.z() * x.z());
+  }
+  EXPECT_TRUE(atlas.covers_every_face);
+  EXPECT_TRUE(atlas.all_injective);
+  EXPECT_EQ(std::count(covered.begin(), covered.end(), 0), 0);
+  // The base-point chart holds the whole star of the base vertex, its 4g sectors closing up round
+  // it (the 4g copies of the base vertex get one position: seam_mismatch above), by 4g different
+  // group elements.
+  const AtlasChart& base = atlas.charts.back();
+  EXPECT_TRUE(std::binary_search(base.vertices.begin(), base.vertices.end(), p.basis.base_vertex));
+  EXPECT_GE(std::set<GroupWord>(base.face_words.begin(), base.face_words.end()).size(), 8u);
+}
+
+TEST(HyperbolicAtlas, TransitionsHoldOnEverySharedVertex) {
+  const test::Pipeline& p = genus_two();
+  const HyperbolicAtlas& atlas = genus_two_atlas();
+  EXPECT_LT(atlas.max_transition_residual, 1e-9);
+  EXPECT_LT(atlas.max_klein_transition_residual, 1e-9);
+  // Every side chart overlaps the interior and the base-point chart.
+  std::set<std::pair<int, int>> pairs;
+  std::size_t checked = 0;
+  const Eigen::Matrix3d J = hyperbolic::lorentz_form();
+  for (const AtlasTransition& t : atlas.transitions) {
+    pairs.insert({t.from, t.to});
+    checked += t.shared_vertices;
+    EXPECT_GT(t.shared_faces, 0u);
+    EXPECT_LE(t.residual, atlas.max_transition_residual);
+    // The word printed is the map: parsed back and multiplied out it gives the same matrix.
+    const Eigen::Matrix3d again = word_matrix(p.group, parse_word(p.group, word_string(p.group, t.word)));
+    EXPECT_LT((again - t.map).cwiseAbs().maxCoeff(), 1e-12 * t.map.cwiseAbs().maxCoeff());
+    // In SO+(2,1): a real projective map of the Klein disk onto itself.
+    EXPECT_LT((t.map.transpose() * J * t.map - J).cwiseAbs().maxCoeff(), 1e-9 * t.map.squaredNorm());
+    EXPECT_NEAR(t.map.determinant(), 1.0, 1e-9 * t.map.squaredNorm());
+    EXPECT_GT(t.map(2, 2), 0.0);
+    // The Klein matrix is the Möbius map's klein_matrix (the conjugation by β of §5.3).
+    const Eigen::Matrix3d k = hyperbolic::klein_matrix(hyperbolic::mobius_from_klein(t.map));
+    EXPECT_LT((k - t.map).cwiseAbs().maxCoeff(), 1e-9 * t.map.cwiseAbs().maxCoeff());
+  }
+  for (int side = 1; side <= 4; ++side) {
+    EXPECT_TRUE(pairs.count({0, side})) << "interior / side chart " << side;
+    EXPECT_TRUE(pairs.count({side, 5})) << "side chart " << side << " / base point";
+  }
+  EXPECT_GT(checked, 1000u);
+}
+
+}  // namespace
+}  // namespace erlangen
