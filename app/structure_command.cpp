@@ -73,6 +73,7 @@ nlohmann::json atlas_summary_json(const HyperbolicAtlas& atlas, const FuchsianGr
           {"covers_every_face", atlas.covers_every_face},
           {"uncovered_faces", atlas.uncovered_faces},
           {"base_radius", atlas.base_radius},
+          {"patches", atlas.patches},
           {"all_injective", atlas.all_injective},
           {"max_transition_residual", klein ? atlas.max_klein_transition_residual : atlas.max_transition_residual}};
 }

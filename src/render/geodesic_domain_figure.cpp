@@ -42,6 +42,21 @@ Scene geodesic_domain_figure(const std::vector<CoverTile>& tiles, const Geodesic
     dot.style.stroke_width = 0;
     scene.items.push_back(dot);
   }
+  // Each side of the central domain labelled at its hyperbolic midpoint, pulled towards the
+  // centre so the label sits inside.
+  for (std::size_t k = 0; k < n; ++k) {
+    const hyperbolic::PoincarePoint p(hyperboloid_to_poincare(domain.corners[k]));
+    const hyperbolic::PoincarePoint q(hyperboloid_to_poincare(domain.corners[(k + 1) % n]));
+    const std::complex<double> mid = hyperbolic::geodesic_point(p, q, 0.5).z;
+    Text label;
+    label.position = Vec2(mid.real(), mid.imag()) * 0.88;
+    label.text = domain.labels[k];
+    label.size = 16;
+    label.anchor = TextAnchor::Middle;
+    label.baseline = TextBaseline::Middle;
+    label.bold = true;
+    scene.items.push_back(label);
+  }
   Text title;
   title.position = {-1.03, 1.0};
   title.text = "Geodesic fundamental domain (" + std::to_string(n) + "-gon) and " + std::to_string(tiles.size()) +

@@ -237,15 +237,17 @@ HyperbolicAtlas hyperbolic_atlas(const FundamentalDomain& domain, const Hyperbol
   // and a chart holds the faces touching its core, so every face is in a chart unless a chart
   // left it out because its walk came round a loop. That happens to a side chart when its seam's
   // two ends run close together away from the base vertex (the strip round the seam closes up
-  // into an annulus); a larger ball round the base vertex cuts the annulus, so the radius grows
-  // from 2 until every face is covered (at most kMaxBaseRadius; beyond it the atlas reports the
-  // faces it misses).
-  constexpr int kMaxBaseRadius = 64;
+  // into an annulus); a larger ball round the base vertex cuts the annulus, so the radius is
+  // doubled from 2 to kMaxBaseRadius until every face is covered. Faces still left out (seen on
+  // genus >= 3, where seams run side by side for long stretches) get extra "patch" charts: the
+  // faces touching their vertices, walked from the first such face.
+  constexpr int kMaxBaseRadius = 8;
   std::vector<char> core(nv, 0);
   for (std::size_t v = 0; v < nv; ++v) core[v] = from_cut[v] >= 2;
   const AtlasChart interior = build_chart("interior", core, domain, layout, group, glued, glued_side, nv, 0);
   HyperbolicAtlas atlas;
-  for (int base_radius = 2; base_radius <= kMaxBaseRadius; ++base_radius) {
+  std::vector<char> covered;
+  for (int base_radius = 2; base_radius <= kMaxBaseRadius; base_radius *= 2) {
     atlas = HyperbolicAtlas{};
     atlas.base_radius = base_radius;
     atlas.charts.push_back(interior);
@@ -259,7 +261,7 @@ HyperbolicAtlas hyperbolic_atlas(const FundamentalDomain& domain, const Hyperbol
     for (std::size_t v = 0; v < nv; ++v) core[v] = from_base[v] <= base_radius;
     atlas.charts.push_back(build_chart("base point", core, domain, layout, group, glued, glued_side, nv,
                                        disk.face(domain.sides[0].halfedges[0])));
-    std::vector<char> covered(std::size_t(disk.face_count()), 0);
+    covered.assign(std::size_t(disk.face_count()), 0);
     atlas.all_injective = true;
     for (const AtlasChart& c : atlas.charts) {
       for (Index f : c.faces) covered[std::size_t(f)] = 1;
@@ -269,6 +271,20 @@ HyperbolicAtlas hyperbolic_atlas(const FundamentalDomain& domain, const Hyperbol
     atlas.covers_every_face = atlas.uncovered_faces == 0;
     if (atlas.covers_every_face) break;
   }
+  while (true) {
+    const auto first = std::find(covered.begin(), covered.end(), 0);
+    if (first == covered.end()) break;
+    std::fill(core.begin(), core.end(), 0);
+    for (Index f = 0; f < disk.face_count(); ++f)
+      if (!covered[std::size_t(f)])
+        for (Index v : disk.face_vertices(f)) core[std::size_t(domain.surface_vertex[std::size_t(v)])] = 1;
+    const Index root = Index(first - covered.begin());
+    atlas.charts.push_back(build_chart("patch " + std::to_string(++atlas.patches), core, domain, layout, group, glued,
+                                       glued_side, nv, root));
+    for (Index f : atlas.charts.back().faces) covered[std::size_t(f)] = 1;
+    atlas.all_injective = atlas.all_injective && atlas.charts.back().injective;
+  }
+  atlas.covers_every_face = std::find(covered.begin(), covered.end(), 0) == covered.end();
 
   // Transitions: per pair of charts, the shared faces grouped by the group element relating the
   // two placements; every vertex of the shared faces is checked with the charts' own coordinates.

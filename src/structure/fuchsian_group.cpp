@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <numbers>
 #include <cstdio>
+#include <limits>
 
 namespace erlangen {
 
@@ -36,7 +37,11 @@ double relation_residual(const FuchsianGroup& group) {
       x = m * x;
       x /= std::sqrt(-minkowski_dot(x, x));
     }
-    worst = std::max(worst, hyperbolic_distance(x, start));
+    // Far from the origin the word's points lose their precision and can leave the hyperboloid
+    // (<x, x> >= 0 gives NaN); std::max would then silently keep the old value.
+    const double d = hyperbolic_distance(x, start);
+    if (!(d >= 0)) return std::numeric_limits<double>::infinity();
+    worst = std::max(worst, d);
   }
   return worst;
 }

@@ -13,7 +13,10 @@ GeodesicDomain geodesic_domain(const FundamentalDomain& domain, const Hyperbolic
   using hyperbolic::PoincarePoint;
   GeodesicDomain g;
   const std::size_t n = domain.sides.size();
-  for (const DomainSide& side : domain.sides) g.corners.push_back(layout.hyperboloid[std::size_t(domain.disk.tail(side.halfedges.front()))]);
+  for (const DomainSide& side : domain.sides) {
+    g.corners.push_back(layout.hyperboloid[std::size_t(domain.disk.tail(side.halfedges.front()))]);
+    g.labels.push_back(side.label);
+  }
   auto poincare = [](const HyperboloidPoint& p) { return PoincarePoint(hyperboloid_to_poincare(p)); };
   double angle_sum = 0;
   for (std::size_t k = 0; k < n; ++k) {

@@ -15,12 +15,9 @@
 namespace erlangen {
 namespace {
 
-// Genus 2 at 20k faces: the size at which the layout reaches the 1e-9 side mismatch (coarser
-// meshes do not yet, see FuchsianGroup.SidesPairAndTheCanonicalRelationHolds).
-const test::Pipeline& genus_two() {
-  static const test::Pipeline p = test::run_pipeline(2, 20000);
-  return p;
-}
+// Coarser meshes and genus >= 3 do not reach the 1e-9 side mismatch yet (see
+// FuchsianGroup.SidesPairAndTheCanonicalRelationHolds).
+const test::Pipeline& genus_two() { return test::shared_genus_two(); }
 
 const HyperbolicAtlas& genus_two_atlas() {
   static const HyperbolicAtlas a = hyperbolic_atlas(genus_two().domain, genus_two().layout, genus_two().group);

@@ -60,4 +60,11 @@ inline Pipeline run_pipeline(int genus, long faces, ConformalScheme scheme = Con
   return run_pipeline(genus_soup(genus, faces), std::nullopt, scheme);
 }
 
+// Built-in genus 2 at 20k faces (the size at which the layout reaches the 1e-9 side mismatch),
+// computed once per test run.
+inline const Pipeline& shared_genus_two() {
+  static const Pipeline p = run_pipeline(2, 20000);
+  return p;
+}
+
 }  // namespace erlangen::test

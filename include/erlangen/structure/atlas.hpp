@@ -12,8 +12,8 @@
 // Each vertex is a core vertex of some chart and a chart holds the faces touching its core
 // (placed by walking across edges and seams), so every face lies in a chart and neighbouring
 // charts overlap in whole faces. A face whose vertices would get a second position in a chart
-// (the walk came round a loop of the surface) is left out of it; `covers_every_face` checks that
-// other charts hold it. The real projective atlas has the same charts in the Klein disk,
+// (the walk came round a loop of the surface) is left out of it; faces no chart holds then get
+// extra "patch" charts (genus >= 3 needs them, see hyperbolic_atlas). The real projective atlas has the same charts in the Klein disk,
 // homogeneous coordinates (x/t, y/t, 1), and the same Lorentz matrices as transitions (elements
 // of SO+(2,1) in PGL(3,R)).
 #pragma once
@@ -79,10 +79,12 @@ struct HyperbolicAtlas {
   std::vector<AtlasChart> charts;
   std::vector<AtlasTransition> transitions;  // from < to
   bool covers_every_face = false;
-  std::size_t uncovered_faces = 0;
-  // The base-point chart's core: the vertices within this many edges of the base vertex (grown
-  // from 2 until every face is covered, see hyperbolic_atlas).
+  // The base-point chart's core: the vertices within this many edges of the base vertex (2, 4 or
+  // 8: the smallest with which the 2g + 2 charts cover every face, see hyperbolic_atlas).
   int base_radius = 0;
+  // Faces the 2g + 2 charts missed (at base_radius 8), and the "patch" charts appended for them.
+  std::size_t uncovered_faces = 0;
+  int patches = 0;
   bool all_injective = false;
   double max_transition_residual = 0;
   double max_klein_transition_residual = 0;

@@ -8,12 +8,14 @@
 #include "erlangen/structure/fuchsian_group.hpp"
 #include "erlangen/topology/fundamental_domain.hpp"
 
+#include <string>
 #include <vector>
 
 namespace erlangen {
 
 struct GeodesicDomain {
   std::vector<HyperboloidPoint> corners;  // 4g, counter-clockwise; corner k starts side k
+  std::vector<std::string> labels;        // per side: the domain side's label
   std::vector<double> interior_angles;    // per corner, in (0, 2π)
   // Gauss-Bonnet for a geodesic polygon: (4g - 2)π - Σ angles; 4π(g - 1) when the corners'
   // angles close up to 2π around the base point.
