@@ -33,7 +33,7 @@ TEST(FuchsianGroup, SidesPairAndTheCanonicalRelationHolds) {
   // yet (layout precision near the domain's corners; see the note on issue 5).
   for (int genus : {2}) {
     SCOPED_TRACE("genus " + std::to_string(genus));
-    const Pipeline p = run(genus, 20000);
+    const Pipeline& p = test::shared_genus_two();
     EXPECT_LT(p.group.max_side_mismatch, 1e-9);
     EXPECT_LT(p.group.relation_residual, 1e-9);
     ASSERT_EQ(p.group.generators.size(), std::size_t(2 * genus));
