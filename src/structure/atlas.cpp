@@ -78,13 +78,11 @@ GroupWord parse_word(const FuchsianGroup& group, const std::string& text) {
 GroupWord side_map_word(const FundamentalDomain& domain, const FuchsianGroup& group, int side) {
   const DomainSide& s = domain.sides.at(std::size_t(side));
   const std::string name = base_name(s.label);
-  const int g = generator_index(group, name);
   if (name.front() == 'a') {
     const int b = generator_index(group, "b" + name.substr(1));
     return {s.reversed ? b + 1 : -(b + 1)};  // T_{a_i^-1} = eta(b_i), T_{a_i} = eta(b_i)^-1
   }
   const int a = generator_index(group, "a" + name.substr(1));
-  (void)g;
   return {s.reversed ? -(a + 1) : a + 1};  // T_{b_i} = eta(a_i), T_{b_i^-1} = eta(a_i)^-1
 }
 
