@@ -30,6 +30,9 @@ add_executable(erlangen_tests
   structure/flat_structure_test.cpp
   structure/fuchsian_group_test.cpp
   structure/projective_cube_atlas_test.cpp
+  structure/atlas_test.cpp
+  structure/geodesic_domain_test.cpp
+  structure/group_invariance_test.cpp
   test_support.cpp
   topology/canonical_basis_test.cpp
   topology/mesh_report_test.cpp

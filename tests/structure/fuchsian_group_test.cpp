@@ -1,9 +1,6 @@
 #include "erlangen/structure/fuchsian_group.hpp"
 
-#include "erlangen/flow/uniformization.hpp"
-#include "erlangen/generate/builtin_surface.hpp"
-#include "erlangen/geometry/edge_length_geometry.hpp"
-#include "erlangen/mesh/surface_builder.hpp"
+#include "structure_pipeline.hpp"
 
 #include <Eigen/LU>
 #include <gtest/gtest.h>
@@ -16,35 +13,8 @@
 namespace erlangen {
 namespace {
 
-struct Pipeline {
-  CanonicalBasis basis;
-  Uniformization metric;
-  FundamentalDomain domain;
-  HyperbolicLayout layout;
-  FuchsianGroup group;
-};
-
-Pipeline run(int genus, long faces, ConformalScheme scheme = ConformalScheme::CirclePacking) {
-  SurfaceOptions options;
-  options.kind = SurfaceKind::Genus;
-  options.genus = genus;
-  options.target_faces = faces;
-  const Surface s = build_surface(generate_surface(options));
-  Pipeline p;
-  p.basis = canonical_basis(s.mesh, edge_lengths_from_positions(s.mesh, s.positions));
-  EXPECT_EQ(p.basis.status, CanonicalBasisStatus::Ok) << p.basis.reason;
-  UniformizationOptions u;
-  u.scheme = scheme;
-  p.metric = uniformize(p.basis.refined.mesh, p.basis.refined.lengths, u);
-  EXPECT_TRUE(p.metric.flow.converged()) << p.metric.flow.reason;
-  p.domain = fundamental_domain(p.basis);
-  const auto& surface_halfedge = p.domain.surface_halfedge;
-  const EdgeData<double>& lengths = p.metric.flow.lengths;
-  const auto length = [&](Index h) { return lengths[HalfedgeMesh::edge(surface_halfedge[h])]; };
-  p.layout = layout_hyperbolic_disk(p.domain.disk, length);
-  p.group = fuchsian_group(p.domain, p.layout, length);
-  return p;
-}
+using test::Pipeline;
+Pipeline run(int genus, long faces) { return test::run_pipeline(genus, faces); }
 
 TEST(HyperbolicLayout, EmbedsTheDomainIsometrically) {
   const Pipeline p = run(2, 3000);
@@ -91,7 +61,7 @@ TEST(FuchsianGroup, SidesPairAndTheCanonicalRelationHolds) {
   // yet (layout precision near the domain's corners; see the note on issue 5).
   for (int genus : {2}) {
     SCOPED_TRACE("genus " + std::to_string(genus));
-    const Pipeline p = run(genus, 20000);
+    const Pipeline& p = test::shared_genus_two();
     EXPECT_LT(p.group.max_side_mismatch, 1e-9);
     EXPECT_LT(p.group.relation_residual, 1e-9);
     ASSERT_EQ(p.group.generators.size(), std::size_t(2 * genus));
