@@ -33,7 +33,9 @@ set(ERLANGEN_WARNINGS -Wall -Wextra -Wpedantic -Wswitch -Wshadow=local)
 add_library(erlangen STATIC
   src/core/error.cpp
   src/flow/circle_packing.cpp
+  src/flow/conformal_accuracy.cpp
   src/flow/conformal_problem.cpp
+  src/flow/intrinsic_delaunay.cpp
   src/flow/ricci_flow.cpp
   src/flow/uniformization.cpp
   src/flow/vertex_scaling.cpp

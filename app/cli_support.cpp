@@ -38,8 +38,9 @@ Surface load_surface(const SurfaceInput& input, const GlobalOptions& global, boo
 
 void add_flow_flags(CLI::App& command, FlowFlags& flags) {
   command.add_option("--scheme", flags.scheme,
-                     "circle-packing (the paper's) or vertex-scaling (exactly discretely conformal, fixed triangulation)")
-      ->check(CLI::IsMember({"circle-packing", "vertex-scaling"}))
+                     "circle-packing (the paper's), vertex-scaling (exactly discretely conformal, with intrinsic "
+                     "Delaunay flips) or vertex-scaling-fixed (the same on the input triangulation, no flips)")
+      ->check(CLI::IsMember({"circle-packing", "vertex-scaling", "vertex-scaling-fixed"}))
       ->capture_default_str();
   command.add_option("--method", flags.method, "newton or gradient (the paper's eq. 5)")
       ->check(CLI::IsMember({"newton", "gradient"}))
@@ -103,6 +104,8 @@ nlohmann::json flow_summary_json(const FlowResult& flow) {
   j["total_area"] = flow.total_area;
   j["seconds"] = flow.seconds;
   if (!flow.linear_solver.empty()) j["linear_solver"] = flow.linear_solver;
+  j["flips"] = flow.flips;
+  j["symbolic_analyses"] = flow.symbolic_analyses;
   nlohmann::json history = nlohmann::json::array();
   for (const FlowIterate& it : flow.history)
     history.push_back({{"iteration", it.iteration},
@@ -134,6 +137,10 @@ nlohmann::json uniformization_json(const Uniformization& u, const FlowFlags& fla
                 {"reduced_vertices", u.packing.reduced_vertices}};
   else
     j["fit"] = nullptr;  // vertex scaling starts from the input metric itself
+  j["conformal_accuracy"] = {{"max_log_cross_ratio_error", u.accuracy.max_log_cross_ratio_error},
+                             {"mean_log_cross_ratio_error", u.accuracy.mean_log_cross_ratio_error},
+                             {"compared_edges", u.accuracy.compared_edges},
+                             {"interior_edges", u.accuracy.interior_edges}};
   if (u.double_report) {
     const DoubleCoverReport& d = *u.double_report;
     j["double_cover"] = {{"genus", d.genus},

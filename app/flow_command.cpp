@@ -36,7 +36,7 @@ Action add_flow_command(CLI::App& app, const GlobalOptions& global) {
     const std::filesystem::path out(o->output);
 
     UniformizationOptions options;
-    options.scheme = o->flow.scheme == "vertex-scaling" ? ConformalScheme::VertexScaling : ConformalScheme::CirclePacking;
+    options.scheme = conformal_scheme_from_name(o->flow.scheme);
     options.flow = flow_options(o->flow, global);
     const Uniformization u = uniformize(input.surface.mesh, input.lengths, options);
     end_progress(global);
@@ -64,7 +64,7 @@ Action add_flow_command(CLI::App& app, const GlobalOptions& global) {
       j["files"].push_back("convergence.svg");
       j["files"].push_back("convergence.png");
     }
-    if (u.flow.converged()) {
+    if (u.flow.converged() && u.lengths_on_input.size() == input.surface.mesh.edge_count()) {
       write_edge_lengths((out / "lengths.txt").string(), input.surface, u.lengths_on_input);
       j["files"].push_back("lengths.txt");
     }

@@ -191,7 +191,7 @@ Action add_structure_command(CLI::App& app, const GlobalOptions& global) {
     progress("Ricci flow");
     t = Clock::now();
     UniformizationOptions uniform;
-    uniform.scheme = o->flow.scheme == "vertex-scaling" ? ConformalScheme::VertexScaling : ConformalScheme::CirclePacking;
+    uniform.scheme = conformal_scheme_from_name(o->flow.scheme);
     uniform.flow = flow_options(o->flow, global);
     const Uniformization metric = uniformize(basis.refined.mesh, basis.refined.lengths, uniform);
     end_progress(global);
@@ -199,6 +199,10 @@ Action add_structure_command(CLI::App& app, const GlobalOptions& global) {
     if (!metric.flow.converged())
       throw SolverError("the flow did not converge (" + std::string(flow_status_name(metric.flow.status)) + "): " +
                         metric.flow.reason);
+    if (metric.flow.triangulation)
+      throw SolverError("the vertex-scaling flow flipped " + std::to_string(metric.flow.flips) +
+                        " edges: the layout of the input's faces in the intrinsic triangulation (the correspondence) is "
+                        "not implemented yet; use --scheme vertex-scaling-fixed or circle-packing");
 
     progress("layout and Fuchsian group");
     t = Clock::now();

@@ -8,6 +8,7 @@ add_executable(erlangen_tests
   app/flow_command_test.cpp
   app/structure_command_test.cpp
   app/group_command_test.cpp
+  flow/intrinsic_delaunay_test.cpp
   flow/ricci_flow_test.cpp
   flow/shared_meshes_flow_test.cpp
   flow/vertex_scaling_test.cpp

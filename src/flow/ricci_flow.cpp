@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <utility>
 
 namespace erlangen {
 
@@ -48,6 +49,11 @@ class FlowSolver {
 
   Index free_count() const { return free_count_; }
   Index free_index(Index v) const { return free_index_[v]; }
+
+  // The problem's triangulation changed: the slots (and maybe the pattern) must be rebuilt.
+  void triangulation_changed() { slots_.clear(); }
+  // Whether the pattern differs from the one of the previous call to this (the first counts).
+  bool take_pattern_change() { return std::exchange(pattern_changed_, false); }
 
   // Lower triangle of the Hessian over the free variables.
   const Eigen::SparseMatrix<double>& hessian(const Eigen::VectorXd& u) {
@@ -95,9 +101,16 @@ class FlowSolver {
     }
     for (const auto& e : entries)
       if (e[0] >= 0) triplets.emplace_back(e[0], e[1], 0.0);
-    lower_.resize(free_count_, free_count_);
+    Eigen::SparseMatrix<double> previous = std::move(lower_);
+    lower_ = Eigen::SparseMatrix<double>(free_count_, free_count_);
     lower_.setFromTriplets(triplets.begin(), triplets.end());
     lower_.makeCompressed();
+    // Flips between vertices joined by another edge too leave the pattern as it was.
+    const bool same = previous.nonZeros() == lower_.nonZeros() && previous.outerSize() == lower_.outerSize() &&
+                      std::equal(lower_.outerIndexPtr(), lower_.outerIndexPtr() + lower_.outerSize() + 1,
+                                 previous.outerIndexPtr()) &&
+                      std::equal(lower_.innerIndexPtr(), lower_.innerIndexPtr() + lower_.nonZeros(), previous.innerIndexPtr());
+    pattern_changed_ = pattern_changed_ || !same;
     slots_.resize(entries.size());
     for (std::size_t s = 0; s < entries.size(); ++s) {
       const auto& e = entries[s];
@@ -116,6 +129,7 @@ class FlowSolver {
   Index free_count_ = 0;
   Eigen::SparseMatrix<double> lower_;
   std::vector<Index> slots_;
+  bool pattern_changed_ = false;
 };
 
 namespace {
@@ -124,7 +138,7 @@ double max_abs(const Eigen::VectorXd& k) { return k.size() ? k.cwiseAbs().maxCoe
 
 }  // namespace
 
-FlowResult ricci_flow(const ConformalMetricProblem& problem, const Eigen::VectorXd& initial_u, const FlowOptions& options) {
+FlowResult ricci_flow(ConformalMetricProblem& problem, const Eigen::VectorXd& initial_u, const FlowOptions& options) {
   const HalfedgeMesh& mesh = problem.mesh();
   const Background background = problem.background();
   using clock = std::chrono::steady_clock;
@@ -139,28 +153,52 @@ FlowResult ricci_flow(const ConformalMetricProblem& problem, const Eigen::Vector
   if ((background == Background::Hyperbolic && chi >= 0) || (background == Background::Euclidean && chi != 0) ||
       background == Background::Spherical) {
     result.status = FlowStatus::NoSolution;
-    result.reason = std::string("no ") + background_name(background) + " circle-packing metric with zero curvature exists on a surface with Euler characteristic " +
+    result.reason = std::string("no ") + background_name(background) + " metric with zero curvature exists on a surface with Euler characteristic " +
                     std::to_string(int(chi));
     return result;
   }
 
   FlowSolver solver(problem);
+  // Every evaluation at a u goes through these: a flipping problem first adapts its triangulation.
+  auto adapt = [&](const Eigen::VectorXd& at) {
+    if (problem.adapt_triangulation(at)) solver.triangulation_changed();
+  };
+  auto valid = [&](const Eigen::VectorXd& at) {
+    adapt(at);
+    return problem.valid(at);
+  };
+  auto curvature = [&](const Eigen::VectorXd& at) -> Eigen::VectorXd {
+    adapt(at);
+    return problem.curvature(at);
+  };
+  auto hessian = [&](const Eigen::VectorXd& at) -> const Eigen::SparseMatrix<double>& {
+    adapt(at);
+    return solver.hessian(at);
+  };
+  SparseCholesky cholesky;
+  // Symbolic analysis once per pattern: again only when flips changed it.
+  auto factorize = [&](const Eigen::SparseMatrix<double>& H) {
+    if (solver.take_pattern_change() || !cholesky.analyzed()) {
+      cholesky.analyze(H);
+      ++result.symbolic_analyses;
+    }
+    return cholesky.factorize(H);
+  };
   const int max_iterations =
       options.max_iterations > 0 ? options.max_iterations : (options.method == FlowMethod::Newton ? 100 : 200000);
   const double threshold = options.tolerance * 2 * std::numbers::pi;
 
   Eigen::VectorXd u = initial_u;
-  if (!problem.valid(u)) {
+  if (!valid(u)) {
     result.status = FlowStatus::NoSolution;
     result.reason = "the starting metric is not valid (a triangle violates the triangle inequality)";
     return result;
   }
-  Eigen::VectorXd k = problem.curvature(u);
+  Eigen::VectorXd k = curvature(u);
   double energy = 0;
   double step = 0;
   double gradient_step = options.gradient_step;
   if (options.method == FlowMethod::Gradient && gradient_step <= 0) gradient_step = 1.0 / solver.gershgorin_bound(u);
-  SparseCholesky cholesky;
   if (options.method == FlowMethod::Newton) result.linear_solver = cholesky.backend();
 
   // Restricts a full vector to the free variables and back.
@@ -184,6 +222,10 @@ FlowResult ricci_flow(const ConformalMetricProblem& problem, const Eigen::Vector
     const double error = max_abs(k);
     result.history.push_back({iteration, error, energy, step, elapsed()});
     if (options.on_iteration) options.on_iteration(result.history.back());
+    if (options.on_state) {
+      adapt(u);
+      options.on_state(problem, u);
+    }
     if (error <= threshold) {
       result.status = FlowStatus::Converged;
       char text[80];
@@ -193,14 +235,10 @@ FlowResult ricci_flow(const ConformalMetricProblem& problem, const Eigen::Vector
       // One more full step, kept only if it lowers the error. It reuses the last Newton step's
       // factorization (a chord step): from an error at the tolerance that is as good as a fresh
       // Hessian, at the cost of one solve instead of one factorization.
-      if (!cholesky.factorized()) {
-        const Eigen::SparseMatrix<double>& H = solver.hessian(u);
-        if (!cholesky.analyzed()) cholesky.analyze(H);
-        if (!cholesky.factorize(H)) break;
-      }
+      if (!cholesky.factorized() && !factorize(hessian(u))) break;
       const Eigen::VectorXd candidate = u + extend(cholesky.solve(-restrict(k)));
-      if (!problem.valid(candidate)) break;
-      const Eigen::VectorXd k_candidate = problem.curvature(candidate);
+      if (!valid(candidate)) break;
+      const Eigen::VectorXd k_candidate = curvature(candidate);
       if (max_abs(k_candidate) >= error) break;
       u = candidate;
       k = k_candidate;
@@ -242,9 +280,7 @@ FlowResult ricci_flow(const ConformalMetricProblem& problem, const Eigen::Vector
     Eigen::VectorXd direction;
     double t = 1.0;
     if (options.method == FlowMethod::Newton) {
-      const Eigen::SparseMatrix<double>& H = solver.hessian(u);
-      if (!cholesky.analyzed()) cholesky.analyze(H);
-      if (!cholesky.factorize(H)) {
+      if (!factorize(hessian(u))) {
         result.status = FlowStatus::NotPositiveDefinite;
         result.reason = "Newton step " + std::to_string(iteration) + ": " + cholesky.failure();
         break;
@@ -264,13 +300,15 @@ FlowResult ricci_flow(const ConformalMetricProblem& problem, const Eigen::Vector
     bool accepted = false;
     for (int trial = 0; trial < 60; ++trial, t *= 0.5) {
       const Eigen::VectorXd candidate = u + t * direction;
-      if (!problem.valid(candidate)) continue;
+      if (!valid(candidate)) continue;
       // Two-point Gauss-Legendre on the segment: f(u + t d) - f(u) = int_0^t K(u + s d) . d ds.
       const double a = 0.5 * t * (1 - 1 / std::sqrt(3.0)), b = 0.5 * t * (1 + 1 / std::sqrt(3.0));
       const Eigen::VectorXd ua = u + a * direction, ub = u + b * direction;
-      if (!problem.valid(ua) || !problem.valid(ub)) continue;
-      const double delta = 0.5 * t * (problem.curvature(ua).dot(direction) + problem.curvature(ub).dot(direction));
-      const Eigen::VectorXd k_candidate = problem.curvature(candidate);
+      // With flips K is only continuous at a flip, so the rule is exact to O(t^2) there instead of
+      // O(t^4): still far below the Armijo margin for the steps near a flip.
+      if (!valid(ua) || !valid(ub)) continue;
+      const double delta = 0.5 * t * (curvature(ua).dot(direction) + curvature(ub).dot(direction));
+      const Eigen::VectorXd k_candidate = curvature(candidate);
       const bool armijo = delta <= 1e-4 * t * slope;
       const bool below_rounding = std::abs(t * slope) < 1e-20 * (1 + std::abs(energy)) || max_abs(k_candidate) <= 0.5 * error;
       if (armijo || (options.method == FlowMethod::Newton && below_rounding)) {
@@ -303,6 +341,9 @@ FlowResult ricci_flow(const ConformalMetricProblem& problem, const Eigen::Vector
   }
 
   result.iterations = iteration;
+  adapt(u);  // a rejected trial may have left the triangulation of another u
+  result.flips = problem.flip_count();
+  if (result.flips > 0) result.triangulation = problem.mesh();
   result.u = VertexData<double>(std::vector<double>(u.data(), u.data() + u.size()));
   result.lengths = problem.lengths(u);
   result.radius = VertexData<double>(std::vector<double>(u.size(), 0.0));
@@ -315,7 +356,7 @@ FlowResult ricci_flow(const ConformalMetricProblem& problem, const Eigen::Vector
 
 FlowResult circle_packing_flow(const HalfedgeMesh& mesh, const CirclePacking& packing, Background background,
                                const FlowOptions& options, const Eigen::VectorXd& initial_u) {
-  const CirclePackingProblem problem(mesh, packing.phi, background);
+  CirclePackingProblem problem(mesh, packing.phi, background);
   const double target_area = -2 * std::numbers::pi * mesh.euler_characteristic();
   const Eigen::VectorXd u = initial_u.size() == mesh.vertex_count()
                                 ? initial_u
@@ -327,12 +368,12 @@ FlowResult circle_packing_flow(const HalfedgeMesh& mesh, const CirclePacking& pa
 }
 
 FlowResult vertex_scaling_flow(const HalfedgeMesh& mesh, const EdgeData<double>& euclidean_lengths, Background background,
-                               const FlowOptions& options) {
+                               const FlowOptions& options, bool delaunay_flips) {
   const double target_area = -2 * std::numbers::pi * mesh.euler_characteristic();
   const EdgeData<double> start = background == Background::Hyperbolic && target_area > 0
                                      ? hyperbolic_lengths_in_conformal_class(mesh, euclidean_lengths, target_area)
                                      : euclidean_lengths;
-  const VertexScalingProblem problem(mesh, start, background);
+  VertexScalingProblem problem(mesh, start, background, delaunay_flips);
   return ricci_flow(problem, Eigen::VectorXd::Zero(mesh.vertex_count()), options);
 }
 

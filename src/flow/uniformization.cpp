@@ -1,5 +1,6 @@
 #include "erlangen/flow/uniformization.hpp"
 
+#include "erlangen/core/error.hpp"
 #include "erlangen/geometry/triangle_geometry.hpp"
 
 #include <algorithm>
@@ -12,8 +13,15 @@ const char* conformal_scheme_name(ConformalScheme scheme) {
   switch (scheme) {
     case ConformalScheme::CirclePacking: return "circle-packing";
     case ConformalScheme::VertexScaling: return "vertex-scaling";
+    case ConformalScheme::VertexScalingFixed: return "vertex-scaling-fixed";
   }
   return "unknown";
+}
+
+ConformalScheme conformal_scheme_from_name(const std::string& name) {
+  for (ConformalScheme s : {ConformalScheme::CirclePacking, ConformalScheme::VertexScaling, ConformalScheme::VertexScalingFixed})
+    if (name == conformal_scheme_name(s)) return s;
+  throw InputError("unknown conformal scheme '" + name + "' (circle-packing, vertex-scaling, vertex-scaling-fixed)");
 }
 
 Background uniformization_background(int euler_characteristic) {
@@ -42,10 +50,19 @@ Uniformization uniformize(const HalfedgeMesh& mesh, const EdgeData<double>& leng
     result.packing = fit_circle_packing(result.mesh, result.input_lengths);
     result.flow = circle_packing_flow(result.mesh, result.packing, result.background, options.flow);
   } else {
-    result.flow = vertex_scaling_flow(result.mesh, result.input_lengths, result.background, options.flow);
+    result.flow = vertex_scaling_flow(result.mesh, result.input_lengths, result.background, options.flow,
+                                      options.scheme == ConformalScheme::VertexScaling);
   }
   if (result.flow.status == FlowStatus::NoSolution && result.background == Background::Spherical)
     result.flow.reason = "genus 0: the spherical uniformization (conformal map to the sphere) is not implemented yet";
+  if (result.flow.lengths.size() == result.mesh.edge_count())
+    result.accuracy = conformal_accuracy(result.mesh, result.input_lengths,
+                                         result.flow.triangulation ? *result.flow.triangulation : result.mesh,
+                                         result.flow.lengths, result.background);
+  if (result.flow.triangulation) {
+    result.lengths_on_input = EdgeData<double>();
+    return result;
+  }
 
   result.lengths_on_input = EdgeData<double>(mesh, 0.0);
   if (!result.double_cover) {

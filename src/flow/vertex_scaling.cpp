@@ -27,8 +27,12 @@ double length_from_log(double lambda, Background bg) {
 
 }  // namespace
 
-VertexScalingProblem::VertexScalingProblem(const HalfedgeMesh& mesh, const EdgeData<double>& lengths, Background background)
-    : ConformalMetricProblem(mesh, background), lambda_(mesh) {
+VertexScalingProblem::VertexScalingProblem(const HalfedgeMesh& mesh, const EdgeData<double>& lengths, Background background,
+                                           bool delaunay_flips)
+    : ConformalMetricProblem(triangulation_, background),
+      triangulation_(mesh),
+      lambda_(mesh),
+      delaunay_flips_(delaunay_flips) {
   for (Index e = 0; e < mesh.edge_count(); ++e) lambda_[e] = log_length(lengths[e], background);
 }
 
@@ -57,7 +61,15 @@ std::array<double, 2> VertexScalingProblem::length_derivatives(const Eigen::Vect
 }
 
 bool VertexScalingProblem::valid(const Eigen::VectorXd& u) const {
-  return u.allFinite() && triangles_valid(lengths(u));
+  return u.allFinite() && flips_complete_ && triangles_valid(lengths(u));
+}
+
+bool VertexScalingProblem::adapt_triangulation(const Eigen::VectorXd& u) {
+  if (!delaunay_flips_ || !u.allFinite()) return false;
+  const DelaunayFlips done = make_delaunay(triangulation_, lambda_, u);
+  flips_ += done.flips;
+  flips_complete_ = done.complete;
+  return done.flips > 0;
 }
 
 EdgeData<double> hyperbolic_lengths_in_conformal_class(const HalfedgeMesh& mesh, const EdgeData<double>& euclidean,

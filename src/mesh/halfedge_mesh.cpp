@@ -196,12 +196,12 @@ Index HalfedgeMesh::new_edge() {
   return e;
 }
 
-bool HalfedgeMesh::flip_edge(Index e) {
+bool HalfedgeMesh::flip_edge(Index e, bool allow_self_folded) {
   const Index h = 2 * e, t = 2 * e + 1;
   if (is_boundary_halfedge(h) || is_boundary_halfedge(t) || face(h) == face(t)) return false;
   const Index hn = next(h), hp = prev(h), tn = next(t), tp = prev(t);
   const Index a = tail(h), b = tail(t), c = tail(hp), d = tail(tp);
-  if (degree(a) <= 2 || degree(b) <= 2) return false;
+  if (!allow_self_folded && (degree(a) <= 2 || degree(b) <= 2)) return false;
   const Index f1 = face(h), f2 = face(t);
   // Quadrilateral a -> d -> b -> c; the new diagonal runs d -> c (h) and c -> d (t).
   halfedge_vertex_[h] = d;

@@ -1,3 +1,4 @@
+#include "erlangen/flow/conformal_accuracy.hpp"
 #include "erlangen/flow/ricci_flow.hpp"
 
 #include "erlangen/generate/builtin_surface.hpp"
@@ -9,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 
 namespace erlangen {
@@ -25,13 +27,15 @@ Input make(const PolygonSoup& soup) {
   return in;
 }
 
-Input genus_surface(int genus, long faces) {
+PolygonSoup genus_soup(int genus, long faces) {
   SurfaceOptions options;
   options.kind = SurfaceKind::Genus;
   options.genus = genus;
   options.target_faces = faces;
-  return make(generate_surface(options));
+  return generate_surface(options);
 }
+
+Input genus_surface(int genus, long faces) { return make(genus_soup(genus, faces)); }
 
 // Length cross ratio of interior edge e: (l_jk l_il) / (l_ki l_lj) over the two faces, with
 // F(l) = l (Euclidean) or sinh(l/2) (hyperbolic): the invariant of discrete conformal equivalence.
@@ -72,7 +76,7 @@ TEST(VertexScaling, HessianIsTheJacobianOfTheCurvature) {
 TEST(VertexScaling, HyperbolicMetricIsDiscretelyConformalToTheInput) {
   const Input in = genus_surface(2, 3000);
   const HalfedgeMesh& m = in.surface.mesh;
-  const FlowResult r = vertex_scaling_flow(m, in.lengths, Background::Hyperbolic, {});
+  const FlowResult r = vertex_scaling_flow(m, in.lengths, Background::Hyperbolic, {}, /*delaunay_flips=*/false);
   ASSERT_TRUE(r.converged()) << r.reason;
   EXPECT_NEAR(r.total_area, 4 * std::numbers::pi, 1e-9 * m.vertex_count());
   // Hyperbolic cross ratios of the result equal the Euclidean cross ratios of the input.
@@ -85,19 +89,23 @@ TEST(VertexScaling, HyperbolicMetricIsDiscretelyConformalToTheInput) {
 TEST(VertexScaling, FlatTorusKeepsCrossRatios) {
   const Input in = make(test::grid_torus(20, 10));
   const HalfedgeMesh& m = in.surface.mesh;
-  const FlowResult r = vertex_scaling_flow(m, in.lengths, Background::Euclidean, {});
+  const FlowResult r = vertex_scaling_flow(m, in.lengths, Background::Euclidean, {}, /*delaunay_flips=*/false);
   ASSERT_TRUE(r.converged()) << r.reason;
   double worst = 0;
   for (Index e = 0; e < m.edge_count(); ++e)
     worst = std::max(worst, std::abs(cross_ratio(m, r.lengths, e, false) / cross_ratio(m, in.lengths, e, false) - 1));
   EXPECT_LT(worst, 1e-10);
+  // conformal_accuracy measures the same (as a log), on every interior edge.
+  const ConformalAccuracy accuracy = conformal_accuracy(m, in.lengths, m, r.lengths, Background::Euclidean);
+  EXPECT_EQ(accuracy.compared_edges, m.edge_count());
+  EXPECT_NEAR(accuracy.max_log_cross_ratio_error, std::log1p(worst), 1e-3 * worst + 1e-15);
 }
 
 TEST(VertexScaling, AgreesWithCirclePackingOnlyRoughly) {
   // Both are discretizations of the same smooth uniformization: on a fine near-equilateral mesh
   // their hyperbolic areas agree exactly (Gauss-Bonnet) and their edge lengths to the fit error.
   const Input in = genus_surface(2, 3000);
-  const FlowResult vs = vertex_scaling_flow(in.surface.mesh, in.lengths, Background::Hyperbolic, {});
+  const FlowResult vs = vertex_scaling_flow(in.surface.mesh, in.lengths, Background::Hyperbolic, {}, false);
   const CirclePacking packing = fit_circle_packing(in.surface.mesh, in.lengths);
   const FlowResult cp = circle_packing_flow(in.surface.mesh, packing, Background::Hyperbolic, {});
   ASSERT_TRUE(vs.converged() && cp.converged());
@@ -105,6 +113,117 @@ TEST(VertexScaling, AgreesWithCirclePackingOnlyRoughly) {
   double total_vs = 0, total_cp = 0;
   for (Index e = 0; e < in.surface.mesh.edge_count(); ++e) total_vs += vs.lengths[e], total_cp += cp.lengths[e];
   EXPECT_NEAR(total_vs / total_cp, 1.0, 0.2);
+}
+
+// Splits every `stride`-th triangle (a, b, c) at a point near the midpoint of ab pulled the
+// fraction `pull` toward c: a degree-3 vertex, a sliver (a, b, m) with an angle near pi at m, and
+// the neighbour across ab left with a non-Delaunay edge.
+PolygonSoup with_slivers(PolygonSoup soup, int stride, double pull) {
+  std::vector<Triangle> triangles;
+  for (std::size_t t = 0; t < soup.triangles.size(); ++t) {
+    const Triangle& tri = soup.triangles[t];
+    if (t % stride != 0) {
+      triangles.push_back(tri);
+      continue;
+    }
+    const Vec3 a = soup.positions[tri[0]], b = soup.positions[tri[1]], c = soup.positions[tri[2]];
+    const Index m = Index(soup.positions.size());
+    soup.positions.push_back(0.5 * (a + b) + pull * (c - 0.5 * (a + b)));
+    triangles.push_back({tri[0], tri[1], m});
+    triangles.push_back({tri[1], tri[2], m});
+    triangles.push_back({tri[2], tri[0], m});
+  }
+  soup.triangles = std::move(triangles);
+  test::number_faces(soup);
+  return soup;
+}
+
+// Starts in one discrete conformal class: `lambda` and, with edge `e` flipped by Ptolemy, the
+// same class on another triangulation.
+struct FlippedStart {
+  HalfedgeMesh mesh;
+  EdgeData<double> lambda;
+};
+FlippedStart flip_one(const HalfedgeMesh& mesh, const EdgeData<double>& lambda, Index e) {
+  FlippedStart s{mesh, lambda};
+  const double flipped = ptolemy_flipped_log_length(s.mesh, s.lambda, e);
+  EXPECT_TRUE(s.mesh.flip_edge(e));
+  s.lambda[e] = flipped;
+  return s;
+}
+
+EdgeData<double> lengths_from_log(const EdgeData<double>& lambda, Background bg) {
+  EdgeData<double> l = lambda;
+  for (double& x : l.values) x = bg == Background::Hyperbolic ? 2 * std::asinh(std::exp(0.5 * x)) : std::exp(0.5 * x);
+  return l;
+}
+
+TEST(VertexScalingFlips, FlippedStartReachesTheSameMetric) {
+  // A Ptolemy flip stays in the discrete conformal class, so the flow from either start ends at
+  // the same u (Euclidean: up to the pinned vertex 0, the same in both) and the same area.
+  for (Background bg : {Background::Euclidean, Background::Hyperbolic}) {
+    SCOPED_TRACE(background_name(bg));
+    const Input in = bg == Background::Hyperbolic ? genus_surface(2, 1200) : make(with_slivers(test::grid_torus(14, 8), 5, 0.05));
+    const HalfedgeMesh& mesh = in.surface.mesh;
+    EdgeData<double> lambda(mesh);
+    const EdgeData<double> start = bg == Background::Hyperbolic
+                                       ? hyperbolic_lengths_in_conformal_class(mesh, in.lengths, 4 * std::numbers::pi)
+                                       : in.lengths;
+    for (Index e = 0; e < mesh.edge_count(); ++e)
+      lambda[e] = 2 * std::log(bg == Background::Hyperbolic ? std::sinh(0.5 * start[e]) : start[e]);
+    const FlippedStart other = flip_one(mesh, lambda, 7);
+    VertexScalingProblem a(mesh, lengths_from_log(lambda, bg), bg, true);
+    VertexScalingProblem b(other.mesh, lengths_from_log(other.lambda, bg), bg, true);
+    const Eigen::VectorXd zero = Eigen::VectorXd::Zero(mesh.vertex_count());
+    const FlowResult ra = ricci_flow(a, zero, {}), rb = ricci_flow(b, zero, {});
+    ASSERT_TRUE(ra.converged() && rb.converged()) << ra.reason << " / " << rb.reason;
+    double worst = 0;
+    for (Index v = 0; v < mesh.vertex_count(); ++v) worst = std::max(worst, std::abs(ra.u[v] - rb.u[v]));
+    EXPECT_LT(worst, 1e-9);
+    EXPECT_NEAR(ra.total_area, rb.total_area, 1e-10 * ra.total_area);
+    std::printf("%s: flips %lld / %lld, max |du| %.3g, area %.15g\n", background_name(bg), (long long)ra.flips,
+                (long long)rb.flips, worst, ra.total_area);
+  }
+}
+
+TEST(VertexScalingFlips, DelaunayAfterEveryStepAndFailsWithoutFlips) {
+  // The adversarial meshes: slivers at degree-3 vertices, on a torus (flat target) and a genus-2
+  // surface (hyperbolic target). The fixed triangulation cannot reach zero curvature; with flips
+  // the flow converges, Delaunay after every step, and stays exactly in the input's conformal
+  // class on the edges the flips left alone.
+  for (Background bg : {Background::Euclidean, Background::Hyperbolic}) {
+    SCOPED_TRACE(background_name(bg));
+    const Input in = bg == Background::Hyperbolic ? make(with_slivers(genus_soup(2, 1200), 3, 0.02))
+                                                  : make(with_slivers(test::grid_torus(14, 8), 3, 0.02));
+    const HalfedgeMesh& mesh = in.surface.mesh;
+    const FlowResult fixed = vertex_scaling_flow(mesh, in.lengths, bg, {}, false);
+    std::printf("%s fixed: %s (%s), %d iterations\n", background_name(bg), flow_status_name(fixed.status),
+                fixed.reason.c_str(), fixed.iterations);
+    EXPECT_FALSE(fixed.converged());
+
+    FlowOptions options;
+    int checked = 0, delaunay = 0;
+    options.on_state = [&](const ConformalMetricProblem& p, const Eigen::VectorXd& u) {
+      const auto& vs = dynamic_cast<const VertexScalingProblem&>(p);
+      ++checked;
+      delaunay += is_delaunay(vs.mesh(), vs.log_lengths(), u);
+    };
+    const FlowResult r = vertex_scaling_flow(mesh, in.lengths, bg, options);
+    ASSERT_TRUE(r.converged()) << r.reason;
+    EXPECT_EQ(delaunay, checked);
+    EXPECT_GT(checked, 2);
+    EXPECT_GT(r.flips, 0);
+    ASSERT_TRUE(r.triangulation.has_value());
+    EXPECT_GE(r.symbolic_analyses, 2);
+    if (bg == Background::Hyperbolic) EXPECT_NEAR(r.total_area, 4 * std::numbers::pi, 1e-9 * mesh.vertex_count());
+    const ConformalAccuracy accuracy = conformal_accuracy(mesh, in.lengths, *r.triangulation, r.lengths, bg);
+    EXPECT_GT(accuracy.compared_edges, 0);
+    EXPECT_LT(accuracy.max_log_cross_ratio_error, 1e-10);
+    std::printf("%s flips: %d iterations, %lld flips, %d analyses, %lld/%lld edges compared, max error %.3g\n",
+                background_name(bg), r.iterations, (long long)r.flips, r.symbolic_analyses,
+                (long long)accuracy.compared_edges, (long long)accuracy.interior_edges,
+                accuracy.max_log_cross_ratio_error);
+  }
 }
 
 }  // namespace

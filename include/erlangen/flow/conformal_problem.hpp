@@ -34,6 +34,12 @@ class ConformalMetricProblem {
   virtual std::array<double, 2> length_derivatives(const Eigen::VectorXd& u, const EdgeData<double>& l, Index e) const = 0;
   // u lies in the scheme's domain and every triangle is valid.
   virtual bool valid(const Eigen::VectorXd& u) const;
+  // Schemes whose triangulation follows u (vertex scaling with intrinsic Delaunay flips) change
+  // it here to the Delaunay triangulation of the metric at u; the solver calls this before every
+  // evaluation at a new u. Returns whether the connectivity changed (the Hessian's pattern may).
+  virtual bool adapt_triangulation(const Eigen::VectorXd&) { return false; }
+  // Edge flips made by adapt_triangulation so far.
+  virtual Index flip_count() const { return 0; }
   // Whether a global shift of u leaves the curvature unchanged (Euclidean schemes): the solver
   // then pins one vertex.
   bool scale_invariant() const { return background_ == Background::Euclidean; }

@@ -18,6 +18,7 @@
 #include <Eigen/SparseCore>
 
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -62,6 +63,9 @@ struct FlowOptions {
   int polish_steps = 1;
   // Called after every iteration (progress display).
   std::function<void(const FlowIterate&)> on_iteration;
+  // Called after every iteration with the problem (its triangulation adapted to u) and u: a test
+  // hook, e.g. to check that the Delaunay condition holds after every accepted step.
+  std::function<void(const ConformalMetricProblem&, const Eigen::VectorXd&)> on_state;
 };
 
 struct FlowResult {
@@ -79,19 +83,27 @@ struct FlowResult {
   double seconds = 0;
   int iterations = 0;
   std::string linear_solver;      // Newton: the Cholesky backend
+  // Vertex scaling with intrinsic Delaunay flips: the flips made, and the triangulation `lengths`
+  // and `curvature` live on when it differs from the input's (edge indices kept, connectivity not).
+  Index flips = 0;
+  std::optional<HalfedgeMesh> triangulation;
+  // Symbolic analyses of the Hessian's pattern (Newton): 1 on a fixed triangulation, one more
+  // each time flips changed the pattern.
+  int symbolic_analyses = 0;
   bool converged() const { return status == FlowStatus::Converged; }
 };
 
 // Runs the flow of `problem` from `initial_u` to zero curvature. Never returns an unconverged
-// metric as converged: check `status`.
-FlowResult ricci_flow(const ConformalMetricProblem& problem, const Eigen::VectorXd& initial_u, const FlowOptions& options);
+// metric as converged: check `status`. Non-const: a problem may flip its triangulation.
+FlowResult ricci_flow(ConformalMetricProblem& problem, const Eigen::VectorXd& initial_u, const FlowOptions& options);
 
 // The circle-packing scheme (paper §3): from `initial_u` (empty: circle_packing_initial_u).
 FlowResult circle_packing_flow(const HalfedgeMesh& mesh, const CirclePacking& packing, Background background,
                                const FlowOptions& options, const Eigen::VectorXd& initial_u = {});
 
-// The vertex-scaling scheme (vertex_scaling.hpp) from the Euclidean input lengths.
+// The vertex-scaling scheme (vertex_scaling.hpp) from the Euclidean input lengths, with intrinsic
+// Delaunay flips unless `delaunay_flips` is false (the fixed triangulation, for comparison).
 FlowResult vertex_scaling_flow(const HalfedgeMesh& mesh, const EdgeData<double>& euclidean_lengths, Background background,
-                               const FlowOptions& options);
+                               const FlowOptions& options, bool delaunay_flips = true);
 
 }  // namespace erlangen

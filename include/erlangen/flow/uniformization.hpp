@@ -4,18 +4,24 @@
 // geodesic. The flow itself is circle_packing_flow (ricci_flow.hpp).
 #pragma once
 
+#include "erlangen/flow/conformal_accuracy.hpp"
 #include "erlangen/flow/ricci_flow.hpp"
 #include "erlangen/mesh/surgery.hpp"
 
 #include <optional>
+#include <string>
 
 namespace erlangen {
 
 enum class ConformalScheme {
   CirclePacking,  // the paper's: radii with fixed intersection angles fitted to the input
-  VertexScaling,  // discrete conformal equivalence, exact for the input (fixed triangulation)
+  VertexScaling,  // discrete conformal equivalence, exact for the input, intrinsic Delaunay flips
+  VertexScalingFixed,  // the same on the input's fixed triangulation (may fail: degenerate triangles)
 };
-const char* conformal_scheme_name(ConformalScheme scheme);  // "circle-packing", "vertex-scaling"
+// "circle-packing", "vertex-scaling", "vertex-scaling-fixed"
+const char* conformal_scheme_name(ConformalScheme scheme);
+// The inverse; throws InputError naming the unknown name.
+ConformalScheme conformal_scheme_from_name(const std::string& name);
 
 struct UniformizationOptions {
   ConformalScheme scheme = ConformalScheme::CirclePacking;
@@ -39,8 +45,11 @@ struct Uniformization {
   std::optional<DoubleCoverReport> double_report;
   ConformalScheme scheme = ConformalScheme::CirclePacking;
   CirclePacking packing;  // circle-packing scheme only
-  FlowResult flow;
-  // The uniformization lengths on the input's own edges (for a double, its original half).
+  FlowResult flow;  // with flips, its lengths live on flow.triangulation
+  ConformalAccuracy accuracy;  // of flow's metric against input_lengths, on `mesh`
+  // The uniformization lengths on the input's own edges (for a double, its original half). Empty
+  // when flips changed the triangulation: a flipped-away input edge is no straight segment of the
+  // final triangulation (its length needs the correspondence, not yet implemented).
   EdgeData<double> lengths_on_input;
 };
 

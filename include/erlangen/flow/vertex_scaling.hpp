@@ -5,26 +5,46 @@
 // needs no fit: the input metric itself is the starting point, so the result is exactly
 // discretely conformal to the input.
 //
-// This is the fixed-triangulation version: without intrinsic Delaunay flips a triangle can
-// degenerate on the way, which the flow reports (line search failure) instead of passing on a bad
-// metric; the flips of Gillespie, Springborn and Crane 2021 are the next step.
+// On a fixed triangulation a triangle can degenerate on the way, which the flow reports (line
+// search failure) instead of passing on a bad metric. With intrinsic Delaunay flips
+// (intrinsic_delaunay.hpp; Gillespie, Springborn and Crane 2021, Springborn 2020 for hyperbolic
+// metrics) the state is a triangulation T with lambda at u = 0 on T's edges; at every evaluated u,
+// T is flipped to the Delaunay triangulation of the metric at u, lambda updated by Ptolemy. The
+// curvature is then continuous (at a flip the quadrilateral is cyclic and both diagonals give the
+// same triangles' angle sums), the energy C^1 and convex everywhere, and every Delaunay
+// triangulation satisfies the triangle inequalities: a zero-curvature metric always exists.
 #pragma once
 
 #include "erlangen/flow/conformal_problem.hpp"
+#include "erlangen/flow/intrinsic_delaunay.hpp"
 
 namespace erlangen {
 
 class VertexScalingProblem : public ConformalMetricProblem {
  public:
-  // `lengths` are the background's own lengths at u = 0.
-  VertexScalingProblem(const HalfedgeMesh& mesh, const EdgeData<double>& lengths, Background background);
+  // `lengths` are the background's own lengths at u = 0 on `mesh`, which is copied: with
+  // `delaunay_flips` the problem's own triangulation (mesh()) changes with u.
+  VertexScalingProblem(const HalfedgeMesh& mesh, const EdgeData<double>& lengths, Background background,
+                       bool delaunay_flips = false);
+  VertexScalingProblem(const VertexScalingProblem&) = delete;  // the base points at triangulation_
+  VertexScalingProblem& operator=(const VertexScalingProblem&) = delete;
 
   EdgeData<double> lengths(const Eigen::VectorXd& u) const override;
   std::array<double, 2> length_derivatives(const Eigen::VectorXd& u, const EdgeData<double>& l, Index e) const override;
   bool valid(const Eigen::VectorXd& u) const override;
+  bool adapt_triangulation(const Eigen::VectorXd& u) override;
+  Index flip_count() const override { return flips_; }
+
+  bool delaunay_flips() const { return delaunay_flips_; }
+  // Logarithmic lengths at u = 0 on the current triangulation mesh().
+  const EdgeData<double>& log_lengths() const { return lambda_; }
 
  private:
+  HalfedgeMesh triangulation_;
   EdgeData<double> lambda_;  // logarithmic lengths at u = 0
+  bool delaunay_flips_ = false;
+  Index flips_ = 0;
+  bool flips_complete_ = true;  // the last adapt_triangulation reached a Delaunay triangulation
 };
 
 // Hyperbolic lengths in the discrete conformal class of Euclidean lengths (equal logarithmic

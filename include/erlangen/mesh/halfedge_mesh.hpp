@@ -78,9 +78,11 @@ class HalfedgeMesh {
   std::vector<Triangle> triangles() const;
 
   // Replaces interior edge e, diagonal of the quadrilateral formed by its two faces, with the
-  // other diagonal. Returns false (and changes nothing) for a boundary edge or when both sides of
-  // e are the same face. Face and edge indices are kept; only connectivity changes.
-  bool flip_edge(Index e);
+  // other diagonal. Returns false (and changes nothing) for a boundary edge, when both sides of
+  // e are the same face, or when an endpoint has degree 2 unless `allow_self_folded`: the flip
+  // then leaves that endpoint with degree 1 inside a self-folded triangle, which intrinsic
+  // (Delta-complex) triangulations need. Face and edge indices are kept; only connectivity changes.
+  bool flip_edge(Index e, bool allow_self_folded = false);
 
   // Inserts a new vertex on edge e, splitting each adjacent face in two. Returns the new vertex.
   // The halfedge 2e keeps its tail and now ends at the new vertex.
