@@ -67,6 +67,40 @@ TEST(FlowCommand, HyperbolicMetricOfAGenusTwoSurface) {
   EXPECT_GT(read_lengths(dir / "out" / "lengths.txt").size(), 1700u);
 }
 
+TEST(FlowCommand, SchemesReportFlipsAnalysesAndConformalAccuracy) {
+  const fs::path dir = test::temp_dir("flow_schemes");
+  const fs::path mesh = generate(dir, "genus", "800", "2");
+  std::map<std::string, nlohmann::json> runs;
+  for (const std::string scheme : {"circle-packing", "vertex-scaling", "vertex-scaling-fixed"}) {
+    const fs::path out = dir / scheme;
+    const auto r = test::run_cli({"flow", mesh.string(), "-o", out.string(), "--scheme", scheme, "-q"});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    runs[scheme] = read_json(out / "metric.json");
+    const auto& j = runs[scheme];
+    EXPECT_EQ(j["scheme"], scheme);
+    EXPECT_EQ(j["converged"], true);
+    EXPECT_NEAR(j["total_area"].get<double>(), 4 * std::numbers::pi, 1e-7);
+    EXPECT_EQ(j["conformal_accuracy"]["interior_edges"], j["surface"]["edges"]);
+    // lengths.txt only where the metric lives on the input's edges.
+    EXPECT_EQ(fs::exists(out / "lengths.txt"), j["flips"].get<long>() == 0);
+  }
+  const auto& cp = runs["circle-packing"];
+  const auto& vs = runs["vertex-scaling"];
+  const auto& fixed = runs["vertex-scaling-fixed"];
+  EXPECT_EQ(cp["flips"], 0);
+  EXPECT_EQ(cp["symbolic_analyses"], 1);
+  EXPECT_EQ(fixed["flips"], 0);
+  EXPECT_EQ(fixed["symbolic_analyses"], 1);
+  // Circle packing changes the cross ratios (its fit), vertex scaling keeps them to rounding.
+  EXPECT_EQ(cp["conformal_accuracy"]["compared_edges"], cp["surface"]["edges"]);
+  EXPECT_GT(cp["conformal_accuracy"]["max_log_cross_ratio_error"].get<double>(), 1e-3);
+  EXPECT_EQ(fixed["conformal_accuracy"]["compared_edges"], fixed["surface"]["edges"]);
+  EXPECT_LT(fixed["conformal_accuracy"]["max_log_cross_ratio_error"].get<double>(), 1e-10);
+  EXPECT_GT(vs["conformal_accuracy"]["compared_edges"].get<long>(), 0);
+  EXPECT_LT(vs["conformal_accuracy"]["max_log_cross_ratio_error"].get<double>(), 1e-10);
+  EXPECT_GE(vs["symbolic_analyses"].get<int>(), 1);
+}
+
 TEST(FlowCommand, LengthsInputGivesTheSameMetricAsPositions) {
   const fs::path dir = test::temp_dir("flow_lengths");
   const fs::path mesh = generate(dir, "genus", "1500", "2");

@@ -55,5 +55,20 @@ TEST(SharedMeshesFlow, FailCleanlyWhereNoCirclePatternExists) {
   }
 }
 
+TEST(SharedMeshesFlow, VertexScalingWithFlipsConvergesWhereCirclePackingFails) {
+  if (test::shared_mesh_dir().empty()) GTEST_SKIP() << "../shared/data/meshes is absent";
+  // rocker_arm.off (20k faces, genus 1): circle packing fails (see above); the full list is the
+  // table in BENCHMARKS.md (bench/flow_table.sh).
+  const Surface s = build_surface(read_mesh((test::shared_mesh_dir() / "rocker_arm.off").string()));
+  UniformizationOptions options;
+  options.scheme = ConformalScheme::VertexScaling;
+  const Uniformization u = uniformize(s.mesh, edge_lengths_from_positions(s.mesh, s.positions), options);
+  ASSERT_TRUE(u.flow.converged()) << u.flow.reason;
+  EXPECT_LE(u.flow.max_curvature_error, 1e-10 * 2 * std::numbers::pi);
+  EXPECT_GT(u.flow.flips, 0);
+  EXPECT_LT(u.accuracy.max_log_cross_ratio_error, 1e-10);
+  EXPECT_GT(u.accuracy.compared_edges, u.accuracy.interior_edges / 2);
+}
+
 }  // namespace
 }  // namespace erlangen

@@ -196,7 +196,9 @@ TEST(VertexScalingFlips, DelaunayAfterEveryStepAndFailsWithoutFlips) {
     const Input in = bg == Background::Hyperbolic ? make(with_slivers(genus_soup(2, 1200), 3, 0.02))
                                                   : make(with_slivers(test::grid_torus(14, 8), 3, 0.02));
     const HalfedgeMesh& mesh = in.surface.mesh;
-    const FlowResult fixed = vertex_scaling_flow(mesh, in.lengths, bg, {}, false);
+    FlowOptions fixed_options;
+    fixed_options.max_iterations = 30;  // it stalls within 25 steps; 100 only cost test time
+    const FlowResult fixed = vertex_scaling_flow(mesh, in.lengths, bg, fixed_options, false);
     std::printf("%s fixed: %s (%s), %d iterations\n", background_name(bg), flow_status_name(fixed.status),
                 fixed.reason.c_str(), fixed.iterations);
     EXPECT_FALSE(fixed.converged());
