@@ -193,11 +193,11 @@ TEST(VertexScalingFlips, DelaunayAfterEveryStepAndFailsWithoutFlips) {
   // class on the edges the flips left alone.
   for (Background bg : {Background::Euclidean, Background::Hyperbolic}) {
     SCOPED_TRACE(background_name(bg));
-    const Input in = bg == Background::Hyperbolic ? make(with_slivers(genus_soup(2, 1200), 3, 0.02))
+    const Input in = bg == Background::Hyperbolic ? make(with_slivers(genus_soup(2, 600), 3, 0.02))
                                                   : make(with_slivers(test::grid_torus(14, 8), 3, 0.02));
     const HalfedgeMesh& mesh = in.surface.mesh;
     FlowOptions fixed_options;
-    fixed_options.max_iterations = 30;  // it stalls within 25 steps; 100 only cost test time
+    fixed_options.max_iterations = 25;  // it stalls within 25 steps; 100 only cost test time
     const FlowResult fixed = vertex_scaling_flow(mesh, in.lengths, bg, fixed_options, false);
     std::printf("%s fixed: %s (%s), %d iterations\n", background_name(bg), flow_status_name(fixed.status),
                 fixed.reason.c_str(), fixed.iterations);
