@@ -10,7 +10,7 @@ timeout_s=${TIMEOUT:-300}
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 for kind in torus "genus --genus 2" "genus --genus 3" pants annulus; do
-  name=$(echo "$kind" | tr -d ' -' | sed 's/genus/genus/')
+  name=$(echo "$kind" | awk '{print $1 $3}')  # torus, genus2, genus3, ...
   "$build/erlangen" generate $kind --faces 20000 -o "$tmp/builtin_$name.obj" -q
 done
 echo "| mesh | faces | scheme | result | iterations | seconds | flips | analyses | max log cross-ratio error (compared edges) | fit: clamped edges, max rel. length error |"
