@@ -55,5 +55,20 @@ TEST(StructureCommand, RefusesLowGenus) {
   EXPECT_NE(r.err.find("genus >= 2"), std::string::npos) << r.err;
 }
 
+TEST(StructureCommand, RefusesAFlippedVertexScalingMetricAndRunsTheFixedOne) {
+  // The layout of the input's faces needs the correspondence to the intrinsic triangulation (not
+  // implemented): a flipped result is refused with a way out, never laid out wrongly.
+  const fs::path dir = test::temp_dir("structure_vertex_scaling");
+  const fs::path mesh = dir / "genus2.obj";
+  ASSERT_EQ(test::run_cli({"generate", "genus", "--genus", "2", "--faces", "2000", "-o", mesh.string(), "-q"}).exit_code, 0);
+  const auto flipped = test::run_cli({"structure", mesh.string(), "-o", (dir / "a").string(), "--scheme", "vertex-scaling", "-q"});
+  EXPECT_EQ(flipped.exit_code, 1);
+  EXPECT_NE(flipped.err.find("vertex-scaling-fixed"), std::string::npos) << flipped.err;
+  const auto fixed = test::run_cli({"structure", mesh.string(), "-o", (dir / "b").string(), "--scheme", "vertex-scaling-fixed", "-q"});
+  ASSERT_EQ(fixed.exit_code, 0) << fixed.err;
+  std::ifstream in(dir / "b" / "structure.json");
+  EXPECT_LT(nlohmann::json::parse(in)["relation_residual"].get<double>(), 1e-9);
+}
+
 }  // namespace
 }  // namespace erlangen
