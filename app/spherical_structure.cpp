@@ -220,7 +220,7 @@ int run_spherical_structure(const SurfaceWithMetric& input, const SurfaceInput& 
   j["geometry"] = "spherical";
   nlohmann::json flow = flow_summary_json(map.flow);
   flow.erase("history");
-  flow["scheme"] = conformal_scheme_name(ConformalScheme::VertexScaling);
+  flow["scheme"] = conformal_scheme_name(ConformalScheme::VertexScalingFixed);
   flow["tolerance"] = flags.tolerance;
   flow["metric_source"] = flags.lengths_path.empty() ? "positions" : "lengths";
   flow["puncture_vertex"] = map.puncture_vertex;

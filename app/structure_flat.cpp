@@ -94,7 +94,7 @@ int run_flat_structure(const SurfaceWithMetric& input, const FlowFlags& flow_fla
   progress("Ricci flow (flat)");
   Clock::time_point t = Clock::now();
   UniformizationOptions uniform;
-  uniform.scheme = flow_flags.scheme == "vertex-scaling" ? ConformalScheme::VertexScaling : ConformalScheme::CirclePacking;
+  uniform.scheme = conformal_scheme_from_name(flow_flags.scheme);
   uniform.flow = flow_options(flow_flags, global);
   const Uniformization metric = uniformize(input.surface.mesh, input.lengths, uniform);
   end_progress(global);
@@ -102,6 +102,7 @@ int run_flat_structure(const SurfaceWithMetric& input, const FlowFlags& flow_fla
   if (!metric.flow.converged())
     throw SolverError("the flow did not converge (" + std::string(flow_status_name(metric.flow.status)) + "): " +
                       metric.flow.reason);
+  require_input_triangulation(metric.flow);
   const HalfedgeMesh& original = input.surface.mesh;
   const bool doubled = metric.double_cover.has_value();
   const HalfedgeMesh& closed = metric.mesh;

@@ -127,7 +127,8 @@ SphericalUniformization uniformize_sphere(const HalfedgeMesh& mesh, const EdgeDa
     h = mesh.next_outgoing(h);
   } while (h != first);
   result.link_vertices = Index(flow.fixed_vertices.size());
-  const VertexScalingProblem problem(disk.mesh, disk_lengths, Background::Euclidean);
+  // Fixed triangulation: the layout below needs the input's faces (flips would need the correspondence, issue 7).
+  VertexScalingProblem problem(disk.mesh, disk_lengths, Background::Euclidean, false);
   result.flow = ricci_flow(problem, u0, flow);
   if (!result.flow.converged()) {
     result.reason = "the flat metric of the punctured sphere did not converge (" +

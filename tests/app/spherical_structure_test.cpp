@@ -31,7 +31,7 @@ TEST(SphericalStructure, BuiltInSphere) {
   EXPECT_EQ(j["topology"]["genus"], 0);
   EXPECT_FALSE(j["topology"]["doubled"].get<bool>());
   EXPECT_TRUE(j["flow"]["converged"].get<bool>());
-  EXPECT_EQ(j["flow"]["scheme"], "vertex-scaling");
+  EXPECT_EQ(j["flow"]["scheme"], "vertex-scaling-fixed");
   // The round sphere maps to itself up to a rotation: chord triangles keep their angles.
   EXPECT_LT(j["conformal_map"]["angle_error"]["max"].get<double>(), 1e-8);
   EXPECT_LT(j["conformal_map"]["max_log_cross_ratio_error"].get<double>(), 1e-9);

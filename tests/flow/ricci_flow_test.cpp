@@ -252,7 +252,8 @@ TEST(RicciFlow, DirichletVertexScalingRecoversAnInversion) {
       options.fixed_vertices.push_back(v);
       u0[v] = -2 * std::log(square.positions[v].norm());
     }
-  const FlowResult r = ricci_flow(VertexScalingProblem(mesh, lengths, Background::Euclidean), u0, options);
+  VertexScalingProblem problem(mesh, lengths, Background::Euclidean);
+  const FlowResult r = ricci_flow(problem, u0, options);
   ASSERT_TRUE(r.converged()) << r.reason;
   EXPECT_GT(r.iterations, 1);
   for (Index v = 0; v < mesh.vertex_count(); ++v) {

@@ -182,7 +182,7 @@ TEST(FlatStructure, TorusOfRevolutionConvergesToTheConformalModulus) {
 // the holomorphic form exposes (structure warns about it).
 FlatPipeline shared_pipeline(const std::string& file) {
   const Surface s = build_surface(read_mesh((test::shared_mesh_dir() / file).string()));
-  return run_pipeline(s.mesh, edge_lengths_from_positions(s.mesh, s.positions), true, ConformalScheme::VertexScaling);
+  return run_pipeline(s.mesh, edge_lengths_from_positions(s.mesh, s.positions), true, ConformalScheme::VertexScalingFixed);
 }
 
 TEST(FlatStructure, SharedTorusOfRevolution) {
