@@ -175,6 +175,16 @@ Action add_structure_command(CLI::App& app, const GlobalOptions& global) {
     const HyperbolicLayout layout = layout_hyperbolic_disk(domain.disk, edge_length);
     const FuchsianGroup group = fuchsian_group(domain, layout, edge_length);
     seconds["layout_and_group"] = since(t);
+    // Paired sides that no longer match mean the layout ran out of digits (domains of high genus
+    // reach far into the disk, where positions keep ~1e-16 e^(2d)); nothing after it would mean
+    // anything, so say so instead of writing it.
+    if (!(group.max_side_mismatch <= 1e-6)) {
+      double reach = 0;
+      for (const HyperboloidPoint& p : layout.hyperboloid) reach = std::max(reach, std::acosh(std::max(1.0, p.z())));
+      throw SolverError("the layout lost precision: paired sides of the fundamental domain mismatch by " +
+                        std::to_string(group.max_side_mismatch) + " (hyperbolic distance; the domain reaches " +
+                        std::to_string(reach) + " from its centre); try a finer mesh or another --base-vertex");
+    }
 
     progress("atlases");
     t = Clock::now();
