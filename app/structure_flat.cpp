@@ -68,13 +68,6 @@ std::vector<BoundaryCurve> original_boundary_curves(const HalfedgeMesh& mesh, co
   return curves;
 }
 
-// The domain's boundary vertices in counter-clockwise order.
-std::vector<Index> boundary_cycle(const FundamentalDomain& domain) {
-  std::vector<Index> cycle;
-  for (const DomainSide& side : domain.sides)
-    for (Index h : side.halfedges) cycle.push_back(domain.disk.tail(h));
-  return cycle;
-}
 
 }  // namespace
 

@@ -3,7 +3,7 @@
 #include "erlangen/core/error.hpp"
 #include "erlangen/flow/vertex_scaling.hpp"
 #include "erlangen/geometry/edge_length_geometry.hpp"
-#include "erlangen/layout/planar_layout.hpp"
+#include "erlangen/layout/flat_layout.hpp"
 #include "../topology/mesh_dijkstra.hpp"
 
 #include <algorithm>
@@ -136,18 +136,24 @@ SphericalUniformization uniformize_sphere(const HalfedgeMesh& mesh, const EdgeDa
     return result;
   }
 
-  const PlanarLayout layout = layout_planar_disk(disk.mesh, result.flow.lengths);
+  const EdgeData<double>& flat = result.flow.lengths;
+  const FlatLayout layout = layout_flat_disk(disk.mesh, [&](Index h) { return flat[HalfedgeMesh::edge(h)]; });
   result.max_layout_edge_error = layout.max_relative_edge_error;
-  result.flipped_layout_faces = layout.flipped_faces;
-  if (layout.flipped_faces > 0) {
-    result.reason = std::to_string(layout.flipped_faces) + " faces of the planar layout are folded over";
+  // A face laid out clockwise folds the map over: the flat metric is not an embedding there.
+  for (Index f = 0; f < disk.mesh.face_count(); ++f) {
+    const Triangle t = disk.mesh.face_vertices(f);
+    const Eigen::Vector2d ab = layout.position[t[1]] - layout.position[t[0]], ac = layout.position[t[2]] - layout.position[t[0]];
+    if (ab.x() * ac.y() - ab.y() * ac.x() <= 0) ++result.flipped_layout_faces;
+  }
+  if (result.flipped_layout_faces > 0) {
+    result.reason = std::to_string(result.flipped_layout_faces) + " faces of the planar layout are folded over";
     return result;
   }
 
   // A similarity of the plane is a Möbius map of the sphere fixing the pole, so it changes
   // nothing after centering; it only spreads the points before it: the median vertex to the
   // origin and the median distance to 1.
-  std::vector<Eigen::Vector2d> z = layout.positions;
+  std::vector<Eigen::Vector2d> z = layout.position;
   {
     const std::size_t n = z.size();
     std::vector<double> xs(n), ys(n);

@@ -1,5 +1,7 @@
 #include "erlangen/layout/flat_layout.hpp"
 
+#include "erlangen/mesh/surgery.hpp"
+
 #include "erlangen/geometry/triangle_geometry.hpp"
 
 #include <algorithm>
@@ -30,33 +32,6 @@ Eigen::Matrix3d rigid_inverse(const Eigen::Matrix3d& m) {
   return inverse;
 }
 
-namespace {
-
-// The last face reached by a breadth-first search from the boundary faces: far from every side,
-// so that the frames are most accurate near the middle of the domain.
-Index central_face(const HalfedgeMesh& disk) {
-  std::vector<char> seen(disk.face_count(), 0);
-  std::queue<Index> queue;
-  for (Index f = 0; f < disk.face_count(); ++f) {
-    Index h = disk.face_halfedge(f);
-    for (int k = 0; k < 3; ++k, h = disk.next(h))
-      if (disk.is_boundary_halfedge(HalfedgeMesh::twin(h)) && !seen[f]) seen[f] = 1, queue.push(f);
-  }
-  if (queue.empty()) queue.push(0), seen[0] = 1;
-  Index last = 0;
-  while (!queue.empty()) {
-    last = queue.front();
-    queue.pop();
-    Index h = disk.face_halfedge(last);
-    for (int k = 0; k < 3; ++k, h = disk.next(h)) {
-      const Index g = disk.face(HalfedgeMesh::twin(h));
-      if (g != kInvalidIndex && !seen[g]) seen[g] = 1, queue.push(g);
-    }
-  }
-  return last;
-}
-
-}  // namespace
 
 FlatLayout layout_flat_disk(const HalfedgeMesh& disk, const std::function<double(Index)>& length) {
   FlatLayout layout;

@@ -2,6 +2,7 @@
 
 #include "erlangen/geometry/triangle_geometry.hpp"
 #include "erlangen/hyperbolic/poincare.hpp"
+#include "erlangen/mesh/surgery.hpp"
 
 #include <Eigen/Geometry>
 
@@ -80,27 +81,7 @@ HyperbolicLayout layout_hyperbolic_disk(const HalfedgeMesh& disk, const std::fun
   std::vector<Point3> position(V, Point3::Zero());
   std::vector<char> placed(V, 0);
 
-  // A central face: the last one reached by a breadth-first search from the boundary.
-  Index root = 0;
-  {
-    std::vector<char> seen(disk.face_count(), 0);
-    std::queue<Index> queue;
-    for (Index f = 0; f < disk.face_count(); ++f) {
-      Index h = disk.face_halfedge(f);
-      for (int k = 0; k < 3; ++k, h = disk.next(h))
-        if (disk.is_boundary_halfedge(HalfedgeMesh::twin(h)) && !seen[f]) seen[f] = 1, queue.push(f);
-    }
-    if (queue.empty()) queue.push(0), seen[0] = 1;
-    while (!queue.empty()) {
-      root = queue.front();
-      queue.pop();
-      Index h = disk.face_halfedge(root);
-      for (int k = 0; k < 3; ++k, h = disk.next(h)) {
-        const Index g = disk.face(HalfedgeMesh::twin(h));
-        if (g != kInvalidIndex && !seen[g]) seen[g] = 1, queue.push(g);
-      }
-    }
-  }
+  const Index root = central_face(disk);
 
   // Frames: F(next h) = F(h) T(l_h) R(pi - angle at head(h)) within a face, and across an edge
   // F(twin h) = F(h) T(l_h) R(pi).

@@ -403,6 +403,16 @@ Rgb categorical_color(int i) {
   return palette[((i % n) + n) % n];
 }
 
+Style tile_style(std::size_t t) {
+  Style style;
+  style.filled = true;
+  style.fill = t == 0 ? Rgb{250, 250, 250} : categorical_color(int(t % 10));
+  style.opacity = t == 0 ? 1.0 : 0.55;
+  style.stroke = {40, 40, 40};
+  style.stroke_width = t == 0 ? 2.5 : 0.6;
+  return style;
+}
+
 Rgb sequential_color(double t) {
   // viridis at t = 0, 1/8, ..., 1
   static constexpr Rgb ramp[] = {{0x44, 0x01, 0x54}, {0x47, 0x2d, 0x7b}, {0x3b, 0x52, 0x8b},

@@ -25,11 +25,7 @@ Scene geodesic_domain_figure(const std::vector<CoverTile>& tiles, const Geodesic
       const std::vector<std::complex<double>> arc = hyperbolic::geodesic_arc(p, q).polyline(32);
       for (std::size_t i = 0; i + 1 < arc.size(); ++i) tile.points.push_back(Vec2(arc[i].real(), arc[i].imag()));
     }
-    tile.style.filled = true;
-    tile.style.fill = t == 0 ? Rgb{250, 250, 250} : categorical_color(int(t % 10));
-    tile.style.opacity = t == 0 ? 1.0 : 0.55;
-    tile.style.stroke = {40, 40, 40};
-    tile.style.stroke_width = t == 0 ? 2.5 : 0.6;
+    tile.style = tile_style(t);
     scene.items.push_back(tile);
   }
   for (const HyperboloidPoint& c : domain.corners) {

@@ -6,13 +6,6 @@ namespace erlangen::render {
 
 namespace {
 
-// The domain's boundary vertices in counter-clockwise order.
-std::vector<Index> boundary_cycle(const FundamentalDomain& domain) {
-  std::vector<Index> cycle;
-  for (const DomainSide& side : domain.sides)
-    for (Index h : side.halfedges) cycle.push_back(domain.disk.tail(h));
-  return cycle;
-}
 
 }  // namespace
 
@@ -35,11 +28,7 @@ Scene universal_cover_figure(const std::vector<CoverTile>& tiles, const Fundamen
   for (std::size_t t = tiles.size(); t-- > 0;) {
     Polygon tile;
     for (Index v : cycle) tile.points.push_back(disk_point(tiles[t].map * layout.hyperboloid[v], model));
-    tile.style.filled = true;
-    tile.style.fill = t == 0 ? Rgb{250, 250, 250} : categorical_color(int(t % 10));
-    tile.style.opacity = t == 0 ? 1.0 : 0.55;
-    tile.style.stroke = {40, 40, 40};
-    tile.style.stroke_width = t == 0 ? 2.5 : 0.6;
+    tile.style = tile_style(t);
     scene.items.push_back(tile);
   }
   // Label the central domain's sides by their generator letters.

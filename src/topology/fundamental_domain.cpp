@@ -57,4 +57,11 @@ std::string boundary_word(const FundamentalDomain& domain) {
   return s;
 }
 
+std::vector<Index> boundary_cycle(const FundamentalDomain& domain) {
+  std::vector<Index> cycle;
+  for (const DomainSide& side : domain.sides)
+    for (Index h : side.halfedges) cycle.push_back(domain.disk.tail(h));
+  return cycle;
+}
+
 }  // namespace erlangen

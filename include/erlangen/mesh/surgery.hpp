@@ -42,4 +42,9 @@ std::vector<Index> boundary_loop_interior_halfedges(const HalfedgeMesh& mesh, In
 // Face labels 0..n-1 of the edge-connected components of a mesh.
 FaceData<Index> connected_components(const HalfedgeMesh& mesh, Index* component_count = nullptr);
 
+// The last face reached by a breadth-first search over faces from those on the boundary: far
+// from every boundary edge. Layouts start there, where their frames are most accurate. A closed
+// mesh gives face 0.
+Index central_face(const HalfedgeMesh& disk);
+
 }  // namespace erlangen

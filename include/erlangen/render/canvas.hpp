@@ -113,6 +113,9 @@ void write_png(const Scene& scene, const std::string& path);
 
 // A fixed 10-colour qualitative palette (Tableau 10); i wraps around, negative i too.
 Rgb categorical_color(int i);
+// The style of tile t of a tiling figure: tile 0 (the domain itself) near white with a heavy
+// outline, the others in categorical colours, translucent, thin outlines.
+Style tile_style(std::size_t t);
 
 // Viridis, a perceptually uniform ramp from dark purple (t = 0) to yellow (t = 1), interpolated
 // between 9 control points; t is clamped to [0, 1] and NaN gives the t = 0 colour.

@@ -36,4 +36,7 @@ FundamentalDomain fundamental_domain(const CanonicalBasis& basis);
 // The boundary word of the domain, its side labels joined by single spaces.
 std::string boundary_word(const FundamentalDomain& domain);
 
+// The domain's boundary vertices (of `disk`) in counter-clockwise order, from the first side's start.
+std::vector<Index> boundary_cycle(const FundamentalDomain& domain);
+
 }  // namespace erlangen
