@@ -155,7 +155,9 @@ nlohmann::json uniformization_json(const Uniformization& u, const FlowFlags& fla
   return j;
 }
 
-void require_input_triangulation(const FlowResult& flow) {
+void require_usable_metric(const FlowResult& flow) {
+  if (!flow.converged())
+    throw SolverError("the flow did not converge (" + std::string(flow_status_name(flow.status)) + "): " + flow.reason);
   if (flow.triangulation)
     throw SolverError("the vertex-scaling flow flipped " + std::to_string(flow.flips) +
                       " edges: the layout of the input's faces in the intrinsic triangulation (the correspondence) is "

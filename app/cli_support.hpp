@@ -55,9 +55,10 @@ SurfaceWithMetric load_surface_with_metric(const SurfaceInput& input, const Flow
 nlohmann::json flow_summary_json(const FlowResult& flow);
 nlohmann::json uniformization_json(const Uniformization& u, const FlowFlags& flags);
 
-// The structure pipelines lay out the input's own faces: a metric whose flow flipped edges lives on
-// another (intrinsic) triangulation, and its correspondence to the input is not implemented yet.
-// \throw SolverError naming the schemes that work.
-void require_input_triangulation(const FlowResult& flow);
+// The metric the structure pipelines can use: a converged flow on the input's own faces (a metric
+// whose flow flipped edges lives on another, intrinsic triangulation, and its correspondence to
+// the input is not implemented yet). \throw SolverError saying why not, and for flips naming the
+// schemes that work.
+void require_usable_metric(const FlowResult& flow);
 
 }  // namespace erlangen::cli

@@ -163,10 +163,7 @@ Action add_structure_command(CLI::App& app, const GlobalOptions& global) {
     const Uniformization metric = uniformize(basis.refined.mesh, basis.refined.lengths, uniform);
     end_progress(global);
     seconds["flow"] = since(t);
-    if (!metric.flow.converged())
-      throw SolverError("the flow did not converge (" + std::string(flow_status_name(metric.flow.status)) + "): " +
-                        metric.flow.reason);
-    require_input_triangulation(metric.flow);
+    require_usable_metric(metric.flow);
 
     progress("layout and Fuchsian group");
     t = Clock::now();

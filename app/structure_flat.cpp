@@ -92,10 +92,7 @@ int run_flat_structure(const SurfaceWithMetric& input, const FlowFlags& flow_fla
   const Uniformization metric = uniformize(input.surface.mesh, input.lengths, uniform);
   end_progress(global);
   seconds["flow"] = since(t);
-  if (!metric.flow.converged())
-    throw SolverError("the flow did not converge (" + std::string(flow_status_name(metric.flow.status)) + "): " +
-                      metric.flow.reason);
-  require_input_triangulation(metric.flow);
+  require_usable_metric(metric.flow);
   const HalfedgeMesh& original = input.surface.mesh;
   const bool doubled = metric.double_cover.has_value();
   const HalfedgeMesh& closed = metric.mesh;
