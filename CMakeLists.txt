@@ -63,6 +63,7 @@ add_library(erlangen STATIC
   src/io/write_mesh.cpp
   src/layout/flat_layout.cpp
   src/layout/hyperbolic_layout.cpp
+  src/linalg/preconditioned_cg.cpp
   src/linalg/sparse_cholesky.cpp
   src/mesh/halfedge_mesh.cpp
   src/mesh/polygon_soup.cpp

@@ -107,6 +107,8 @@ nlohmann::json flow_summary_json(const FlowResult& flow) {
   if (!flow.linear_solver.empty()) j["linear_solver"] = flow.linear_solver;
   j["flips"] = flow.flips;
   j["symbolic_analyses"] = flow.symbolic_analyses;
+  j["factorizations"] = flow.factorizations;
+  j["cg_iterations"] = flow.cg_iterations;
   nlohmann::json history = nlohmann::json::array();
   for (const FlowIterate& it : flow.history)
     history.push_back({{"iteration", it.iteration},

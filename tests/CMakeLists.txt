@@ -23,6 +23,7 @@ add_executable(erlangen_tests
   io/bad_input_test.cpp
   io/read_mesh_test.cpp
   io/write_mesh_test.cpp
+  linalg/preconditioned_cg_test.cpp
   mesh/halfedge_mesh_test.cpp
   mesh/surface_builder_test.cpp
   mesh/surgery_test.cpp

@@ -1,6 +1,7 @@
 #include "erlangen/flow/ricci_flow.hpp"
 
 #include "erlangen/geometry/triangle_geometry.hpp"
+#include "erlangen/linalg/preconditioned_cg.hpp"
 #include "erlangen/linalg/sparse_cholesky.hpp"
 
 #include <algorithm>
@@ -187,14 +188,47 @@ FlowResult ricci_flow(ConformalMetricProblem& problem, const Eigen::VectorXd& in
     return solver.hessian(at);
   };
   SparseCholesky cholesky;
+  int last_cg_iterations = 0;  // of the last solve with a reused factor
   // Symbolic analysis once per pattern: again only when flips changed it.
   auto factorize = [&](const Eigen::SparseMatrix<double>& H) {
     if (solver.take_pattern_change() || !cholesky.analyzed()) {
       cholesky.analyze(H);
       ++result.symbolic_analyses;
     }
+    ++result.factorizations;
+    last_cg_iterations = 0;
     return cholesky.factorize(H);
   };
+  // Inexact Newton: the Newton system at u solved by conjugate gradients preconditioned with the
+  // last factorization, of a Hessian at an earlier iterate. Once the iterates move little the
+  // preconditioned matrix is close to the identity and a few solves (each far cheaper than a
+  // factorization: at 1M faces about 0.2 s against 3 s) reach the forcing tolerance. The linear
+  // residual is bounded in the 2-norm by `forcing` times max |K|, so the curvature of the linear
+  // model drops below forcing * max |K| at every vertex. Returns an empty vector when it did not
+  // get there, or when the last solve needed more than half the iterations allowed (the factor is
+  // stale: u moved too far since): the caller then factorizes afresh.
+  auto reused_factor_step = [&](const Eigen::SparseMatrix<double>& H, const Eigen::VectorXd& minus_k, double error,
+                                double forcing) -> Eigen::VectorXd {
+    const int allowed = options.reuse_cg_iterations;
+    if (allowed <= 0 || !cholesky.factorized() || 2 * last_cg_iterations > allowed) return {};
+    const double tolerance = forcing * error / std::max(minus_k.norm(), error);
+    const PreconditionedCgResult cg = preconditioned_cg(H, cholesky, minus_k, tolerance, allowed);
+    result.cg_iterations += cg.iterations;
+    last_cg_iterations = cg.converged ? cg.iterations : allowed;
+    if (!cg.converged) return {};
+    return cg.x;
+  };
+  // The Newton direction over the free variables: by reuse when that reaches the forcing
+  // tolerance, else from a new factorization. Empty when the Hessian is not positive definite.
+  auto newton_step = [&](const Eigen::SparseMatrix<double>& H, const Eigen::VectorXd& minus_k, double error,
+                         double forcing) -> Eigen::VectorXd {
+    Eigen::VectorXd d = reused_factor_step(H, minus_k, error, forcing);
+    if (d.size() > 0) return d;
+    if (!factorize(H)) return {};
+    return cholesky.solve(minus_k);
+  };
+  // (After flips changed the pattern the old factor still preconditions: it is that of a nearby
+  // positive definite matrix of the same size; the next factorization re-analyses.)
   const int max_iterations =
       options.max_iterations > 0 ? options.max_iterations : (options.method == FlowMethod::Newton ? 100 : 200000);
   const double threshold = options.tolerance * 2 * std::numbers::pi;
@@ -242,12 +276,16 @@ FlowResult ricci_flow(ConformalMetricProblem& problem, const Eigen::VectorXd& in
       char text[80];
       std::snprintf(text, sizeof text, "max |K| = %.3g <= %.3g", error, threshold);
       result.reason = text;
-      if (polish_left-- <= 0) break;
-      // One more full step, kept only if it lowers the error. It reuses the last Newton step's
-      // factorization (a chord step): from an error at the tolerance that is as good as a fresh
-      // Hessian, at the cost of one solve instead of one factorization.
-      if (!cholesky.factorized() && !factorize(hessian(u))) break;
-      const Eigen::VectorXd candidate = u + extend(cholesky.solve(-restrict(k)));
+      // (Nothing to polish when a step already landed at rounding level.)
+      if (polish_left-- <= 0 || error <= 1e-3 * threshold) break;
+      // One more full Newton step, kept only if it lowers the error: from an error at the
+      // tolerance, a linear solve to 1e-3 of it leaves rounding level. Plain Newton (no reuse)
+      // takes a chord step with the last step's factor instead, as good from there.
+      const Eigen::VectorXd polish = options.reuse_cg_iterations <= 0 && cholesky.factorized()
+                                         ? Eigen::VectorXd(cholesky.solve(-restrict(k)))
+                                         : newton_step(hessian(u), -restrict(k), error, 1e-3);
+      if (polish.size() == 0) break;
+      const Eigen::VectorXd candidate = u + extend(polish);
       if (!valid(candidate)) break;
       const Eigen::VectorXd k_candidate = curvature(candidate);
       if (max_abs(k_candidate) >= error) break;
@@ -291,12 +329,19 @@ FlowResult ricci_flow(ConformalMetricProblem& problem, const Eigen::VectorXd& in
     Eigen::VectorXd direction;
     double t = 1.0;
     if (options.method == FlowMethod::Newton) {
-      if (!factorize(hessian(u))) {
+      const Eigen::SparseMatrix<double>& H = hessian(u);
+      const Eigen::VectorXd minus_k = -restrict(k);
+      // Forcing term min(0.1, max |K|): crude solves far from the solution, where the step is
+      // cut anyway, and quadratic convergence near it (Eisenstat-Walker's choice 2 in spirit);
+      // but never tighter than needed to land 1e-3 below the tolerance.
+      const double forcing = std::min(0.1, std::max(error, 1e-3 * threshold / error));
+      const Eigen::VectorXd free_direction = newton_step(H, minus_k, error, forcing);
+      if (free_direction.size() == 0) {
         result.status = FlowStatus::NotPositiveDefinite;
         result.reason = "Newton step " + std::to_string(iteration) + ": " + cholesky.failure();
         break;
       }
-      direction = extend(cholesky.solve(-restrict(k)));
+      direction = extend(free_direction);
       // Far from the solution a full step can change a radius by orders of magnitude, beyond
       // where the quadrature of the energy is reliable: cap any |du| at 1 (radius ratio e).
       t = std::min(1.0, 1.0 / direction.cwiseAbs().maxCoeff());
@@ -312,14 +357,16 @@ FlowResult ricci_flow(ConformalMetricProblem& problem, const Eigen::VectorXd& in
     for (int trial = 0; trial < 60; ++trial, t *= 0.5) {
       const Eigen::VectorXd candidate = u + t * direction;
       if (!valid(candidate)) continue;
-      // Two-point Gauss-Legendre on the segment: f(u + t d) - f(u) = int_0^t K(u + s d) . d ds.
-      const double a = 0.5 * t * (1 - 1 / std::sqrt(3.0)), b = 0.5 * t * (1 + 1 / std::sqrt(3.0));
-      const Eigen::VectorXd ua = u + a * direction, ub = u + b * direction;
-      // With flips K is only continuous at a flip, so the rule is exact to O(t^2) there instead of
-      // O(t^4): still far below the Armijo margin for the steps near a flip.
-      if (!valid(ua) || !valid(ub)) continue;
-      const double delta = 0.5 * t * (curvature(ua).dot(direction) + curvature(ub).dot(direction));
+      // Simpson's rule on the segment: f(u + t d) - f(u) = int_0^t K(u + s d) . d ds, from the
+      // slope at u (known), at the midpoint and at the end point (needed anyway): as accurate as
+      // two-point Gauss-Legendre (O(t^5)) for one curvature evaluation fewer. With flips K is only
+      // continuous at a flip, so the rule is exact to O(t^2) there: still far below the Armijo
+      // margin for the steps near a flip.
+      const Eigen::VectorXd midpoint = u + 0.5 * t * direction;
+      if (!valid(midpoint)) continue;
+      const double mid_slope = curvature(midpoint).dot(direction);
       const Eigen::VectorXd k_candidate = curvature(candidate);
+      const double delta = t / 6 * (slope + 4 * mid_slope + k_candidate.dot(direction));
       const bool armijo = delta <= 1e-4 * t * slope;
       const bool below_rounding = std::abs(t * slope) < 1e-20 * (1 + std::abs(energy)) || max_abs(k_candidate) <= 0.5 * error;
       if (armijo || (options.method == FlowMethod::Newton && below_rounding)) {

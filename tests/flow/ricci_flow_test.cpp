@@ -161,6 +161,28 @@ TEST(CirclePackingFlow, UniformRescalingGivesTheSameHyperbolicMetric) {
   for (Index e = 0; e < in.surface.mesh.edge_count(); ++e) EXPECT_NEAR(b.lengths[e], a.lengths[e], 1e-9 * a.lengths[e]);
 }
 
+TEST(CirclePackingFlow, ReusedFactorizationsReachTheSameMetricAsPlainNewton) {
+  // Inexact Newton (conjugate gradients preconditioned by an earlier factorization) against a
+  // factorization at every step: the same metric to rounding, in fewer factorizations, and the
+  // quadratic tail kept (the forcing term follows max |K|).
+  const Input in = genus_surface(2, 6000);
+  const CirclePacking packing = fit_circle_packing(in.surface.mesh, in.lengths);
+  FlowOptions plain;
+  plain.reuse_cg_iterations = 0;
+  const FlowResult a = circle_packing_flow(in.surface.mesh, packing, Background::Hyperbolic, plain);
+  const FlowResult b = circle_packing_flow(in.surface.mesh, packing, Background::Hyperbolic, {});
+  ASSERT_TRUE(a.converged() && b.converged());
+  EXPECT_EQ(a.cg_iterations, 0);
+  EXPECT_EQ(a.factorizations, a.iterations);  // the polish step reuses the last factor
+  EXPECT_GT(b.cg_iterations, 0);
+  EXPECT_LT(b.factorizations, a.factorizations);
+  EXPECT_LE(b.max_curvature_error, 1e-10 * 2 * std::numbers::pi);
+  for (Index e = 0; e < in.surface.mesh.edge_count(); ++e) EXPECT_NEAR(b.lengths[e], a.lengths[e], 1e-10 * a.lengths[e]);
+  expect_quadratic_tail(b.history);
+  std::printf("plain Newton: %d steps, %d factorizations; reusing: %d steps, %d factorizations, %d CG iterations\n",
+              a.iterations, a.factorizations, b.iterations, b.factorizations, b.cg_iterations);
+}
+
 TEST(CirclePackingFlow, BuiltinGenusTwoToSixConverge) {
   for (int genus = 2; genus <= 6; ++genus) {
     SCOPED_TRACE("genus " + std::to_string(genus));

@@ -203,28 +203,36 @@ TEST(VertexScalingFlips, DelaunayAfterEveryStepAndFailsWithoutFlips) {
                 fixed.reason.c_str(), fixed.iterations);
     EXPECT_FALSE(fixed.converged());
 
-    FlowOptions options;
-    int checked = 0, delaunay = 0;
-    options.on_state = [&](const ConformalMetricProblem& p, const Eigen::VectorXd& u) {
-      const auto& vs = dynamic_cast<const VertexScalingProblem&>(p);
-      ++checked;
-      delaunay += is_delaunay(vs.mesh(), vs.log_lengths(), u);
-    };
-    const FlowResult r = vertex_scaling_flow(mesh, in.lengths, bg, options);
-    ASSERT_TRUE(r.converged()) << r.reason;
-    EXPECT_EQ(delaunay, checked);
-    EXPECT_GT(checked, 2);
-    EXPECT_GT(r.flips, 0);
-    ASSERT_TRUE(r.triangulation.has_value());
-    EXPECT_GE(r.symbolic_analyses, 2);
-    if (bg == Background::Hyperbolic) EXPECT_NEAR(r.total_area, 4 * std::numbers::pi, 1e-9 * mesh.vertex_count());
-    const ConformalAccuracy accuracy = conformal_accuracy(mesh, in.lengths, *r.triangulation, r.lengths, bg);
-    EXPECT_GT(accuracy.compared_edges, 0);
-    EXPECT_LT(accuracy.max_log_cross_ratio_error, 1e-10);
-    std::printf("%s flips: %d iterations, %lld flips, %d analyses, %lld/%lld edges compared, max error %.3g\n",
-                background_name(bg), r.iterations, (long long)r.flips, r.symbolic_analyses,
-                (long long)accuracy.compared_edges, (long long)accuracy.interior_edges,
-                accuracy.max_log_cross_ratio_error);
+    // Both linear-solver policies: a factorization at every step (then every pattern change
+    // is re-analysed before the next one) and the default reuse of factorizations by
+    // preconditioned conjugate gradients (an old factor of another pattern still preconditions).
+    for (int reuse : {0, FlowOptions{}.reuse_cg_iterations}) {
+      SCOPED_TRACE(reuse ? "reusing factorizations" : "factorizing every step");
+      FlowOptions options;
+      options.reuse_cg_iterations = reuse;
+      int checked = 0, delaunay = 0;
+      options.on_state = [&](const ConformalMetricProblem& p, const Eigen::VectorXd& u) {
+        const auto& vs = dynamic_cast<const VertexScalingProblem&>(p);
+        ++checked;
+        delaunay += is_delaunay(vs.mesh(), vs.log_lengths(), u);
+      };
+      const FlowResult r = vertex_scaling_flow(mesh, in.lengths, bg, options);
+      ASSERT_TRUE(r.converged()) << r.reason;
+      EXPECT_EQ(delaunay, checked);
+      EXPECT_GT(checked, 2);
+      EXPECT_GT(r.flips, 0);
+      ASSERT_TRUE(r.triangulation.has_value());
+      if (reuse == 0) EXPECT_GE(r.symbolic_analyses, 2);
+      EXPECT_LE(r.symbolic_analyses, r.factorizations);
+      if (bg == Background::Hyperbolic) EXPECT_NEAR(r.total_area, 4 * std::numbers::pi, 1e-9 * mesh.vertex_count());
+      const ConformalAccuracy accuracy = conformal_accuracy(mesh, in.lengths, *r.triangulation, r.lengths, bg);
+      EXPECT_GT(accuracy.compared_edges, 0);
+      EXPECT_LT(accuracy.max_log_cross_ratio_error, 1e-10);
+      std::printf("%s flips (reuse %d): %d iterations, %lld flips, %d analyses, %d factorizations, %lld/%lld edges compared, max error %.3g\n",
+                  background_name(bg), reuse, r.iterations, (long long)r.flips, r.symbolic_analyses, r.factorizations,
+                  (long long)accuracy.compared_edges, (long long)accuracy.interior_edges,
+                  accuracy.max_log_cross_ratio_error);
+    }
   }
 }
 

@@ -61,6 +61,10 @@ struct FlowOptions {
   // curvature from the tolerance down to rounding level at the cost of one factorization, which
   // the layout needs (the residual curvature accumulates in the developing map).
   int polish_steps = 1;
+  // Newton's linear systems after the first: conjugate gradients preconditioned by the last
+  // factorization, up to this many iterations, before a new factorization is made (inexact
+  // Newton, see ricci_flow.cpp). 0: factorize at every step (plain Newton, as in the paper).
+  int reuse_cg_iterations = 8;
   // Dirichlet boundary condition: these vertices keep their initial u and only the others are
   // driven to zero curvature (the energy stays strictly convex in the free variables, so no
   // vertex is pinned and no Gauss-Bonnet condition applies). Used by the map to the sphere,
@@ -95,6 +99,10 @@ struct FlowResult {
   // Symbolic analyses of the Hessian's pattern (Newton): 1 on a fixed triangulation, one more
   // each time flips changed the pattern.
   int symbolic_analyses = 0;
+  // Newton: numeric factorizations of the Hessian, and the conjugate-gradient iterations that
+  // reused one instead (FlowOptions::reuse_cg_iterations).
+  int factorizations = 0;
+  int cg_iterations = 0;
   bool converged() const { return status == FlowStatus::Converged; }
 };
 
