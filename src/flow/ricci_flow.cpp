@@ -276,14 +276,15 @@ FlowResult ricci_flow(ConformalMetricProblem& problem, const Eigen::VectorXd& in
       char text[80];
       std::snprintf(text, sizeof text, "max |K| = %.3g <= %.3g", error, threshold);
       result.reason = text;
-      // (Nothing to polish when a step already landed at rounding level.)
-      if (polish_left-- <= 0 || error <= 1e-3 * threshold) break;
+      // (Nothing to polish when a step already landed at rounding level: angle sums of 2 pi
+      // carry about 1e-15 each.)
+      if (polish_left-- <= 0 || error <= 1e-14) break;
       // One more full Newton step, kept only if it lowers the error: from an error at the
-      // tolerance, a linear solve to 1e-3 of it leaves rounding level. Plain Newton (no reuse)
-      // takes a chord step with the last step's factor instead, as good from there.
+      // tolerance (~1e-9), a linear solve to 1e-5 of it leaves rounding level. Plain Newton
+      // (no reuse) takes a chord step with the last step's factor instead, as good from there.
       const Eigen::VectorXd polish = options.reuse_cg_iterations <= 0 && cholesky.factorized()
                                          ? Eigen::VectorXd(cholesky.solve(-restrict(k)))
-                                         : newton_step(hessian(u), -restrict(k), error, 1e-3);
+                                         : newton_step(hessian(u), -restrict(k), error, 1e-5);
       if (polish.size() == 0) break;
       const Eigen::VectorXd candidate = u + extend(polish);
       if (!valid(candidate)) break;
