@@ -84,6 +84,7 @@ add_library(erlangen STATIC
   src/topology/basis_check.cpp
   src/topology/canonical_basis.cpp
   src/topology/fundamental_domain.cpp
+  src/topology/loop_shortening.cpp
   src/topology/homotopy_basis.cpp
   src/topology/mesh_report.cpp
   src/topology/refined_metric.cpp

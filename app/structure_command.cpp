@@ -21,6 +21,7 @@
 #include "erlangen/structure/universal_cover.hpp"
 #include "erlangen/topology/canonical_basis.hpp"
 #include "erlangen/topology/fundamental_domain.hpp"
+#include "erlangen/topology/loop_shortening.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -150,7 +151,7 @@ Action add_structure_command(CLI::App& app, const GlobalOptions& global) {
     Clock::time_point t = Clock::now();
     CanonicalBasisOptions basis_options;
     if (o->base_vertex) basis_options.base_vertex = Index(*o->base_vertex);
-    const CanonicalBasis basis = canonical_basis(closed, lengths, basis_options);
+    CanonicalBasis basis = canonical_basis(closed, lengths, basis_options);
     if (basis.status != CanonicalBasisStatus::Ok)
       throw SolverError("canonical basis: " + canonical_basis_status_message(basis.status) + ": " + basis.reason);
     seconds["basis"] = since(t);
@@ -165,6 +166,15 @@ Action add_structure_command(CLI::App& app, const GlobalOptions& global) {
     seconds["flow"] = since(t);
     require_usable_metric(metric.flow);
 
+    // The basis was shortened in the input's metric; in the hyperbolic one its loops can be far
+    // longer than needed, and the domain's reach costs the layout ~eps e^(2 reach) (see
+    // loop_shortening.hpp). The refined mesh is unchanged, so the metric stays valid.
+    progress("shortening the loops in the hyperbolic metric");
+    t = Clock::now();
+    const LoopShortening shortening = shorten_loops(basis, metric.flow.lengths);
+    basis.loops = shortening.loops;
+    seconds["loop_shortening"] = since(t);
+
     progress("layout and Fuchsian group");
     t = Clock::now();
     const FundamentalDomain domain = fundamental_domain(basis);
@@ -175,9 +185,9 @@ Action add_structure_command(CLI::App& app, const GlobalOptions& global) {
     // Paired sides that no longer match mean the layout ran out of digits (domains of high genus
     // reach far into the disk, where positions keep ~1e-16 e^(2d)); nothing after it would mean
     // anything, so say so instead of writing it.
+    double reach = 0;  // the domain's largest distance from its centre
+    for (const HyperboloidPoint& p : layout.hyperboloid) reach = std::max(reach, std::acosh(std::max(1.0, p.z())));
     if (!(group.max_side_mismatch <= 1e-6)) {
-      double reach = 0;
-      for (const HyperboloidPoint& p : layout.hyperboloid) reach = std::max(reach, std::acosh(std::max(1.0, p.z())));
       throw SolverError("the layout lost precision: paired sides of the fundamental domain mismatch by " +
                         std::to_string(group.max_side_mismatch) + " (hyperbolic distance; the domain reaches " +
                         std::to_string(reach) + " from its centre); try a finer mesh or another --base-vertex");
@@ -241,7 +251,12 @@ Action add_structure_command(CLI::App& app, const GlobalOptions& global) {
     flow.erase("files");
     j["flow"] = flow;
     j["fundamental_group"] = {{"generators", basis.names}, {"relation", relation_string(genus)},
-                              {"base_vertex", basis.base_vertex}};
+                              {"base_vertex", basis.base_vertex},
+                              {"hyperbolic_shortening", {{"replaced", shortening.replaced},
+                                                         {"passes", shortening.passes},
+                                                         {"verified", shortening.verified},
+                                                         {"total_length_before", shortening.total_length_before},
+                                                         {"total_length_after", shortening.total_length_after}}}};
     nlohmann::json generators = nlohmann::json::array();
     for (std::size_t g = 0; g < group.generators.size(); ++g) {
       const hyperbolic::Mobius m = hyperbolic::mobius_from_klein(group.generators[g]);
@@ -259,6 +274,7 @@ Action add_structure_command(CLI::App& app, const GlobalOptions& global) {
     j["layout"] = {{"max_side_mismatch", group.max_side_mismatch},
                    {"max_relative_edge_error", layout.max_relative_edge_error},
                    {"domain_area", metric.flow.total_area},
+                   {"reach", reach},
                    {"tiles", tiles.size()}};
     j["geodesic_domain"] = {{"area", geodesic.area},
                             {"interior_angles", geodesic.interior_angles},
