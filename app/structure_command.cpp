@@ -47,8 +47,8 @@ nlohmann::json matrix_json(const Eigen::Matrix3d& m) {
   return rows;
 }
 
-nlohmann::json su11_json(const hyperbolic::Mobius& m) {
-  return {{{m.a().real(), m.a().imag()}, {m.b().real(), m.b().imag()}}, {{m.b().real(), -m.b().imag()}, {m.a().real(), -m.a().imag()}}};
+nlohmann::json su11_json(std::complex<double> a, std::complex<double> b) {
+  return {{{a.real(), a.imag()}, {b.real(), b.imag()}}, {{b.real(), -b.imag()}, {a.real(), -a.imag()}}};
 }
 
 // The summary of one of the two atlases for structure.json; the charts' coordinates go to
@@ -63,8 +63,10 @@ nlohmann::json atlas_summary_json(const HyperbolicAtlas& atlas, const FuchsianGr
     nlohmann::json entry = {{"from", t.from}, {"to", t.to}, {"word", word_string(group, t.word)}};
     if (klein)
       entry["klein"] = matrix_json(t.map);
-    else
-      entry["su11"] = su11_json(hyperbolic::mobius_from_klein(t.map));
+    else {
+      const Su11Lift lift = su11_lift(t.quad_map);
+      entry["su11"] = su11_json(lift.a, lift.b);
+    }
     entry["shared_faces"] = t.shared_faces;
     entry["shared_vertices"] = t.shared_vertices;
     entry["residual"] = klein ? t.klein_residual : t.residual;
@@ -259,15 +261,18 @@ Action add_structure_command(CLI::App& app, const GlobalOptions& global) {
                                                          {"total_length_after", shortening.total_length_after}}}};
     nlohmann::json generators = nlohmann::json::array();
     for (std::size_t g = 0; g < group.generators.size(); ++g) {
-      const hyperbolic::Mobius m = hyperbolic::mobius_from_klein(group.generators[g]);
-      const hyperbolic::PaperMobius paper = m.to_paper();
+      // From the quadruple-precision matrix: at genus >= 5 the double one's entries reach 1e10
+      // and its determinant, which mobius_from_klein divides by, is noise.
+      const Su11Lift lift = su11_lift(group.quad_generators[g]);
+      // The paper's form: a = u / s, b = -u z0 / s, so e^{i theta} = a / conj(a), z0 = -b / a.
+      const std::complex<double> u = lift.a / std::abs(lift.a), rotation = u * u;
+      const std::complex<double> z0 = -lift.b / lift.a;
       generators.push_back({{"name", group.names[g]},
-                            {"poincare", {{"rotation", {paper.rotation.real(), paper.rotation.imag()}},
-                                          {"z0", {paper.z0.real(), paper.z0.imag()}}}},
-                            {"su11", su11_json(m)},
+                            {"poincare", {{"rotation", {rotation.real(), rotation.imag()}}, {"z0", {z0.real(), z0.imag()}}}},
+                            {"su11", su11_json(lift.a, lift.b)},
                             {"klein", matrix_json(group.generators[g])},
-                            {"trace", m.trace()},
-                            {"translation_length", m.translation_length()}});
+                            {"trace", lift.trace},
+                            {"translation_length", lift.translation_length}});
     }
     j["fuchsian_group"] = generators;
     j["relation_residual"] = group.relation_residual;

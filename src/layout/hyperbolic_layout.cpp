@@ -54,24 +54,32 @@ namespace {
 // The developing map multiplies a frame by a translation and a rotation per face crossed, with
 // frames of norm up to cosh^2 of the distance from the root face: in double precision the
 // rounding of these products, not the metric, limited the layout (relative edge errors ~4e-11
-// and relation residuals ~1e-9 on a 20k-face genus-2 domain). The frames are therefore
-// developed in extended precision (x87 long double, 64-bit significand) and rounded once.
-using Frame = Eigen::Matrix<long double, 3, 3>;
-using Point3 = Eigen::Matrix<long double, 3, 1>;
+// and relation residuals ~1e-9 on a 20k-face genus-2 domain), and in long double it still did
+// at genus >= 5 (domains reaching 18-26 from their centre). The frames are therefore developed
+// in quadruple precision (quad_precision.hpp) and the positions rounded once.
+using Frame = QuadFrame;
+using Point3 = QuadPoint;
 
+// cosh from sinh in quadruple precision, so that c^2 - s^2 = 1 holds to quadruple precision: a
+// long double pair misses it by 1e-19, and frames that leave SO+(2,1) by that much per face
+// drift off the group by ~1e-19 e^(2d) (points left the hyperboloid by 1e-10 at genus 3).
 Frame translation_x(long double d) {
+  const Quad s = std::sinh(d), c = quad_sqrt(1 + s * s);
   Frame m;
-  m << std::cosh(d), 0, std::sinh(d), 0, 1, 0, std::sinh(d), 0, std::cosh(d);
+  m << c, 0, s, 0, 1, 0, s, 0, c;
   return m;
 }
 
 Frame rotation(long double theta) {
+  Quad c = std::cos(theta), s = std::sin(theta);
+  const Quad r = quad_sqrt(c * c + s * s);  // c^2 + s^2 = 1 to quadruple precision, as above
+  c /= r, s /= r;
   Frame m;
-  m << std::cos(theta), -std::sin(theta), 0, std::sin(theta), std::cos(theta), 0, 0, 0, 1;
+  m << c, -s, 0, s, c, 0, 0, 0, 1;
   return m;
 }
 
-long double minkowski(const Point3& a, const Point3& b) { return a.x() * b.x() + a.y() * b.y() - a.z() * b.z(); }
+Quad minkowski(const Point3& a, const Point3& b) { return a.x() * b.x() + a.y() * b.y() - a.z() * b.z(); }
 
 }  // namespace
 
@@ -125,14 +133,14 @@ HyperbolicLayout layout_hyperbolic_disk(const HalfedgeMesh& disk, const std::fun
   // Re-centre: the boost taking the normalized centre of mass to (0, 0, 1).
   Point3 centre = Point3::Zero();
   for (const auto& p : position) centre += p;
-  centre /= std::sqrt(-minkowski(centre, centre));
+  centre /= quad_sqrt(-minkowski(centre, centre));
   const Point3 origin(0, 0, 1);
-  if ((centre - origin).norm() > 1e-12L) {
+  if ((centre - origin).squaredNorm() > Quad(1e-24)) {
     // Frame at the centre pointing away from the origin, mapped to the frame at the origin
     // pointing in the same spatial direction, then continued: a pure boost.
-    const Point3 towards = Point3(centre.x(), centre.y(), 0).normalized();
+    const Quad s = quad_sqrt(centre.x() * centre.x() + centre.y() * centre.y());
+    const Point3 towards(centre.x() / s, centre.y() / s, 0);
     Frame from;
-    const long double s = std::sqrt(centre.x() * centre.x() + centre.y() * centre.y());
     from.col(0) = Point3(towards.x() * centre.z(), towards.y() * centre.z(), s);  // tangent at centre
     from.col(1) = Point3(-towards.y(), towards.x(), 0);
     from.col(2) = centre;

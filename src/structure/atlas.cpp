@@ -86,7 +86,39 @@ GroupWord side_map_word(const FundamentalDomain& domain, const FuchsianGroup& gr
 
 Eigen::Vector3d klein_homogeneous(const HyperboloidPoint& p) { return Eigen::Vector3d(p.x() / p.z(), p.y() / p.z(), 1.0); }
 
+QuadFrame quad_word_matrix(const FuchsianGroup& group, const GroupWord& word) {
+  const QuadFrame J = QuadPoint(1, 1, -1).asDiagonal();
+  QuadFrame m = QuadFrame::Identity();
+  for (int letter : word) {  // the first letter acts first
+    const QuadFrame& g = group.quad_generators.at(std::size_t(std::abs(letter) - 1));
+    m = (letter > 0 ? g : QuadFrame(J * g.transpose() * J)) * m;
+  }
+  return m;
+}
+
 namespace {
+
+// Chart coordinates and transitions are computed in quadruple precision from the layout's frames
+// and the group's quadruple-precision generators, and rounded once: at genus >= 4 a generator's
+// entries reach 1e6-1e11, and a double word matrix applied to a double point far out keeps no
+// digits (transition residuals 0.2 at genus 4 before).
+QuadPoint on_hyperboloid(QuadPoint p) { return p / quad_sqrt(p.z() * p.z() - p.x() * p.x() - p.y() * p.y()); }
+
+// Hyperbolic distance from the Minkowski chord, <a - b, a - b> = 4 sinh^2(d / 2), formed in
+// quadruple precision (accurate for the nearby points it is used on).
+double chord_distance(const QuadPoint& a, const QuadPoint& b) {
+  const QuadPoint c = a - b;
+  const long double chord2 = static_cast<long double>(c.x() * c.x() + c.y() * c.y() - c.z() * c.z());
+  return double(2 * std::asinh(std::sqrt(std::max(chord2, 0.0L)) / 2));
+}
+
+// Per disk vertex, its position from the frame of a halfedge leaving it.
+std::vector<QuadPoint> quad_positions(const HalfedgeMesh& disk, const HyperbolicLayout& layout) {
+  std::vector<QuadPoint> position(std::size_t(disk.vertex_count()), QuadPoint(0, 0, 1));
+  for (Index h = 0; h < disk.halfedge_count(); ++h)
+    if (!disk.is_boundary_halfedge(h)) position[std::size_t(disk.tail(h))] = layout.halfedge_frame[std::size_t(h)].col(2);
+  return position;
+}
 
 constexpr int kNoChart = -1;
 // Two positions of one vertex in a chart are the same lift when closer than this (hyperbolic
@@ -120,7 +152,7 @@ std::vector<int> hop_distance(const std::vector<std::vector<Index>>& neighbours,
 // every chart is single-valued by construction; faces left out are covered by other charts (the
 // atlas checks).
 AtlasChart build_chart(const std::string& name, const std::vector<char>& core, const FundamentalDomain& domain,
-                       const HyperbolicLayout& layout, const FuchsianGroup& group, const std::vector<Index>& glued,
+                       const std::vector<QuadPoint>& layout, const FuchsianGroup& group, const std::vector<Index>& glued,
                        const std::vector<int>& glued_side, std::size_t surface_vertices, Index first_root) {
   const HalfedgeMesh& disk = domain.disk;
   AtlasChart chart;
@@ -128,18 +160,17 @@ AtlasChart build_chart(const std::string& name, const std::vector<char>& core, c
   std::vector<char> member(std::size_t(disk.face_count()), 0), placed(std::size_t(disk.face_count()), 0);
   for (Index f = 0; f < disk.face_count(); ++f)
     for (Index v : disk.face_vertices(f)) member[std::size_t(f)] |= core[std::size_t(domain.surface_vertex[std::size_t(v)])];
-  std::map<GroupWord, Eigen::Matrix3d> matrices;
+  std::map<GroupWord, QuadFrame> matrices;
   std::vector<HyperboloidPoint> at(surface_vertices);
   std::vector<char> known(surface_vertices, 0);
   // Places f by `word` unless that would move one of its vertices; returns whether it did.
   auto place = [&](Index f, const GroupWord& word) -> bool {
     auto it = matrices.find(word);
-    if (it == matrices.end()) it = matrices.emplace(word, word_matrix(group, word)).first;
+    if (it == matrices.end()) it = matrices.emplace(word, quad_word_matrix(group, word)).first;
     const Triangle t = disk.face_vertices(f);
     HyperboloidPoint p[3];
     for (int c = 0; c < 3; ++c) {
-      p[c] = it->second * layout.hyperboloid[std::size_t(t[c])];
-      p[c] /= std::sqrt(-minkowski_dot(p[c], p[c]));
+      p[c] = on_hyperboloid(it->second * layout[std::size_t(t[c])]).cast<double>();
       const std::size_t s = std::size_t(domain.surface_vertex[std::size_t(t[c])]);
       if (known[s] && hyperbolic_distance(at[s], p[c]) > kSeamTolerance) return false;
     }
@@ -192,8 +223,10 @@ AtlasChart build_chart(const std::string& name, const std::vector<char>& core, c
 
 }  // namespace
 
-HyperbolicAtlas hyperbolic_atlas(const FundamentalDomain& domain, const HyperbolicLayout& layout, const FuchsianGroup& group) {
+HyperbolicAtlas hyperbolic_atlas(const FundamentalDomain& domain, const HyperbolicLayout& hyperbolic_layout,
+                                 const FuchsianGroup& group) {
   const HalfedgeMesh& disk = domain.disk;
+  const std::vector<QuadPoint> layout = quad_positions(disk, hyperbolic_layout);
   Index surface_vertices = 0;
   for (Index s : domain.surface_vertex) surface_vertices = std::max(surface_vertices, s + 1);
   const std::size_t nv = static_cast<std::size_t>(surface_vertices);
@@ -303,7 +336,8 @@ HyperbolicAtlas hyperbolic_atlas(const FundamentalDomain& domain, const Hyperbol
         tr.from = int(i);
         tr.to = int(j);
         tr.word = word;
-        tr.map = word_matrix(group, word);
+        tr.quad_map = quad_word_matrix(group, word);
+        tr.map = tr.quad_map.cast<double>();
         tr.shared_faces = faces.size();
         std::vector<Index> vertices;
         for (Index f : faces)
@@ -312,13 +346,14 @@ HyperbolicAtlas hyperbolic_atlas(const FundamentalDomain& domain, const Hyperbol
         vertices.erase(std::unique(vertices.begin(), vertices.end()), vertices.end());
         tr.shared_vertices = vertices.size();
         for (Index v : vertices) {
-          const HyperboloidPoint& zi = coordinate(ci, v);
-          const HyperboloidPoint& zj = coordinate(cj, v);
-          HyperboloidPoint mapped = tr.map * zi;
-          mapped /= std::sqrt(-minkowski_dot(mapped, mapped));
-          tr.residual = std::max(tr.residual, hyperbolic_distance(mapped, zj));
-          const Eigen::Vector3d k = tr.map * klein_homogeneous(zi);
-          tr.klein_residual = std::max(tr.klein_residual, (k.head<2>() / k.z() - klein_homogeneous(zj).head<2>()).norm());
+          // The stored (double) coordinates, mapped by the transition in quadruple precision.
+          const QuadPoint zi = coordinate(ci, v).cast<Quad>();
+          const QuadPoint zj = coordinate(cj, v).cast<Quad>();
+          const QuadPoint mapped = on_hyperboloid(tr.quad_map * zi);
+          tr.residual = std::max(tr.residual, chord_distance(mapped, on_hyperboloid(zj)));
+          const QuadPoint k = tr.quad_map * QuadPoint(zi.x() / zi.z(), zi.y() / zi.z(), 1);
+          const Eigen::Vector2d dk(double(k.x() / k.z() - zj.x() / zj.z()), double(k.y() / k.z() - zj.y() / zj.z()));
+          tr.klein_residual = std::max(tr.klein_residual, dk.norm());
         }
         atlas.max_transition_residual = std::max(atlas.max_transition_residual, tr.residual);
         atlas.max_klein_transition_residual = std::max(atlas.max_klein_transition_residual, tr.klein_residual);

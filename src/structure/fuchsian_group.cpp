@@ -13,33 +13,42 @@ namespace erlangen {
 
 namespace {
 
-using Frame = Eigen::Matrix<long double, 3, 3>;
-using Point = Eigen::Matrix<long double, 3, 1>;
+// Side maps, mismatch and relation in quadruple precision, like the frames (quad_precision.hpp).
+using Frame = QuadFrame;
+using Point = QuadPoint;
 
 Frame inverse(const Frame& f) {
   const Frame J = Point(1, 1, -1).asDiagonal();
   return J * f.transpose() * J;
 }
 
+// cosh from sinh in quadruple precision, so that c^2 - s^2 = 1 holds to quadruple precision: a
+// long double pair misses it by 1e-19, and frames that leave SO+(2,1) by that much per face
+// drift off the group by ~1e-19 e^(2d) (points left the hyperboloid by 1e-10 at genus 3).
 Frame translation_x(long double d) {
+  const Quad s = std::sinh(d), c = quad_sqrt(1 + s * s);
   Frame m;
-  m << std::cosh(d), 0, std::sinh(d), 0, 1, 0, std::sinh(d), 0, std::cosh(d);
+  m << c, 0, s, 0, 1, 0, s, 0, c;
   return m;
 }
 
 // Hyperbolic distance of two hyperboloid points from their Minkowski chord: <a - b, a - b> =
-// 4 sinh^2(d / 2), accurate for nearby points in extended precision.
-long double distance(const Point& a, const Point& b) {
-  const Point c = a - b;
-  const long double chord2 = c.x() * c.x() + c.y() * c.y() - c.z() * c.z();
+// 4 sinh^2(d / 2), accurate for nearby points in extended precision (the chord is formed in
+// quadruple precision; its small value needs no more than long double after that).
+long double distance(const Point& a_in, const Point& b_in) {
+  // Both points are put back on the hyperboloid first: a displacement off it (a product that
+  // left SO+(2,1) by rounding) is timelike and would cancel the chord.
+  auto normalized = [](const Point& p) -> Point { return p / quad_sqrt(p.z() * p.z() - p.x() * p.x() - p.y() * p.y()); };
+  const Point c = normalized(a_in) - normalized(b_in);
+  const long double chord2 = static_cast<long double>(c.x() * c.x() + c.y() * c.y() - c.z() * c.z());
   return 2 * std::asinh(std::sqrt(std::max(chord2, 0.0L)) / 2);
 }
 
 // The boost taking the hyperboloid point p to the origin (0, 0, 1).
 Frame boost_to_origin(const Point& p) {
-  const long double r = std::hypot(p.x(), p.y());
+  const Quad r = quad_sqrt(p.x() * p.x() + p.y() * p.y());
   if (r == 0) return Frame::Identity();
-  const long double c = p.x() / r, s = p.y() / r;
+  const Quad c = p.x() / r, s = p.y() / r;
   Frame rotate;  // takes p's direction to the +x axis
   rotate << c, s, 0, -s, c, 0, 0, 0, 1;
   Frame back;  // translation by -d along x: (sinh d, 0, cosh d) -> (0, 0, 1)
@@ -63,7 +72,7 @@ double relation_residual_at(const std::vector<Frame>& generators, const Point& c
     Point x = start;
     for (const Frame& m : word) {
       x = m * x;
-      x /= std::sqrt(x.z() * x.z() - x.x() * x.x() - x.y() * x.y());
+      x /= quad_sqrt(x.z() * x.z() - x.x() * x.x() - x.y() * x.y());
     }
     const double d = double(distance(x, start));
     // A NaN (a point pushed off the hyperboloid) must not vanish in std::max.
@@ -80,13 +89,23 @@ double relation_residual_at(const std::vector<Frame>& generators, const Point& c
 // instead sends them e^13 far out at genus 4 (the domain's corners lie up to 7 from its centre),
 // where even extended precision keeps few digits. Returns infinity when no start corner leads
 // the walk from corner to corner (a broken domain).
-double relation_residual_around_corners(const std::vector<Frame>& generators, const std::vector<Frame>& corners) {
+//
+// A side map is the quotient of two frames, T = to from^-1, each with entries ~e^d at distance d
+// from the centre, so T's entries reach e^(2d) (1e11 at genus 6) and T F_from as a product of
+// three such matrices would cancel from e^(3d) to O(1): too much even for quadruple precision.
+// Each letter is therefore kept as its pair of frames and L = (F_to^-1 to) (from^-1 F_from),
+// products of two frames each, which keep ~eps e^(2d).
+struct FactoredMap {
+  Frame to, from;  // the map is to * from^-1
+};
+
+double relation_residual_around_corners(const std::vector<FactoredMap>& generators, const std::vector<Frame>& corners) {
   const int genus = int(generators.size()) / 2;
-  std::vector<Frame> word;
+  std::vector<FactoredMap> word;
   for (int i = 0; i < genus; ++i) {
-    const Frame& A = generators[2 * i];
-    const Frame& B = generators[2 * i + 1];
-    for (const Frame& m : {A, B, inverse(A), inverse(B)}) word.push_back(m);
+    const FactoredMap& A = generators[2 * i];
+    const FactoredMap& B = generators[2 * i + 1];
+    for (const FactoredMap& m : {A, B, FactoredMap{A.from, A.to}, FactoredMap{B.from, B.to}}) word.push_back(m);
   }
   const Point origin(0, 0, 1);
   double best = std::numeric_limits<double>::infinity();
@@ -94,13 +113,13 @@ double relation_residual_around_corners(const std::vector<Frame>& generators, co
     std::size_t at = first;
     Frame product = Frame::Identity();
     bool walked = true;
-    for (const Frame& T : word) {
-      const Frame moved = T * corners[at];
+    for (const FactoredMap& T : word) {
+      const Frame leave = inverse(T.from) * corners[at];
       std::size_t to = corners.size();
-      long double nearest = 1e300L;
+      long double nearest = std::numeric_limits<long double>::infinity();
       Frame local;
       for (std::size_t k = 0; k < corners.size(); ++k) {
-        const Frame L = inverse(corners[k]) * moved;
+        const Frame L = (inverse(corners[k]) * T.to) * leave;
         const long double d = distance(L.col(2), origin);
         if (d < nearest) nearest = d, to = k, local = L;
       }
@@ -127,9 +146,9 @@ double relation_residual_around_corners(const std::vector<Frame>& generators, co
 
 double relation_residual(const FuchsianGroup& group, const HyperboloidPoint& around) {
   std::vector<Frame> generators;
-  for (const Eigen::Matrix3d& g : group.generators) generators.push_back(g.cast<long double>());
-  Point p = around.cast<long double>();
-  return relation_residual_at(generators, p / std::sqrt(p.z() * p.z() - p.x() * p.x() - p.y() * p.y()));
+  for (const Eigen::Matrix3d& g : group.generators) generators.push_back(g.cast<Quad>());
+  Point p = around.cast<Quad>();
+  return relation_residual_at(generators, p / quad_sqrt(p.z() * p.z() - p.x() * p.x() - p.y() * p.y()));
 }
 
 namespace {
@@ -144,8 +163,8 @@ std::vector<Frame> corner_frames(const FundamentalDomain& domain, const Hyperbol
 
 double relation_residual_on_domain(const std::vector<Eigen::Matrix3d>& generators, const FundamentalDomain& domain,
                                    const HyperbolicLayout& layout) {
-  std::vector<Frame> g;
-  for (const Eigen::Matrix3d& m : generators) g.push_back(m.cast<long double>());
+  std::vector<FactoredMap> g;
+  for (const Eigen::Matrix3d& m : generators) g.push_back({m.cast<Quad>(), Frame::Identity()});
   return relation_residual_around_corners(g, corner_frames(domain, layout));
 }
 
@@ -159,6 +178,7 @@ FuchsianGroup fuchsian_group(const FundamentalDomain& domain, const HyperbolicLa
   Frame half_turn;  // rotation by pi about the origin
   half_turn << -1, 0, 0, 0, -1, 0, 0, 0, 1;
   std::map<std::string, Frame> by_label;
+  std::map<std::string, FactoredMap> factored;
   for (const DomainSide& side : domain.sides) {
     const DomainSide& partner = domain.sides[side.partner];
     // Both sides run counter-clockwise around the disk, so the partner is traversed backwards:
@@ -171,6 +191,7 @@ FuchsianGroup fuchsian_group(const FundamentalDomain& domain, const HyperbolicLa
     const Index hs = side.halfedges[mid], hp = partner.halfedges[n - 1 - mid];
     const Frame turned = F[hp] * translation_x(edge_length(hp)) * half_turn;
     const Frame T = F[hs] * inverse(turned);
+    factored[side.label] = {F[hs], turned};
     double mismatch = 0;
     for (std::size_t k = 0; k < n; ++k) {
       const Index s = side.halfedges[k], p = partner.halfedges[n - 1 - k];
@@ -184,15 +205,32 @@ FuchsianGroup fuchsian_group(const FundamentalDomain& domain, const HyperbolicLa
   }
   const int genus = int(domain.sides.size()) / 4;
   group.names = generator_names(genus);
-  std::vector<Frame> generators;
+  std::vector<FactoredMap> generators;
   for (int i = 1; i <= genus; ++i) {
     const std::string a = "a" + std::to_string(i), b = "b" + std::to_string(i);
-    generators.push_back(by_label.at(a + "^-1"));  // eta(a_i) = T_{a_i^-1}: see the header
-    generators.push_back(by_label.at(b));          // eta(b_i) = T_{b_i}
+    for (const std::string& label : {a + "^-1", b}) {  // eta(a_i) = T_{a_i^-1}, eta(b_i) = T_{b_i}: see the header
+      generators.push_back(factored.at(label));
+      group.quad_generators.push_back(by_label.at(label));
+      group.generators.push_back(by_label.at(label).cast<double>());
+    }
   }
-  for (const Frame& g : generators) group.generators.push_back(g.cast<double>());
   group.relation_residual = relation_residual_around_corners(generators, corner_frames(domain, layout));
   return group;
+}
+
+Su11Lift su11_lift(const QuadFrame& m) {
+  using C = std::complex<long double>;
+  const C a2(static_cast<long double>((m(0, 0) + m(1, 1)) / 2), static_cast<long double>((m(1, 0) - m(0, 1)) / 2));
+  C a = std::sqrt(a2);
+  if (a.real() < 0) a = -a;
+  const C b = C(static_cast<long double>(m(0, 2)), static_cast<long double>(m(1, 2))) / (2.0L * a);
+  Su11Lift lift;
+  lift.a = std::complex<double>(a);
+  lift.b = std::complex<double>(b);
+  lift.trace = double(2 * a.real());
+  const long double t = std::abs(2 * a.real());
+  lift.translation_length = t > 2 ? double(2 * std::acosh(t / 2)) : 0.0;
+  return lift;
 }
 
 double su11_trace_of_lorentz(const Eigen::Matrix3d& lorentz) { return std::sqrt(std::max(0.0, lorentz.trace() + 1)); }

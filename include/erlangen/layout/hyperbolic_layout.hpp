@@ -10,6 +10,7 @@
 // mass is the origin. Poincaré coordinates are z = (x + i y) / (1 + t); Klein ones (x, y) / t.
 #pragma once
 
+#include "erlangen/layout/quad_precision.hpp"
 #include "erlangen/mesh/halfedge_mesh.hpp"
 
 #include <Eigen/Core>
@@ -32,9 +33,10 @@ struct HyperbolicLayout {
   std::vector<HyperboloidPoint> hyperboloid;  // per disk vertex
   std::vector<std::complex<double>> poincare;  // per disk vertex
   // Per interior halfedge h: the frame with tail(h) at the origin and head(h) on the positive x
-  // axis, face(h) on the left (upper half plane). Kept in extended precision: side maps are
-  // quotients of two frames whose entries grow like e^d with the distance d from the centre.
-  std::vector<Eigen::Matrix<long double, 3, 3>> halfedge_frame;
+  // axis, face(h) on the left (upper half plane). Kept in quadruple precision: side maps are
+  // quotients of two frames whose entries grow like e^d with the distance d from the centre
+  // (quad_precision.hpp).
+  std::vector<QuadFrame> halfedge_frame;
   // max over edges of |distance of the placed endpoints - edge length| / edge length
   double max_relative_edge_error = 0;
 };

@@ -38,6 +38,8 @@ GroupWord reduced(GroupWord word);
 GroupWord inverse(const GroupWord& word);
 // eta(word) as a Lorentz matrix.
 Eigen::Matrix3d word_matrix(const FuchsianGroup& group, const GroupWord& word);
+// The same from the group's quadruple-precision generators.
+QuadFrame quad_word_matrix(const FuchsianGroup& group, const GroupWord& word);
 // Letters joined by spaces ("a1 b2^-1"); "1" for the empty word.
 std::string word_string(const FuchsianGroup& group, const GroupWord& word);
 // The inverse of word_string. \throw std::invalid_argument for an unknown letter.
@@ -69,6 +71,7 @@ struct AtlasTransition {
   int from = 0, to = 0;
   GroupWord word;
   Eigen::Matrix3d map;              // word_matrix(word): hyperboloid and homogeneous Klein coordinates
+  QuadFrame quad_map;               // the same in quadruple precision (what the residuals use)
   std::size_t shared_faces = 0;
   std::size_t shared_vertices = 0;  // the vertices of the shared faces, every one checked
   double residual = 0;              // max hyperbolic distance between map * z_from and z_to

@@ -25,6 +25,7 @@
 
 #include <Eigen/Core>
 
+#include <complex>
 #include <functional>
 #include <string>
 #include <vector>
@@ -34,6 +35,10 @@ namespace erlangen {
 struct FuchsianGroup {
   std::vector<std::string> names;           // a1, b1, ..., ag, bg
   std::vector<Eigen::Matrix3d> generators;  // eta(names[i]) in SO+(2,1)
+  // The same in quadruple precision, as computed. At genus >= 5 the entries reach 1e9-1e11 and
+  // the double matrices lose the group structure (|a|^2 - |b|^2 = 1 of the SU(1,1) lift cancels
+  // from 1e11): conversions (su11_lift) start from these.
+  std::vector<QuadFrame> quad_generators;
   // Per side of the domain: T_X for the side's label X, and how far T_X maps the partner side's
   // vertices from this side's (max hyperbolic distance).
   std::vector<Eigen::Matrix3d> side_maps;
@@ -55,6 +60,18 @@ double relation_residual_on_domain(const std::vector<Eigen::Matrix3d>& generator
 // `edge_length(h)`: the hyperbolic length of disk halfedge h's edge, as given to the layout.
 FuchsianGroup fuchsian_group(const FundamentalDomain& domain, const HyperbolicLayout& layout,
                              const std::function<double(Index)>& edge_length);
+
+// The SU(1,1) lift [[a, b], [conj b, conj a]] of a Lorentz matrix, with a^2 = ((m00 + m11) +
+// i (m10 - m01)) / 2 and b = (m02 + i m12) / (2 a) (klein.hpp), computed from the extended
+// precision matrix and rounded once. hyperbolic::mobius_from_klein does the same from a double
+// matrix after renormalizing by its determinant, which for entries ~1e10 cancels to noise.
+// Re a >= 0 fixes the sign.
+struct Su11Lift {
+  std::complex<double> a, b;
+  double trace = 0;               // 2 Re a
+  double translation_length = 0;  // 2 acosh(|trace| / 2), 0 when |trace| <= 2
+};
+Su11Lift su11_lift(const QuadFrame& lorentz);
 
 // Trace of the SU(1,1) lift of a Lorentz matrix L: tr(L) = |tr A|^2 - 1, so |tr A| = sqrt(tr L + 1).
 double su11_trace_of_lorentz(const Eigen::Matrix3d& lorentz);
