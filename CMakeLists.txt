@@ -80,6 +80,7 @@ add_library(erlangen STATIC
   src/render/convergence_plot.cpp
   src/render/line_plot.cpp
   src/render/geodesic_domain_figure.cpp
+  src/render/surface_figure.cpp
   src/render/universal_cover_figure.cpp
   src/topology/basis_check.cpp
   src/topology/canonical_basis.cpp

@@ -14,6 +14,7 @@
 #include "erlangen/mesh/surgery.hpp"
 #include "erlangen/render/canvas.hpp"
 #include "erlangen/render/geodesic_domain_figure.hpp"
+#include "erlangen/render/surface_figure.hpp"
 #include "erlangen/render/universal_cover_figure.hpp"
 #include "erlangen/structure/atlas.hpp"
 #include "erlangen/structure/fuchsian_group.hpp"
@@ -39,6 +40,7 @@ namespace erlangen::cli {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+constexpr Index kSurfaceSvgMaxFaces = 50000;  // surface.svg: ~100 bytes per face
 double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
 nlohmann::json matrix_json(const Eigen::Matrix3d& m) {
@@ -138,9 +140,11 @@ Action add_structure_command(CLI::App& app, const GlobalOptions& global) {
     HalfedgeMesh closed = input.surface.mesh;
     EdgeData<double> lengths = input.lengths;
     const bool doubled = closed.boundary_loop_count() > 0;
+    std::vector<Index> closed_to_input;  // for a double: its vertex -> the input's
     if (doubled) {
       const DoubleCover dc = double_cover(input.surface.mesh);
       closed = dc.mesh;
+      closed_to_input = dc.original_vertex;
       lengths = EdgeData<double>(closed);
       for (Index e = 0; e < closed.edge_count(); ++e) lengths[e] = input.lengths[dc.original_edge[e]];
     }
@@ -204,6 +208,28 @@ Action add_structure_command(CLI::App& app, const GlobalOptions& global) {
     t = Clock::now();
     const std::vector<CoverTile> tiles = cover_tiles(group, o->layers, 1.0 - o->min_tile_size);
     nlohmann::json files = nlohmann::json::array();
+    {
+      // The refined vertices placed on the closed mesh by their barycentric coordinates (a double
+      // shows its two sheets on top of each other, which is the input surface).
+      std::vector<Vec3> closed_positions;
+      for (Index v = 0; v < closed.vertex_count(); ++v)
+        closed_positions.push_back(input.surface.positions[std::size_t(doubled ? closed_to_input[std::size_t(v)] : v)]);
+      std::vector<Vec3> refined_positions;
+      for (const SurfacePoint& p : basis.refined.input_point) {
+        const Triangle tri = closed.face_vertices(p.face);
+        refined_positions.push_back(p.bary[0] * closed_positions[std::size_t(tri[0])] + p.bary[1] * closed_positions[std::size_t(tri[1])] +
+                                    p.bary[2] * closed_positions[std::size_t(tri[2])]);
+      }
+      const render::Scene figure =
+          render::surface_figure(basis.refined.mesh, refined_positions, basis.loops, basis.names, basis.base_vertex);
+      render::write_png(figure, (out / "surface.png").string());
+      files.push_back("surface.png");
+      // The SVG holds one polygon per visible face: kept to meshes where that stays small.
+      if (basis.refined.mesh.face_count() <= kSurfaceSvgMaxFaces) {
+        render::write_svg(figure, (out / "surface.svg").string());
+        files.push_back("surface.svg");
+      }
+    }
     const GeodesicDomain geodesic = geodesic_domain(domain, layout, group);
     {
       const render::Scene figure = render::geodesic_domain_figure(tiles, geodesic, group);

@@ -55,44 +55,41 @@ namespace {
 // frames of norm up to cosh^2 of the distance from the root face: in double precision the
 // rounding of these products, not the metric, limited the layout (relative edge errors ~4e-11
 // and relation residuals ~1e-9 on a 20k-face genus-2 domain), and in long double it still did
-// at genus >= 5 (domains reaching 18-26 from their centre). The frames are therefore developed
-// in quadruple precision (quad_precision.hpp) and the positions rounded once.
-using Frame = QuadFrame;
-using Point3 = QuadPoint;
+// at genus >= 4 (domains reaching 13-26 from their centre). The frames are developed in x87
+// long double first and again in quadruple precision (quad_precision.hpp, ~10x slower) when the
+// domain reaches beyond kLongDoubleReach, where long double keeps less than ~1e-14.
+constexpr long double kLongDoubleReach = 6;
 
-// cosh from sinh in quadruple precision, so that c^2 - s^2 = 1 holds to quadruple precision: a
-// long double pair misses it by 1e-19, and frames that leave SO+(2,1) by that much per face
-// drift off the group by ~1e-19 e^(2d) (points left the hyperboloid by 1e-10 at genus 3).
-Frame translation_x(long double d) {
-  const Quad s = std::sinh(d), c = quad_sqrt(1 + s * s);
-  Frame m;
+long double root(long double x) { return std::sqrt(x); }
+Quad root(Quad x) { return quad_sqrt(x); }
+
+// cosh from sinh in the working precision, so that c^2 - s^2 = 1 holds to it: cosh and sinh
+// each rounded miss it by their own rounding, and frames that leave SO+(2,1) by that much per
+// face drift off the group by ~eps e^(2d) (points left the hyperboloid by 1e-10 at genus 3).
+template <typename Real>
+Eigen::Matrix<Real, 3, 3> translation_x(long double d) {
+  const Real s = std::sinh(d), c = root(Real(1) + s * s);
+  Eigen::Matrix<Real, 3, 3> m;
   m << c, 0, s, 0, 1, 0, s, 0, c;
   return m;
 }
 
-Frame rotation(long double theta) {
-  Quad c = std::cos(theta), s = std::sin(theta);
-  const Quad r = quad_sqrt(c * c + s * s);  // c^2 + s^2 = 1 to quadruple precision, as above
+template <typename Real>
+Eigen::Matrix<Real, 3, 3> rotation(long double theta) {
+  Real c = std::cos(theta), s = std::sin(theta);
+  const Real r = root(c * c + s * s);  // c^2 + s^2 = 1 in the working precision, as above
   c /= r, s /= r;
-  Frame m;
+  Eigen::Matrix<Real, 3, 3> m;
   m << c, -s, 0, s, c, 0, 0, 0, 1;
   return m;
 }
 
-Quad minkowski(const Point3& a, const Point3& b) { return a.x() * b.x() + a.y() * b.y() - a.z() * b.z(); }
-
-}  // namespace
-
-HyperbolicLayout layout_hyperbolic_disk(const HalfedgeMesh& disk, const std::function<double(Index)>& length) {
-  HyperbolicLayout layout;
-  const Index V = disk.vertex_count();
-  std::vector<Point3> position(V, Point3::Zero());
-  std::vector<char> placed(V, 0);
-
-  const Index root = central_face(disk);
-
-  // Frames: F(next h) = F(h) T(l_h) R(pi - angle at head(h)) within a face, and across an edge
-  // F(twin h) = F(h) T(l_h) R(pi).
+// Frames of every interior halfedge, breadth first from `root_face`: F(next h) = F(h) T(l_h)
+// R(pi - angle at head(h)) within a face, and across an edge F(twin h) = F(h) T(l_h) R(pi).
+// Boundary halfedges keep the zero matrix.
+template <typename Real>
+std::vector<Eigen::Matrix<Real, 3, 3>> develop(const HalfedgeMesh& disk, const std::function<double(Index)>& length, Index root_face) {
+  using Frame = Eigen::Matrix<Real, 3, 3>;
   const long double pi = std::numbers::pi_v<long double>;
   std::vector<Frame> frame(disk.halfedge_count(), Frame::Zero());
   auto set_face_frames = [&](Index h, const Frame& frame_h) {
@@ -102,20 +99,14 @@ HyperbolicLayout layout_hyperbolic_disk(const HalfedgeMesh& disk, const std::fun
     const double at_b = corner_angle_from_lengths(lc, la, lb, Background::Hyperbolic);
     const double at_c = corner_angle_from_lengths(la, lb, lc, Background::Hyperbolic);
     frame[h] = frame_h;
-    frame[hn] = frame_h * translation_x(la) * rotation(pi - at_b);
-    frame[hp] = frame[hn] * translation_x(lb) * rotation(pi - at_c);
-    for (Index g : {h, hn, hp}) {
-      const Index v = disk.tail(g);
-      if (placed[v]) continue;
-      position[v] = frame[g].col(2);
-      placed[v] = 1;
-    }
+    frame[hn] = frame_h * translation_x<Real>(la) * rotation<Real>(pi - at_b);
+    frame[hp] = frame[hn] * translation_x<Real>(lb) * rotation<Real>(pi - at_c);
   };
   std::vector<char> done(disk.face_count(), 0);
   std::queue<Index> queue;
-  done[root] = 1;
-  set_face_frames(disk.face_halfedge(root), Frame::Identity());
-  queue.push(root);
+  done[root_face] = 1;
+  set_face_frames(disk.face_halfedge(root_face), Frame::Identity());
+  queue.push(root_face);
   while (!queue.empty()) {
     const Index f = queue.front();
     queue.pop();
@@ -125,38 +116,68 @@ HyperbolicLayout layout_hyperbolic_disk(const HalfedgeMesh& disk, const std::fun
       const Index g = disk.face(t);
       if (g == kInvalidIndex || done[g]) continue;
       done[g] = 1;
-      set_face_frames(t, frame[h] * translation_x(length(h)) * rotation(pi));
+      set_face_frames(t, frame[h] * translation_x<Real>(length(h)) * rotation<Real>(pi));
       queue.push(g);
     }
   }
+  return frame;
+}
 
-  // Re-centre: the boost taking the normalized centre of mass to (0, 0, 1).
-  Point3 centre = Point3::Zero();
-  for (const auto& p : position) centre += p;
-  centre /= quad_sqrt(-minkowski(centre, centre));
-  const Point3 origin(0, 0, 1);
-  if ((centre - origin).squaredNorm() > Quad(1e-24)) {
+// Moves the developed frames so that the vertices' normalized centre of mass is the origin (a
+// pure boost), returns them in quadruple precision and the positions in double.
+template <typename Real>
+std::vector<QuadFrame> recentred(const HalfedgeMesh& disk, std::vector<Eigen::Matrix<Real, 3, 3>> frame,
+                                 std::vector<HyperboloidPoint>& positions) {
+  using Frame = Eigen::Matrix<Real, 3, 3>;
+  using Point = Eigen::Matrix<Real, 3, 1>;
+  // A vertex's position: the origin of the frame of a halfedge leaving it.
+  std::vector<Point> position(std::size_t(disk.vertex_count()), Point::Zero());
+  for (Index h = 0; h < disk.halfedge_count(); ++h)
+    if (!disk.is_boundary_halfedge(h)) position[std::size_t(disk.tail(h))] = frame[std::size_t(h)].col(2);
+  Point centre = Point::Zero();
+  for (const Point& p : position) centre += p;
+  centre /= root(centre.z() * centre.z() - centre.x() * centre.x() - centre.y() * centre.y());
+  const Point origin(0, 0, 1);
+  if ((centre - origin).squaredNorm() > Real(1e-24)) {
     // Frame at the centre pointing away from the origin, mapped to the frame at the origin
     // pointing in the same spatial direction, then continued: a pure boost.
-    const Quad s = quad_sqrt(centre.x() * centre.x() + centre.y() * centre.y());
-    const Point3 towards(centre.x() / s, centre.y() / s, 0);
+    const Real s = root(centre.x() * centre.x() + centre.y() * centre.y());
+    const Point towards(centre.x() / s, centre.y() / s, 0);
     Frame from;
-    from.col(0) = Point3(towards.x() * centre.z(), towards.y() * centre.z(), s);  // tangent at centre
-    from.col(1) = Point3(-towards.y(), towards.x(), 0);
+    from.col(0) = Point(towards.x() * centre.z(), towards.y() * centre.z(), s);  // tangent at centre
+    from.col(1) = Point(-towards.y(), towards.x(), 0);
     from.col(2) = centre;
     Frame to;
-    to.col(0) = Point3(towards.x(), towards.y(), 0);
-    to.col(1) = Point3(-towards.y(), towards.x(), 0);
+    to.col(0) = Point(towards.x(), towards.y(), 0);
+    to.col(1) = Point(-towards.y(), towards.x(), 0);
     to.col(2) = origin;
-    const Frame J = Point3(1, 1, -1).asDiagonal();
+    const Frame J = Point(1, 1, -1).asDiagonal();
     const Frame boost = to * (J * from.transpose() * J);
-    for (auto& p : position) p = boost * p;
-    for (auto& f : frame)
+    for (Point& p : position) p = boost * p;
+    for (Frame& f : frame)
       if (f(2, 2) != 0) f = boost * f;
   }
-  layout.hyperboloid.resize(V);
-  for (Index v = 0; v < V; ++v) layout.hyperboloid[v] = position[v].cast<double>();
-  layout.halfedge_frame = std::move(frame);
+  positions.clear();
+  for (const Point& p : position) positions.push_back(p.template cast<double>());
+  std::vector<QuadFrame> out;
+  out.reserve(frame.size());
+  for (const Frame& f : frame) out.push_back(f.template cast<Quad>());
+  return out;
+}
+
+}  // namespace
+
+HyperbolicLayout layout_hyperbolic_disk(const HalfedgeMesh& disk, const std::function<double(Index)>& length) {
+  HyperbolicLayout layout;
+  const Index V = disk.vertex_count();
+  const Index root_face = central_face(disk);
+  std::vector<Eigen::Matrix<long double, 3, 3>> coarse = develop<long double>(disk, length, root_face);
+  long double far = 1;  // the largest t: cosh of the reach from the root face
+  for (const auto& f : coarse) far = std::max(far, f(2, 2));
+  if (std::acosh(far) > kLongDoubleReach)
+    layout.halfedge_frame = recentred<Quad>(disk, develop<Quad>(disk, length, root_face), layout.hyperboloid);
+  else
+    layout.halfedge_frame = recentred<long double>(disk, std::move(coarse), layout.hyperboloid);
   layout.poincare.resize(V);
   for (Index v = 0; v < V; ++v) layout.poincare[v] = hyperboloid_to_poincare(layout.hyperboloid[v]);
   for (Index e = 0; e < disk.edge_count(); ++e) {

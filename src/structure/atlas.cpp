@@ -170,7 +170,9 @@ AtlasChart build_chart(const std::string& name, const std::vector<char>& core, c
     const Triangle t = disk.face_vertices(f);
     HyperboloidPoint p[3];
     for (int c = 0; c < 3; ++c) {
-      p[c] = on_hyperboloid(it->second * layout[std::size_t(t[c])]).cast<double>();
+      // The empty word (most faces) needs no quadruple-precision product.
+      p[c] = word.empty() ? layout[std::size_t(t[c])].cast<double>()
+                          : on_hyperboloid(it->second * layout[std::size_t(t[c])]).cast<double>();
       const std::size_t s = std::size_t(domain.surface_vertex[std::size_t(t[c])]);
       if (known[s] && hyperbolic_distance(at[s], p[c]) > kSeamTolerance) return false;
     }
