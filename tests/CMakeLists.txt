@@ -28,14 +28,17 @@ add_executable(erlangen_tests
   mesh/surgery_test.cpp
   render/canvas_test.cpp
   render/line_plot_test.cpp
+  render/surface_figure_test.cpp
   structure/flat_structure_test.cpp
   structure/fuchsian_group_test.cpp
   structure/projective_cube_atlas_test.cpp
   structure/atlas_test.cpp
   structure/geodesic_domain_test.cpp
   structure/group_invariance_test.cpp
+  structure/high_genus_test.cpp
   test_support.cpp
   topology/canonical_basis_test.cpp
+  topology/loop_shortening_test.cpp
   topology/mesh_report_test.cpp
   topology/shared_meshes_test.cpp
   topology/tutte_chord_test.cpp

@@ -63,6 +63,14 @@ TEST(StructureCommand, GenusTwoPipeline) {
   EXPECT_NEAR(j["geodesic_domain"]["area"].get<double>(), 4 * std::numbers::pi, 1e-8);
   EXPECT_LT(j["geodesic_domain"]["max_side_mismatch"].get<double>(), 1e-9);
   EXPECT_NE(std::find(j["files"].begin(), j["files"].end(), "poincare_geodesic.svg"), j["files"].end());
+  for (const char* figure : {"surface.png", "surface.svg"})
+    EXPECT_NE(std::find(j["files"].begin(), j["files"].end(), figure), j["files"].end()) << figure;
+  EXPECT_GT(fs::file_size(dir / "out" / "surface.png"), 10000u);
+  // The loops were shortened in the hyperbolic metric and still verified.
+  const auto& shortening = j["fundamental_group"]["hyperbolic_shortening"];
+  EXPECT_TRUE(shortening["verified"].get<bool>());
+  EXPECT_LE(shortening["total_length_after"].get<double>(), shortening["total_length_before"].get<double>());
+  EXPECT_GT(j["layout"]["reach"].get<double>(), 0.0);
   for (const auto& f : j["files"]) EXPECT_TRUE(fs::exists(dir / "out" / f.get<std::string>())) << f;
   // The group read back by `erlangen group` has the same relation residual scale.
   std::ofstream(dir / "group.json") << nlohmann::json({{"fuchsian_group", j["fuchsian_group"]}}).dump();
