@@ -130,7 +130,7 @@ std::vector<QuadFrame> recentred(const HalfedgeMesh& disk, std::vector<Eigen::Ma
                                  std::vector<HyperboloidPoint>& positions) {
   using Frame = Eigen::Matrix<Real, 3, 3>;
   using Point = Eigen::Matrix<Real, 3, 1>;
-  // A vertex's position: the origin of the frame of a halfedge leaving it.
+  // For the centre of mass, any frame of a halfedge leaving the vertex will do.
   std::vector<Point> position(std::size_t(disk.vertex_count()), Point::Zero());
   for (Index h = 0; h < disk.halfedge_count(); ++h)
     if (!disk.is_boundary_halfedge(h)) position[std::size_t(disk.tail(h))] = frame[std::size_t(h)].col(2);
@@ -157,15 +157,25 @@ std::vector<QuadFrame> recentred(const HalfedgeMesh& disk, std::vector<Eigen::Ma
     for (Frame& f : frame)
       if (f(2, 2) != 0) f = boost * f;
   }
-  positions.clear();
-  for (const Point& p : position) positions.push_back(p.template cast<double>());
   std::vector<QuadFrame> out;
   out.reserve(frame.size());
   for (const Frame& f : frame) out.push_back(f.template cast<Quad>());
+  positions.clear();
+  for (const QuadPoint& p : vertex_positions(disk, out)) positions.push_back(p.cast<double>());
   return out;
 }
 
 }  // namespace
+
+std::vector<QuadPoint> vertex_positions(const HalfedgeMesh& disk, const std::vector<QuadFrame>& halfedge_frame) {
+  std::vector<QuadPoint> position(std::size_t(disk.vertex_count()), QuadPoint(0, 0, 1));
+  for (Index h = 0; h < disk.halfedge_count(); ++h)
+    if (!disk.is_boundary_halfedge(h)) position[std::size_t(disk.tail(h))] = halfedge_frame[std::size_t(h)].col(2);
+  for (Index h = 0; h < disk.halfedge_count(); ++h)  // along the boundary: these win
+    if (!disk.is_boundary_halfedge(h) && disk.is_boundary_halfedge(HalfedgeMesh::twin(h)))
+      position[std::size_t(disk.tail(h))] = halfedge_frame[std::size_t(h)].col(2);
+  return position;
+}
 
 HyperbolicLayout layout_hyperbolic_disk(const HalfedgeMesh& disk, const std::function<double(Index)>& length) {
   HyperbolicLayout layout;

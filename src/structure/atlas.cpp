@@ -112,13 +112,6 @@ double chord_distance(const QuadPoint& a, const QuadPoint& b) {
   return double(2 * std::asinh(std::sqrt(std::max(chord2, 0.0L)) / 2));
 }
 
-// Per disk vertex, its position from the frame of a halfedge leaving it.
-std::vector<QuadPoint> quad_positions(const HalfedgeMesh& disk, const HyperbolicLayout& layout) {
-  std::vector<QuadPoint> position(std::size_t(disk.vertex_count()), QuadPoint(0, 0, 1));
-  for (Index h = 0; h < disk.halfedge_count(); ++h)
-    if (!disk.is_boundary_halfedge(h)) position[std::size_t(disk.tail(h))] = layout.halfedge_frame[std::size_t(h)].col(2);
-  return position;
-}
 
 constexpr int kNoChart = -1;
 // Two positions of one vertex in a chart are the same lift when closer than this (hyperbolic
@@ -228,7 +221,7 @@ AtlasChart build_chart(const std::string& name, const std::vector<char>& core, c
 HyperbolicAtlas hyperbolic_atlas(const FundamentalDomain& domain, const HyperbolicLayout& hyperbolic_layout,
                                  const FuchsianGroup& group) {
   const HalfedgeMesh& disk = domain.disk;
-  const std::vector<QuadPoint> layout = quad_positions(disk, hyperbolic_layout);
+  const std::vector<QuadPoint> layout = vertex_positions(disk, hyperbolic_layout.halfedge_frame);
   Index surface_vertices = 0;
   for (Index s : domain.surface_vertex) surface_vertices = std::max(surface_vertices, s + 1);
   const std::size_t nv = static_cast<std::size_t>(surface_vertices);
