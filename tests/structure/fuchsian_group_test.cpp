@@ -57,8 +57,7 @@ TEST(FuchsianGroup, AtGenusThreeEachGeneratorPairsTheSidesOfItsName) {
 }
 
 TEST(FuchsianGroup, SidesPairAndTheCanonicalRelationHolds) {
-  // Genus 2 at the demo's size. Genus 3 and coarse genus-2 meshes do not reach the 1e-9 target
-  // yet (layout precision near the domain's corners; see the note on issue 5).
+  // Genus 2 at the demo's size; genus 4 and 5 are in high_genus_test.cpp.
   for (int genus : {2}) {
     SCOPED_TRACE("genus " + std::to_string(genus));
     const Pipeline& p = test::shared_genus_two();
