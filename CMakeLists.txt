@@ -81,10 +81,12 @@ add_library(erlangen STATIC
   src/render/convergence_plot.cpp
   src/render/line_plot.cpp
   src/render/geodesic_domain_figure.cpp
+  src/render/surface_figure.cpp
   src/render/universal_cover_figure.cpp
   src/topology/basis_check.cpp
   src/topology/canonical_basis.cpp
   src/topology/fundamental_domain.cpp
+  src/topology/loop_shortening.cpp
   src/topology/homotopy_basis.cpp
   src/topology/mesh_report.cpp
   src/topology/refined_metric.cpp

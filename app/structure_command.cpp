@@ -14,6 +14,7 @@
 #include "erlangen/mesh/surgery.hpp"
 #include "erlangen/render/canvas.hpp"
 #include "erlangen/render/geodesic_domain_figure.hpp"
+#include "erlangen/render/surface_figure.hpp"
 #include "erlangen/render/universal_cover_figure.hpp"
 #include "erlangen/structure/atlas.hpp"
 #include "erlangen/structure/fuchsian_group.hpp"
@@ -21,6 +22,7 @@
 #include "erlangen/structure/universal_cover.hpp"
 #include "erlangen/topology/canonical_basis.hpp"
 #include "erlangen/topology/fundamental_domain.hpp"
+#include "erlangen/topology/loop_shortening.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -38,6 +40,7 @@ namespace erlangen::cli {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+constexpr Index kSurfaceSvgMaxFaces = 50000;  // surface.svg: ~100 bytes per face
 double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
 nlohmann::json matrix_json(const Eigen::Matrix3d& m) {
@@ -46,8 +49,8 @@ nlohmann::json matrix_json(const Eigen::Matrix3d& m) {
   return rows;
 }
 
-nlohmann::json su11_json(const hyperbolic::Mobius& m) {
-  return {{{m.a().real(), m.a().imag()}, {m.b().real(), m.b().imag()}}, {{m.b().real(), -m.b().imag()}, {m.a().real(), -m.a().imag()}}};
+nlohmann::json su11_json(std::complex<double> a, std::complex<double> b) {
+  return {{{a.real(), a.imag()}, {b.real(), b.imag()}}, {{b.real(), -b.imag()}, {a.real(), -a.imag()}}};
 }
 
 // The summary of one of the two atlases for structure.json; the charts' coordinates go to
@@ -62,8 +65,10 @@ nlohmann::json atlas_summary_json(const HyperbolicAtlas& atlas, const FuchsianGr
     nlohmann::json entry = {{"from", t.from}, {"to", t.to}, {"word", word_string(group, t.word)}};
     if (klein)
       entry["klein"] = matrix_json(t.map);
-    else
-      entry["su11"] = su11_json(hyperbolic::mobius_from_klein(t.map));
+    else {
+      const Su11Lift lift = su11_lift(t.quad_map);
+      entry["su11"] = su11_json(lift.a, lift.b);
+    }
     entry["shared_faces"] = t.shared_faces;
     entry["shared_vertices"] = t.shared_vertices;
     entry["residual"] = klein ? t.klein_residual : t.residual;
@@ -135,9 +140,11 @@ Action add_structure_command(CLI::App& app, const GlobalOptions& global) {
     HalfedgeMesh closed = input.surface.mesh;
     EdgeData<double> lengths = input.lengths;
     const bool doubled = closed.boundary_loop_count() > 0;
+    std::vector<Index> closed_to_input;  // for a double: its vertex -> the input's
     if (doubled) {
       const DoubleCover dc = double_cover(input.surface.mesh);
       closed = dc.mesh;
+      closed_to_input = dc.original_vertex;
       lengths = EdgeData<double>(closed);
       for (Index e = 0; e < closed.edge_count(); ++e) lengths[e] = input.lengths[dc.original_edge[e]];
     }
@@ -150,7 +157,7 @@ Action add_structure_command(CLI::App& app, const GlobalOptions& global) {
     Clock::time_point t = Clock::now();
     CanonicalBasisOptions basis_options;
     if (o->base_vertex) basis_options.base_vertex = Index(*o->base_vertex);
-    const CanonicalBasis basis = canonical_basis(closed, lengths, basis_options);
+    CanonicalBasis basis = canonical_basis(closed, lengths, basis_options);
     if (basis.status != CanonicalBasisStatus::Ok)
       throw SolverError("canonical basis: " + canonical_basis_status_message(basis.status) + ": " + basis.reason);
     seconds["basis"] = since(t);
@@ -165,6 +172,15 @@ Action add_structure_command(CLI::App& app, const GlobalOptions& global) {
     seconds["flow"] = since(t);
     require_usable_metric(metric.flow);
 
+    // The basis was shortened in the input's metric; in the hyperbolic one its loops can be far
+    // longer than needed, and the domain's reach costs the layout ~eps e^(2 reach) (see
+    // loop_shortening.hpp). The refined mesh is unchanged, so the metric stays valid.
+    progress("shortening the loops in the hyperbolic metric");
+    t = Clock::now();
+    const LoopShortening shortening = shorten_loops(basis, metric.flow.lengths);
+    basis.loops = shortening.loops;
+    seconds["loop_shortening"] = since(t);
+
     progress("layout and Fuchsian group");
     t = Clock::now();
     const FundamentalDomain domain = fundamental_domain(basis);
@@ -175,9 +191,9 @@ Action add_structure_command(CLI::App& app, const GlobalOptions& global) {
     // Paired sides that no longer match mean the layout ran out of digits (domains of high genus
     // reach far into the disk, where positions keep ~1e-16 e^(2d)); nothing after it would mean
     // anything, so say so instead of writing it.
+    double reach = 0;  // the domain's largest distance from its centre
+    for (const HyperboloidPoint& p : layout.hyperboloid) reach = std::max(reach, std::acosh(std::max(1.0, p.z())));
     if (!(group.max_side_mismatch <= 1e-6)) {
-      double reach = 0;
-      for (const HyperboloidPoint& p : layout.hyperboloid) reach = std::max(reach, std::acosh(std::max(1.0, p.z())));
       throw SolverError("the layout lost precision: paired sides of the fundamental domain mismatch by " +
                         std::to_string(group.max_side_mismatch) + " (hyperbolic distance; the domain reaches " +
                         std::to_string(reach) + " from its centre); try a finer mesh or another --base-vertex");
@@ -192,6 +208,28 @@ Action add_structure_command(CLI::App& app, const GlobalOptions& global) {
     t = Clock::now();
     const std::vector<CoverTile> tiles = cover_tiles(group, o->layers, 1.0 - o->min_tile_size);
     nlohmann::json files = nlohmann::json::array();
+    {
+      // The refined vertices placed on the closed mesh by their barycentric coordinates (a double
+      // shows its two sheets on top of each other, which is the input surface).
+      std::vector<Vec3> closed_positions;
+      for (Index v = 0; v < closed.vertex_count(); ++v)
+        closed_positions.push_back(input.surface.positions[std::size_t(doubled ? closed_to_input[std::size_t(v)] : v)]);
+      std::vector<Vec3> refined_positions;
+      for (const SurfacePoint& p : basis.refined.input_point) {
+        const Triangle tri = closed.face_vertices(p.face);
+        refined_positions.push_back(p.bary[0] * closed_positions[std::size_t(tri[0])] + p.bary[1] * closed_positions[std::size_t(tri[1])] +
+                                    p.bary[2] * closed_positions[std::size_t(tri[2])]);
+      }
+      const render::Scene figure =
+          render::surface_figure(basis.refined.mesh, refined_positions, basis.loops, basis.names, basis.base_vertex);
+      render::write_png(figure, (out / "surface.png").string());
+      files.push_back("surface.png");
+      // The SVG holds one polygon per visible face: kept to meshes where that stays small.
+      if (basis.refined.mesh.face_count() <= kSurfaceSvgMaxFaces) {
+        render::write_svg(figure, (out / "surface.svg").string());
+        files.push_back("surface.svg");
+      }
+    }
     const GeodesicDomain geodesic = geodesic_domain(domain, layout, group);
     {
       const render::Scene figure = render::geodesic_domain_figure(tiles, geodesic, group);
@@ -241,24 +279,33 @@ Action add_structure_command(CLI::App& app, const GlobalOptions& global) {
     flow.erase("files");
     j["flow"] = flow;
     j["fundamental_group"] = {{"generators", basis.names}, {"relation", relation_string(genus)},
-                              {"base_vertex", basis.base_vertex}};
+                              {"base_vertex", basis.base_vertex},
+                              {"hyperbolic_shortening", {{"replaced", shortening.replaced},
+                                                         {"passes", shortening.passes},
+                                                         {"verified", shortening.verified},
+                                                         {"total_length_before", shortening.total_length_before},
+                                                         {"total_length_after", shortening.total_length_after}}}};
     nlohmann::json generators = nlohmann::json::array();
     for (std::size_t g = 0; g < group.generators.size(); ++g) {
-      const hyperbolic::Mobius m = hyperbolic::mobius_from_klein(group.generators[g]);
-      const hyperbolic::PaperMobius paper = m.to_paper();
+      // From the quadruple-precision matrix: at genus >= 5 the double one's entries reach 1e10
+      // and its determinant, which mobius_from_klein divides by, is noise.
+      const Su11Lift lift = su11_lift(group.quad_generators[g]);
+      // The paper's form: a = u / s, b = -u z0 / s, so e^{i theta} = a / conj(a), z0 = -b / a.
+      const std::complex<double> u = lift.a / std::abs(lift.a), rotation = u * u;
+      const std::complex<double> z0 = -lift.b / lift.a;
       generators.push_back({{"name", group.names[g]},
-                            {"poincare", {{"rotation", {paper.rotation.real(), paper.rotation.imag()}},
-                                          {"z0", {paper.z0.real(), paper.z0.imag()}}}},
-                            {"su11", su11_json(m)},
+                            {"poincare", {{"rotation", {rotation.real(), rotation.imag()}}, {"z0", {z0.real(), z0.imag()}}}},
+                            {"su11", su11_json(lift.a, lift.b)},
                             {"klein", matrix_json(group.generators[g])},
-                            {"trace", m.trace()},
-                            {"translation_length", m.translation_length()}});
+                            {"trace", lift.trace},
+                            {"translation_length", lift.translation_length}});
     }
     j["fuchsian_group"] = generators;
     j["relation_residual"] = group.relation_residual;
     j["layout"] = {{"max_side_mismatch", group.max_side_mismatch},
                    {"max_relative_edge_error", layout.max_relative_edge_error},
                    {"domain_area", metric.flow.total_area},
+                   {"reach", reach},
                    {"tiles", tiles.size()}};
     j["geodesic_domain"] = {{"area", geodesic.area},
                             {"interior_angles", geodesic.interior_angles},

@@ -10,6 +10,7 @@
 // mass is the origin. Poincaré coordinates are z = (x + i y) / (1 + t); Klein ones (x, y) / t.
 #pragma once
 
+#include "erlangen/layout/quad_precision.hpp"
 #include "erlangen/mesh/halfedge_mesh.hpp"
 
 #include <Eigen/Core>
@@ -32,9 +33,10 @@ struct HyperbolicLayout {
   std::vector<HyperboloidPoint> hyperboloid;  // per disk vertex
   std::vector<std::complex<double>> poincare;  // per disk vertex
   // Per interior halfedge h: the frame with tail(h) at the origin and head(h) on the positive x
-  // axis, face(h) on the left (upper half plane). Kept in extended precision: side maps are
-  // quotients of two frames whose entries grow like e^d with the distance d from the centre.
-  std::vector<Eigen::Matrix<long double, 3, 3>> halfedge_frame;
+  // axis, face(h) on the left (upper half plane). Kept in quadruple precision: side maps are
+  // quotients of two frames whose entries grow like e^d with the distance d from the centre
+  // (quad_precision.hpp).
+  std::vector<QuadFrame> halfedge_frame;
   // max over edges of |distance of the placed endpoints - edge length| / edge length
   double max_relative_edge_error = 0;
 };
@@ -42,6 +44,13 @@ struct HyperbolicLayout {
 // Lays out every face of `disk` (which must be simply connected: a disk) breadth-first from a
 // central face; `length(h)` gives the hyperbolic length of the edge of disk halfedge h.
 HyperbolicLayout layout_hyperbolic_disk(const HalfedgeMesh& disk, const std::function<double(Index)>& length);
+
+// Each vertex of `disk` at the origin of one frame of a halfedge leaving it: for a boundary vertex
+// the one along the boundary (the side the Fuchsian group's side maps are checked on), so that
+// copies of one surface vertex on paired sides match to the side mismatch. Frames of different
+// halfedges at one vertex disagree by the development's error (max_relative_edge_error; 1e-8 at
+// genus 4, which made atlas seams mismatch by 1e-6 when any frame was taken).
+std::vector<QuadPoint> vertex_positions(const HalfedgeMesh& disk, const std::vector<QuadFrame>& halfedge_frame);
 
 // Lorentz translation by d along the x axis and rotation by theta about the origin.
 Eigen::Matrix3d lorentz_translation_x(double d);
