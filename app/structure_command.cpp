@@ -40,7 +40,6 @@ namespace erlangen::cli {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-constexpr Index kSurfaceSvgMaxFaces = 50000;  // surface.svg: ~100 bytes per face
 double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
 nlohmann::json matrix_json(const Eigen::Matrix3d& m) {
@@ -224,11 +223,9 @@ Action add_structure_command(CLI::App& app, const GlobalOptions& global) {
           render::surface_figure(basis.refined.mesh, refined_positions, basis.loops, basis.names, basis.base_vertex);
       render::write_png(figure, (out / "surface.png").string());
       files.push_back("surface.png");
-      // The SVG holds one polygon per visible face: kept to meshes where that stays small.
-      if (basis.refined.mesh.face_count() <= kSurfaceSvgMaxFaces) {
-        render::write_svg(figure, (out / "surface.svg").string());
-        files.push_back("surface.svg");
-      }
+      // Small: one polygon per visible face, or for large meshes one embedded image.
+      render::write_svg(figure, (out / "surface.svg").string());
+      files.push_back("surface.svg");
     }
     const GeodesicDomain geodesic = geodesic_domain(domain, layout, group);
     {

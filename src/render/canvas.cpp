@@ -62,6 +62,11 @@ bool valid(const Arc& a) {
   return a.center.allFinite() && std::isfinite(a.radius) && a.radius >= 0 && std::isfinite(a.start_angle) &&
          std::isfinite(a.end_angle) && finite_style(a.style);
 }
+bool valid(const Image& i) {
+  return i.min.allFinite() && i.max.allFinite() && i.max.x() > i.min.x() && i.max.y() > i.min.y() && i.width > 0 &&
+         i.height > 0 && i.width <= kMaxPixels && i.height <= kMaxPixels &&
+         i.pixels.size() == std::size_t(i.width) * std::size_t(i.height);
+}
 bool valid(const Text& t) { return t.position.allFinite() && std::isfinite(t.size) && t.size > 0 && std::isfinite(t.rotation); }
 
 // The pixel map of a scene whose items are all drawable.
@@ -232,6 +237,15 @@ void svg_item(std::string& out, const Arc& a, const PixelMap& map) {
   put(out, "/>\n");
 }
 
+std::string png_base64(const Image& image);  // below, with the cairo back-end
+
+void svg_item(std::string& out, const Image& i, const PixelMap& map) {
+  const Vec2 top_left = map(Vec2(i.min.x(), i.max.y())), bottom_right = map(Vec2(i.max.x(), i.min.y()));
+  put(out, "<image x=\"", num(top_left.x()), "\" y=\"", num(top_left.y()), "\" width=\"", num(bottom_right.x() - top_left.x()),
+      "\" height=\"", num(bottom_right.y() - top_left.y()), "\" preserveAspectRatio=\"none\" style=\"image-rendering:pixelated\" href=\"data:image/png;base64,",
+      png_base64(i), "\"/>\n");
+}
+
 void svg_item(std::string& out, const Text& t, const PixelMap& map) {
   static constexpr const char* anchors[] = {"start", "middle", "end"};
   const Vec2 o = text_origin(t, map);
@@ -320,6 +334,57 @@ void cairo_item(cairo_t* cr, const Arc& a, const PixelMap& map) {
   else if (sweep < 0)
     cairo_arc(cr, c.x(), c.y(), r, -a.start_angle, -a.start_angle - sweep);
   paint_path(cr, a.style);
+}
+
+// The image as a cairo surface (opaque ARGB32).
+SurfacePtr image_surface(const Image& image) {
+  SurfacePtr surface(cairo_image_surface_create(CAIRO_FORMAT_ARGB32, image.width, image.height), cairo_surface_destroy);
+  check(cairo_surface_status(surface.get()), "creating an image");
+  cairo_surface_flush(surface.get());
+  unsigned char* data = cairo_image_surface_get_data(surface.get());
+  const int stride = cairo_image_surface_get_stride(surface.get());
+  for (int y = 0; y < image.height; ++y) {
+    auto* row = reinterpret_cast<std::uint32_t*>(data + std::ptrdiff_t(y) * stride);
+    for (int x = 0; x < image.width; ++x) {
+      const Rgb& c = image.pixels[std::size_t(y) * std::size_t(image.width) + std::size_t(x)];
+      row[x] = 0xff000000u | (std::uint32_t(c[0]) << 16) | (std::uint32_t(c[1]) << 8) | std::uint32_t(c[2]);
+    }
+  }
+  cairo_surface_mark_dirty(surface.get());
+  return surface;
+}
+
+std::string png_base64(const Image& image) {
+  const SurfacePtr surface = image_surface(image);
+  std::string png;
+  auto append = [](void* closure, const unsigned char* data, unsigned int length) {
+    static_cast<std::string*>(closure)->append(reinterpret_cast<const char*>(data), length);
+    return CAIRO_STATUS_SUCCESS;
+  };
+  check(cairo_surface_write_to_png_stream(surface.get(), append, &png), "encoding an image");
+  static constexpr char digits[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  out.reserve((png.size() + 2) / 3 * 4);
+  for (std::size_t i = 0; i < png.size(); i += 3) {
+    const std::size_t n = std::min<std::size_t>(3, png.size() - i);
+    std::uint32_t v = 0;
+    for (std::size_t k = 0; k < 3; ++k) v = (v << 8) | (k < n ? std::uint8_t(png[i + k]) : 0u);
+    for (std::size_t k = 0; k < 4; ++k) out += k <= n ? digits[(v >> (18 - 6 * k)) & 63] : '=';
+  }
+  return out;
+}
+
+void cairo_item(cairo_t* cr, const Image& i, const PixelMap& map) {
+  const SurfacePtr surface = image_surface(i);
+  const Vec2 top_left = map(Vec2(i.min.x(), i.max.y())), bottom_right = map(Vec2(i.max.x(), i.min.y()));
+  cairo_save(cr);
+  cairo_translate(cr, top_left.x(), top_left.y());
+  cairo_scale(cr, (bottom_right.x() - top_left.x()) / i.width, (bottom_right.y() - top_left.y()) / i.height);
+  cairo_set_source_surface(cr, surface.get(), 0, 0);
+  // Pixels stay pixels when scaled (as image-rendering: pixelated in the SVG).
+  cairo_pattern_set_filter(cairo_get_source(cr), CAIRO_FILTER_NEAREST);
+  cairo_paint(cr);
+  cairo_restore(cr);
 }
 
 void cairo_item(cairo_t* cr, const Text& t, const PixelMap& map) {

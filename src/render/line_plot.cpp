@@ -136,6 +136,7 @@ void place(Polygon& p, const Placement& m) { for (Vec2& v : p.points) v = m(v); 
 void place(Circle& c, const Placement& m) { c.center = m(c.center), c.radius *= m.scale; }
 void place(Arc& a, const Placement& m) { a.center = m(a.center), a.radius *= m.scale; }
 void place(Text& t, const Placement& m) { t.position = m(t.position); }  // size is in pixels
+void place(Image& i, const Placement& m) { i.min = m(i.min), i.max = m(i.max); }  // a uniform scale keeps min < max
 
 }  // namespace
 

@@ -168,7 +168,7 @@ TEST(RenderCanvas, PngHasSignatureAndRequestedSize) {
 }
 
 // Reads a PNG back with cairo; pixels as 0xAARRGGBB (premultiplied; all test pixels are opaque).
-struct Image {
+struct PngPixels {
   std::unique_ptr<cairo_surface_t, decltype(&cairo_surface_destroy)> surface{nullptr, cairo_surface_destroy};
   std::uint32_t at(int x, int y) const {
     const unsigned char* data = cairo_image_surface_get_data(surface.get());
@@ -177,11 +177,37 @@ struct Image {
   }
 };
 
-Image read_png(const std::filesystem::path& path) {
-  Image image;
+PngPixels read_png(const std::filesystem::path& path) {
+  PngPixels image;
   image.surface.reset(cairo_image_surface_create_from_png(path.c_str()));
   EXPECT_EQ(cairo_surface_status(image.surface.get()), CAIRO_STATUS_SUCCESS);
   return image;
+}
+
+TEST(RenderCanvas, ImagesArePlacedOnTheirWorldRectangleInBothBackEnds) {
+  // A 2x2 raster (red, green / blue, white from the top) on the left half of a 2:1 view.
+  Scene scene;
+  scene.view = {0, 0, 2, 1};
+  scene.width = 200;
+  scene.height = 100;
+  scene.background = {0, 0, 0};
+  scene.items.push_back(render::Image{{0, 0}, {1, 1}, 2, 2, {{255, 0, 0}, {0, 255, 0}, {0, 0, 255}, {255, 255, 255}}});
+  const auto path = test::temp_dir("canvas_image") / "image.png";
+  write_png(scene, path.string());
+  const PngPixels image = read_png(path);
+  EXPECT_EQ(image.at(20, 20), 0xffff0000u);
+  EXPECT_EQ(image.at(80, 20), 0xff00ff00u);
+  EXPECT_EQ(image.at(20, 80), 0xff0000ffu);
+  EXPECT_EQ(image.at(80, 80), 0xffffffffu);
+  EXPECT_EQ(image.at(150, 50), 0xff000000u);  // the right half is background
+  // SVG: an <image> over the same pixel rectangle with the raster as a base64 PNG (whose
+  // signature bytes 89 50 4E 47 0D 0A 1A 0A encode as "iVBORw0KGgo").
+  const std::string svg = to_svg(scene);
+  EXPECT_NE(svg.find("<image x=\"0\" y=\"0\" width=\"100\" height=\"100\""), std::string::npos) << svg.substr(0, 400);
+  EXPECT_NE(svg.find("href=\"data:image/png;base64,iVBORw0KGgo"), std::string::npos);
+  // A raster whose pixel count does not match its size is refused, like any bad item.
+  scene.items.push_back(render::Image{{0, 0}, {1, 1}, 3, 2, {{0, 0, 0}}});
+  EXPECT_THROW(to_svg(scene), std::invalid_argument);
 }
 
 TEST(RenderCanvas, PngPixelsShowTheFilledSquare) {
@@ -192,7 +218,7 @@ TEST(RenderCanvas, PngPixelsShowTheFilledSquare) {
   scene.items.push_back(Polygon{{{0, 0}, {1, 0}, {1, 1}, {0, 1}}, solid({255, 0, 0})});
   const auto path = test::temp_dir("canvas_pixels") / "square.png";
   write_png(scene, path.string());
-  const Image image = read_png(path);
+  const PngPixels image = read_png(path);
   ASSERT_EQ(cairo_image_surface_get_width(image.surface.get()), 200);
   ASSERT_EQ(cairo_image_surface_get_height(image.surface.get()), 100);
   for (int y : {1, 50, 98}) {
@@ -215,7 +241,7 @@ TEST(RenderCanvas, PngArcDirectionAgreesWithSvg) {
   scene.items.push_back(Arc{{0, 0}, 0.8, 0.0, kPi / 2, thick});
   const auto path = test::temp_dir("canvas_arc") / "arc.png";
   write_png(scene, path.string());
-  const Image image = read_png(path);
+  const PngPixels image = read_png(path);
   auto pixel_at_angle = [&](double angle) {
     const Vec2 p = to_pixel(scene, 0.8 * Vec2(std::cos(angle), std::sin(angle)));
     return image.at(int(p.x()), int(p.y()));

@@ -74,7 +74,16 @@ struct Text {
   bool bold = false;
 };
 
-using Item = std::variant<Polyline, Polygon, Circle, Arc, Text>;
+// An opaque raster covering the world rectangle [min, max], row 0 at the top (y = max.y); for
+// figures whose vector form would be too large (a shaded surface of a million faces). SVG embeds
+// it as a PNG data URI.
+struct Image {
+  Vec2 min = Vec2::Zero(), max = Vec2::Ones();
+  int width = 0, height = 0;
+  std::vector<Rgb> pixels;  // width * height, row by row
+};
+
+using Item = std::variant<Polyline, Polygon, Circle, Arc, Text, Image>;
 
 // The rectangle of world coordinates shown in the image.
 struct ViewBox {
