@@ -19,10 +19,17 @@ struct SparseCholesky::Impl {
   bool factorized = false;
 };
 
-SparseCholesky::SparseCholesky() : impl_(std::make_unique<Impl>()) {
+SparseCholesky::SparseCholesky(FillOrdering ordering) : impl_(std::make_unique<Impl>()) {
 #ifdef ERLANGEN_HAVE_CHOLMOD
   // Failures are reported through factorize()'s result, not printed by CHOLMOD.
   impl_->solver.cholmod().print = 0;
+  if (ordering == FillOrdering::Amd) {
+    impl_->solver.cholmod().nmethods = 1;
+    impl_->solver.cholmod().method[0].ordering = CHOLMOD_AMD;
+    impl_->solver.cholmod().postorder = 1;
+  }
+#else
+  (void)ordering;  // Eigen's SimplicialLDLT always orders by AMD
 #endif
 }
 SparseCholesky::~SparseCholesky() = default;
@@ -56,6 +63,7 @@ bool SparseCholesky::factorize(const Eigen::SparseMatrix<double>& matrix) {
 }
 
 Eigen::VectorXd SparseCholesky::solve(const Eigen::VectorXd& rhs) const { return impl_->solver.solve(rhs); }
+Eigen::MatrixXd SparseCholesky::solve_columns(const Eigen::MatrixXd& rhs) const { return impl_->solver.solve(rhs); }
 
 std::string SparseCholesky::backend() const {
 #ifdef ERLANGEN_HAVE_CHOLMOD
