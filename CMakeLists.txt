@@ -49,6 +49,7 @@ add_library(erlangen STATIC
   src/generate/torus.cpp
   src/geometry/conformal_distortion.cpp
   src/geometry/edge_length_geometry.cpp
+  src/geometry/geodesic_distance.cpp
   src/geometry/mobius_centering.cpp
   src/geometry/triangle_geometry.cpp
   src/hyperbolic/klein.cpp

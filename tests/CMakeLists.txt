@@ -16,6 +16,7 @@ add_executable(erlangen_tests
   flow/spherical_uniformization_test.cpp
   flow/vertex_scaling_test.cpp
   generate/builtin_surface_test.cpp
+  geometry/geodesic_distance_test.cpp
   geometry/mobius_centering_test.cpp
   geometry/triangle_geometry_test.cpp
   hyperbolic/klein_test.cpp

@@ -1,5 +1,10 @@
 #include "test_support.hpp"
 
+#include "erlangen/geometry/edge_length_geometry.hpp"
+#include "erlangen/io/edge_lengths.hpp"
+#include "erlangen/io/read_mesh.hpp"
+#include "erlangen/mesh/surface_builder.hpp"
+
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -62,6 +67,11 @@ CliResult run_cli(const std::vector<std::string>& args) {
   std::filesystem::remove(out_path);
   std::filesystem::remove(err_path);
   return result;
+}
+
+void write_lengths_of_mesh(const std::filesystem::path& mesh, const std::filesystem::path& lengths) {
+  const Surface surface = build_surface(read_mesh(mesh.string()));
+  write_edge_lengths(lengths.string(), surface, edge_lengths_from_positions(surface.mesh, surface.positions));
 }
 
 }  // namespace erlangen::test

@@ -26,4 +26,8 @@ struct CliResult {
 // Runs build/erlangen with the given arguments (no shell quoting needed).
 CliResult run_cli(const std::vector<std::string>& args);
 
+// Writes the edge lengths of the mesh file `mesh` (from its positions, read as the CLI reads
+// them) to `lengths` in the `--lengths` format: the same metric given intrinsically.
+void write_lengths_of_mesh(const std::filesystem::path& mesh, const std::filesystem::path& lengths);
+
 }  // namespace erlangen::test

@@ -3,8 +3,8 @@
 #include "erlangen/core/error.hpp"
 #include "erlangen/flow/vertex_scaling.hpp"
 #include "erlangen/geometry/edge_length_geometry.hpp"
+#include "erlangen/geometry/geodesic_distance.hpp"
 #include "erlangen/layout/flat_layout.hpp"
-#include "../topology/mesh_dijkstra.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -109,7 +109,7 @@ SphericalUniformization uniformize_sphere(const HalfedgeMesh& mesh, const EdgeDa
               for (Index v = 0; v < mesh.vertex_count(); ++v) d[v] = (options.positions[v] - options.positions[p]).norm();
               return d;
             }()
-          : detail::shortest_path_tree(mesh, lengths, p).distance;
+          : fast_marching_distance(mesh, lengths, p);
   double mean_log = 0;  // a global shift of u keeps the link lengths near the input's
   for (Index v = 0; v < mesh.vertex_count(); ++v)
     if (v != p) mean_log += std::log(distance[v]) / double(mesh.vertex_count() - 1);

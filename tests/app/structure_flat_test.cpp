@@ -90,5 +90,31 @@ TEST(StructureFlat, AnnulusThroughItsDouble) {
   EXPECT_EQ(j["atlas"]["uncovered_faces"], 0);
 }
 
+TEST(StructureFlat, LengthsGiveTheStructureOfThePositions) {
+  // The torus's metric given intrinsically (--lengths) must give the same flat structure as the
+  // run from positions, which no stage of the genus-1 pipeline reads beyond the lengths.
+  const fs::path dir = test::temp_dir("structure_flat_lengths");
+  const fs::path mesh = dir / "torus.obj";
+  ASSERT_EQ(test::run_cli({"generate", "torus", "--faces", "2000", "-o", mesh.string(), "-q"}).exit_code, 0);
+  test::write_lengths_of_mesh(mesh, dir / "lengths.txt");
+  auto run = [&](const std::string& name, const std::vector<std::string>& extra) {
+    std::vector<std::string> args = {"structure", mesh.string(), "-o", (dir / name).string(), "-q"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    const auto r = test::run_cli(args);
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    std::ifstream in(dir / name / "structure.json");
+    return nlohmann::json::parse(in);
+  };
+  const nlohmann::json a = run("positions", {});
+  const nlohmann::json b = run("lengths", {"--lengths", (dir / "lengths.txt").string()});
+  EXPECT_EQ(b["flow"]["metric_source"], "lengths");
+  for (const char* key : {"tau", "tau_holomorphic_form"}) {
+    const std::complex<double> x = as_complex(a["lattice"][key]), y = as_complex(b["lattice"][key]);
+    EXPECT_LT(std::abs(x - y) / std::abs(x), 1e-9) << key << " " << x << " " << y;  // observed: equal
+  }
+  EXPECT_LT(b["lattice"]["max_side_mismatch"].get<double>(), 1e-9);
+  EXPECT_LT(b["atlas"]["max_transition_residual"].get<double>(), 1e-9);
+}
+
 }  // namespace
 }  // namespace erlangen

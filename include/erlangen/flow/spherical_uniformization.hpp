@@ -39,7 +39,12 @@ struct SphericalUniformizationOptions {
   // The input's vertex positions, when the lengths are theirs: the flow then starts from the
   // input inverted in a sphere centred at the puncture, u_i = -2 ln |x_i - x_p|, a Möbius image of
   // the input and so a valid metric whatever the shape (and the exact answer for an inscribed
-  // input). Empty: the same with edge-path distances from p, which can start invalid.
+  // input). Empty (a metric given by its lengths alone): the same with the intrinsic geodesic
+  // distance from p (fast_marching_distance), which is exact across p's star, so the inverted
+  // faces there are Möbius images too, and smooth beyond it, so the faces farther out keep their
+  // shapes nearly. Not guaranteed valid; an invalid start is reported as the flow's failure.
+  // (Edge-path distances, used before, jitter by up to an edge length between neighbours; on the
+  // built-in sphere at 2000 faces they gave a start that violates the triangle inequality.)
   std::vector<Vec3> positions;
 };
 
