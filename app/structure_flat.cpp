@@ -22,6 +22,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <future>
 #include <numbers>
 
 namespace erlangen::cli {
@@ -105,32 +106,27 @@ int run_flat_structure(const SurfaceWithMetric& input, const FlowFlags& flow_fla
   if (basis.status != CanonicalBasisStatus::Ok)
     throw SolverError("canonical basis: " + canonical_basis_status_message(basis.status) + ": " + basis.reason);
   const FundamentalDomain domain = fundamental_domain(basis);
-  const EdgeData<double> flat = refined_flat_lengths(basis.refined, closed, metric.flow.lengths);
   seconds["basis"] = since(t);
+
+  // The holomorphic form needs only the basis and its domain. Its one factorization runs in a
+  // second thread beside the stages up to the figures, which are serial; "holomorphic_form" is
+  // its own time, overlapping theirs. (Destroyed before basis and domain, the future waits for
+  // it even when a later stage throws.)
+  progress("holomorphic 1-form (beside the layout, the atlas and the figures)");
+  std::future<std::pair<HolomorphicFormModulus, double>> holomorphic_task =
+      std::async(std::launch::async, [&basis, &domain]() -> std::pair<HolomorphicFormModulus, double> {
+        const Clock::time_point t0 = Clock::now();
+        HolomorphicFormModulus form = holomorphic_form_modulus(basis, domain);
+        return {std::move(form), since(t0)};
+      });
 
   progress("layout and lattice");
   t = Clock::now();
+  const EdgeData<double> flat = refined_flat_lengths(basis.refined, closed, metric.flow.lengths);
   const auto edge_length = [&](Index h) { return flat[HalfedgeMesh::edge(domain.surface_halfedge[h])]; };
   const FlatLayout layout = layout_flat_disk(domain.disk, edge_length);
   const FlatLattice lattice = flat_lattice(domain, layout, edge_length);
   seconds["layout_and_lattice"] = since(t);
-
-  progress("holomorphic 1-form");
-  t = Clock::now();
-  const HolomorphicFormModulus holomorphic = holomorphic_form_modulus(basis, domain);
-  seconds["holomorphic_form"] = since(t);
-  // The two moduli are independent discretizations of one conformal class; a gap far above
-  // discretization error means the flow's metric is not conformal to the input (a circle packing
-  // fitted badly to skinny triangles does this), not that either computation failed.
-  const double tau_gap = std::abs(lattice.reduced.tau - holomorphic.reduced.tau) / std::abs(holomorphic.reduced.tau);
-  if (tau_gap > 1e-2) {
-    char warning[300];
-    std::snprintf(warning, sizeof warning,
-                  "the modulus of the flat metric (%s scheme) and of the holomorphic 1-form differ by %.2g relative; "
-                  "the metric is not conformal to the input here, try --scheme vertex-scaling",
-                  conformal_scheme_name(metric.scheme), tau_gap);
-    print_warnings({warning}, global);
-  }
 
   progress("affine atlas");
   t = Clock::now();
@@ -234,6 +230,21 @@ int run_flat_structure(const SurfaceWithMetric& input, const FlowFlags& flow_fla
     files.push_back("domain_flat.obj");
   }
   seconds["figures"] = since(t);
+
+  const auto [holomorphic, holomorphic_seconds] = holomorphic_task.get();
+  seconds["holomorphic_form"] = holomorphic_seconds;
+  // The two moduli are independent discretizations of one conformal class; a gap far above
+  // discretization error means the flow's metric is not conformal to the input (a circle packing
+  // fitted badly to skinny triangles does this), not that either computation failed.
+  const double tau_gap = std::abs(lattice.reduced.tau - holomorphic.reduced.tau) / std::abs(holomorphic.reduced.tau);
+  if (tau_gap > 1e-2) {
+    char warning[300];
+    std::snprintf(warning, sizeof warning,
+                  "the modulus of the flat metric (%s scheme) and of the holomorphic 1-form differ by %.2g relative; "
+                  "the metric is not conformal to the input here, try --scheme vertex-scaling",
+                  conformal_scheme_name(metric.scheme), tau_gap);
+    print_warnings({warning}, global);
+  }
 
   nlohmann::json j;
   j["topology"] = {{"vertices", original.vertex_count()},
