@@ -42,6 +42,7 @@ void add_flow_flags(CLI::App& command, FlowFlags& flags) {
                      "circle-packing (the paper's), vertex-scaling (exactly discretely conformal, with intrinsic "
                      "Delaunay flips) or vertex-scaling-fixed (the same on the input triangulation, no flips)")
       ->check(CLI::IsMember({"circle-packing", "vertex-scaling", "vertex-scaling-fixed"}))
+      ->each([&flags](const std::string&) { flags.scheme_given = true; })
       ->capture_default_str();
   command.add_option("--method", flags.method, "newton or gradient (the paper's eq. 5)")
       ->check(CLI::IsMember({"newton", "gradient"}))

@@ -30,6 +30,11 @@ namespace erlangen::cli {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+
+// A circle packing whose fitted lengths miss the input's by more than this (relative, on some
+// edge) is replaced by vertex scaling unless --scheme asks for it: the built-in tori and
+// annuli fit to 1e-15, the shared skinny tori (torus.obj, torus_knot.obj) miss by 245% and 217%.
+constexpr double kLargeCirclePackingFitError = 0.01;
 double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
 nlohmann::json complex_json(std::complex<double> z) { return {z.real(), z.imag()}; }
@@ -90,8 +95,39 @@ int run_flat_structure(const SurfaceWithMetric& input, const FlowFlags& flow_fla
   UniformizationOptions uniform;
   uniform.scheme = conformal_scheme_from_name(flow_flags.scheme);
   uniform.flow = flow_options(flow_flags, global);
-  const Uniformization metric = uniformize(input.surface.mesh, input.lengths, uniform);
+  Uniformization metric = uniformize(input.surface.mesh, input.lengths, uniform);
   end_progress(global);
+  // Circle packing first fits radii to the input; where that fit is poor (skinny triangles) its
+  // flat metric is not conformal to the input and tau comes out wrong (the shared torus.obj, fit
+  // error 245%: 1.91i against 3.873i). Vertex scaling on the input triangulation starts from the
+  // input metric itself, so by default (no --scheme) it replaces a poorly fitted circle packing;
+  // an explicit --scheme circle-packing is kept.
+  nlohmann::json scheme_switch = nullptr;
+  if (!flow_flags.scheme_given && metric.scheme == ConformalScheme::CirclePacking &&
+      metric.packing.max_relative_length_error > kLargeCirclePackingFitError) {
+    const double fit_error = metric.packing.max_relative_length_error;
+    progress("Ricci flow (flat, vertex-scaling-fixed: the circle packing fits the input poorly)");
+    UniformizationOptions fixed = uniform;
+    fixed.scheme = ConformalScheme::VertexScalingFixed;
+    Uniformization alternative = uniformize(input.surface.mesh, input.lengths, fixed);
+    end_progress(global);
+    const bool switched = alternative.flow.converged();
+    char warning[300];
+    std::snprintf(warning, sizeof warning,
+                  switched ? "the circle packing fits the input with a length error up to %.3g (> %.2g): its metric is not "
+                             "conformal to the input, so vertex-scaling-fixed is used instead"
+                           : "the circle packing fits the input with a length error up to %.3g (> %.2g), but "
+                             "vertex-scaling-fixed did not converge either: circle packing is kept",
+                  fit_error, kLargeCirclePackingFitError);
+    print_warnings({warning}, global);
+    scheme_switch = {{"from", "circle-packing"},
+                     {"to", "vertex-scaling-fixed"},
+                     {"switched", switched},
+                     {"circle_packing_max_relative_length_error", fit_error},
+                     {"threshold", kLargeCirclePackingFitError}};
+    if (!switched) scheme_switch["reason"] = alternative.flow.reason;
+    if (switched) metric = std::move(alternative);
+  }
   seconds["flow"] = since(t);
   require_usable_metric(metric.flow);
   const HalfedgeMesh& original = input.surface.mesh;
@@ -241,7 +277,7 @@ int run_flat_structure(const SurfaceWithMetric& input, const FlowFlags& flow_fla
     char warning[300];
     std::snprintf(warning, sizeof warning,
                   "the modulus of the flat metric (%s scheme) and of the holomorphic 1-form differ by %.2g relative; "
-                  "the metric is not conformal to the input here, try --scheme vertex-scaling",
+                  "the metric is not conformal to the input here, try --scheme vertex-scaling-fixed",
                   conformal_scheme_name(metric.scheme), tau_gap);
     print_warnings({warning}, global);
   }
@@ -257,6 +293,7 @@ int run_flat_structure(const SurfaceWithMetric& input, const FlowFlags& flow_fla
   nlohmann::json flow = uniformization_json(metric, flow_flags);
   flow.erase("history");
   flow.erase("files");
+  flow["scheme_switch"] = scheme_switch;
   j["flow"] = flow;
   j["fundamental_group"] = {{"generators", basis.names}, {"relation", relation_string(basis.genus)},
                             {"base_vertex", basis.base_vertex}};

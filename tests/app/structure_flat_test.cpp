@@ -116,5 +116,38 @@ TEST(StructureFlat, LengthsGiveTheStructureOfThePositions) {
   EXPECT_LT(b["atlas"]["max_transition_residual"].get<double>(), 1e-9);
 }
 
+TEST(StructureFlat, PoorlyFittedCirclePackingIsReplacedByVertexScaling) {
+  if (test::shared_mesh_dir().empty()) GTEST_SKIP() << "../shared/data/meshes is absent";
+  // torus.obj (R = 1, r = 0.25, skinny triangles): the circle packing misses the input lengths by
+  // up to 245% and its tau is 1.91i against the exact i sqrt(R^2 - r^2) / r = 3.873i. By default
+  // structure then uses vertex-scaling-fixed (observed tau 3.87503i, relative error 4.4e-4);
+  // an explicit --scheme circle-packing is kept (and warned about).
+  const fs::path dir = test::temp_dir("structure_flat_scheme_switch");
+  const fs::path mesh = test::shared_mesh_dir() / "torus.obj";
+  auto run = [&](const std::string& name, const std::vector<std::string>& extra) {
+    std::vector<std::string> args = {"structure", mesh.string(), "-o", (dir / name).string()};
+    args.insert(args.end(), extra.begin(), extra.end());
+    const auto r = test::run_cli(args);
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    std::ifstream in(dir / name / "structure.json");
+    return std::pair{nlohmann::json::parse(in), r.err};
+  };
+  const std::complex<double> exact(0, std::sqrt(1 - 0.25 * 0.25) / 0.25);
+  const auto [by_default, default_err] = run("default", {});
+  EXPECT_EQ(by_default["flow"]["scheme"], "vertex-scaling-fixed");
+  const auto& change = by_default["flow"]["scheme_switch"];
+  EXPECT_TRUE(change["switched"].get<bool>());
+  EXPECT_GT(change["circle_packing_max_relative_length_error"].get<double>(), 2.0);
+  EXPECT_NE(default_err.find("vertex-scaling-fixed is used instead"), std::string::npos) << default_err;
+  EXPECT_LT(std::abs(as_complex(by_default["lattice"]["tau"]) - exact) / std::abs(exact), 1e-3);
+  EXPECT_LT(by_default["lattice"]["tau_difference"].get<double>() / std::abs(exact), 1e-3);
+
+  const auto [asked, asked_err] = run("circle_packing", {"--scheme", "circle-packing"});
+  EXPECT_EQ(asked["flow"]["scheme"], "circle-packing");
+  EXPECT_TRUE(asked["flow"]["scheme_switch"].is_null());
+  EXPECT_GT(std::abs(as_complex(asked["lattice"]["tau"]) - exact) / std::abs(exact), 0.3);  // the known failure
+  EXPECT_NE(asked_err.find("differ by"), std::string::npos) << asked_err;
+}
+
 }  // namespace
 }  // namespace erlangen
