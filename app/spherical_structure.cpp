@@ -225,6 +225,7 @@ int run_spherical_structure(const SurfaceWithMetric& input, const SurfaceInput& 
   flow["metric_source"] = flags.lengths_path.empty() ? "positions" : "lengths";
   flow["puncture_vertex"] = map.puncture_vertex;
   flow["link_vertices"] = map.link_vertices;
+  flow["start_blend"] = map.start_blend;
   j["flow"] = flow;
   j["conformal_map"] = {{"angle_error", {{"mean", map.angle_distortion.mean},
                                          {"max", map.angle_distortion.max},

@@ -129,6 +129,27 @@ SphericalUniformization uniformize_sphere(const HalfedgeMesh& mesh, const EdgeDa
   result.link_vertices = Index(flow.fixed_vertices.size());
   // Fixed triangulation: the layout below needs the input's faces (flips would need the correspondence, issue 7).
   VertexScalingProblem problem(disk.mesh, disk_lengths, Background::Euclidean, false);
+  if (options.positions.size() != std::size_t(mesh.vertex_count()) && !problem.valid(u0)) {
+    // Fast-marching distances are not Euclidean ones, and near-degenerate faces of a scanned mesh
+    // can turn inside out under them. Pull the interior towards the constant c (the link's mean):
+    // at t = 0 only the faces at the link change, scaled by l_geometric-mean / l_pi, the input
+    // metric elsewhere. The largest valid t of 1, 1/2, ..., 1/64, 0 is the start.
+    double c = 0;
+    for (Index v : flow.fixed_vertices) c += u0[v] / double(flow.fixed_vertices.size());
+    std::vector<char> fixed(disk.mesh.vertex_count(), 0);
+    for (Index v : flow.fixed_vertices) fixed[v] = 1;
+    for (double t = 0.5;; t = t > 1.0 / 64 ? t / 2 : 0.0) {
+      Eigen::VectorXd blend = u0;
+      for (Index v = 0; v < disk.mesh.vertex_count(); ++v)
+        if (!fixed[v]) blend[v] = c + t * (u0[v] - c);
+      if (problem.valid(blend)) {
+        u0 = blend;
+        result.start_blend = t;
+        break;
+      }
+      if (t == 0.0) break;  // no valid start of this family: the flow reports the invalid start
+    }
+  }
   result.flow = ricci_flow(problem, u0, flow);
   if (!result.flow.converged()) {
     result.reason = "the flat metric of the punctured sphere did not converge (" +

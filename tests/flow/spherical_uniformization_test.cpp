@@ -136,5 +136,27 @@ TEST(SphericalUniformization, SharedSpotMesh) {
   EXPECT_LE(map.centroid.norm(), 1e-12);
 }
 
+TEST(SphericalUniformization, SharedScanFromLengthsAlone) {
+  // max_planck.off has near-degenerate faces that the fast-marching inversion turns inside out,
+  // so the start is pulled towards the input metric (start_blend < 1); the map must still be the
+  // one from positions, up to a rotation.
+  const auto dir = test::shared_mesh_dir();
+  if (dir.empty() || !std::filesystem::exists(dir / "max_planck.off")) GTEST_SKIP() << "shared meshes absent";
+  const Surface s = build_surface(read_mesh((dir / "max_planck.off").string()));
+  const EdgeData<double> lengths = edge_lengths_from_positions(s.mesh, s.positions);
+  SphericalUniformizationOptions with_positions;
+  with_positions.positions = s.positions;
+  const SphericalUniformization a = uniformize_sphere(s.mesh, lengths, with_positions);
+  ASSERT_TRUE(a.converged()) << a.reason;
+  const SphericalUniformization b = uniformize_sphere(s.mesh, lengths);
+  ASSERT_TRUE(b.converged()) << b.reason;
+  EXPECT_EQ(a.start_blend, 1.0);
+  EXPECT_LT(b.start_blend, 1.0);
+  EXPECT_EQ(a.puncture_vertex, b.puncture_vertex);
+  // Observed: t = 1/2, 7 and 10 Newton steps, images equal to 1.9e-14.
+  EXPECT_LT(test::fit_orthogonal_map(a.positions, b.positions).max_residual, 1e-11);
+  EXPECT_NEAR(b.angle_distortion.mean, a.angle_distortion.mean, 1e-9 * a.angle_distortion.mean);
+}
+
 }  // namespace
 }  // namespace erlangen

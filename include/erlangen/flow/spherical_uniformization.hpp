@@ -51,6 +51,9 @@ struct SphericalUniformizationOptions {
 struct SphericalUniformization {
   Index puncture_vertex = 0;
   Index link_vertices = 0;   // the Dirichlet boundary of the punctured disk
+  // Without positions: the weight t of the fast-marching inversion in the flow's start (1 when it
+  // was valid as it is, less when it had to be pulled towards the input metric; see the .cpp).
+  double start_blend = 1;
   FlowResult flow;           // on the punctured disk (its vertices: every vertex but the puncture, in order)
   double max_layout_edge_error = 0;  // of the planar development, relative
   Index flipped_layout_faces = 0;
