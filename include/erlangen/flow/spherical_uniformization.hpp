@@ -42,7 +42,9 @@ struct SphericalUniformizationOptions {
   // input). Empty (a metric given by its lengths alone): the same with the intrinsic geodesic
   // distance from p (fast_marching_distance), which is exact across p's star, so the inverted
   // faces there are Möbius images too, and smooth beyond it, so the faces farther out keep their
-  // shapes nearly. Not guaranteed valid; an invalid start is reported as the flow's failure.
+  // shapes nearly. Where it still turns a near-degenerate face inside out, the interior is pulled
+  // towards the input metric (SphericalUniformization::start_blend); when no blend is valid the
+  // flow reports the invalid start.
   // (Edge-path distances, used before, jitter by up to an edge length between neighbours; on the
   // built-in sphere at 2000 faces they gave a start that violates the triangle inequality.)
   std::vector<Vec3> positions;
