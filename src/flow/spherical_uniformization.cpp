@@ -158,7 +158,7 @@ SphericalUniformization uniformize_sphere(const HalfedgeMesh& mesh, const EdgeDa
   }
 
   const EdgeData<double>& flat = result.flow.lengths;
-  const FlatLayout layout = layout_flat_disk(disk.mesh, [&](Index h) { return flat[HalfedgeMesh::edge(h)]; });
+  const FlatLayout layout = layout_flat_disk(disk.mesh, [&](Index g) { return flat[HalfedgeMesh::edge(g)]; });
   result.max_layout_edge_error = layout.max_relative_edge_error;
   // A face laid out clockwise folds the map over: the flat metric is not an embedding there.
   for (Index f = 0; f < disk.mesh.face_count(); ++f) {
