@@ -3,8 +3,8 @@
 #include "erlangen/core/error.hpp"
 #include "erlangen/flow/vertex_scaling.hpp"
 #include "erlangen/geometry/edge_length_geometry.hpp"
+#include "erlangen/geometry/geodesic_distance.hpp"
 #include "erlangen/layout/flat_layout.hpp"
-#include "../topology/mesh_dijkstra.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -109,7 +109,7 @@ SphericalUniformization uniformize_sphere(const HalfedgeMesh& mesh, const EdgeDa
               for (Index v = 0; v < mesh.vertex_count(); ++v) d[v] = (options.positions[v] - options.positions[p]).norm();
               return d;
             }()
-          : detail::shortest_path_tree(mesh, lengths, p).distance;
+          : fast_marching_distance(mesh, lengths, p);
   double mean_log = 0;  // a global shift of u keeps the link lengths near the input's
   for (Index v = 0; v < mesh.vertex_count(); ++v)
     if (v != p) mean_log += std::log(distance[v]) / double(mesh.vertex_count() - 1);
@@ -129,6 +129,27 @@ SphericalUniformization uniformize_sphere(const HalfedgeMesh& mesh, const EdgeDa
   result.link_vertices = Index(flow.fixed_vertices.size());
   // Fixed triangulation: the layout below needs the input's faces (flips would need the correspondence, issue 7).
   VertexScalingProblem problem(disk.mesh, disk_lengths, Background::Euclidean, false);
+  if (options.positions.size() != std::size_t(mesh.vertex_count()) && !problem.valid(u0)) {
+    // Fast-marching distances are not Euclidean ones, and near-degenerate faces of a scanned mesh
+    // can turn inside out under them. Pull the interior towards the constant c (the link's mean):
+    // at t = 0 only the faces at the link change, scaled by l_geometric-mean / l_pi, the input
+    // metric elsewhere. The largest valid t of 1, 1/2, ..., 1/64, 0 is the start.
+    double c = 0;
+    for (Index v : flow.fixed_vertices) c += u0[v] / double(flow.fixed_vertices.size());
+    std::vector<char> fixed(disk.mesh.vertex_count(), 0);
+    for (Index v : flow.fixed_vertices) fixed[v] = 1;
+    for (double t = 0.5;; t = t > 1.0 / 64 ? t / 2 : 0.0) {
+      Eigen::VectorXd blend = u0;
+      for (Index v = 0; v < disk.mesh.vertex_count(); ++v)
+        if (!fixed[v]) blend[v] = c + t * (u0[v] - c);
+      if (problem.valid(blend)) {
+        u0 = blend;
+        result.start_blend = t;
+        break;
+      }
+      if (t == 0.0) break;  // no valid start of this family: the flow reports the invalid start
+    }
+  }
   result.flow = ricci_flow(problem, u0, flow);
   if (!result.flow.converged()) {
     result.reason = "the flat metric of the punctured sphere did not converge (" +
@@ -137,7 +158,7 @@ SphericalUniformization uniformize_sphere(const HalfedgeMesh& mesh, const EdgeDa
   }
 
   const EdgeData<double>& flat = result.flow.lengths;
-  const FlatLayout layout = layout_flat_disk(disk.mesh, [&](Index h) { return flat[HalfedgeMesh::edge(h)]; });
+  const FlatLayout layout = layout_flat_disk(disk.mesh, [&](Index g) { return flat[HalfedgeMesh::edge(g)]; });
   result.max_layout_edge_error = layout.max_relative_edge_error;
   // A face laid out clockwise folds the map over: the flat metric is not an embedding there.
   for (Index f = 0; f < disk.mesh.face_count(); ++f) {

@@ -39,13 +39,23 @@ struct SphericalUniformizationOptions {
   // The input's vertex positions, when the lengths are theirs: the flow then starts from the
   // input inverted in a sphere centred at the puncture, u_i = -2 ln |x_i - x_p|, a Möbius image of
   // the input and so a valid metric whatever the shape (and the exact answer for an inscribed
-  // input). Empty: the same with edge-path distances from p, which can start invalid.
+  // input). Empty (a metric given by its lengths alone): the same with the intrinsic geodesic
+  // distance from p (fast_marching_distance), which is exact across p's star, so the inverted
+  // faces there are Möbius images too, and smooth beyond it, so the faces farther out keep their
+  // shapes nearly. Where it still turns a near-degenerate face inside out, the interior is pulled
+  // towards the input metric (SphericalUniformization::start_blend); when no blend is valid the
+  // flow reports the invalid start.
+  // (Edge-path distances, used before, jitter by up to an edge length between neighbours; on the
+  // built-in sphere at 2000 faces they gave a start that violates the triangle inequality.)
   std::vector<Vec3> positions;
 };
 
 struct SphericalUniformization {
   Index puncture_vertex = 0;
   Index link_vertices = 0;   // the Dirichlet boundary of the punctured disk
+  // Without positions: the weight t of the fast-marching inversion in the flow's start (1 when it
+  // was valid as it is, less when it had to be pulled towards the input metric; see the .cpp).
+  double start_blend = 1;
   FlowResult flow;           // on the punctured disk (its vertices: every vertex but the puncture, in order)
   double max_layout_edge_error = 0;  // of the planar development, relative
   Index flipped_layout_faces = 0;
