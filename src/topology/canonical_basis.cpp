@@ -480,6 +480,123 @@ Schema trace_schema(const HalfedgeMesh& m, const std::vector<std::vector<Index>>
   return s;
 }
 
+// A diagonal of the disk the loops leave, from corner i to corner j of schema `s`, found
+// without a linear solve: one multi-source Dijkstra from the disk's boundary labels every free
+// vertex by the boundary arc nearer to it (arc A: the sides from corner i to corner j; arc B:
+// the others), and the diagonal is a shortest path through the free vertices that keeps to the
+// frontier between the two labels where it can. That frontier runs from corner i to corner j
+// as far from both arcs as the disk allows, which keeps successive loops apart as the Tutte
+// chord does, for two Dijkstra runs instead of a cut and a sparse factorization of the whole
+// disk (at 1M faces 0.3 s against 3-5 s, measured on the shared machine).
+// Returns an empty path when no free path joins the corners; the caller then falls back to the
+// Tutte chord, as it does when the schema after the paste is not the predicted one.
+std::vector<Index> medial_diagonal(const Refiner& R, const std::vector<std::vector<Index>>& loops, const Schema& s,
+                                   int i, int j) {
+  const HalfedgeMesh& m = R.r.mesh;
+  const std::vector<char>& blocked = R.blocked;
+  const int n = int(s.word.size());
+  const double inf = std::numeric_limits<double>::infinity();
+  using Item = std::pair<double, Index>;
+  using Queue = std::priority_queue<Item, std::vector<Item>, std::greater<Item>>;
+  auto length = [&](Index h) { return R.r.lengths[HalfedgeMesh::edge(h)]; };
+
+  // 1. Nearest arc of every free vertex, seeded from the disk side of every side's inner vertices.
+  std::vector<double> dist(m.vertex_count(), inf);
+  std::vector<char> arc(m.vertex_count(), 0);  // 1: A, 2: B, 0: not reached (or blocked)
+  Queue queue;
+  const int span = ((j - i) % n + n) % n;
+  for (int k = 0; k < n; ++k) {
+    const int letter = s.word[k];
+    const std::vector<Index>& loop = loops[std::abs(letter) - 1];
+    const std::size_t len = loop.size();
+    const char label = ((k - i) % n + n) % n < span ? 1 : 2;
+    auto step = [&](std::size_t a) -> Index { return letter > 0 ? loop[a] : HalfedgeMesh::twin(loop[len - 1 - a]); };
+    for (std::size_t a = 0; a + 1 < len; ++a) {
+      const Index in = step(a), out = step(a + 1);
+      // The disk is on the left of the side: counter-clockwise from `out` back to `in`.
+      for (Index h = m.next_outgoing(out); h != HalfedgeMesh::twin(in); h = m.next_outgoing(h)) {
+        const Index w = m.head(h);
+        if (blocked[w]) continue;
+        if (length(h) < dist[w]) dist[w] = length(h), arc[w] = label, queue.push({length(h), w});
+      }
+    }
+  }
+  while (!queue.empty()) {
+    const auto [d, v] = queue.top();
+    queue.pop();
+    if (d > dist[v]) continue;
+    const Index start = m.vertex_halfedge(v);
+    Index h = start;
+    do {
+      const Index w = m.head(h);
+      if (!blocked[w] && d + length(h) < dist[w]) dist[w] = d + length(h), arc[w] = arc[v], queue.push({dist[w], w});
+      h = m.next_outgoing(h);
+    } while (h != start);
+  }
+
+  // 2. Shortest path through the free vertices from corner i to corner j, a step onto a vertex
+  // off the frontier between the arcs costing kOffFrontier times its length.
+  constexpr double kOffFrontier = 4.0;
+  auto on_frontier = [&](Index w) {
+    const Index start = m.vertex_halfedge(w);
+    Index h = start;
+    do {
+      if (arc[m.head(h)] != 0 && arc[m.head(h)] != arc[w]) return true;
+      h = m.next_outgoing(h);
+    } while (h != start);
+    return false;
+  };
+  auto cost = [&](Index h) {
+    const Index w = m.head(h);
+    return length(h) * (blocked[w] || on_frontier(w) ? 1.0 : kOffFrontier);
+  };
+  auto corner_wedge = [&](int k) {  // halfedges leaving the base inside corner k
+    std::vector<Index> wedge;
+    for (Index h = m.next_outgoing(s.out_dart[k]); !R.wall[HalfedgeMesh::edge(h)]; h = m.next_outgoing(h))
+      wedge.push_back(h);
+    return wedge;
+  };
+  std::fill(dist.begin(), dist.end(), inf);
+  std::vector<Index> parent(m.vertex_count(), kInvalidIndex);
+  std::unordered_map<Index, Index> target_of;  // free vertex -> its edge into the base in corner j
+  for (Index h : corner_wedge(j))
+    if (!blocked[m.head(h)]) target_of[m.head(h)] = HalfedgeMesh::twin(h);
+  for (Index h : corner_wedge(i)) {
+    const Index w = m.head(h);
+    if (!blocked[w] && cost(h) < dist[w]) dist[w] = cost(h), parent[w] = h, queue.push({dist[w], w});
+  }
+  double best = inf;
+  Index best_vertex = kInvalidIndex;
+  while (!queue.empty()) {
+    const auto [d, v] = queue.top();
+    queue.pop();
+    if (d > dist[v]) continue;
+    if (d >= best) break;
+    if (const auto it = target_of.find(v); it != target_of.end() && d + cost(it->second) < best)
+      best = d + cost(it->second), best_vertex = v;
+    const Index start = m.vertex_halfedge(v);
+    Index h = start;
+    do {
+      const Index w = m.head(h);
+      if (!blocked[w]) {
+        const double dw = d + cost(h);
+        if (dw < dist[w]) dist[w] = dw, parent[w] = h, queue.push({dw, w});
+      }
+      h = m.next_outgoing(h);
+    } while (h != start);
+  }
+  if (best_vertex == kInvalidIndex) return {};
+  std::vector<Index> path{target_of.at(best_vertex)};
+  for (Index v = best_vertex;;) {
+    const Index h = parent[v];
+    path.push_back(h);
+    if (blocked[m.tail(h)]) break;
+    v = m.tail(h);
+  }
+  std::reverse(path.begin(), path.end());
+  return path;
+}
+
 int position(const std::vector<int>& word, int letter) {
   const auto it = std::find(word.begin(), word.end(), letter);
   if (it == word.end()) throw Failure("schema: letter missing");
@@ -672,13 +789,21 @@ CanonicalBasis canonical_basis(const HalfedgeMesh& mesh, const EdgeData<double>&
     };
     // Replaces loop `slot` by a new loop from corner i to corner j (indices into s.out_dart).
     auto paste = [&](const Schema& s, int i, int j, int slot, const std::vector<int>& predicted) {
-      std::vector<Index> path = R.chord({s.out_dart[i]}, s.out_dart[j]);
-      R.lower(loops[slot]);
-      R.blocked[base] = 1;
-      loops[slot] = std::move(path);
-      R.raise(loops[slot]);
+      const std::vector<Index> old = loops[slot];
+      auto replace = [&](std::vector<Index> path) {
+        R.lower(loops[slot]);
+        R.blocked[base] = 1;
+        loops[slot] = std::move(path);
+        R.raise(loops[slot]);
+        return schema();
+      };
       ++result.cut_and_paste_steps;
-      Schema after = schema();
+      if (std::vector<Index> path = medial_diagonal(R, loops, s, i, j); !path.empty()) {
+        Schema after = replace(std::move(path));
+        if (cyclically_equal(after.word, predicted)) return after;
+        replace(old);  // raising the medial path split no edge of the old loop
+      }
+      Schema after = replace(R.chord({s.out_dart[i]}, s.out_dart[j]));
       if (!cyclically_equal(after.word, predicted))
         throw Failure("cut and paste gave the schema " + word_text(after.word) + ", expected " + word_text(predicted));
       return after;

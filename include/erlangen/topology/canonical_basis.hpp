@@ -7,8 +7,9 @@
 // Erickson and Whittlesey (SODA 2005, see homotopy_basis.hpp); the normal form is reached by
 // cut-and-paste on the polygonal schema (the classical classification proof, e.g. Massey,
 // "Algebraic Topology: An Introduction", ch. 1 §7), every step carried out on the mesh as a new
-// loop through the interior of the current disk along a straight chord of its Tutte embedding,
-// which keeps loops apart at any genus (shortest paths hug the earlier loops and crowd). The
+// loop through the middle of the current disk: along the frontier between the parts nearer to
+// either boundary arc it separates (a Tutte chord when that fails), which keeps loops apart at
+// any genus (shortest paths hug the earlier loops and crowd). The
 // mesh is refined by edge splits where loops cross edges or would otherwise share edges or
 // vertices; the flat metric of every input triangle is preserved exactly.
 #pragma once
@@ -67,7 +68,8 @@ struct CanonicalBasis {
 // Computes the canonical basis, or a status other than Ok with the reason; a result with status
 // Ok has been verified independently (basis_check.hpp): simple loops meeting only at the base, one
 // disk after cutting, the canonical word on its boundary and <ai, bj> = delta_ij,
-// <ai, aj> = <bi, bj> = 0. Cost: about 6 g sparse Cholesky solves of size n for n faces.
+// <ai, aj> = <bi, bj> = 0. Cost: one sparse Cholesky solve of size n for n faces (the rays'
+// Tutte embedding), and a few Dijkstra runs per loop.
 CanonicalBasis canonical_basis(const HalfedgeMesh& mesh, const EdgeData<double>& lengths,
                                const CanonicalBasisOptions& options = {});
 
