@@ -480,51 +480,41 @@ Schema trace_schema(const HalfedgeMesh& m, const std::vector<std::vector<Index>>
   return s;
 }
 
-// A diagonal of the disk the loops leave, from corner i to corner j of schema `s`, found
-// without a linear solve: one multi-source Dijkstra from the disk's boundary labels every free
-// vertex by the boundary arc nearer to it (arc A: the sides from corner i to corner j; arc B:
-// the others), and the diagonal is a shortest path through the free vertices that keeps to the
-// frontier between the two labels where it can. That frontier runs from corner i to corner j
-// as far from both arcs as the disk allows, which keeps successive loops apart as the Tutte
-// chord does, for two Dijkstra runs instead of a cut and a sparse factorization of the whole
-// disk (at 1M faces 0.3 s against 3-5 s, measured on the shared machine).
-// Returns an empty path when no free path joins the corners; the caller then falls back to the
-// Tutte chord, as it does when the schema after the paste is not the predicted one.
-std::vector<Index> medial_diagonal(const Refiner& R, const std::vector<std::vector<Index>>& loops, const Schema& s,
-                                   int i, int j) {
+// A path through the middle of a region of the disk the walls leave, found without a linear
+// solve. The region's boundary is split into two arcs, given by `seeds`: halfedges from a
+// boundary vertex into the region with the arc (1 or 2) of their tail. One multi-source
+// Dijkstra labels every free vertex by the arc nearer to it, and the path is a shortest path
+// through free vertices, from one of the `sources` (halfedges leaving the start) to one of the
+// `targets` (halfedges entering the end), in which a step onto a vertex off the frontier between
+// the two labels costs kOffFrontier times its length. The frontier joins the two points where
+// the arcs meet as far from both arcs as the region allows, which keeps successive loops apart
+// as a Tutte chord does, for two Dijkstra runs instead of a cut and a sparse factorization of
+// the whole disk (at 1M faces 0.3 s against 3-5 s, measured on the shared machine). Empty when
+// no free path joins the ends.
+std::vector<Index> frontier_path(const Refiner& R, const std::vector<std::pair<Index, char>>& seeds,
+                                 const std::vector<Index>& sources, const std::vector<Index>& targets) {
   const HalfedgeMesh& m = R.r.mesh;
   const std::vector<char>& blocked = R.blocked;
-  const int n = int(s.word.size());
   const double inf = std::numeric_limits<double>::infinity();
   using Item = std::pair<double, Index>;
   using Queue = std::priority_queue<Item, std::vector<Item>, std::greater<Item>>;
   auto length = [&](Index h) { return R.r.lengths[HalfedgeMesh::edge(h)]; };
 
-  // 1. Nearest arc of every free vertex, seeded from the disk side of every side's inner vertices.
+  // 1. The nearer arc of every free vertex of the region.
   std::vector<double> dist(m.vertex_count(), inf);
-  std::vector<char> arc(m.vertex_count(), 0);  // 1: A, 2: B, 0: not reached (or blocked)
+  std::vector<char> arc(m.vertex_count(), 0);  // 0: not reached (or blocked)
+  std::vector<Index> reached;
   Queue queue;
-  const int span = ((j - i) % n + n) % n;
-  for (int k = 0; k < n; ++k) {
-    const int letter = s.word[k];
-    const std::vector<Index>& loop = loops[std::abs(letter) - 1];
-    const std::size_t len = loop.size();
-    const char label = ((k - i) % n + n) % n < span ? 1 : 2;
-    auto step = [&](std::size_t a) -> Index { return letter > 0 ? loop[a] : HalfedgeMesh::twin(loop[len - 1 - a]); };
-    for (std::size_t a = 0; a + 1 < len; ++a) {
-      const Index in = step(a), out = step(a + 1);
-      // The disk is on the left of the side: counter-clockwise from `out` back to `in`.
-      for (Index h = m.next_outgoing(out); h != HalfedgeMesh::twin(in); h = m.next_outgoing(h)) {
-        const Index w = m.head(h);
-        if (blocked[w]) continue;
-        if (length(h) < dist[w]) dist[w] = length(h), arc[w] = label, queue.push({length(h), w});
-      }
-    }
+  for (const auto& [h, label] : seeds) {
+    const Index w = m.head(h);
+    if (blocked[w]) continue;
+    if (length(h) < dist[w]) dist[w] = length(h), arc[w] = label, queue.push({length(h), w});
   }
   while (!queue.empty()) {
     const auto [d, v] = queue.top();
     queue.pop();
     if (d > dist[v]) continue;
+    reached.push_back(v);
     const Index start = m.vertex_halfedge(v);
     Index h = start;
     do {
@@ -534,8 +524,7 @@ std::vector<Index> medial_diagonal(const Refiner& R, const std::vector<std::vect
     } while (h != start);
   }
 
-  // 2. Shortest path through the free vertices from corner i to corner j, a step onto a vertex
-  // off the frontier between the arcs costing kOffFrontier times its length.
+  // 2. The path that keeps to the frontier.
   constexpr double kOffFrontier = 4.0;
   auto on_frontier = [&](Index w) {
     const Index start = m.vertex_halfedge(w);
@@ -550,18 +539,12 @@ std::vector<Index> medial_diagonal(const Refiner& R, const std::vector<std::vect
     const Index w = m.head(h);
     return length(h) * (blocked[w] || on_frontier(w) ? 1.0 : kOffFrontier);
   };
-  auto corner_wedge = [&](int k) {  // halfedges leaving the base inside corner k
-    std::vector<Index> wedge;
-    for (Index h = m.next_outgoing(s.out_dart[k]); !R.wall[HalfedgeMesh::edge(h)]; h = m.next_outgoing(h))
-      wedge.push_back(h);
-    return wedge;
-  };
-  std::fill(dist.begin(), dist.end(), inf);
+  for (Index v : reached) dist[v] = inf;
   std::vector<Index> parent(m.vertex_count(), kInvalidIndex);
-  std::unordered_map<Index, Index> target_of;  // free vertex -> its edge into the base in corner j
-  for (Index h : corner_wedge(j))
-    if (!blocked[m.head(h)]) target_of[m.head(h)] = HalfedgeMesh::twin(h);
-  for (Index h : corner_wedge(i)) {
+  std::unordered_map<Index, Index> target_of;  // free vertex -> its halfedge into the end
+  for (Index g : targets)
+    if (!blocked[m.tail(g)]) target_of[m.tail(g)] = g;
+  for (Index h : sources) {
     const Index w = m.head(h);
     if (!blocked[w] && cost(h) < dist[w]) dist[w] = cost(h), parent[w] = h, queue.push({dist[w], w});
   }
@@ -595,6 +578,123 @@ std::vector<Index> medial_diagonal(const Refiner& R, const std::vector<std::vect
   }
   std::reverse(path.begin(), path.end());
   return path;
+}
+
+// The halfedges leaving tail(first) strictly between wall halfedge `first` and the next wall
+// counter-clockwise: the wedge of faces on the left of `first`.
+std::vector<Index> wedge_after(const Refiner& R, Index first) {
+  std::vector<Index> wedge;
+  for (Index h = R.r.mesh.next_outgoing(first); !R.wall[HalfedgeMesh::edge(h)] && h != first;
+       h = R.r.mesh.next_outgoing(h))
+    wedge.push_back(h);
+  return wedge;
+}
+
+// A diagonal of the disk the loops leave, from corner i to corner j of schema `s`: the frontier
+// path between arc 1, the sides from corner i to corner j, and arc 2, the others.
+std::vector<Index> medial_diagonal(const Refiner& R, const std::vector<std::vector<Index>>& loops, const Schema& s,
+                                   int i, int j) {
+  const HalfedgeMesh& m = R.r.mesh;
+  const int n = int(s.word.size());
+  const int span = ((j - i) % n + n) % n;
+  std::vector<std::pair<Index, char>> seeds;
+  for (int k = 0; k < n; ++k) {
+    const int letter = s.word[k];
+    const std::vector<Index>& loop = loops[std::abs(letter) - 1];
+    const std::size_t len = loop.size();
+    const char label = ((k - i) % n + n) % n < span ? 1 : 2;
+    auto step = [&](std::size_t a) -> Index { return letter > 0 ? loop[a] : HalfedgeMesh::twin(loop[len - 1 - a]); };
+    for (std::size_t a = 0; a + 1 < len; ++a) {
+      const Index in = step(a), out = step(a + 1);
+      // The disk is on the left of the side: counter-clockwise from `out` back to `in`.
+      for (Index h = m.next_outgoing(out); h != HalfedgeMesh::twin(in); h = m.next_outgoing(h)) seeds.push_back({h, label});
+    }
+  }
+  std::vector<Index> targets;
+  for (Index h : wedge_after(R, s.out_dart[j])) targets.push_back(HalfedgeMesh::twin(h));
+  return frontier_path(R, seeds, wedge_after(R, s.out_dart[i]), targets);
+}
+
+// Disjoint rays from the base, inside the disk the walls leave, to `count` corners in the order
+// of the disk's boundary (corner(k): a halfedge leaving a boundary vertex, the corner being the
+// wedge of faces between walls that holds its face; asked afresh after each ray since raising
+// splits edges), each raised as a wall when found. The first is a shortest path. Every later one bisects a
+// region between two rays: it runs along the frontier path from the base to the corner in the
+// middle of the region's pending corners, arc 1 being the boundary before that corner, arc 2
+// the boundary after it. Bisecting keeps the two arcs of every region comparable, so the rays
+// spread out from the base as the straight rays of a Tutte embedding do, without its solve.
+std::vector<std::vector<Index>> medial_rays(Refiner& R, Index base, int count, const std::function<Index(int)>& corner) {
+  const HalfedgeMesh& m = R.r.mesh;
+  auto wall = [&](Index h) { return R.wall[HalfedgeMesh::edge(h)] != 0; };
+  std::vector<std::vector<Index>> rays(count);
+  {
+    std::vector<Index> sources, targets;
+    for (Index h = m.vertex_halfedge(base), start = h;;) {
+      sources.push_back(h);
+      if ((h = m.next_outgoing(h)) == start) break;
+    }
+    Index h = corner(0);
+    while (!wall(h))
+      if ((h = m.prev_outgoing(h)) == corner(0)) throw Failure("a ray's end is not on a wall");
+    for (Index g : wedge_after(R, h)) targets.push_back(HalfedgeMesh::twin(g));
+    rays[0] = R.route(sources, targets);
+    if (rays[0].empty()) throw Failure("the first ray found no path");
+    R.raise(rays[0]);
+  }
+  struct Region {
+    Index first;               // the ray halfedge leaving the base with the region on its left
+    std::vector<int> pending;  // corners still to reach inside it
+  };
+  std::vector<Region> stack{{rays[0].front(), {}}};
+  for (int k = 1; k < count; ++k) stack.front().pending.push_back(k);
+  while (!stack.empty()) {
+    Region region = std::move(stack.back());
+    stack.pop_back();
+    if (region.pending.empty()) continue;
+    std::unordered_map<Index, std::vector<std::pair<int, Index>>> at_vertex;  // (corner, its halfedge)
+    for (int k : region.pending) at_vertex[m.tail(corner(k))].push_back({k, corner(k)});
+    // Walk the region's boundary with the region on the left: at each vertex leave by the first
+    // wall clockwise from where we came.
+    struct Pass {
+      Index in, out;
+    };
+    std::vector<Pass> passes;
+    std::vector<std::pair<std::size_t, int>> hits;  // (pass, corner) in walk order
+    Index in = region.first;
+    while (m.head(in) != base) {
+      if (passes.size() > std::size_t(m.halfedge_count())) throw Failure("a ray region's boundary does not close");
+      Index out = m.prev_outgoing(HalfedgeMesh::twin(in));
+      while (!wall(out)) out = m.prev_outgoing(out);
+      if (const auto it = at_vertex.find(m.head(in)); it != at_vertex.end())
+        for (const auto& [k, c] : it->second)
+          for (Index g = out; g != HalfedgeMesh::twin(in); g = m.next_outgoing(g))
+            if (g == c) hits.push_back({passes.size(), k});
+      passes.push_back({in, out});
+      in = out;
+    }
+    if (hits.size() != region.pending.size()) throw Failure("a ray region does not hold its corners");
+    const auto [mid, middle] = hits[hits.size() / 2];
+    std::vector<std::pair<Index, char>> seeds;
+    for (std::size_t p = 0; p < passes.size(); ++p) {
+      if (p == mid) continue;
+      for (Index g = m.next_outgoing(passes[p].out); g != HalfedgeMesh::twin(passes[p].in); g = m.next_outgoing(g))
+        seeds.push_back({g, p < mid ? char(1) : char(2)});
+    }
+    std::vector<Index> targets;
+    for (Index g = m.next_outgoing(passes[mid].out); g != HalfedgeMesh::twin(passes[mid].in); g = m.next_outgoing(g))
+      targets.push_back(HalfedgeMesh::twin(g));
+    std::vector<Index> path = frontier_path(R, seeds, wedge_after(R, region.first), targets);
+    if (path.empty()) throw Failure("a ray found no path through its region");
+    R.raise(path);
+    Region before{region.first, {}}, after{path.front(), {}};
+    for (const auto& [p, k] : hits)
+      if (p < mid) before.pending.push_back(k);
+      else if (p > mid) after.pending.push_back(k);
+    rays[middle] = std::move(path);
+    stack.push_back(std::move(before));
+    stack.push_back(std::move(after));
+  }
+  return rays;
 }
 
 int position(const std::vector<int>& word, int letter) {
@@ -750,23 +850,36 @@ CanonicalBasis canonical_basis(const HalfedgeMesh& mesh, const EdgeData<double>&
       if (order.size() != 2 * target_vertex.size()) throw Failure("a generator edge is missing from the cut boundary");
     }
 
-    // 5. Disjoint rays from the base to both sides of every target: straight segments of one
-    // Tutte embedding of the disk, which fan out from the base instead of running side by side.
+    // 5. Disjoint rays from the base to both sides of every target, spread out from the base
+    // instead of running side by side: bisecting frontier paths (medial_rays), or, should
+    // those fail, the straight segments of one Tutte embedding of the disk.
     std::vector<Index> all_blocked;
     for (Index v = 0; v < m.vertex_count(); ++v)
       if (R.blocked[v]) all_blocked.push_back(v);
     R.split_chords(all_blocked);
-    R.embed_corners();
+    // Side 0 is the wedge counter-clockwise from target_halfedge (a wall, never split), side 1
+    // the one clockwise.
+    auto corner = [&](int k) -> Index {
+      const auto [i, side] = order[k];
+      return side == 0 ? target_halfedge[i] : m.next(HalfedgeMesh::twin(target_halfedge[i]));
+    };
     std::vector<std::array<std::vector<Index>, 2>> rays(target_vertex.size());
-    for (const auto& [i, side] : order) {
-      // Side 0 is the wedge counter-clockwise from target_halfedge, side 1 the one clockwise.
-      const Index corner = side == 0 ? target_halfedge[i] : m.next(HalfedgeMesh::twin(target_halfedge[i]));
-      std::vector<Index> path = R.straight_ray(base, corner);
-      R.raise(path);
-      rays[i][side] = std::move(path);
+    const std::vector<char> wall_before = R.wall, blocked_before = R.blocked;
+    try {
+      const std::vector<std::vector<Index>> found = medial_rays(R, base, int(order.size()), corner);
+      for (std::size_t k = 0; k < order.size(); ++k) rays[order[k].first][order[k].second] = found[k];
+    } catch (const Failure&) {
+      // Raising split no wall edge, so the walls before are those edges; later edges are free.
+      R.wall = wall_before, R.blocked = blocked_before;
+      R.wall.resize(m.edge_count(), 0), R.blocked.resize(m.vertex_count(), 0);
+      R.embed_corners();
+      for (std::size_t k = 0; k < order.size(); ++k) {
+        std::vector<Index> path = R.straight_ray(base, corner(int(k)));
+        R.raise(path);
+        rays[order[k].first][order[k].second] = std::move(path);
+      }
+      R.corner.clear();
     }
-    R.corner.clear();
-
     // 6. The starting one-vertex system: ray to the left side, back from the right side.
     std::vector<std::vector<Index>> loops(target_vertex.size());
     for (std::size_t i = 0; i < loops.size(); ++i) {

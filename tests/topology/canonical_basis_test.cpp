@@ -193,9 +193,11 @@ TEST(CanonicalBasis, BuiltinGenus2To4) {
 
 // High genus was where routing loops as shortest paths failed: each new loop ran beside the
 // ones before it, loops crowded into ever thinner lanes, and at genus 8 the refinement reached
-// edges of 1e-9 of the mean and 87 times the input's faces. Rays and diagonals now follow straight
-// chords of a Tutte embedding (tutte_chord.hpp); measured on these ~3000-face surfaces: refined
-// faces / input faces 2.3 (genus 4), 5.6 (genus 6), 8.3 (genus 8).
+// edges of 1e-9 of the mean and 87 times the input's faces. Rays and diagonals now run through
+// the middle of the disk: the frontier between the parts nearer to either boundary arc
+// (frontier_path in canonical_basis.cpp; straight Tutte chords, tutte_chord.hpp, before it gave
+// 2.3, 7.2, 8.4); measured on these ~3000-face surfaces with `erlangen basis`: refined faces /
+// input faces 2.2 (genus 4), 6.3 (genus 6), 6.7 (genus 8).
 TEST(CanonicalBasis, BuiltinGenus5To8) {
   for (int g = 5; g <= 8; ++g) {
     SCOPED_TRACE("genus " + std::to_string(g));

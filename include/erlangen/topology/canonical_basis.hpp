@@ -8,8 +8,10 @@
 // cut-and-paste on the polygonal schema (the classical classification proof, e.g. Massey,
 // "Algebraic Topology: An Introduction", ch. 1 §7), every step carried out on the mesh as a new
 // loop through the middle of the current disk: along the frontier between the parts nearer to
-// either boundary arc it separates (a Tutte chord when that fails), which keeps loops apart at
-// any genus (shortest paths hug the earlier loops and crowd). The
+// either boundary arc it separates (a Tutte chord when that fails). The starting system's rays
+// are placed the same way, each bisecting the region between two earlier ones (straight rays
+// of a Tutte embedding when that fails). Both keep loops apart at any genus (shortest paths
+// hug the earlier loops and crowd). The
 // mesh is refined by edge splits where loops cross edges or would otherwise share edges or
 // vertices; the flat metric of every input triangle is preserved exactly.
 #pragma once
@@ -68,8 +70,8 @@ struct CanonicalBasis {
 // Computes the canonical basis, or a status other than Ok with the reason; a result with status
 // Ok has been verified independently (basis_check.hpp): simple loops meeting only at the base, one
 // disk after cutting, the canonical word on its boundary and <ai, bj> = delta_ij,
-// <ai, aj> = <bi, bj> = 0. Cost: one sparse Cholesky solve of size n for n faces (the rays'
-// Tutte embedding), and a few Dijkstra runs per loop.
+// <ai, aj> = <bi, bj> = 0. Cost: a few Dijkstra runs over the mesh per loop, O(g n log n) for
+// n faces (a sparse Cholesky solve of size n per fallback to a Tutte embedding).
 CanonicalBasis canonical_basis(const HalfedgeMesh& mesh, const EdgeData<double>& lengths,
                                const CanonicalBasisOptions& options = {});
 
