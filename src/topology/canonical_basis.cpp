@@ -738,24 +738,24 @@ CanonicalBasis canonical_basis(const HalfedgeMesh& mesh, const EdgeData<double>&
     result.names.clear();
     return result;
   };
-  const HomotopyBasis hb = homotopy_basis(mesh, lengths, {options.base_vertex});
-  switch (hb.status) {
-    case HomotopyBasisStatus::Ok: break;
-    case HomotopyBasisStatus::NotClosed: return fail(CanonicalBasisStatus::NotClosed);
-    case HomotopyBasisStatus::InvalidBaseVertex: return fail(CanonicalBasisStatus::InvalidBaseVertex, hb.reason);
-    case HomotopyBasisStatus::NotConnected: return fail(CanonicalBasisStatus::NotConnected);
-  }
-  if (hb.genus == 0) return fail(CanonicalBasisStatus::GenusZero);
-  result.genus = hb.genus;
-  const Index base = result.base_vertex = hb.base_vertex;
-  const int g = hb.genus;
+  // The base and its distances; the tree-cotree itself is needed only from the root below.
+  if (mesh.boundary_loop_count() > 0) return fail(CanonicalBasisStatus::NotClosed);
+  if (options.base_vertex && (*options.base_vertex < 0 || *options.base_vertex >= mesh.vertex_count()))
+    return fail(CanonicalBasisStatus::InvalidBaseVertex, std::to_string(*options.base_vertex));
+  const Index base = result.base_vertex =
+      options.base_vertex ? *options.base_vertex : default_base_vertex(mesh, lengths);
+  const std::vector<double> distance = detail::shortest_path_tree(mesh, lengths, base).distance;
+  for (double d : distance)
+    if (!std::isfinite(d)) return fail(CanonicalBasisStatus::NotConnected);
+  const int g = result.genus = (2 - int(mesh.euler_characteristic())) / 2;
+  if (g == 0) return fail(CanonicalBasisStatus::GenusZero);
 
   // The cut graph that seeds the starting system comes from a tree-cotree rooted as far from the
   // base as possible: every ray of the starting system leaves the base, and a cut graph passing
   // next to the base would funnel all of them through one thin lane beside it.
   Index root = 0;
   for (Index v = 0; v < mesh.vertex_count(); ++v)
-    if (hb.distance[v] > hb.distance[root]) root = v;
+    if (distance[v] > distance[root]) root = v;
   const HomotopyBasis seed = homotopy_basis(mesh, lengths, {root});
   if (seed.status != HomotopyBasisStatus::Ok || seed.genus != g)
     return fail(CanonicalBasisStatus::Failed, "the seed tree-cotree failed: " + seed.reason);
@@ -1001,9 +1001,14 @@ CanonicalBasis canonical_basis(const HalfedgeMesh& mesh, const EdgeData<double>&
     };
     {
       const std::vector<int> word_before = schema().word;
+      // A loop is routed again only when another one changed since its last routing: with the
+      // same walls the search would find the same path.
+      int version = 0;
+      std::vector<int> routed_at(2 * g, -1);
       for (int pass = 0; pass < 3; ++pass) {
         bool shortened = false;
         for (int slot = 0; slot < 2 * g; ++slot) {
+          if (routed_at[slot] == version) continue;
           const std::vector<Index> old = loops[slot];
           R.lower(old);
           R.blocked[base] = 1;
@@ -1014,7 +1019,9 @@ CanonicalBasis canonical_basis(const HalfedgeMesh& mesh, const EdgeData<double>&
           if (!path.empty() && loop_length(path) < (1 - 1e-9) * loop_length(old)) {
             loops[slot] = std::move(path);
             shortened = true;
+            ++version;
           }
+          routed_at[slot] = version;
           R.raise(loops[slot]);
         }
         if (!shortened) break;
