@@ -181,13 +181,13 @@ HyperbolicLayout layout_hyperbolic_disk(const HalfedgeMesh& disk, const std::fun
   HyperbolicLayout layout;
   const Index V = disk.vertex_count();
   const Index root_face = central_face(disk);
-  std::vector<Eigen::Matrix<long double, 3, 3>> coarse = develop<long double>(disk, length, root_face);
-  long double far = 1;  // the largest t: cosh of the reach from the root face
-  for (const auto& f : coarse) far = std::max(far, f(2, 2));
-  if (std::acosh(far) > kLongDoubleReach)
+  layout.halfedge_frame = recentred<long double>(disk, develop<long double>(disk, length, root_face), layout.hyperboloid);
+  // The reach that matters is the one from the centre of mass (the root face can sit off-centre,
+  // and software quad arithmetic costs ~50x: 14 s instead of 0.3 s for the layout at 1M faces).
+  double far = 1;  // the largest t: cosh of the reach from the centre
+  for (const HyperboloidPoint& p : layout.hyperboloid) far = std::max(far, p.z());
+  if (std::acosh(far) > double(kLongDoubleReach))
     layout.halfedge_frame = recentred<Quad>(disk, develop<Quad>(disk, length, root_face), layout.hyperboloid);
-  else
-    layout.halfedge_frame = recentred<long double>(disk, std::move(coarse), layout.hyperboloid);
   layout.poincare.resize(V);
   for (Index v = 0; v < V; ++v) layout.poincare[v] = hyperboloid_to_poincare(layout.hyperboloid[v]);
   for (Index e = 0; e < disk.edge_count(); ++e) {
