@@ -57,6 +57,21 @@ struct Failure : std::runtime_error {
 using Point = Eigen::Vector2d;
 double cross2(const Point& a, const Point& b) { return a.x() * b.y() - a.y() * b.x(); }
 
+// The halfedge path of a Dijkstra search through free vertices: back along `parent` from the
+// free vertex `end` to the blocked start, then the final halfedge `last` into the blocked end.
+std::vector<Index> path_from_parents(const HalfedgeMesh& m, const std::vector<Index>& parent, const std::vector<char>& blocked,
+                                     Index end, Index last) {
+  std::vector<Index> path{last};
+  for (Index v = end;;) {
+    const Index h = parent[v];
+    path.push_back(h);
+    if (blocked[m.tail(h)]) break;
+    v = m.tail(h);
+  }
+  std::reverse(path.begin(), path.end());
+  return path;
+}
+
 // The input mesh under edge splits, with the maps back to the input and the wall/blocked flags
 // of the current loop system: loop edges are walls, loop vertices (and the base) are blocked.
 class Refiner {
@@ -381,15 +396,7 @@ class Refiner {
       } while (h != start);
     }
     if (best_vertex == kInvalidIndex) return {};
-    std::vector<Index> path{target_of.at(best_vertex)};
-    for (Index v = best_vertex;;) {
-      const Index h = parent[v];
-      path.push_back(h);
-      if (blocked[m.tail(h)]) break;
-      v = m.tail(h);
-    }
-    std::reverse(path.begin(), path.end());
-    return path;
+    return path_from_parents(m, parent, blocked, best_vertex, target_of.at(best_vertex));
   }
 
   // Makes the path a wall and blocks its vertices, then removes the chords this creates.
@@ -569,15 +576,7 @@ std::vector<Index> frontier_path(const Refiner& R, const std::vector<std::pair<I
     } while (h != start);
   }
   if (best_vertex == kInvalidIndex) return {};
-  std::vector<Index> path{target_of.at(best_vertex)};
-  for (Index v = best_vertex;;) {
-    const Index h = parent[v];
-    path.push_back(h);
-    if (blocked[m.tail(h)]) break;
-    v = m.tail(h);
-  }
-  std::reverse(path.begin(), path.end());
-  return path;
+  return path_from_parents(m, parent, blocked, best_vertex, target_of.at(best_vertex));
 }
 
 // The halfedges leaving tail(first) strictly between wall halfedge `first` and the next wall
