@@ -15,6 +15,7 @@
 #include "erlangen/render/canvas.hpp"
 #include "erlangen/render/geodesic_domain_figure.hpp"
 #include "erlangen/render/surface_figure.hpp"
+#include "erlangen/topology/refined_metric.hpp"
 #include "erlangen/render/universal_cover_figure.hpp"
 #include "erlangen/structure/atlas.hpp"
 #include "erlangen/structure/fuchsian_group.hpp"
@@ -166,24 +167,27 @@ Action add_structure_command(CLI::App& app, const GlobalOptions& global) {
     UniformizationOptions uniform;
     uniform.scheme = conformal_scheme_from_name(o->flow.scheme);
     uniform.flow = flow_options(o->flow, global);
-    const Uniformization metric = uniformize(basis.refined.mesh, basis.refined.lengths, uniform);
+    // On the closed mesh itself, then carried to the refined one exactly: the refinement's
+    // slivers would distort a circle-packing fit and slow Newton down.
+    const Uniformization metric = uniformize(closed, lengths, uniform);
     end_progress(global);
-    seconds["flow"] = since(t);
     require_usable_metric(metric.flow);
+    const EdgeData<double> hyperbolic = refined_hyperbolic_lengths(basis.refined, closed, metric.flow.lengths);
+    seconds["flow"] = since(t);
 
     // The basis was shortened in the input's metric; in the hyperbolic one its loops can be far
     // longer than needed, and the domain's reach costs the layout ~eps e^(2 reach) (see
     // loop_shortening.hpp). The refined mesh is unchanged, so the metric stays valid.
     progress("shortening the loops in the hyperbolic metric");
     t = Clock::now();
-    const LoopShortening shortening = shorten_loops(basis, metric.flow.lengths);
+    const LoopShortening shortening = shorten_loops(basis, hyperbolic);
     basis.loops = shortening.loops;
     seconds["loop_shortening"] = since(t);
 
     progress("layout and Fuchsian group");
     t = Clock::now();
     const FundamentalDomain domain = fundamental_domain(basis);
-    const auto edge_length = [&](Index h) { return metric.flow.lengths[HalfedgeMesh::edge(domain.surface_halfedge[h])]; };
+    const auto edge_length = [&](Index h) { return hyperbolic[HalfedgeMesh::edge(domain.surface_halfedge[h])]; };
     const HyperbolicLayout layout = layout_hyperbolic_disk(domain.disk, edge_length);
     const FuchsianGroup group = fuchsian_group(domain, layout, edge_length);
     seconds["layout_and_group"] = since(t);

@@ -42,6 +42,7 @@ add_executable(erlangen_tests
   topology/canonical_basis_test.cpp
   topology/loop_shortening_test.cpp
   topology/mesh_report_test.cpp
+  topology/refined_metric_test.cpp
   topology/shared_meshes_test.cpp
   topology/tutte_chord_test.cpp
 )

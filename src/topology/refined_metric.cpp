@@ -1,47 +1,90 @@
 #include "erlangen/topology/refined_metric.hpp"
 
+#include "erlangen/geometry/triangle_geometry.hpp"
+
 #include <Eigen/Core>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <stdexcept>
 
 namespace erlangen {
 
-EdgeData<double> refined_flat_lengths(const RefinedMesh& refined, const HalfedgeMesh& input, const EdgeData<double>& lengths) {
+namespace {
+
+using Point = Eigen::Vector3d;
+
+// Every refined edge measured inside its input face. Flat: the face in the plane z = 0, points
+// by barycentric coordinates, Euclidean distance. Hyperbolic: the face on the hyperboloid
+// (corner 0 at (0, 0, 1)), points by the same barycentric coordinates of the hyperboloid vectors,
+// normalized: the Klein model's projective map, which takes straight segments of the input's
+// Euclidean triangle to geodesic segments, so the refined triangles tile the hyperbolic one
+// exactly and an edge point depends only on its input edge (both faces agree).
+EdgeData<double> refined_lengths(const RefinedMesh& refined, const HalfedgeMesh& input, const EdgeData<double>& lengths,
+                                 Background background) {
+  const bool hyperbolic = background == Background::Hyperbolic;
   const HalfedgeMesh& mesh = refined.mesh;
   EdgeData<double> result(mesh, -1.0);
+  auto normalized = [&](const Point& p) -> Point {
+    if (!hyperbolic) return p;
+    return p / std::sqrt(p.z() * p.z() - p.x() * p.x() - p.y() * p.y());
+  };
+  auto distance = [&](const Point& p, const Point& q) {
+    const Point d = p - q;
+    if (!hyperbolic) return d.norm();
+    // 2 asinh(|p - q|_M / 2): no cancellation for short edges (the Minkowski square of a chord
+    // between points of the hyperboloid is positive).
+    return 2 * std::asinh(0.5 * std::sqrt(std::max(0.0, d.x() * d.x() + d.y() * d.y() - d.z() * d.z())));
+  };
   for (Index f = 0; f < mesh.face_count(); ++f) {
-    // The input face in the plane: corner 0 at the origin, corner 1 on the x axis.
+    // The input face: corner 0 at the origin, corner 1 on the x axis, corner 2 above it.
     const Index F = refined.input_face[f];
     const Index h0 = input.face_halfedge(F), h1 = input.next(h0), h2 = input.next(h1);
     const double a = lengths[HalfedgeMesh::edge(h0)], b = lengths[HalfedgeMesh::edge(h1)], c = lengths[HalfedgeMesh::edge(h2)];
-    const double x = (a * a + c * c - b * b) / (2 * a);
-    const Eigen::Vector2d corner[3] = {{0, 0}, {a, 0}, {x, std::sqrt(std::max(0.0, c * c - x * x))}};
+    std::array<Point, 3> corner;
+    if (hyperbolic) {
+      const double alpha = corner_angle_from_lengths(b, c, a, Background::Hyperbolic);  // at corner 0
+      corner = {Point(0, 0, 1), Point(std::sinh(a), 0, std::cosh(a)),
+                Point(std::sinh(c) * std::cos(alpha), std::sinh(c) * std::sin(alpha), std::cosh(c))};
+    } else {
+      const double x = (a * a + c * c - b * b) / (2 * a);
+      corner = {Point(0, 0, 0), Point(a, 0, 0), Point(x, std::sqrt(std::max(0.0, c * c - x * x)), 0)};
+    }
     const Triangle corners = input.face_vertices(F);
     auto corner_of = [&](Index v) -> int {
       for (int k = 0; k < 3; ++k)
         if (corners[k] == v) return k;
-      throw std::logic_error("refined_flat_lengths: a refined vertex does not lie on its input face");
+      throw std::logic_error("refined metric: a refined vertex does not lie on its input face");
     };
-    auto place = [&](Index v) -> Eigen::Vector2d {
+    auto place = [&](Index v) -> Point {
       const SurfacePoint& p = refined.input_point[v];
       if (p.input_vertex != kInvalidIndex) return corner[corner_of(p.input_vertex)];
       if (p.input_halfedge != kInvalidIndex) {
-        const Eigen::Vector2d& from = corner[corner_of(input.tail(p.input_halfedge))];
-        const Eigen::Vector2d& to = corner[corner_of(input.head(p.input_halfedge))];
-        return from + p.t * (to - from);
+        const Point& from = corner[corner_of(input.tail(p.input_halfedge))];
+        const Point& to = corner[corner_of(input.head(p.input_halfedge))];
+        return normalized(from + p.t * (to - from));
       }
-      if (p.face != F) throw std::logic_error("refined_flat_lengths: a refined vertex does not lie on its input face");
-      return p.bary[0] * corner[0] + p.bary[1] * corner[1] + p.bary[2] * corner[2];
+      if (p.face != F) throw std::logic_error("refined metric: a refined vertex does not lie on its input face");
+      return normalized(p.bary[0] * corner[0] + p.bary[1] * corner[1] + p.bary[2] * corner[2]);
     };
     Index h = mesh.face_halfedge(f);
     for (int k = 0; k < 3; ++k, h = mesh.next(h)) {
       const Index e = HalfedgeMesh::edge(h);
-      if (result[e] < 0) result[e] = (place(mesh.head(h)) - place(mesh.tail(h))).norm();
+      if (result[e] < 0) result[e] = distance(place(mesh.head(h)), place(mesh.tail(h)));
     }
   }
   return result;
+}
+
+}  // namespace
+
+EdgeData<double> refined_flat_lengths(const RefinedMesh& refined, const HalfedgeMesh& input, const EdgeData<double>& lengths) {
+  return refined_lengths(refined, input, lengths, Background::Euclidean);
+}
+
+EdgeData<double> refined_hyperbolic_lengths(const RefinedMesh& refined, const HalfedgeMesh& input, const EdgeData<double>& lengths) {
+  return refined_lengths(refined, input, lengths, Background::Hyperbolic);
 }
 
 }  // namespace erlangen

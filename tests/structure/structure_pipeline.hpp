@@ -12,6 +12,7 @@
 #include "erlangen/topology/canonical_basis.hpp"
 #include "erlangen/topology/fundamental_domain.hpp"
 #include "erlangen/topology/loop_shortening.hpp"
+#include "erlangen/topology/refined_metric.hpp"
 
 #include "../test_support.hpp"
 
@@ -25,7 +26,8 @@ namespace erlangen::test {
 struct Pipeline {
   Surface surface;
   CanonicalBasis basis;
-  Uniformization metric;
+  Uniformization metric;        // on the input mesh
+  EdgeData<double> hyperbolic;  // its lengths carried to the refined mesh
   FundamentalDomain domain;
   HyperbolicLayout layout;
   FuchsianGroup group;
@@ -46,19 +48,22 @@ inline Pipeline run_pipeline(const PolygonSoup& soup, std::optional<Index> base_
   const Surface& s = p.surface;
   CanonicalBasisOptions basis_options;
   basis_options.base_vertex = base_vertex;
-  p.basis = canonical_basis(s.mesh, edge_lengths_from_positions(s.mesh, s.positions), basis_options);
+  const EdgeData<double> input_lengths = edge_lengths_from_positions(s.mesh, s.positions);
+  p.basis = canonical_basis(s.mesh, input_lengths, basis_options);
   EXPECT_EQ(p.basis.status, CanonicalBasisStatus::Ok) << p.basis.reason;
   UniformizationOptions u;
   u.scheme = scheme;
-  p.metric = uniformize(p.basis.refined.mesh, p.basis.refined.lengths, u);
+  // As `erlangen structure` does: the flow on the input, its metric carried to the refined mesh,
+  // the loops shortened in it.
+  p.metric = uniformize(s.mesh, input_lengths, u);
   EXPECT_TRUE(p.metric.flow.converged()) << p.metric.flow.reason;
-  // As `erlangen structure` does: the loops shortened in the hyperbolic metric.
-  const LoopShortening shortening = shorten_loops(p.basis, p.metric.flow.lengths);
+  p.hyperbolic = refined_hyperbolic_lengths(p.basis.refined, s.mesh, p.metric.flow.lengths);
+  const LoopShortening shortening = shorten_loops(p.basis, p.hyperbolic);
   EXPECT_TRUE(shortening.verified);
   p.basis.loops = shortening.loops;
   p.domain = fundamental_domain(p.basis);
   const auto& surface_halfedge = p.domain.surface_halfedge;
-  const EdgeData<double>& lengths = p.metric.flow.lengths;
+  const EdgeData<double>& lengths = p.hyperbolic;
   const auto length = [&](Index h) { return lengths[HalfedgeMesh::edge(surface_halfedge[h])]; };
   p.layout = layout_hyperbolic_disk(p.domain.disk, length);
   p.group = fuchsian_group(p.domain, p.layout, length);

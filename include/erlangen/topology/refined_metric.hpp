@@ -1,7 +1,8 @@
-// A flat metric of the input mesh carried over to the mesh refined by canonical_basis(): every
-// refined vertex lies at a known point of an input face (RefinedMesh::input_point), so each
-// refined edge is a segment inside one flat input triangle and its length is measured there.
-// The refined metric is then flat wherever the input's is, and isometric to it; in particular a
+// A flat or hyperbolic metric of the input mesh carried over to the mesh refined by
+// canonical_basis(): every refined vertex lies at a known point of an input face
+// (RefinedMesh::input_point), so each refined edge is a segment inside one input triangle and its
+// length is measured there. The refined metric is then flat (hyperbolic) wherever the input's is,
+// and isometric to it; the flow runs on the input, without the refinement's slivers; and a
 // mirror-symmetric metric on a double stays symmetric, which the flow on an (asymmetrically)
 // refined double would not be.
 #pragma once
@@ -16,5 +17,13 @@ namespace erlangen {
 // basis was computed on). \throw std::logic_error when a refined face's vertex does not lie on its
 // input face (which a valid refinement rules out).
 EdgeData<double> refined_flat_lengths(const RefinedMesh& refined, const HalfedgeMesh& input, const EdgeData<double>& lengths);
+
+// Hyperbolic lengths of refined.mesh's edges from hyperbolic `lengths` on `input`: each input
+// face is the hyperbolic triangle of its lengths, a refined vertex the point of it with the same
+// barycentric coordinates in the Klein model (the projective map from the input's Euclidean
+// triangle, which keeps straight segments straight), each refined edge the geodesic between two
+// such points. The refined metric is then hyperbolic (zero curvature at every new vertex) and
+// isometric to the input's. \throw std::logic_error as refined_flat_lengths.
+EdgeData<double> refined_hyperbolic_lengths(const RefinedMesh& refined, const HalfedgeMesh& input, const EdgeData<double>& lengths);
 
 }  // namespace erlangen
