@@ -52,5 +52,7 @@ target_compile_definitions(erlangen_tests PRIVATE
   ERLANGEN_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   ERLANGEN_SHARED_MESH_DIR="${CMAKE_SOURCE_DIR}/../shared/data/meshes"
   ERLANGEN_CLI="$<TARGET_FILE:erlangen_cli>")
-gtest_discover_tests(erlangen_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+# ctest runs two tests at a time on the two cores: OpenBLAS's own threads would only contend
+# with them (its idle threads spin), which made flows several times slower under load.
+gtest_discover_tests(erlangen_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 ENVIRONMENT "OPENBLAS_NUM_THREADS=1")
 add_dependencies(erlangen_tests erlangen_cli)  # the CLI tests run it
