@@ -1,8 +1,11 @@
 // Reading and validating a large mesh: bytes -> PolygonSoup (read) and PolygonSoup -> validated
 // HalfedgeMesh (build_surface), for OBJ and binary PLY. The mesh is the built-in genus-2 surface
 // at ERLANGEN_BENCH_FACES faces (default 1,000,000), written once to a temporary folder; set
-// ERLANGEN_BENCH_MESH to measure a file of your own instead.
+// ERLANGEN_BENCH_MESH to measure a file of your own instead. BM_ReadEdgeLengths reads the
+// mesh's own edge lengths back from a `--lengths` file (one line per edge).
 #include "erlangen/generate/builtin_surface.hpp"
+#include "erlangen/geometry/edge_length_geometry.hpp"
+#include "erlangen/io/edge_lengths.hpp"
 #include "erlangen/io/read_mesh.hpp"
 #include "erlangen/io/write_mesh.hpp"
 #include "erlangen/mesh/surface_builder.hpp"
@@ -72,11 +75,25 @@ void BM_ReadAndValidate(benchmark::State& state, const std::string& extension) {
   report(state, path, triangles);
 }
 
+void BM_ReadEdgeLengths(benchmark::State& state) {
+  const std::string& mesh_path = bench_mesh(".ply");
+  const erlangen::Surface surface = erlangen::build_surface(erlangen::read_mesh(mesh_path));
+  const auto path = std::filesystem::temp_directory_path() / "erlangen_bench_io_lengths.txt";
+  erlangen::write_edge_lengths(path.string(), surface, erlangen::edge_lengths_from_positions(surface.mesh, surface.positions));
+  for (auto _ : state) {
+    erlangen::EdgeData<double> lengths = erlangen::read_edge_lengths(path.string(), surface);
+    benchmark::DoNotOptimize(lengths[0]);
+  }
+  report(state, path.string(), std::size_t(surface.mesh.face_count()));
+  state.counters["edges"] = double(surface.mesh.edge_count());
+}
+
 BENCHMARK_CAPTURE(BM_Read, obj, std::string(".obj"))->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Read, ply, std::string(".ply"))->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Validate, ply, std::string(".ply"))->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_ReadAndValidate, obj, std::string(".obj"))->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_ReadAndValidate, ply, std::string(".ply"))->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ReadEdgeLengths)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <fstream>
 #include <sstream>
+#include <string>
 #include <unordered_map>
 
 namespace erlangen {
@@ -38,9 +39,21 @@ bool parse(std::string_view token, T& value) {
 EdgeData<double> read_edge_lengths(const std::string& path, const Surface& surface) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(location_prefix(path) + "cannot open the lengths file");
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  const std::string text = buffer.str();
+  // One read of the whole file (a million-edge file is tens of megabytes); a pipe, which cannot
+  // tell its size, is read through the stream buffer.
+  std::string text;
+  in.seekg(0, std::ios::end);
+  if (const std::streamoff size = in.tellg(); size > 0) {
+    text.resize(static_cast<std::size_t>(size));
+    in.seekg(0, std::ios::beg);
+    in.read(text.data(), static_cast<std::streamsize>(text.size()));
+    text.resize(static_cast<std::size_t>(in.gcount()));
+  } else {
+    in.clear();
+    std::ostringstream buffer;
+    buffer << in.rdbuf();
+    text = std::move(buffer).str();
+  }
 
   const HalfedgeMesh& mesh = surface.mesh;
   std::unordered_map<std::uint64_t, Index> edge_of;
@@ -63,21 +76,22 @@ EdgeData<double> read_edge_lengths(const std::string& path, const Surface& surfa
     const std::string_view ti = next_token(line, pos);
     if (ti.empty()) continue;
     const std::string_view tj = next_token(line, pos), tl = next_token(line, pos), extra = next_token(line, pos);
-    const std::string where = location_prefix(path, line_number);
+    // Built only for a message: one string per line was most of the reading time.
+    const auto where = [&] { return location_prefix(path, line_number); };
     Index i = 0, j = 0;
     double length = 0;
     if (tj.empty() || tl.empty() || !extra.empty())
-      throw InputError(where + "expected 'i j length', got '" + std::string(line) + "'");
-    if (!parse(ti, i) || !parse(tj, j)) throw InputError(where + "bad vertex index in '" + std::string(line) + "'");
-    if (!parse(tl, length)) throw InputError(where + "bad length '" + std::string(tl) + "'");
+      throw InputError(where() + "expected 'i j length', got '" + std::string(line) + "'");
+    if (!parse(ti, i) || !parse(tj, j)) throw InputError(where() + "bad vertex index in '" + std::string(line) + "'");
+    if (!parse(tl, length)) throw InputError(where() + "bad length '" + std::string(tl) + "'");
     const auto it = edge_of.find(pair_key(i, j));
     if (it == edge_of.end())
-      throw InputError(where + "(" + std::to_string(i) + ", " + std::to_string(j) + ") is not an edge of the mesh");
+      throw InputError(where() + "(" + std::to_string(i) + ", " + std::to_string(j) + ") is not an edge of the mesh");
     if (!std::isfinite(length) || length <= 0)
-      throw InputError(where + "the length of edge (" + std::to_string(i) + ", " + std::to_string(j) +
+      throw InputError(where() + "the length of edge (" + std::to_string(i) + ", " + std::to_string(j) +
                        ") must be positive and finite, not " + std::string(tl));
     if (given_at[it->second] > 0)
-      throw InputError(where + "edge (" + std::to_string(i) + ", " + std::to_string(j) + ") is given twice (first at line " +
+      throw InputError(where() + "edge (" + std::to_string(i) + ", " + std::to_string(j) + ") is given twice (first at line " +
                        std::to_string(given_at[it->second]) + ")");
     given_at[it->second] = line_number;
     lengths[it->second] = length;
