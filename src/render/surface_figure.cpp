@@ -38,10 +38,22 @@ double mean_edge_length(const HalfedgeMesh& mesh, const std::vector<Vec3>& posit
   return sum / double(std::max<Index>(1, mesh.edge_count()));
 }
 
+// Per face (b - a) x (c - a): the normal scaled by twice the area, computed once for the view,
+// the culling and the shading.
+std::vector<Vec3> face_area_normals(const HalfedgeMesh& mesh, const std::vector<Vec3>& positions) {
+  std::vector<Vec3> normals(std::size_t(mesh.face_count()));
+  for (Index f = 0; f < mesh.face_count(); ++f) {
+    const Triangle t = mesh.face_vertices(f);
+    const Vec3 &a = positions[std::size_t(t[0])], &b = positions[std::size_t(t[1])], &c = positions[std::size_t(t[2])];
+    normals[std::size_t(f)] = (b - a).cross(c - a);
+  }
+  return normals;
+}
+
 // Faces as polygons painted back to front; each loop edge painted just in front of the faces
 // beside it, so loops behind a handle stay hidden.
 void draw_vector(Scene& scene, const HalfedgeMesh& mesh, const std::vector<Vec3>& positions,
-                 const std::vector<SurfaceLoop>& loops, const View& v) {
+                 const std::vector<Vec3>& normals, const std::vector<SurfaceLoop>& loops, const View& v) {
   const Vec3 &view = v.view, &light = v.light;
   auto screen = [&](const Vec3& p) -> Vec2 { return v.screen(p); };
   std::vector<Item> items;
@@ -50,7 +62,7 @@ void draw_vector(Scene& scene, const HalfedgeMesh& mesh, const std::vector<Vec3>
   for (Index f = 0; f < mesh.face_count(); ++f) {
     const Triangle t = mesh.face_vertices(f);
     const Vec3 &a = positions[std::size_t(t[0])], &b = positions[std::size_t(t[1])], &c = positions[std::size_t(t[2])];
-    const Vec3 n = (b - a).cross(c - a);
+    const Vec3& n = normals[std::size_t(f)];
     const double length = n.norm();
     if (!(length > 0) || n.dot(view) <= 0) continue;  // back face (or degenerate)
     front[std::size_t(f)] = 1;
@@ -85,7 +97,7 @@ void draw_vector(Scene& scene, const HalfedgeMesh& mesh, const std::vector<Vec3>
 // meshes whose polygons would take seconds to paint; loop edges drawn on top where the z-buffer
 // shows them in front (within the same lift as the painter's version).
 void draw_raster(Scene& scene, const HalfedgeMesh& mesh, const std::vector<Vec3>& positions,
-                 const std::vector<SurfaceLoop>& loops, const View& v) {
+                 const std::vector<Vec3>& normals, const std::vector<SurfaceLoop>& loops, const View& v) {
   const int W = scene.width, H = scene.height;
   const double unit = 1.0 / pixels_per_unit(scene);
   // World coordinates of the image corners (to_pixel is a uniform scale plus a shift).
@@ -96,7 +108,7 @@ void draw_raster(Scene& scene, const HalfedgeMesh& mesh, const std::vector<Vec3>
   for (Index f = 0; f < mesh.face_count(); ++f) {
     const Triangle t = mesh.face_vertices(f);
     const Vec3 &a = positions[std::size_t(t[0])], &b = positions[std::size_t(t[1])], &c = positions[std::size_t(t[2])];
-    const Vec3 n = (b - a).cross(c - a);
+    const Vec3& n = normals[std::size_t(f)];
     const double length = n.norm();
     if (!(length > 0) || n.dot(v.view) <= 0) continue;
     const Rgb color = shaded(0.35 + 0.65 * std::max(0.0, n.dot(v.light) / length));
@@ -157,15 +169,16 @@ Scene surface_figure(const HalfedgeMesh& mesh, const std::vector<Vec3>& position
   if (names.size() != loops.size()) throw std::invalid_argument("surface_figure: one name per loop is needed");
   Vec3 view = options.view_direction.normalized();
   Vec3 light = options.light_direction.normalized();
+  const std::vector<Vec3> normals = face_area_normals(mesh, positions);
   // Look at the side where the loops meet: from the opposite side when the base point faces away.
-  if (base_vertex >= 0 && base_vertex < mesh.vertex_count()) {
+  if (base_vertex >= 0 && base_vertex < mesh.vertex_count() && mesh.vertex_halfedge(base_vertex) != kInvalidIndex) {
     Vec3 normal = Vec3::Zero();
-    for (Index f = 0; f < mesh.face_count(); ++f) {
-      const Triangle t = mesh.face_vertices(f);
-      if (t[0] != base_vertex && t[1] != base_vertex && t[2] != base_vertex) continue;
-      const Vec3 &a = positions[std::size_t(t[0])], &b = positions[std::size_t(t[1])], &c = positions[std::size_t(t[2])];
-      normal += (b - a).cross(c - a);
-    }
+    const Index first = mesh.vertex_halfedge(base_vertex);
+    Index h = first;
+    do {
+      if (const Index f = mesh.face(h); f != kInvalidIndex) normal += normals[std::size_t(f)];
+      h = mesh.next_outgoing(h);
+    } while (h != first);
     if (normal.dot(view) < 0) view = -view, light = -light;
   }
   // Screen axes: "up" is the world z axis made orthogonal to the view (y when looking along z).
@@ -186,18 +199,12 @@ Scene surface_figure(const HalfedgeMesh& mesh, const std::vector<Vec3>& position
   const double margin = 0.06 * std::max(x_max - x_min, y_max - y_min);
   scene.view = {x_min - margin, y_min - 2 * margin, x_max + margin, y_max + margin};  // room for the legend below
 
-  Index front_faces = 0;
-  for (Index f = 0; f < mesh.face_count(); ++f) {
-    const Triangle t = mesh.face_vertices(f);
-    const Vec3 &a = positions[std::size_t(t[0])], &b = positions[std::size_t(t[1])], &c = positions[std::size_t(t[2])];
-    front_faces += (b - a).cross(c - a).dot(view) > 0;
-  }
+  const Index front_faces = Index(std::count_if(normals.begin(), normals.end(), [&](const Vec3& n) { return n.dot(view) > 0; }));
   if (front_faces > options.max_vector_faces) {
-    draw_raster(scene, mesh, positions, loops, {view, light, right, up});
+    draw_raster(scene, mesh, positions, normals, loops, {view, light, right, up});
   } else {
-    draw_vector(scene, mesh, positions, loops, {view, light, right, up});
+    draw_vector(scene, mesh, positions, normals, loops, {view, light, right, up});
   }
-
 
   const double unit = 1.0 / pixels_per_unit(scene);  // world units per pixel
   // Labels at the nearest point of each loop (most likely visible), the base point, a legend.
