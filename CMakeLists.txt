@@ -35,9 +35,11 @@ add_library(erlangen STATIC
   src/flow/circle_packing.cpp
   src/flow/conformal_accuracy.cpp
   src/flow/conformal_problem.cpp
+  src/flow/edge_paths.cpp
   src/flow/intrinsic_delaunay.cpp
   src/flow/ricci_flow.cpp
   src/flow/spherical_uniformization.cpp
+  src/flow/straightened_metric.cpp
   src/flow/uniformization.cpp
   src/flow/vertex_scaling.cpp
   src/generate/builtin_surface.cpp

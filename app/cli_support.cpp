@@ -141,6 +141,21 @@ nlohmann::json uniformization_json(const Uniformization& u, const FlowFlags& fla
                 {"reduced_vertices", u.packing.reduced_vertices}};
   else
     j["fit"] = nullptr;  // vertex scaling starts from the input metric itself
+  if (u.straightened) {
+    const StraightenedMetric& s = *u.straightened;
+    j["straightening"] = {{"valid", s.valid},
+                          {"reason", s.reason},
+                          {"flips", s.flips},
+                          {"moved_edges", s.moved_edges},
+                          {"longest_path", s.longest_path},
+                          {"max_curvature_error", s.max_curvature_error},
+                          {"area", s.area},
+                          {"invalid_faces", s.invalid_faces.size()},
+                          {"tracking_seconds", s.tracking_seconds},
+                          {"straightening_seconds", s.straightening_seconds}};
+  } else {
+    j["straightening"] = nullptr;  // no flips (or no converged metric to straighten)
+  }
   j["conformal_accuracy"] = {{"max_log_cross_ratio_error", u.accuracy.max_log_cross_ratio_error},
                              {"mean_log_cross_ratio_error", u.accuracy.mean_log_cross_ratio_error},
                              {"compared_edges", u.accuracy.compared_edges},
@@ -158,13 +173,14 @@ nlohmann::json uniformization_json(const Uniformization& u, const FlowFlags& fla
   return j;
 }
 
-void require_usable_metric(const FlowResult& flow) {
+void require_usable_metric(const Uniformization& u) {
+  const FlowResult& flow = u.flow;
   if (!flow.converged())
     throw SolverError("the flow did not converge (" + std::string(flow_status_name(flow.status)) + "): " + flow.reason);
-  if (flow.triangulation)
-    throw SolverError("the vertex-scaling flow flipped " + std::to_string(flow.flips) +
-                      " edges: the layout of the input's faces in the intrinsic triangulation (the correspondence) is "
-                      "not implemented yet; use --scheme vertex-scaling-fixed or circle-packing");
+  if (u.mesh_lengths.size() != u.mesh.edge_count())
+    throw SolverError("the vertex-scaling flow flipped " + std::to_string(flow.flips) + " edges and " +
+                      (u.straightened ? u.straightened->reason : std::string("the input's edges were not straightened")) +
+                      "; use --scheme vertex-scaling-fixed or circle-packing");
 }
 
 }  // namespace erlangen::cli

@@ -56,10 +56,9 @@ SurfaceWithMetric load_surface_with_metric(const SurfaceInput& input, const Flow
 nlohmann::json flow_summary_json(const FlowResult& flow);
 nlohmann::json uniformization_json(const Uniformization& u, const FlowFlags& flags);
 
-// The metric the structure pipelines can use: a converged flow on the input's own faces (a metric
-// whose flow flipped edges lives on another, intrinsic triangulation, and its correspondence to
-// the input is not implemented yet). \throw SolverError saying why not, and for flips naming the
-// schemes that work.
-void require_usable_metric(const FlowResult& flow);
+// The metric the structure pipelines can use, u.mesh_lengths: a converged flow, and after flips a
+// valid straightening of the input's edges. \throw SolverError saying why not (for a failed
+// straightening naming the schemes that work on the input's own triangulation).
+void require_usable_metric(const Uniformization& u);
 
 }  // namespace erlangen::cli

@@ -171,8 +171,8 @@ Action add_structure_command(CLI::App& app, const GlobalOptions& global) {
     // slivers would distort a circle-packing fit and slow Newton down.
     const Uniformization metric = uniformize(closed, lengths, uniform);
     end_progress(global);
-    require_usable_metric(metric.flow);
-    const EdgeData<double> hyperbolic = refined_hyperbolic_lengths(basis.refined, closed, metric.flow.lengths);
+    require_usable_metric(metric);
+    const EdgeData<double> hyperbolic = refined_hyperbolic_lengths(basis.refined, closed, metric.mesh_lengths);
     seconds["flow"] = since(t);
 
     // The basis was shortened in the input's metric; in the hyperbolic one its loops can be far

@@ -129,7 +129,7 @@ int run_flat_structure(const SurfaceWithMetric& input, const FlowFlags& flow_fla
     if (switched) metric = std::move(alternative);
   }
   seconds["flow"] = since(t);
-  require_usable_metric(metric.flow);
+  require_usable_metric(metric);
   const HalfedgeMesh& original = input.surface.mesh;
   const bool doubled = metric.double_cover.has_value();
   const HalfedgeMesh& closed = metric.mesh;
@@ -158,7 +158,7 @@ int run_flat_structure(const SurfaceWithMetric& input, const FlowFlags& flow_fla
 
   progress("layout and lattice");
   t = Clock::now();
-  const EdgeData<double> flat = refined_flat_lengths(basis.refined, closed, metric.flow.lengths);
+  const EdgeData<double> flat = refined_flat_lengths(basis.refined, closed, metric.mesh_lengths);
   const auto edge_length = [&](Index h) { return flat[HalfedgeMesh::edge(domain.surface_halfedge[h])]; };
   const FlatLayout layout = layout_flat_disk(domain.disk, edge_length);
   const FlatLattice lattice = flat_lattice(domain, layout, edge_length);

@@ -10,10 +10,12 @@ add_executable(erlangen_tests
   app/structure_flat_test.cpp
   app/group_command_test.cpp
   app/spherical_structure_test.cpp
+  flow/edge_paths_test.cpp
   flow/intrinsic_delaunay_test.cpp
   flow/ricci_flow_test.cpp
   flow/shared_meshes_flow_test.cpp
   flow/spherical_uniformization_test.cpp
+  flow/straightened_metric_test.cpp
   flow/vertex_scaling_test.cpp
   generate/builtin_surface_test.cpp
   geometry/geodesic_distance_test.cpp

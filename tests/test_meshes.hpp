@@ -65,4 +65,27 @@ inline PolygonSoup octahedron() {
   return soup;
 }
 
+// Splits every `stride`-th triangle (a, b, c) at a point near the midpoint of ab pulled the
+// fraction `pull` toward c: a degree-3 vertex, a sliver (a, b, m) with an angle near pi at m, and
+// the neighbour across ab left with a non-Delaunay edge.
+inline PolygonSoup with_slivers(PolygonSoup soup, int stride, double pull) {
+  std::vector<Triangle> triangles;
+  for (std::size_t t = 0; t < soup.triangles.size(); ++t) {
+    const Triangle& tri = soup.triangles[t];
+    if (t % stride != 0) {
+      triangles.push_back(tri);
+      continue;
+    }
+    const Vec3 a = soup.positions[tri[0]], b = soup.positions[tri[1]], c = soup.positions[tri[2]];
+    const Index m = Index(soup.positions.size());
+    soup.positions.push_back(0.5 * (a + b) + pull * (c - 0.5 * (a + b)));
+    triangles.push_back({tri[0], tri[1], m});
+    triangles.push_back({tri[1], tri[2], m});
+    triangles.push_back({tri[2], tri[0], m});
+  }
+  soup.triangles = std::move(triangles);
+  test::number_faces(soup);
+  return soup;
+}
+
 }  // namespace erlangen::test

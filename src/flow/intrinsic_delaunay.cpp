@@ -59,7 +59,8 @@ bool is_delaunay(const HalfedgeMesh& mesh, const EdgeData<double>& lambda, const
   return true;
 }
 
-DelaunayFlips make_delaunay(HalfedgeMesh& mesh, EdgeData<double>& lambda, const Eigen::VectorXd& u, double tolerance) {
+DelaunayFlips make_delaunay(HalfedgeMesh& mesh, EdgeData<double>& lambda, const Eigen::VectorXd& u, double tolerance,
+                            std::vector<EdgeFlip>* log) {
   DelaunayFlips result;
   std::vector<Index> queue;
   std::vector<char> queued(mesh.edge_count(), 0);
@@ -77,12 +78,14 @@ DelaunayFlips make_delaunay(HalfedgeMesh& mesh, EdgeData<double>& lambda, const 
       break;
     }
     const double flipped = ptolemy_flipped_log_length(mesh, lambda, e);
+    const EdgeFlip flip{e, mesh.next(2 * e), mesh.prev(2 * e)};
     if (!mesh.flip_edge(e, /*allow_self_folded=*/true)) {
       ++result.unflippable;
       continue;
     }
     lambda[e] = flipped;
     ++result.flips;
+    if (log) log->push_back(flip);
     // The quadrilateral's sides are the ones whose criterion changed.
     const Index h = 2 * e, t = 2 * e + 1;
     for (Index g : {mesh.next(h), mesh.prev(h), mesh.next(t), mesh.prev(t)}) {

@@ -434,7 +434,9 @@ FlowResult vertex_scaling_flow(const HalfedgeMesh& mesh, const EdgeData<double>&
                                      ? hyperbolic_lengths_in_conformal_class(mesh, euclidean_lengths, target_area)
                                      : euclidean_lengths;
   VertexScalingProblem problem(mesh, start, background, delaunay_flips);
-  return ricci_flow(problem, Eigen::VectorXd::Zero(mesh.vertex_count()), options);
+  FlowResult result = ricci_flow(problem, Eigen::VectorXd::Zero(mesh.vertex_count()), options);
+  if (result.triangulation) result.flip_log = problem.flip_log();
+  return result;
 }
 
 }  // namespace erlangen

@@ -59,19 +59,22 @@ Uniformization uniformize(const HalfedgeMesh& mesh, const EdgeData<double>& leng
     result.accuracy = conformal_accuracy(result.mesh, result.input_lengths,
                                          result.flow.triangulation ? *result.flow.triangulation : result.mesh,
                                          result.flow.lengths, result.background);
-  if (result.flow.triangulation) {
-    result.lengths_on_input = EdgeData<double>();
-    return result;
+  if (!result.flow.triangulation) {
+    result.mesh_lengths = result.flow.lengths;
+  } else if (result.flow.converged() && result.background != Background::Spherical) {
+    result.straightened = straighten_input_edges(result.mesh, *result.flow.triangulation, result.flow.lengths,
+                                                 result.background, result.flow.flip_log);
+    if (result.straightened->valid) result.mesh_lengths = result.straightened->lengths;
   }
+  if (result.mesh_lengths.size() == 0) return result;
 
   result.lengths_on_input = EdgeData<double>(mesh, 0.0);
   if (!result.double_cover) {
-    result.lengths_on_input = result.flow.lengths;
+    result.lengths_on_input = result.mesh_lengths;
     return result;
   }
   // Restrict to the original half: edges of faces [0, F) of the double; compare with the mirror.
   const DoubleCover& dc = *result.double_cover;
-  if (result.flow.lengths.size() == 0) return result;
   DoubleCoverReport report;
   report.genus = result.genus;
   report.original_faces = dc.original_face_count;
@@ -80,8 +83,8 @@ Uniformization uniformize(const HalfedgeMesh& mesh, const EdgeData<double>& leng
     Index h = result.mesh.face_halfedge(f);
     for (int k = 0; k < 3; ++k, h = result.mesh.next(h)) {
       const Index e = HalfedgeMesh::edge(h), o = dc.original_edge[e];
-      if (!dc.face_is_mirror[f]) result.lengths_on_input[o] = result.flow.lengths[e];
-      else mirror[o] = result.flow.lengths[e];
+      if (!dc.face_is_mirror[f]) result.lengths_on_input[o] = result.mesh_lengths[e];
+      else mirror[o] = result.mesh_lengths[e];
     }
   }
   for (Index o = 0; o < mesh.edge_count(); ++o)

@@ -66,7 +66,7 @@ bool VertexScalingProblem::valid(const Eigen::VectorXd& u) const {
 
 bool VertexScalingProblem::adapt_triangulation(const Eigen::VectorXd& u) {
   if (!delaunay_flips_ || !u.allFinite()) return false;
-  const DelaunayFlips done = make_delaunay(triangulation_, lambda_, u);
+  const DelaunayFlips done = make_delaunay(triangulation_, lambda_, u, 1e-12, &flip_log_);
   flips_ += done.flips;
   flips_complete_ = done.complete;
   return done.flips > 0;

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <numbers>
@@ -79,19 +80,31 @@ TEST(StructureCommand, GenusTwoPipeline) {
   EXPECT_LT(nlohmann::json::parse(g.out)["relation_residual"].get<double>(), 1e-8);
 }
 
-TEST(StructureCommand, RefusesAFlippedVertexScalingMetricAndRunsTheFixedOne) {
-  // The layout of the input's faces needs the correspondence to the intrinsic triangulation (not
-  // implemented): a flipped result is refused with a way out, never laid out wrongly.
+TEST(StructureCommand, FlippedVertexScalingMetricIsStraightenedOntoTheInput) {
+  // The flipping flow's metric lives on another triangulation; the input's edges are carried
+  // through the flips and straightened to geodesics, and the structure runs on the input's faces.
   const fs::path dir = test::temp_dir("structure_vertex_scaling");
   const fs::path mesh = dir / "genus2.obj";
   ASSERT_EQ(test::run_cli({"generate", "genus", "--genus", "2", "--faces", "2000", "-o", mesh.string(), "-q"}).exit_code, 0);
   const auto flipped = test::run_cli({"structure", mesh.string(), "-o", (dir / "a").string(), "--scheme", "vertex-scaling", "-q"});
-  EXPECT_EQ(flipped.exit_code, 1);
-  EXPECT_NE(flipped.err.find("vertex-scaling-fixed"), std::string::npos) << flipped.err;
+  ASSERT_EQ(flipped.exit_code, 0) << flipped.err;
   const auto fixed = test::run_cli({"structure", mesh.string(), "-o", (dir / "b").string(), "--scheme", "vertex-scaling-fixed", "-q"});
   ASSERT_EQ(fixed.exit_code, 0) << fixed.err;
-  std::ifstream in(dir / "b" / "structure.json");
-  EXPECT_LT(nlohmann::json::parse(in)["relation_residual"].get<double>(), 1e-9);
+  std::ifstream in_a(dir / "a" / "structure.json"), in_b(dir / "b" / "structure.json");
+  const nlohmann::json a = nlohmann::json::parse(in_a), b = nlohmann::json::parse(in_b);
+  EXPECT_LT(a["relation_residual"].get<double>(), 1e-9);
+  EXPECT_LT(b["relation_residual"].get<double>(), 1e-9);
+  const nlohmann::json& st = a["flow"]["straightening"];
+  ASSERT_TRUE(st.is_object());
+  EXPECT_TRUE(st["valid"].get<bool>()) << st["reason"];
+  EXPECT_GT(st["flips"].get<long long>(), 0);
+  EXPECT_EQ(st["invalid_faces"].get<long long>(), 0);
+  EXPECT_LT(st["max_curvature_error"].get<double>(), 1e-9);
+  EXPECT_NEAR(st["area"].get<double>(), 4 * std::numbers::pi, 1e-9 * 4 * std::numbers::pi);
+  EXPECT_TRUE(b["flow"]["straightening"].is_null());
+  std::printf("flips %lld, moved edges %lld, longest path %lld, max |K| %.3g; relation residual %.3g (fixed %.3g)\n",
+              st["flips"].get<long long>(), st["moved_edges"].get<long long>(), st["longest_path"].get<long long>(),
+              st["max_curvature_error"].get<double>(), a["relation_residual"].get<double>(), b["relation_residual"].get<double>());
 }
 
 }  // namespace

@@ -115,29 +115,6 @@ TEST(VertexScaling, AgreesWithCirclePackingOnlyRoughly) {
   EXPECT_NEAR(total_vs / total_cp, 1.0, 0.2);
 }
 
-// Splits every `stride`-th triangle (a, b, c) at a point near the midpoint of ab pulled the
-// fraction `pull` toward c: a degree-3 vertex, a sliver (a, b, m) with an angle near pi at m, and
-// the neighbour across ab left with a non-Delaunay edge.
-PolygonSoup with_slivers(PolygonSoup soup, int stride, double pull) {
-  std::vector<Triangle> triangles;
-  for (std::size_t t = 0; t < soup.triangles.size(); ++t) {
-    const Triangle& tri = soup.triangles[t];
-    if (t % stride != 0) {
-      triangles.push_back(tri);
-      continue;
-    }
-    const Vec3 a = soup.positions[tri[0]], b = soup.positions[tri[1]], c = soup.positions[tri[2]];
-    const Index m = Index(soup.positions.size());
-    soup.positions.push_back(0.5 * (a + b) + pull * (c - 0.5 * (a + b)));
-    triangles.push_back({tri[0], tri[1], m});
-    triangles.push_back({tri[1], tri[2], m});
-    triangles.push_back({tri[2], tri[0], m});
-  }
-  soup.triangles = std::move(triangles);
-  test::number_faces(soup);
-  return soup;
-}
-
 // Starts in one discrete conformal class: `lambda` and, with edge `e` flipped by Ptolemy, the
 // same class on another triangulation.
 struct FlippedStart {
@@ -163,7 +140,7 @@ TEST(VertexScalingFlips, FlippedStartReachesTheSameMetric) {
   // the same u (Euclidean: up to the pinned vertex 0, the same in both) and the same area.
   for (Background bg : {Background::Euclidean, Background::Hyperbolic}) {
     SCOPED_TRACE(background_name(bg));
-    const Input in = bg == Background::Hyperbolic ? genus_surface(2, 1200) : make(with_slivers(test::grid_torus(14, 8), 5, 0.05));
+    const Input in = bg == Background::Hyperbolic ? genus_surface(2, 1200) : make(test::with_slivers(test::grid_torus(14, 8), 5, 0.05));
     const HalfedgeMesh& mesh = in.surface.mesh;
     EdgeData<double> lambda(mesh);
     const EdgeData<double> start = bg == Background::Hyperbolic
@@ -193,8 +170,8 @@ TEST(VertexScalingFlips, DelaunayAfterEveryStepAndFailsWithoutFlips) {
   // class on the edges the flips left alone.
   for (Background bg : {Background::Euclidean, Background::Hyperbolic}) {
     SCOPED_TRACE(background_name(bg));
-    const Input in = bg == Background::Hyperbolic ? make(with_slivers(genus_soup(2, 600), 3, 0.02))
-                                                  : make(with_slivers(test::grid_torus(14, 8), 3, 0.02));
+    const Input in = bg == Background::Hyperbolic ? make(test::with_slivers(genus_soup(2, 600), 3, 0.02))
+                                                  : make(test::with_slivers(test::grid_torus(14, 8), 3, 0.02));
     const HalfedgeMesh& mesh = in.surface.mesh;
     FlowOptions fixed_options;
     fixed_options.max_iterations = 25;  // it stalls within 25 steps; 100 only cost test time

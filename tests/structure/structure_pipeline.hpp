@@ -57,7 +57,12 @@ inline Pipeline run_pipeline(const PolygonSoup& soup, std::optional<Index> base_
   // the loops shortened in it.
   p.metric = uniformize(s.mesh, input_lengths, u);
   EXPECT_TRUE(p.metric.flow.converged()) << p.metric.flow.reason;
-  p.hyperbolic = refined_hyperbolic_lengths(p.basis.refined, s.mesh, p.metric.flow.lengths);
+  if (p.metric.mesh_lengths.size() != s.mesh.edge_count()) {
+    ADD_FAILURE() << "no metric on the input: "
+                  << (p.metric.straightened ? p.metric.straightened->reason : p.metric.flow.reason);
+    return p;
+  }
+  p.hyperbolic = refined_hyperbolic_lengths(p.basis.refined, s.mesh, p.metric.mesh_lengths);
   const LoopShortening shortening = shorten_loops(p.basis, p.hyperbolic);
   EXPECT_TRUE(shortening.verified);
   p.basis.loops = shortening.loops;

@@ -26,6 +26,8 @@
 
 #include <Eigen/Core>
 
+#include <vector>
+
 namespace erlangen {
 
 // lambda of the new diagonal of edge e's quadrilateral (flip_edge's orientation) by Ptolemy.
@@ -47,10 +49,21 @@ struct DelaunayFlips {
   bool complete = true;  // false when the flip budget ran out (it should not: Penner)
 };
 
+// One flip of edge e as flip_edge makes it, by the halfedges that identify its quadrilateral
+// a -> d -> b -> c before the flip: next = next(2e) (b -> c) and prev = prev(2e) (c -> a). Both
+// keep their indices, so the log of flips alone replays the triangulation's history
+// (edge_paths.hpp tracks the input's edges through it).
+struct EdgeFlip {
+  Index edge = kInvalidIndex;
+  Index next = kInvalidIndex;
+  Index prev = kInvalidIndex;
+};
+
 // Flips non-Delaunay edges of `mesh` (a queue of candidates, each re-checked when taken) until the
 // metric at u is Delaunay, updating lambda by Ptolemy. Quadrilaterals within the relative
-// tolerance of cyclic are left alone, so ties cannot make flips cycle.
+// tolerance of cyclic are left alone, so ties cannot make flips cycle. Every flip made is appended
+// to `log` when given.
 DelaunayFlips make_delaunay(HalfedgeMesh& mesh, EdgeData<double>& lambda, const Eigen::VectorXd& u,
-                            double tolerance = 1e-12);
+                            double tolerance = 1e-12, std::vector<EdgeFlip>* log = nullptr);
 
 }  // namespace erlangen

@@ -96,6 +96,8 @@ struct FlowResult {
   // and `curvature` live on when it differs from the input's (edge indices kept, connectivity not).
   Index flips = 0;
   std::optional<HalfedgeMesh> triangulation;
+  // Those flips in order, from the input to `triangulation` (edge_paths.hpp replays them).
+  std::vector<EdgeFlip> flip_log;
   // Symbolic analyses of the Hessian's pattern (Newton): 1 on a fixed triangulation, one more
   // each time flips changed the pattern.
   int symbolic_analyses = 0;

@@ -6,6 +6,7 @@
 
 #include "erlangen/flow/conformal_accuracy.hpp"
 #include "erlangen/flow/ricci_flow.hpp"
+#include "erlangen/flow/straightened_metric.hpp"
 #include "erlangen/mesh/surgery.hpp"
 
 #include <optional>
@@ -47,9 +48,14 @@ struct Uniformization {
   CirclePacking packing;  // circle-packing scheme only
   FlowResult flow;  // with flips, its lengths live on flow.triangulation
   ConformalAccuracy accuracy;  // of flow's metric against input_lengths, on `mesh`
-  // The uniformization lengths on the input's own edges (for a double, its original half). Empty
-  // when flips changed the triangulation: a flipped-away input edge is no straight segment of the
-  // final triangulation (its length needs the correspondence, not yet implemented).
+  // With flips (a converged flow whose triangulation changed): the metric brought back to
+  // `mesh`'s own edges by their geodesics (straightened_metric.hpp), and whether that is valid.
+  std::optional<StraightenedMetric> straightened;
+  // The uniformization metric on `mesh`'s edges: flow.lengths on a fixed triangulation, the
+  // straightened lengths after flips. Empty after flips when the flow did not converge or the
+  // straightened input is no geodesic triangulation of the metric (straightened->reason).
+  EdgeData<double> mesh_lengths;
+  // The same on the input's own edges (for a double, its original half).
   EdgeData<double> lengths_on_input;
 };
 

@@ -38,12 +38,16 @@ class VertexScalingProblem : public ConformalMetricProblem {
   bool delaunay_flips() const { return delaunay_flips_; }
   // Logarithmic lengths at u = 0 on the current triangulation mesh().
   const EdgeData<double>& log_lengths() const { return lambda_; }
+  // Every flip made so far, in order (line-search trials included: their flips are kept), from
+  // the triangulation given to the constructor to mesh().
+  const std::vector<EdgeFlip>& flip_log() const { return flip_log_; }
 
  private:
   HalfedgeMesh triangulation_;
   EdgeData<double> lambda_;  // logarithmic lengths at u = 0
   bool delaunay_flips_ = false;
   Index flips_ = 0;
+  std::vector<EdgeFlip> flip_log_;
   bool flips_complete_ = true;  // the last adapt_triangulation reached a Delaunay triangulation
 };
 

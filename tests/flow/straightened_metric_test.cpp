@@ -1,0 +1,88 @@
+// The flipping flow's metric brought back to the input by straightening its edges, on the
+// adversarial meshes (slivers at degree-3 vertices, angles near pi) where the fixed triangulation
+// cannot reach zero curvature.
+#include "erlangen/flow/straightened_metric.hpp"
+
+#include "../structure/structure_pipeline.hpp"
+#include "../test_meshes.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+
+namespace erlangen {
+namespace {
+
+TEST(StraightenedMetric, AdversarialGenusTwoGivesTheStructure) {
+  // Every third triangle split with a sliver at a degree-3 vertex (angle ~170 degrees).
+  const PolygonSoup soup = test::with_slivers(test::genus_soup(2, 600), 3, 0.1);
+  {
+    const Surface s = build_surface(soup);
+    FlowOptions fixed_options;
+    fixed_options.max_iterations = 25;  // it stalls within 25 steps
+    const FlowResult fixed = vertex_scaling_flow(s.mesh, edge_lengths_from_positions(s.mesh, s.positions),
+                                                 Background::Hyperbolic, fixed_options, false);
+    EXPECT_FALSE(fixed.converged());
+  }
+  const test::Pipeline p = test::run_pipeline(soup, std::nullopt, ConformalScheme::VertexScaling);
+  ASSERT_TRUE(p.metric.straightened.has_value());
+  const StraightenedMetric& st = *p.metric.straightened;
+  EXPECT_TRUE(st.valid) << st.reason;
+  EXPECT_GT(st.flips, 0);
+  EXPECT_GT(st.moved_edges, 0);
+  EXPECT_TRUE(st.invalid_faces.empty());
+  EXPECT_LT(st.max_curvature_error, 1e-9);
+  // Gauss-Bonnet: the straightened input's hyperbolic area is -2 pi chi = 4 pi.
+  EXPECT_NEAR(st.area, 4 * std::numbers::pi, 1e-9 * 4 * std::numbers::pi);
+  ASSERT_EQ(p.metric.mesh_lengths.size(), p.surface.mesh.edge_count());
+  EXPECT_LT(p.group.relation_residual, 1e-9);
+  EXPECT_LT(p.group.max_side_mismatch, 1e-9);
+  std::printf("genus 2 with slivers: %lld flips, %lld of %lld edges moved, longest path %lld, max |K| %.3g, area - 4 pi %.3g, "
+              "relation residual %.3g, side mismatch %.3g\n",
+              (long long)st.flips, (long long)st.moved_edges, (long long)p.surface.mesh.edge_count(),
+              (long long)st.longest_path, st.max_curvature_error, st.area - 4 * std::numbers::pi, p.group.relation_residual,
+              p.group.max_side_mismatch);
+}
+
+TEST(StraightenedMetric, FoldedInputFacesAreReportedNotPassedOn) {
+  // Slivers pulled only 2% off their long side: the conformal factor pushes a few degree-3
+  // vertices across their sliver's long side, so those input faces fold over in the final metric
+  // (observed 2 to 5 of 1500 faces, max |K| > 3 without them) and no metric on the input exists
+  // with straight faces; it must be refused, never passed on.
+  const Surface s = build_surface(test::with_slivers(test::genus_soup(2, 600), 3, 0.02));
+  UniformizationOptions options;
+  options.scheme = ConformalScheme::VertexScaling;
+  const Uniformization u = uniformize(s.mesh, edge_lengths_from_positions(s.mesh, s.positions), options);
+  ASSERT_TRUE(u.flow.converged()) << u.flow.reason;
+  ASSERT_TRUE(u.straightened.has_value());
+  EXPECT_FALSE(u.straightened->valid);
+  EXPECT_FALSE(u.straightened->invalid_faces.empty());
+  EXPECT_NE(u.straightened->reason.find("common refinement"), std::string::npos) << u.straightened->reason;
+  EXPECT_EQ(u.mesh_lengths.size(), 0);
+  EXPECT_EQ(u.lengths_on_input.size(), 0);
+  std::printf("genus 2, slivers at 2%%: %lld flips, %zu folded faces (first %lld)\n", (long long)u.straightened->flips,
+              u.straightened->invalid_faces.size(), (long long)u.straightened->invalid_faces.front());
+}
+
+TEST(StraightenedMetric, AdversarialTorusIsFlatOnTheInput) {
+  const Surface s = build_surface(test::with_slivers(test::grid_torus(14, 8), 3, 0.02));
+  UniformizationOptions options;
+  options.scheme = ConformalScheme::VertexScaling;
+  const Uniformization u = uniformize(s.mesh, edge_lengths_from_positions(s.mesh, s.positions), options);
+  ASSERT_TRUE(u.flow.converged()) << u.flow.reason;
+  ASSERT_TRUE(u.straightened.has_value());
+  const StraightenedMetric& st = *u.straightened;
+  EXPECT_TRUE(st.valid) << st.reason;
+  EXPECT_GT(st.moved_edges, 0);
+  EXPECT_LT(st.max_curvature_error, 1e-9);
+  // Flat: the input's triangles with the straightened lengths tile the same area.
+  EXPECT_NEAR(st.area, u.flow.total_area, 1e-10 * u.flow.total_area);
+  std::printf("torus with slivers: %lld flips, %lld of %lld edges moved, longest path %lld, max |K| %.3g, area ratio - 1 %.3g\n",
+              (long long)st.flips, (long long)st.moved_edges, (long long)s.mesh.edge_count(), (long long)st.longest_path,
+              st.max_curvature_error, st.area / u.flow.total_area - 1);
+}
+
+}  // namespace
+}  // namespace erlangen
