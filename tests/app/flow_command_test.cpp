@@ -81,8 +81,13 @@ TEST(FlowCommand, SchemesReportFlipsAnalysesAndConformalAccuracy) {
     EXPECT_EQ(j["converged"], true);
     EXPECT_NEAR(j["total_area"].get<double>(), 4 * std::numbers::pi, 1e-7);
     EXPECT_EQ(j["conformal_accuracy"]["interior_edges"], j["surface"]["edges"]);
-    // lengths.txt only where the metric lives on the input's edges.
-    EXPECT_EQ(fs::exists(out / "lengths.txt"), j["flips"].get<long>() == 0);
+    // lengths.txt on the input's edges for every scheme: after flips the straightened ones.
+    EXPECT_TRUE(fs::exists(out / "lengths.txt"));
+    EXPECT_EQ(j["straightening"].is_null(), j["flips"].get<long>() == 0);
+    if (j["flips"].get<long>() > 0) {
+      EXPECT_TRUE(j["straightening"]["valid"].get<bool>()) << j["straightening"]["reason"];
+      EXPECT_LT(j["straightening"]["max_curvature_error"].get<double>(), 1e-9);
+    }
   }
   const auto& cp = runs["circle-packing"];
   const auto& vs = runs["vertex-scaling"];

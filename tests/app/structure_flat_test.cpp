@@ -1,11 +1,15 @@
 // `erlangen structure` for genus 1: the built-in torus and the annulus through its double.
 #include "../test_support.hpp"
+#include "../test_meshes.hpp"
+
+#include "erlangen/io/write_mesh.hpp"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 #include <cmath>
 #include <complex>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <numbers>
@@ -88,6 +92,36 @@ TEST(StructureFlat, AnnulusThroughItsDouble) {
   }
   EXPECT_LT(j["atlas"]["max_transition_residual"].get<double>(), 1e-9);
   EXPECT_EQ(j["atlas"]["uncovered_faces"], 0);
+}
+
+TEST(StructureFlat, SliverTorusThroughFlipsAndStraightening) {
+  // The torus of revolution with every 50th triangle split by a sliver at a degree-3 vertex
+  // (inside the face: the same polyhedral surface). The flipping flow (2863 flips) is straightened
+  // onto the input and tau is that of the smooth torus (observed relative error 2.4e-3; the plain
+  // mesh's is 3.6e-3). Not with a sliver in every third triangle: then tau = 0.2007 + 2.2185i, and
+  // 0.2014 + 2.2282i at four times the faces, a bias of vertex scaling's discrete conformal class
+  // under regularly inserted vertices that refinement does not remove (the holomorphic form of
+  // the same mesh gives 2.2917i), not of the straightening.
+  const fs::path dir = test::temp_dir("structure_flat_slivers");
+  const fs::path mesh = dir / "sliver_torus.obj";
+  const PolygonSoup soup = test::with_slivers(test::grid_torus(40, 25), 50, 0.02);
+  write_obj(mesh.string(), soup.positions, soup.triangles);
+  const auto r = test::run_cli({"structure", mesh.string(), "-o", (dir / "out").string(), "--scheme", "vertex-scaling", "-q"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::ifstream in(dir / "out" / "structure.json");
+  const nlohmann::json j = nlohmann::json::parse(in);
+  const nlohmann::json& st = j["flow"]["straightening"];
+  ASSERT_TRUE(st.is_object());
+  EXPECT_TRUE(st["valid"].get<bool>()) << st["reason"];
+  EXPECT_GT(st["flips"].get<long long>(), 0);
+  EXPECT_LT(st["max_curvature_error"].get<double>(), 1e-9);
+  const std::complex<double> exact(0, std::sqrt(0.84) / 0.4);
+  const std::complex<double> tau = as_complex(j["lattice"]["tau"]);
+  EXPECT_LT(std::abs(tau - exact) / std::abs(exact), 1e-2) << tau;
+  EXPECT_LT(j["lattice"]["max_side_mismatch"].get<double>(), 1e-9);
+  std::printf("sliver torus: %lld flips, max |K| %.3g, tau %.6f%+.6fi (exact %.6fi, relative error %.3g)\n",
+              st["flips"].get<long long>(), st["max_curvature_error"].get<double>(), tau.real(), tau.imag(), exact.imag(),
+              std::abs(tau - exact) / std::abs(exact));
 }
 
 TEST(StructureFlat, LengthsGiveTheStructureOfThePositions) {

@@ -49,7 +49,7 @@ TEST(StraightenedMetric, AdversarialGenusTwoGivesTheStructure) {
 TEST(StraightenedMetric, FoldedInputFacesAreReportedNotPassedOn) {
   // Slivers pulled only 2% off their long side: the conformal factor pushes a few degree-3
   // vertices across their sliver's long side, so those input faces fold over in the final metric
-  // (observed 2 to 5 of 1500 faces, max |K| > 3 without them) and no metric on the input exists
+  // (observed 1 to 5 of ~1500 faces, max |K| > 3 with them left out) and no metric on the input exists
   // with straight faces; it must be refused, never passed on.
   const Surface s = build_surface(test::with_slivers(test::genus_soup(2, 600), 3, 0.02));
   UniformizationOptions options;
