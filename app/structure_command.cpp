@@ -96,7 +96,10 @@ nlohmann::json atlas_coordinates_json(const HyperbolicAtlas& atlas) {
       poincare.push_back({z.real(), z.imag()});
       klein.push_back({k.x(), k.y(), k.z()});
     }
-    charts.push_back({{"name", c.name}, {"faces", c.faces}, {"vertices", c.vertices}, {"poincare", poincare}, {"klein", klein}});
+    // The chart's origin in the layout's coordinates: a transition's matrix is
+    // origin_to^-1 eta(word) origin_from.
+    charts.push_back({{"name", c.name}, {"origin", matrix_json(c.origin.cast<double>())}, {"faces", c.faces},
+                      {"vertices", c.vertices}, {"poincare", poincare}, {"klein", klein}});
   }
   return {{"charts", charts}};
 }

@@ -6,6 +6,7 @@
 #include <map>
 #include <sstream>
 #include <stdexcept>
+#include <unordered_map>
 
 namespace erlangen {
 
@@ -136,6 +137,23 @@ std::vector<int> hop_distance(const std::vector<std::vector<Index>>& neighbours,
   return distance;
 }
 
+QuadFrame lorentz_inverse(const QuadFrame& f) {
+  const QuadFrame J = QuadPoint(1, 1, -1).asDiagonal();
+  return J * f.transpose() * J;
+}
+
+// Hyperbolic distance of two quadruple-precision hyperboloid points (chord_distance after putting
+// both back on the hyperboloid).
+double quad_distance(const QuadPoint& a, const QuadPoint& b) { return chord_distance(on_hyperboloid(a), on_hyperboloid(b)); }
+
+// What hyperbolic_atlas keeps of a chart beyond AtlasChart: its coordinates and the frames of
+// the faces placed by a group element, in quadruple precision. `frame` of a face: the chart's
+// frame of the face's first halfedge (for the empty word the layout's own frame).
+struct ChartPlacement {
+  std::vector<QuadPoint> coordinates;                     // per entry of AtlasChart::vertices
+  std::unordered_map<Index, QuadFrame> frame;             // faces with a non-empty word
+};
+
 // A chart's faces are the faces touching its core vertices (surface vertices), placed by a
 // breadth-first walk across their edges: across an interior edge of the disk the placement is
 // kept, across side k's seam it gains T_{side k} (the neighbour lies beyond the partner side).
@@ -144,73 +162,115 @@ std::vector<int> hop_distance(const std::vector<std::vector<Index>>& neighbours,
 // that meet at the base vertex can), the face is left out rather than given a second lift, so
 // every chart is single-valued by construction; faces left out are covered by other charts (the
 // atlas checks).
+//
+// Faces placed by a non-empty word get their coordinates from the chart's frame of one of their
+// halfedges, carried along the walk by local matrices (F_f^-1 F_g across an edge, and the
+// factored side map across a seam), not from eta(word) applied to the layout: the word's matrix
+// is a product of generators with entries ~e^(2 reach), and a 4-5-letter word carrying a far
+// corner onto a near one cancels from ~e^(10 reach) to O(e^reach), more than even quadruple
+// precision holds (this was the 1e-6 transition residual at genus 5). The walk's matrices are
+// quotients of two frames, which keep ~eps e^(2 reach) (quad_precision.hpp).
 AtlasChart build_chart(const std::string& name, const std::vector<char>& core, const FundamentalDomain& domain,
-                       const std::vector<QuadPoint>& layout, const FuchsianGroup& group, const std::vector<Index>& glued,
-                       const std::vector<int>& glued_side, std::size_t surface_vertices, Index first_root) {
+                       const std::vector<QuadPoint>& layout, const std::vector<QuadFrame>& F, const FuchsianGroup& group,
+                       const std::vector<Index>& glued, const std::vector<int>& glued_side, std::size_t surface_vertices,
+                       Index first_root, bool recentre, ChartPlacement& placement) {
   const HalfedgeMesh& disk = domain.disk;
+  const std::vector<FactoredSideMap>& side_maps = group.factored_side_maps;
   AtlasChart chart;
   chart.name = name;
+  chart.origin = recentre ? F[std::size_t(disk.face_halfedge(first_root))] : QuadFrame::Identity();
   std::vector<char> member(std::size_t(disk.face_count()), 0), placed(std::size_t(disk.face_count()), 0);
   for (Index f = 0; f < disk.face_count(); ++f)
     for (Index v : disk.face_vertices(f)) member[std::size_t(f)] |= core[std::size_t(domain.surface_vertex[std::size_t(v)])];
-  std::map<GroupWord, QuadFrame> matrices;
-  std::vector<HyperboloidPoint> at(surface_vertices);
+  std::vector<QuadPoint> at(surface_vertices);
   std::vector<char> known(surface_vertices, 0);
-  // Places f by `word` unless that would move one of its vertices; returns whether it did.
-  auto place = [&](Index f, const GroupWord& word) -> bool {
-    auto it = matrices.find(word);
-    if (it == matrices.end()) it = matrices.emplace(word, quad_word_matrix(group, word)).first;
+  placement.frame.clear();
+  // A face is placed by the chart's frame of its first halfedge; `direct` faces (the empty word
+  // in a chart that is not re-centred: most faces, all of "interior") take the layout's frame and
+  // coordinates as they are, without quadruple-precision products.
+  auto direct = [&](const GroupWord& word) { return word.empty() && !recentre; };
+  // Places f by `word` with `frame`, unless that would move one of its vertices; returns whether
+  // it did.
+  auto place = [&](Index f, const GroupWord& word, const QuadFrame& frame) -> bool {
+    const QuadFrame& Ff = F[std::size_t(disk.face_halfedge(f))];
     const Triangle t = disk.face_vertices(f);
-    HyperboloidPoint p[3];
+    QuadPoint p[3];
     for (int c = 0; c < 3; ++c) {
-      // The empty word (most faces) needs no quadruple-precision product.
-      p[c] = word.empty() ? layout[std::size_t(t[c])].cast<double>()
-                          : on_hyperboloid(it->second * layout[std::size_t(t[c])]).cast<double>();
+      p[c] = direct(word) ? layout[std::size_t(t[c])]
+                          : on_hyperboloid(frame * (lorentz_inverse(Ff) * layout[std::size_t(t[c])]));
       const std::size_t s = std::size_t(domain.surface_vertex[std::size_t(t[c])]);
-      if (known[s] && hyperbolic_distance(at[s], p[c]) > kSeamTolerance) return false;
+      if (known[s] && quad_distance(at[s], p[c]) > kSeamTolerance) return false;
     }
     for (int c = 0; c < 3; ++c) {
       const std::size_t s = std::size_t(domain.surface_vertex[std::size_t(t[c])]);
       if (known[s])
-        chart.seam_mismatch = std::max(chart.seam_mismatch, hyperbolic_distance(at[s], p[c]));
+        chart.seam_mismatch = std::max(chart.seam_mismatch, quad_distance(at[s], p[c]));
       else
         at[s] = p[c], known[s] = 1;
     }
     placed[std::size_t(f)] = 1;
     chart.faces.push_back(f);
     chart.face_words.push_back(word);
+    if (!direct(word)) placement.frame.emplace(f, frame);
     return true;
   };
-  // The walk starts at `first_root` (its coordinates are the layout's), then at any member face
-  // it did not reach.
+  auto frame_of = [&](Index f, const GroupWord& word) -> QuadFrame {
+    return direct(word) ? F[std::size_t(disk.face_halfedge(f))] : placement.frame.at(f);
+  };
+  // The walk starts at `first_root` (the chart's origin), then at any member face it did not
+  // reach (placed by the empty word like the root).
+  const QuadFrame origin_inverse = lorentz_inverse(chart.origin);
   for (Index r = -1; r < disk.face_count(); ++r) {
     const Index root = r < 0 ? first_root : r;
-    if (!member[std::size_t(root)] || placed[std::size_t(root)] || !place(root, {})) continue;
+    if (!member[std::size_t(root)] || placed[std::size_t(root)]) continue;
+    const QuadFrame& Fr = F[std::size_t(disk.face_halfedge(root))];
+    if (!place(root, {}, recentre ? QuadFrame(origin_inverse * Fr) : Fr)) continue;
     for (std::size_t q = chart.faces.size() - 1; q < chart.faces.size(); ++q) {
       const Index f = chart.faces[q];
+      const GroupWord word_f = chart.face_words[q];
       Index h = disk.face_halfedge(f);
       for (int c = 0; c < 3; ++c, h = disk.next(h)) {
         const bool seam = glued[std::size_t(h)] != kInvalidIndex;
         const Index g = seam ? disk.face(glued[std::size_t(h)]) : disk.face(HalfedgeMesh::twin(h));
         if (g == kInvalidIndex || !member[std::size_t(g)] || placed[std::size_t(g)]) continue;
-        const GroupWord word = seam ? concat({side_map_word(domain, group, glued_side[std::size_t(h)]), chart.face_words[q]})
-                                    : chart.face_words[q];
-        place(g, word);
+        const int side = seam ? glued_side[std::size_t(h)] : -1;
+        const GroupWord word = seam ? concat({side_map_word(domain, group, side), word_f}) : word_f;
+        QuadFrame frame = QuadFrame::Identity();
+        if (!direct(word)) {
+          // The chart's frame of g's first halfedge: the placement P_f = frame_f F_f^-1 (times
+          // T_side across a seam) applied to F_g, grouped into products of two frames each.
+          const QuadFrame& Fg = F[std::size_t(disk.face_halfedge(g))];
+          if (seam) {
+            const FactoredSideMap& T = side_maps[std::size_t(side)];
+            frame = (frame_of(f, word_f) * (lorentz_inverse(F[std::size_t(disk.face_halfedge(f))]) * T.to)) *
+                    (lorentz_inverse(T.from) * Fg);
+          } else {
+            frame = frame_of(f, word_f) * (lorentz_inverse(F[std::size_t(disk.face_halfedge(f))]) * Fg);
+          }
+        }
+        place(g, word, frame);
       }
     }
   }
   for (std::size_t v = 0; v < surface_vertices; ++v)
     if (known[v]) {
       chart.vertices.push_back(Index(v));
-      chart.coordinates.push_back(at[v]);
+      chart.coordinates.push_back(at[v].cast<double>());
+      placement.coordinates.push_back(at[v]);
     }
   chart.min_signed_area = std::numeric_limits<double>::infinity();
   for (Index f : chart.faces) {
     const Triangle t = disk.face_vertices(f);
-    Eigen::Vector2d k[3];
-    for (int c = 0; c < 3; ++c) k[c] = klein_homogeneous(at[std::size_t(domain.surface_vertex[std::size_t(t[c])])]).head<2>();
-    const Eigen::Vector2d e1 = k[1] - k[0], e2 = k[2] - k[0];
-    chart.min_signed_area = std::min(chart.min_signed_area, 0.5 * (e1.x() * e2.y() - e1.y() * e2.x()));
+    // In quadruple precision: a face at distance d from the chart's origin spans ~e^(-2d) in the
+    // Klein disk, below double's resolution of its coordinates beyond d ~ 17 (patch charts that
+    // restart their walk far from their origin; the area came out -1e-25 at genus 5).
+    Eigen::Matrix<Quad, 2, 1> k[3];
+    for (int c = 0; c < 3; ++c) {
+      const QuadPoint& x = at[std::size_t(domain.surface_vertex[std::size_t(t[c])])];
+      k[c] = Eigen::Matrix<Quad, 2, 1>(x.x() / x.z(), x.y() / x.z());
+    }
+    const Eigen::Matrix<Quad, 2, 1> e1 = k[1] - k[0], e2 = k[2] - k[0];
+    chart.min_signed_area = std::min(chart.min_signed_area, double((e1.x() * e2.y() - e1.y() * e2.x()) / 2));
   }
   chart.injective = chart.min_signed_area > 0;
   return chart;
@@ -221,7 +281,8 @@ AtlasChart build_chart(const std::string& name, const std::vector<char>& core, c
 HyperbolicAtlas hyperbolic_atlas(const FundamentalDomain& domain, const HyperbolicLayout& hyperbolic_layout,
                                  const FuchsianGroup& group) {
   const HalfedgeMesh& disk = domain.disk;
-  const std::vector<QuadPoint> layout = vertex_positions(disk, hyperbolic_layout.halfedge_frame);
+  const std::vector<QuadFrame>& F = hyperbolic_layout.halfedge_frame;
+  const std::vector<QuadPoint> layout = vertex_positions(disk, F);
   Index surface_vertices = 0;
   for (Index s : domain.surface_vertex) surface_vertices = std::max(surface_vertices, s + 1);
   const std::size_t nv = static_cast<std::size_t>(surface_vertices);
@@ -268,23 +329,29 @@ HyperbolicAtlas hyperbolic_atlas(const FundamentalDomain& domain, const Hyperbol
   constexpr int kMaxBaseRadius = 8;
   std::vector<char> core(nv, 0);
   for (std::size_t v = 0; v < nv; ++v) core[v] = from_cut[v] >= 2;
-  const AtlasChart interior = build_chart("interior", core, domain, layout, group, glued, glued_side, nv, 0);
+  std::vector<ChartPlacement> placements(1);
+  const AtlasChart interior =
+      build_chart("interior", core, domain, layout, F, group, glued, glued_side, nv, 0, false, placements[0]);
+  const ChartPlacement interior_placement = placements[0];
   HyperbolicAtlas atlas;
   std::vector<char> covered;
   for (int base_radius = 2; base_radius <= kMaxBaseRadius; base_radius *= 2) {
     atlas = HyperbolicAtlas{};
     atlas.base_radius = base_radius;
     atlas.charts.push_back(interior);
+    placements.assign(1, interior_placement);
     for (std::size_t k = 0; k < n; ++k) {
       if (domain.sides[k].reversed) continue;
       for (std::size_t v = 0; v < nv; ++v) core[v] = from_base[v] > base_radius && from_seam[k][v] <= 1;
       const std::vector<Index>& hs = domain.sides[k].halfedges;
-      atlas.charts.push_back(build_chart("side " + domain.sides[k].label, core, domain, layout, group, glued, glued_side, nv,
-                                         disk.face(hs[hs.size() / 2])));
+      placements.emplace_back();
+      atlas.charts.push_back(build_chart("side " + domain.sides[k].label, core, domain, layout, F, group, glued, glued_side,
+                                         nv, disk.face(hs[hs.size() / 2]), true, placements.back()));
     }
     for (std::size_t v = 0; v < nv; ++v) core[v] = from_base[v] <= base_radius;
-    atlas.charts.push_back(build_chart("base point", core, domain, layout, group, glued, glued_side, nv,
-                                       disk.face(domain.sides[0].halfedges[0])));
+    placements.emplace_back();
+    atlas.charts.push_back(build_chart("base point", core, domain, layout, F, group, glued, glued_side, nv,
+                                       disk.face(domain.sides[0].halfedges[0]), true, placements.back()));
     covered.assign(std::size_t(disk.face_count()), 0);
     atlas.all_injective = true;
     for (const AtlasChart& c : atlas.charts) {
@@ -303,8 +370,9 @@ HyperbolicAtlas hyperbolic_atlas(const FundamentalDomain& domain, const Hyperbol
       if (!covered[std::size_t(f)])
         for (Index v : disk.face_vertices(f)) core[std::size_t(domain.surface_vertex[std::size_t(v)])] = 1;
     const Index root = Index(first - covered.begin());
-    atlas.charts.push_back(build_chart("patch " + std::to_string(++atlas.patches), core, domain, layout, group, glued,
-                                       glued_side, nv, root));
+    placements.emplace_back();
+    atlas.charts.push_back(build_chart("patch " + std::to_string(++atlas.patches), core, domain, layout, F, group,
+                                       glued, glued_side, nv, root, true, placements.back()));
     for (Index f : atlas.charts.back().faces) covered[std::size_t(f)] = 1;
     atlas.all_injective = atlas.all_injective && atlas.charts.back().injective;
   }
@@ -323,15 +391,24 @@ HyperbolicAtlas hyperbolic_atlas(const FundamentalDomain& domain, const Hyperbol
         if (t == kNoChart) continue;
         pieces[concat({inverse(ci.face_words[s]), cj.face_words[std::size_t(t)]})].push_back(ci.faces[s]);
       }
-      auto coordinate = [&](const AtlasChart& c, Index v) -> const HyperboloidPoint& {
-        return c.coordinates[std::size_t(std::lower_bound(c.vertices.begin(), c.vertices.end(), v) - c.vertices.begin())];
+      const ChartPlacement &pi = placements[i], &pj = placements[j];
+      auto coordinate = [&](const AtlasChart& c, const ChartPlacement& pc, Index v) -> const QuadPoint& {
+        return pc.coordinates[std::size_t(std::lower_bound(c.vertices.begin(), c.vertices.end(), v) - c.vertices.begin())];
+      };
+      // The chart's frame of f's first halfedge (the layout's for direct faces, see build_chart).
+      auto frame_of = [&](const ChartPlacement& pc, Index f) -> QuadFrame {
+        const auto it = pc.frame.find(f);
+        return it == pc.frame.end() ? F[std::size_t(disk.face_halfedge(f))] : it->second;
       };
       for (const auto& [word, faces] : pieces) {
         AtlasTransition tr;
         tr.from = int(i);
         tr.to = int(j);
         tr.word = word;
-        tr.quad_map = quad_word_matrix(group, word);
+        // eta(word) from the two charts' frames of one shared face, Q_j Q_i^-1 (one product of
+        // two frames), not as a product of generators (see build_chart).
+        const Index f0 = faces.front();
+        tr.quad_map = frame_of(pj, f0) * lorentz_inverse(frame_of(pi, f0));
         tr.map = tr.quad_map.cast<double>();
         tr.shared_faces = faces.size();
         std::vector<Index> vertices;
@@ -341,9 +418,9 @@ HyperbolicAtlas hyperbolic_atlas(const FundamentalDomain& domain, const Hyperbol
         vertices.erase(std::unique(vertices.begin(), vertices.end()), vertices.end());
         tr.shared_vertices = vertices.size();
         for (Index v : vertices) {
-          // The stored (double) coordinates, mapped by the transition in quadruple precision.
-          const QuadPoint zi = coordinate(ci, v).cast<Quad>();
-          const QuadPoint zj = coordinate(cj, v).cast<Quad>();
+          // The charts' quadruple-precision coordinates (their double rounding is AtlasChart's).
+          const QuadPoint& zi = coordinate(ci, pi, v);
+          const QuadPoint& zj = coordinate(cj, pj, v);
           const QuadPoint mapped = on_hyperboloid(tr.quad_map * zi);
           tr.residual = std::max(tr.residual, chord_distance(mapped, on_hyperboloid(zj)));
           const QuadPoint k = tr.quad_map * QuadPoint(zi.x() / zi.z(), zi.y() / zi.z(), 1);

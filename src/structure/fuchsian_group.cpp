@@ -95,9 +95,7 @@ double relation_residual_at(const std::vector<Frame>& generators, const Point& c
 // three such matrices would cancel from e^(3d) to O(1): too much even for quadruple precision.
 // Each letter is therefore kept as its pair of frames and L = (F_to^-1 to) (from^-1 F_from),
 // products of two frames each, which keep ~eps e^(2d).
-struct FactoredMap {
-  Frame to, from;  // the map is to * from^-1
-};
+using FactoredMap = FactoredSideMap;  // the map is to * from^-1
 
 double relation_residual_around_corners(const std::vector<FactoredMap>& generators, const std::vector<Frame>& corners) {
   const int genus = int(generators.size()) / 2;
@@ -192,6 +190,7 @@ FuchsianGroup fuchsian_group(const FundamentalDomain& domain, const HyperbolicLa
     const Frame turned = F[hp] * translation_x(edge_length(hp)) * half_turn;
     const Frame T = F[hs] * inverse(turned);
     factored[side.label] = {F[hs], turned};
+    group.factored_side_maps.push_back({F[hs], turned});
     double mismatch = 0;
     for (std::size_t k = 0; k < n; ++k) {
       const Index s = side.halfedges[k], p = partner.halfedges[n - 1 - k];

@@ -99,8 +99,13 @@ TEST(HyperbolicAtlas, TransitionsHoldOnEverySharedVertex) {
     checked += t.shared_vertices;
     EXPECT_GT(t.shared_faces, 0u);
     EXPECT_LE(t.residual, atlas.max_transition_residual);
-    // The word printed is the map: parsed back and multiplied out it gives the same matrix.
-    const Eigen::Matrix3d again = word_matrix(p.group, parse_word(p.group, word_string(p.group, t.word)));
+    // The word printed is the map: parsed back and multiplied out, between the two charts'
+    // origins, it gives the same matrix.
+    const QuadFrame Jq = QuadPoint(1, 1, -1).asDiagonal();
+    const QuadFrame& to = atlas.charts[std::size_t(t.to)].origin;
+    const Eigen::Matrix3d again = QuadFrame(Jq * to.transpose() * Jq * quad_word_matrix(p.group, parse_word(p.group, word_string(p.group, t.word))) *
+                                            atlas.charts[std::size_t(t.from)].origin)
+                                      .cast<double>();
     EXPECT_LT((again - t.map).cwiseAbs().maxCoeff(), 1e-12 * t.map.cwiseAbs().maxCoeff());
     // In SO+(2,1): a real projective map of the Klein disk onto itself.
     EXPECT_LT((t.map.transpose() * J * t.map - J).cwiseAbs().maxCoeff(), 1e-9 * t.map.squaredNorm());

@@ -7,7 +7,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstdio>
 #include <numbers>
 
 namespace erlangen {
@@ -46,12 +49,48 @@ TEST(GroupInvariance, RescaledInputGivesTheSameGroup) {
   expect_same_traces(original.group, rescaled.group, kRelative);
 }
 
-// Renumbering the input's vertices is not tested here: canonical_basis refines the mesh by edge
-// splits whose order follows the vertex and halfedge numbering, and the triangulation (not only
-// the numbering) of the refined mesh depends on that order. On this mesh the same four loops come
-// out (vertex for vertex) but the sorted refined edge lengths differ by up to 4e-4, so the two
-// runs uniformize slightly different discrete conformal structures and the traces differ by
-// 1e-6 to 1e-3 relative: a discretization difference, not a conjugation.
+// Renumbering the input's vertices, with the base vertex carried through the permutation. The
+// flow runs on the input, whose circle-packing problem does not depend on the numbering, and its
+// metric is carried to the refined mesh exactly (refined_hyperbolic_lengths), so the refinement's
+// order (which follows the numbering) changes the triangulation of the refined mesh but not the
+// hyperbolic surface. The group then depends only on the loops' homotopy classes: where the basis
+// gives the same classes, the generators' traces agree to the flow's accuracy (observed: see
+// below), and where it does not (a tie in a shortest path broken by index), they would differ at
+// the percent level, far above kRenumbered.
+constexpr double kRenumbered = 1e-9;
+
+TEST(GroupInvariance, RenumberedInputGivesTheSameGroup) {
+  const PolygonSoup soup = test::genus_soup(2, 3000);
+  const test::Pipeline original = test::run_pipeline(soup);
+  // A fixed pseudo-random permutation of the soup's vertices.
+  std::vector<Index> to_new(soup.positions.size());
+  for (std::size_t v = 0; v < to_new.size(); ++v) to_new[v] = Index(v);
+  std::uint64_t state = 0x9e3779b97f4a7c15ull;
+  for (std::size_t v = to_new.size() - 1; v > 0; --v) {
+    state = state * 6364136223846793005ull + 1442695040888963407ull;
+    std::swap(to_new[v], to_new[std::size_t((state >> 33) % (v + 1))]);
+  }
+  PolygonSoup renumbered = soup;
+  for (std::size_t v = 0; v < to_new.size(); ++v) renumbered.positions[std::size_t(to_new[v])] = soup.positions[v];
+  for (Triangle& t : renumbered.triangles)
+    for (Index& v : t) v = to_new[std::size_t(v)];
+  ASSERT_NE(to_new[std::size_t(original.surface.input_vertex[std::size_t(original.basis.base_vertex)])],
+            original.surface.input_vertex[std::size_t(original.basis.base_vertex)]);
+  // The base vertex: built mesh -> soup -> renumbered soup -> renumbered built mesh.
+  const Surface built = build_surface(renumbered);
+  const Index soup_base = to_new[std::size_t(original.surface.input_vertex[std::size_t(original.basis.base_vertex)])];
+  const Index base = Index(std::find(built.input_vertex.begin(), built.input_vertex.end(), soup_base) - built.input_vertex.begin());
+  ASSERT_LT(base, built.mesh.vertex_count());
+  const test::Pipeline moved = test::run_pipeline(renumbered, base);
+  EXPECT_LT(moved.group.relation_residual, 1e-9);
+  const std::vector<double> ta = trace_invariants(original.group), tb = trace_invariants(moved.group);
+  double worst = 0;
+  for (std::size_t i = 0; i < ta.size(); ++i) {
+    EXPECT_NEAR(ta[i], tb[i], kRenumbered * ta[i]) << "invariant " << i;
+    worst = std::max(worst, std::abs(ta[i] - tb[i]) / ta[i]);
+  }
+  std::printf("renumbered: largest relative trace difference %.3g\n", worst);
+}
 
 }  // namespace
 }  // namespace erlangen

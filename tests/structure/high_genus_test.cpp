@@ -55,10 +55,47 @@ TEST(HighGenusGroup, GenusFourToTheTarget) {
   EXPECT_LT(atlas.max_klein_transition_residual, 1e-9);
 }
 
+// The atlas's charts far from the layout's centre: the base-point chart's corners lie up to
+// ~19 from it at genus 5. Before, placements and transitions were products of generators
+// (entries ~e^(2 reach)), which cancel beyond quadruple precision for 4-5 letters, and the
+// residuals were measured on double hyperboloid coordinates, which keep ~1e-16 e^(2d): 5e-7 to
+// 3 (hyperbolic) and 2e-3 (Klein) on this mesh. Now charts are walked in local frames, centred on
+// themselves, and checked in quadruple precision (atlas.cpp).
+void expect_atlas_to_target(const test::Pipeline& p) {
+  const HyperbolicAtlas atlas = hyperbolic_atlas(p.domain, p.layout, p.group);
+  EXPECT_TRUE(atlas.covers_every_face);
+  EXPECT_TRUE(atlas.all_injective);
+  EXPECT_LT(atlas.max_transition_residual, 1e-9);
+  EXPECT_LT(atlas.max_klein_transition_residual, 1e-9);
+  EXPECT_GT(atlas.max_transition_residual, 0.0);
+  double base_chart_extent = 0, largest_word = 0;
+  for (const AtlasChart& c : atlas.charts) {
+    EXPECT_LT(c.seam_mismatch, 1e-9) << c.name;
+    if (c.name == "base point")
+      for (const HyperboloidPoint& x : c.coordinates) base_chart_extent = std::max(base_chart_extent, std::acosh(std::max(1.0, x.z())));
+  }
+  // The base-point chart is centred on its own corner: its coordinates stay near the origin
+  // (observed 3.8 at genus 5), not at the corner's ~19 from the layout's centre.
+  EXPECT_LT(base_chart_extent, 6.0);
+  for (const AtlasTransition& t : atlas.transitions) largest_word = std::max(largest_word, double(t.word.size()));
+  EXPECT_GE(largest_word, 4.0);  // long words are among the transitions checked
+}
+
 TEST(HighGenusGroup, GenusFiveToTheTarget) {
-  // 2000 faces: the domain reaches ~17 from its centre.
-  expect_group_to_target(test::cli_generated_pipeline(5, 2000), 5);
+  // 2000 faces: the domain reaches ~19 from its centre.
+  const test::Pipeline p = test::cli_generated_pipeline(5, 2000);
+  expect_group_to_target(p, 5);
+  expect_atlas_to_target(p);
+}
+
+TEST(HighGenusGroup, GenusSixAtlasToTheTarget) {
+  // 5000 faces: the domain reaches ~12 from its centre (at 3000 faces the basis' loops are twice
+  // as long and it reaches 31, beyond what the layout holds; see docs/structure.md).
+  const test::Pipeline p = test::cli_generated_pipeline(6, 5000);
+  expect_group_to_target(p, 6);
+  expect_atlas_to_target(p);
 }
 
 }  // namespace
 }  // namespace erlangen
+

@@ -51,9 +51,16 @@ GroupWord side_map_word(const FundamentalDomain& domain, const FuchsianGroup& gr
 struct AtlasChart {
   std::string name;
   std::vector<Index> faces;        // faces of the refined surface (= faces of the domain's disk)
-  std::vector<GroupWord> face_words;  // per face: the placement, coordinates = eta(word) * layout
+  std::vector<GroupWord> face_words;  // per face: the placement, coordinates = origin^-1 eta(word) layout
   std::vector<Index> vertices;     // vertices of the refined surface, ascending
   std::vector<HyperboloidPoint> coordinates;  // per entry of `vertices`
+  // Where the chart's coordinates are centred, in the layout's: the layout's frame of the first
+  // halfedge of the chart's first face, and the identity for "interior" (which is the layout).
+  // Charts other than "interior" lie far from the layout's centre (the base point's corners up to
+  // 20 from it at genus 5), where double coordinates would keep only ~1e-16 e^(2d) (hyperboloid,
+  // Klein) or ~1e-16 e^d (Poincaré) of hyperbolic accuracy; centred on themselves they keep ~1e-16
+  // times their own extent.
+  QuadFrame origin = QuadFrame::Identity();
   // Largest hyperbolic distance between the coordinates the chart gives one surface vertex from
   // two different copies of it in the domain (the side pairing's error; 0 without seams).
   double seam_mismatch = 0;
@@ -70,10 +77,14 @@ struct AtlasChart {
 struct AtlasTransition {
   int from = 0, to = 0;
   GroupWord word;
-  Eigen::Matrix3d map;              // word_matrix(word): hyperboloid and homogeneous Klein coordinates
+  // to.origin^-1 eta(word) from.origin: hyperboloid and homogeneous Klein coordinates. Computed
+  // from the two charts' frames of one shared face (a product of two frames), not as a product of
+  // generators, which cancels from ~e^(2 reach) per letter (see atlas.cpp).
+  Eigen::Matrix3d map;
   QuadFrame quad_map;               // the same in quadruple precision (what the residuals use)
   std::size_t shared_faces = 0;
   std::size_t shared_vertices = 0;  // the vertices of the shared faces, every one checked
+  // Both on the charts' quadruple-precision coordinates (`coordinates` are their rounding):
   double residual = 0;              // max hyperbolic distance between map * z_from and z_to
   double klein_residual = 0;        // max Euclidean distance of the dehomogenized Klein points
 };

@@ -32,6 +32,13 @@
 
 namespace erlangen {
 
+// A side map T = to from^-1 kept as the two frames it is the quotient of (entries ~e^d each at
+// distance d from the centre; T's reach e^(2d), 1e11 at genus 6): products with it are formed as
+// (F^-1 to) (from^-1 G), which keep ~eps e^(2d) where T G would cancel from e^(3d).
+struct FactoredSideMap {
+  QuadFrame to, from;
+};
+
 struct FuchsianGroup {
   std::vector<std::string> names;           // a1, b1, ..., ag, bg
   std::vector<Eigen::Matrix3d> generators;  // eta(names[i]) in SO+(2,1)
@@ -42,6 +49,9 @@ struct FuchsianGroup {
   // Per side of the domain: T_X for the side's label X, and how far T_X maps the partner side's
   // vertices from this side's (max hyperbolic distance).
   std::vector<Eigen::Matrix3d> side_maps;
+  // The same per side, factored: `to` the frame of the side's middle halfedge, `from` the
+  // partner's halfedge glued to it, turned round (fuchsian_group.cpp).
+  std::vector<FactoredSideMap> factored_side_maps;
   double max_side_mismatch = 0;
   // How far eta(a1 b1 a1^-1 b1^-1 ... ag bg ag^-1 bg^-1) moves sample points (hyperbolic
   // distance): 0 for the identity.
