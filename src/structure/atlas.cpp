@@ -137,22 +137,32 @@ std::vector<int> hop_distance(const std::vector<std::vector<Index>>& neighbours,
   return distance;
 }
 
+// F^-1 = J F^T J for F in O(2,1), J = diag(1, 1, -1), by sign changes.
 QuadFrame lorentz_inverse(const QuadFrame& f) {
-  const QuadFrame J = QuadPoint(1, 1, -1).asDiagonal();
-  return J * f.transpose() * J;
+  QuadFrame g = f.transpose();
+  g.block<2, 1>(0, 2) = -g.block<2, 1>(0, 2);
+  g.block<1, 2>(2, 0) = -g.block<1, 2>(2, 0);
+  return g;
 }
 
-// Hyperbolic distance of two quadruple-precision hyperboloid points (chord_distance after putting
-// both back on the hyperboloid).
-double quad_distance(const QuadPoint& a, const QuadPoint& b) { return chord_distance(on_hyperboloid(a), on_hyperboloid(b)); }
 
-// What hyperbolic_atlas keeps of a chart beyond AtlasChart: its coordinates and the frames of
-// the faces placed by a group element, in quadruple precision. `frame` of a face: the chart's
-// frame of the face's first halfedge (for the empty word the layout's own frame).
+// What hyperbolic_atlas keeps of a chart beyond AtlasChart, in quadruple precision: its
+// coordinates, and the chart's frame of the first halfedge of each face placed by a non-empty
+// word (for the empty word it is origin^-1 times the layout's frame).
 struct ChartPlacement {
-  std::vector<QuadPoint> coordinates;                     // per entry of AtlasChart::vertices
-  std::unordered_map<Index, QuadFrame> frame;             // faces with a non-empty word
+  std::vector<QuadPoint> coordinates;          // per entry of AtlasChart::vertices
+  std::unordered_map<Index, QuadFrame> frame;  // faces with a non-empty word
+  QuadFrame origin_inverse = QuadFrame::Identity();
+  bool recentred = false;
 };
+
+// The chart's frame of f's first halfedge.
+QuadFrame chart_frame(const ChartPlacement& chart, const std::vector<QuadFrame>& F, const HalfedgeMesh& disk, Index f,
+                      const GroupWord& word) {
+  const QuadFrame& layout_frame = F[std::size_t(disk.face_halfedge(f))];
+  if (!word.empty()) return chart.frame.at(f);
+  return chart.recentred ? QuadFrame(chart.origin_inverse * layout_frame) : layout_frame;
+}
 
 // A chart's faces are the faces touching its core vertices (surface vertices), placed by a
 // breadth-first walk across their edges: across an interior edge of the disk the placement is
@@ -185,46 +195,46 @@ AtlasChart build_chart(const std::string& name, const std::vector<char>& core, c
   std::vector<QuadPoint> at(surface_vertices);
   std::vector<char> known(surface_vertices, 0);
   placement.frame.clear();
-  // A face is placed by the chart's frame of its first halfedge; `direct` faces (the empty word
-  // in a chart that is not re-centred: most faces, all of "interior") take the layout's frame and
-  // coordinates as they are, without quadruple-precision products.
-  auto direct = [&](const GroupWord& word) { return word.empty() && !recentre; };
-  // Places f by `word` with `frame`, unless that would move one of its vertices; returns whether
-  // it did.
+  placement.origin_inverse = lorentz_inverse(chart.origin);
+  placement.recentred = recentre;
+  // Faces of the empty word take origin^-1 times the layout's coordinates (in "interior", which
+  // is not re-centred, the layout's as they are: most faces, no quadruple-precision products).
+  // Faces of other words are placed by `frame`, the chart's frame of their first halfedge.
+  // Returns whether f was placed (not when that would move one of its vertices).
   auto place = [&](Index f, const GroupWord& word, const QuadFrame& frame) -> bool {
-    const QuadFrame& Ff = F[std::size_t(disk.face_halfedge(f))];
     const Triangle t = disk.face_vertices(f);
     QuadPoint p[3];
+    const QuadFrame inverse_frame = lorentz_inverse(F[std::size_t(disk.face_halfedge(f))]);
     for (int c = 0; c < 3; ++c) {
-      p[c] = direct(word) ? layout[std::size_t(t[c])]
-                          : on_hyperboloid(frame * (lorentz_inverse(Ff) * layout[std::size_t(t[c])]));
+      const QuadPoint& x = layout[std::size_t(t[c])];
+      if (!word.empty())
+        p[c] = on_hyperboloid(frame * (inverse_frame * x));
+      else
+        p[c] = recentre ? QuadPoint(placement.origin_inverse * x) : x;
       const std::size_t s = std::size_t(domain.surface_vertex[std::size_t(t[c])]);
-      if (known[s] && quad_distance(at[s], p[c]) > kSeamTolerance) return false;
+      // (The same layout point by the same placement gives the same bits: most faces.)
+      if (known[s] && at[s] != p[c] && chord_distance(at[s], p[c]) > kSeamTolerance) return false;
     }
     for (int c = 0; c < 3; ++c) {
       const std::size_t s = std::size_t(domain.surface_vertex[std::size_t(t[c])]);
-      if (known[s])
-        chart.seam_mismatch = std::max(chart.seam_mismatch, quad_distance(at[s], p[c]));
+      if (known[s] && at[s] != p[c])
+        chart.seam_mismatch = std::max(chart.seam_mismatch, chord_distance(at[s], p[c]));
       else
         at[s] = p[c], known[s] = 1;
     }
     placed[std::size_t(f)] = 1;
     chart.faces.push_back(f);
     chart.face_words.push_back(word);
-    if (!direct(word)) placement.frame.emplace(f, frame);
+    if (!word.empty()) placement.frame.emplace(f, frame);
     return true;
   };
-  auto frame_of = [&](Index f, const GroupWord& word) -> QuadFrame {
-    return direct(word) ? F[std::size_t(disk.face_halfedge(f))] : placement.frame.at(f);
-  };
+  auto frame_of = [&](Index f, const GroupWord& word) -> QuadFrame { return chart_frame(placement, F, disk, f, word); };
   // The walk starts at `first_root` (the chart's origin), then at any member face it did not
   // reach (placed by the empty word like the root).
-  const QuadFrame origin_inverse = lorentz_inverse(chart.origin);
   for (Index r = -1; r < disk.face_count(); ++r) {
     const Index root = r < 0 ? first_root : r;
     if (!member[std::size_t(root)] || placed[std::size_t(root)]) continue;
-    const QuadFrame& Fr = F[std::size_t(disk.face_halfedge(root))];
-    if (!place(root, {}, recentre ? QuadFrame(origin_inverse * Fr) : Fr)) continue;
+    if (!place(root, {}, QuadFrame::Identity())) continue;
     for (std::size_t q = chart.faces.size() - 1; q < chart.faces.size(); ++q) {
       const Index f = chart.faces[q];
       const GroupWord word_f = chart.face_words[q];
@@ -236,7 +246,7 @@ AtlasChart build_chart(const std::string& name, const std::vector<char>& core, c
         const int side = seam ? glued_side[std::size_t(h)] : -1;
         const GroupWord word = seam ? concat({side_map_word(domain, group, side), word_f}) : word_f;
         QuadFrame frame = QuadFrame::Identity();
-        if (!direct(word)) {
+        if (!word.empty()) {
           // The chart's frame of g's first halfedge: the placement P_f = frame_f F_f^-1 (times
           // T_side across a seam) applied to F_g, grouped into products of two frames each.
           const QuadFrame& Fg = F[std::size_t(disk.face_halfedge(g))];
@@ -385,20 +395,15 @@ HyperbolicAtlas hyperbolic_atlas(const FundamentalDomain& domain, const Hyperbol
       const AtlasChart &ci = atlas.charts[i], &cj = atlas.charts[j];
       std::vector<int> in_j(std::size_t(disk.face_count()), kNoChart);
       for (std::size_t s = 0; s < cj.faces.size(); ++s) in_j[std::size_t(cj.faces[s])] = int(s);
-      std::map<GroupWord, std::vector<Index>> pieces;  // word -> shared faces
+      std::map<GroupWord, std::vector<std::size_t>> pieces;  // word -> shared faces (their entries in ci)
       for (std::size_t s = 0; s < ci.faces.size(); ++s) {
         const int t = in_j[std::size_t(ci.faces[s])];
         if (t == kNoChart) continue;
-        pieces[concat({inverse(ci.face_words[s]), cj.face_words[std::size_t(t)]})].push_back(ci.faces[s]);
+        pieces[concat({inverse(ci.face_words[s]), cj.face_words[std::size_t(t)]})].push_back(s);
       }
       const ChartPlacement &pi = placements[i], &pj = placements[j];
       auto coordinate = [&](const AtlasChart& c, const ChartPlacement& pc, Index v) -> const QuadPoint& {
         return pc.coordinates[std::size_t(std::lower_bound(c.vertices.begin(), c.vertices.end(), v) - c.vertices.begin())];
-      };
-      // The chart's frame of f's first halfedge (the layout's for direct faces, see build_chart).
-      auto frame_of = [&](const ChartPlacement& pc, Index f) -> QuadFrame {
-        const auto it = pc.frame.find(f);
-        return it == pc.frame.end() ? F[std::size_t(disk.face_halfedge(f))] : it->second;
       };
       for (const auto& [word, faces] : pieces) {
         AtlasTransition tr;
@@ -407,13 +412,15 @@ HyperbolicAtlas hyperbolic_atlas(const FundamentalDomain& domain, const Hyperbol
         tr.word = word;
         // eta(word) from the two charts' frames of one shared face, Q_j Q_i^-1 (one product of
         // two frames), not as a product of generators (see build_chart).
-        const Index f0 = faces.front();
-        tr.quad_map = frame_of(pj, f0) * lorentz_inverse(frame_of(pi, f0));
+        const std::size_t s0 = faces.front();
+        const Index f0 = ci.faces[s0];
+        tr.quad_map = chart_frame(pj, F, disk, f0, cj.face_words[std::size_t(in_j[std::size_t(f0)])]) *
+                      lorentz_inverse(chart_frame(pi, F, disk, f0, ci.face_words[s0]));
         tr.map = tr.quad_map.cast<double>();
         tr.shared_faces = faces.size();
         std::vector<Index> vertices;
-        for (Index f : faces)
-          for (Index v : disk.face_vertices(f)) vertices.push_back(domain.surface_vertex[std::size_t(v)]);
+        for (std::size_t k : faces)
+          for (Index v : disk.face_vertices(ci.faces[k])) vertices.push_back(domain.surface_vertex[std::size_t(v)]);
         std::sort(vertices.begin(), vertices.end());
         vertices.erase(std::unique(vertices.begin(), vertices.end()), vertices.end());
         tr.shared_vertices = vertices.size();

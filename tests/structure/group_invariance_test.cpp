@@ -10,7 +10,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <cstdio>
 #include <numbers>
 
 namespace erlangen {
@@ -54,8 +53,8 @@ TEST(GroupInvariance, RescaledInputGivesTheSameGroup) {
 // metric is carried to the refined mesh exactly (refined_hyperbolic_lengths), so the refinement's
 // order (which follows the numbering) changes the triangulation of the refined mesh but not the
 // hyperbolic surface. The group then depends only on the loops' homotopy classes: where the basis
-// gives the same classes, the generators' traces agree to the flow's accuracy (observed: see
-// below), and where it does not (a tie in a shortest path broken by index), they would differ at
+// gives the same classes, the generators' traces agree to the flow's accuracy (observed: 1e-14
+// to 3e-14 relative, the flow polishing both to rounding), and where it does not (a tie in a shortest path broken by index), they would differ at
 // the percent level, far above kRenumbered.
 constexpr double kRenumbered = 1e-9;
 
@@ -84,12 +83,7 @@ TEST(GroupInvariance, RenumberedInputGivesTheSameGroup) {
   const test::Pipeline moved = test::run_pipeline(renumbered, base);
   EXPECT_LT(moved.group.relation_residual, 1e-9);
   const std::vector<double> ta = trace_invariants(original.group), tb = trace_invariants(moved.group);
-  double worst = 0;
-  for (std::size_t i = 0; i < ta.size(); ++i) {
-    EXPECT_NEAR(ta[i], tb[i], kRenumbered * ta[i]) << "invariant " << i;
-    worst = std::max(worst, std::abs(ta[i] - tb[i]) / ta[i]);
-  }
-  std::printf("renumbered: largest relative trace difference %.3g\n", worst);
+  for (std::size_t i = 0; i < ta.size(); ++i) EXPECT_NEAR(ta[i], tb[i], kRenumbered * ta[i]) << "invariant " << i;
 }
 
 }  // namespace
