@@ -410,13 +410,6 @@ HyperbolicAtlas hyperbolic_atlas(const FundamentalDomain& domain, const Hyperbol
         tr.from = int(i);
         tr.to = int(j);
         tr.word = word;
-        // eta(word) from the two charts' frames of one shared face, Q_j Q_i^-1 (one product of
-        // two frames), not as a product of generators (see build_chart).
-        const std::size_t s0 = faces.front();
-        const Index f0 = ci.faces[s0];
-        tr.quad_map = chart_frame(pj, F, disk, f0, cj.face_words[std::size_t(in_j[std::size_t(f0)])]) *
-                      lorentz_inverse(chart_frame(pi, F, disk, f0, ci.face_words[s0]));
-        tr.map = tr.quad_map.cast<double>();
         tr.shared_faces = faces.size();
         std::vector<Index> vertices;
         for (std::size_t k : faces)
@@ -424,16 +417,38 @@ HyperbolicAtlas hyperbolic_atlas(const FundamentalDomain& domain, const Hyperbol
         std::sort(vertices.begin(), vertices.end());
         vertices.erase(std::unique(vertices.begin(), vertices.end()), vertices.end());
         tr.shared_vertices = vertices.size();
-        for (Index v : vertices) {
-          // The charts' quadruple-precision coordinates (their double rounding is AtlasChart's).
-          const QuadPoint& zi = coordinate(ci, pi, v);
-          const QuadPoint& zj = coordinate(cj, pj, v);
-          const QuadPoint mapped = on_hyperboloid(tr.quad_map * zi);
-          tr.residual = std::max(tr.residual, chord_distance(mapped, on_hyperboloid(zj)));
-          const QuadPoint k = tr.quad_map * QuadPoint(zi.x() / zi.z(), zi.y() / zi.z(), 1);
-          const Eigen::Vector2d dk(double(k.x() / k.z() - zj.x() / zj.z()), double(k.y() / k.z() - zj.y() / zj.z()));
-          tr.klein_residual = std::max(tr.klein_residual, dk.norm());
+        // Two computations of origin_j^-1 eta(word) origin_i: from the two charts' frames of one
+        // shared face, Q_j Q_i^-1 (one product of two frames), and multiplied out of the
+        // generators. The first keeps ~eps e^(2 reach) where the second cancels from ~e^(2 reach)
+        // per letter (genus >= 5, see build_chart); where both are well conditioned the second
+        // can fit better (genus 2 at 1M faces: 4.2e-10 against 8.5e-10; why is not understood
+        // yet). Each is checked on every shared vertex and the better one kept.
+        const std::size_t s0 = faces.front();
+        const Index f0 = ci.faces[s0];
+        const QuadFrame candidates[2] = {
+            chart_frame(pj, F, disk, f0, cj.face_words[std::size_t(in_j[std::size_t(f0)])]) *
+                lorentz_inverse(chart_frame(pi, F, disk, f0, ci.face_words[s0])),
+            lorentz_inverse(cj.origin) * quad_word_matrix(group, word) * ci.origin};
+        for (int c = 0; c < 2; ++c) {
+          double residual = 0, klein_residual = 0;
+          for (Index v : vertices) {
+            // The charts' quadruple-precision coordinates (their double rounding is AtlasChart's).
+            const QuadPoint& zi = coordinate(ci, pi, v);
+            const QuadPoint& zj = coordinate(cj, pj, v);
+            const QuadPoint mapped = on_hyperboloid(candidates[c] * zi);
+            const double d = chord_distance(mapped, on_hyperboloid(zj));
+            residual = std::isfinite(d) ? std::max(residual, d) : std::numeric_limits<double>::infinity();
+            const QuadPoint k = candidates[c] * QuadPoint(zi.x() / zi.z(), zi.y() / zi.z(), 1);
+            const Eigen::Vector2d dk(double(k.x() / k.z() - zj.x() / zj.z()), double(k.y() / k.z() - zj.y() / zj.z()));
+            klein_residual = std::max(klein_residual, dk.norm());
+          }
+          if (c == 0 || residual < tr.residual) {
+            tr.quad_map = candidates[c];
+            tr.residual = residual;
+            tr.klein_residual = klein_residual;
+          }
         }
+        tr.map = tr.quad_map.cast<double>();
         atlas.max_transition_residual = std::max(atlas.max_transition_residual, tr.residual);
         atlas.max_klein_transition_residual = std::max(atlas.max_klein_transition_residual, tr.klein_residual);
         atlas.transitions.push_back(std::move(tr));

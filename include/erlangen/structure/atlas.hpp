@@ -78,8 +78,9 @@ struct AtlasTransition {
   int from = 0, to = 0;
   GroupWord word;
   // to.origin^-1 eta(word) from.origin: hyperboloid and homogeneous Klein coordinates. Computed
-  // from the two charts' frames of one shared face (a product of two frames), not as a product of
-  // generators, which cancels from ~e^(2 reach) per letter (see atlas.cpp).
+  // from the two charts' frames of one shared face (a product of two frames) and as a product of
+  // generators (which cancels from ~e^(2 reach) per letter at genus >= 5); the one with the
+  // smaller residual is kept (see atlas.cpp).
   Eigen::Matrix3d map;
   QuadFrame quad_map;               // the same in quadruple precision (what the residuals use)
   std::size_t shared_faces = 0;
