@@ -11,7 +11,6 @@
 #include <functional>
 #include <limits>
 #include <numeric>
-#include <queue>
 #include <set>
 #include <stdexcept>
 #include <unordered_map>
@@ -321,11 +320,57 @@ class Refiner {
     return out;
   }
 
-  // Shortest path through unblocked vertices from one of the `sources` halfedges (leaving a
-  // blocked start) to one of the `targets` halfedges (entering a blocked end).
-  std::vector<Index> route(const std::vector<Index>& sources, const std::vector<Index>& targets) const {
+  // The cheapest path through free vertices from one of the `sources` halfedges (leaving a
+  // blocked start) to one of the `targets` halfedges (entering a blocked end), each step h
+  // costing cost(h) > 0. Bounded: it stops once no cheaper end can be found, and touches only the
+  // vertices it reaches (the arrays in `search_` are reset through their touched list, never
+  // cleared whole), so a route across a small region costs that region. When a free vertex has
+  // several target halfedges the cheapest one is its end. Empty when no free path joins them.
+  template <class Cost>
+  std::vector<Index> cheapest_path(const Cost& cost, const std::vector<Index>& sources, const std::vector<Index>& targets) {
     const HalfedgeMesh& m = r.mesh;
     const double inf = std::numeric_limits<double>::infinity();
+    SearchArrays& a = search_;
+    a.fit(m.vertex_count());
+    std::unordered_map<Index, Index> target_of;  // free vertex -> its cheapest final halfedge
+    for (Index g : targets) {
+      const Index w = m.tail(g);
+      if (blocked[w]) continue;
+      auto [it, fresh] = target_of.emplace(w, g);
+      if (!fresh && cost(g) < cost(it->second)) it->second = g;
+    }
+    auto relax = [&](Index w, double d, Index h) {
+      if (d >= a.dist[w]) return;
+      if (a.dist[w] == inf) a.touched.push_back(w);
+      a.dist[w] = d, a.parent[w] = h, a.push(d, w);
+    };
+    for (Index s : sources)
+      if (!blocked[m.head(s)]) relax(m.head(s), cost(s), s);
+    double best = inf;
+    Index best_vertex = kInvalidIndex;
+    while (!a.heap.empty()) {
+      const auto [d, v] = a.pop();
+      if (d > a.dist[v]) continue;
+      if (d >= best) break;
+      if (const auto it = target_of.find(v); it != target_of.end() && d + cost(it->second) < best)
+        best = d + cost(it->second), best_vertex = v;
+      const Index start = m.vertex_halfedge(v);
+      Index h = start;
+      do {
+        if (!blocked[m.head(h)]) relax(m.head(h), d + cost(h), h);
+        h = m.next_outgoing(h);
+      } while (h != start);
+    }
+    std::vector<Index> path;
+    if (best_vertex != kInvalidIndex) path = path_from_parents(m, a.parent, blocked, best_vertex, target_of.at(best_vertex));
+    a.reset();
+    return path;
+  }
+
+  // Shortest path through free vertices from one of the `sources` to one of the `targets` (as in
+  // cheapest_path), kept a few rings away from the walls wherever there is room.
+  std::vector<Index> route(const std::vector<Index>& sources, const std::vector<Index>& targets) {
+    const HalfedgeMesh& m = r.mesh;
     // Hop distance to the walls, capped. A pure shortest path hugs the walls, and a loop routed
     // right beside another forces chord splits between them; weighting each step by
     // 1 + kRepulsion / hops^2 keeps it a few rings away wherever there is room.
@@ -350,53 +395,11 @@ class Refiner {
         std::swap(frontier, next);
       }
     }
-    auto cost = [&](Index h) {
+    auto cost = [&](Index h) -> double {
       const double k = hops[m.head(h)] == 0 ? hops[m.tail(h)] : hops[m.head(h)];
       return r.lengths[HalfedgeMesh::edge(h)] * (1.0 + kRepulsion / (k * k));
     };
-    std::vector<double> dist(m.vertex_count(), inf);
-    std::vector<Index> parent(m.vertex_count(), kInvalidIndex);
-    std::unordered_map<Index, Index> target_of;  // free vertex -> best final halfedge
-    for (Index g : targets) {
-      const Index w = m.tail(g);
-      if (blocked[w]) continue;
-      auto [it, fresh] = target_of.emplace(w, g);
-      if (!fresh && cost(g) < cost(it->second)) it->second = g;
-    }
-    using Item = std::pair<double, Index>;
-    std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
-    for (Index s : sources) {
-      const Index w = m.head(s);
-      if (blocked[w]) continue;
-      const double d = cost(s);
-      if (d < dist[w]) dist[w] = d, parent[w] = s, queue.push({d, w});
-    }
-    double best = inf;
-    Index best_vertex = kInvalidIndex;
-    while (!queue.empty()) {
-      const auto [d, v] = queue.top();
-      queue.pop();
-      if (d > dist[v]) continue;
-      if (d >= best) break;
-      if (const auto it = target_of.find(v); it != target_of.end()) {
-        const double total = d + cost(it->second);
-        if (total < best) best = total, best_vertex = v;
-      }
-      const Index start = m.vertex_halfedge(v);
-      Index h = start;
-      do {
-        const Index w = m.head(h);
-        if (blocked[w]) {
-          h = m.next_outgoing(h);
-          continue;
-        }
-        const double dw = d + cost(h);
-        if (dw < dist[w]) dist[w] = dw, parent[w] = h, queue.push({dw, w});
-        h = m.next_outgoing(h);
-      } while (h != start);
-    }
-    if (best_vertex == kInvalidIndex) return {};
-    return path_from_parents(m, parent, blocked, best_vertex, target_of.at(best_vertex));
+    return cheapest_path(cost, sources, targets);
   }
 
   // Makes the path a wall and blocks its vertices, then removes the chords this creates.
@@ -429,6 +432,37 @@ class Refiner {
   std::vector<char> wall;
   std::vector<char> blocked;
   std::vector<Point> corner;  // per halfedge when tracked: its tail's position in the disk
+
+  // Per-vertex arrays of a Dijkstra search, kept between searches: every entry is at its rest
+  // value (infinity, kInvalidIndex) except those in `touched`, which reset() restores. A search
+  // then costs the vertices it reaches, not the mesh (at genus 146 there are hundreds of them).
+  struct SearchArrays {
+    std::vector<double> dist;
+    std::vector<Index> parent;
+    std::vector<Index> touched;
+    std::vector<std::pair<double, Index>> heap;  // a min-heap under std::greater
+    void push(double d, Index v) {
+      heap.push_back({d, v});
+      std::push_heap(heap.begin(), heap.end(), std::greater<>());
+    }
+    std::pair<double, Index> pop() {
+      std::pop_heap(heap.begin(), heap.end(), std::greater<>());
+      const auto top = heap.back();
+      heap.pop_back();
+      return top;
+    }
+    void fit(Index n) {
+      if (Index(dist.size()) < n) dist.resize(n, std::numeric_limits<double>::infinity()), parent.resize(n, kInvalidIndex);
+    }
+    void reset() {
+      for (Index v : touched) dist[v] = std::numeric_limits<double>::infinity(), parent[v] = kInvalidIndex;
+      touched.clear();
+      heap.clear();
+    }
+  };
+  SearchArrays search_, label_;  // label_: frontier_path's nearer-arc search
+  std::vector<char> arc_;        // per vertex, 0 outside label_.touched: the nearer arc
+  std::vector<char> frontier_;   // per vertex, 0 outside label_.touched: 1 on the frontier, 2 off it
 
  private:
   std::array<double, 3> bary_in(const SurfacePoint& p, Index f) const {
@@ -498,85 +532,72 @@ Schema trace_schema(const HalfedgeMesh& m, const std::vector<std::vector<Index>>
 // as a Tutte chord does, for two Dijkstra runs instead of a cut and a sparse factorization of
 // the whole disk (at 1M faces 0.3 s against 3-5 s, measured on the shared machine). Empty when
 // no free path joins the ends.
-std::vector<Index> frontier_path(const Refiner& R, const std::vector<std::pair<Index, char>>& seeds,
+std::vector<Index> frontier_path(Refiner& R, const std::vector<std::pair<Index, char>>& seeds,
                                  const std::vector<Index>& sources, const std::vector<Index>& targets) {
   const HalfedgeMesh& m = R.r.mesh;
   const std::vector<char>& blocked = R.blocked;
   const double inf = std::numeric_limits<double>::infinity();
-  using Item = std::pair<double, Index>;
-  using Queue = std::priority_queue<Item, std::vector<Item>, std::greater<Item>>;
-  auto length = [&](Index h) { return R.r.lengths[HalfedgeMesh::edge(h)]; };
+  auto length = [&](Index h) -> double { return R.r.lengths[HalfedgeMesh::edge(h)]; };
+  Refiner::SearchArrays& a = R.label_;
+  a.fit(m.vertex_count());
+  R.arc_.resize(m.vertex_count(), 0);
+  R.frontier_.resize(m.vertex_count(), 0);
 
-  // 1. The nearer arc of every free vertex of the region.
-  std::vector<double> dist(m.vertex_count(), inf);
-  std::vector<char> arc(m.vertex_count(), 0);  // 0: not reached (or blocked)
-  std::vector<Index> reached;
-  Queue queue;
-  for (const auto& [h, label] : seeds) {
-    const Index w = m.head(h);
-    if (blocked[w]) continue;
-    if (length(h) < dist[w]) dist[w] = length(h), arc[w] = label, queue.push({length(h), w});
-  }
-  while (!queue.empty()) {
-    const auto [d, v] = queue.top();
-    queue.pop();
-    if (d > dist[v]) continue;
-    reached.push_back(v);
+  // 1. The nearer arc of every free vertex of the region. The search stops once one arc has no
+  // vertex left to settle: its part is then complete, every vertex not reached belongs to the
+  // other arc (`rest`), and so the frontier is known exactly without labelling the whole region
+  // (a diagonal's short arc has a small part; the rest of the disk is never visited).
+  std::array<Index, 3> unsettled{0, 0, 0};  // per arc: reached vertices still in the queue
+  auto relax = [&](Index w, double d, char label) {
+    if (d >= a.dist[w]) return;
+    if (a.dist[w] == inf) a.touched.push_back(w);
+    else --unsettled[R.arc_[w]];
+    ++unsettled[label];
+    a.dist[w] = d, R.arc_[w] = label, a.push(d, w);
+  };
+  for (const auto& [h, label] : seeds)
+    if (!blocked[m.head(h)]) relax(m.head(h), length(h), label);
+  while (!a.heap.empty() && unsettled[1] > 0 && unsettled[2] > 0) {
+    const auto [d, v] = a.pop();
+    if (d > a.dist[v]) continue;
+    --unsettled[R.arc_[v]];
     const Index start = m.vertex_halfedge(v);
     Index h = start;
     do {
-      const Index w = m.head(h);
-      if (!blocked[w] && d + length(h) < dist[w]) dist[w] = d + length(h), arc[w] = arc[v], queue.push({dist[w], w});
+      if (!blocked[m.head(h)]) relax(m.head(h), d + length(h), R.arc_[v]);
       h = m.next_outgoing(h);
     } while (h != start);
   }
+  const char rest = unsettled[1] > 0 ? 1 : 2;
+  auto arc = [&](Index v) -> char { return blocked[v] ? 0 : R.arc_[v] != 0 ? R.arc_[v] : rest; };
 
   // 2. The path that keeps to the frontier.
   constexpr double kOffFrontier = 4.0;
-  auto on_frontier = [&](Index w) {
-    const Index start = m.vertex_halfedge(w);
-    Index h = start;
-    do {
-      if (arc[m.head(h)] != 0 && arc[m.head(h)] != arc[w]) return true;
-      h = m.next_outgoing(h);
-    } while (h != start);
-    return false;
+  std::vector<Index> asked;  // vertices whose frontier_ entry is set
+  auto on_frontier = [&](Index w) -> bool {
+    if (R.frontier_[w] == 0) {
+      bool found = false;
+      const Index start = m.vertex_halfedge(w);
+      Index h = start;
+      do {
+        const char label = arc(m.head(h));
+        found = found || (label != 0 && label != arc(w));
+        h = m.next_outgoing(h);
+      } while (h != start);
+      R.frontier_[w] = found ? 1 : 2;
+      asked.push_back(w);
+    }
+    return R.frontier_[w] == 1;
   };
-  auto cost = [&](Index h) {
+  auto cost = [&](Index h) -> double {
     const Index w = m.head(h);
     return length(h) * (blocked[w] || on_frontier(w) ? 1.0 : kOffFrontier);
   };
-  for (Index v : reached) dist[v] = inf;
-  std::vector<Index> parent(m.vertex_count(), kInvalidIndex);
-  std::unordered_map<Index, Index> target_of;  // free vertex -> its halfedge into the end
-  for (Index g : targets)
-    if (!blocked[m.tail(g)]) target_of[m.tail(g)] = g;
-  for (Index h : sources) {
-    const Index w = m.head(h);
-    if (!blocked[w] && cost(h) < dist[w]) dist[w] = cost(h), parent[w] = h, queue.push({dist[w], w});
-  }
-  double best = inf;
-  Index best_vertex = kInvalidIndex;
-  while (!queue.empty()) {
-    const auto [d, v] = queue.top();
-    queue.pop();
-    if (d > dist[v]) continue;
-    if (d >= best) break;
-    if (const auto it = target_of.find(v); it != target_of.end() && d + cost(it->second) < best)
-      best = d + cost(it->second), best_vertex = v;
-    const Index start = m.vertex_halfedge(v);
-    Index h = start;
-    do {
-      const Index w = m.head(h);
-      if (!blocked[w]) {
-        const double dw = d + cost(h);
-        if (dw < dist[w]) dist[w] = dw, parent[w] = h, queue.push({dw, w});
-      }
-      h = m.next_outgoing(h);
-    } while (h != start);
-  }
-  if (best_vertex == kInvalidIndex) return {};
-  return path_from_parents(m, parent, blocked, best_vertex, target_of.at(best_vertex));
+  std::vector<Index> path = R.cheapest_path(cost, sources, targets);
+  for (Index v : asked) R.frontier_[v] = 0;
+  for (Index v : a.touched) R.arc_[v] = 0;
+  a.reset();
+  return path;
 }
 
 // The halfedges leaving tail(first) strictly between wall halfedge `first` and the next wall
@@ -591,7 +612,7 @@ std::vector<Index> wedge_after(const Refiner& R, Index first) {
 
 // A diagonal of the disk the loops leave, from corner i to corner j of schema `s`: the frontier
 // path between arc 1, the sides from corner i to corner j, and arc 2, the others.
-std::vector<Index> medial_diagonal(const Refiner& R, const std::vector<std::vector<Index>>& loops, const Schema& s,
+std::vector<Index> medial_diagonal(Refiner& R, const std::vector<std::vector<Index>>& loops, const Schema& s,
                                    int i, int j) {
   const HalfedgeMesh& m = R.r.mesh;
   const int n = int(s.word.size());
@@ -864,10 +885,14 @@ CanonicalBasis canonical_basis(const HalfedgeMesh& mesh, const EdgeData<double>&
     };
     std::vector<std::array<std::vector<Index>, 2>> rays(target_vertex.size());
     const std::vector<char> wall_before = R.wall, blocked_before = R.blocked;
-    try {
-      const std::vector<std::vector<Index>> found = medial_rays(R, base, int(order.size()), corner);
-      for (std::size_t k = 0; k < order.size(); ++k) rays[order[k].first][order[k].second] = found[k];
-    } catch (const Failure&) {
+    bool medial = !options.tutte_routes;
+    if (medial) try {
+        const std::vector<std::vector<Index>> found = medial_rays(R, base, int(order.size()), corner);
+        for (std::size_t k = 0; k < order.size(); ++k) rays[order[k].first][order[k].second] = found[k];
+      } catch (const Failure&) {
+        medial = false;
+      }
+    if (!medial) {
       // Raising split no wall edge, so the walls before are those edges; later edges are free.
       R.wall = wall_before, R.blocked = blocked_before;
       R.wall.resize(m.edge_count(), 0), R.blocked.resize(m.vertex_count(), 0);
@@ -910,7 +935,8 @@ CanonicalBasis canonical_basis(const HalfedgeMesh& mesh, const EdgeData<double>&
         return schema();
       };
       ++result.cut_and_paste_steps;
-      if (std::vector<Index> path = medial_diagonal(R, loops, s, i, j); !path.empty()) {
+      if (std::vector<Index> path = options.tutte_routes ? std::vector<Index>{} : medial_diagonal(R, loops, s, i, j);
+          !path.empty()) {
         Schema after = replace(std::move(path));
         if (cyclically_equal(after.word, predicted)) return after;
         replace(old);  // raising the medial path split no edge of the old loop
@@ -926,13 +952,21 @@ CanonicalBasis canonical_basis(const HalfedgeMesh& mesh, const EdgeData<double>&
       // Every new loop runs beside the sides it replaces, so loops grow and crowd with each
       // step: pick the linked pair x ... y ... x^-1 ... y^-1 that needs the fewest pastes, then
       // the one with the fewest sides under the first diagonal.
+      // Positions in the word rotated to `start` come from one table of the letters' places
+      // (O(n^2) per step instead of O(n^3): at genus 146, n = 584).
+      std::unordered_map<int, int> place;
+      for (int k = 0; k < n; ++k) place[s.word[k]] = k;
       int p = -1, sy = -1, best_score = std::numeric_limits<int>::max();
       for (int start = 0; start < n; ++start) {
         if (done.count(std::abs(s.word[start]) - 1)) continue;
-        const std::vector<int> v = rotated(s.word, start);
-        const int qx = position(v, -v[0]);
+        auto rotated_position = [&](int letter) -> int {
+          const auto it = place.find(letter);
+          if (it == place.end()) throw Failure("schema: letter missing");
+          return ((it->second - start) % n + n) % n;
+        };
+        const int qx = rotated_position(-s.word[start]);
         for (int k = 1; k < qx; ++k) {
-          const int qk = position(v, -v[k]);
+          const int qk = rotated_position(-s.word[(start + k) % n]);
           if (qk < qx) continue;
           const bool first = !(k == 1 && qx == 2);
           const bool second = first ? (qk - qx - 1) + (qx - k - 1) > 0 : qk > 3;

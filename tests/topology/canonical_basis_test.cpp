@@ -17,6 +17,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cctype>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -207,6 +208,21 @@ TEST(CanonicalBasis, BuiltinGenus5To8) {
   }
 }
 
+// The Tutte routes are the fallbacks when a frontier path fails, which no test surface makes
+// happen; the option forces them for every ray and diagonal. The loops must differ from the
+// default ones (or the option did nothing) and still pass every check.
+TEST(CanonicalBasis, ForcedTutteRoutesGiveAVerifiedBasis) {
+  for (int g = 2; g <= 3; ++g) {
+    SCOPED_TRACE("genus " + std::to_string(g));
+    const Input in = from_soup(generate_surface({.kind = SurfaceKind::Genus, .target_faces = 2000, .genus = g}));
+    const CanonicalBasis tutte = canonical_basis(in.mesh, in.lengths, {.tutte_routes = true});
+    expect_canonical(in, tutte);
+    const CanonicalBasis medial = canonical_basis(in.mesh, in.lengths);
+    ASSERT_EQ(medial.status, CanonicalBasisStatus::Ok) << medial.reason;
+    EXPECT_NE(tutte.refined.mesh.vertex_count(), medial.refined.mesh.vertex_count());
+  }
+}
+
 TEST(CanonicalBasis, DoubleOfAnnulusAndPants) {
   const Input annulus = double_of(generate_surface({.kind = SurfaceKind::Annulus, .target_faces = 1500}));
   EXPECT_EQ(genus_of(annulus.mesh), 1);
@@ -314,10 +330,7 @@ TEST(CanonicalBasis, DoublesOfSharedMeshesWithBoundary) {
   const auto dir = test::shared_mesh_dir();
   if (dir.empty()) GTEST_SKIP() << "../shared/data/meshes is absent";
   // The meshes with boundary up to ~30k faces (doubles up to ~60k); the genus of the double is
-  // 2g + b - 1. Skipped: beetle.obj, bunny_open.obj, mask.off, face.obj (doubles > 100k faces)
-  // and pizza.obj (double of genus 146 at 100k faces), and plane_holes.obj (double of genus 26:
-  // 33k faces refined to 243k in 12 s, too slow for a unit test; it ran out of memory before
-  // the loops followed Tutte chords).
+  // 2g + b - 1. The larger ones are in DoublesOfLargeSharedMeshes, one case each.
   const std::vector<std::string> files = {"punctured_torus.obj", "eight_hole.off", "lion_head.off",
                                           "camel_head.off", "cow_head.obj", "demosthenes.obj"};
   for (const std::string& file : files) {
@@ -330,6 +343,43 @@ TEST(CanonicalBasis, DoublesOfSharedMeshesWithBoundary) {
     check_surface(in);
   }
 }
+
+// The doubles of the larger shared meshes with boundary, one case each so each is timed alone:
+// beetle.obj, bunny_open.obj and plane_holes.obj (doubles of genus 2, 6 and 26); mask.off and
+// face.obj are disks, so their doubles are spheres and must be refused as such.
+// pizza.obj (genus 73 with one boundary: a double of genus 146, 100k faces) is not among them:
+// it does not finish in minutes yet (BENCHMARKS.md, canonical basis).
+class DoublesOfLargeSharedMeshes : public testing::TestWithParam<std::string> {};
+
+TEST_P(DoublesOfLargeSharedMeshes, PassTheIndependentChecks) {
+  const auto dir = test::shared_mesh_dir();
+  if (dir.empty()) GTEST_SKIP() << "../shared/data/meshes is absent";
+  const Input in = double_of(read_mesh((dir / GetParam()).string()));
+  if (genus_of(in.mesh) == 0) {  // mask.off, face.obj: disks, whose doubles are spheres
+    EXPECT_EQ(canonical_basis(in.mesh, in.lengths).status, CanonicalBasisStatus::GenusZero);
+    return;
+  }
+  check_surface(in);
+}
+
+// "plane_holes.obj" -> "PlaneHoles" (gtest's case names take no '_').
+std::string case_name(const testing::TestParamInfo<std::string>& info) {
+  std::string name;
+  bool upper = true;
+  for (char c : info.param.substr(0, info.param.find('.'))) {
+    if (c == '_') {
+      upper = true;
+    } else {
+      name += upper ? char(std::toupper(c)) : c;
+      upper = false;
+    }
+  }
+  return name;
+}
+
+INSTANTIATE_TEST_SUITE_P(CanonicalBasis, DoublesOfLargeSharedMeshes,
+                         testing::Values("beetle.obj", "bunny_open.obj", "mask.off", "face.obj", "plane_holes.obj"),
+                         case_name);
 
 }  // namespace
 }  // namespace erlangen

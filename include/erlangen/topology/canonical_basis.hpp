@@ -50,6 +50,10 @@ struct RefinedMesh {
 
 struct CanonicalBasisOptions {
   std::optional<Index> base_vertex;  // an input vertex; none: default_base_vertex()
+  // Route every ray and cut-and-paste diagonal along a Tutte embedding (the fallbacks taken when
+  // a frontier path fails) instead of trying the frontier path first: slower (a sparse solve per
+  // route) and for tests of the fallbacks, which no test surface takes on its own.
+  bool tutte_routes = false;
 };
 
 enum class CanonicalBasisStatus { Ok, NotClosed, GenusZero, InvalidBaseVertex, NotConnected, Failed };
