@@ -345,7 +345,7 @@ TEST(CanonicalBasis, DoublesOfSharedMeshesWithBoundary) {
 }
 
 // The doubles of the larger shared meshes with boundary, one case each so each is timed alone:
-// beetle.obj, bunny_open.obj and plane_holes.obj (doubles of genus 2, 6 and 26); mask.off and
+// beetle.obj, bunny_open.obj and plane_holes.obj (doubles of genus 10, 4 and 26); mask.off and
 // face.obj are disks, so their doubles are spheres and must be refused as such.
 // pizza.obj (genus 73 with one boundary: a double of genus 146, 100k faces) is not among them:
 // it does not finish in minutes yet (BENCHMARKS.md, canonical basis).
