@@ -368,7 +368,8 @@ class Refiner {
   }
 
   // Shortest path through free vertices from one of the `sources` to one of the `targets` (as in
-  // cheapest_path), kept a few rings away from the walls wherever there is room.
+  // cheapest_path), kept a few rings away from the walls wherever there is room. The hop
+  // distances are still one pass over the mesh per call (2g calls per shortening pass).
   std::vector<Index> route(const std::vector<Index>& sources, const std::vector<Index>& targets) {
     const HalfedgeMesh& m = r.mesh;
     // Hop distance to the walls, capped. A pure shortest path hugs the walls, and a loop routed

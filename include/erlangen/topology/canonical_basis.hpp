@@ -74,10 +74,11 @@ struct CanonicalBasis {
 // Computes the canonical basis, or a status other than Ok with the reason; a result with status
 // Ok has been verified independently (basis_check.hpp): simple loops meeting only at the base, one
 // disk after cutting, the canonical word on its boundary and <ai, bj> = delta_ij,
-// <ai, aj> = <bi, bj> = 0. Cost: a few Dijkstra runs per loop, each bounded to the region it
-// routes through (it stops once its end is settled and touches only the vertices it reaches),
-// but a cut-and-paste diagonal labels its whole disk, so O(g n log n) for n faces in the worst
-// case (a sparse Cholesky solve of size n per fallback to a Tutte embedding).
+// <ai, aj> = <bi, bj> = 0. Cost: a few Dijkstra runs per loop, each stopping once its end is
+// settled and touching only the vertices it reaches; but a cut-and-paste diagonal may label most
+// of its disk, and a shortening step measures every vertex's hop distance to the loops, so
+// O(g n log n) for n faces in the worst case (a sparse Cholesky solve of size n per fallback to a
+// Tutte embedding).
 CanonicalBasis canonical_basis(const HalfedgeMesh& mesh, const EdgeData<double>& lengths,
                                const CanonicalBasisOptions& options = {});
 
