@@ -50,6 +50,10 @@ struct RefinedMesh {
 
 struct CanonicalBasisOptions {
   std::optional<Index> base_vertex;  // an input vertex; none: default_base_vertex()
+  // Route every ray and cut-and-paste diagonal along a Tutte embedding (the fallbacks taken when
+  // a frontier path fails) instead of trying the frontier path first: slower (a sparse solve per
+  // route) and for tests of the fallbacks, which no test surface takes on its own.
+  bool tutte_routes = false;
 };
 
 enum class CanonicalBasisStatus { Ok, NotClosed, GenusZero, InvalidBaseVertex, NotConnected, Failed };
@@ -70,8 +74,11 @@ struct CanonicalBasis {
 // Computes the canonical basis, or a status other than Ok with the reason; a result with status
 // Ok has been verified independently (basis_check.hpp): simple loops meeting only at the base, one
 // disk after cutting, the canonical word on its boundary and <ai, bj> = delta_ij,
-// <ai, aj> = <bi, bj> = 0. Cost: a few Dijkstra runs over the mesh per loop, O(g n log n) for
-// n faces (a sparse Cholesky solve of size n per fallback to a Tutte embedding).
+// <ai, aj> = <bi, bj> = 0. Cost: a few Dijkstra runs per loop, each stopping once its end is
+// settled and touching only the vertices it reaches; but a cut-and-paste diagonal may label most
+// of its disk, and a shortening step measures every vertex's hop distance to the loops, so
+// O(g n log n) for n faces in the worst case (a sparse Cholesky solve of size n per fallback to a
+// Tutte embedding).
 CanonicalBasis canonical_basis(const HalfedgeMesh& mesh, const EdgeData<double>& lengths,
                                const CanonicalBasisOptions& options = {});
 
