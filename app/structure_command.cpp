@@ -209,6 +209,22 @@ Action add_structure_command(CLI::App& app, const GlobalOptions& global) {
     t = Clock::now();
     const HyperbolicAtlas atlas = hyperbolic_atlas(domain, layout, group);
     seconds["atlas"] = since(t);
+    // As for the sides: charts that fold or transitions that miss by more than the side threshold
+    // are no atlas (seen at genus 6 with a far-reaching base point), so refuse; between the 1e-9
+    // target and that, write it and say so.
+    const double atlas_residual = std::max(atlas.max_transition_residual, atlas.max_klein_transition_residual);
+    if (!atlas.all_injective || !atlas.covers_every_face || !(atlas_residual <= 1e-6)) {
+      throw SolverError("the atlas lost precision: " +
+                        std::string(!atlas.covers_every_face ? "its charts miss faces"
+                                    : !atlas.all_injective   ? "a chart folds over itself"
+                                                             : "transitions miss by " + std::to_string(atlas_residual)) +
+                        " (the domain reaches " + std::to_string(reach) + " from its centre); try a finer mesh or another --base-vertex");
+    }
+    if (atlas_residual > 1e-9) {
+      char warning[200];
+      std::snprintf(warning, sizeof warning, "the atlas's transitions miss by %.2g, above the 1e-9 target", atlas_residual);
+      print_warnings({warning}, global);
+    }
 
     progress("universal cover and figures");
     t = Clock::now();
