@@ -119,6 +119,13 @@ int run_spherical_structure(const SurfaceWithMetric& input, const SurfaceInput& 
   std::optional<DoubleCover> dc;
   SphericalUniformizationOptions options;
   options.flow = flow_options(flags, global);
+  // --scheme chooses the flip policy; without it the fixed triangulation is tried first.
+  if (flags.scheme_given) {
+    if (flags.scheme == "circle-packing")
+      throw TopologyError(location_prefix(source.mesh_path) + "--scheme circle-packing: genus 0 is mapped to the sphere by vertex scaling only; use "
+                       "vertex-scaling (flips) or vertex-scaling-fixed, or leave --scheme out");
+    options.flips = flags.scheme == "vertex-scaling" ? SphereFlipPolicy::Always : SphereFlipPolicy::Never;
+  }
   if (doubled) {
     dc = double_cover(surface);
     closed = dc->mesh;
@@ -220,7 +227,9 @@ int run_spherical_structure(const SurfaceWithMetric& input, const SurfaceInput& 
   j["geometry"] = "spherical";
   nlohmann::json flow = flow_summary_json(map.flow);
   flow.erase("history");
-  flow["scheme"] = conformal_scheme_name(ConformalScheme::VertexScalingFixed);
+  flow["scheme"] = conformal_scheme_name(map.delaunay_flips ? ConformalScheme::VertexScaling : ConformalScheme::VertexScalingFixed);
+  flow["flip_policy"] = sphere_flip_policy_name(options.flips);
+  flow["fixed_flow_failure"] = map.fixed_flow_failure.empty() ? nlohmann::json(nullptr) : nlohmann::json(map.fixed_flow_failure);
   flow["tolerance"] = flags.tolerance;
   flow["metric_source"] = flags.lengths_path.empty() ? "positions" : "lengths";
   flow["puncture_vertex"] = map.puncture_vertex;
@@ -231,6 +240,9 @@ int run_spherical_structure(const SurfaceWithMetric& input, const SurfaceInput& 
                                          {"max", map.angle_distortion.max},
                                          {"rms", map.angle_distortion.rms}}},
                         {"max_log_cross_ratio_error", map.max_log_cross_ratio_error},
+                        {"cross_ratio_edges", map.cross_ratio_edges},
+                        {"interior_edges", closed.edge_count()},
+                        {"inverted_faces", map.inverted_faces},
                         {"centroid", vec_json(map.centroid)},
                         {"centroid_norm", map.centroid.norm()},
                         {"centering_iterations", map.centering_iterations},
@@ -261,9 +273,9 @@ int run_spherical_structure(const SurfaceWithMetric& input, const SurfaceInput& 
   j["seconds"] = seconds;
   std::ofstream((out / "structure.json").string()) << j.dump(2) << "\n";
   if (!global.quiet)
-    std::printf("%s: genus 0%s, spherical, angle error mean %.3g max %.3g rad, cross-ratio error %.2g, atlas residual %.2g, %.2f s\n",
-                out.string().c_str(), doubled ? " (double)" : "", map.angle_distortion.mean, map.angle_distortion.max,
-                map.max_log_cross_ratio_error, atlas.max_transition_residual, since(start));
+    std::printf("%s: genus 0%s, spherical, %lld flips, angle error mean %.3g max %.3g rad, cross-ratio error %.2g, atlas residual %.2g, %.2f s\n",
+                out.string().c_str(), doubled ? " (double)" : "", static_cast<long long>(map.flow.flips), map.angle_distortion.mean,
+                map.angle_distortion.max, map.max_log_cross_ratio_error, atlas.max_transition_residual, since(start));
   return 0;
 }
 

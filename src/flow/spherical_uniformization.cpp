@@ -6,6 +6,8 @@
 #include "erlangen/geometry/geodesic_distance.hpp"
 #include "erlangen/layout/flat_layout.hpp"
 
+#include <Eigen/Geometry>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -13,6 +15,15 @@
 #include <stdexcept>
 
 namespace erlangen {
+
+const char* sphere_flip_policy_name(SphereFlipPolicy policy) {
+  switch (policy) {
+    case SphereFlipPolicy::Never: return "never";
+    case SphereFlipPolicy::WhenBlocked: return "when-blocked";
+    case SphereFlipPolicy::Always: return "always";
+  }
+  return "?";
+}
 
 std::vector<double> vertex_areas(const HalfedgeMesh& mesh, const EdgeData<double>& lengths) {
   const FaceData<double> areas = face_areas(mesh, lengths);
@@ -56,6 +67,7 @@ namespace {
 struct PuncturedDisk {
   HalfedgeMesh mesh;
   std::vector<Index> original_edge;  // disk edge -> input edge
+  std::vector<Index> disk_face;      // input face -> disk face, kInvalidIndex at p
 };
 
 PuncturedDisk puncture(const HalfedgeMesh& mesh, Index p) {
@@ -70,6 +82,8 @@ PuncturedDisk puncture(const HalfedgeMesh& mesh, Index p) {
   }
   PuncturedDisk disk;
   disk.mesh = HalfedgeMesh::from_triangles(triangles, mesh.vertex_count() - 1);
+  disk.disk_face.assign(mesh.face_count(), kInvalidIndex);
+  for (Index f = 0; f < Index(source_face.size()); ++f) disk.disk_face[source_face[f]] = f;
   disk.original_edge.assign(disk.mesh.edge_count(), kInvalidIndex);
   for (Index f = 0; f < disk.mesh.face_count(); ++f) {
     Index h = disk.mesh.face_halfedge(f);
@@ -81,6 +95,37 @@ PuncturedDisk puncture(const HalfedgeMesh& mesh, Index p) {
     }
   }
   return disk;
+}
+
+// The flat metric of the punctured disk from u0 (the Dirichlet values on `flow.fixed_vertices`).
+// Without flips, a start that turns faces inside out (fast-marching distances are not Euclidean
+// ones; near-degenerate faces of a scanned mesh) is pulled towards the constant c, the link's
+// mean: at t = 0 only the faces at the link change, scaled by l_geometric-mean / l_pi, the input
+// metric elsewhere. The largest valid t of 1, 1/2, ..., 1/64, 0 is the start (`start_blend`).
+// With flips every start is valid: the Delaunay triangulation of any u satisfies the triangle
+// inequalities.
+FlowResult punctured_disk_flow(const HalfedgeMesh& disk, const EdgeData<double>& lengths, Eigen::VectorXd u0,
+                               const FlowOptions& flow, bool flips, double& start_blend) {
+  VertexScalingProblem problem(disk, lengths, Background::Euclidean, flips);
+  start_blend = 1;
+  if (!flips && !problem.valid(u0)) {
+    double c = 0;
+    for (Index v : flow.fixed_vertices) c += u0[v] / double(flow.fixed_vertices.size());
+    std::vector<char> fixed(disk.vertex_count(), 0);
+    for (Index v : flow.fixed_vertices) fixed[v] = 1;
+    for (double t = 0.5;; t = t > 1.0 / 64 ? t / 2 : 0.0) {
+      Eigen::VectorXd blend = u0;
+      for (Index v = 0; v < disk.vertex_count(); ++v)
+        if (!fixed[v]) blend[v] = c + t * (u0[v] - c);
+      if (problem.valid(blend)) {
+        u0 = blend;
+        start_blend = t;
+        break;
+      }
+      if (t == 0.0) break;  // no valid start of this family: the flow reports the invalid start
+    }
+  }
+  return ricci_flow(problem, u0, flow);
 }
 
 }  // namespace
@@ -127,46 +172,45 @@ SphericalUniformization uniformize_sphere(const HalfedgeMesh& mesh, const EdgeDa
     h = mesh.next_outgoing(h);
   } while (h != first);
   result.link_vertices = Index(flow.fixed_vertices.size());
-  // Fixed triangulation: the layout below needs the input's faces (flips would need the correspondence, issue 7).
-  VertexScalingProblem problem(disk.mesh, disk_lengths, Background::Euclidean, false);
-  if (options.positions.size() != std::size_t(mesh.vertex_count()) && !problem.valid(u0)) {
-    // Fast-marching distances are not Euclidean ones, and near-degenerate faces of a scanned mesh
-    // can turn inside out under them. Pull the interior towards the constant c (the link's mean):
-    // at t = 0 only the faces at the link change, scaled by l_geometric-mean / l_pi, the input
-    // metric elsewhere. The largest valid t of 1, 1/2, ..., 1/64, 0 is the start.
-    double c = 0;
-    for (Index v : flow.fixed_vertices) c += u0[v] / double(flow.fixed_vertices.size());
-    std::vector<char> fixed(disk.mesh.vertex_count(), 0);
-    for (Index v : flow.fixed_vertices) fixed[v] = 1;
-    for (double t = 0.5;; t = t > 1.0 / 64 ? t / 2 : 0.0) {
-      Eigen::VectorXd blend = u0;
-      for (Index v = 0; v < disk.mesh.vertex_count(); ++v)
-        if (!fixed[v]) blend[v] = c + t * (u0[v] - c);
-      if (problem.valid(blend)) {
-        u0 = blend;
-        result.start_blend = t;
-        break;
-      }
-      if (t == 0.0) break;  // no valid start of this family: the flow reports the invalid start
-    }
+  auto run = [&](bool flips, const Eigen::VectorXd& start) {
+    result.delaunay_flips = flips;
+    result.flow = punctured_disk_flow(disk.mesh, disk_lengths, start, flow, flips, result.start_blend);
+  };
+  run(options.flips == SphereFlipPolicy::Always, u0);
+  if (!result.flow.converged() && options.flips == SphereFlipPolicy::WhenBlocked) {
+    result.fixed_flow_failure = std::string(flow_status_name(result.flow.status)) + ": " + result.flow.reason;
+    const FlowResult fixed = std::move(result.flow);
+    // From where the fixed flow stopped: a valid metric of lower energy (cow.off: 11 Newton steps
+    // instead of 39 from u0, cheburashka.off 9 instead of 15).
+    Eigen::VectorXd start = u0;
+    if (fixed.u.size() == disk.mesh.vertex_count())
+      for (Index v = 0; v < disk.mesh.vertex_count(); ++v) start[v] = fixed.u[v];
+    run(true, start);
+    result.flow.seconds += fixed.seconds;  // the time spent on the attempt counts
   }
-  result.flow = ricci_flow(problem, u0, flow);
   if (!result.flow.converged()) {
     result.reason = "the flat metric of the punctured sphere did not converge (" +
                     std::string(flow_status_name(result.flow.status)) + "): " + result.flow.reason;
     return result;
   }
 
+  // T' (the disk itself without flips) places every vertex; the input's faces are drawn between them.
+  const HalfedgeMesh& final_disk = result.flow.triangulation ? *result.flow.triangulation : disk.mesh;
   const EdgeData<double>& flat = result.flow.lengths;
-  const FlatLayout layout = layout_flat_disk(disk.mesh, [&](Index g) { return flat[HalfedgeMesh::edge(g)]; });
+  const FlatLayout layout = layout_flat_disk(final_disk, [&](Index g) { return flat[HalfedgeMesh::edge(g)]; });
   result.max_layout_edge_error = layout.max_relative_edge_error;
-  // A face laid out clockwise folds the map over: the flat metric is not an embedding there.
+  // An input face laid out clockwise folds the map over: the flat metric is not an embedding there.
   for (Index f = 0; f < disk.mesh.face_count(); ++f) {
     const Triangle t = disk.mesh.face_vertices(f);
     const Eigen::Vector2d ab = layout.position[t[1]] - layout.position[t[0]], ac = layout.position[t[2]] - layout.position[t[0]];
     if (ab.x() * ac.y() - ab.y() * ac.x() <= 0) ++result.flipped_layout_faces;
   }
-  if (result.flipped_layout_faces > 0) {
+  // Without flips every input face is a face of the laid-out metric, so a fold means the flat
+  // metric is not an embedding: a failure. With flips the input's faces are only drawn straight
+  // between exact vertex positions, which folds where the map is far from conformal at the
+  // input's resolution (thin tubes, a few edges round, squeezed by factors of 1e-6 on cow.off); the
+  // folds are reported (inverted_faces), the common refinement would draw them exactly (issue 7).
+  if (result.flipped_layout_faces > 0 && !result.delaunay_flips) {
     result.reason = std::to_string(result.flipped_layout_faces) + " faces of the planar layout are folded over";
     return result;
   }
@@ -211,9 +255,33 @@ SphericalUniformization uniformize_sphere(const HalfedgeMesh& mesh, const EdgeDa
                     std::to_string(centred.iterations) + " iterations)";
     return result;
   }
+  // Orientation w.r.t. the outward normal: for a chord triangle abc of the unit sphere,
+  // ((b - a) x (c - a)) . a = det(a, b, c), the same dotted with b or c.
+  for (Index f = 0; f < mesh.face_count(); ++f) {
+    const Triangle t = mesh.face_vertices(f);
+    if (result.positions[t[0]].dot(result.positions[t[1]].cross(result.positions[t[2]])) <= 0) ++result.inverted_faces;
+  }
+  if (result.inverted_faces > 0 && !result.delaunay_flips) {
+    result.reason = std::to_string(result.inverted_faces) + " faces of the spherical image are inverted";
+    return result;
+  }
   result.image_lengths = edge_lengths_from_positions(mesh, result.positions);
   result.angle_distortion = corner_angle_distortion(mesh, lengths, result.image_lengths);
-  result.max_log_cross_ratio_error = max_log_cross_ratio_change(mesh, lengths, result.image_lengths);
+  // Cross ratios where both triangles of an input edge survive in T' (the faces at p always do).
+  std::vector<char> face_kept(mesh.face_count(), 1);
+  for (Index f = 0; f < mesh.face_count(); ++f) {
+    const Index d = disk.disk_face[f];
+    if (d == kInvalidIndex) continue;
+    Index g = disk.mesh.face_halfedge(d);
+    for (int k = 0; k < 3; ++k, g = disk.mesh.next(g))
+      if (final_disk.next(g) != disk.mesh.next(g) || final_disk.tail(g) != disk.mesh.tail(g)) face_kept[f] = 0;
+  }
+  std::vector<char> compared(mesh.edge_count(), 0);
+  for (Index e = 0; e < mesh.edge_count(); ++e) {
+    compared[e] = face_kept[mesh.face(2 * e)] && face_kept[mesh.face(2 * e + 1)];
+    result.cross_ratio_edges += compared[e];
+  }
+  result.max_log_cross_ratio_error = max_log_cross_ratio_change(mesh, lengths, result.image_lengths, compared);
   return result;
 }
 

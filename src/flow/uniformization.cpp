@@ -54,7 +54,11 @@ Uniformization uniformize(const HalfedgeMesh& mesh, const EdgeData<double>& leng
                                       options.scheme == ConformalScheme::VertexScaling);
   }
   if (result.flow.status == FlowStatus::NoSolution && result.background == Background::Spherical)
-    result.flow.reason = "genus 0: the spherical uniformization (conformal map to the sphere) is not implemented yet";
+    // The flow itself has no spherical metrics: a genus-0 surface's constant-curvature metrics
+    // form the Möbius group's orbit, so no length is canonical without a normalization, which
+    // the map to the sphere makes (spherical_uniformization.hpp, Möbius-centred).
+    result.flow.reason = "genus 0: the flow has no spherical metric; run `erlangen structure`, which maps the surface "
+                         "conformally onto the unit sphere (sphere.obj, structure.json)";
   if (result.flow.lengths.size() == result.mesh.edge_count())
     result.accuracy = conformal_accuracy(result.mesh, result.input_lengths,
                                          result.flow.triangulation ? *result.flow.triangulation : result.mesh,

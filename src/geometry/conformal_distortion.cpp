@@ -31,6 +31,11 @@ AngleDistortion corner_angle_distortion(const HalfedgeMesh& mesh, const EdgeData
 
 double max_log_cross_ratio_change(const HalfedgeMesh& mesh, const EdgeData<double>& reference,
                                   const EdgeData<double>& lengths) {
+  return max_log_cross_ratio_change(mesh, reference, lengths, std::vector<char>(mesh.edge_count(), 1));
+}
+
+double max_log_cross_ratio_change(const HalfedgeMesh& mesh, const EdgeData<double>& reference,
+                                  const EdgeData<double>& lengths, const std::vector<char>& compared) {
   // ln lcr of the edge of h: h = i -> j in face ijk, twin = j -> i in face jil.
   auto log_cross_ratio = [&](const EdgeData<double>& l, Index h) {
     const Index t = HalfedgeMesh::twin(h);
@@ -39,7 +44,7 @@ double max_log_cross_ratio_change(const HalfedgeMesh& mesh, const EdgeData<doubl
   };
   double worst = 0;
   for (Index e = 0; e < mesh.edge_count(); ++e) {
-    if (mesh.is_boundary_edge(e)) continue;
+    if (!compared[e] || mesh.is_boundary_edge(e)) continue;
     const Index h = HalfedgeMesh::edge_halfedge(e);
     worst = std::max(worst, std::abs(log_cross_ratio(lengths, h) - log_cross_ratio(reference, h)));
   }

@@ -200,12 +200,13 @@ TEST(FlowCommand, SurfacesWithBoundaryFlowThroughTheirDouble) {
   }
 }
 
-TEST(FlowCommand, GenusZeroIsReportedAsNotYetSupported) {
+TEST(FlowCommand, GenusZeroPointsToTheStructureCommand) {
   const fs::path dir = test::temp_dir("flow_sphere");
   const fs::path mesh = generate(dir, "sphere", "1000");
   const auto r = test::run_cli({"flow", mesh.string(), "-o", (dir / "o").string()});
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.err.find("genus 0"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("erlangen structure"), std::string::npos) << r.err;
 }
 
 }  // namespace

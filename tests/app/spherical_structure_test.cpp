@@ -7,8 +7,10 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <numbers>
 #include <fstream>
 
 namespace erlangen {
@@ -109,6 +111,64 @@ TEST(SphericalStructure, LengthsGiveTheMapOfThePositions) {
   }
   EXPECT_GT(from_lengths["conformal_map"]["angle_error"]["mean"].get<double>(), 1e-4);  // an egg, not a sphere
   EXPECT_LT(from_lengths["conformal_map"]["max_log_cross_ratio_error"].get<double>(), 1e-9);
+}
+
+// The image's signed spherical area (Van Oosterom and Strackee per face) and the inverted faces'
+// share of it, from sphere.obj.
+struct SphereCover {
+  double signed_area = 0;
+  double inverted_area = 0;
+  long inverted_faces = 0;
+  double max_radius_error = 0;
+};
+SphereCover sphere_cover(const fs::path& obj) {
+  const PolygonSoup soup = read_mesh(obj.string());
+  SphereCover c;
+  for (const Vec3& x : soup.positions) c.max_radius_error = std::max(c.max_radius_error, std::abs(x.norm() - 1));
+  for (const Triangle& t : soup.triangles) {
+    const Vec3 &a = soup.positions[t[0]], &b = soup.positions[t[1]], &d = soup.positions[t[2]];
+    const double det = a.dot(b.cross(d));
+    const double area = 2 * std::atan2(det, 1 + a.dot(b) + b.dot(d) + d.dot(a));
+    c.signed_area += area;
+    if (det <= 0) c.inverted_area -= area, ++c.inverted_faces;
+  }
+  return c;
+}
+
+// cow.off and cheburashka.off block the fixed-triangulation flow (a triangle degenerates); the
+// flipping flow converges. Every vertex is exact (T' laid out), the input's faces are drawn
+// straight between them, and that drawing folds a few faces where the map squeezes thin parts
+// (a few edges round) far below the input's resolution: observed 82 of 5520 faces on cow.off
+// covering 1.1e-5 of the sphere, 1 of 13334 on cheburashka.off covering 5.7e-6; mean angle errors
+// 0.125 and 0.051 rad. The bounds are those observations with a margin of about 2; the image is
+// still a degree-1 cover (signed area 4 pi).
+void expect_shared_scan_maps_with_flips(const std::string& name, double max_mean_angle_error, double max_inverted_share) {
+  const auto dir = test::shared_mesh_dir();
+  if (dir.empty() || !fs::exists(dir / name)) GTEST_SKIP() << "shared meshes absent";
+  const fs::path out = test::temp_dir("structure_" + name);
+  const auto r = test::run_cli({"structure", (dir / name).string(), "-o", out.string(), "-q", "--scheme", "vertex-scaling"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::ifstream in(out / "structure.json");
+  const auto j = nlohmann::json::parse(in);
+  EXPECT_EQ(j["flow"]["scheme"], "vertex-scaling");
+  EXPECT_EQ(j["flow"]["flip_policy"], "always");
+  EXPECT_GT(j["flow"]["flips"].get<long>(), 100);
+  const auto& map = j["conformal_map"];
+  EXPECT_LE(map["centroid_norm"].get<double>(), 1e-12);
+  const SphereCover cover = sphere_cover(out / "sphere.obj");
+  EXPECT_LT(cover.max_radius_error, 1e-14);
+  EXPECT_NEAR(cover.signed_area, 4 * std::numbers::pi, 1e-9);
+  EXPECT_EQ(cover.inverted_faces, map["inverted_faces"].get<long>());
+  EXPECT_LT(cover.inverted_area, max_inverted_share * 4 * std::numbers::pi) << cover.inverted_faces << " faces";
+  EXPECT_LT(map["angle_error"]["mean"].get<double>(), max_mean_angle_error);
+  EXPECT_GT(map["cross_ratio_edges"].get<long>(), 0);
+  EXPECT_LE(j["atlas"]["max_transition_residual"].get<double>(), 1e-9);
+}
+
+TEST(SphericalStructure, SharedCowNeedsFlips) { expect_shared_scan_maps_with_flips("cow.off", 0.25, 2.2e-5); }
+
+TEST(SphericalStructure, SharedCheburashkaNeedsFlips) {
+  expect_shared_scan_maps_with_flips("cheburashka.off", 0.1, 1.2e-5);
 }
 
 }  // namespace

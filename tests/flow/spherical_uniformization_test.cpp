@@ -7,11 +7,13 @@
 #include "../test_support.hpp"
 #include "erlangen/core/error.hpp"
 #include "erlangen/io/read_mesh.hpp"
+#include "../test_meshes.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <map>
+#include <numbers>
 
 namespace erlangen {
 namespace {
@@ -113,6 +115,86 @@ TEST(SphericalUniformization, SymmetricInputKeepsItsSymmetry) {
   const test::OrthogonalFit fit = test::fit_orthogonal_map(map.positions, mirrored, true);
   EXPECT_LT(fit.max_residual, 1e-9);
   EXPECT_NEAR(fit.map.determinant(), -1.0, 1e-12);
+}
+
+// A built-in sphere with every fourth face split at a point 4% of the way from one of its edges to
+// the opposite corner: a degree-3 vertex, a sliver with an angle near pi there, and two thin
+// triangles. The fixed triangulation has no solution (the slivers must degenerate on the way).
+test::SphereInput sphere_with_slivers(long faces) {
+  SurfaceOptions options;
+  options.kind = SurfaceKind::Sphere;
+  options.target_faces = faces;
+  PolygonSoup soup = generate_surface(options);
+  std::vector<Triangle> triangles;
+  for (std::size_t f = 0; f < soup.triangles.size(); ++f) {
+    const Triangle t = soup.triangles[f];
+    if (f % 4 != 0) {
+      triangles.push_back(t);
+      continue;
+    }
+    const Vec3 a = soup.positions[t[0]], b = soup.positions[t[1]], c = soup.positions[t[2]];
+    const Index n = Index(soup.positions.size());
+    soup.positions.push_back(0.48 * a + 0.48 * b + 0.04 * c);
+    triangles.push_back({t[0], t[1], n});
+    triangles.push_back({t[1], t[2], n});
+    triangles.push_back({t[2], t[0], n});
+  }
+  soup.triangles = triangles;
+  test::number_faces(soup);
+  test::SphereInput in{build_surface(soup), {}};
+  in.lengths = edge_lengths_from_positions(in.surface.mesh, in.surface.positions);
+  return in;
+}
+
+// Signed area of the spherical triangle abc on the unit sphere (Van Oosterom and Strackee).
+double spherical_triangle_area(const Vec3& a, const Vec3& b, const Vec3& c) {
+  const double det = a.dot(b.cross(c));
+  return 2 * std::atan2(det, 1 + a.dot(b) + b.dot(c) + c.dot(a));
+}
+
+TEST(SphericalUniformization, AdversarialMeshNeedsTheFlippingFlow) {
+  const test::SphereInput in = sphere_with_slivers(400);
+  const HalfedgeMesh& mesh = in.surface.mesh;
+  SphericalUniformizationOptions options;
+  options.positions = in.surface.positions;
+  options.flips = SphereFlipPolicy::WhenBlocked;  // the fixed flow first: it must fail
+  const SphericalUniformization map = uniformize_sphere(mesh, in.lengths, options);
+  ASSERT_TRUE(map.converged()) << map.reason;
+  EXPECT_TRUE(map.delaunay_flips);
+  EXPECT_NE(map.fixed_flow_failure.find("line_search_failed"), std::string::npos) << map.fixed_flow_failure;
+  EXPECT_GT(map.flow.flips, 0);
+  for (const Vec3& x : map.positions) EXPECT_NEAR(x.norm(), 1.0, 1e-14);
+  EXPECT_LE(map.centroid.norm(), 1e-12);
+  EXPECT_EQ(map.inverted_faces, 0);
+  // Degree 1 and no overlap: the signed spherical areas of the faces add up to 4 pi.
+  double area = 0;
+  for (Index f = 0; f < mesh.face_count(); ++f) {
+    const Triangle t = mesh.face_vertices(f);
+    area += spherical_triangle_area(map.positions[t[0]], map.positions[t[1]], map.positions[t[2]]);
+  }
+  EXPECT_NEAR(area, 4 * std::numbers::pi, 1e-9);
+  // Exact where the input's triangles survive in T'; some do not.
+  EXPECT_GT(map.cross_ratio_edges, 0);  // observed 387 of 882
+  EXPECT_LT(map.cross_ratio_edges, mesh.edge_count());
+  EXPECT_LT(map.max_log_cross_ratio_error, 1e-9);
+  EXPECT_LT(map.max_layout_edge_error, 1e-9);
+}
+
+TEST(SphericalUniformization, FlipsChangeNothingWhereNoneAreNeeded) {
+  // On the egg the fixed flow converges and its triangulation stays Delaunay: flipping from the
+  // start gives the same map, exact on every edge.
+  const test::SphereInput in = test::egg(1280);
+  SphericalUniformizationOptions options;
+  options.positions = in.surface.positions;
+  options.flips = SphereFlipPolicy::Always;
+  const SphericalUniformization flipping = uniformize_sphere(in.surface.mesh, in.lengths, options);
+  ASSERT_TRUE(flipping.converged()) << flipping.reason;
+  const SphericalUniformization fixed = map_to_sphere(in);
+  ASSERT_TRUE(fixed.converged()) << fixed.reason;
+  EXPECT_FALSE(fixed.delaunay_flips);
+  EXPECT_EQ(flipping.flow.flips, 0);
+  EXPECT_EQ(flipping.cross_ratio_edges, in.surface.mesh.edge_count());
+  EXPECT_LT(test::fit_orthogonal_map(fixed.positions, flipping.positions).max_residual, 1e-12);
 }
 
 TEST(SphericalUniformization, RefusesOtherTopologies) {

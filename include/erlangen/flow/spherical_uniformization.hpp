@@ -13,8 +13,20 @@
 // s(z) = 2 / sqrt(1 + |z|^2). So the chord lengths of the image are in the input's conformal class
 // on every edge, the edges at p included, exactly when e^(u_i / 2) l_pi is the same for every
 // link vertex i. The Dirichlet energy is strictly convex in the interior u (no vertex pinned), so
-// Newton converges to the unique solution when one exists on this fixed triangulation; a triangle
-// degenerating on the way is reported (no intrinsic flips yet, see vertex_scaling.hpp).
+// Newton converges to the unique solution when one exists on this fixed triangulation.
+//
+// On scanned meshes a triangle can degenerate on the way (no solution on the fixed
+// triangulation). The flow then runs with intrinsic Delaunay flips of the disk's interior edges
+// (vertex_scaling.hpp; Gillespie, Springborn and Crane 2021), where the energy is convex on all of
+// R^n; the link edges are the disk's boundary and never flip, so the condition above still makes
+// the edges at p and the link exact. Every vertex keeps its place whatever the flips: the final
+// intrinsic triangulation T' (a flat disk) is laid out, which places every input vertex, and the
+// input's faces are drawn between those points. The image is then in the input's class in the
+// sense of Gillespie et al. (same decorated hyperbolic structure), not by vertex scaling of the
+// input's own edges: an input edge that T' flipped away is not a straight segment of the flat
+// metric, so its chord is not e^{(u_i + u_j)/2} l_ij. The cross ratios are therefore compared
+// only on input edges whose two triangles are triangles of T' (or at p), and the angle distortion
+// of the input's corners measures the rest.
 //
 // The image is then Möbius-normalized (mobius_centering.hpp) with the input's vertex areas as
 // masses, which leaves it unique up to a rotation and independent of the puncture.
@@ -30,8 +42,19 @@
 
 namespace erlangen {
 
+// When the flow on the punctured disk flips edges (see above).
+enum class SphereFlipPolicy {
+  Never,        // the fixed triangulation only; a blocked flow is reported
+  WhenBlocked,  // the fixed triangulation first, and the flipping flow when that one fails
+  Always,       // the flipping flow from the start
+};
+const char* sphere_flip_policy_name(SphereFlipPolicy policy);  // "never", "when-blocked", "always"
+
 struct SphericalUniformizationOptions {
   FlowOptions flow;  // its fixed_vertices are set here (the puncture's link)
+  // WhenBlocked: on meshes where the fixed flow converges (most) it is exact on every edge, and
+  // it costs nothing more (see BENCHMARKS.md, genus 0, for the numbers behind this default).
+  SphereFlipPolicy flips = SphereFlipPolicy::WhenBlocked;
   // The vertex sent to the pole before centering; none means choose_puncture_vertex(). Any
   // vertex with a solution gives the same centred map up to a rotation.
   std::optional<Index> puncture_vertex;
@@ -57,17 +80,31 @@ struct SphericalUniformization {
   // was valid as it is, less when it had to be pulled towards the input metric; see the .cpp).
   double start_blend = 1;
   FlowResult flow;           // on the punctured disk (its vertices: every vertex but the puncture, in order)
-  double max_layout_edge_error = 0;  // of the planar development, relative
+  // The flow that gave `flow` flipped edges (flow.flips of them, flow.triangulation is T').
+  bool delaunay_flips = false;
+  // WhenBlocked, when the fixed flow failed first: why (empty otherwise).
+  std::string fixed_flow_failure;
+  double max_layout_edge_error = 0;  // of the planar development of T', relative
+  // Input faces of the disk laid out clockwise in the plane, and input faces whose chord triangle
+  // faces the sphere's centre (det(x_a, x_b, x_c) <= 0). Without flips either is a failure; with
+  // flips the input's faces are drawn straight between exact vertex positions and may fold where
+  // the map is far from conformal at the input's resolution: reported, not a failure (see .cpp).
   Index flipped_layout_faces = 0;
+  Index inverted_faces = 0;
   std::vector<Vec3> positions;      // per vertex, on the unit sphere, centred
   EdgeData<double> image_lengths;   // chord lengths of `positions`
   Vec3 centroid = Vec3::Zero();     // input-vertex-area weighted centroid of `positions`
   int centering_iterations = 0;
   bool centered = false;
   AngleDistortion angle_distortion;       // input corners vs the image's (chord) triangles
-  double max_log_cross_ratio_error = 0;   // 0 up to rounding: the image is in the input's conformal class
+  // Over the input's edges whose two triangles are triangles of T' (or at p): 0 up to rounding,
+  // the image is in the input's conformal class there. Every edge without flips.
+  double max_log_cross_ratio_error = 0;
+  Index cross_ratio_edges = 0;            // the edges compared
   std::string reason;  // why it failed, when it did
-  bool converged() const { return flow.converged() && centered && flipped_layout_faces == 0; }
+  bool converged() const {
+    return flow.converged() && centered && (delaunay_flips || (flipped_layout_faces == 0 && inverted_faces == 0));
+  }
 };
 
 // \throw TopologyError unless `mesh` is closed with Euler characteristic 2;

@@ -9,6 +9,8 @@
 #include "erlangen/mesh/halfedge_mesh.hpp"
 #include "erlangen/mesh/mesh_data.hpp"
 
+#include <vector>
+
 namespace erlangen {
 
 struct AngleDistortion {  // radians, over every corner of every face
@@ -25,5 +27,8 @@ AngleDistortion corner_angle_distortion(const HalfedgeMesh& mesh, const EdgeData
 // lcr_ij = (l_il l_jk) / (l_lj l_ki).
 double max_log_cross_ratio_change(const HalfedgeMesh& mesh, const EdgeData<double>& reference,
                                   const EdgeData<double>& lengths);
+// The same over the interior edges e with compared[e] != 0 (one entry per edge).
+double max_log_cross_ratio_change(const HalfedgeMesh& mesh, const EdgeData<double>& reference,
+                                  const EdgeData<double>& lengths, const std::vector<char>& compared);
 
 }  // namespace erlangen
