@@ -1,4 +1,5 @@
-// `erlangen structure` for genus 0: the built-in sphere, and a disk through its double.
+// `erlangen structure` for genus 0: the built-in sphere, a disk through its double, and shared scans
+// whose map needs intrinsic Delaunay flips.
 #include "../sphere_test_support.hpp"
 #include "../test_support.hpp"
 #include "erlangen/io/read_mesh.hpp"
