@@ -233,6 +233,9 @@ int run_spherical_structure(const SurfaceWithMetric& input, const SurfaceInput& 
   flow["tolerance"] = flags.tolerance;
   flow["metric_source"] = flags.lengths_path.empty() ? "positions" : "lengths";
   flow["puncture_vertex"] = map.puncture_vertex;
+  flow["puncture_attempts"] = map.puncture_attempts;
+  flow["earlier_punctures_failure"] =
+      map.earlier_punctures_failure.empty() ? nlohmann::json(nullptr) : nlohmann::json(map.earlier_punctures_failure);
   flow["link_vertices"] = map.link_vertices;
   flow["start_blend"] = map.start_blend;
   j["flow"] = flow;

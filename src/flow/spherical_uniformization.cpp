@@ -33,24 +33,42 @@ std::vector<double> vertex_areas(const HalfedgeMesh& mesh, const EdgeData<double
   return result;
 }
 
+namespace {
+
+// The smallest Delaunay margin pi - (angle at p + angle at k) over the link edges of p.
+double puncture_margin(const HalfedgeMesh& mesh, const HalfedgeData<double>& angle, Index p) {
+  double worst = std::numbers::pi;
+  const Index first = mesh.vertex_halfedge(p);
+  Index h = first;
+  do {  // face (p, i, j) of h = p -> i; link edge i -> j = next(h), its other face (j, i, k)
+    const Index t = HalfedgeMesh::twin(mesh.next(h));
+    if (!mesh.is_boundary_halfedge(t)) worst = std::min(worst, std::numbers::pi - angle[h] - angle[mesh.prev(t)]);
+    h = mesh.next_outgoing(h);
+  } while (h != first);
+  return worst;
+}
+
+// The `count` vertices of largest margin, best first.
+std::vector<Index> ranked_punctures(const HalfedgeMesh& mesh, const EdgeData<double>& lengths, std::size_t count) {
+  const HalfedgeData<double> angle = corner_angles(mesh, lengths);
+  std::vector<std::pair<double, Index>> ranked;
+  for (Index v = 0; v < mesh.vertex_count(); ++v) ranked.emplace_back(-puncture_margin(mesh, angle, v), v);
+  count = std::min(count, ranked.size());
+  std::partial_sort(ranked.begin(), ranked.begin() + count, ranked.end());
+  std::vector<Index> result;
+  for (std::size_t i = 0; i < count; ++i) result.push_back(ranked[i].second);
+  return result;
+}
+
+}  // namespace
+
 Index choose_puncture_vertex(const HalfedgeMesh& mesh, const EdgeData<double>& lengths,
                              const std::vector<Index>& candidates) {
   const HalfedgeData<double> angle = corner_angles(mesh, lengths);
-  auto margin = [&](Index p) {
-    double worst = std::numbers::pi;
-    const Index first = mesh.vertex_halfedge(p);
-    Index h = first;
-    do {  // face (p, i, j) of h = p -> i; link edge i -> j = next(h), its other face (j, i, k)
-      const Index t = HalfedgeMesh::twin(mesh.next(h));
-      if (!mesh.is_boundary_halfedge(t)) worst = std::min(worst, std::numbers::pi - angle[h] - angle[mesh.prev(t)]);
-      h = mesh.next_outgoing(h);
-    } while (h != first);
-    return worst;
-  };
   Index best = candidates.empty() ? 0 : candidates[0];
   double best_margin = -std::numeric_limits<double>::infinity();
   auto consider = [&](Index v) {
-    const double m = margin(v);
+    const double m = puncture_margin(mesh, angle, v);
     if (m > best_margin) best = v, best_margin = m;
   };
   if (candidates.empty())
@@ -130,15 +148,11 @@ FlowResult punctured_disk_flow(const HalfedgeMesh& disk, const EdgeData<double>&
 
 }  // namespace
 
-SphericalUniformization uniformize_sphere(const HalfedgeMesh& mesh, const EdgeData<double>& lengths,
-                                          const SphericalUniformizationOptions& options) {
-  if (mesh.boundary_loop_count() != 0 || mesh.euler_characteristic() != 2)
-    throw TopologyError("the map to the sphere needs a closed surface of genus 0 (Euler characteristic 2), this one has " +
-                        std::to_string(mesh.boundary_loop_count()) + " boundary loops and Euler characteristic " +
-                        std::to_string(mesh.euler_characteristic()));
+namespace {
+
+SphericalUniformization map_punctured_at(const HalfedgeMesh& mesh, const EdgeData<double>& lengths,
+                                         const SphericalUniformizationOptions& options, Index p) {
   SphericalUniformization result;
-  const Index p = options.puncture_vertex ? *options.puncture_vertex : choose_puncture_vertex(mesh, lengths);
-  if (p < 0 || p >= mesh.vertex_count()) throw std::invalid_argument("puncture vertex " + std::to_string(p) + " out of range");
   result.puncture_vertex = p;
 
   const PuncturedDisk disk = puncture(mesh, p);
@@ -282,6 +296,37 @@ SphericalUniformization uniformize_sphere(const HalfedgeMesh& mesh, const EdgeDa
     result.cross_ratio_edges += compared[e];
   }
   result.max_log_cross_ratio_error = max_log_cross_ratio_change(mesh, lengths, result.image_lengths, compared);
+  return result;
+}
+
+}  // namespace
+
+SphericalUniformization uniformize_sphere(const HalfedgeMesh& mesh, const EdgeData<double>& lengths,
+                                          const SphericalUniformizationOptions& options) {
+  if (mesh.boundary_loop_count() != 0 || mesh.euler_characteristic() != 2)
+    throw TopologyError("the map to the sphere needs a closed surface of genus 0 (Euler characteristic 2), this one has " +
+                        std::to_string(mesh.boundary_loop_count()) + " boundary loops and Euler characteristic " +
+                        std::to_string(mesh.euler_characteristic()));
+  if (options.puncture_vertex) {
+    const Index p = *options.puncture_vertex;
+    if (p < 0 || p >= mesh.vertex_count()) throw std::invalid_argument("puncture vertex " + std::to_string(p) + " out of range");
+    return map_punctured_at(mesh, lengths, options, p);
+  }
+  // The link edges are the disk's boundary and cannot flip, so a triangle whose longest side is a
+  // link edge can still degenerate with flips (venus.off at its first choice). The next punctures
+  // by margin are tried then, with flips from the start (the fixed flow failed already).
+  const std::vector<Index> candidates = ranked_punctures(mesh, lengths, 3);
+  SphericalUniformizationOptions attempt = options;
+  SphericalUniformization result;
+  std::string earlier;
+  for (std::size_t i = 0; i < candidates.size(); ++i) {
+    result = map_punctured_at(mesh, lengths, attempt, candidates[i]);
+    result.puncture_attempts = int(i + 1);
+    if (result.flow.converged() || options.flips == SphereFlipPolicy::Never || i + 1 == candidates.size()) break;
+    earlier += (earlier.empty() ? "" : "; ") + std::string("puncture ") + std::to_string(candidates[i]) + ": " + result.reason;
+    attempt.flips = SphereFlipPolicy::Always;
+  }
+  if (result.puncture_attempts > 1) result.earlier_punctures_failure = earlier;
   return result;
 }
 

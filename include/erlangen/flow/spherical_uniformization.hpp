@@ -75,6 +75,11 @@ struct SphericalUniformizationOptions {
 
 struct SphericalUniformization {
   Index puncture_vertex = 0;
+  // Without a given puncture, the flow is retried at the next two vertices by margin when it
+  // fails at the first (with flips; see the .cpp): the punctures tried, and why the earlier ones
+  // failed (empty when the first worked).
+  int puncture_attempts = 1;
+  std::string earlier_punctures_failure;
   Index link_vertices = 0;   // the Dirichlet boundary of the punctured disk
   // Without positions: the weight t of the fast-marching inversion in the flow's start (1 when it
   // was valid as it is, less when it had to be pulled towards the input metric; see the .cpp).
