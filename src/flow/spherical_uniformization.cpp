@@ -121,11 +121,10 @@ PuncturedDisk puncture(const HalfedgeMesh& mesh, Index p) {
 // mean: at t = 0 only the faces at the link change, scaled by l_geometric-mean / l_pi, the input
 // metric elsewhere. The largest valid t of 1, 1/2, ..., 1/64, 0 is the start (`start_blend`).
 // With flips every start is valid: the Delaunay triangulation of any u satisfies the triangle
-// inequalities.
+// inequalities; `start_blend` is left as it is (after a fixed attempt, the start was its end point).
 FlowResult punctured_disk_flow(const HalfedgeMesh& disk, const EdgeData<double>& lengths, Eigen::VectorXd u0,
                                const FlowOptions& flow, bool flips, double& start_blend) {
   VertexScalingProblem problem(disk, lengths, Background::Euclidean, flips);
-  start_blend = 1;
   if (!flips && !problem.valid(u0)) {
     double c = 0;
     for (Index v : flow.fixed_vertices) c += u0[v] / double(flow.fixed_vertices.size());
