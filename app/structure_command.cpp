@@ -96,7 +96,10 @@ nlohmann::json atlas_coordinates_json(const HyperbolicAtlas& atlas) {
       poincare.push_back({z.real(), z.imag()});
       klein.push_back({k.x(), k.y(), k.z()});
     }
-    charts.push_back({{"name", c.name}, {"faces", c.faces}, {"vertices", c.vertices}, {"poincare", poincare}, {"klein", klein}});
+    // The chart's origin in the layout's coordinates: a transition's matrix is
+    // origin_to^-1 eta(word) origin_from.
+    charts.push_back({{"name", c.name}, {"origin", matrix_json(c.origin.cast<double>())}, {"faces", c.faces},
+                      {"vertices", c.vertices}, {"poincare", poincare}, {"klein", klein}});
   }
   return {{"charts", charts}};
 }
@@ -171,8 +174,8 @@ Action add_structure_command(CLI::App& app, const GlobalOptions& global) {
     // slivers would distort a circle-packing fit and slow Newton down.
     const Uniformization metric = uniformize(closed, lengths, uniform);
     end_progress(global);
-    require_usable_metric(metric.flow);
-    const EdgeData<double> hyperbolic = refined_hyperbolic_lengths(basis.refined, closed, metric.flow.lengths);
+    require_usable_metric(metric);
+    const EdgeData<double> hyperbolic = refined_hyperbolic_lengths(basis.refined, closed, metric.mesh_lengths);
     seconds["flow"] = since(t);
 
     // The basis was shortened in the input's metric; in the hyperbolic one its loops can be far
