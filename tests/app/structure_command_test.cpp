@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <numbers>
+#include <string>
 
 namespace erlangen {
 namespace {
@@ -106,6 +107,54 @@ TEST(StructureCommand, FlippedVertexScalingMetricIsStraightenedOntoTheInput) {
               st["flips"].get<long long>(), st["moved_edges"].get<long long>(), st["longest_path"].get<long long>(),
               st["max_curvature_error"].get<double>(), a["relation_residual"].get<double>(), b["relation_residual"].get<double>());
 }
+
+// Item 10 of issue 5 on real meshes: every closed genus >= 2 model of ../shared that the pipeline
+// handles gets the invariants of the built-in surface. The other closed genus >= 2 models are
+// refused with a reason, not passed on, and are listed in the notes of issue 5: 9handles.off,
+// casting.off, boot.obj and fertility_46k.off ("the layout lost precision": their domains reach
+// 20-35 from the centre), feline.off and seahorse.off (no circle pattern on that triangulation).
+struct SharedClosedMesh {
+  const char* file;
+  int genus;
+};
+
+class StructureOnSharedMeshes : public ::testing::TestWithParam<SharedClosedMesh> {};
+
+TEST_P(StructureOnSharedMeshes, MeetTheTargets) {
+  if (test::shared_mesh_dir().empty()) GTEST_SKIP() << "../shared/data/meshes is absent";
+  const SharedClosedMesh m = GetParam();
+  const fs::path dir = test::temp_dir(std::string("structure_shared_") + m.file);
+  const auto r = test::run_cli({"structure", (test::shared_mesh_dir() / m.file).string(), "-o", (dir / "out").string(),
+                                "--layers", "1", "-q"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::ifstream in(dir / "out" / "structure.json");
+  const auto j = nlohmann::json::parse(in);
+  EXPECT_EQ(j["topology"]["genus"], m.genus);
+  ASSERT_EQ(j["fuchsian_group"].size(), std::size_t(2 * m.genus));
+  EXPECT_LT(j["relation_residual"].get<double>(), 1e-9);
+  EXPECT_LT(j["layout"]["max_side_mismatch"].get<double>(), 1e-9);
+  EXPECT_NEAR(j["layout"]["domain_area"].get<double>(), 4 * std::numbers::pi * (m.genus - 1), 1e-8 * m.genus);
+  for (const auto& g : j["fuchsian_group"]) EXPECT_GT(std::abs(g["trace"].get<double>()), 2.0) << g["name"];
+  for (const auto& atlas : {j["atlas"], j["hyperbolic_atlas"]}) {
+    EXPECT_TRUE(atlas["covers_every_face"].get<bool>());
+    EXPECT_TRUE(atlas["all_injective"].get<bool>());
+    EXPECT_LT(atlas["max_transition_residual"].get<double>(), 1e-9);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(ClosedGenusTwoAndMore, StructureOnSharedMeshes,
+                         ::testing::Values(SharedClosedMesh{"3holes.off", 3}, SharedClosedMesh{"amphora.off", 2},
+                                           SharedClosedMesh{"cup.off", 2}, SharedClosedMesh{"eight.off", 2},
+                                           SharedClosedMesh{"eight_11k.off", 2}, SharedClosedMesh{"fertility.off", 4},
+                                           SharedClosedMesh{"genus2.off", 2}, SharedClosedMesh{"genus3.off", 3},
+                                           SharedClosedMesh{"joint.off", 2}, SharedClosedMesh{"triple_torus.off", 3},
+                                           SharedClosedMesh{"vase.off", 2}, SharedClosedMesh{"double_torus.obj", 2}),
+                         [](const ::testing::TestParamInfo<SharedClosedMesh>& info) {
+                           std::string name = info.param.file;
+                           name = name.substr(0, name.find('.'));
+                           name.erase(std::remove(name.begin(), name.end(), '_'), name.end());
+                           return name;
+                         });
 
 }  // namespace
 }  // namespace erlangen
