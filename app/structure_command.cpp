@@ -23,6 +23,7 @@
 #include "erlangen/structure/universal_cover.hpp"
 #include "erlangen/topology/canonical_basis.hpp"
 #include "erlangen/topology/fundamental_domain.hpp"
+#include "erlangen/topology/homotopy_basis.hpp"
 #include "erlangen/topology/loop_shortening.hpp"
 
 #include <nlohmann/json.hpp>
@@ -156,53 +157,99 @@ Action add_structure_command(CLI::App& app, const GlobalOptions& global) {
     if (genus == 1)
       return run_flat_structure(input, o->flow, {o->base_vertex, o->output, seconds}, global);
 
-    progress("canonical basis");
-    Clock::time_point t = Clock::now();
-    CanonicalBasisOptions basis_options;
-    if (o->base_vertex) basis_options.base_vertex = Index(*o->base_vertex);
-    CanonicalBasis basis = canonical_basis(closed, lengths, basis_options);
-    if (basis.status != CanonicalBasisStatus::Ok)
-      throw SolverError("canonical basis: " + canonical_basis_status_message(basis.status) + ": " + basis.reason);
-    seconds["basis"] = since(t);
-
     progress("Ricci flow");
-    t = Clock::now();
+    Clock::time_point t = Clock::now();
     UniformizationOptions uniform;
     uniform.scheme = conformal_scheme_from_name(o->flow.scheme);
     uniform.flow = flow_options(o->flow, global);
-    // On the closed mesh itself, then carried to the refined one exactly: the refinement's
+    // On the closed mesh itself, then carried to each refined one exactly: the refinement's
     // slivers would distort a circle-packing fit and slow Newton down.
     const Uniformization metric = uniformize(closed, lengths, uniform);
     end_progress(global);
     require_usable_metric(metric);
-    const EdgeData<double> hyperbolic = refined_hyperbolic_lengths(basis.refined, closed, metric.mesh_lengths);
     seconds["flow"] = since(t);
 
-    // The basis was shortened in the input's metric; in the hyperbolic one its loops can be far
-    // longer than needed, and the domain's reach costs the layout ~eps e^(2 reach) (see
-    // loop_shortening.hpp). The refined mesh is unchanged, so the metric stays valid.
-    progress("shortening the loops in the hyperbolic metric");
-    t = Clock::now();
-    const LoopShortening shortening = shorten_loops(basis, hyperbolic);
-    basis.loops = shortening.loops;
-    seconds["loop_shortening"] = since(t);
-
-    progress("layout and Fuchsian group");
-    t = Clock::now();
-    const FundamentalDomain domain = fundamental_domain(basis);
-    const auto edge_length = [&](Index h) { return hyperbolic[HalfedgeMesh::edge(domain.surface_halfedge[h])]; };
-    const HyperbolicLayout layout = layout_hyperbolic_disk(domain.disk, edge_length);
-    const FuchsianGroup group = fuchsian_group(domain, layout, edge_length);
-    seconds["layout_and_group"] = since(t);
+    // Basis, metric on the refined mesh, loops shortened, layout and group for one base point.
+    struct Attempt {
+      CanonicalBasis basis;
+      EdgeData<double> hyperbolic;
+      LoopShortening shortening;
+      FundamentalDomain domain;
+      HyperbolicLayout layout;
+      FuchsianGroup group;
+      double reach = 0;  // the domain's largest distance from its centre
+    };
+    auto attempt = [&](std::optional<Index> base_vertex) -> std::unique_ptr<Attempt> {
+      auto a = std::make_unique<Attempt>();
+      progress("canonical basis");
+      Clock::time_point s0 = Clock::now();
+      CanonicalBasisOptions basis_options;
+      basis_options.base_vertex = base_vertex;
+      a->basis = canonical_basis(closed, lengths, basis_options);
+      if (a->basis.status != CanonicalBasisStatus::Ok)
+        throw SolverError("canonical basis: " + canonical_basis_status_message(a->basis.status) + ": " + a->basis.reason);
+      a->hyperbolic = refined_hyperbolic_lengths(a->basis.refined, closed, metric.mesh_lengths);
+      seconds["basis"] = seconds.value("basis", 0.0) + since(s0);
+      // The basis was shortened in the input's metric; in the hyperbolic one its loops can be far
+      // longer than needed, and the domain's reach costs the layout ~eps e^(2 reach) (see
+      // loop_shortening.hpp). The refined mesh is unchanged, so the metric stays valid.
+      progress("shortening the loops in the hyperbolic metric");
+      s0 = Clock::now();
+      a->shortening = shorten_loops(a->basis, a->hyperbolic);
+      a->basis.loops = a->shortening.loops;
+      seconds["loop_shortening"] = seconds.value("loop_shortening", 0.0) + since(s0);
+      progress("layout and Fuchsian group");
+      s0 = Clock::now();
+      a->domain = fundamental_domain(a->basis);
+      const EdgeData<double>& hyperbolic = a->hyperbolic;
+      const FundamentalDomain& domain = a->domain;
+      const auto edge_length = [&](Index h) { return hyperbolic[HalfedgeMesh::edge(domain.surface_halfedge[h])]; };
+      a->layout = layout_hyperbolic_disk(domain.disk, edge_length);
+      a->group = fuchsian_group(domain, a->layout, edge_length);
+      for (const HyperboloidPoint& p : a->layout.hyperboloid) a->reach = std::max(a->reach, std::acosh(std::max(1.0, p.z())));
+      seconds["layout_and_group"] = seconds.value("layout_and_group", 0.0) + since(s0);
+      return a;
+    };
+    std::unique_ptr<Attempt> chosen = attempt(o->base_vertex ? std::optional<Index>(Index(*o->base_vertex)) : std::nullopt);
     // Paired sides that no longer match mean the layout ran out of digits (domains of high genus
-    // reach far into the disk, where positions keep ~1e-16 e^(2d)); nothing after it would mean
-    // anything, so say so instead of writing it.
-    double reach = 0;  // the domain's largest distance from its centre
-    for (const HyperboloidPoint& p : layout.hyperboloid) reach = std::max(reach, std::acosh(std::max(1.0, p.z())));
+    // reach far into the disk; the reach swings with the base point, 13-25 over five base points
+    // of fertility_46k.off). Unless the user chose the base point, try a few other central ones
+    // and keep the best.
+    nlohmann::json attempts = nlohmann::json::array();
+    attempts.push_back({{"base_vertex", chosen->basis.base_vertex}, {"reach", chosen->reach},
+                        {"max_side_mismatch", chosen->group.max_side_mismatch}});
+    constexpr double kSideTarget = 1e-9;
+    if (!o->base_vertex && !(chosen->group.max_side_mismatch <= kSideTarget)) {
+      const std::vector<Index> candidates = base_vertex_candidates(closed, lengths, 5);
+      for (std::size_t c = 1; c < candidates.size() && !(chosen->group.max_side_mismatch <= kSideTarget); ++c) {
+        if (!global.quiet)
+          std::fprintf(stderr, "structure: side mismatch %.2g (reach %.1f); trying base vertex %d\n",
+                       chosen->group.max_side_mismatch, chosen->reach, int(candidates[c]));
+        std::unique_ptr<Attempt> next = attempt(candidates[c]);
+        attempts.push_back({{"base_vertex", next->basis.base_vertex}, {"reach", next->reach},
+                            {"max_side_mismatch", next->group.max_side_mismatch}});
+        if (next->group.max_side_mismatch < chosen->group.max_side_mismatch) chosen = std::move(next);
+      }
+    }
+    CanonicalBasis& basis = chosen->basis;
+    const LoopShortening& shortening = chosen->shortening;
+    const FundamentalDomain& domain = chosen->domain;
+    const HyperbolicLayout& layout = chosen->layout;
+    const FuchsianGroup& group = chosen->group;
+    const double reach = chosen->reach;
     if (!(group.max_side_mismatch <= 1e-6)) {
       throw SolverError("the layout lost precision: paired sides of the fundamental domain mismatch by " +
                         std::to_string(group.max_side_mismatch) + " (hyperbolic distance; the domain reaches " +
-                        std::to_string(reach) + " from its centre); try a finer mesh or another --base-vertex");
+                        std::to_string(reach) + " from its centre" +
+                        (attempts.size() > 1 ? ", the best of " + std::to_string(attempts.size()) + " base points" : std::string()) +
+                        "); try a finer mesh or another --base-vertex");
+    }
+    for (const auto& [what, value] : {std::pair<const char*, double>{"paired sides mismatch", group.max_side_mismatch},
+                                      std::pair<const char*, double>{"the relation's residual is", group.relation_residual}}) {
+      if (!(value > kSideTarget)) continue;
+      char warning[200];
+      std::snprintf(warning, sizeof warning, "%s %.2g, above the 1e-9 target", what, value);
+      print_warnings({warning}, global);
     }
 
     progress("atlases");
@@ -300,6 +347,7 @@ Action add_structure_command(CLI::App& app, const GlobalOptions& global) {
     j["flow"] = flow;
     j["fundamental_group"] = {{"generators", basis.names}, {"relation", relation_string(genus)},
                               {"base_vertex", basis.base_vertex},
+                              {"base_vertex_attempts", attempts},
                               {"hyperbolic_shortening", {{"replaced", shortening.replaced},
                                                          {"passes", shortening.passes},
                                                          {"verified", shortening.verified},

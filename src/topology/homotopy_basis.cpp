@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numeric>
 
 namespace erlangen {
@@ -30,8 +31,14 @@ std::string homotopy_basis_status_message(HomotopyBasisStatus status) {
   return "unknown status";
 }
 
-Index default_base_vertex(const HalfedgeMesh& mesh, const EdgeData<double>& lengths) {
-  if (mesh.vertex_count() == 0) return kInvalidIndex;
+namespace {
+
+// The double sweep's distances from the ends p, q of an approximate diameter.
+struct DoubleSweep {
+  std::vector<double> dp, dq;
+};
+
+DoubleSweep double_sweep(const HalfedgeMesh& mesh, const EdgeData<double>& lengths) {
   auto farthest = [](const std::vector<double>& d) {
     Index best = 0;
     for (Index v = 0; v < Index(d.size()); ++v)
@@ -39,18 +46,49 @@ Index default_base_vertex(const HalfedgeMesh& mesh, const EdgeData<double>& leng
     return best;
   };
   const Index p = farthest(detail::shortest_path_tree(mesh, lengths, 0).distance);
-  const auto dp = detail::shortest_path_tree(mesh, lengths, p).distance;
-  const Index q = farthest(dp);
-  const auto dq = detail::shortest_path_tree(mesh, lengths, q).distance;
-  Index best = p;
+  DoubleSweep sweep;
+  sweep.dp = detail::shortest_path_tree(mesh, lengths, p).distance;
+  sweep.dq = detail::shortest_path_tree(mesh, lengths, farthest(sweep.dp)).distance;
+  return sweep;
+}
+
+Index most_central(const DoubleSweep& sweep) {
+  Index best = 0;
   double best_value = std::numeric_limits<double>::infinity();
-  for (Index v = 0; v < mesh.vertex_count(); ++v) {
-    const double value = std::max(dp[v], dq[v]);
+  for (Index v = 0; v < Index(sweep.dp.size()); ++v) {
+    const double value = std::max(sweep.dp[v], sweep.dq[v]);
     if (value < best_value) best_value = value, best = v;
   }
   return best;
 }
 
+}  // namespace
+
+Index default_base_vertex(const HalfedgeMesh& mesh, const EdgeData<double>& lengths) {
+  if (mesh.vertex_count() == 0) return kInvalidIndex;
+  return most_central(double_sweep(mesh, lengths));
+}
+
+std::vector<Index> base_vertex_candidates(const HalfedgeMesh& mesh, const EdgeData<double>& lengths, int count) {
+  if (mesh.vertex_count() == 0 || count <= 0) return {};
+  const DoubleSweep sweep = double_sweep(mesh, lengths);
+  std::vector<Index> chosen{most_central(sweep)};
+  const double central = 1.25 * std::max(sweep.dp[std::size_t(chosen[0])], sweep.dq[std::size_t(chosen[0])]);
+  std::vector<double> nearest = detail::shortest_path_tree(mesh, lengths, chosen[0]).distance;
+  while (Index(chosen.size()) < count) {
+    Index next = kInvalidIndex;
+    for (Index v = 0; v < mesh.vertex_count(); ++v) {
+      const std::size_t i = std::size_t(v);
+      if (!(std::max(sweep.dp[i], sweep.dq[i]) <= central) || !std::isfinite(nearest[i]) || !(nearest[i] > 0)) continue;
+      if (next == kInvalidIndex || nearest[i] > nearest[std::size_t(next)]) next = v;
+    }
+    if (next == kInvalidIndex) break;
+    chosen.push_back(next);
+    const std::vector<double> d = detail::shortest_path_tree(mesh, lengths, next).distance;
+    for (std::size_t i = 0; i < nearest.size(); ++i) nearest[i] = std::min(nearest[i], d[i]);
+  }
+  return chosen;
+}
 
 HomotopyBasis homotopy_basis(const HalfedgeMesh& mesh, const EdgeData<double>& lengths,
                              const HomotopyBasisOptions& options) {

@@ -156,5 +156,28 @@ INSTANTIATE_TEST_SUITE_P(ClosedGenusTwoAndMore, StructureOnSharedMeshes,
                            return name;
                          });
 
+// fertility_46k.off's default base point gives a domain reaching 19.7 whose sides mismatch by
+// ~4e-6; structure then tries other central base points and keeps the best, which meets the
+// side target (its relation residual, ~2.6e-9, is warned about, not hidden).
+TEST(StructureCommand, RetriesOtherBasePointsWhenTheSidesMismatch) {
+  if (test::shared_mesh_dir().empty()) GTEST_SKIP() << "../shared/data/meshes is absent";
+  const fs::path dir = test::temp_dir("structure_retry");
+  const auto r = test::run_cli({"structure", (test::shared_mesh_dir() / "fertility_46k.off").string(), "-o",
+                                (dir / "out").string(), "--layers", "0"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::ifstream in(dir / "out" / "structure.json");
+  const auto j = nlohmann::json::parse(in);
+  const auto& attempts = j["fundamental_group"]["base_vertex_attempts"];
+  ASSERT_GE(attempts.size(), 2u);
+  EXPECT_GT(attempts[0]["max_side_mismatch"].get<double>(), 1e-9);
+  EXPECT_NE(r.err.find("trying base vertex"), std::string::npos) << r.err;
+  const double chosen = j["layout"]["max_side_mismatch"].get<double>();
+  EXPECT_LE(chosen, 1e-9);
+  bool found = false;
+  for (const auto& a : attempts) found = found || (a["base_vertex"] == j["fundamental_group"]["base_vertex"] && a["max_side_mismatch"].get<double>() == chosen);
+  EXPECT_TRUE(found) << "the chosen base point is one of the attempts";
+  if (j["relation_residual"].get<double>() > 1e-9) EXPECT_NE(r.err.find("relation's residual"), std::string::npos) << r.err;
+}
+
 }  // namespace
 }  // namespace erlangen

@@ -20,6 +20,8 @@
 #include <cctype>
 #include <fstream>
 #include <set>
+#include <limits>
+#include <queue>
 #include <sstream>
 
 namespace erlangen {
@@ -380,6 +382,48 @@ std::string case_name(const testing::TestParamInfo<std::string>& info) {
 INSTANTIATE_TEST_SUITE_P(CanonicalBasis, DoublesOfLargeSharedMeshes,
                          testing::Values("beetle.obj", "bunny_open.obj", "mask.off", "face.obj", "plane_holes.obj"),
                          case_name);
+
+// The retry candidates of `structure`: the default first, then farthest-point samples of the
+// central vertices, so each new candidate is at least as close to the earlier ones as the one
+// before it was (the greedy max-min distances never increase), checked with a Dijkstra of its own.
+TEST(BaseVertexCandidates, DefaultFirstThenSpreadOut) {
+  const Surface s = build_surface(generate_surface({.kind = SurfaceKind::Genus, .target_faces = 3000, .genus = 3}));
+  const EdgeData<double> lengths = edge_lengths_from_positions(s.mesh, s.positions);
+  const std::vector<Index> candidates = base_vertex_candidates(s.mesh, lengths, 5);
+  ASSERT_EQ(candidates.size(), 5u);
+  EXPECT_EQ(candidates[0], default_base_vertex(s.mesh, lengths));
+  auto distances_from = [&](Index source) {
+    std::vector<double> d(std::size_t(s.mesh.vertex_count()), std::numeric_limits<double>::infinity());
+    using Item = std::pair<double, Index>;
+    std::priority_queue<Item, std::vector<Item>, std::greater<>> heap;
+    d[std::size_t(source)] = 0;
+    heap.push({0, source});
+    while (!heap.empty()) {
+      const auto [dv, v] = heap.top();
+      heap.pop();
+      if (dv > d[std::size_t(v)]) continue;
+      const Index first = s.mesh.vertex_halfedge(v);
+      Index h = first;
+      do {
+        const Index w = s.mesh.head(h);
+        const double dw = dv + lengths[HalfedgeMesh::edge(h)];
+        if (dw < d[std::size_t(w)]) d[std::size_t(w)] = dw, heap.push({dw, w});
+        h = s.mesh.next_outgoing(h);
+      } while (h != first);
+    }
+    return d;
+  };
+  std::vector<double> nearest = distances_from(candidates[0]);
+  double previous = std::numeric_limits<double>::infinity();
+  for (std::size_t k = 1; k < candidates.size(); ++k) {
+    const double spread = nearest[std::size_t(candidates[k])];
+    EXPECT_GT(spread, 0) << "candidate " << k << " repeats an earlier one";
+    EXPECT_LE(spread, previous * (1 + 1e-12)) << "candidate " << k;
+    previous = spread;
+    const std::vector<double> d = distances_from(candidates[k]);
+    for (std::size_t i = 0; i < nearest.size(); ++i) nearest[i] = std::min(nearest[i], d[i]);
+  }
+}
 
 }  // namespace
 }  // namespace erlangen

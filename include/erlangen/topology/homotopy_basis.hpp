@@ -33,6 +33,14 @@ SurfaceLoop reversed(const SurfaceLoop& loop);
 // is what the hyperbolic layout later wants of the fundamental domain's base point.
 Index default_base_vertex(const HalfedgeMesh& mesh, const EdgeData<double>& lengths);
 
+// Up to `count` base points to try in turn, default_base_vertex() first: then, among the central
+// vertices (max(d(p, .), d(q, .)) within 25% of its minimum), each one farthest from those
+// already chosen. The fundamental domain's reach, and so the layout's precision, swings with the
+// base point at high genus (reach 11-44 over the vertices of one genus-6 mesh); spread-out
+// central candidates are what a retry wants. Like default_base_vertex() (whose sweep starts at
+// vertex 0) the set can depend on the numbering; the sampling itself uses distances only.
+std::vector<Index> base_vertex_candidates(const HalfedgeMesh& mesh, const EdgeData<double>& lengths, int count);
+
 struct HomotopyBasisOptions {
   std::optional<Index> base_vertex;  // none: default_base_vertex()
 };
