@@ -119,7 +119,12 @@ TEST(EdgePaths, HyperbolicGenusTwoPathsDevelopToTheOriginalEdges) {
               log.size(), (long long)c.moved, (long long)s.mesh.edge_count(), c.longest, c.worst);
   EXPECT_GT(log.size(), 300u);
   EXPECT_GT(c.longest, 3u);
-  EXPECT_LT(c.worst, 1e-12);
+  // Rounding compounds through the flip history (each Ptolemy flip reuses lengths made by earlier
+  // ones) and the hyperbolic development: observed 3e-13 on the release build's mesh (1506 flips)
+  // and 1.4e-12 on the sanitizer build's (1509 flips; CGAL's mesher gives a slightly different
+  // mesh there). A path in a wrong homotopy class is off by O(1), so 1e-11 still separates them
+  // by ten orders of magnitude.
+  EXPECT_LT(c.worst, 1e-11);
 }
 
 }  // namespace

@@ -47,23 +47,36 @@ TEST(StraightenedMetric, AdversarialGenusTwoGivesTheStructure) {
 }
 
 TEST(StraightenedMetric, FoldedInputFacesAreReportedNotPassedOn) {
-  // Slivers pulled only 2% off their long side: the conformal factor pushes a few degree-3
-  // vertices across their sliver's long side, so those input faces fold over in the final metric
-  // (observed 1 to 5 of ~1500 faces, max |K| > 3 with them left out) and no metric on the input exists
-  // with straight faces; it must be refused, never passed on.
-  const Surface s = build_surface(test::with_slivers(test::genus_soup(2, 600), 3, 0.02));
-  UniformizationOptions options;
-  options.scheme = ConformalScheme::VertexScaling;
-  const Uniformization u = uniformize(s.mesh, edge_lengths_from_positions(s.mesh, s.positions), options);
-  ASSERT_TRUE(u.flow.converged()) << u.flow.reason;
-  ASSERT_TRUE(u.straightened.has_value());
-  EXPECT_FALSE(u.straightened->valid);
-  EXPECT_FALSE(u.straightened->invalid_faces.empty());
-  EXPECT_NE(u.straightened->reason.find("common refinement"), std::string::npos) << u.straightened->reason;
-  EXPECT_EQ(u.mesh_lengths.size(), 0);
-  EXPECT_EQ(u.lengths_on_input.size(), 0);
-  std::printf("genus 2, slivers at 2%%: %lld flips, %zu folded faces (first %lld)\n", (long long)u.straightened->flips,
-              u.straightened->invalid_faces.size(), (long long)u.straightened->invalid_faces.front());
+  // Slivers pulled only a few percent off their long side: the conformal factor pushes some
+  // degree-3 vertices across their sliver's long side, so those input faces fold over in the
+  // final metric (observed 1 to 5 of ~1500 faces at 2%, max |K| > 3 with them left out) and no
+  // metric on the input exists with straight faces; it must be refused, never passed on. Which
+  // pulls fold depends on the mesh (CGAL's mesher differs slightly between builds), so several
+  // are tried (on the sanitizer build's mesh 0.003-0.01 and 0.03 folded, 0.02 did not; on the
+  // release build's, 0.02 folded): at least one must fold, and every one must be consistent.
+  int folding = 0;
+  for (const double pull : {0.003, 0.006, 0.01, 0.02, 0.03}) {
+    const Surface s = build_surface(test::with_slivers(test::genus_soup(2, 600), 3, pull));
+    UniformizationOptions options;
+    options.scheme = ConformalScheme::VertexScaling;
+    const Uniformization u = uniformize(s.mesh, edge_lengths_from_positions(s.mesh, s.positions), options);
+    ASSERT_TRUE(u.flow.converged()) << u.flow.reason;
+    ASSERT_TRUE(u.straightened.has_value());
+    const StraightenedMetric& st = *u.straightened;
+    EXPECT_EQ(st.valid, st.invalid_faces.empty() && st.max_curvature_error <= 1e-10 * 2 * std::numbers::pi) << pull;
+    if (st.valid) {
+      EXPECT_EQ(u.mesh_lengths.size(), s.mesh.edge_count()) << pull;
+      continue;
+    }
+    EXPECT_NE(st.reason.find("common refinement"), std::string::npos) << st.reason;
+    EXPECT_EQ(u.mesh_lengths.size(), 0) << pull;
+    EXPECT_EQ(u.lengths_on_input.size(), 0) << pull;
+    if (st.invalid_faces.empty()) continue;
+    ++folding;
+    std::printf("genus 2, slivers at %g: %lld flips, %zu folded faces (first %lld)\n", pull, (long long)st.flips,
+                st.invalid_faces.size(), (long long)st.invalid_faces.front());
+  }
+  EXPECT_GT(folding, 0) << "no pull folded a face: the refusal went untested";
 }
 
 TEST(StraightenedMetric, AdversarialTorusIsFlatOnTheInput) {
