@@ -2,9 +2,14 @@
 #include "implicit_surface_mesher.hpp"
 
 #include <CGAL/Complex_2_in_triangulation_3.h>
+#include <CGAL/Delaunay_triangulation_3.h>
+#include <CGAL/Delaunay_triangulation_cell_base_with_circumcenter_3.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Implicit_surface_3.h>
+#include <CGAL/Robust_circumcenter_traits_3.h>
+#include <CGAL/Surface_mesh_cell_base_3.h>
 #include <CGAL/Surface_mesh_default_criteria_3.h>
-#include <CGAL/Surface_mesh_default_triangulation_3.h>
+#include <CGAL/Surface_mesh_vertex_base_3.h>
 #include <CGAL/make_surface_mesh.h>
 
 #include <cmath>
@@ -16,7 +21,33 @@ namespace erlangen::generate {
 
 namespace {
 
-using Tr = CGAL::Surface_mesh_default_triangulation_3;
+// CGAL's Surface_mesh_default_triangulation_3 with time-stamped vertices and cells. Without the
+// stamps, handles compare by address, and the mesher's queue of bad facets (ordered by quality,
+// then by cell handle) refines in an order that depends on the heap layout: the same call gave
+// different meshes in the release and the sanitizer builds, and even after other allocations in
+// one process. With Has_timestamp, Compact_container compares (and hashes) handles by creation
+// order, as CGAL's Mesh_3 does for the same reason, so the mesh is a function of the input alone.
+template <class Base>
+class TimeStamped : public Base {
+ public:
+  using Has_timestamp = CGAL::Tag_true;
+  template <class Tds>
+  struct Rebind_TDS {
+    using Other = TimeStamped<typename Base::template Rebind_TDS<Tds>::Other>;
+  };
+  using Base::Base;
+  std::size_t time_stamp() const { return time_stamp_; }
+  void set_time_stamp(const std::size_t& stamp) { time_stamp_ = stamp; }
+
+ private:
+  std::size_t time_stamp_ = std::size_t(-1);
+};
+
+using Kernel = CGAL::Robust_circumcenter_traits_3<CGAL::Exact_predicates_inexact_constructions_kernel>;
+using VertexBase = TimeStamped<CGAL::Surface_mesh_vertex_base_3<Kernel>>;
+using CellBase = TimeStamped<CGAL::Delaunay_triangulation_cell_base_with_circumcenter_3<
+    Kernel, CGAL::Surface_mesh_cell_base_3<Kernel>>>;
+using Tr = CGAL::Delaunay_triangulation_3<Kernel, CGAL::Triangulation_data_structure_3<VertexBase, CellBase>>;
 using C2t3 = CGAL::Complex_2_in_triangulation_3<Tr>;
 using Gt = Tr::Geom_traits;
 using Point = Gt::Point_3;

@@ -20,9 +20,8 @@ struct ImplicitSurface {
 
 // A closed manifold mesh of {value = 0} with facets of circumradius <= facet_size and corner
 // angles >= min_angle_degrees (CGAL's surface mesher, Manifold_tag). Orientation is whatever CGAL
-// produced; the caller orients it. Initial points come from fixed rays, not CGAL's global
-// random generator, but the result is still not bit-reproducible: the mesher's queue of bad
-// facets breaks ties by cell address, so the refinement order depends on heap layout.
+// produced; the caller orients it. Deterministic: initial points come from fixed rays, not
+// CGAL's global random generator, and handles are ordered by creation, not by address.
 // \throw std::runtime_error if the mesher yields no facets.
 TriangleMesh mesh_implicit_surface(const ImplicitSurface& surface, double facet_size, double min_angle_degrees = 30.0);
 

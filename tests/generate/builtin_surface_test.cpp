@@ -10,6 +10,7 @@
 #include <numbers>
 #include <numeric>
 #include <stdexcept>
+#include <vector>
 
 namespace erlangen {
 namespace {
@@ -217,13 +218,29 @@ TEST(BuiltinSurface, GenusTwoRefinedTo200kFaces) {
   expect_good_surface(options(SurfaceKind::Genus, 200000), -2, 0);
 }
 
-// The genus kind is left out: CGAL's surface mesher orders its refinement queue by cell
-// address, so its coarse mesh is not bit-reproducible (topology and quality checks still hold).
 TEST(BuiltinSurface, LatticeKindsAreDeterministic) {
   for (SurfaceKind kind : {SurfaceKind::Sphere, SurfaceKind::Torus, SurfaceKind::Disk, SurfaceKind::Annulus,
                            SurfaceKind::Pants}) {
     const PolygonSoup a = generate_surface(options(kind, 5000));
     const PolygonSoup b = generate_surface(options(kind, 5000));
+    EXPECT_EQ(a.triangles, b.triangles) << a.source;
+    EXPECT_EQ(a.positions, b.positions) << a.source;
+  }
+}
+
+// The genus kind comes from CGAL's surface mesher, whose refinement queue would order cells by
+// address: the same call then gave another mesh after other allocations (and in the sanitizer
+// build). Between the two calls here the heap is disturbed on purpose, blocks of many sizes
+// kept alive, so a comparison by address would see a different layout.
+TEST(BuiltinSurface, GenusKindIsDeterministicWhateverTheHeap) {
+  for (int g : {2, 3}) {
+    SurfaceOptions o = options(SurfaceKind::Genus, 3000);
+    o.genus = g;
+    const PolygonSoup a = generate_surface(o);
+    std::vector<std::vector<char>> clutter;
+    for (int k = 0; k < 2000; ++k) clutter.emplace_back(std::size_t(16 + (k * 7919) % 5000));
+    for (std::size_t k = 0; k < clutter.size(); k += 3) clutter[k] = {};
+    const PolygonSoup b = generate_surface(o);
     EXPECT_EQ(a.triangles, b.triangles) << a.source;
     EXPECT_EQ(a.positions, b.positions) << a.source;
   }
