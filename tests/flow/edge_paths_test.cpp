@@ -120,11 +120,9 @@ TEST(EdgePaths, HyperbolicGenusTwoPathsDevelopToTheOriginalEdges) {
   EXPECT_GT(log.size(), 300u);
   EXPECT_GT(c.longest, 3u);
   // Rounding compounds through the flip history (each Ptolemy flip reuses lengths made by earlier
-  // ones) and the hyperbolic development: observed 3e-13 on the release build's mesh (1506 flips)
-  // and 1.4e-12 on the sanitizer build's (1509 flips; CGAL's mesher gives a slightly different
-  // mesh there). A path in a wrong homotopy class is off by O(1), so 1e-11 still separates them
-  // by ten orders of magnitude.
-  EXPECT_LT(c.worst, 1e-11);
+  // ones) and the hyperbolic development: observed 2.9e-13 (1515 flips). A path in a wrong
+  // homotopy class is off by O(1).
+  EXPECT_LT(c.worst, 1e-12);
 }
 
 }  // namespace
