@@ -37,6 +37,7 @@ add_library(erlangen STATIC
   src/flow/conformal_problem.cpp
   src/flow/edge_paths.cpp
   src/flow/intrinsic_delaunay.cpp
+  src/flow/quad_polish.cpp
   src/flow/ricci_flow.cpp
   src/flow/spherical_uniformization.cpp
   src/flow/straightened_metric.cpp
@@ -53,6 +54,7 @@ add_library(erlangen STATIC
   src/geometry/edge_length_geometry.cpp
   src/geometry/geodesic_distance.cpp
   src/geometry/mobius_centering.cpp
+  src/geometry/quad_triangle_geometry.cpp
   src/geometry/triangle_geometry.cpp
   src/hyperbolic/klein.cpp
   src/hyperbolic/mobius.cpp
@@ -97,7 +99,9 @@ add_library(erlangen STATIC
   src/topology/tutte_chord.cpp
 )
 target_include_directories(erlangen PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(erlangen PUBLIC Eigen3::Eigen PRIVATE CHOLMOD::CHOLMOD OpenMP::OpenMP_CXX)
+# libquadmath (ships with GCC): __float128 transcendental functions for the quadruple-precision
+# metric polish and layouts (quad_polish.hpp).
+target_link_libraries(erlangen PUBLIC Eigen3::Eigen quadmath PRIVATE CHOLMOD::CHOLMOD OpenMP::OpenMP_CXX)
 set_source_files_properties(src/linalg/sparse_cholesky.cpp PROPERTIES COMPILE_DEFINITIONS ERLANGEN_HAVE_CHOLMOD)
 target_compile_options(erlangen PRIVATE ${ERLANGEN_WARNINGS})
 

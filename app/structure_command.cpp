@@ -7,6 +7,7 @@
 #include "structure_flat.hpp"
 
 #include "erlangen/core/error.hpp"
+#include "erlangen/flow/quad_polish.hpp"
 #include "erlangen/geometry/edge_length_geometry.hpp"
 #include "erlangen/hyperbolic/klein.hpp"
 #include "erlangen/io/write_mesh.hpp"
@@ -178,7 +179,14 @@ Action add_structure_command(CLI::App& app, const GlobalOptions& global) {
       HyperbolicLayout layout;
       FuchsianGroup group;
       double reach = 0;  // the domain's largest distance from its centre
+      bool quad_lengths = false;  // laid out from the metric polished in quadruple precision
     };
+    // A curvature residual K moves a vertex at reach d by ~K sinh(d) (quad_polish.hpp): the
+    // double metric's K ~ 5e-15 keeps the 1e-9 targets up to d ~ 10, beyond which the domain is
+    // laid out again from the metric polished in quadruple precision, computed once when first
+    // needed (genus 2 at 100k and 1M faces reaches less and pays nothing).
+    constexpr double kDoubleMetricReach = 10;
+    std::optional<QuadPolishedMetric> polished;
     auto attempt = [&](std::optional<Index> base_vertex) -> std::unique_ptr<Attempt> {
       auto a = std::make_unique<Attempt>();
       progress("canonical basis");
@@ -206,8 +214,34 @@ Action add_structure_command(CLI::App& app, const GlobalOptions& global) {
       const auto edge_length = [&](Index h) { return hyperbolic[HalfedgeMesh::edge(domain.surface_halfedge[h])]; };
       a->layout = layout_hyperbolic_disk(domain.disk, edge_length);
       a->group = fuchsian_group(domain, a->layout, edge_length);
-      for (const HyperboloidPoint& p : a->layout.hyperboloid) a->reach = std::max(a->reach, std::acosh(std::max(1.0, p.z())));
+      auto measure_reach = [&a] {
+        a->reach = 0;
+        for (const HyperboloidPoint& p : a->layout.hyperboloid) a->reach = std::max(a->reach, std::acosh(std::max(1.0, p.z())));
+      };
+      measure_reach();
       seconds["layout_and_group"] = seconds.value("layout_and_group", 0.0) + since(s0);
+      if (a->reach > kDoubleMetricReach) {
+        if (!polished) {
+          progress("polishing the metric in quadruple precision");
+          polished = polish_hyperbolic_metric(closed, metric.mesh_lengths);
+          seconds["quad_polish"] = polished->seconds;
+          if (!polished->converged)
+            print_warnings({"quadruple-precision polish: " + polished->reason + "; the double metric is laid out"}, global);
+        }
+        if (polished->converged) {
+          progress("layout and Fuchsian group from the quadruple-precision metric");
+          s0 = Clock::now();
+          const EdgeData<Quad> refined = refined_hyperbolic_lengths(a->basis.refined, closed, polished->lengths);
+          std::vector<Quad> halfedge_length(std::size_t(domain.disk.halfedge_count()));
+          for (Index h = 0; h < domain.disk.halfedge_count(); ++h)
+            halfedge_length[std::size_t(h)] = refined[HalfedgeMesh::edge(domain.surface_halfedge[h])];
+          a->layout = layout_hyperbolic_disk(domain.disk, halfedge_length);
+          a->group = fuchsian_group(domain, a->layout, halfedge_length);
+          a->quad_lengths = true;
+          measure_reach();
+          seconds["quad_layout_and_group"] = seconds.value("quad_layout_and_group", 0.0) + since(s0);
+        }
+      }
       return a;
     };
     std::unique_ptr<Attempt> chosen = attempt(o->base_vertex ? std::optional<Index>(Index(*o->base_vertex)) : std::nullopt);
@@ -217,7 +251,7 @@ Action add_structure_command(CLI::App& app, const GlobalOptions& global) {
     // and keep the best.
     nlohmann::json attempts = nlohmann::json::array();
     attempts.push_back({{"base_vertex", chosen->basis.base_vertex}, {"reach", chosen->reach},
-                        {"max_side_mismatch", chosen->group.max_side_mismatch}});
+                        {"max_side_mismatch", chosen->group.max_side_mismatch}, {"quad_lengths", chosen->quad_lengths}});
     constexpr double kSideTarget = 1e-9;
     if (!o->base_vertex && !(chosen->group.max_side_mismatch <= kSideTarget)) {
       const std::vector<Index> candidates = base_vertex_candidates(closed, lengths, 5);
@@ -227,7 +261,7 @@ Action add_structure_command(CLI::App& app, const GlobalOptions& global) {
                        chosen->group.max_side_mismatch, chosen->reach, int(candidates[c]));
         std::unique_ptr<Attempt> next = attempt(candidates[c]);
         attempts.push_back({{"base_vertex", next->basis.base_vertex}, {"reach", next->reach},
-                            {"max_side_mismatch", next->group.max_side_mismatch}});
+                            {"max_side_mismatch", next->group.max_side_mismatch}, {"quad_lengths", next->quad_lengths}});
         if (next->group.max_side_mismatch < chosen->group.max_side_mismatch) chosen = std::move(next);
       }
     }
@@ -344,6 +378,13 @@ Action add_structure_command(CLI::App& app, const GlobalOptions& global) {
     nlohmann::json flow = uniformization_json(metric, o->flow);
     flow.erase("history");
     flow.erase("files");
+    if (polished)
+      flow["quad_polish"] = {{"converged", polished->converged},
+                             {"steps", polished->steps},
+                             {"max_curvature_before", polished->max_curvature_before},
+                             {"max_curvature_after", polished->max_curvature_after},
+                             {"max_relative_change", polished->max_relative_change},
+                             {"seconds", polished->seconds}};
     j["flow"] = flow;
     j["fundamental_group"] = {{"generators", basis.names}, {"relation", relation_string(genus)},
                               {"base_vertex", basis.base_vertex},
@@ -374,6 +415,7 @@ Action add_structure_command(CLI::App& app, const GlobalOptions& global) {
                    {"max_relative_edge_error", layout.max_relative_edge_error},
                    {"domain_area", metric.flow.total_area},
                    {"reach", reach},
+                   {"lengths_precision", chosen->quad_lengths ? "quad" : "double"},
                    {"tiles", tiles.size()}};
     j["geodesic_domain"] = {{"area", geodesic.area},
                             {"interior_angles", geodesic.interior_angles},

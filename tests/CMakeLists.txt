@@ -12,6 +12,7 @@ add_executable(erlangen_tests
   app/spherical_structure_test.cpp
   flow/edge_paths_test.cpp
   flow/intrinsic_delaunay_test.cpp
+  flow/quad_polish_test.cpp
   flow/ricci_flow_test.cpp
   flow/shared_meshes_flow_test.cpp
   flow/spherical_uniformization_test.cpp

@@ -1,12 +1,15 @@
 #include "erlangen/layout/hyperbolic_layout.hpp"
 
+#include "erlangen/geometry/quad_triangle_geometry.hpp"
 #include "erlangen/geometry/triangle_geometry.hpp"
 #include "erlangen/hyperbolic/poincare.hpp"
 #include "erlangen/mesh/surgery.hpp"
 
 #include <Eigen/Geometry>
+#include <quadmath.h>
 
 #include <algorithm>
+#include <limits>
 #include <cmath>
 #include <numbers>
 #include <queue>
@@ -84,24 +87,61 @@ Eigen::Matrix<Real, 3, 3> rotation(long double theta) {
   return m;
 }
 
+// Quadruple-precision lengths: the translation by sinhq and the turn from the corner's cosine and
+// sine (quad_triangle_geometry.hpp), so that nothing is rounded to long double.
+QuadFrame translation_x(Quad d) {
+  const Quad s = sinhq(d), c = quad_sqrt(1 + s * s);
+  QuadFrame m;
+  m << c, 0, s, 0, 1, 0, s, 0, c;
+  return m;
+}
+
+// Rotation by pi - theta, the turn at a corner of angle theta.
+QuadFrame turn(const QuadCorner& corner) {
+  const Quad r = quad_sqrt(corner.cos * corner.cos + corner.sin * corner.sin);
+  const Quad c = -corner.cos / r, s = corner.sin / r;
+  QuadFrame m;
+  m << c, -s, 0, s, c, 0, 0, 0, 1;
+  return m;
+}
+
+// The steps of the developing map along a halfedge h of a face: the translation by its length,
+// and the turn at head(h) (rotation by pi minus the angle opposite prev(h)).
+template <typename Real>
+struct DoubleLengthSteps {
+  const HalfedgeMesh& disk;
+  const std::function<double(Index)>& length;
+  Eigen::Matrix<Real, 3, 3> translation(Index h) const { return translation_x<Real>(length(h)); }
+  Eigen::Matrix<Real, 3, 3> turn(Index h) const {
+    const double at_head = corner_angle_from_lengths(length(disk.prev(h)), length(h), length(disk.next(h)), Background::Hyperbolic);
+    return rotation<Real>(std::numbers::pi_v<long double> - at_head);
+  }
+};
+
+struct QuadLengthSteps {
+  const HalfedgeMesh& disk;
+  const std::vector<Quad>& length;
+  QuadFrame translation(Index h) const { return translation_x(length[std::size_t(h)]); }
+  QuadFrame turn(Index h) const {
+    return erlangen::turn(hyperbolic_corner(length[std::size_t(disk.prev(h))], length[std::size_t(h)], length[std::size_t(disk.next(h))]));
+  }
+};
+
 // Frames of every interior halfedge, breadth first from `root_face`: F(next h) = F(h) T(l_h)
 // R(pi - angle at head(h)) within a face, and across an edge F(twin h) = F(h) T(l_h) R(pi).
 // Boundary halfedges keep the zero matrix.
-template <typename Real>
-std::vector<Eigen::Matrix<Real, 3, 3>> develop(const HalfedgeMesh& disk, const std::function<double(Index)>& length, Index root_face) {
+template <typename Real, typename Steps>
+std::vector<Eigen::Matrix<Real, 3, 3>> develop(const HalfedgeMesh& disk, const Steps& steps, Index root_face) {
   using Frame = Eigen::Matrix<Real, 3, 3>;
-  const long double pi = std::numbers::pi_v<long double>;
   std::vector<Frame> frame(disk.halfedge_count(), Frame::Zero());
   auto set_face_frames = [&](Index h, const Frame& frame_h) {
     const Index hn = disk.next(h), hp = disk.prev(h);
-    const double la = length(h), lb = length(hn), lc = length(hp);
-    // Angles at head(h) (opposite prev(h)) and at head(next h) (opposite h).
-    const double at_b = corner_angle_from_lengths(lc, la, lb, Background::Hyperbolic);
-    const double at_c = corner_angle_from_lengths(la, lb, lc, Background::Hyperbolic);
     frame[h] = frame_h;
-    frame[hn] = frame_h * translation_x<Real>(la) * rotation<Real>(pi - at_b);
-    frame[hp] = frame[hn] * translation_x<Real>(lb) * rotation<Real>(pi - at_c);
+    frame[hn] = frame_h * steps.translation(h) * steps.turn(h);
+    frame[hp] = frame[hn] * steps.translation(hn) * steps.turn(hn);
   };
+  Frame half_turn;  // rotation by pi
+  half_turn << -1, 0, 0, 0, -1, 0, 0, 0, 1;
   std::vector<char> done(disk.face_count(), 0);
   std::queue<Index> queue;
   done[root_face] = 1;
@@ -116,7 +156,7 @@ std::vector<Eigen::Matrix<Real, 3, 3>> develop(const HalfedgeMesh& disk, const s
       const Index g = disk.face(t);
       if (g == kInvalidIndex || done[g]) continue;
       done[g] = 1;
-      set_face_frames(t, frame[h] * translation_x<Real>(length(h)) * rotation<Real>(pi));
+      set_face_frames(t, frame[h] * steps.translation(h) * half_turn);
       queue.push(g);
     }
   }
@@ -177,17 +217,11 @@ std::vector<QuadPoint> vertex_positions(const HalfedgeMesh& disk, const std::vec
   return position;
 }
 
-HyperbolicLayout layout_hyperbolic_disk(const HalfedgeMesh& disk, const std::function<double(Index)>& length) {
-  HyperbolicLayout layout;
+namespace {
+
+// Positions, Poincaré coordinates and the edge-length check of a layout whose frames are set.
+void finish_layout(const HalfedgeMesh& disk, const std::function<double(Index)>& length, HyperbolicLayout& layout) {
   const Index V = disk.vertex_count();
-  const Index root_face = central_face(disk);
-  layout.halfedge_frame = recentred<long double>(disk, develop<long double>(disk, length, root_face), layout.hyperboloid);
-  // The reach that matters is the one from the centre of mass (the root face can sit off-centre,
-  // and software quad arithmetic costs ~50x: 14 s instead of 0.3 s for the layout at 1M faces).
-  double far = 1;  // the largest t: cosh of the reach from the centre
-  for (const HyperboloidPoint& p : layout.hyperboloid) far = std::max(far, p.z());
-  if (std::acosh(far) > double(kLongDoubleReach))
-    layout.halfedge_frame = recentred<Quad>(disk, develop<Quad>(disk, length, root_face), layout.hyperboloid);
   layout.poincare.resize(V);
   for (Index v = 0; v < V; ++v) layout.poincare[v] = hyperboloid_to_poincare(layout.hyperboloid[v]);
   for (Index e = 0; e < disk.edge_count(); ++e) {
@@ -196,6 +230,54 @@ HyperbolicLayout layout_hyperbolic_disk(const HalfedgeMesh& disk, const std::fun
     const double d = hyperbolic_distance(layout.hyperboloid[disk.tail(h)], layout.hyperboloid[disk.head(h)]);
     layout.max_relative_edge_error = std::max(layout.max_relative_edge_error, std::abs(d - l) / l);
   }
+}
+
+// The face closest to the origin of a recentred layout (smallest sum of its corners' t): the root
+// for developing again. Precision goes with the reach from the root, eps e^(2 reach), and
+// central_face() (combinatorial) sat 7.45 off the centre of mass on casting.off's domain (reach
+// 20.9): frames developed to 28 from their root kept ~1e-9 in quadruple precision, and the sides
+// mismatched by 1e-6 even on a metric polished to max |K| 7e-29.
+Index face_nearest_origin(const HalfedgeMesh& disk, const std::vector<HyperboloidPoint>& position) {
+  Index best = 0;
+  double best_t = std::numeric_limits<double>::infinity();
+  for (Index f = 0; f < disk.face_count(); ++f) {
+    const Triangle t = disk.face_vertices(f);
+    const double sum = position[std::size_t(t[0])].z() + position[std::size_t(t[1])].z() + position[std::size_t(t[2])].z();
+    if (sum < best_t) best_t = sum, best = f;
+  }
+  return best;
+}
+
+}  // namespace
+
+HyperbolicLayout layout_hyperbolic_disk(const HalfedgeMesh& disk, const std::function<double(Index)>& length) {
+  HyperbolicLayout layout;
+  const Index root_face = central_face(disk);
+  const DoubleLengthSteps<long double> long_double_steps{disk, length};
+  layout.halfedge_frame = recentred<long double>(disk, develop<long double>(disk, long_double_steps, root_face), layout.hyperboloid);
+  // The reach that matters is the one from the centre of mass (the root face can sit off-centre,
+  // and software quad arithmetic costs ~50x: 14 s instead of 0.3 s for the layout at 1M faces).
+  double far = 1;  // the largest t: cosh of the reach from the centre
+  for (const HyperboloidPoint& p : layout.hyperboloid) far = std::max(far, p.z());
+  if (std::acosh(far) > double(kLongDoubleReach)) {
+    const DoubleLengthSteps<Quad> quad_steps{disk, length};
+    layout.halfedge_frame =
+        recentred<Quad>(disk, develop<Quad>(disk, quad_steps, face_nearest_origin(disk, layout.hyperboloid)), layout.hyperboloid);
+  }
+  finish_layout(disk, length, layout);
+  return layout;
+}
+
+HyperbolicLayout layout_hyperbolic_disk(const HalfedgeMesh& disk, const std::vector<Quad>& halfedge_length) {
+  HyperbolicLayout layout;
+  const std::function<double(Index)> rounded = [&](Index h) { return double(halfedge_length[std::size_t(h)]); };
+  // A first development in long double finds the centre, from which the quadruple one starts.
+  const DoubleLengthSteps<long double> long_double_steps{disk, rounded};
+  recentred<long double>(disk, develop<long double>(disk, long_double_steps, central_face(disk)), layout.hyperboloid);
+  const QuadLengthSteps steps{disk, halfedge_length};
+  layout.halfedge_frame =
+      recentred<Quad>(disk, develop<Quad>(disk, steps, face_nearest_origin(disk, layout.hyperboloid)), layout.hyperboloid);
+  finish_layout(disk, rounded, layout);
   return layout;
 }
 

@@ -1,6 +1,7 @@
 #include "erlangen/structure/fuchsian_group.hpp"
 
 #include <Eigen/LU>
+#include <quadmath.h>
 
 #include <algorithm>
 #include <cmath>
@@ -27,6 +28,14 @@ Frame inverse(const Frame& f) {
 // drift off the group by ~1e-19 e^(2d) (points left the hyperboloid by 1e-10 at genus 3).
 Frame translation_x(long double d) {
   const Quad s = std::sinh(d), c = quad_sqrt(1 + s * s);
+  Frame m;
+  m << c, 0, s, 0, 1, 0, s, 0, c;
+  return m;
+}
+Frame translation_x(double d) { return translation_x(static_cast<long double>(d)); }
+// For quadruple-precision lengths: sinh in it too.
+Frame translation_x(Quad d) {
+  const Quad s = sinhq(d), c = quad_sqrt(1 + s * s);
   Frame m;
   m << c, 0, s, 0, 1, 0, s, 0, c;
   return m;
@@ -166,8 +175,11 @@ double relation_residual_on_domain(const std::vector<Eigen::Matrix3d>& generator
   return relation_residual_around_corners(g, corner_frames(domain, layout));
 }
 
-FuchsianGroup fuchsian_group(const FundamentalDomain& domain, const HyperbolicLayout& layout,
-                             const std::function<double(Index)>& edge_length) {
+namespace {
+
+// `edge_length(h)` returns a double or a Quad; translation_x follows its precision.
+template <typename EdgeLength>
+FuchsianGroup side_pairing_group(const FundamentalDomain& domain, const HyperbolicLayout& layout, const EdgeLength& edge_length) {
   FuchsianGroup group;
   const auto& F = layout.halfedge_frame;
   // A vertex's position from the frame of a halfedge leaving it (extended precision).
@@ -215,6 +227,18 @@ FuchsianGroup fuchsian_group(const FundamentalDomain& domain, const HyperbolicLa
   }
   group.relation_residual = relation_residual_around_corners(generators, corner_frames(domain, layout));
   return group;
+}
+
+}  // namespace
+
+FuchsianGroup fuchsian_group(const FundamentalDomain& domain, const HyperbolicLayout& layout,
+                             const std::function<double(Index)>& edge_length) {
+  return side_pairing_group(domain, layout, edge_length);
+}
+
+FuchsianGroup fuchsian_group(const FundamentalDomain& domain, const HyperbolicLayout& layout,
+                             const std::vector<Quad>& halfedge_length) {
+  return side_pairing_group(domain, layout, [&](Index h) { return halfedge_length[std::size_t(h)]; });
 }
 
 Su11Lift su11_lift(const QuadFrame& m) {

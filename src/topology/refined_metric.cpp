@@ -1,6 +1,9 @@
 #include "erlangen/topology/refined_metric.hpp"
 
+#include "erlangen/geometry/quad_triangle_geometry.hpp"
 #include "erlangen/geometry/triangle_geometry.hpp"
+
+#include <quadmath.h>
 
 #include <Eigen/Core>
 
@@ -13,7 +16,24 @@ namespace erlangen {
 
 namespace {
 
-using Point = Eigen::Vector3d;
+// The few functions refined_lengths needs, in double and in quadruple precision.
+double sqrt_of(double x) { return std::sqrt(x); }
+double asinh_of(double x) { return std::asinh(x); }
+Quad sqrt_of(Quad x) { return sqrtq(x); }
+Quad asinh_of(Quad x) { return asinhq(x); }
+
+// The input face's corners on the hyperboloid: corner 0 at (0, 0, 1), corner 1 on the x axis.
+template <typename Point>
+std::array<Point, 3> hyperbolic_corners(double a, double b, double c) {
+  const double alpha = corner_angle_from_lengths(b, c, a, Background::Hyperbolic);  // at corner 0
+  return {Point(0, 0, 1), Point(std::sinh(a), 0, std::cosh(a)),
+          Point(std::sinh(c) * std::cos(alpha), std::sinh(c) * std::sin(alpha), std::cosh(c))};
+}
+template <typename Point>
+std::array<Point, 3> hyperbolic_corners(Quad a, Quad b, Quad c) {
+  const QuadCorner alpha = hyperbolic_corner(b, c, a);
+  return {Point(0, 0, 1), Point(sinhq(a), 0, coshq(a)), Point(sinhq(c) * alpha.cos, sinhq(c) * alpha.sin, coshq(c))};
+}
 
 // Every refined edge measured inside its input face. Flat: the face in the plane z = 0, points
 // by barycentric coordinates, Euclidean distance. Hyperbolic: the face on the hyperboloid
@@ -21,35 +41,35 @@ using Point = Eigen::Vector3d;
 // normalized: the Klein model's projective map, which takes straight segments of the input's
 // Euclidean triangle to geodesic segments, so the refined triangles tile the hyperbolic one
 // exactly and an edge point depends only on its input edge (both faces agree).
-EdgeData<double> refined_lengths(const RefinedMesh& refined, const HalfedgeMesh& input, const EdgeData<double>& lengths,
-                                 Background background) {
+template <typename Real>
+EdgeData<Real> refined_lengths(const RefinedMesh& refined, const HalfedgeMesh& input, const EdgeData<Real>& lengths,
+                               Background background) {
+  using Point = Eigen::Matrix<Real, 3, 1>;
   const bool hyperbolic = background == Background::Hyperbolic;
   const HalfedgeMesh& mesh = refined.mesh;
-  EdgeData<double> result(mesh, -1.0);
+  EdgeData<Real> result(mesh, Real(-1));
   auto normalized = [&](const Point& p) -> Point {
     if (!hyperbolic) return p;
-    return p / std::sqrt(p.z() * p.z() - p.x() * p.x() - p.y() * p.y());
+    return p / sqrt_of(p.z() * p.z() - p.x() * p.x() - p.y() * p.y());
   };
-  auto distance = [&](const Point& p, const Point& q) {
+  auto distance = [&](const Point& p, const Point& q) -> Real {
     const Point d = p - q;
-    if (!hyperbolic) return d.norm();
+    if (!hyperbolic) return sqrt_of(d.squaredNorm());
     // 2 asinh(|p - q|_M / 2): no cancellation for short edges (the Minkowski square of a chord
     // between points of the hyperboloid is positive).
-    return 2 * std::asinh(0.5 * std::sqrt(std::max(0.0, d.x() * d.x() + d.y() * d.y() - d.z() * d.z())));
+    return 2 * asinh_of(sqrt_of(std::max(Real(0), d.x() * d.x() + d.y() * d.y() - d.z() * d.z())) / 2);
   };
   for (Index f = 0; f < mesh.face_count(); ++f) {
     // The input face: corner 0 at the origin, corner 1 on the x axis, corner 2 above it.
     const Index F = refined.input_face[f];
     const Index h0 = input.face_halfedge(F), h1 = input.next(h0), h2 = input.next(h1);
-    const double a = lengths[HalfedgeMesh::edge(h0)], b = lengths[HalfedgeMesh::edge(h1)], c = lengths[HalfedgeMesh::edge(h2)];
+    const Real a = lengths[HalfedgeMesh::edge(h0)], b = lengths[HalfedgeMesh::edge(h1)], c = lengths[HalfedgeMesh::edge(h2)];
     std::array<Point, 3> corner;
     if (hyperbolic) {
-      const double alpha = corner_angle_from_lengths(b, c, a, Background::Hyperbolic);  // at corner 0
-      corner = {Point(0, 0, 1), Point(std::sinh(a), 0, std::cosh(a)),
-                Point(std::sinh(c) * std::cos(alpha), std::sinh(c) * std::sin(alpha), std::cosh(c))};
+      corner = hyperbolic_corners<Point>(a, b, c);
     } else {
-      const double x = (a * a + c * c - b * b) / (2 * a);
-      corner = {Point(0, 0, 0), Point(a, 0, 0), Point(x, std::sqrt(std::max(0.0, c * c - x * x)), 0)};
+      const Real x = (a * a + c * c - b * b) / (2 * a);
+      corner = {Point(0, 0, 0), Point(a, 0, 0), Point(x, sqrt_of(std::max(Real(0), c * c - x * x)), 0)};
     }
     const Triangle corners = input.face_vertices(F);
     auto corner_of = [&](Index v) -> int {
@@ -63,10 +83,10 @@ EdgeData<double> refined_lengths(const RefinedMesh& refined, const HalfedgeMesh&
       if (p.input_halfedge != kInvalidIndex) {
         const Point& from = corner[corner_of(input.tail(p.input_halfedge))];
         const Point& to = corner[corner_of(input.head(p.input_halfedge))];
-        return normalized(from + p.t * (to - from));
+        return normalized(from + Real(p.t) * (to - from));
       }
       if (p.face != F) throw std::logic_error("refined metric: a refined vertex does not lie on its input face");
-      return normalized(p.bary[0] * corner[0] + p.bary[1] * corner[1] + p.bary[2] * corner[2]);
+      return normalized(Real(p.bary[0]) * corner[0] + Real(p.bary[1]) * corner[1] + Real(p.bary[2]) * corner[2]);
     };
     Index h = mesh.face_halfedge(f);
     for (int k = 0; k < 3; ++k, h = mesh.next(h)) {
@@ -84,6 +104,10 @@ EdgeData<double> refined_flat_lengths(const RefinedMesh& refined, const Halfedge
 }
 
 EdgeData<double> refined_hyperbolic_lengths(const RefinedMesh& refined, const HalfedgeMesh& input, const EdgeData<double>& lengths) {
+  return refined_lengths(refined, input, lengths, Background::Hyperbolic);
+}
+
+EdgeData<Quad> refined_hyperbolic_lengths(const RefinedMesh& refined, const HalfedgeMesh& input, const EdgeData<Quad>& lengths) {
   return refined_lengths(refined, input, lengths, Background::Hyperbolic);
 }
 

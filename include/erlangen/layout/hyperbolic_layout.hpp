@@ -44,6 +44,11 @@ struct HyperbolicLayout {
 // Lays out every face of `disk` (which must be simply connected: a disk) breadth-first from a
 // central face; `length(h)` gives the hyperbolic length of the edge of disk halfedge h.
 HyperbolicLayout layout_hyperbolic_disk(const HalfedgeMesh& disk, const std::function<double(Index)>& length);
+// The same from quadruple-precision lengths (per disk halfedge, a boundary one its twin's), e.g.
+// of a metric polished in it (quad_polish.hpp), developed entirely in quadruple precision: the
+// double lengths' angles (~1e-16) move a vertex at reach d by ~1e-16 sinh(d), and the long double
+// turns of the other overload by ~1e-19 sinh(d).
+HyperbolicLayout layout_hyperbolic_disk(const HalfedgeMesh& disk, const std::vector<Quad>& halfedge_length);
 
 // Each vertex of `disk` at the origin of one frame of a halfedge leaving it: for a boundary vertex
 // the one along the boundary (the side the Fuchsian group's side maps are checked on), so that

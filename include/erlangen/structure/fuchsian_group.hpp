@@ -70,6 +70,9 @@ double relation_residual_on_domain(const std::vector<Eigen::Matrix3d>& generator
 // `edge_length(h)`: the hyperbolic length of disk halfedge h's edge, as given to the layout.
 FuchsianGroup fuchsian_group(const FundamentalDomain& domain, const HyperbolicLayout& layout,
                              const std::function<double(Index)>& edge_length);
+// The same with quadruple-precision lengths per disk halfedge, as given to that layout.
+FuchsianGroup fuchsian_group(const FundamentalDomain& domain, const HyperbolicLayout& layout,
+                             const std::vector<Quad>& halfedge_length);
 
 // The SU(1,1) lift [[a, b], [conj b, conj a]] of a Lorentz matrix, with a^2 = ((m00 + m11) +
 // i (m10 - m01)) / 2 and b = (m02 + i m12) / (2 a) (klein.hpp), computed from the extended

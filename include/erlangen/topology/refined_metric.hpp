@@ -7,6 +7,7 @@
 // refined double would not be.
 #pragma once
 
+#include "erlangen/layout/quad_precision.hpp"
 #include "erlangen/mesh/halfedge_mesh.hpp"
 #include "erlangen/mesh/mesh_data.hpp"
 #include "erlangen/topology/canonical_basis.hpp"
@@ -25,5 +26,9 @@ EdgeData<double> refined_flat_lengths(const RefinedMesh& refined, const Halfedge
 // such points. The refined metric is then hyperbolic (zero curvature at every new vertex) and
 // isometric to the input's. \throw std::logic_error as refined_flat_lengths.
 EdgeData<double> refined_hyperbolic_lengths(const RefinedMesh& refined, const HalfedgeMesh& input, const EdgeData<double>& lengths);
+// The same in quadruple precision, for a metric polished in it (quad_polish.hpp): the double
+// version rounds a refined edge of length l to ~1e-16 / l relative (a chord of two points of
+// norm ~1), which left max |K| ~ 3e-14 at casting.off's refined vertices.
+EdgeData<Quad> refined_hyperbolic_lengths(const RefinedMesh& refined, const HalfedgeMesh& input, const EdgeData<Quad>& lengths);
 
 }  // namespace erlangen

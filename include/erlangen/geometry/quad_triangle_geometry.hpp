@@ -1,0 +1,23 @@
+// Hyperbolic triangles from their side lengths in quadruple precision (Quad, quad_precision.hpp;
+// the transcendental functions from GCC's libquadmath), for the metric polish and the layouts of
+// domains that reach far from their centre: there an angle error delta moves a vertex by about
+// delta sinh(reach), so the double angles of triangle_geometry.hpp (delta ~ 1e-16) are off by
+// 1e-7 at reach 21. The same half-angle formula with Kahan's ordering of the half-perimeter
+// differences as there.
+#pragma once
+
+#include "erlangen/layout/quad_precision.hpp"
+
+namespace erlangen {
+
+struct QuadCorner {
+  Quad angle = 0;
+  Quad cos = 1;  // of the angle, from the half-angle formula (no trigonometric call)
+  Quad sin = 0;
+};
+
+// The corner opposite side a of the hyperbolic triangle with sides a, b, c. Requires a triangle
+// (strict triangle inequality); a violated one gives the degenerate angle 0 or pi.
+QuadCorner hyperbolic_corner(Quad a, Quad b, Quad c);
+
+}  // namespace erlangen
