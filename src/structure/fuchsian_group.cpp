@@ -182,9 +182,6 @@ template <typename EdgeLength>
 FuchsianGroup side_pairing_group(const FundamentalDomain& domain, const HyperbolicLayout& layout, const EdgeLength& edge_length) {
   FuchsianGroup group;
   const auto& F = layout.halfedge_frame;
-  // A vertex's position from the frame of a halfedge leaving it (extended precision).
-  auto tail_point = [&](Index h) -> Point { return F[h].col(2); };
-  auto head_point = [&](Index h) -> Point { return (F[h] * translation_x(edge_length(h))).col(2); };
   Frame half_turn;  // rotation by pi about the origin
   half_turn << -1, 0, 0, 0, -1, 0, 0, 0, 1;
   std::map<std::string, Frame> by_label;
@@ -194,21 +191,33 @@ FuchsianGroup side_pairing_group(const FundamentalDomain& domain, const Hyperbol
     // Both sides run counter-clockwise around the disk, so the partner is traversed backwards:
     // its last vertex is glued to this side's first. The frame of a partner halfedge, turned
     // round (base at its head, pointing back, its face on the right), is carried onto the frame
-    // of the side halfedge glued to it. The middle of the side is used: it lies closest to the
-    // domain's centre, where the frames are most accurate.
-    const std::size_t n = side.halfedges.size(), mid = n / 2;
+    // of the side halfedge glued to it. The halfedge nearest the domain's centre is used, where
+    // the frames are most accurate (the side's middle can lie 9 further out: casting.off).
+    const std::size_t n = side.halfedges.size();
     if (partner.halfedges.size() != n) throw std::logic_error("paired sides of different lengths");
-    const Index hs = side.halfedges[mid], hp = partner.halfedges[n - 1 - mid];
+    std::size_t ref = 0;
+    for (std::size_t k = 1; k < n; ++k)
+      if (F[side.halfedges[k]](2, 2) < F[side.halfedges[ref]](2, 2)) ref = k;
+    const Index hs = side.halfedges[ref], hp = partner.halfedges[n - 1 - ref];
     const Frame turned = F[hp] * translation_x(edge_length(hp)) * half_turn;
     const Frame T = F[hs] * inverse(turned);
     factored[side.label] = {F[hs], turned};
     group.factored_side_maps.push_back({F[hs], turned});
+    // Each glued pair compared in the frame of the side's copy, from the factored map: the
+    // product T x of a side map (entries up to e^(2 reach)) and a point far out rounds to
+    // eps e^(3 reach), which on casting.off (reach 20.9) read 3e-7 where the frames agree to
+    // 4e-16; (F_k^-1 F_hs)(turned^-1 F_p) e3 multiplies two quotients of nearby frames.
+    const Frame from_partner = inverse(turned);
+    const Point origin(0, 0, 1);
+    auto glued_distance = [&](const Frame& at_side, const Frame& at_partner) {
+      return double(distance((inverse(at_side) * F[hs]) * ((from_partner * at_partner) * origin), origin));
+    };
     double mismatch = 0;
     for (std::size_t k = 0; k < n; ++k) {
       const Index s = side.halfedges[k], p = partner.halfedges[n - 1 - k];
       // Side vertex k is tail(s); it is glued to head(p). The side's last vertex likewise.
-      mismatch = std::max(mismatch, double(distance(T * head_point(p), tail_point(s))));
-      if (k + 1 == n) mismatch = std::max(mismatch, double(distance(T * tail_point(p), head_point(s))));
+      mismatch = std::max(mismatch, glued_distance(F[s], F[p] * translation_x(edge_length(p))));
+      if (k + 1 == n) mismatch = std::max(mismatch, glued_distance(F[s] * translation_x(edge_length(s)), F[p]));
     }
     group.max_side_mismatch = std::max(group.max_side_mismatch, mismatch);
     group.side_maps.push_back(T.cast<double>());

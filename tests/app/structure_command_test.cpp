@@ -110,15 +110,31 @@ TEST(StructureCommand, FlippedVertexScalingMetricIsStraightenedOntoTheInput) {
 
 // Item 10 of issue 5 on real meshes: every closed genus >= 2 model of ../shared that the pipeline
 // handles gets the invariants of the built-in surface. The other closed genus >= 2 models are
-// refused with a reason, not passed on, and are listed in the notes of issue 5: 9handles.off,
-// casting.off, boot.obj and fertility_46k.off ("the layout lost precision": their domains reach
-// 20-35 from the centre), feline.off and seahorse.off (no circle pattern on that triangulation).
+// refused with a reason, not passed on, and are listed in the notes of issue 5: 9handles.off
+// (the atlas's transitions miss at reach 24) and boot.obj (the sides mismatch by 4e-5 at reach
+// 32, beyond quadruple precision), feline.off and seahorse.off (no circle pattern on that
+// triangulation). casting.off is RetriesOtherBasePointsWhenTheSidesMismatch's.
 struct SharedClosedMesh {
   const char* file;
   int genus;
 };
 
 class StructureOnSharedMeshes : public ::testing::TestWithParam<SharedClosedMesh> {};
+
+// The targets of issue 5 on a structure.json of a genus-g surface.
+void expect_hyperbolic_targets(const nlohmann::json& j, int genus) {
+  EXPECT_EQ(j["topology"]["genus"], genus);
+  ASSERT_EQ(j["fuchsian_group"].size(), std::size_t(2 * genus));
+  EXPECT_LT(j["relation_residual"].get<double>(), 1e-9);
+  EXPECT_LT(j["layout"]["max_side_mismatch"].get<double>(), 1e-9);
+  EXPECT_NEAR(j["layout"]["domain_area"].get<double>(), 4 * std::numbers::pi * (genus - 1), 1e-8 * genus);
+  for (const auto& g : j["fuchsian_group"]) EXPECT_GT(std::abs(g["trace"].get<double>()), 2.0) << g["name"];
+  for (const auto& atlas : {j["atlas"], j["hyperbolic_atlas"]}) {
+    EXPECT_TRUE(atlas["covers_every_face"].get<bool>());
+    EXPECT_TRUE(atlas["all_injective"].get<bool>());
+    EXPECT_LT(atlas["max_transition_residual"].get<double>(), 1e-9);
+  }
+}
 
 TEST_P(StructureOnSharedMeshes, MeetTheTargets) {
   if (test::shared_mesh_dir().empty()) GTEST_SKIP() << "../shared/data/meshes is absent";
@@ -129,16 +145,11 @@ TEST_P(StructureOnSharedMeshes, MeetTheTargets) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   std::ifstream in(dir / "out" / "structure.json");
   const auto j = nlohmann::json::parse(in);
-  EXPECT_EQ(j["topology"]["genus"], m.genus);
-  ASSERT_EQ(j["fuchsian_group"].size(), std::size_t(2 * m.genus));
-  EXPECT_LT(j["relation_residual"].get<double>(), 1e-9);
-  EXPECT_LT(j["layout"]["max_side_mismatch"].get<double>(), 1e-9);
-  EXPECT_NEAR(j["layout"]["domain_area"].get<double>(), 4 * std::numbers::pi * (m.genus - 1), 1e-8 * m.genus);
-  for (const auto& g : j["fuchsian_group"]) EXPECT_GT(std::abs(g["trace"].get<double>()), 2.0) << g["name"];
-  for (const auto& atlas : {j["atlas"], j["hyperbolic_atlas"]}) {
-    EXPECT_TRUE(atlas["covers_every_face"].get<bool>());
-    EXPECT_TRUE(atlas["all_injective"].get<bool>());
-    EXPECT_LT(atlas["max_transition_residual"].get<double>(), 1e-9);
+  expect_hyperbolic_targets(j, m.genus);
+  // Domains reaching beyond 10 are laid out from the metric polished in quadruple precision.
+  if (j["layout"]["reach"].get<double>() > 10) {
+    EXPECT_EQ(j["layout"]["lengths_precision"], "quad");
+    EXPECT_LT(j["flow"]["quad_polish"]["max_curvature_after"].get<double>(), 1e-24);
   }
 }
 
@@ -146,6 +157,7 @@ INSTANTIATE_TEST_SUITE_P(ClosedGenusTwoAndMore, StructureOnSharedMeshes,
                          ::testing::Values(SharedClosedMesh{"3holes.off", 3}, SharedClosedMesh{"amphora.off", 2},
                                            SharedClosedMesh{"cup.off", 2}, SharedClosedMesh{"eight.off", 2},
                                            SharedClosedMesh{"eight_11k.off", 2}, SharedClosedMesh{"fertility.off", 4},
+                                           SharedClosedMesh{"fertility_46k.off", 4},
                                            SharedClosedMesh{"genus2.off", 2}, SharedClosedMesh{"genus3.off", 3},
                                            SharedClosedMesh{"joint.off", 2}, SharedClosedMesh{"triple_torus.off", 3},
                                            SharedClosedMesh{"vase.off", 2}, SharedClosedMesh{"double_torus.obj", 2}),
@@ -156,13 +168,15 @@ INSTANTIATE_TEST_SUITE_P(ClosedGenusTwoAndMore, StructureOnSharedMeshes,
                            return name;
                          });
 
-// fertility_46k.off's default base point gives a domain reaching 19.7 whose sides mismatch by
-// ~4e-6; structure then tries other central base points and keeps the best, which meets the
-// side target (its relation residual, ~2.6e-9, is warned about, not hidden).
+// casting.off (genus 9): its default base point gives a domain reaching 29 whose sides mismatch
+// by 0.17 even from the quadruple-precision metric (eps_quad e^(2 reach) ~ 1e-9 before the side
+// maps' own extrapolation); structure then tries other central base points and keeps the best,
+// which reaches 20.9 and meets every target (sides 1.5e-10, relation 6.7e-15, atlases 8.2e-10
+// measured). Slow: ~40 s in release, three attempts each laid out in quadruple precision.
 TEST(StructureCommand, RetriesOtherBasePointsWhenTheSidesMismatch) {
   if (test::shared_mesh_dir().empty()) GTEST_SKIP() << "../shared/data/meshes is absent";
   const fs::path dir = test::temp_dir("structure_retry");
-  const auto r = test::run_cli({"structure", (test::shared_mesh_dir() / "fertility_46k.off").string(), "-o",
+  const auto r = test::run_cli({"structure", (test::shared_mesh_dir() / "casting.off").string(), "-o",
                                 (dir / "out").string(), "--layers", "0"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   std::ifstream in(dir / "out" / "structure.json");
@@ -172,11 +186,15 @@ TEST(StructureCommand, RetriesOtherBasePointsWhenTheSidesMismatch) {
   EXPECT_GT(attempts[0]["max_side_mismatch"].get<double>(), 1e-9);
   EXPECT_NE(r.err.find("trying base vertex"), std::string::npos) << r.err;
   const double chosen = j["layout"]["max_side_mismatch"].get<double>();
-  EXPECT_LE(chosen, 1e-9);
   bool found = false;
   for (const auto& a : attempts) found = found || (a["base_vertex"] == j["fundamental_group"]["base_vertex"] && a["max_side_mismatch"].get<double>() == chosen);
   EXPECT_TRUE(found) << "the chosen base point is one of the attempts";
-  if (j["relation_residual"].get<double>() > 1e-9) EXPECT_NE(r.err.find("relation's residual"), std::string::npos) << r.err;
+  expect_hyperbolic_targets(j, 9);
+  EXPECT_EQ(j["layout"]["lengths_precision"], "quad");
+  const auto& polish = j["flow"]["quad_polish"];
+  EXPECT_TRUE(polish["converged"].get<bool>());
+  EXPECT_LT(polish["max_curvature_after"].get<double>(), 1e-24);
+  EXPECT_LT(polish["max_relative_change"].get<double>(), 1e-12);
 }
 
 }  // namespace

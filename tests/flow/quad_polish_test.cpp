@@ -10,6 +10,7 @@
 #include <quadmath.h>
 
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 
 namespace erlangen {
@@ -50,6 +51,9 @@ TEST_P(QuadPolish, BringsTheCurvatureFarBelowDoubleAndKeepsTheLengths) {
   for (Index e = 0; e < s.mesh.edge_count(); ++e)
     worst_relative = std::max(worst_relative, std::abs(double(polished.lengths[e]) - metric.mesh_lengths[e]) / metric.mesh_lengths[e]);
   EXPECT_LT(worst_relative, 1e-12);
+  std::printf("genus %d: max |K| %.3g -> %.3g in %d steps, lengths moved by %.3g relative, %.3f s\n", genus,
+              polished.max_curvature_before, polished.max_curvature_after, polished.steps, polished.max_relative_change,
+              polished.seconds);
 }
 
 INSTANTIATE_TEST_SUITE_P(GenusTwoAndThree, QuadPolish, ::testing::Values(2, 3));

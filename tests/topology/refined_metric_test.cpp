@@ -1,5 +1,6 @@
 #include "erlangen/topology/refined_metric.hpp"
 
+#include "erlangen/flow/quad_polish.hpp"
 #include "erlangen/flow/uniformization.hpp"
 #include "erlangen/generate/builtin_surface.hpp"
 #include "erlangen/geometry/edge_length_geometry.hpp"
@@ -9,6 +10,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
+#include <quadmath.h>
 #include <map>
 #include <numbers>
 
@@ -67,6 +70,37 @@ TEST(RefinedHyperbolicLengths, CarryTheInputsMetricIsometrically) {
     ++kept;
   }
   EXPECT_GT(kept, s.mesh.edge_count() / 2);
+}
+
+// The quadruple-precision version on a metric polished in it: the refined metric keeps the
+// polish's curvature at every vertex, the new ones included (the double version rounds a refined
+// edge of length l to ~1e-16 / l relative), and agrees with the double refined lengths to their
+// own rounding.
+TEST(RefinedHyperbolicLengths, QuadrupleCarryThePolishedMetric) {
+  SurfaceOptions options;
+  options.kind = SurfaceKind::Genus;
+  options.genus = 2;
+  options.target_faces = 1500;
+  const Surface s = build_surface(generate_surface(options));
+  const EdgeData<double> input_lengths = edge_lengths_from_positions(s.mesh, s.positions);
+  const CanonicalBasis basis = canonical_basis(s.mesh, input_lengths);
+  ASSERT_EQ(basis.status, CanonicalBasisStatus::Ok) << basis.reason;
+  ASSERT_GT(basis.refined.mesh.vertex_count(), s.mesh.vertex_count());
+  const Uniformization metric = uniformize(s.mesh, input_lengths);
+  ASSERT_TRUE(metric.flow.converged()) << metric.flow.reason;
+  const QuadPolishedMetric polished = polish_hyperbolic_metric(s.mesh, metric.mesh_lengths);
+  ASSERT_TRUE(polished.converged) << polished.reason;
+  const EdgeData<Quad> quad = refined_hyperbolic_lengths(basis.refined, s.mesh, polished.lengths);
+  const EdgeData<double> rounded = refined_hyperbolic_lengths(basis.refined, s.mesh, metric.mesh_lengths);
+  const VertexData<Quad> k = hyperbolic_curvature(basis.refined.mesh, quad);
+  double worst_k = 0, worst_relative = 0;
+  for (Index v = 0; v < k.size(); ++v) worst_k = std::max(worst_k, double(fabsq(k[v])));
+  for (Index e = 0; e < quad.size(); ++e) worst_relative = std::max(worst_relative, std::abs(double(quad[e]) - rounded[e]) / rounded[e]);
+  EXPECT_LT(worst_k, 1e-24);
+  // The double refined lengths round to ~1e-16 / l relative (observed 1.5e-14; slivers of the
+  // refinement can be 1e-4 long) and the flow moved them by ~1e-14.
+  EXPECT_LT(worst_relative, 1e-11);
+  std::printf("refined: max |K| %.3g, largest relative difference from the double lengths %.3g\n", worst_k, worst_relative);
 }
 
 }  // namespace
