@@ -191,34 +191,46 @@ FuchsianGroup side_pairing_group(const FundamentalDomain& domain, const Hyperbol
     // Both sides run counter-clockwise around the disk, so the partner is traversed backwards:
     // its last vertex is glued to this side's first. The frame of a partner halfedge, turned
     // round (base at its head, pointing back, its face on the right), is carried onto the frame
-    // of the side halfedge glued to it. The halfedge nearest the domain's centre is used, where
-    // the frames are most accurate (the side's middle can lie 9 further out: casting.off).
+    // of the side halfedge glued to it. Two halfedges are tried and the better kept: the side's
+    // middle, which halves the distance the map is extrapolated along the side (an error at the
+    // reference grows like e^r at distance r: best for a double metric, genus 5 built-in 2e-10
+    // against 1.3e-7), and the one nearest the domain's centre, where frames are most accurate
+    // (best far out: casting.off's middle of a5 lies 9 further out, 4e-10 against 1.6e-8).
     const std::size_t n = side.halfedges.size();
     if (partner.halfedges.size() != n) throw std::logic_error("paired sides of different lengths");
-    std::size_t ref = 0;
+    std::size_t nearest = 0;
     for (std::size_t k = 1; k < n; ++k)
-      if (F[side.halfedges[k]](2, 2) < F[side.halfedges[ref]](2, 2)) ref = k;
-    const Index hs = side.halfedges[ref], hp = partner.halfedges[n - 1 - ref];
-    const Frame turned = F[hp] * translation_x(edge_length(hp)) * half_turn;
-    const Frame T = F[hs] * inverse(turned);
-    factored[side.label] = {F[hs], turned};
-    group.factored_side_maps.push_back({F[hs], turned});
-    // Each glued pair compared in the frame of the side's copy, from the factored map: the
-    // product T x of a side map (entries up to e^(2 reach)) and a point far out rounds to
-    // eps e^(3 reach), which on casting.off (reach 20.9) read 3e-7 where the frames agree to
-    // 4e-16; (F_k^-1 F_hs)(turned^-1 F_p) e3 multiplies two quotients of nearby frames.
-    const Frame from_partner = inverse(turned);
+      if (F[side.halfedges[k]](2, 2) < F[side.halfedges[nearest]](2, 2)) nearest = k;
     const Point origin(0, 0, 1);
-    auto glued_distance = [&](const Frame& at_side, const Frame& at_partner) {
-      return double(distance((inverse(at_side) * F[hs]) * ((from_partner * at_partner) * origin), origin));
+    // The side map from reference halfedge `ref`, and its largest mismatch. Each glued pair is
+    // compared in the frame of the side's copy, from the factored map: the product T x of a side
+    // map (entries up to e^(2 reach)) and a far point rounds to eps e^(3 reach), which on
+    // casting.off (reach 20.9) read 3e-7 where the frames agree to 4e-16; (F_k^-1 F_hs)
+    // (turned^-1 F_p) e3 multiplies two quotients of nearby frames instead.
+    auto side_map = [&](std::size_t ref) -> std::pair<FactoredMap, double> {
+      const Index hs = side.halfedges[ref], hp = partner.halfedges[n - 1 - ref];
+      const Frame turned = F[hp] * translation_x(edge_length(hp)) * half_turn;
+      const Frame from_partner = inverse(turned);
+      auto glued_distance = [&](const Frame& at_side, const Frame& at_partner) {
+        return double(distance((inverse(at_side) * F[hs]) * ((from_partner * at_partner) * origin), origin));
+      };
+      double worst = 0;
+      for (std::size_t k = 0; k < n; ++k) {
+        const Index s = side.halfedges[k], p = partner.halfedges[n - 1 - k];
+        // Side vertex k is tail(s); it is glued to head(p). The side's last vertex likewise.
+        worst = std::max(worst, glued_distance(F[s], F[p] * translation_x(edge_length(p))));
+        if (k + 1 == n) worst = std::max(worst, glued_distance(F[s] * translation_x(edge_length(s)), F[p]));
+      }
+      return {FactoredMap{F[hs], turned}, worst};
     };
-    double mismatch = 0;
-    for (std::size_t k = 0; k < n; ++k) {
-      const Index s = side.halfedges[k], p = partner.halfedges[n - 1 - k];
-      // Side vertex k is tail(s); it is glued to head(p). The side's last vertex likewise.
-      mismatch = std::max(mismatch, glued_distance(F[s], F[p] * translation_x(edge_length(p))));
-      if (k + 1 == n) mismatch = std::max(mismatch, glued_distance(F[s] * translation_x(edge_length(s)), F[p]));
+    auto [map, mismatch] = side_map(n / 2);
+    if (nearest != n / 2) {
+      auto [other, other_mismatch] = side_map(nearest);
+      if (other_mismatch < mismatch) map = other, mismatch = other_mismatch;
     }
+    const Frame T = map.to * inverse(map.from);
+    factored[side.label] = map;
+    group.factored_side_maps.push_back(map);
     group.max_side_mismatch = std::max(group.max_side_mismatch, mismatch);
     group.side_maps.push_back(T.cast<double>());
     by_label[side.label] = T;
