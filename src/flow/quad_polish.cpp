@@ -38,13 +38,13 @@ VertexData<Quad> hyperbolic_curvature(const HalfedgeMesh& mesh, const EdgeData<Q
   VertexData<Quad> k(mesh, Quad(0));
   for (Index v = 0; v < mesh.vertex_count(); ++v) k[v] = mesh.is_boundary_vertex(v) ? kPi : 2 * kPi;
   for (Index f = 0; f < mesh.face_count(); ++f) {
-    Index h = mesh.face_halfedge(f);
-    for (int c = 0; c < 3; ++c, h = mesh.next(h)) {
-      // The corner at head(h), opposite prev(h).
-      const Index hp = mesh.prev(h), hn = mesh.next(h);
-      k[mesh.head(h)] -= hyperbolic_corner(lengths[HalfedgeMesh::edge(hp)], lengths[HalfedgeMesh::edge(h)],
-                                           lengths[HalfedgeMesh::edge(hn)]).angle;
-    }
+    const Index h0 = mesh.face_halfedge(f), h1 = mesh.next(h0), h2 = mesh.next(h1);
+    // Corner k is opposite side k: side h0 is opposite tail(h2), h1 opposite tail(h0), h2 opposite tail(h1).
+    const std::array<QuadCorner, 3> corner = hyperbolic_corners(lengths[HalfedgeMesh::edge(h0)], lengths[HalfedgeMesh::edge(h1)],
+                                                                 lengths[HalfedgeMesh::edge(h2)]);
+    k[mesh.tail(h2)] -= corner[0].angle;
+    k[mesh.tail(h0)] -= corner[1].angle;
+    k[mesh.tail(h1)] -= corner[2].angle;
   }
   return k;
 }

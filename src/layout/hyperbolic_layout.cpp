@@ -123,7 +123,8 @@ struct QuadLengthSteps {
   const std::vector<Quad>& length;
   QuadFrame translation(Index h) const { return translation_x(length[std::size_t(h)]); }
   QuadFrame turn(Index h) const {
-    return erlangen::turn(hyperbolic_corner(length[std::size_t(disk.prev(h))], length[std::size_t(h)], length[std::size_t(disk.next(h))]));
+    return erlangen::turn(
+        hyperbolic_corner(length[std::size_t(disk.prev(h))], length[std::size_t(h)], length[std::size_t(disk.next(h))], false));
   }
 };
 

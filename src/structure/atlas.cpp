@@ -1,6 +1,7 @@
 #include "erlangen/structure/atlas.hpp"
 
 #include <algorithm>
+#include <tuple>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -428,13 +429,31 @@ HyperbolicAtlas hyperbolic_atlas(const FundamentalDomain& domain, const Hyperbol
         const QuadFrame Qi0 = chart_frame(pi, F, disk, f0, ci.face_words[s0]);
         const QuadFrame Qj0 = chart_frame(pj, F, disk, f0, cj.face_words[std::size_t(in_j[std::size_t(f0)])]);
         const QuadFrame candidates[2] = {Qj0 * lorentz_inverse(Qi0), lorentz_inverse(cj.origin) * quad_word_matrix(group, word) * ci.origin};
-        // Each shared vertex is compared in the frames of a shared face at it, Q_i and Q_j:
-        // dist((Q_j^-1 M Q_i)(Q_i^-1 z_i), Q_j^-1 z_j), the same distance as dist(M z_i, z_j)
-        // but without multiplying M (entries up to e^(2 reach)) into a point far from the chart's
-        // origin, which rounds to eps e^(3 reach): casting.off's atlas read 8.9e-7 that way.
-        // For the first candidate Q_j^-1 M Q_i is (Q_j^-1 Q_j0)(Q_i0^-1 Q_i), quotients of frames
-        // of one chart. The Klein residual stays in chart j's coordinates, mapped as Q_j(...).
-        for (int c = 0; c < 2; ++c) {
+        // Each shared vertex is checked as dist(M z_i, z_j) in chart j's coordinates. M has
+        // entries up to e^(2 reach), and its product with a point far from the chart's origin
+        // rounds to eps e^(3 reach) (casting.off's atlas read 8.9e-7 that way where the frames
+        // agree to 1e-14), so a residual above kDirectResidual is measured again in the frames
+        // of a shared face at the vertex, Q_i and Q_j: dist((Q_j^-1 M Q_i)(Q_i^-1 z_i), Q_j^-1 z_j),
+        // the same distance; for the first candidate Q_j^-1 M Q_i = (Q_j^-1 Q_j0)(Q_i0^-1 Q_i),
+        // quotients of frames of one chart. The Klein residual stays in chart j's coordinates,
+        // the point mapped as Q_j(...). The direct check alone keeps genus 2 at 1M faces fast.
+        constexpr double kDirectResidual = 1e-11;
+        auto direct_residuals = [&](const QuadFrame& M) -> std::pair<double, double> {
+          double residual = 0, klein_residual = 0;
+          for (Index v : vertices) {
+            // The charts' quadruple-precision coordinates (their double rounding is AtlasChart's).
+            const QuadPoint& zi = coordinate(ci, pi, v);
+            const QuadPoint& zj = coordinate(cj, pj, v);
+            const QuadPoint mapped = on_hyperboloid(M * zi);
+            const double d = chord_distance(mapped, on_hyperboloid(zj));
+            residual = std::isfinite(d) ? std::max(residual, d) : std::numeric_limits<double>::infinity();
+            const QuadPoint k = M * QuadPoint(zi.x() / zi.z(), zi.y() / zi.z(), 1);
+            const Eigen::Vector2d dk(double(k.x() / k.z() - zj.x() / zj.z()), double(k.y() / k.z() - zj.y() / zj.z()));
+            klein_residual = std::max(klein_residual, dk.norm());
+          }
+          return {residual, klein_residual};
+        };
+        auto local_residuals = [&](int c) -> std::pair<double, double> {
           double residual = 0, klein_residual = 0;
           for (std::size_t s : faces) {
             const Index f = ci.faces[s];
@@ -445,7 +464,6 @@ HyperbolicAtlas hyperbolic_atlas(const FundamentalDomain& domain, const Hyperbol
                                            : QuadFrame(Qj_inverse * (candidates[1] * Qi));
             for (Index corner : disk.face_vertices(f)) {
               const Index v = domain.surface_vertex[std::size_t(corner)];
-              // The charts' quadruple-precision coordinates (their double rounding is AtlasChart's).
               const QuadPoint& zi = coordinate(ci, pi, v);
               const QuadPoint& zj = coordinate(cj, pj, v);
               const QuadPoint mapped_local = local * (lorentz_inverse(Qi) * zi);
@@ -456,6 +474,11 @@ HyperbolicAtlas hyperbolic_atlas(const FundamentalDomain& domain, const Hyperbol
               klein_residual = std::max(klein_residual, dk.norm());
             }
           }
+          return {residual, klein_residual};
+        };
+        for (int c = 0; c < 2; ++c) {
+          auto [residual, klein_residual] = direct_residuals(candidates[c]);
+          if (!(std::max(residual, klein_residual) <= kDirectResidual)) std::tie(residual, klein_residual) = local_residuals(c);
           if (c == 0 || residual < tr.residual) {
             tr.quad_map = candidates[c];
             tr.residual = residual;

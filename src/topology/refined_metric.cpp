@@ -24,14 +24,14 @@ Quad asinh_of(Quad x) { return asinhq(x); }
 
 // The input face's corners on the hyperboloid: corner 0 at (0, 0, 1), corner 1 on the x axis.
 template <typename Point>
-std::array<Point, 3> hyperbolic_corners(double a, double b, double c) {
+std::array<Point, 3> input_face_corners(double a, double b, double c) {
   const double alpha = corner_angle_from_lengths(b, c, a, Background::Hyperbolic);  // at corner 0
   return {Point(0, 0, 1), Point(std::sinh(a), 0, std::cosh(a)),
           Point(std::sinh(c) * std::cos(alpha), std::sinh(c) * std::sin(alpha), std::cosh(c))};
 }
 template <typename Point>
-std::array<Point, 3> hyperbolic_corners(Quad a, Quad b, Quad c) {
-  const QuadCorner alpha = hyperbolic_corner(b, c, a);
+std::array<Point, 3> input_face_corners(Quad a, Quad b, Quad c) {
+  const QuadCorner alpha = hyperbolic_corner(b, c, a, false);
   return {Point(0, 0, 1), Point(sinhq(a), 0, coshq(a)), Point(sinhq(c) * alpha.cos, sinhq(c) * alpha.sin, coshq(c))};
 }
 
@@ -66,7 +66,7 @@ EdgeData<Real> refined_lengths(const RefinedMesh& refined, const HalfedgeMesh& i
     const Real a = lengths[HalfedgeMesh::edge(h0)], b = lengths[HalfedgeMesh::edge(h1)], c = lengths[HalfedgeMesh::edge(h2)];
     std::array<Point, 3> corner;
     if (hyperbolic) {
-      corner = hyperbolic_corners<Point>(a, b, c);
+      corner = input_face_corners<Point>(a, b, c);
     } else {
       const Real x = (a * a + c * c - b * b) / (2 * a);
       corner = {Point(0, 0, 0), Point(a, 0, 0), Point(x, sqrt_of(std::max(Real(0), c * c - x * x)), 0)};

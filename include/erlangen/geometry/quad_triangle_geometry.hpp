@@ -8,6 +8,8 @@
 
 #include "erlangen/layout/quad_precision.hpp"
 
+#include <array>
+
 namespace erlangen {
 
 struct QuadCorner {
@@ -17,7 +19,12 @@ struct QuadCorner {
 };
 
 // The corner opposite side a of the hyperbolic triangle with sides a, b, c. Requires a triangle
-// (strict triangle inequality); a violated one gives the degenerate angle 0 or pi.
-QuadCorner hyperbolic_corner(Quad a, Quad b, Quad c);
+// (strict triangle inequality); a violated one gives the degenerate angle 0 or pi. Without
+// `with_angle` only cos and sin are computed (angle left 0), saving the atan2.
+QuadCorner hyperbolic_corner(Quad a, Quad b, Quad c, bool with_angle = true);
+
+// All three corners, opposite a, b and c: the four sinh of the half-perimeter and its differences
+// shared (libquadmath's functions are software, ~1 us each: this is what the polish costs).
+std::array<QuadCorner, 3> hyperbolic_corners(Quad a, Quad b, Quad c);
 
 }  // namespace erlangen
