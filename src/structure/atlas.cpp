@@ -466,10 +466,14 @@ HyperbolicAtlas hyperbolic_atlas(const FundamentalDomain& domain, const Hyperbol
               const Index v = domain.surface_vertex[std::size_t(corner)];
               const QuadPoint& zi = coordinate(ci, pi, v);
               const QuadPoint& zj = coordinate(cj, pj, v);
+              // Mapped back into chart j's coordinates by Q_j (entries ~e^(chart extent), not
+              // e^(2 reach)) and compared with z_j there: compared in Q_j's frame instead, a
+              // transition and a frame that are wrong together (9handles.off, words of 13-21
+              // letters) read 0 while their Klein residual was 1.9.
               const QuadPoint mapped_local = local * (lorentz_inverse(Qi) * zi);
-              const double d = chord_distance(on_hyperboloid(mapped_local), on_hyperboloid(Qj_inverse * zj));
-              residual = std::isfinite(d) ? std::max(residual, d) : std::numeric_limits<double>::infinity();
               const QuadPoint k = Qj * mapped_local;
+              const double d = chord_distance(on_hyperboloid(k), on_hyperboloid(zj));
+              residual = std::isfinite(d) ? std::max(residual, d) : std::numeric_limits<double>::infinity();
               const Eigen::Vector2d dk(double(k.x() / k.z() - zj.x() / zj.z()), double(k.y() / k.z() - zj.y() / zj.z()));
               klein_residual = std::max(klein_residual, dk.norm());
             }
@@ -479,7 +483,9 @@ HyperbolicAtlas hyperbolic_atlas(const FundamentalDomain& domain, const Hyperbol
         for (int c = 0; c < 2; ++c) {
           auto [residual, klein_residual] = direct_residuals(candidates[c]);
           if (!(std::max(residual, klein_residual) <= kDirectResidual)) std::tie(residual, klein_residual) = local_residuals(c);
-          if (c == 0 || residual < tr.residual) {
+          // The better candidate by both residuals (a hyperbolic residual alone once picked a
+          // garbage word product).
+          if (c == 0 || std::max(residual, klein_residual) < std::max(tr.residual, tr.klein_residual)) {
             tr.quad_map = candidates[c];
             tr.residual = residual;
             tr.klein_residual = klein_residual;

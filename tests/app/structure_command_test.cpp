@@ -111,9 +111,9 @@ TEST(StructureCommand, FlippedVertexScalingMetricIsStraightenedOntoTheInput) {
 // Item 10 of issue 5 on real meshes: every closed genus >= 2 model of ../shared that the pipeline
 // handles gets the invariants of the built-in surface. The other closed genus >= 2 models are
 // refused with a reason, not passed on, and are listed in the notes of issue 5: 9handles.off
-// (the atlas's transitions miss at reach 24) and boot.obj (the sides mismatch by 4e-5 at reach
-// 32, beyond quadruple precision), feline.off and seahorse.off (no circle pattern on that
-// triangulation). casting.off is RetriesOtherBasePointsWhenTheSidesMismatch's.
+// (sides 4e-13 at reach 24.3, but the atlas's transitions miss by 2e-6) and boot.obj (the sides
+// mismatch by 1e-5 at reach 32.3, beyond quadruple precision), feline.off and seahorse.off (no
+// circle pattern on that triangulation). casting.off is RetriesOtherBasePointsWhenTheSidesMismatch's.
 struct SharedClosedMesh {
   const char* file;
   int genus;
