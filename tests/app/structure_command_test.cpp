@@ -169,10 +169,10 @@ INSTANTIATE_TEST_SUITE_P(ClosedGenusTwoAndMore, StructureOnSharedMeshes,
                          });
 
 // casting.off (genus 9): its default base point gives a domain reaching 29 whose sides mismatch
-// by 0.17 even from the quadruple-precision metric (eps_quad e^(2 reach) ~ 1e-9 before the side
-// maps' own extrapolation); structure then tries other central base points and keeps the best,
-// which reaches 20.9 and meets every target (sides 1.5e-10, relation 6.7e-15, atlases 8.2e-10
-// measured). Slow: ~40 s in release, three attempts each laid out in quadruple precision.
+// by 1.1e-8 even from the quadruple-precision metric (frames keep ~eps_quad e^(2 reach) ~ 2e-9);
+// structure then tries other central base points and keeps the best, which reaches 20.9 and meets
+// every target (measured: sides 1.1e-15, relation 6.5e-15, atlases 7.4e-15 / 6.1e-13). Slow:
+// 11-16 s in release, three attempts each laid out in quadruple precision.
 TEST(StructureCommand, RetriesOtherBasePointsWhenTheSidesMismatch) {
   if (test::shared_mesh_dir().empty()) GTEST_SKIP() << "../shared/data/meshes is absent";
   const fs::path dir = test::temp_dir("structure_retry");
