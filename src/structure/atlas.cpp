@@ -376,11 +376,21 @@ HyperbolicAtlas hyperbolic_atlas(const FundamentalDomain& domain, const Hyperbol
   while (true) {
     const auto first = std::find(covered.begin(), covered.end(), 0);
     if (first == covered.end()) break;
+    // Only the uncovered faces near the first one: all of them in one patch spread it over the
+    // whole domain (on 9handles.off a patch of 195 faces reached 26.8 from its origin, and its
+    // transitions missed by 1.7e-6); the rest start patches of their own.
+    constexpr int kPatchHops = 16;
+    const Index root = Index(first - covered.begin());
+    std::vector<Index> root_vertices;
+    for (Index v : disk.face_vertices(root)) root_vertices.push_back(domain.surface_vertex[std::size_t(v)]);
+    const std::vector<int> from_root = hop_distance(neighbours, root_vertices);
     std::fill(core.begin(), core.end(), 0);
     for (Index f = 0; f < disk.face_count(); ++f)
       if (!covered[std::size_t(f)])
-        for (Index v : disk.face_vertices(f)) core[std::size_t(domain.surface_vertex[std::size_t(v)])] = 1;
-    const Index root = Index(first - covered.begin());
+        for (Index v : disk.face_vertices(f)) {
+          const std::size_t sv = std::size_t(domain.surface_vertex[std::size_t(v)]);
+          if (from_root[sv] <= kPatchHops) core[sv] = 1;
+        }
     placements.emplace_back();
     atlas.charts.push_back(build_chart("patch " + std::to_string(++atlas.patches), core, domain, layout, F, group,
                                        glued, glued_side, nv, root, true, placements.back()));

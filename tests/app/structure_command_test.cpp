@@ -110,13 +110,16 @@ TEST(StructureCommand, FlippedVertexScalingMetricIsStraightenedOntoTheInput) {
 
 // Item 10 of issue 5 on real meshes: every closed genus >= 2 model of ../shared that the pipeline
 // handles gets the invariants of the built-in surface. The other closed genus >= 2 models are
-// refused with a reason, not passed on, and are listed in the notes of issue 5: 9handles.off
-// (sides 4e-13 at reach 24.3, but the atlas's transitions miss by 2e-6) and boot.obj (the sides
-// mismatch by 1e-5 at reach 32.3, beyond quadruple precision), feline.off and seahorse.off (no
-// circle pattern on that triangulation). casting.off is RetriesOtherBasePointsWhenTheSidesMismatch's.
+// refused with a reason, not passed on, and are listed in the notes of issue 5: boot.obj (the
+// sides mismatch by 1e-5 at reach 32.3, beyond quadruple precision), feline.off and seahorse.off
+// (no circle pattern on that triangulation). casting.off is RetriesOtherBasePointsWhenTheSidesMismatch's.
 struct SharedClosedMesh {
   const char* file;
   int genus;
+  // Given as --base-vertex when >= 0: 9handles.off's default run finds vertex 5718 as its fifth
+  // base point (reach 24.3; the first four reach 32-35 and mismatch by 1e-4 to 8) in ~27 s; given,
+  // the run takes ~7 s.
+  int base_vertex = -1;
 };
 
 class StructureOnSharedMeshes : public ::testing::TestWithParam<SharedClosedMesh> {};
@@ -140,8 +143,10 @@ TEST_P(StructureOnSharedMeshes, MeetTheTargets) {
   if (test::shared_mesh_dir().empty()) GTEST_SKIP() << "../shared/data/meshes is absent";
   const SharedClosedMesh m = GetParam();
   const fs::path dir = test::temp_dir(std::string("structure_shared_") + m.file);
-  const auto r = test::run_cli({"structure", (test::shared_mesh_dir() / m.file).string(), "-o", (dir / "out").string(),
-                                "--layers", "1", "-q"});
+  std::vector<std::string> args = {"structure", (test::shared_mesh_dir() / m.file).string(), "-o", (dir / "out").string(),
+                                   "--layers", "1", "-q"};
+  if (m.base_vertex >= 0) args.insert(args.end(), {"--base-vertex", std::to_string(m.base_vertex)});
+  const auto r = test::run_cli(args);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   std::ifstream in(dir / "out" / "structure.json");
   const auto j = nlohmann::json::parse(in);
@@ -157,7 +162,7 @@ INSTANTIATE_TEST_SUITE_P(ClosedGenusTwoAndMore, StructureOnSharedMeshes,
                          ::testing::Values(SharedClosedMesh{"3holes.off", 3}, SharedClosedMesh{"amphora.off", 2},
                                            SharedClosedMesh{"cup.off", 2}, SharedClosedMesh{"eight.off", 2},
                                            SharedClosedMesh{"eight_11k.off", 2}, SharedClosedMesh{"fertility.off", 4},
-                                           SharedClosedMesh{"fertility_46k.off", 4},
+                                           SharedClosedMesh{"fertility_46k.off", 4}, SharedClosedMesh{"9handles.off", 9, 5718},
                                            SharedClosedMesh{"genus2.off", 2}, SharedClosedMesh{"genus3.off", 3},
                                            SharedClosedMesh{"joint.off", 2}, SharedClosedMesh{"triple_torus.off", 3},
                                            SharedClosedMesh{"vase.off", 2}, SharedClosedMesh{"double_torus.obj", 2}),
