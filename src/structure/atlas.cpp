@@ -1,6 +1,7 @@
 #include "erlangen/structure/atlas.hpp"
 
 #include <algorithm>
+#include <tuple>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -375,11 +376,21 @@ HyperbolicAtlas hyperbolic_atlas(const FundamentalDomain& domain, const Hyperbol
   while (true) {
     const auto first = std::find(covered.begin(), covered.end(), 0);
     if (first == covered.end()) break;
+    // Only the uncovered faces near the first one: all of them in one patch spread it over the
+    // whole domain (on 9handles.off a patch of 195 faces reached 26.8 from its origin, and its
+    // transitions missed by 1.7e-6); the rest start patches of their own.
+    constexpr int kPatchHops = 16;
+    const Index root = Index(first - covered.begin());
+    std::vector<Index> root_vertices;
+    for (Index v : disk.face_vertices(root)) root_vertices.push_back(domain.surface_vertex[std::size_t(v)]);
+    const std::vector<int> from_root = hop_distance(neighbours, root_vertices);
     std::fill(core.begin(), core.end(), 0);
     for (Index f = 0; f < disk.face_count(); ++f)
       if (!covered[std::size_t(f)])
-        for (Index v : disk.face_vertices(f)) core[std::size_t(domain.surface_vertex[std::size_t(v)])] = 1;
-    const Index root = Index(first - covered.begin());
+        for (Index v : disk.face_vertices(f)) {
+          const std::size_t sv = std::size_t(domain.surface_vertex[std::size_t(v)]);
+          if (from_root[sv] <= kPatchHops) core[sv] = 1;
+        }
     placements.emplace_back();
     atlas.charts.push_back(build_chart("patch " + std::to_string(++atlas.patches), core, domain, layout, F, group,
                                        glued, glued_side, nv, root, true, placements.back()));
@@ -425,24 +436,66 @@ HyperbolicAtlas hyperbolic_atlas(const FundamentalDomain& domain, const Hyperbol
         // yet). Each is checked on every shared vertex and the better one kept.
         const std::size_t s0 = faces.front();
         const Index f0 = ci.faces[s0];
-        const QuadFrame candidates[2] = {
-            chart_frame(pj, F, disk, f0, cj.face_words[std::size_t(in_j[std::size_t(f0)])]) *
-                lorentz_inverse(chart_frame(pi, F, disk, f0, ci.face_words[s0])),
-            lorentz_inverse(cj.origin) * quad_word_matrix(group, word) * ci.origin};
-        for (int c = 0; c < 2; ++c) {
+        const QuadFrame Qi0 = chart_frame(pi, F, disk, f0, ci.face_words[s0]);
+        const QuadFrame Qj0 = chart_frame(pj, F, disk, f0, cj.face_words[std::size_t(in_j[std::size_t(f0)])]);
+        const QuadFrame candidates[2] = {Qj0 * lorentz_inverse(Qi0), lorentz_inverse(cj.origin) * quad_word_matrix(group, word) * ci.origin};
+        // Each shared vertex is checked as dist(M z_i, z_j) in chart j's coordinates. M has
+        // entries up to e^(2 reach), and its product with a point far from the chart's origin
+        // rounds to eps e^(3 reach) (casting.off's atlas read 8.9e-7 that way where the frames
+        // agree to 1e-14), so a residual above kDirectResidual is measured again in the frames
+        // of a shared face at the vertex, Q_i and Q_j: dist((Q_j^-1 M Q_i)(Q_i^-1 z_i), Q_j^-1 z_j),
+        // the same distance; for the first candidate Q_j^-1 M Q_i = (Q_j^-1 Q_j0)(Q_i0^-1 Q_i),
+        // quotients of frames of one chart. The Klein residual stays in chart j's coordinates,
+        // the point mapped as Q_j(...). The direct check alone keeps genus 2 at 1M faces fast.
+        constexpr double kDirectResidual = 1e-11;
+        auto direct_residuals = [&](const QuadFrame& M) -> std::pair<double, double> {
           double residual = 0, klein_residual = 0;
           for (Index v : vertices) {
             // The charts' quadruple-precision coordinates (their double rounding is AtlasChart's).
             const QuadPoint& zi = coordinate(ci, pi, v);
             const QuadPoint& zj = coordinate(cj, pj, v);
-            const QuadPoint mapped = on_hyperboloid(candidates[c] * zi);
+            const QuadPoint mapped = on_hyperboloid(M * zi);
             const double d = chord_distance(mapped, on_hyperboloid(zj));
             residual = std::isfinite(d) ? std::max(residual, d) : std::numeric_limits<double>::infinity();
-            const QuadPoint k = candidates[c] * QuadPoint(zi.x() / zi.z(), zi.y() / zi.z(), 1);
+            const QuadPoint k = M * QuadPoint(zi.x() / zi.z(), zi.y() / zi.z(), 1);
             const Eigen::Vector2d dk(double(k.x() / k.z() - zj.x() / zj.z()), double(k.y() / k.z() - zj.y() / zj.z()));
             klein_residual = std::max(klein_residual, dk.norm());
           }
-          if (c == 0 || residual < tr.residual) {
+          return {residual, klein_residual};
+        };
+        auto local_residuals = [&](int c) -> std::pair<double, double> {
+          double residual = 0, klein_residual = 0;
+          for (std::size_t s : faces) {
+            const Index f = ci.faces[s];
+            const QuadFrame Qi = chart_frame(pi, F, disk, f, ci.face_words[s]);
+            const QuadFrame Qj = chart_frame(pj, F, disk, f, cj.face_words[std::size_t(in_j[std::size_t(f)])]);
+            const QuadFrame Qj_inverse = lorentz_inverse(Qj);
+            const QuadFrame local = c == 0 ? QuadFrame((Qj_inverse * Qj0) * (lorentz_inverse(Qi0) * Qi))
+                                           : QuadFrame(Qj_inverse * (candidates[1] * Qi));
+            for (Index corner : disk.face_vertices(f)) {
+              const Index v = domain.surface_vertex[std::size_t(corner)];
+              const QuadPoint& zi = coordinate(ci, pi, v);
+              const QuadPoint& zj = coordinate(cj, pj, v);
+              // Mapped back into chart j's coordinates by Q_j (entries ~e^(chart extent), not
+              // e^(2 reach)) and compared with z_j there: compared in Q_j's frame instead, a
+              // transition and a frame that are wrong together (9handles.off, words of 13-21
+              // letters) read 0 while their Klein residual was 1.9.
+              const QuadPoint mapped_local = local * (lorentz_inverse(Qi) * zi);
+              const QuadPoint k = Qj * mapped_local;
+              const double d = chord_distance(on_hyperboloid(k), on_hyperboloid(zj));
+              residual = std::isfinite(d) ? std::max(residual, d) : std::numeric_limits<double>::infinity();
+              const Eigen::Vector2d dk(double(k.x() / k.z() - zj.x() / zj.z()), double(k.y() / k.z() - zj.y() / zj.z()));
+              klein_residual = std::max(klein_residual, dk.norm());
+            }
+          }
+          return {residual, klein_residual};
+        };
+        for (int c = 0; c < 2; ++c) {
+          auto [residual, klein_residual] = direct_residuals(candidates[c]);
+          if (!(std::max(residual, klein_residual) <= kDirectResidual)) std::tie(residual, klein_residual) = local_residuals(c);
+          // The better candidate by both residuals (a hyperbolic residual alone once picked a
+          // garbage word product).
+          if (c == 0 || std::max(residual, klein_residual) < std::max(tr.residual, tr.klein_residual)) {
             tr.quad_map = candidates[c];
             tr.residual = residual;
             tr.klein_residual = klein_residual;

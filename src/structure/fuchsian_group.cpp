@@ -1,6 +1,7 @@
 #include "erlangen/structure/fuchsian_group.hpp"
 
 #include <Eigen/LU>
+#include <quadmath.h>
 
 #include <algorithm>
 #include <cmath>
@@ -27,6 +28,14 @@ Frame inverse(const Frame& f) {
 // drift off the group by ~1e-19 e^(2d) (points left the hyperboloid by 1e-10 at genus 3).
 Frame translation_x(long double d) {
   const Quad s = std::sinh(d), c = quad_sqrt(1 + s * s);
+  Frame m;
+  m << c, 0, s, 0, 1, 0, s, 0, c;
+  return m;
+}
+Frame translation_x(double d) { return translation_x(static_cast<long double>(d)); }
+// For quadruple-precision lengths: sinh in it too.
+Frame translation_x(Quad d) {
+  const Quad s = sinhq(d), c = quad_sqrt(1 + s * s);
   Frame m;
   m << c, 0, s, 0, 1, 0, s, 0, c;
   return m;
@@ -166,13 +175,13 @@ double relation_residual_on_domain(const std::vector<Eigen::Matrix3d>& generator
   return relation_residual_around_corners(g, corner_frames(domain, layout));
 }
 
-FuchsianGroup fuchsian_group(const FundamentalDomain& domain, const HyperbolicLayout& layout,
-                             const std::function<double(Index)>& edge_length) {
+namespace {
+
+// `edge_length(h)` returns a double or a Quad; translation_x follows its precision.
+template <typename EdgeLength>
+FuchsianGroup side_pairing_group(const FundamentalDomain& domain, const HyperbolicLayout& layout, const EdgeLength& edge_length) {
   FuchsianGroup group;
   const auto& F = layout.halfedge_frame;
-  // A vertex's position from the frame of a halfedge leaving it (extended precision).
-  auto tail_point = [&](Index h) -> Point { return F[h].col(2); };
-  auto head_point = [&](Index h) -> Point { return (F[h] * translation_x(edge_length(h))).col(2); };
   Frame half_turn;  // rotation by pi about the origin
   half_turn << -1, 0, 0, 0, -1, 0, 0, 0, 1;
   std::map<std::string, Frame> by_label;
@@ -182,22 +191,46 @@ FuchsianGroup fuchsian_group(const FundamentalDomain& domain, const HyperbolicLa
     // Both sides run counter-clockwise around the disk, so the partner is traversed backwards:
     // its last vertex is glued to this side's first. The frame of a partner halfedge, turned
     // round (base at its head, pointing back, its face on the right), is carried onto the frame
-    // of the side halfedge glued to it. The middle of the side is used: it lies closest to the
-    // domain's centre, where the frames are most accurate.
-    const std::size_t n = side.halfedges.size(), mid = n / 2;
+    // of the side halfedge glued to it. Two halfedges are tried and the better kept: the side's
+    // middle, which halves the distance the map is extrapolated along the side (an error at the
+    // reference grows like e^r at distance r: best for a double metric, genus 5 built-in 2e-10
+    // against 1.3e-7), and the one nearest the domain's centre, where frames are most accurate
+    // (best far out: casting.off's middle of a5 lies 9 further out, 4e-10 against 1.6e-8).
+    const std::size_t n = side.halfedges.size();
     if (partner.halfedges.size() != n) throw std::logic_error("paired sides of different lengths");
-    const Index hs = side.halfedges[mid], hp = partner.halfedges[n - 1 - mid];
-    const Frame turned = F[hp] * translation_x(edge_length(hp)) * half_turn;
-    const Frame T = F[hs] * inverse(turned);
-    factored[side.label] = {F[hs], turned};
-    group.factored_side_maps.push_back({F[hs], turned});
-    double mismatch = 0;
-    for (std::size_t k = 0; k < n; ++k) {
-      const Index s = side.halfedges[k], p = partner.halfedges[n - 1 - k];
-      // Side vertex k is tail(s); it is glued to head(p). The side's last vertex likewise.
-      mismatch = std::max(mismatch, double(distance(T * head_point(p), tail_point(s))));
-      if (k + 1 == n) mismatch = std::max(mismatch, double(distance(T * tail_point(p), head_point(s))));
+    std::size_t nearest = 0;
+    for (std::size_t k = 1; k < n; ++k)
+      if (F[side.halfedges[k]](2, 2) < F[side.halfedges[nearest]](2, 2)) nearest = k;
+    const Point origin(0, 0, 1);
+    // The side map from reference halfedge `ref`, and its largest mismatch. Each glued pair is
+    // compared in the frame of the side's copy, from the factored map: the product T x of a side
+    // map (entries up to e^(2 reach)) and a far point rounds to eps e^(3 reach), which on
+    // casting.off (reach 20.9) read 3e-7 where the frames agree to 4e-16; (F_k^-1 F_hs)
+    // (turned^-1 F_p) e3 multiplies two quotients of nearby frames instead.
+    auto side_map = [&](std::size_t ref) -> std::pair<FactoredMap, double> {
+      const Index hs = side.halfedges[ref], hp = partner.halfedges[n - 1 - ref];
+      const Frame turned = F[hp] * translation_x(edge_length(hp)) * half_turn;
+      const Frame from_partner = inverse(turned);
+      auto glued_distance = [&](const Frame& at_side, const Frame& at_partner) {
+        return double(distance((inverse(at_side) * F[hs]) * ((from_partner * at_partner) * origin), origin));
+      };
+      double worst = 0;
+      for (std::size_t k = 0; k < n; ++k) {
+        const Index s = side.halfedges[k], p = partner.halfedges[n - 1 - k];
+        // Side vertex k is tail(s); it is glued to head(p). The side's last vertex likewise.
+        worst = std::max(worst, glued_distance(F[s], F[p] * translation_x(edge_length(p))));
+        if (k + 1 == n) worst = std::max(worst, glued_distance(F[s] * translation_x(edge_length(s)), F[p]));
+      }
+      return {FactoredMap{F[hs], turned}, worst};
+    };
+    auto [map, mismatch] = side_map(n / 2);
+    if (nearest != n / 2) {
+      auto [other, other_mismatch] = side_map(nearest);
+      if (other_mismatch < mismatch) map = other, mismatch = other_mismatch;
     }
+    const Frame T = map.to * inverse(map.from);
+    factored[side.label] = map;
+    group.factored_side_maps.push_back(map);
     group.max_side_mismatch = std::max(group.max_side_mismatch, mismatch);
     group.side_maps.push_back(T.cast<double>());
     by_label[side.label] = T;
@@ -215,6 +248,18 @@ FuchsianGroup fuchsian_group(const FundamentalDomain& domain, const HyperbolicLa
   }
   group.relation_residual = relation_residual_around_corners(generators, corner_frames(domain, layout));
   return group;
+}
+
+}  // namespace
+
+FuchsianGroup fuchsian_group(const FundamentalDomain& domain, const HyperbolicLayout& layout,
+                             const std::function<double(Index)>& edge_length) {
+  return side_pairing_group(domain, layout, edge_length);
+}
+
+FuchsianGroup fuchsian_group(const FundamentalDomain& domain, const HyperbolicLayout& layout,
+                             const std::vector<Quad>& halfedge_length) {
+  return side_pairing_group(domain, layout, [&](Index h) { return halfedge_length[std::size_t(h)]; });
 }
 
 Su11Lift su11_lift(const QuadFrame& m) {

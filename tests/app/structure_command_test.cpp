@@ -110,30 +110,27 @@ TEST(StructureCommand, FlippedVertexScalingMetricIsStraightenedOntoTheInput) {
 
 // Item 10 of issue 5 on real meshes: every closed genus >= 2 model of ../shared that the pipeline
 // handles gets the invariants of the built-in surface. The other closed genus >= 2 models are
-// refused with a reason, not passed on, and are listed in the notes of issue 5: 9handles.off,
-// casting.off, boot.obj and fertility_46k.off ("the layout lost precision": their domains reach
-// 20-35 from the centre), feline.off and seahorse.off (no circle pattern on that triangulation).
+// refused with a reason, not passed on, and are listed in the notes of issue 5: boot.obj (the
+// sides mismatch by 1e-5 at reach 32.3, beyond quadruple precision), feline.off and seahorse.off
+// (no circle pattern on that triangulation). casting.off is RetriesOtherBasePointsWhenTheSidesMismatch's.
 struct SharedClosedMesh {
   const char* file;
   int genus;
+  // Given as --base-vertex when >= 0: 9handles.off's default run finds vertex 5718 as its fifth
+  // base point (reach 24.3; the first four reach 32-35 and mismatch by 1e-4 to 8) in ~27 s; given,
+  // the run takes ~7 s.
+  int base_vertex = -1;
 };
 
 class StructureOnSharedMeshes : public ::testing::TestWithParam<SharedClosedMesh> {};
 
-TEST_P(StructureOnSharedMeshes, MeetTheTargets) {
-  if (test::shared_mesh_dir().empty()) GTEST_SKIP() << "../shared/data/meshes is absent";
-  const SharedClosedMesh m = GetParam();
-  const fs::path dir = test::temp_dir(std::string("structure_shared_") + m.file);
-  const auto r = test::run_cli({"structure", (test::shared_mesh_dir() / m.file).string(), "-o", (dir / "out").string(),
-                                "--layers", "1", "-q"});
-  ASSERT_EQ(r.exit_code, 0) << r.err;
-  std::ifstream in(dir / "out" / "structure.json");
-  const auto j = nlohmann::json::parse(in);
-  EXPECT_EQ(j["topology"]["genus"], m.genus);
-  ASSERT_EQ(j["fuchsian_group"].size(), std::size_t(2 * m.genus));
+// The targets of issue 5 on a structure.json of a genus-g surface.
+void expect_hyperbolic_targets(const nlohmann::json& j, int genus) {
+  EXPECT_EQ(j["topology"]["genus"], genus);
+  ASSERT_EQ(j["fuchsian_group"].size(), std::size_t(2 * genus));
   EXPECT_LT(j["relation_residual"].get<double>(), 1e-9);
   EXPECT_LT(j["layout"]["max_side_mismatch"].get<double>(), 1e-9);
-  EXPECT_NEAR(j["layout"]["domain_area"].get<double>(), 4 * std::numbers::pi * (m.genus - 1), 1e-8 * m.genus);
+  EXPECT_NEAR(j["layout"]["domain_area"].get<double>(), 4 * std::numbers::pi * (genus - 1), 1e-8 * genus);
   for (const auto& g : j["fuchsian_group"]) EXPECT_GT(std::abs(g["trace"].get<double>()), 2.0) << g["name"];
   for (const auto& atlas : {j["atlas"], j["hyperbolic_atlas"]}) {
     EXPECT_TRUE(atlas["covers_every_face"].get<bool>());
@@ -142,10 +139,30 @@ TEST_P(StructureOnSharedMeshes, MeetTheTargets) {
   }
 }
 
+TEST_P(StructureOnSharedMeshes, MeetTheTargets) {
+  if (test::shared_mesh_dir().empty()) GTEST_SKIP() << "../shared/data/meshes is absent";
+  const SharedClosedMesh m = GetParam();
+  const fs::path dir = test::temp_dir(std::string("structure_shared_") + m.file);
+  std::vector<std::string> args = {"structure", (test::shared_mesh_dir() / m.file).string(), "-o", (dir / "out").string(),
+                                   "--layers", "1", "-q"};
+  if (m.base_vertex >= 0) args.insert(args.end(), {"--base-vertex", std::to_string(m.base_vertex)});
+  const auto r = test::run_cli(args);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::ifstream in(dir / "out" / "structure.json");
+  const auto j = nlohmann::json::parse(in);
+  expect_hyperbolic_targets(j, m.genus);
+  // Domains reaching beyond 10 are laid out from the metric polished in quadruple precision.
+  if (j["layout"]["reach"].get<double>() > 10) {
+    EXPECT_EQ(j["layout"]["lengths_precision"], "quad");
+    EXPECT_LT(j["flow"]["quad_polish"]["max_curvature_after"].get<double>(), 1e-24);
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(ClosedGenusTwoAndMore, StructureOnSharedMeshes,
                          ::testing::Values(SharedClosedMesh{"3holes.off", 3}, SharedClosedMesh{"amphora.off", 2},
                                            SharedClosedMesh{"cup.off", 2}, SharedClosedMesh{"eight.off", 2},
                                            SharedClosedMesh{"eight_11k.off", 2}, SharedClosedMesh{"fertility.off", 4},
+                                           SharedClosedMesh{"fertility_46k.off", 4}, SharedClosedMesh{"9handles.off", 9, 5718},
                                            SharedClosedMesh{"genus2.off", 2}, SharedClosedMesh{"genus3.off", 3},
                                            SharedClosedMesh{"joint.off", 2}, SharedClosedMesh{"triple_torus.off", 3},
                                            SharedClosedMesh{"vase.off", 2}, SharedClosedMesh{"double_torus.obj", 2}),
@@ -156,13 +173,15 @@ INSTANTIATE_TEST_SUITE_P(ClosedGenusTwoAndMore, StructureOnSharedMeshes,
                            return name;
                          });
 
-// fertility_46k.off's default base point gives a domain reaching 19.7 whose sides mismatch by
-// ~4e-6; structure then tries other central base points and keeps the best, which meets the
-// side target (its relation residual, ~2.6e-9, is warned about, not hidden).
+// casting.off (genus 9): its default base point gives a domain reaching 29 whose sides mismatch
+// by 1.1e-8 even from the quadruple-precision metric (frames keep ~eps_quad e^(2 reach) ~ 2e-9);
+// structure then tries other central base points and keeps the best, which reaches 20.9 and meets
+// every target (measured: sides 1.1e-15, relation 6.5e-15, atlases 7.4e-15 / 6.1e-13). Slow:
+// 11-16 s in release, three attempts each laid out in quadruple precision.
 TEST(StructureCommand, RetriesOtherBasePointsWhenTheSidesMismatch) {
   if (test::shared_mesh_dir().empty()) GTEST_SKIP() << "../shared/data/meshes is absent";
   const fs::path dir = test::temp_dir("structure_retry");
-  const auto r = test::run_cli({"structure", (test::shared_mesh_dir() / "fertility_46k.off").string(), "-o",
+  const auto r = test::run_cli({"structure", (test::shared_mesh_dir() / "casting.off").string(), "-o",
                                 (dir / "out").string(), "--layers", "0"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   std::ifstream in(dir / "out" / "structure.json");
@@ -172,11 +191,15 @@ TEST(StructureCommand, RetriesOtherBasePointsWhenTheSidesMismatch) {
   EXPECT_GT(attempts[0]["max_side_mismatch"].get<double>(), 1e-9);
   EXPECT_NE(r.err.find("trying base vertex"), std::string::npos) << r.err;
   const double chosen = j["layout"]["max_side_mismatch"].get<double>();
-  EXPECT_LE(chosen, 1e-9);
   bool found = false;
   for (const auto& a : attempts) found = found || (a["base_vertex"] == j["fundamental_group"]["base_vertex"] && a["max_side_mismatch"].get<double>() == chosen);
   EXPECT_TRUE(found) << "the chosen base point is one of the attempts";
-  if (j["relation_residual"].get<double>() > 1e-9) EXPECT_NE(r.err.find("relation's residual"), std::string::npos) << r.err;
+  expect_hyperbolic_targets(j, 9);
+  EXPECT_EQ(j["layout"]["lengths_precision"], "quad");
+  const auto& polish = j["flow"]["quad_polish"];
+  EXPECT_TRUE(polish["converged"].get<bool>());
+  EXPECT_LT(polish["max_curvature_after"].get<double>(), 1e-24);
+  EXPECT_LT(polish["max_relative_change"].get<double>(), 1e-12);
 }
 
 }  // namespace
