@@ -37,6 +37,7 @@ add_library(erlangen STATIC
   src/flow/conformal_problem.cpp
   src/flow/edge_paths.cpp
   src/flow/intrinsic_delaunay.cpp
+  src/flow/quad_flat_metric.cpp
   src/flow/ricci_flow.cpp
   src/flow/spherical_uniformization.cpp
   src/flow/straightened_metric.cpp

@@ -149,6 +149,7 @@ int run_spherical_structure(const SurfaceWithMetric& input, const SurfaceInput& 
   const SphericalUniformization map = uniformize_sphere(closed, lengths, options);
   end_progress(global);
   seconds["spherical_map"] = since(t);
+  seconds["spherical_map_quad"] = map.quad_seconds;
   if (!map.converged())
     throw SolverError(location_prefix(source.mesh_path) + "the map to the sphere failed: " + map.reason);
 
@@ -238,6 +239,10 @@ int run_spherical_structure(const SurfaceWithMetric& input, const SurfaceInput& 
       map.earlier_punctures_failure.empty() ? nlohmann::json(nullptr) : nlohmann::json(map.earlier_punctures_failure);
   flow["link_vertices"] = map.link_vertices;
   flow["start_blend"] = map.start_blend;
+  flow["quad_polish"] = {{"initial_max_curvature", map.flat_curvature_in_quad},
+                         {"max_curvature", map.polished_flat_curvature},
+                         {"max_correction", map.quad_polish_correction},
+                         {"steps", map.quad_polish_steps}};
   j["flow"] = flow;
   j["conformal_map"] = {{"angle_error", {{"mean", map.angle_distortion.mean},
                                          {"max", map.angle_distortion.max},

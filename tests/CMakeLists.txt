@@ -12,6 +12,7 @@ add_executable(erlangen_tests
   app/spherical_structure_test.cpp
   flow/edge_paths_test.cpp
   flow/intrinsic_delaunay_test.cpp
+  flow/quad_flat_metric_test.cpp
   flow/ricci_flow_test.cpp
   flow/shared_meshes_flow_test.cpp
   flow/spherical_uniformization_test.cpp
@@ -26,6 +27,7 @@ add_executable(erlangen_tests
   io/bad_input_test.cpp
   io/read_mesh_test.cpp
   io/write_mesh_test.cpp
+  layout/flat_layout_test.cpp
   linalg/preconditioned_cg_test.cpp
   mesh/halfedge_mesh_test.cpp
   mesh/surface_builder_test.cpp

@@ -1,6 +1,7 @@
 #include "erlangen/flow/spherical_uniformization.hpp"
 
 #include "erlangen/core/error.hpp"
+#include "erlangen/flow/quad_flat_metric.hpp"
 #include "erlangen/flow/vertex_scaling.hpp"
 #include "erlangen/geometry/edge_length_geometry.hpp"
 #include "erlangen/geometry/geodesic_distance.hpp"
@@ -9,6 +10,7 @@
 #include <Eigen/Geometry>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -207,16 +209,29 @@ SphericalUniformization map_punctured_at(const HalfedgeMesh& mesh, const EdgeDat
     return result;
   }
 
-  // T' (the disk itself without flips) places every vertex; the input's faces are drawn between them.
+  // T' (the disk itself without flips) places every vertex; the input's faces are drawn between
+  // them. Everything from the metric to the centred sphere is in quad (quad_flat_metric.hpp,
+  // layout_flat_disk_quad): the map squeezes thin parts of scans to 1e-11 of the sphere, whose
+  // edges double coordinates keep only to ~1e-5, and the flow's double residual leaves the
+  // developing map open by more than that there. Positions are rounded to double for the output
+  // only; the chord lengths, the orientation test and the distortion use the quad positions.
   const HalfedgeMesh& final_disk = result.flow.triangulation ? *result.flow.triangulation : disk.mesh;
-  const EdgeData<double>& flat = result.flow.lengths;
-  const FlatLayout layout = layout_flat_disk(final_disk, [&](Index g) { return flat[HalfedgeMesh::edge(g)]; });
+  const auto quad_start = std::chrono::steady_clock::now();
+  const QuadFlatMetric metric = polish_flat_metric_in_quad(final_disk, result.flow.lengths, flow.fixed_vertices);
+  result.quad_polish_steps = metric.steps;
+  result.flat_curvature_in_quad = metric.initial_max_curvature;
+  result.polished_flat_curvature = metric.max_curvature;
+  result.quad_polish_correction = metric.max_correction;
+  const QuadFlatLayout layout = layout_flat_disk_quad(final_disk, [&](Index g) { return metric.length[HalfedgeMesh::edge(g)]; });
   result.max_layout_edge_error = layout.max_relative_edge_error;
+  auto orientation = [](const QuadPoint2& a, const QuadPoint2& b, const QuadPoint2& c) {
+    const QuadPoint2 ab = b - a, ac = c - a;
+    return ab.x() * ac.y() - ab.y() * ac.x();
+  };
   // An input face laid out clockwise folds the map over: the flat metric is not an embedding there.
   for (Index f = 0; f < disk.mesh.face_count(); ++f) {
     const Triangle t = disk.mesh.face_vertices(f);
-    const Eigen::Vector2d ab = layout.position[t[1]] - layout.position[t[0]], ac = layout.position[t[2]] - layout.position[t[0]];
-    if (ab.x() * ac.y() - ab.y() * ac.x() <= 0) ++result.flipped_layout_faces;
+    if (orientation(layout.position[t[0]], layout.position[t[1]], layout.position[t[2]]) <= 0) ++result.flipped_layout_faces;
   }
   // Without flips every input face is a face of the laid-out metric, so a fold means the flat
   // metric is not an embedding: a failure. With flips the input's faces are only drawn straight
@@ -230,32 +245,32 @@ SphericalUniformization map_punctured_at(const HalfedgeMesh& mesh, const EdgeDat
 
   // A similarity of the plane is a Möbius map of the sphere fixing the pole, so it changes
   // nothing after centering; it only spreads the points before it: the median vertex to the
-  // origin and the median distance to 1.
-  std::vector<Eigen::Vector2d> z = layout.position;
+  // origin and the median distance to 1 (read off the double roundings, applied in quad).
+  const std::size_t n = layout.position.size();
+  Quad median_x = 0, median_y = 0, scale = 1;
   {
-    const std::size_t n = z.size();
     std::vector<double> xs(n), ys(n);
-    for (std::size_t i = 0; i < n; ++i) xs[i] = z[i].x(), ys[i] = z[i].y();
+    for (std::size_t i = 0; i < n; ++i) xs[i] = double(layout.position[i].x()), ys[i] = double(layout.position[i].y());
     std::nth_element(xs.begin(), xs.begin() + n / 2, xs.end());
     std::nth_element(ys.begin(), ys.begin() + n / 2, ys.end());
-    const Eigen::Vector2d median(xs[n / 2], ys[n / 2]);
+    median_x = xs[n / 2], median_y = ys[n / 2];
     std::vector<double> r(n);
-    for (std::size_t i = 0; i < n; ++i) r[i] = (z[i] - median).norm();
+    for (std::size_t i = 0; i < n; ++i)
+      r[i] = std::hypot(double(layout.position[i].x() - median_x), double(layout.position[i].y() - median_y));
     std::nth_element(r.begin(), r.begin() + n / 2, r.end());
-    const double scale = r[n / 2] > 0 ? r[n / 2] : 1.0;
-    for (Eigen::Vector2d& w : z) w = (w - median) / scale;
+    if (r[n / 2] > 0) scale = r[n / 2];
   }
   // Inverse stereographic projection from the south pole, which keeps the outward orientation
   // (near the north pole, z = 0, the map is (2x, 2y, 1)); the puncture goes to the south pole.
-  std::vector<Vec3> sphere(mesh.vertex_count());
+  std::vector<QuadPoint> sphere(mesh.vertex_count());
   for (Index v = 0; v < mesh.vertex_count(); ++v) {
     if (v == p) {
-      sphere[v] = Vec3(0, 0, -1);
+      sphere[v] = QuadPoint(0, 0, -1);
       continue;
     }
-    const Eigen::Vector2d& w = z[v - (v > p ? 1 : 0)];
-    const double r2 = w.squaredNorm();
-    sphere[v] = Vec3(2 * w.x(), 2 * w.y(), 1 - r2) / (1 + r2);
+    const QuadPoint2& w = layout.position[v - (v > p ? 1 : 0)];
+    const Quad x = (w.x() - median_x) / scale, y = (w.y() - median_y) / scale, r2 = x * x + y * y;
+    sphere[v] = QuadPoint(2 * x, 2 * y, 1 - r2) / (1 + r2);
   }
 
   const MobiusCentering centred = mobius_center(sphere, vertex_areas(mesh, lengths), options.centering);
@@ -268,17 +283,26 @@ SphericalUniformization map_punctured_at(const HalfedgeMesh& mesh, const EdgeDat
                     std::to_string(centred.iterations) + " iterations)";
     return result;
   }
+  const std::vector<QuadPoint>& x = centred.quad_points;
   // Orientation w.r.t. the outward normal: for a chord triangle abc of the unit sphere,
-  // ((b - a) x (c - a)) . a = det(a, b, c), the same dotted with b or c.
+  // ((b - a) x (c - a)) . a = det(a, b, c), the same dotted with b or c. The form with the
+  // differences keeps a small face's digits; det(a, b, c) itself cancels them (on cow.off's double
+  // positions it calls 78 faces inverted where 6 are).
   for (Index f = 0; f < mesh.face_count(); ++f) {
     const Triangle t = mesh.face_vertices(f);
-    if (result.positions[t[0]].dot(result.positions[t[1]].cross(result.positions[t[2]])) <= 0) ++result.inverted_faces;
+    const QuadPoint &a = x[t[0]], ab = x[t[1]] - a, ac = x[t[2]] - a;
+    if (a.dot(ab.cross(ac)) <= 0) ++result.inverted_faces;
   }
   if (result.inverted_faces > 0 && !result.delaunay_flips) {
     result.reason = std::to_string(result.inverted_faces) + " faces of the spherical image are inverted";
     return result;
   }
-  result.image_lengths = edge_lengths_from_positions(mesh, result.positions);
+  result.image_lengths = EdgeData<double>(mesh);
+  for (Index e = 0; e < mesh.edge_count(); ++e) {
+    const Index g = HalfedgeMesh::edge_halfedge(e);
+    result.image_lengths[e] = std::sqrt(double((x[mesh.tail(g)] - x[mesh.head(g)]).squaredNorm()));  // as exact as quad's root rounded
+  }
+  result.quad_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - quad_start).count();
   result.angle_distortion = corner_angle_distortion(mesh, lengths, result.image_lengths);
   // Cross ratios where both triangles of an input edge survive in T' (the faces at p always do).
   std::vector<char> face_kept(mesh.face_count(), 1);
@@ -314,7 +338,10 @@ SphericalUniformization uniformize_sphere(const HalfedgeMesh& mesh, const EdgeDa
   // The link edges are the disk's boundary and cannot flip, so a triangle whose longest side is a
   // link edge can still degenerate with flips (venus.off at its first choice). The next punctures
   // by margin are tried then, with flips from the start (the fixed flow failed already).
-  const std::vector<Index> candidates = ranked_punctures(mesh, lengths, 3);
+  for (Index v : options.puncture_candidates)
+    if (v < 0 || v >= mesh.vertex_count()) throw std::invalid_argument("puncture candidate " + std::to_string(v) + " out of range");
+  const std::vector<Index> candidates =
+      options.puncture_candidates.empty() ? ranked_punctures(mesh, lengths, 3) : options.puncture_candidates;
   SphericalUniformizationOptions attempt = options;
   SphericalUniformization result;
   std::string earlier;

@@ -94,4 +94,76 @@ FlatLayout layout_flat_disk(const HalfedgeMesh& disk, const std::function<double
   return layout;
 }
 
+namespace {
+
+// Twice the area of a triangle with sides a, b, c, by Kahan's ordering of Heron's formula
+// (accurate for needles too), in quad.
+Quad twice_area(Quad a, Quad b, Quad c) {
+  if (a < b) std::swap(a, b);
+  if (b < c) std::swap(b, c);
+  if (a < b) std::swap(a, b);
+  const Quad product = (a + (b + c)) * (c - (a - b)) * (c + (a - b)) * (a + (b - c));
+  return product > 0 ? product * quad_inverse_sqrt(product) / 2 : Quad(0);
+}
+
+}  // namespace
+
+QuadFlatLayout layout_flat_disk_quad(const HalfedgeMesh& disk, const std::function<Quad(Index)>& length) {
+  QuadFlatLayout layout;
+  const Index V = disk.vertex_count();
+  layout.position.assign(V, QuadPoint2::Zero());
+  std::vector<char> placed(V, 0);
+  // Places head(next h), the corner of face(h) opposite h, from tail(h) = a and head(h) = b:
+  // along the placed edge's unit direction e by the law of cosines, to its left by the height,
+  // both from the metric. Only e comes from the placed points, so every triangle has its exact
+  // size and errors stay rigid motions; scaling the placed edge instead (no square root) lets
+  // scale errors travel, and a strip shrinking by e^-46 amplified them to O(1) (the test).
+  auto place_opposite = [&](Index h) {
+    const Index w = disk.head(disk.next(h));
+    if (placed[w]) return;
+    const QuadPoint2& a = layout.position[disk.tail(h)];
+    const QuadPoint2 d = layout.position[disk.head(h)] - a;
+    const Quad l = length(h), to_head = length(disk.next(h)), to_tail = length(disk.prev(h));
+    const Quad inverse_l = 1 / l;
+    const Quad along = (l * l + to_tail * to_tail - to_head * to_head) * inverse_l / 2;
+    const Quad height = twice_area(l, to_head, to_tail) * inverse_l;
+    const Quad inverse = quad_inverse_sqrt(d.squaredNorm());
+    const Quad ex = d.x() * inverse, ey = d.y() * inverse;
+    layout.position[w] = QuadPoint2(a.x() + along * ex - height * ey, a.y() + along * ey + height * ex);
+    placed[w] = 1;
+  };
+  const Index root = central_face(disk);
+  const Index first = disk.face_halfedge(root);
+  layout.position[disk.tail(first)] = QuadPoint2::Zero();
+  layout.position[disk.head(first)] = QuadPoint2(length(first), 0);
+  placed[disk.tail(first)] = placed[disk.head(first)] = 1;
+  place_opposite(first);
+  std::vector<char> done(disk.face_count(), 0);
+  std::queue<Index> queue;
+  done[root] = 1;
+  queue.push(root);
+  while (!queue.empty()) {
+    const Index f = queue.front();
+    queue.pop();
+    Index h = disk.face_halfedge(f);
+    for (int k = 0; k < 3; ++k, h = disk.next(h)) {
+      const Index t = HalfedgeMesh::twin(h);
+      const Index g = disk.face(t);
+      if (g == kInvalidIndex || done[g]) continue;
+      done[g] = 1;
+      place_opposite(t);
+      queue.push(g);
+    }
+  }
+
+  for (Index e = 0; e < disk.edge_count(); ++e) {
+    const Index h = HalfedgeMesh::edge_halfedge(e);
+    // |d - l| / l = |d^2 - l^2| / (l (d + l)), to first order |d^2 - l^2| / 2 l^2 (no root).
+    const Quad l = length(disk.is_boundary_halfedge(h) ? HalfedgeMesh::twin(h) : h), l2 = l * l;
+    const Quad d2 = (layout.position[disk.tail(h)] - layout.position[disk.head(h)]).squaredNorm();
+    layout.max_relative_edge_error = std::max(layout.max_relative_edge_error, std::abs(double(d2 - l2) / double(2 * l2)));
+  }
+  return layout;
+}
+
 }  // namespace erlangen

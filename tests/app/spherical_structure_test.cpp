@@ -128,7 +128,7 @@ SphereCover sphere_cover(const fs::path& obj) {
   for (const Vec3& x : soup.positions) c.max_radius_error = std::max(c.max_radius_error, std::abs(x.norm() - 1));
   for (const Triangle& t : soup.triangles) {
     const Vec3 &a = soup.positions[t[0]], &b = soup.positions[t[1]], &d = soup.positions[t[2]];
-    const double det = a.dot(b.cross(d));
+    const double det = a.dot((b - a).cross(d - a));  // det(a, b, d), without cancelling small faces' digits
     const double area = 2 * std::atan2(det, 1 + a.dot(b) + b.dot(d) + d.dot(a));
     c.signed_area += area;
     if (det <= 0) c.inverted_area -= area, ++c.inverted_faces;
@@ -139,9 +139,9 @@ SphereCover sphere_cover(const fs::path& obj) {
 // cow.off and cheburashka.off block the fixed-triangulation flow (a triangle degenerates); the
 // flipping flow converges. Every vertex is exact (T' laid out), the input's faces are drawn
 // straight between them, and that drawing folds a few faces where the map squeezes thin parts
-// (a few edges round) far below the input's resolution: observed 82 of 5520 faces on cow.off
-// covering 1.1e-5 of the sphere, 1 of 13334 on cheburashka.off covering 5.7e-6; mean angle errors
-// 0.125 and 0.051 rad. The bounds are those observations with a margin of about 2; the image is
+// (a few edges round) far below the input's resolution: observed 6 of 5520 faces on cow.off
+// (82 before the quad layout and the orientation test without cancellation), 1 of 13334 on
+// cheburashka.off covering 5.7e-6; mean angle errors 0.125 and 0.051 rad. The bounds are those observations with a margin of about 2; the image is
 // still a degree-1 cover (signed area 4 pi).
 void expect_shared_scan_maps_with_flips(const std::string& name, double max_mean_angle_error, double max_inverted_share) {
   const auto dir = test::shared_mesh_dir();

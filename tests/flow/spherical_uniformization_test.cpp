@@ -197,6 +197,50 @@ TEST(SphericalUniformization, FlipsChangeNothingWhereNoneAreNeeded) {
   EXPECT_LT(test::fit_orthogonal_map(fixed.positions, flipping.positions).max_residual, 1e-12);
 }
 
+TEST(SphericalUniformization, RetriesAtTheNextPunctureWhenTheFlowFails) {
+  // On the sliver sphere about half the punctures fail even with flips (a sliver's long side on
+  // the puncture's link cannot flip). Put one of them first: the retry must report it and give the
+  // map of the good puncture, which is the same centred map up to a rotation.
+  const test::SphereInput in = sphere_with_slivers(200);
+  const HalfedgeMesh& mesh = in.surface.mesh;
+  SphericalUniformizationOptions options;
+  options.positions = in.surface.positions;
+  options.flips = SphereFlipPolicy::Always;
+  Index bad = kInvalidIndex;
+  for (Index v = 0; v < 10 && bad == kInvalidIndex; ++v) {  // observed: vertex 0 already fails
+    options.puncture_vertex = v;
+    if (!uniformize_sphere(mesh, in.lengths, options).flow.converged()) bad = v;
+  }
+  ASSERT_NE(bad, kInvalidIndex) << "no failing puncture among the first 10 vertices";
+  const Index good = choose_puncture_vertex(mesh, in.lengths);
+  options.puncture_vertex = good;
+  const SphericalUniformization direct = uniformize_sphere(mesh, in.lengths, options);
+  ASSERT_TRUE(direct.converged()) << direct.reason;
+
+  options.puncture_vertex.reset();
+  options.flips = SphereFlipPolicy::WhenBlocked;
+  options.puncture_candidates = {bad, good};
+  const SphericalUniformization map = uniformize_sphere(mesh, in.lengths, options);
+  ASSERT_TRUE(map.converged()) << map.reason;
+  EXPECT_EQ(map.puncture_attempts, 2);
+  EXPECT_EQ(map.puncture_vertex, good);
+  EXPECT_TRUE(map.delaunay_flips);
+  EXPECT_NE(map.earlier_punctures_failure.find("puncture " + std::to_string(bad) + ": "), std::string::npos)
+      << map.earlier_punctures_failure;
+  EXPECT_NE(map.earlier_punctures_failure.find("did not converge"), std::string::npos) << map.earlier_punctures_failure;
+  EXPECT_LE(map.centroid.norm(), 1e-12);
+  EXPECT_LT(test::fit_orthogonal_map(direct.positions, map.positions).max_residual, 1e-9);
+  double area = 0;
+  for (Index f = 0; f < mesh.face_count(); ++f) {
+    const Triangle t = mesh.face_vertices(f);
+    area += spherical_triangle_area(map.positions[t[0]], map.positions[t[1]], map.positions[t[2]]);
+  }
+  EXPECT_NEAR(area, 4 * std::numbers::pi, 1e-9);
+  // Out of range candidates are refused, naming the vertex.
+  options.puncture_candidates = {mesh.vertex_count()};
+  EXPECT_THROW(uniformize_sphere(mesh, in.lengths, options), std::invalid_argument);
+}
+
 TEST(SphericalUniformization, RefusesOtherTopologies) {
   SurfaceOptions options;
   options.kind = SurfaceKind::Torus;
@@ -215,6 +259,32 @@ TEST(SphericalUniformization, SharedSpotMesh) {
   const SphericalUniformization map = uniformize_sphere(s.mesh, lengths, options);
   ASSERT_TRUE(map.converged()) << map.reason;
   EXPECT_LT(map.max_log_cross_ratio_error, 1e-8);
+  EXPECT_LE(map.centroid.norm(), 1e-12);
+}
+
+TEST(SphericalUniformization, SharedCowIsExactInQuad) {
+  // cow.off's map squeezes legs and tail to faces below 1e-15 of the sphere. In double the layout
+  // kept its edges to 2.4e-2 and the cross ratios to 5e-2; the flow's double residual alone leaves
+  // them at ~3e-8 (laid out in quad without the polish); polished and laid out in quad they are
+  // at rounding level. Observed: layout 1.1e-27, cross ratios 1.8e-14 on 2902 edges, curvature
+  // 3.5e-13 -> 1.3e-32 in 2 steps, 6 inverted faces (79 before, most of them
+  // the cancelling det(a, b, c) orientation test).
+  const auto dir = test::shared_mesh_dir();
+  if (dir.empty() || !std::filesystem::exists(dir / "cow.off")) GTEST_SKIP() << "shared meshes absent";
+  const Surface s = build_surface(read_mesh((dir / "cow.off").string()));
+  const EdgeData<double> lengths = edge_lengths_from_positions(s.mesh, s.positions);
+  SphericalUniformizationOptions options;
+  options.positions = s.positions;
+  const SphericalUniformization map = uniformize_sphere(s.mesh, lengths, options);
+  ASSERT_TRUE(map.converged()) << map.reason;
+  EXPECT_TRUE(map.delaunay_flips);
+  EXPECT_GT(map.flat_curvature_in_quad, 1e-16);  // the double flow's residual, seen in quad
+  EXPECT_LE(map.polished_flat_curvature, 1e-28);
+  EXPECT_GE(map.quad_polish_steps, 1);
+  EXPECT_LT(map.max_layout_edge_error, 1e-24);
+  EXPECT_GT(map.cross_ratio_edges, 2000);
+  EXPECT_LT(map.max_log_cross_ratio_error, 1e-12);
+  EXPECT_LE(map.inverted_faces, 12);
   EXPECT_LE(map.centroid.norm(), 1e-12);
 }
 

@@ -58,6 +58,11 @@ struct SphericalUniformizationOptions {
   // The vertex sent to the pole before centering; none means choose_puncture_vertex(). Any
   // vertex with a solution gives the same centred map up to a rotation.
   std::optional<Index> puncture_vertex;
+  // Without puncture_vertex: the punctures tried in turn until the flow converges at one (every
+  // retry flips from the start, see uniformize_sphere). Empty: the three of largest Delaunay
+  // margin, best first (choose_puncture_vertex's ranking). A caller who knows a better first
+  // choice, or a test forcing the retry, puts it first.
+  std::vector<Index> puncture_candidates;
   MobiusCenteringOptions centering;
   // The input's vertex positions, when the lengths are theirs: the flow then starts from the
   // input inverted in a sphere centred at the puncture, u_i = -2 ln |x_i - x_p|, a Möbius image of
@@ -89,7 +94,16 @@ struct SphericalUniformization {
   bool delaunay_flips = false;
   // WhenBlocked, when the fixed flow failed first: why (empty otherwise).
   std::string fixed_flow_failure;
-  double max_layout_edge_error = 0;  // of the planar development of T', relative
+  // The flat metric in quad (quad_flat_metric.hpp): max |K| of the flow's metric evaluated there,
+  // after the Newton steps taken there, and their largest log-scale correction.
+  double flat_curvature_in_quad = 0;
+  double polished_flat_curvature = 0;
+  double quad_polish_correction = 0;
+  int quad_polish_steps = 0;
+  // Wall time from the converged flow to the image's chord lengths: the quad polish, layout,
+  // projection and centring (the centring's iteration is in double).
+  double quad_seconds = 0;
+  double max_layout_edge_error = 0;  // of the planar development of T' (in quad), relative
   // Input faces of the disk laid out clockwise in the plane, and input faces whose chord triangle
   // faces the sphere's centre (det(x_a, x_b, x_c) <= 0). Without flips either is a failure; with
   // flips the input's faces are drawn straight between exact vertex positions and may fold where

@@ -9,6 +9,7 @@
 // once whatever the Möbius map, so its area-weighted centroid is zero up to discretization.
 #pragma once
 
+#include "erlangen/layout/quad_precision.hpp"
 #include "erlangen/mesh/polygon_soup.hpp"
 
 #include <Eigen/Core>
@@ -21,8 +22,22 @@ namespace erlangen {
 //   T_a(x) = ((1 - |a|^2)(x - a) - |x - a|^2 a) / (1 - 2 a.x + |a|^2 |x|^2).
 Vec3 mobius_sphere_map(const Vec3& a, const Vec3& x);
 
+// Möbius maps of the sphere as Lorentz matrices of R^{3,1} acting on the light cone: x on the
+// sphere is the null vector (x, 1), and B maps x to the spatial part of B (x, 1) over its time
+// part. Composing them is a matrix product, so a sequence of maps is applied to the points once.
+using MobiusBoost = Eigen::Matrix<Quad, 4, 4>;
+// T_a as a boost: the one taking the hyperboloid point over a (in the Poincaré ball) to the
+// origin, [[I + 2 a a^T / (1 - |a|^2), -2 a / (1 - |a|^2)], [-2 a^T / (1 - |a|^2), (1 + |a|^2) / (1 - |a|^2)]],
+// exact in quad from a double a (rational in a).
+MobiusBoost mobius_sphere_boost(const Vec3& a);
+QuadPoint apply_mobius_boost(const MobiusBoost& map, const QuadPoint& x);
+
 struct MobiusCentering {
-  std::vector<Vec3> points;  // the centred points, on the unit sphere
+  std::vector<Vec3> points;  // the centred points, on the unit sphere (quad_points rounded)
+  // The same in quadruple precision: a conformal image can squeeze parts of a surface to 1e-11
+  // of the sphere, where double coordinates keep only ~1e-5 of the edges (quad_precision.hpp).
+  std::vector<QuadPoint> quad_points;
+  MobiusBoost map = MobiusBoost::Identity();  // the points' map: quad_points = map (input)
   Vec3 centroid = Vec3::Zero();  // weighted centroid of `points` (|centroid| <= tolerance when converged)
   int iterations = 0;
   bool converged = false;
@@ -36,6 +51,11 @@ struct MobiusCenteringOptions {
 // Newton's method on a: at the current points, T_a moves the centroid c by -2 (I - M) a to first
 // order, M = sum w x x^T / sum w, so a = (I - M)^-1 c / 2; steps are capped at |a| = 1/2 and the
 // points renormalized after every map. Weights empty means equal weights.
+// The iteration runs on the points rounded to double (the centroid needs no more), composing the
+// maps in quad; the composed map is applied to the given points at the end and the centroid
+// checked again on the result.
+MobiusCentering mobius_center(const std::vector<QuadPoint>& points, const std::vector<double>& weights,
+                              const MobiusCenteringOptions& options = {});
 MobiusCentering mobius_center(const std::vector<Vec3>& points, const std::vector<double>& weights,
                               const MobiusCenteringOptions& options = {});
 

@@ -8,6 +8,7 @@
 // that the vertices' centre of mass is the origin.
 #pragma once
 
+#include "erlangen/layout/quad_precision.hpp"
 #include "erlangen/mesh/halfedge_mesh.hpp"
 
 #include <Eigen/Core>
@@ -29,6 +30,22 @@ struct FlatLayout {
 // Lays out every face of `disk` (a topological disk) breadth-first from a central face;
 // `length(h)` gives the Euclidean length of the edge of disk halfedge h.
 FlatLayout layout_flat_disk(const HalfedgeMesh& disk, const std::function<double(Index)>& length);
+
+// The same development in quadruple precision (quad_precision.hpp), for metrics whose edges
+// span many orders of magnitude: a conformal map to the sphere squeezes thin parts of a scan
+// (cow.off's legs and tail) to edges 1e-11 of the layout's size, which double coordinates of
+// order 1 keep only to ~1e-5 relative (max_relative_edge_error was 2.4e-2 on cow.off). Every
+// face's third vertex is placed from the two already placed across its edge by the law of
+// cosines and Heron's area, with no angles: software quad has no trig, and placing from the
+// placed edge keeps the rounding at ~1e-34 of the coordinates per face. Positions only (no
+// frames), not re-centred; the root face's first vertex is at the origin.
+using QuadPoint2 = Eigen::Matrix<Quad, 2, 1>;
+struct QuadFlatLayout {
+  std::vector<QuadPoint2> position;  // per disk vertex
+  double max_relative_edge_error = 0;  // as in FlatLayout, measured in quad
+};
+// `length(h)` as above, in quad (a metric polished in quad keeps its last digits).
+QuadFlatLayout layout_flat_disk_quad(const HalfedgeMesh& disk, const std::function<Quad(Index)>& length);
 
 // Rigid motions of the plane as 3x3 affine matrices.
 Eigen::Matrix3d affine_translation(const Eigen::Vector2d& t);

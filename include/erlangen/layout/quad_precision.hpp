@@ -27,6 +27,13 @@ inline Quad quad_sqrt(Quad x) {
   return (s + x / s) / 2;
 }
 
+// 1 / sqrt(x) for x > 0 the same way, Newton's step r (3 - x r^2) / 2 needing no division: the
+// layouts of genus 0 take a root per face, where quad's software division would cost twice.
+inline Quad quad_inverse_sqrt(Quad x) {
+  const Quad r = 1 / std::sqrt(static_cast<long double>(x));
+  return r * (3 - x * r * r) / 2;
+}
+
 }  // namespace erlangen
 
 namespace Eigen {
