@@ -42,6 +42,12 @@ TEST(SphericalStructure, BuiltInSphere) {
   EXPECT_LT(j["conformal_map"]["angle_error"]["max"].get<double>(), 1e-8);
   EXPECT_LT(j["conformal_map"]["max_log_cross_ratio_error"].get<double>(), 1e-9);
   EXPECT_LE(j["conformal_map"]["centroid_norm"].get<double>(), 1e-12);
+  // The flat metric polished and laid out in quad (observed max |K| 1e-14 -> 1e-31 in one step).
+  EXPECT_LE(j["flow"]["quad_polish"]["max_curvature"].get<double>(), 1e-28);
+  EXPECT_LE(j["flow"]["quad_polish"]["max_curvature"].get<double>(), j["flow"]["quad_polish"]["initial_max_curvature"].get<double>());
+  EXPECT_LT(j["conformal_map"]["max_layout_edge_error"].get<double>(), 1e-24);
+  EXPECT_EQ(j["flow"]["puncture_attempts"], 1);
+  EXPECT_TRUE(j["flow"]["earlier_punctures_failure"].is_null());
   EXPECT_EQ(j["atlas"]["kind"], "projective_cube");
   EXPECT_EQ(j["atlas"]["charts"].size(), 6u);
   EXPECT_EQ(j["atlas"]["transitions"].size(), 12u);
