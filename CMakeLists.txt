@@ -33,6 +33,7 @@ set(ERLANGEN_WARNINGS -Wall -Wextra -Wpedantic -Wswitch -Wshadow=local)
 add_library(erlangen STATIC
   src/core/error.cpp
   src/flow/circle_packing.cpp
+  src/flow/common_refinement.cpp
   src/flow/conformal_accuracy.cpp
   src/flow/conformal_problem.cpp
   src/flow/edge_paths.cpp

@@ -10,6 +10,7 @@ add_executable(erlangen_tests
   app/structure_flat_test.cpp
   app/group_command_test.cpp
   app/spherical_structure_test.cpp
+  flow/common_refinement_test.cpp
   flow/edge_paths_test.cpp
   flow/intrinsic_delaunay_test.cpp
   flow/ricci_flow_test.cpp
