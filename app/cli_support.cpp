@@ -4,11 +4,13 @@
 #include "erlangen/geometry/edge_length_geometry.hpp"
 #include "erlangen/io/edge_lengths.hpp"
 #include "erlangen/io/read_mesh.hpp"
+#include "erlangen/io/write_mesh.hpp"
 
 #include <unistd.h>
 
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <iostream>
 #include <numbers>
 #include <stdexcept>
@@ -156,6 +158,27 @@ nlohmann::json uniformization_json(const Uniformization& u, const FlowFlags& fla
   } else {
     j["straightening"] = nullptr;  // no flips (or no converged metric to straighten)
   }
+  if (u.refinement) {
+    const CommonRefinement& r = *u.refinement;
+    j["common_refinement"] = {{"used", uses_common_refinement(u)},
+                              {"valid", r.valid},
+                              {"reason", r.reason},
+                              {"vertices", r.mesh.vertex_count()},
+                              {"edges", r.mesh.edge_count()},
+                              {"faces", r.mesh.face_count()},
+                              {"crossings", r.crossings.size()},
+                              {"pieces", r.pieces},
+                              {"coincident_edges", r.coincident_edges},
+                              {"longest_route", r.longest_route},
+                              {"max_curvature_error", r.max_curvature_error},
+                              {"area", r.area},
+                              {"max_length_mismatch", r.max_length_mismatch},
+                              {"max_input_length_mismatch", r.max_input_length_mismatch},
+                              {"tracking_seconds", r.tracking_seconds},
+                              {"geometry_seconds", r.geometry_seconds}};
+  } else {
+    j["common_refinement"] = nullptr;  // not needed: no flips, or the straightened input is valid
+  }
   j["conformal_accuracy"] = {{"max_log_cross_ratio_error", u.accuracy.max_log_cross_ratio_error},
                              {"mean_log_cross_ratio_error", u.accuracy.mean_log_cross_ratio_error},
                              {"compared_edges", u.accuracy.compared_edges},
@@ -173,14 +196,38 @@ nlohmann::json uniformization_json(const Uniformization& u, const FlowFlags& fla
   return j;
 }
 
-void require_usable_metric(const Uniformization& u) {
+bool uses_common_refinement(const Uniformization& u) {
+  return u.flow.converged() && u.mesh_lengths.size() != u.mesh.edge_count() && u.refinement && u.refinement->valid;
+}
+
+void require_usable_metric(const Uniformization& u, bool accepts_refinement) {
   const FlowResult& flow = u.flow;
   if (!flow.converged())
     throw SolverError("the flow did not converge (" + std::string(flow_status_name(flow.status)) + "): " + flow.reason);
+  if (accepts_refinement && uses_common_refinement(u)) return;
   if (u.mesh_lengths.size() != u.mesh.edge_count())
     throw SolverError("the vertex-scaling flow flipped " + std::to_string(flow.flips) + " edges and " +
                       (u.straightened ? u.straightened->reason : std::string("the input's edges were not straightened")) +
                       "; use --scheme vertex-scaling-fixed or circle-packing");
+}
+
+std::vector<Vec3> common_refinement_positions(const CommonRefinement& r, const HalfedgeMesh& closed,
+                                              const std::vector<Vec3>& closed_positions) {
+  std::vector<Vec3> positions(closed_positions.begin(), closed_positions.begin() + r.input_vertices);
+  for (const RefinementCrossing& x : r.crossings)
+    positions.push_back((1 - x.s) * closed_positions[std::size_t(closed.tail(2 * x.input_edge))] +
+                        x.s * closed_positions[std::size_t(closed.head(2 * x.input_edge))]);
+  return positions;
+}
+
+std::vector<std::string> write_common_refinement(const std::filesystem::path& folder, const CommonRefinement& r,
+                                                 const std::vector<Vec3>& positions) {
+  write_obj((folder / "common_refinement.obj").string(), positions, r.mesh.triangles());
+  std::ofstream faces((folder / "common_refinement_faces.txt").string());
+  faces << "# per face of common_refinement.obj: the input face (of the closed mesh the flow ran on) and the final "
+           "triangulation's face it lies in\n";
+  for (Index f = 0; f < r.mesh.face_count(); ++f) faces << r.input_face[std::size_t(f)] << ' ' << r.final_face[std::size_t(f)] << '\n';
+  return {"common_refinement.obj", "common_refinement_faces.txt"};
 }
 
 }  // namespace erlangen::cli

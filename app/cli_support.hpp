@@ -10,6 +10,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include <filesystem>
+
 #include <string>
 #include <vector>
 
@@ -57,8 +59,17 @@ nlohmann::json flow_summary_json(const FlowResult& flow);
 nlohmann::json uniformization_json(const Uniformization& u, const FlowFlags& flags);
 
 // The metric the structure pipelines can use, u.mesh_lengths: a converged flow, and after flips a
-// valid straightening of the input's edges. \throw SolverError saying why not (for a failed
+// valid straightening of the input's edges, or (accepts_refinement) a valid common refinement. \throw SolverError saying why not (for a failed
 // straightening naming the schemes that work on the input's own triangulation).
-void require_usable_metric(const Uniformization& u);
+void require_usable_metric(const Uniformization& u, bool accepts_refinement = false);
+// Whether the metric lives on u.refinement (the straightening was refused, the refinement valid).
+bool uses_common_refinement(const Uniformization& u);
+// The refinement's vertices on the closed mesh (crossings at s along their input edge).
+std::vector<Vec3> common_refinement_positions(const CommonRefinement& r, const HalfedgeMesh& closed,
+                                              const std::vector<Vec3>& closed_positions);
+// common_refinement.obj (3D positions) and common_refinement_faces.txt (per face: input face,
+// final face); returns the files' names.
+std::vector<std::string> write_common_refinement(const std::filesystem::path& folder, const CommonRefinement& r,
+                                                 const std::vector<Vec3>& positions);
 
 }  // namespace erlangen::cli

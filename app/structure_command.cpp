@@ -166,8 +166,24 @@ Action add_structure_command(CLI::App& app, const GlobalOptions& global) {
     // slivers would distort a circle-packing fit and slow Newton down.
     const Uniformization metric = uniformize(closed, lengths, uniform);
     end_progress(global);
-    require_usable_metric(metric);
+    require_usable_metric(metric, /*accepts_refinement=*/true);
     seconds["flow"] = since(t);
+    // The closed mesh's vertices on the input (a double shows its two sheets on top of each other).
+    std::vector<Vec3> closed_positions;
+    for (Index v = 0; v < closed.vertex_count(); ++v)
+      closed_positions.push_back(input.surface.positions[std::size_t(doubled ? closed_to_input[std::size_t(v)] : v)]);
+    // Where straightening the input's edges folds faces, the rest runs on the common refinement of
+    // the input and the flipped triangulation, which carries the final metric exactly.
+    EdgeData<double> metric_lengths = metric.mesh_lengths;
+    nlohmann::json files = nlohmann::json::array();
+    if (uses_common_refinement(metric)) {
+      const CommonRefinement& r = *metric.refinement;
+      closed_positions = common_refinement_positions(r, closed, closed_positions);
+      for (const std::string& name : write_common_refinement(out, r, closed_positions)) files.push_back(name);
+      closed = r.mesh;
+      lengths = r.input_lengths;
+      metric_lengths = r.lengths;
+    }
 
     // Basis, metric on the refined mesh, loops shortened, layout and group for one base point.
     struct Attempt {
@@ -188,7 +204,7 @@ Action add_structure_command(CLI::App& app, const GlobalOptions& global) {
       a->basis = canonical_basis(closed, lengths, basis_options);
       if (a->basis.status != CanonicalBasisStatus::Ok)
         throw SolverError("canonical basis: " + canonical_basis_status_message(a->basis.status) + ": " + a->basis.reason);
-      a->hyperbolic = refined_hyperbolic_lengths(a->basis.refined, closed, metric.mesh_lengths);
+      a->hyperbolic = refined_hyperbolic_lengths(a->basis.refined, closed, metric_lengths);
       seconds["basis"] = seconds.value("basis", 0.0) + since(s0);
       // The basis was shortened in the input's metric; in the hyperbolic one its loops can be far
       // longer than needed, and the domain's reach costs the layout ~eps e^(2 reach) (see
@@ -276,13 +292,8 @@ Action add_structure_command(CLI::App& app, const GlobalOptions& global) {
     progress("universal cover and figures");
     t = Clock::now();
     const std::vector<CoverTile> tiles = cover_tiles(group, o->layers, 1.0 - o->min_tile_size);
-    nlohmann::json files = nlohmann::json::array();
     {
-      // The refined vertices placed on the closed mesh by their barycentric coordinates (a double
-      // shows its two sheets on top of each other, which is the input surface).
-      std::vector<Vec3> closed_positions;
-      for (Index v = 0; v < closed.vertex_count(); ++v)
-        closed_positions.push_back(input.surface.positions[std::size_t(doubled ? closed_to_input[std::size_t(v)] : v)]);
+      // The refined vertices placed on the closed mesh by their barycentric coordinates.
       std::vector<Vec3> refined_positions;
       for (const SurfacePoint& p : basis.refined.input_point) {
         const Triangle tri = closed.face_vertices(p.face);

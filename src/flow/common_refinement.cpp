@@ -268,8 +268,8 @@ std::vector<EdgeRoute> track_edge_routes(const HalfedgeMesh& input, const std::v
 
 CommonRefinement common_refinement(const HalfedgeMesh& input, const HalfedgeMesh& triangulation,
                                    const EdgeData<double>& lengths, Background background,
-                                   const std::vector<EdgeFlip>& flips, const VertexData<double>& u,
-                                   double curvature_tolerance) {
+                                   const std::vector<EdgeFlip>& flips, const EdgeData<double>& input_lengths,
+                                   const VertexData<double>& u, double curvature_tolerance) {
   CommonRefinement result;
   const HalfedgeMesh& m = triangulation;
   Clock::time_point clock = Clock::now();
@@ -520,14 +520,54 @@ CommonRefinement common_refinement(const HalfedgeMesh& input, const HalfedgeMesh
       return fail("refinement edge " + std::to_string(corner_edge[std::size_t(c)]) + " has one side only");
   result.input_vertices = n_vertices;
   result.mesh = HalfedgeMesh::from_glued_corners(triangles, n_vertices + Index(result.crossings.size()), corner_twin);
-  result.lengths = EdgeData<double>(result.mesh, 0.0);
-  // from_glued_corners makes face f's halfedges its corners 3f, 3f+1, 3f+2; the two sides of an
-  // edge were measured in different frames, and agree to rounding: keep their mean.
-  for (Index f = 0; f < result.mesh.face_count(); ++f) {
-    Index h = result.mesh.face_halfedge(f);
-    for (int k = 0; k < 3; ++k, h = result.mesh.next(h))
-      result.lengths[HalfedgeMesh::edge(h)] += 0.5 * corner_length[std::size_t(3 * f + k)];
+  // from_glued_corners makes face f's halfedges its corners 3f, 3f+1, 3f+2. The two sides of an
+  // edge were measured in different frames and agree to rounding: keep their mean.
+  auto glue_lengths = [&](const std::vector<double>& per_corner, EdgeData<double>& edge_lengths, double& mismatch) {
+    edge_lengths = EdgeData<double>(result.mesh, 0.0);
+    for (Index f = 0; f < result.mesh.face_count(); ++f) {
+      Index h = result.mesh.face_halfedge(f);
+      for (int k = 0; k < 3; ++k, h = result.mesh.next(h)) {
+        const double l = per_corner[std::size_t(3 * f + k)];
+        edge_lengths[HalfedgeMesh::edge(h)] += 0.5 * l;
+        if (h % 2 == 1) {
+          const double other = per_corner[std::size_t(corner_twin[std::size_t(3 * f + k)])];
+          mismatch = std::max(mismatch, std::abs(l - other) / std::max(l, other));
+        }
+      }
+    }
+  };
+  glue_lengths(corner_length, result.lengths, result.max_length_mismatch);
+
+  // The input metric: each refinement triangle's corners on its input face's boundary (an input
+  // vertex, or a crossing at s along one of its sides), in that face's Euclidean frame.
+  std::vector<double> input_corner_length(corner_length.size());
+  for (Index f = 0; f < Index(triangles.size()); ++f) {
+    const Index face = result.input_face[std::size_t(f)];
+    const Index g0 = input.face_halfedge(face);
+    const Index sides[3] = {g0, input.next(g0), input.prev(g0)};
+    const double a = input_lengths[HalfedgeMesh::edge(sides[0])], c = input_lengths[HalfedgeMesh::edge(sides[2])];
+    const double angle = corner_angle_from_lengths(input_lengths[HalfedgeMesh::edge(sides[1])], c, a);
+    const Eigen::Vector2d q[3] = {{0, 0}, {a, 0}, {c * std::cos(angle), c * std::sin(angle)}};
+    Eigen::Vector2d p[3];
+    for (int k = 0; k < 3; ++k) {
+      const Index v = triangles[std::size_t(f)][k];
+      int found = -1;
+      if (v < n_vertices) {
+        for (int j = 0; j < 3; ++j)
+          if (input.tail(sides[j]) == v) found = j, p[k] = q[j];
+      } else {
+        const RefinementCrossing& x = result.crossings[std::size_t(v - n_vertices)];
+        for (int j = 0; j < 3; ++j)
+          if (HalfedgeMesh::edge(sides[j]) == x.input_edge) {
+            const double tau = sides[j] % 2 == 0 ? x.s : 1 - x.s;
+            found = j, p[k] = (1 - tau) * q[j] + tau * q[(j + 1) % 3];
+          }
+      }
+      if (found < 0) return fail("refinement vertex " + std::to_string(v) + " is not on its input face " + std::to_string(face));
+    }
+    for (int k = 0; k < 3; ++k) input_corner_length[std::size_t(3 * f + k)] = (p[(k + 1) % 3] - p[k]).norm();
   }
+  glue_lengths(input_corner_length, result.input_lengths, result.max_input_length_mismatch);
 
   VertexData<double> angle_sum(result.mesh, 0.0);
   for (Index f = 0; f < result.mesh.face_count(); ++f) {

@@ -68,7 +68,11 @@ Uniformization uniformize(const HalfedgeMesh& mesh, const EdgeData<double>& leng
   } else if (result.flow.converged() && result.background != Background::Spherical) {
     result.straightened = straighten_input_edges(result.mesh, *result.flow.triangulation, result.flow.lengths,
                                                  result.background, result.flow.flip_log);
-    if (result.straightened->valid) result.mesh_lengths = result.straightened->lengths;
+    if (result.straightened->valid)
+      result.mesh_lengths = result.straightened->lengths;
+    else
+      result.refinement = common_refinement(result.mesh, *result.flow.triangulation, result.flow.lengths,
+                                            result.background, result.flow.flip_log, result.input_lengths, result.flow.u);
   }
   if (result.mesh_lengths.size() == 0) return result;
 

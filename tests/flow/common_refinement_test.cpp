@@ -85,6 +85,9 @@ void expect_refinement(const Surface& s, const Uniformization& u, const CommonRe
     EXPECT_LT(x.s, 1);
   }
   EXPECT_LT(r.max_curvature_error, 1e-10);
+  // Adjacent T' triangles' maps agree on their shared edge: a sub-segment measured from either side.
+  EXPECT_LT(r.max_length_mismatch, 1e-12);
+  EXPECT_LT(r.max_input_length_mismatch, 1e-12);
   // Gauss-Bonnet on the refinement: the flow's total area (flat) or -2 pi chi (hyperbolic).
   const double area = u.background == Background::Euclidean ? u.flow.total_area : -2 * std::numbers::pi * u.mesh.euler_characteristic();
   EXPECT_NEAR(r.area, area, 1e-11 * area);
@@ -94,10 +97,10 @@ void expect_refinement(const Surface& s, const Uniformization& u, const CommonRe
   EXPECT_LT(tiling.input_area_error, 1e-11);  // observed 4.4e-13 (3D areas of slivers)
   EXPECT_LT(tiling.final_area_error, 1e-12);  // observed 1.1e-15
   std::printf("%s: %lld flips, %zu crossings (longest route %lld), %lld pieces, %lld triangles, %lld of %lld input edges "
-              "kept; max |K| %.3g, area error %.3g; tiling errors: input %.3g, final %.3g; %.3f s + %.3f s\n",
+              "kept; max |K| %.3g, area error %.3g, side mismatch %.3g / %.3g; tiling errors: input %.3g, final %.3g; %.3f s + %.3f s\n",
               name, (long long)u.flow.flips, r.crossings.size(), (long long)r.longest_route, (long long)r.pieces,
               (long long)r.mesh.face_count(), (long long)r.coincident_edges, (long long)u.mesh.edge_count(),
-              r.max_curvature_error, r.area / area - 1, tiling.input_area_error, tiling.final_area_error,
+              r.max_curvature_error, r.area / area - 1, r.max_length_mismatch, r.max_input_length_mismatch, tiling.input_area_error, tiling.final_area_error,
               r.tracking_seconds, r.geometry_seconds);
 }
 
@@ -113,7 +116,7 @@ TEST(CommonRefinement, SliverTorusTilesBothTriangulations) {
   ASSERT_TRUE(u.flow.converged()) << u.flow.reason;
   ASSERT_TRUE(u.flow.triangulation.has_value());
   const CommonRefinement r = common_refinement(u.mesh, *u.flow.triangulation, u.flow.lengths, u.background,
-                                               u.flow.flip_log, u.flow.u);
+                                               u.flow.flip_log, u.input_lengths, u.flow.u);
   expect_refinement(s, u, r, "torus with slivers");
 }
 
@@ -128,7 +131,7 @@ TEST(CommonRefinement, FoldedGenusTwoTilesBothTriangulations) {
     ASSERT_TRUE(u.flow.triangulation.has_value());
     folded += u.straightened && !u.straightened->invalid_faces.empty();
     const CommonRefinement r = common_refinement(u.mesh, *u.flow.triangulation, u.flow.lengths, u.background,
-                                                 u.flow.flip_log, u.flow.u);
+                                                 u.flow.flip_log, u.input_lengths, u.flow.u);
     expect_refinement(s, u, r, pull < 0.01 ? "genus 2, slivers at 0.003" : "genus 2, slivers at 0.02");
   }
   std::printf("straightening folded %d of the 2\n", folded);

@@ -66,7 +66,8 @@ struct CommonRefinement {
   // corner), with the final metric's exact lengths. Vertices [0, input_vertices) are the input's
   // vertices; vertex input_vertices + k is crossings[k].
   HalfedgeMesh mesh;
-  EdgeData<double> lengths;
+  EdgeData<double> lengths;        // the final metric
+  EdgeData<double> input_lengths;  // the input's (Euclidean) metric, for the basis's searches
   Index input_vertices = 0;
   std::vector<RefinementCrossing> crossings;
   std::vector<Index> input_face;  // per refinement face: the input face it lies in
@@ -76,19 +77,24 @@ struct CommonRefinement {
   Index longest_route = 0;        // most crossings on one input edge
   double max_curvature_error = 0;  // max |2 pi - angle sum| over the refinement's vertices
   double area = 0;                 // of the refinement with `lengths`
+  // Relative difference of a refinement edge's length measured in its two triangles' frames
+  // (final metric: the two T' triangles' maps agreeing on their shared edge; input metric: the
+  // two input triangles'); the lengths kept are the means.
+  double max_length_mismatch = 0, max_input_length_mismatch = 0;
   bool valid = false;
   std::string reason;  // why not, when not valid
   double tracking_seconds = 0, geometry_seconds = 0;
 };
 
 // `input`: the closed triangulation the flow started from; `triangulation`, `lengths`: its final
-// one and metric (flat or hyperbolic, zero curvature), reached by `flips`; `u`: the flow's final
+// one and metric (flat or hyperbolic, zero curvature), reached by `flips`; `input_lengths`: the
+// input's Euclidean edge lengths; `u`: the flow's final
 // log scale factors (lambda_final = lambda_input + u_i + u_j + const), used only for the
 // crossings' positions s on the input's edges. Valid when every crossing lies inside both its
 // edges, every piece lies in one input face, and max |K| <= curvature_tolerance * 2 pi.
 CommonRefinement common_refinement(const HalfedgeMesh& input, const HalfedgeMesh& triangulation,
                                    const EdgeData<double>& lengths, Background background,
-                                   const std::vector<EdgeFlip>& flips, const VertexData<double>& u,
-                                   double curvature_tolerance = 1e-10);
+                                   const std::vector<EdgeFlip>& flips, const EdgeData<double>& input_lengths,
+                                   const VertexData<double>& u, double curvature_tolerance = 1e-10);
 
 }  // namespace erlangen

@@ -4,6 +4,7 @@
 // geodesic. The flow itself is circle_packing_flow (ricci_flow.hpp).
 #pragma once
 
+#include "erlangen/flow/common_refinement.hpp"
 #include "erlangen/flow/conformal_accuracy.hpp"
 #include "erlangen/flow/ricci_flow.hpp"
 #include "erlangen/flow/straightened_metric.hpp"
@@ -51,6 +52,10 @@ struct Uniformization {
   // With flips (a converged flow whose triangulation changed): the metric brought back to
   // `mesh`'s own edges by their geodesics (straightened_metric.hpp), and whether that is valid.
   std::optional<StraightenedMetric> straightened;
+  // When the straightening is refused: the common refinement of `mesh` and flow.triangulation
+  // with the final metric (common_refinement.hpp), on which the rest of the pipeline can run
+  // instead (its `valid` says whether it may).
+  std::optional<CommonRefinement> refinement;
   // The uniformization metric on `mesh`'s edges: flow.lengths on a fixed triangulation, the
   // straightened lengths after flips. Empty after flips when the flow did not converge or the
   // straightened input is no geodesic triangulation of the metric (straightened->reason).
