@@ -129,16 +129,30 @@ int run_flat_structure(const SurfaceWithMetric& input, const FlowFlags& flow_fla
     if (switched) metric = std::move(alternative);
   }
   seconds["flow"] = since(t);
-  require_usable_metric(metric);
+  require_usable_metric(metric, /*accepts_refinement=*/true);
   const HalfedgeMesh& original = input.surface.mesh;
   const bool doubled = metric.double_cover.has_value();
-  const HalfedgeMesh& closed = metric.mesh;
+  // Where straightening the input's edges folds faces, the rest runs on the common refinement of
+  // the input and the flipped triangulation, which carries the final metric exactly.
+  const CommonRefinement* refinement = uses_common_refinement(metric) ? &*metric.refinement : nullptr;
+  const HalfedgeMesh& closed = refinement ? refinement->mesh : metric.mesh;
+  const EdgeData<double>& closed_lengths = refinement ? refinement->input_lengths : metric.input_lengths;
+  const EdgeData<double>& metric_lengths = refinement ? refinement->lengths : metric.mesh_lengths;
+  nlohmann::json files = nlohmann::json::array();
+  if (refinement) {
+    std::vector<Vec3> positions;
+    for (Index v = 0; v < metric.mesh.vertex_count(); ++v)
+      positions.push_back(input.surface.positions[std::size_t(doubled ? metric.double_cover->original_vertex[v] : v)]);
+    for (const std::string& name :
+         write_common_refinement(out, *refinement, common_refinement_positions(*refinement, metric.mesh, positions)))
+      files.push_back(name);
+  }
 
   progress("canonical basis");
   t = Clock::now();
   CanonicalBasisOptions basis_options;
   if (request.base_vertex) basis_options.base_vertex = Index(*request.base_vertex);
-  const CanonicalBasis basis = canonical_basis(closed, metric.input_lengths, basis_options);
+  const CanonicalBasis basis = canonical_basis(closed, closed_lengths, basis_options);
   if (basis.status != CanonicalBasisStatus::Ok)
     throw SolverError("canonical basis: " + canonical_basis_status_message(basis.status) + ": " + basis.reason);
   const FundamentalDomain domain = fundamental_domain(basis);
@@ -158,7 +172,7 @@ int run_flat_structure(const SurfaceWithMetric& input, const FlowFlags& flow_fla
 
   progress("layout and lattice");
   t = Clock::now();
-  const EdgeData<double> flat = refined_flat_lengths(basis.refined, closed, metric.mesh_lengths);
+  const EdgeData<double> flat = refined_flat_lengths(basis.refined, closed, metric_lengths);
   const auto edge_length = [&](Index h) { return flat[HalfedgeMesh::edge(domain.surface_halfedge[h])]; };
   const FlatLayout layout = layout_flat_disk(domain.disk, edge_length);
   const FlatLattice lattice = flat_lattice(domain, layout, edge_length);
@@ -174,13 +188,13 @@ int run_flat_structure(const SurfaceWithMetric& input, const FlowFlags& flow_fla
   std::vector<BoundaryCurve> curves;
   if (doubled) {
     for (Index f = 0; f < basis.refined.mesh.face_count(); ++f)
-      original_face[f] = !metric.double_cover->face_is_mirror[basis.refined.input_face[f]];
+      original_face[f] = !metric.double_cover->face_is_mirror[refinement ? refinement->input_face[std::size_t(basis.refined.input_face[f])]
+                                                                         : basis.refined.input_face[f]];
     curves = original_boundary_curves(basis.refined.mesh, original_face);
   }
 
   progress("universal cover and figures");
   t = Clock::now();
-  nlohmann::json files = nlohmann::json::array();
   const std::vector<Index> cycle = boundary_cycle(domain);
   const std::complex<double> w1 = lattice.w1, w2 = lattice.w2;
   auto shift_of = [&](int m, int n) -> Eigen::Vector2d {
@@ -356,7 +370,7 @@ int run_flat_structure(const SurfaceWithMetric& input, const FlowFlags& flow_fla
         length += flat[HalfedgeMesh::edge(h)];
         const Index v = rm.tail(h);
         curvature = std::max(curvature, std::abs(std::numbers::pi - angle_sum[v]));
-        if (v < closed.vertex_count()) vertices.push_back(metric.double_cover->original_vertex[v]);
+        if (v < metric.mesh.vertex_count()) vertices.push_back(metric.double_cover->original_vertex[v]);
       }
       curve_json.push_back({{"length", length},
                             {"closed", rm.head(curve.halfedges.back()) == rm.tail(curve.halfedges.front())},
