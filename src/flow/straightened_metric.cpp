@@ -81,12 +81,12 @@ StraightenedMetric straighten_input_edges(const HalfedgeMesh& input, const Halfe
     result.reason = std::to_string(result.invalid_faces.size()) + " input faces (the first " +
                     std::to_string(result.invalid_faces.front()) +
                     ") fold over or violate the triangle inequality with the straightened edges: the input's faces "
-                    "are not straight in the final metric (an export of the common refinement would be needed, not "
-                    "implemented)";
+                    "are not straight in the final metric (only the common refinement with the final triangulation "
+                    "describes them: common_refinement.hpp)";
   } else if (!(result.max_curvature_error <= curvature_tolerance * 2 * std::numbers::pi)) {
     result.reason = "the straightened input has an angle-sum defect of " + std::to_string(result.max_curvature_error) +
-                    " rad: it is no geodesic triangulation of the final metric (an export of the common refinement "
-                    "would be needed, not implemented)";
+                    " rad: it is no geodesic triangulation of the final metric (only the common refinement with the "
+                    "final triangulation describes it: common_refinement.hpp)";
   } else {
     result.valid = true;
   }

@@ -1,5 +1,8 @@
 // `erlangen structure` end to end on the built-in genus-2 surface (the main job).
+#include "../structure/structure_pipeline.hpp"
+#include "../test_meshes.hpp"
 #include "../test_support.hpp"
+#include "erlangen/io/write_mesh.hpp"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -106,6 +109,58 @@ TEST(StructureCommand, FlippedVertexScalingMetricIsStraightenedOntoTheInput) {
   std::printf("flips %lld, moved edges %lld, longest path %lld, max |K| %.3g; relation residual %.3g (fixed %.3g)\n",
               st["flips"].get<long long>(), st["moved_edges"].get<long long>(), st["longest_path"].get<long long>(),
               st["max_curvature_error"].get<double>(), a["relation_residual"].get<double>(), b["relation_residual"].get<double>());
+}
+
+TEST(StructureCommand, FoldedStraighteningRunsOnTheCommonRefinement) {
+  // The folded case of StraightenedMetric.FoldedInputFacesAreReportedNotPassedOn: slivers pulled
+  // a few percent off their long side fold straightened input faces over, so the structure runs
+  // on the common refinement of the input and the flipped triangulation instead of refusing.
+  // Which pulls fold depends on the generated mesh (see that test): the first that folds is used.
+  const fs::path dir = test::temp_dir("structure_common_refinement");
+  bool folded = false;
+  for (const double pull : {0.02, 0.003, 0.01, 0.03}) {
+    const PolygonSoup soup = test::with_slivers(test::genus_soup(2, 600), 3, pull);
+    const fs::path mesh = dir / "slivers.obj";
+    write_obj(mesh.string(), soup.positions, soup.triangles);
+    const fs::path out = dir / "out";
+    const auto r = test::run_cli({"structure", mesh.string(), "-o", out.string(), "--scheme", "vertex-scaling", "--layers", "1", "-q"});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    std::ifstream in(out / "structure.json");
+    const nlohmann::json j = nlohmann::json::parse(in);
+    const nlohmann::json& st = j["flow"]["straightening"];
+    ASSERT_TRUE(st.is_object());
+    if (st["valid"].get<bool>()) {
+      EXPECT_TRUE(j["flow"]["common_refinement"].is_null());
+      continue;
+    }
+    folded = true;
+    EXPECT_GT(st["invalid_faces"].get<long long>(), 0) << st["reason"];
+    const nlohmann::json& cr = j["flow"]["common_refinement"];
+    ASSERT_TRUE(cr.is_object());
+    EXPECT_TRUE(cr["used"].get<bool>()) << cr["reason"];
+    EXPECT_GT(cr["crossings"].get<long long>(), 0);
+    EXPECT_EQ(cr["vertices"].get<long long>() - cr["edges"].get<long long>() + cr["faces"].get<long long>(), -2);
+    EXPECT_LT(cr["max_curvature_error"].get<double>(), 1e-10);
+    EXPECT_NEAR(cr["area"].get<double>(), 4 * std::numbers::pi, 1e-10 * 4 * std::numbers::pi);
+    EXPECT_EQ(j["topology"]["refined_faces"].get<long long>() >= cr["faces"].get<long long>(), true);
+    EXPECT_LT(j["relation_residual"].get<double>(), 1e-9);
+    EXPECT_LT(j["layout"]["max_side_mismatch"].get<double>(), 1e-9);
+    EXPECT_LT(j["atlas"]["max_transition_residual"].get<double>(), 1e-9);
+    EXPECT_LT(j["hyperbolic_atlas"]["max_transition_residual"].get<double>(), 1e-9);
+    EXPECT_TRUE(fs::exists(out / "common_refinement.obj"));
+    std::ifstream faces(out / "common_refinement_faces.txt");
+    std::string line;
+    long long rows = 0;
+    while (std::getline(faces, line)) rows += !line.empty() && line[0] != '#';
+    EXPECT_EQ(rows, cr["faces"].get<long long>());
+    std::printf("slivers at %g: %lld folded faces; refinement %lld faces, %lld crossings; relation residual %.3g, "
+                "side mismatch %.3g, atlas %.3g\n",
+                pull, st["invalid_faces"].get<long long>(), cr["faces"].get<long long>(), cr["crossings"].get<long long>(),
+                j["relation_residual"].get<double>(), j["layout"]["max_side_mismatch"].get<double>(),
+                j["atlas"]["max_transition_residual"].get<double>());
+    break;
+  }
+  EXPECT_TRUE(folded) << "no pull folded a face: the refinement went untested";
 }
 
 // Item 10 of issue 5 on real meshes: every closed genus >= 2 model of ../shared that the pipeline

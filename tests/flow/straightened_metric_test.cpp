@@ -71,6 +71,9 @@ TEST(StraightenedMetric, FoldedInputFacesAreReportedNotPassedOn) {
     EXPECT_NE(st.reason.find("common refinement"), std::string::npos) << st.reason;
     EXPECT_EQ(u.mesh_lengths.size(), 0) << pull;
     EXPECT_EQ(u.lengths_on_input.size(), 0) << pull;
+    // What the structure runs on instead (common_refinement_test.cpp checks it in full).
+    ASSERT_TRUE(u.refinement.has_value()) << pull;
+    EXPECT_TRUE(u.refinement->valid) << u.refinement->reason;
     if (st.invalid_faces.empty()) continue;
     ++folding;
     std::printf("genus 2, slivers at %g: %lld flips, %zu folded faces (first %lld)\n", pull, (long long)st.flips,

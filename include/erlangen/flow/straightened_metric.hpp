@@ -6,9 +6,9 @@
 // runs on the input's faces as for a fixed-triangulation flow. This is checked, never assumed:
 // every input face must be a positively oriented geodesic triangle (developed along its edges'
 // paths) satisfying the triangle inequality, and every vertex's angle sum be 2 pi.
-// Where it fails, the input's faces are not straight in the final metric and only an export of
-// the common refinement of the input and the final triangulation would describe them (issue 7,
-// not implemented): the metric is then reported unusable.
+// Where it fails, the input's faces are not straight in the final metric and only the common
+// refinement of the input and the final triangulation describes them (common_refinement.hpp):
+// these lengths are then reported unusable.
 #pragma once
 
 #include "erlangen/flow/edge_paths.hpp"
