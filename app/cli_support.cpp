@@ -174,6 +174,8 @@ nlohmann::json uniformization_json(const Uniformization& u, const FlowFlags& fla
                               {"area", r.area},
                               {"max_length_mismatch", r.max_length_mismatch},
                               {"max_input_length_mismatch", r.max_input_length_mismatch},
+                              {"shortest_edge", r.shortest_edge},
+                              {"longest_edge", r.longest_edge},
                               {"tracking_seconds", r.tracking_seconds},
                               {"geometry_seconds", r.geometry_seconds}};
   } else {
@@ -208,6 +210,8 @@ void require_usable_metric(const Uniformization& u, bool accepts_refinement) {
   if (u.mesh_lengths.size() != u.mesh.edge_count())
     throw SolverError("the vertex-scaling flow flipped " + std::to_string(flow.flips) + " edges and " +
                       (u.straightened ? u.straightened->reason : std::string("the input's edges were not straightened")) +
+                      (u.refinement && !u.refinement->valid ? "; the common refinement failed too: " + u.refinement->reason
+                                                            : std::string()) +
                       "; use --scheme vertex-scaling-fixed or circle-packing");
 }
 

@@ -537,6 +537,8 @@ CommonRefinement common_refinement(const HalfedgeMesh& input, const HalfedgeMesh
     }
   };
   glue_lengths(corner_length, result.lengths, result.max_length_mismatch);
+  result.shortest_edge = *std::min_element(result.lengths.values.begin(), result.lengths.values.end());
+  result.longest_edge = *std::max_element(result.lengths.values.begin(), result.lengths.values.end());
 
   // The input metric: each refinement triangle's corners on its input face's boundary (an input
   // vertex, or a crossing at s along one of its sides), in that face's Euclidean frame.

@@ -124,6 +124,48 @@ TEST(StructureFlat, SliverTorusThroughFlipsAndStraightening) {
               std::abs(tau - exact) / std::abs(exact));
 }
 
+TEST(StructureFlat, SharedDancerRunsOnTheCommonRefinement) {
+  // dancer.off: the flipping flow converges (about 11k flips), but straightening its edges folds
+  // input face 6313, so the flat structure runs on the common refinement (about 15 s in release,
+  // the flow being 13 of them).
+  if (test::shared_mesh_dir().empty()) GTEST_SKIP() << "../shared/data/meshes is absent";
+  const fs::path dir = test::temp_dir("structure_flat_dancer");
+  const auto r = test::run_cli({"structure", (test::shared_mesh_dir() / "dancer.off").string(), "-o", (dir / "out").string(),
+                                "--scheme", "vertex-scaling", "-q"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::ifstream in(dir / "out" / "structure.json");
+  const nlohmann::json j = nlohmann::json::parse(in);
+  const nlohmann::json& st = j["flow"]["straightening"];
+  ASSERT_TRUE(st.is_object());
+  EXPECT_FALSE(st["valid"].get<bool>());
+  EXPECT_GT(st["invalid_faces"].get<long long>(), 0);
+  const nlohmann::json& cr = j["flow"]["common_refinement"];
+  ASSERT_TRUE(cr.is_object());
+  EXPECT_TRUE(cr["used"].get<bool>()) << cr["reason"];
+  EXPECT_EQ(cr["vertices"].get<long long>() - cr["edges"].get<long long>() + cr["faces"].get<long long>(), 0);
+  EXPECT_LT(cr["max_curvature_error"].get<double>(), 1e-10);
+  const double area = j["flow"]["total_area"].get<double>();
+  EXPECT_NEAR(cr["area"].get<double>(), area, 1e-11 * area);
+  EXPECT_NEAR(j["layout"]["lattice_area"].get<double>(), area, 1e-9 * area);
+  EXPECT_LT(j["lattice"]["max_side_mismatch"].get<double>(), 1e-9);
+  EXPECT_LT(j["atlas"]["max_transition_residual"].get<double>(), 1e-9);
+  // Not asserted: atlas.uncovered_faces (1631 observed) and layout.max_relative_edge_error (46).
+  // dancer's flat metric itself has conformal factors down to e^-38 (the flipped triangulation's
+  // own edges span 9.4e-18 to 2.7, the refinement's 1.4e-18 to 2.4), below what double-precision
+  // layout positions resolve in a domain ~100 across, so those faces lay out degenerate.
+  // The modulus of vertex scaling's discrete conformal class against the holomorphic form of
+  // the input (a cotangent discretization): observed 2.0e-2 apart on this mesh, which neither
+  // fixed-triangulation scheme can map; a wrong gluing of the refinement would break the sides.
+  const std::complex<double> tau = as_complex(j["lattice"]["tau"]), form = as_complex(j["lattice"]["tau_holomorphic_form"]);
+  EXPECT_LT(std::abs(tau - form) / std::abs(form), 5e-2);
+  std::printf("dancer: %lld flips, %lld folded faces; refinement %lld faces (%lld crossings), max |K| %.3g; side mismatch %.3g, "
+              "atlas %.3g, tau %.6f%+.6fi (holomorphic form %.6f%+.6fi)\n",
+              st["flips"].get<long long>(), st["invalid_faces"].get<long long>(), cr["faces"].get<long long>(),
+              cr["crossings"].get<long long>(), cr["max_curvature_error"].get<double>(),
+              j["lattice"]["max_side_mismatch"].get<double>(), j["atlas"]["max_transition_residual"].get<double>(), tau.real(),
+              tau.imag(), form.real(), form.imag());
+}
+
 TEST(StructureFlat, LengthsGiveTheStructureOfThePositions) {
   // The torus's metric given intrinsically (--lengths) must give the same flat structure as the
   // run from positions, which no stage of the genus-1 pipeline reads beyond the lengths.

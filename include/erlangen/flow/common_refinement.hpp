@@ -81,6 +81,7 @@ struct CommonRefinement {
   // (final metric: the two T' triangles' maps agreeing on their shared edge; input metric: the
   // two input triangles'); the lengths kept are the means.
   double max_length_mismatch = 0, max_input_length_mismatch = 0;
+  double shortest_edge = 0, longest_edge = 0;  // final metric
   bool valid = false;
   std::string reason;  // why not, when not valid
   double tracking_seconds = 0, geometry_seconds = 0;
