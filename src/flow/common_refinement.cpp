@@ -298,7 +298,15 @@ CommonRefinement common_refinement(const HalfedgeMesh& input, const HalfedgeMesh
 #pragma omp parallel for schedule(dynamic, 64)
   for (Index e = 0; e < edges; ++e) {
     const EdgeRoute& route = routes[std::size_t(e)];
-    if (route.coincident != kInvalidIndex) continue;
+    const Index a = input.tail(2 * e), b = input.head(2 * e);
+    if (route.coincident != kInvalidIndex) {
+      if (m.tail(route.coincident) != a || m.head(route.coincident) != b) bad[std::size_t(e)] = 1;
+      continue;
+    }
+    if (m.tail(route.start) != a || m.tail(route.end) != b) {
+      bad[std::size_t(e)] = 1;
+      continue;
+    }
     Sleeve s;
     try {
       s = develop_sleeve(m, lambda, route);
@@ -307,7 +315,6 @@ CommonRefinement common_refinement(const HalfedgeMesh& input, const HalfedgeMesh
       continue;
     }
     const Eigen::Vector3d n = s.va.cross(s.vb).normalized();
-    const Index a = input.tail(2 * e), b = input.head(2 * e);
     for (std::size_t k = 0; k < route.crossed.size(); ++k) {
       const double nt = n.dot(s.tail[k]), nh = n.dot(s.head[k]);
       double t = nt / (nt - nh);
@@ -330,7 +337,7 @@ CommonRefinement common_refinement(const HalfedgeMesh& input, const HalfedgeMesh
   for (Index e = 0; e < edges; ++e)
     if (bad[std::size_t(e)])
       return fail("input edge " + std::to_string(e) +
-                  " does not cross its T' edges inside them when developed (tracking or rounding failed)");
+                  " does not join its ends or cross its T' edges inside them when developed (tracking or rounding failed)");
 
   // Order the crossings along each T' edge (halfedge 2e).
   std::vector<std::vector<Index>> along(static_cast<std::size_t>(m.edge_count()));

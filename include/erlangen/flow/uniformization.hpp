@@ -58,7 +58,8 @@ struct Uniformization {
   std::optional<CommonRefinement> refinement;
   // The uniformization metric on `mesh`'s edges: flow.lengths on a fixed triangulation, the
   // straightened lengths after flips. Empty after flips when the flow did not converge or the
-  // straightened input is no geodesic triangulation of the metric (straightened->reason).
+  // straightened input is no geodesic triangulation of the metric (straightened->reason); the
+  // metric then lives on `refinement` only.
   EdgeData<double> mesh_lengths;
   // The same on the input's own edges (for a double, its original half).
   EdgeData<double> lengths_on_input;
