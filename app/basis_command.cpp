@@ -105,13 +105,7 @@ Action add_basis_command(CLI::App& app, const GlobalOptions& global) {
                             {"input_vertices", input_vertices}});
     }
     // From the independent checker, not the construction's bookkeeping.
-    nlohmann::json matrix = nlohmann::json::array();
-    for (const SurfaceLoop& a : basis.loops) {
-      nlohmann::json row = nlohmann::json::array();
-      for (const SurfaceLoop& b : basis.loops) row.push_back(&a == &b ? 0 : algebraic_intersection(r.mesh, a, b));
-      matrix.push_back(row);
-    }
-    j["intersection_matrix"] = matrix;
+    j["intersection_matrix"] = algebraic_intersection_matrix(r.mesh, basis.loops);
     j["fundamental_domain"] = {{"boundary_word", boundary_word(domain)},
                                {"vertices", domain.disk.vertex_count()},
                                {"faces", domain.disk.face_count()},

@@ -2,6 +2,7 @@
 
 #include "erlangen/mesh/surgery.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 #include <unordered_map>
 
@@ -16,46 +17,56 @@ struct Passage {
   Index out;
 };
 
-std::unordered_map<Index, std::vector<Passage>> passages(const SurfaceLoop& loop) {
-  std::unordered_map<Index, std::vector<Passage>> result;
-  const std::size_t n = loop.halfedges.size();
-  for (std::size_t k = 0; k < n; ++k) {
-    const Index in = loop.halfedges[(k + n - 1) % n];
-    result[loop.vertices[k]].push_back({HalfedgeMesh::twin(in), loop.halfedges[k]});
-  }
-  return result;
-}
-
 }  // namespace
 
-int algebraic_intersection(const HalfedgeMesh& mesh, const SurfaceLoop& a, const SurfaceLoop& b) {
-  const auto pa = passages(a), pb = passages(b);
-  int total = 0;
-  for (const auto& [v, list_b] : pb) {
-    const auto it = pa.find(v);
-    if (it == pa.end()) continue;
-    for (const Passage& x : it->second) {
-      for (const Passage& y : list_b) {
-        // Positions counter-clockwise from x.out; the left of x is strictly between x.out and x.back.
-        Index pos_back = -1, pos_y_out = -1, pos_y_back = -1, k = 0;
-        Index h = x.out;
-        do {
-          if (h == x.back) pos_back = k;
-          if (h == y.out) pos_y_out = k;
-          if (h == y.back) pos_y_back = k;
-          ++k;
-          h = mesh.next_outgoing(h);
-        } while (h != x.out);
-        if (y.out == x.out || y.out == x.back || y.back == x.out || y.back == x.back)
-          throw std::invalid_argument("algebraic_intersection: the loops share an edge at vertex " +
-                                      std::to_string(v));
-        const bool out_left = pos_y_out < pos_back, back_left = pos_y_back < pos_back;
-        if (out_left && !back_left) total += 1;   // from the right (back) to the left (out)
-        if (!out_left && back_left) total -= 1;
-      }
-    }
+std::vector<std::vector<int>> algebraic_intersection_matrix(const HalfedgeMesh& mesh, const std::vector<SurfaceLoop>& loops) {
+  const int count = int(loops.size());
+  std::vector<std::vector<int>> matrix(count, std::vector<int>(count, 0));
+  // Every passage, grouped by vertex: crossings happen only where loops share a vertex.
+  struct Visit {
+    Index vertex;
+    int loop;
+    Passage passage;
+  };
+  std::vector<Visit> visits;
+  for (int i = 0; i < count; ++i) {
+    const SurfaceLoop& loop = loops[i];
+    const std::size_t n = loop.halfedges.size();
+    for (std::size_t k = 0; k < n; ++k)
+      visits.push_back({loop.vertices[k], i, {HalfedgeMesh::twin(loop.halfedges[(k + n - 1) % n]), loop.halfedges[k]}});
   }
-  return total;
+  std::sort(visits.begin(), visits.end(),
+            [](const Visit& x, const Visit& y) { return x.vertex != y.vertex ? x.vertex < y.vertex : x.loop < y.loop; });
+  std::unordered_map<Index, Index> position;  // outgoing halfedge -> its place counter-clockwise
+  for (std::size_t first = 0, last; first < visits.size(); first = last) {
+    const Index v = visits[first].vertex;
+    for (last = first + 1; last < visits.size() && visits[last].vertex == v; ++last) {}
+    if (visits[last - 1].loop == visits[first].loop) continue;  // one loop only
+    position.clear();
+    Index degree = 0;
+    for (Index h = mesh.vertex_halfedge(v), start = h;;) {
+      position[h] = degree++;
+      if ((h = mesh.next_outgoing(h)) == start) break;
+    }
+    for (std::size_t p = first; p < last; ++p)
+      for (std::size_t q = first; q < last; ++q) {
+        const Visit &a = visits[p], &b = visits[q];
+        if (a.loop == b.loop) continue;
+        const Passage &x = a.passage, &y = b.passage;
+        if (y.out == x.out || y.out == x.back || y.back == x.out || y.back == x.back)
+          throw std::invalid_argument("algebraic_intersection: the loops share an edge at vertex " + std::to_string(v));
+        // Places counter-clockwise from x.out; the left of x is strictly between x.out and x.back.
+        auto place = [&](Index h) { return (position.at(h) - position.at(x.out) + degree) % degree; };
+        const bool out_left = place(y.out) < place(x.back), back_left = place(y.back) < place(x.back);
+        if (out_left && !back_left) matrix[a.loop][b.loop] += 1;  // b from the right (back) to the left (out)
+        if (!out_left && back_left) matrix[a.loop][b.loop] -= 1;
+      }
+  }
+  return matrix;
+}
+
+int algebraic_intersection(const HalfedgeMesh& mesh, const SurfaceLoop& a, const SurfaceLoop& b) {
+  return algebraic_intersection_matrix(mesh, {a, b})[0][1];
 }
 
 std::string loop_system_defect(const HalfedgeMesh& mesh, const std::vector<SurfaceLoop>& loops, Index base) {

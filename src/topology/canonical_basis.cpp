@@ -368,57 +368,85 @@ class Refiner {
   }
 
   // Shortest path through free vertices from one of the `sources` to one of the `targets` (as in
-  // cheapest_path), kept a few rings away from the walls wherever there is room. The hop
-  // distances are still one pass over the mesh per call (2g calls per shortening pass).
-  std::vector<Index> route(const std::vector<Index>& sources, const std::vector<Index>& targets) {
+  // cheapest_path), kept a few rings away from the walls wherever there is room. A pure shortest
+  // path hugs the walls, and a loop routed right beside another forces chord splits between
+  // them; weighting each step by 1 + kRepulsion / hops^2, hops the ring distance to the walls
+  // capped at kHopCap, keeps it a few rings away. The hop field is computed on the first call
+  // and then kept up to date by raise() and lower() around the loops they change (a pass over
+  // the whole mesh per call cost 0.2 s at genus 146, 2.6M vertices, for ~900 calls), until
+  // forget_hops().
+  // With `band_width` > 0 the search keeps to the free vertices within that many rings of
+  // `band_around` (see mark_band).
+  std::vector<Index> route(const std::vector<Index>& sources, const std::vector<Index>& targets,
+                           const std::vector<Index>& band_around = {}, int band_width = 0) {
     const HalfedgeMesh& m = r.mesh;
-    // Hop distance to the walls, capped. A pure shortest path hugs the walls, and a loop routed
-    // right beside another forces chord splits between them; weighting each step by
-    // 1 + kRepulsion / hops^2 keeps it a few rings away wherever there is room.
-    constexpr int kCap = 8;
     constexpr double kRepulsion = 8.0;
-    std::vector<std::uint8_t> hops(m.vertex_count(), kCap);
-    {
-      std::vector<Index> frontier, next;
-      for (Index v = 0; v < m.vertex_count(); ++v)
-        if (blocked[v]) hops[v] = 0, frontier.push_back(v);
-      for (int level = 1; level < kCap && !frontier.empty(); ++level) {
-        next.clear();
-        for (Index v : frontier) {
-          const Index start = m.vertex_halfedge(v);
-          Index h = start;
-          do {
-            const Index w = m.head(h);
-            if (hops[w] > level) hops[w] = std::uint8_t(level), next.push_back(w);
-            h = m.next_outgoing(h);
-          } while (h != start);
-        }
-        std::swap(frontier, next);
-      }
+    if (hops_.empty()) {
+      hops_.assign(m.vertex_count(), kHopCap);
+      std::vector<Index> all;
+      for (Index v = 0; v < m.vertex_count(); ++v) all.push_back(v);
+      settle_hops(all, true);
     }
+    const std::vector<Index> band = band_width > 0 ? mark_band(band_around, band_width) : std::vector<Index>{};
     auto cost = [&](Index h) -> double {
-      const double k = hops[m.head(h)] == 0 ? hops[m.tail(h)] : hops[m.head(h)];
+      const Index w = m.head(h);
+      if (band_width > 0 && !blocked[w] && !band_[w]) return std::numeric_limits<double>::infinity();
+      const double k = hops_[w] == 0 ? hops_[m.tail(h)] : hops_[w];
       return r.lengths[HalfedgeMesh::edge(h)] * (1.0 + kRepulsion / (k * k));
     };
-    return cheapest_path(cost, sources, targets);
+    std::vector<Index> path = cheapest_path(cost, sources, targets);
+    for (Index v : band) band_[v] = 0;
+    return path;
   }
+
+  // Sets band_ on the free vertices within `width` rings of the free ones among `from`, through
+  // free vertices, and returns them (the caller clears band_ on them).
+  std::vector<Index> mark_band(const std::vector<Index>& from, int width) {
+    const HalfedgeMesh& m = r.mesh;
+    band_.resize(m.vertex_count(), 0);
+    std::vector<Index> band, ring, next;
+    for (Index w : from)
+      if (!blocked[w] && !band_[w]) band_[w] = 1, band.push_back(w), ring.push_back(w);
+    for (int level = 1; level < width && !ring.empty(); ++level) {
+      next.clear();
+      for (Index v : ring) for_each_outgoing(v, [&](Index h) {
+          const Index w = m.head(h);
+          if (!blocked[w] && !band_[w]) band_[w] = 1, band.push_back(w), next.push_back(w);
+        });
+      std::swap(ring, next);
+    }
+    return band;
+  }
+  void forget_hops() { hops_.clear(); }
 
   // Makes the path a wall and blocks its vertices, then removes the chords this creates.
   void raise(const std::vector<Index>& path) {
-    std::vector<Index> vertices;
+    std::vector<Index> vertices, changed;
     for (Index h : path) {
       wall[HalfedgeMesh::edge(h)] = 1;
       vertices.push_back(r.mesh.head(h));
+      if (!blocked[r.mesh.head(h)]) changed.push_back(r.mesh.head(h));
       blocked[r.mesh.head(h)] = 1;
     }
     vertices.push_back(r.mesh.tail(path.front()));
+    const Index before = r.mesh.vertex_count();
     split_chords(vertices);
+    if (!hops_.empty()) {  // the newly blocked vertices and the chords' midpoints
+      for (Index v = before; v < r.mesh.vertex_count(); ++v) changed.push_back(v);
+      update_hops(changed);
+    }
   }
 
   void lower(const std::vector<Index>& path) {
     for (Index h : path) wall[HalfedgeMesh::edge(h)] = 0;
     for (std::size_t k = 0; k + 1 < path.size(); ++k) blocked[r.mesh.head(path[k])] = 0;
+    if (!hops_.empty()) {
+      std::vector<Index> vertices;
+      for (std::size_t k = 0; k + 1 < path.size(); ++k) vertices.push_back(r.mesh.head(path[k]));
+      update_hops(vertices);
+    }
   }
+
 
   std::vector<Index> outgoing_of(Index v) const {
     std::vector<Index> out;
@@ -464,8 +492,77 @@ class Refiner {
   SearchArrays search_, label_;  // label_: frontier_path's nearer-arc search
   std::vector<char> arc_;        // per vertex, 0 outside label_.touched: the nearer arc
   std::vector<char> frontier_;   // per vertex, 0 outside label_.touched: 1 on the frontier, 2 off it
+  std::vector<char> band_;       // per vertex, 0 outside the band of mark_band
+  std::vector<char> near_seed_;  // per halfedge, 0 outside banded_frontier_path's near seeds
 
  private:
+  static constexpr std::uint8_t kHopCap = 8;
+  std::vector<std::uint8_t> hops_;  // per vertex: ring distance to a blocked vertex, capped; empty: not kept
+
+  // Recomputes the hop field on every vertex within kHopCap - 1 rings of `changed` (the vertices
+  // whose blocked flag changed, and new ones) through free or changed vertices. Other vertices
+  // keep their value: a nearest blocked vertex is reached through free vertices only, so a
+  // change elsewhere can neither lower their capped distance nor have been their nearest wall.
+  // (Not walking through the base matters: at genus 146 it has thousands of edges.)
+  void update_hops(const std::vector<Index>& changed) {
+    const HalfedgeMesh& m = r.mesh;
+    hops_.resize(m.vertex_count(), kHopCap);
+    in_region_.resize(m.vertex_count(), 0);
+    std::vector<Index> region, ring, next;
+    for (Index v : changed)
+      if (!in_region_[v]) in_region_[v] = 1, region.push_back(v), ring.push_back(v);
+    for (int level = 1; level < kHopCap && !ring.empty(); ++level) {
+      next.clear();
+      for (Index v : ring) {
+        if (level > 1 && blocked[v]) continue;
+        for_each_outgoing(v, [&](Index h) {
+          const Index w = m.head(h);
+          if (!in_region_[w] && !blocked[w]) in_region_[w] = 1, region.push_back(w), next.push_back(w);
+        });
+      }
+      std::swap(ring, next);
+    }
+    settle_hops(region, false);
+    for (Index v : region) in_region_[v] = 0;
+  }
+
+  // The hop field on `region` (in_region_ set on it, or the whole mesh) from its blocked
+  // vertices and the values just outside it, by a bucketed breadth-first search.
+  void settle_hops(const std::vector<Index>& region, bool whole) {
+    const HalfedgeMesh& m = r.mesh;
+    std::array<std::vector<Index>, kHopCap> bucket;
+    for (Index v : region) hops_[v] = blocked[v] ? 0 : kHopCap;
+    for (Index v : region) {
+      if (!whole && !blocked[v])
+        for_each_outgoing(v, [&](Index h) {
+          const Index w = m.head(h);
+          if (!in_region_[w]) hops_[v] = std::min<std::uint8_t>(hops_[v], std::uint8_t(std::min<int>(kHopCap, hops_[w] + 1)));
+        });
+      if (hops_[v] < kHopCap) bucket[hops_[v]].push_back(v);
+    }
+    for (int level = 0; level + 1 < kHopCap; ++level)
+      for (std::size_t k = 0; k < bucket[level].size(); ++k) {
+        const Index v = bucket[level][k];
+        if (hops_[v] != level) continue;
+        for_each_outgoing(v, [&](Index h) {
+          const Index w = m.head(h);
+          if ((whole || in_region_[w]) && hops_[w] > level + 1) {
+            hops_[w] = std::uint8_t(level + 1);
+            bucket[level + 1].push_back(w);
+          }
+        });
+      }
+  }
+
+  template <class Visit>
+  void for_each_outgoing(Index v, const Visit& visit) const {
+    const Index start = r.mesh.vertex_halfedge(v);
+    Index h = start;
+    do visit(h), h = r.mesh.next_outgoing(h);
+    while (h != start);
+  }
+  std::vector<char> in_region_;  // per vertex, 0 outside update_hops' region
+
   std::array<double, 3> bary_in(const SurfacePoint& p, Index f) const {
     if (p.face == f) return p.bary;
     const Triangle t = input_.face_vertices(f);
@@ -611,29 +708,138 @@ std::vector<Index> wedge_after(const Refiner& R, Index first) {
   return wedge;
 }
 
+// The diagonal's path through a band of the disk along its near arc only. The disk a high-genus
+// system leaves is thin (at genus 146 most of its vertices are within two rings of a side), so a
+// labelling from both arcs at once, even one that stops when the near arc's part is complete,
+// reaches most of the disk: the far arc is most of the boundary. Here the region is the band of
+// free vertices within `width` rings of the near arc (`near_seeds`, halfedges from its vertices
+// into the disk), the far arc is whatever other side borders the band (a blocked neighbour other
+// than the base, reached by a halfedge that is not a near seed), and vertices outside the band
+// count as the far arc's: where the true frontier lies beyond the band, the band's edge stands
+// in for it. Labelling, frontier and search then cost the band, O(width * near arc). Empty when
+// the band holds no path between the corners.
+std::vector<Index> banded_frontier_path(Refiner& R, Index base, const std::vector<Index>& near_seeds,
+                                        const std::vector<Index>& sources, const std::vector<Index>& targets,
+                                        int width) {
+  const HalfedgeMesh& m = R.r.mesh;
+  const std::vector<char>& blocked = R.blocked;
+  auto length = [&](Index h) -> double { return R.r.lengths[HalfedgeMesh::edge(h)]; };
+  R.near_seed_.resize(m.halfedge_count(), 0);
+  R.arc_.resize(m.vertex_count(), 0);
+  R.frontier_.resize(m.vertex_count(), 0);
+  auto for_outgoing = [&](Index v, const auto& visit) {
+    const Index start = m.vertex_halfedge(v);
+    Index h = start;
+    do visit(h), h = m.next_outgoing(h);
+    while (h != start);
+  };
+
+  // 1. The band.
+  std::vector<Index> near_vertices;
+  for (Index h : near_seeds) R.near_seed_[h] = 1, near_vertices.push_back(m.head(h));
+  const std::vector<Index> band = R.mark_band(near_vertices, width);
+
+  // 2. The nearer arc of every band vertex, by one Dijkstra inside the band.
+  Refiner::SearchArrays& a = R.label_;
+  a.fit(m.vertex_count());
+  auto relax = [&](Index w, double d, char label) {
+    if (d >= a.dist[w]) return;
+    if (a.dist[w] == std::numeric_limits<double>::infinity()) a.touched.push_back(w);
+    a.dist[w] = d, R.arc_[w] = label, a.push(d, w);
+  };
+  for (Index h : near_seeds)
+    if (!blocked[m.head(h)]) relax(m.head(h), length(h), 1);
+  for (Index v : band)
+    for_outgoing(v, [&](Index h) {
+      const Index w = m.head(h), in = HalfedgeMesh::twin(h);
+      if (blocked[w] && w != base && !R.near_seed_[in]) relax(v, length(in), 2);
+    });
+  while (!a.heap.empty()) {
+    const auto [d, v] = a.pop();
+    if (d > a.dist[v]) continue;
+    for_outgoing(v, [&](Index h) {
+      const Index w = m.head(h);
+      if (R.band_[w]) relax(w, d + length(h), R.arc_[v]);
+    });
+  }
+  auto arc = [&](Index v) -> char { return blocked[v] ? 0 : R.band_[v] ? R.arc_[v] : 2; };
+
+  // 3. The path that keeps to the frontier, inside the band.
+  constexpr double kOffFrontier = 4.0;
+  std::vector<Index> asked;
+  auto on_frontier = [&](Index w) -> bool {
+    if (R.frontier_[w] == 0) {
+      bool found = false;
+      for_outgoing(w, [&](Index h) {
+        const char label = arc(m.head(h));
+        found = found || (label != 0 && label != arc(w));
+      });
+      R.frontier_[w] = found ? 1 : 2;
+      asked.push_back(w);
+    }
+    return R.frontier_[w] == 1;
+  };
+  auto cost = [&](Index h) -> double {
+    const Index w = m.head(h);
+    if (blocked[w]) return length(h);
+    if (!R.band_[w]) return std::numeric_limits<double>::infinity();
+    return length(h) * (on_frontier(w) ? 1.0 : kOffFrontier);
+  };
+  std::vector<Index> path = R.cheapest_path(cost, sources, targets);
+  for (Index v : asked) R.frontier_[v] = 0;
+  for (Index v : a.touched) R.arc_[v] = 0;
+  a.reset();
+  for (Index v : band) R.band_[v] = 0;
+  for (Index h : near_seeds) R.near_seed_[h] = 0;
+  return path;
+}
+
 // A diagonal of the disk the loops leave, from corner i to corner j of schema `s`: the frontier
-// path between arc 1, the sides from corner i to corner j, and arc 2, the others.
-std::vector<Index> medial_diagonal(Refiner& R, const std::vector<std::vector<Index>>& loops, const Schema& s,
-                                   int i, int j) {
+// path between arc 1, the sides from corner i to corner j, and arc 2, the others. Tried first in
+// a band along arc 1 (banded_frontier_path), then over the whole disk.
+std::vector<Index> medial_diagonal(Refiner& R, Index base, const std::vector<std::vector<Index>>& loops,
+                                   const Schema& s, int i, int j) {
   const HalfedgeMesh& m = R.r.mesh;
   const int n = int(s.word.size());
   const int span = ((j - i) % n + n) % n;
-  std::vector<std::pair<Index, char>> seeds;
-  for (int k = 0; k < n; ++k) {
+  // The halfedges into the disk from the inner vertices of side k.
+  auto side_seeds = [&](int k, const auto& emit) {
     const int letter = s.word[k];
     const std::vector<Index>& loop = loops[std::abs(letter) - 1];
     const std::size_t len = loop.size();
-    const char label = ((k - i) % n + n) % n < span ? 1 : 2;
     auto step = [&](std::size_t a) -> Index { return letter > 0 ? loop[a] : HalfedgeMesh::twin(loop[len - 1 - a]); };
     for (std::size_t a = 0; a + 1 < len; ++a) {
       const Index in = step(a), out = step(a + 1);
       // The disk is on the left of the side: counter-clockwise from `out` back to `in`.
-      for (Index h = m.next_outgoing(out); h != HalfedgeMesh::twin(in); h = m.next_outgoing(h)) seeds.push_back({h, label});
+      for (Index h = m.next_outgoing(out); h != HalfedgeMesh::twin(in); h = m.next_outgoing(h)) emit(h);
     }
-  }
+  };
   std::vector<Index> targets;
   for (Index h : wedge_after(R, s.out_dart[j])) targets.push_back(HalfedgeMesh::twin(h));
-  return frontier_path(R, seeds, wedge_after(R, s.out_dart[i]), targets);
+  const std::vector<Index> sources = wedge_after(R, s.out_dart[i]);
+
+  constexpr int kBandWidth = 16;
+  // Either arc serves as the near one (the frontier is the same seen from both); the shorter
+  // gives the smaller band.
+  std::size_t inside = 0, total = 0;
+  for (int k = 0; k < n; ++k) {
+    const std::size_t len = loops[std::abs(s.word[k]) - 1].size();
+    total += len;
+    if (((k - i) % n + n) % n < span) inside += len;
+  }
+  const bool near_inside = 2 * inside <= total;
+  std::vector<Index> near_seeds;
+  for (int k = near_inside ? 0 : span; k < (near_inside ? span : n); ++k)
+    side_seeds((i + k) % n, [&](Index h) { near_seeds.push_back(h); });
+  if (std::vector<Index> path = banded_frontier_path(R, base, near_seeds, sources, targets, kBandWidth); !path.empty())
+    return path;
+
+  std::vector<std::pair<Index, char>> seeds;
+  for (int k = 0; k < n; ++k) {
+    const char label = ((k - i) % n + n) % n < span ? 1 : 2;
+    side_seeds(k, [&](Index h) { seeds.push_back({h, label}); });
+  }
+  return frontier_path(R, seeds, sources, targets);
 }
 
 // Disjoint rays from the base, inside the disk the walls leave, to `count` corners in the order
@@ -659,6 +865,7 @@ std::vector<std::vector<Index>> medial_rays(Refiner& R, Index base, int count, c
       if ((h = m.prev_outgoing(h)) == corner(0)) throw Failure("a ray's end is not on a wall");
     for (Index g : wedge_after(R, h)) targets.push_back(HalfedgeMesh::twin(g));
     rays[0] = R.route(sources, targets);
+    R.forget_hops();  // the later rays are frontier paths
     if (rays[0].empty()) throw Failure("the first ray found no path");
     R.raise(rays[0]);
   }
@@ -936,7 +1143,7 @@ CanonicalBasis canonical_basis(const HalfedgeMesh& mesh, const EdgeData<double>&
         return schema();
       };
       ++result.cut_and_paste_steps;
-      if (std::vector<Index> path = options.tutte_routes ? std::vector<Index>{} : medial_diagonal(R, loops, s, i, j);
+      if (std::vector<Index> path = options.tutte_routes ? std::vector<Index>{} : medial_diagonal(R, base, loops, s, i, j);
           !path.empty()) {
         Schema after = replace(std::move(path));
         if (cyclically_equal(after.word, predicted)) return after;
@@ -1039,6 +1246,11 @@ CanonicalBasis canonical_basis(const HalfedgeMesh& mesh, const EdgeData<double>&
       // same walls the search would find the same path.
       int version = 0;
       std::vector<int> routed_at(2 * g, -1);
+      // An unbounded route may search the whole annulus, so a pass costs up to 2g times the mesh;
+      // from genus 8 on (16 meshes a pass) each loop is rerouted within a band of rings around
+      // itself instead, which finds the local shortcuts but not a far-away twist.
+      constexpr int kBandedShorteningGenus = 8, kShorteningBand = 16;
+      const bool banded = g >= kBandedShorteningGenus;
       for (int pass = 0; pass < 3; ++pass) {
         bool shortened = false;
         for (int slot = 0; slot < 2 * g; ++slot) {
@@ -1049,7 +1261,9 @@ CanonicalBasis canonical_basis(const HalfedgeMesh& mesh, const EdgeData<double>&
           const std::vector<Index> sources = wedge(old.front());
           std::vector<Index> targets;
           for (Index h : wedge(HalfedgeMesh::twin(old.back()))) targets.push_back(HalfedgeMesh::twin(h));
-          std::vector<Index> path = R.route(sources, targets);
+          std::vector<Index> around;
+          if (banded) for (Index h : old) around.push_back(m.head(h));
+          std::vector<Index> path = R.route(sources, targets, around, banded ? kShorteningBand : 0);
           if (!path.empty() && loop_length(path) < (1 - 1e-9) * loop_length(old)) {
             loops[slot] = std::move(path);
             shortened = true;
@@ -1060,6 +1274,7 @@ CanonicalBasis canonical_basis(const HalfedgeMesh& mesh, const EdgeData<double>&
         }
         if (!shortened) break;
       }
+      R.forget_hops();
       const Schema after = schema();
       if (!cyclically_equal(after.word, word_before))
         throw Failure("shortening the loops changed the schema " + word_text(word_before) + " into " + word_text(after.word));
@@ -1101,10 +1316,11 @@ CanonicalBasis canonical_basis(const HalfedgeMesh& mesh, const EdgeData<double>&
     return fail(CanonicalBasisStatus::Failed, "cutting along the loops does not leave one disk");
   if (reading.word_string != relation_string(g))
     return fail(CanonicalBasisStatus::Failed, "the cut boundary reads " + reading.word_string);
+  const std::vector<std::vector<int>> intersections = algebraic_intersection_matrix(rm, result.loops);
   for (int i = 0; i < 2 * g; ++i)
     for (int j = i + 1; j < 2 * g; ++j) {
       const int expected = (i % 2 == 0 && j == i + 1) ? 1 : 0;
-      const int got = algebraic_intersection(rm, result.loops[i], result.loops[j]);
+      const int got = intersections[i][j];
       if (got != expected)
         return fail(CanonicalBasisStatus::Failed, "<" + result.names[i] + ", " + result.names[j] + "> = " +
                                                       std::to_string(got) + ", expected " + std::to_string(expected));

@@ -170,9 +170,12 @@ LoopShortening shorten_loops(const CanonicalBasis& basis, const EdgeData<double>
     ok = reading.euler_characteristic == 1 && reading.boundary_loop_count == 1 && reading.component_count == 1 &&
          reading.word_string == relation_string(basis.genus);
   }
-  for (int i = 0; ok && i < int(result.loops.size()); ++i)
-    for (int j = i + 1; ok && j < int(result.loops.size()); ++j)
-      ok = algebraic_intersection(mesh, result.loops[i], result.loops[j]) == ((i % 2 == 0 && j == i + 1) ? 1 : 0);
+  if (ok) {
+    const std::vector<std::vector<int>> intersections = algebraic_intersection_matrix(mesh, result.loops);
+    for (int i = 0; ok && i < int(result.loops.size()); ++i)
+      for (int j = i + 1; ok && j < int(result.loops.size()); ++j)
+        ok = intersections[i][j] == ((i % 2 == 0 && j == i + 1) ? 1 : 0);
+  }
   if (!ok) {
     result.loops = basis.loops;
     result.verified = false;
