@@ -9,3 +9,9 @@ target_compile_definitions(bench_io PRIVATE
 add_executable(bench_flow bench_flow.cpp)
 target_link_libraries(bench_flow PRIVATE erlangen benchmark::benchmark)
 target_compile_options(bench_flow PRIVATE ${ERLANGEN_WARNINGS})
+
+add_executable(bench_basis bench_basis.cpp)
+target_link_libraries(bench_basis PRIVATE erlangen benchmark::benchmark)
+target_compile_options(bench_basis PRIVATE ${ERLANGEN_WARNINGS})
+target_compile_definitions(bench_basis PRIVATE
+  ERLANGEN_BENCH_SHARED_MESHES="${CMAKE_SOURCE_DIR}/../shared/data/meshes")

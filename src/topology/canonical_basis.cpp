@@ -419,6 +419,14 @@ class Refiner {
   }
   void forget_hops() { hops_.clear(); }
 
+  template <class Visit>
+  void for_each_outgoing(Index v, const Visit& visit) const {
+    const Index start = r.mesh.vertex_halfedge(v);
+    Index h = start;
+    do visit(h), h = r.mesh.next_outgoing(h);
+    while (h != start);
+  }
+
   // Makes the path a wall and blocks its vertices, then removes the chords this creates.
   void raise(const std::vector<Index>& path) {
     std::vector<Index> vertices, changed;
@@ -554,13 +562,6 @@ class Refiner {
       }
   }
 
-  template <class Visit>
-  void for_each_outgoing(Index v, const Visit& visit) const {
-    const Index start = r.mesh.vertex_halfedge(v);
-    Index h = start;
-    do visit(h), h = r.mesh.next_outgoing(h);
-    while (h != start);
-  }
   std::vector<char> in_region_;  // per vertex, 0 outside update_hops' region
 
   std::array<double, 3> bary_in(const SurfacePoint& p, Index f) const {
@@ -727,12 +728,6 @@ std::vector<Index> banded_frontier_path(Refiner& R, Index base, const std::vecto
   R.near_seed_.resize(m.halfedge_count(), 0);
   R.arc_.resize(m.vertex_count(), 0);
   R.frontier_.resize(m.vertex_count(), 0);
-  auto for_outgoing = [&](Index v, const auto& visit) {
-    const Index start = m.vertex_halfedge(v);
-    Index h = start;
-    do visit(h), h = m.next_outgoing(h);
-    while (h != start);
-  };
 
   // 1. The band.
   std::vector<Index> near_vertices;
@@ -750,14 +745,14 @@ std::vector<Index> banded_frontier_path(Refiner& R, Index base, const std::vecto
   for (Index h : near_seeds)
     if (!blocked[m.head(h)]) relax(m.head(h), length(h), 1);
   for (Index v : band)
-    for_outgoing(v, [&](Index h) {
+    R.for_each_outgoing(v, [&](Index h) {
       const Index w = m.head(h), in = HalfedgeMesh::twin(h);
       if (blocked[w] && w != base && !R.near_seed_[in]) relax(v, length(in), 2);
     });
   while (!a.heap.empty()) {
     const auto [d, v] = a.pop();
     if (d > a.dist[v]) continue;
-    for_outgoing(v, [&](Index h) {
+    R.for_each_outgoing(v, [&](Index h) {
       const Index w = m.head(h);
       if (R.band_[w]) relax(w, d + length(h), R.arc_[v]);
     });
@@ -770,7 +765,7 @@ std::vector<Index> banded_frontier_path(Refiner& R, Index base, const std::vecto
   auto on_frontier = [&](Index w) -> bool {
     if (R.frontier_[w] == 0) {
       bool found = false;
-      for_outgoing(w, [&](Index h) {
+      R.for_each_outgoing(w, [&](Index h) {
         const char label = arc(m.head(h));
         found = found || (label != 0 && label != arc(w));
       });

@@ -350,7 +350,8 @@ TEST(CanonicalBasis, DoublesOfSharedMeshesWithBoundary) {
 // beetle.obj, bunny_open.obj and plane_holes.obj (doubles of genus 10, 4 and 26); mask.off and
 // face.obj are disks, so their doubles are spheres and must be refused as such.
 // pizza.obj (genus 73 with one boundary: a double of genus 146, 100k faces) is not among them:
-// it does not finish in minutes yet (BENCHMARKS.md, canonical basis).
+// its basis takes 20-30 s in release (5.3M refined faces), far too long for a test under ASan;
+// bench/bench_basis.cpp measures it (BENCHMARKS.md, canonical basis).
 class DoublesOfLargeSharedMeshes : public testing::TestWithParam<std::string> {};
 
 TEST_P(DoublesOfLargeSharedMeshes, PassTheIndependentChecks) {

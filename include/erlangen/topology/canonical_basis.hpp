@@ -75,10 +75,12 @@ struct CanonicalBasis {
 // Ok has been verified independently (basis_check.hpp): simple loops meeting only at the base, one
 // disk after cutting, the canonical word on its boundary and <ai, bj> = delta_ij,
 // <ai, aj> = <bi, bj> = 0. Cost: a few Dijkstra runs per loop, each stopping once its end is
-// settled and touching only the vertices it reaches; but a cut-and-paste diagonal may label most
-// of its disk, and a shortening step measures every vertex's hop distance to the loops, so
-// O(g n log n) for n faces in the worst case (a sparse Cholesky solve of size n per fallback to a
-// Tutte embedding).
+// settled and touching only the vertices it reaches; a cut-and-paste diagonal is searched in a
+// band of rings along the shorter of its two arcs, and the shortening's hop distances to the
+// loops are updated around the loops that change (from genus 8 on its reroutes keep to a band
+// around the old loop too). So roughly O(n log n + L log L) for n refined vertices and L the
+// total length of the loops produced, though a diagonal whose band holds no path falls back to
+// labelling the whole disk (and to a sparse Cholesky solve of size n per Tutte embedding).
 CanonicalBasis canonical_basis(const HalfedgeMesh& mesh, const EdgeData<double>& lengths,
                                const CanonicalBasisOptions& options = {});
 
