@@ -3,6 +3,7 @@
 #include "erlangen/mesh/surgery.hpp"
 
 #include <algorithm>
+#include <cstdlib>
 #include <stdexcept>
 #include <unordered_map>
 
@@ -70,8 +71,9 @@ int algebraic_intersection(const HalfedgeMesh& mesh, const SurfaceLoop& a, const
 }
 
 std::string loop_system_defect(const HalfedgeMesh& mesh, const std::vector<SurfaceLoop>& loops, Index base) {
-  std::unordered_map<Index, int> vertex_owner;
-  std::unordered_map<Index, int> edge_owner;
+  // The loop owning each vertex and edge, -1 for none (arrays: at genus 146 the loops have
+  // about a million vertices).
+  std::vector<int> vertex_owner(mesh.vertex_count(), -1), edge_owner(mesh.edge_count(), -1);
   for (int i = 0; i < int(loops.size()); ++i) {
     const SurfaceLoop& loop = loops[i];
     const std::string name = "loop " + std::to_string(i);
@@ -80,18 +82,20 @@ std::string loop_system_defect(const HalfedgeMesh& mesh, const std::vector<Surfa
     if (loop.vertices.front() != base || loop.vertices.back() != base) return name + " does not start and end at the base";
     for (std::size_t k = 0; k < loop.halfedges.size(); ++k) {
       const Index h = loop.halfedges[k];
-      if (mesh.tail(h) != loop.vertices[k] || mesh.head(h) != loop.vertices[k + 1])
+      if (h < 0 || h >= mesh.halfedge_count() || mesh.tail(h) != loop.vertices[k] || mesh.head(h) != loop.vertices[k + 1])
         return name + " is not an edge path at step " + std::to_string(k);
-      const auto [it, fresh] = edge_owner.emplace(HalfedgeMesh::edge(h), i);
-      if (!fresh) return name + " reuses edge " + std::to_string(HalfedgeMesh::edge(h)) + " of loop " + std::to_string(it->second);
+      int& owner = edge_owner[HalfedgeMesh::edge(h)];
+      if (owner >= 0) return name + " reuses edge " + std::to_string(HalfedgeMesh::edge(h)) + " of loop " + std::to_string(owner);
+      owner = i;
     }
     for (std::size_t k = 1; k + 1 < loop.vertices.size(); ++k) {
       const Index v = loop.vertices[k];
       if (v == base) return name + " passes through the base in its interior";
-      const auto [it, fresh] = vertex_owner.emplace(v, i);
-      if (!fresh)
-        return name + " meets " + (it->second == i ? "itself" : "loop " + std::to_string(it->second)) +
-               " at vertex " + std::to_string(v);
+      int& owner = vertex_owner[v];  // v is an end of a checked halfedge, so in range
+      if (owner >= 0)
+        return name + " meets " + (owner == i ? "itself" : "loop " + std::to_string(owner)) + " at vertex " +
+               std::to_string(v);
+      owner = i;
     }
   }
   return {};
@@ -100,14 +104,20 @@ std::string loop_system_defect(const HalfedgeMesh& mesh, const std::vector<Surfa
 CutReading read_cut_along_loops(const HalfedgeMesh& mesh, const std::vector<SurfaceLoop>& loops,
                                 const std::vector<std::string>& names, Index base) {
   EdgeData<char> cut(mesh, 0);
-  // Which loop, and in which direction, runs along each halfedge.
-  std::unordered_map<Index, std::string> token;
+  // Which loop, and in which direction, runs along each halfedge: +(i + 1) along loops[i],
+  // -(i + 1) against it, 0 on no loop (the names are spelled out per side only).
+  std::vector<int> along(mesh.halfedge_count(), 0);
   for (std::size_t i = 0; i < loops.size(); ++i)
     for (Index h : loops[i].halfedges) {
       cut[HalfedgeMesh::edge(h)] = 1;
-      token[h] = names[i];
-      token[HalfedgeMesh::twin(h)] = names[i] + "^-1";
+      along[h] = int(i) + 1;
+      along[HalfedgeMesh::twin(h)] = -(int(i) + 1);
     }
+  auto token = [&](int letter) -> std::string {
+    if (letter == 0) return "?";
+    const std::string& name = names[std::abs(letter) - 1];
+    return letter > 0 ? name : name + "^-1";
+  };
   const CutMesh cm = cut_along_edges(mesh, cut);
   CutReading reading;
   reading.euler_characteristic = cm.mesh.euler_characteristic();
@@ -121,17 +131,17 @@ CutReading read_cut_along_loops(const HalfedgeMesh& mesh, const std::vector<Surf
   std::size_t first = 0;
   while (first < ccw.size() && cm.original_vertex[cm.mesh.tail(ccw[first])] != base) ++first;
   if (first == ccw.size()) return reading;
-  std::vector<std::string> word;
+  std::vector<int> letters;
   for (std::size_t k = 0; k < ccw.size(); ++k) {
     const Index g = ccw[(first + k) % ccw.size()];
-    const auto it = token.find(cm.original_halfedge[g]);
-    const std::string t = it == token.end() ? "?" : it->second;
+    const int letter = along[cm.original_halfedge[g]];
     if (cm.original_vertex[cm.mesh.tail(g)] == base)
-      word.push_back(t);
-    else if (word.back() != t)
-      word.back() = "?";  // a side that changes loops midway: not a polygon of loops
-
+      letters.push_back(letter);
+    else if (letters.back() != letter)
+      letters.back() = 0;  // a side that changes loops midway: not a polygon of loops
   }
+  std::vector<std::string> word;
+  for (int letter : letters) word.push_back(token(letter));
   std::size_t rotation = 0;
   if (!names.empty())
     for (std::size_t k = 0; k < word.size(); ++k)
