@@ -239,7 +239,9 @@ int run_spherical_structure(const SurfaceWithMetric& input, const SurfaceInput& 
       map.earlier_punctures_failure.empty() ? nlohmann::json(nullptr) : nlohmann::json(map.earlier_punctures_failure);
   flow["link_vertices"] = map.link_vertices;
   flow["start_blend"] = map.start_blend;
-  flow["quad_polish"] = {{"initial_max_curvature", map.flat_curvature_in_quad},
+  flow["quad_polish"] = {{"used", map.quad_precision},
+                         {"double_layout_edge_error", map.double_layout_edge_error},
+                         {"initial_max_curvature", map.flat_curvature_in_quad},
                          {"max_curvature", map.polished_flat_curvature},
                          {"max_correction", map.quad_polish_correction},
                          {"steps", map.quad_polish_steps}};

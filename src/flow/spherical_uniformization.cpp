@@ -210,19 +210,35 @@ SphericalUniformization map_punctured_at(const HalfedgeMesh& mesh, const EdgeDat
   }
 
   // T' (the disk itself without flips) places every vertex; the input's faces are drawn between
-  // them. Everything from the metric to the centred sphere is in quad (quad_flat_metric.hpp,
-  // layout_flat_disk_quad): the map squeezes thin parts of scans to 1e-11 of the sphere, whose
-  // edges double coordinates keep only to ~1e-5, and the flow's double residual leaves the
-  // developing map open by more than that there. Positions are rounded to double for the output
-  // only; the chord lengths, the orientation test and the distortion use the quad positions.
+  // them. From the layout to the centred sphere everything is in quad, and so is the metric
+  // itself when the double layout misses (quad_flat_metric.hpp, layout_flat_disk_quad): the map
+  // squeezes thin parts of scans to 1e-11 of the sphere, whose edges double coordinates keep only
+  // to ~1e-5, and the flow's double residual leaves the developing map open by more than that
+  // there. Positions are rounded to double for the output only; the chord lengths, the
+  // orientation test and the distortion use the quad positions.
   const HalfedgeMesh& final_disk = result.flow.triangulation ? *result.flow.triangulation : disk.mesh;
   const auto quad_start = std::chrono::steady_clock::now();
-  const QuadFlatMetric metric = polish_flat_metric_in_quad(final_disk, result.flow.lengths, flow.fixed_vertices);
-  result.quad_polish_steps = metric.steps;
-  result.flat_curvature_in_quad = metric.initial_max_curvature;
-  result.polished_flat_curvature = metric.max_curvature;
-  result.quad_polish_correction = metric.max_correction;
-  const QuadFlatLayout layout = layout_flat_disk_quad(final_disk, [&](Index g) { return metric.length[HalfedgeMesh::edge(g)]; });
+  QuadFlatLayout layout;
+  {
+    const EdgeData<double>& flat = result.flow.lengths;
+    FlatLayout in_double = layout_flat_disk(final_disk, [&](Index g) { return flat[HalfedgeMesh::edge(g)]; });
+    result.double_layout_edge_error = in_double.max_relative_edge_error;
+    result.quad_precision = options.quad_precision == SphereQuadPrecision::Always ||
+                            !(in_double.max_relative_edge_error <= options.max_double_layout_error);
+    if (!result.quad_precision) {
+      layout.max_relative_edge_error = in_double.max_relative_edge_error;
+      layout.position.reserve(in_double.position.size());
+      for (const Eigen::Vector2d& z : in_double.position) layout.position.emplace_back(Quad(z.x()), Quad(z.y()));
+    }
+  }
+  if (result.quad_precision) {
+    const QuadFlatMetric metric = polish_flat_metric_in_quad(final_disk, result.flow.lengths, flow.fixed_vertices);
+    result.quad_polish_steps = metric.steps;
+    result.flat_curvature_in_quad = metric.initial_max_curvature;
+    result.polished_flat_curvature = metric.max_curvature;
+    result.quad_polish_correction = metric.max_correction;
+    layout = layout_flat_disk_quad(final_disk, [&](Index g) { return metric.length[HalfedgeMesh::edge(g)]; });
+  }
   result.max_layout_edge_error = layout.max_relative_edge_error;
   auto orientation = [](const QuadPoint2& a, const QuadPoint2& b, const QuadPoint2& c) {
     const QuadPoint2 ab = b - a, ac = c - a;

@@ -42,11 +42,11 @@ TEST(SphericalStructure, BuiltInSphere) {
   EXPECT_LT(j["conformal_map"]["angle_error"]["max"].get<double>(), 1e-8);
   EXPECT_LT(j["conformal_map"]["max_log_cross_ratio_error"].get<double>(), 1e-9);
   EXPECT_LE(j["conformal_map"]["centroid_norm"].get<double>(), 1e-12);
-  // The flat metric polished and laid out in quad (observed max |K| 4.3e-15 -> 2.6e-30 in one
-  // step, layout edge error 3.6e-29).
-  EXPECT_LE(j["flow"]["quad_polish"]["max_curvature"].get<double>(), 1e-28);
-  EXPECT_LE(j["flow"]["quad_polish"]["max_curvature"].get<double>(), j["flow"]["quad_polish"]["initial_max_curvature"].get<double>());
-  EXPECT_LT(j["conformal_map"]["max_layout_edge_error"].get<double>(), 1e-24);
+  // The round sphere's double layout keeps its edges, so the quad path is not taken (the quad
+  // path itself: SphericalUniformization.QuadPathOnTheRoundSphere, SharedCowIsExactInQuad).
+  EXPECT_FALSE(j["flow"]["quad_polish"]["used"].get<bool>());
+  EXPECT_LE(j["flow"]["quad_polish"]["double_layout_edge_error"].get<double>(), 1e-10);
+  EXPECT_EQ(j["conformal_map"]["max_layout_edge_error"], j["flow"]["quad_polish"]["double_layout_edge_error"]);
   EXPECT_EQ(j["flow"]["puncture_attempts"], 1);
   EXPECT_TRUE(j["flow"]["earlier_punctures_failure"].is_null());
   EXPECT_EQ(j["atlas"]["kind"], "projective_cube");

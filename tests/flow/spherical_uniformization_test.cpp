@@ -40,6 +40,34 @@ TEST(SphericalUniformization, RoundSphereMapsToItselfUpToARotation) {
   EXPECT_LE(map.centroid.norm(), 1e-12);
 }
 
+// The quad path, forced where double suffices: the polish drives the double flow's residual to
+// quad rounding, and the map is the double path's to the double path's own accuracy (observed on
+// this mesh: curvature 4.3e-15 -> 2.6e-30, layout 3.6e-29 against ~1e-15 in double).
+TEST(SphericalUniformization, QuadPathOnTheRoundSphere) {
+  const test::SphereInput in = test::ellipsoid(2000);
+  SphericalUniformizationOptions options;
+  options.positions = in.surface.positions;
+  const SphericalUniformization in_double = uniformize_sphere(in.surface.mesh, in.lengths, options);
+  ASSERT_TRUE(in_double.converged()) << in_double.reason;
+  EXPECT_FALSE(in_double.quad_precision);
+  EXPECT_LE(in_double.max_layout_edge_error, options.max_double_layout_error);
+  EXPECT_EQ(in_double.quad_polish_steps, 0);
+
+  options.quad_precision = SphereQuadPrecision::Always;
+  const SphericalUniformization in_quad = uniformize_sphere(in.surface.mesh, in.lengths, options);
+  ASSERT_TRUE(in_quad.converged()) << in_quad.reason;
+  EXPECT_TRUE(in_quad.quad_precision);
+  EXPECT_EQ(in_quad.double_layout_edge_error, in_double.max_layout_edge_error);
+  EXPECT_GT(in_quad.flat_curvature_in_quad, 1e-17);  // the double flow's residual, seen in quad
+  EXPECT_LE(in_quad.polished_flat_curvature, 1e-28);
+  EXPECT_GE(in_quad.quad_polish_steps, 1);
+  EXPECT_LT(in_quad.max_layout_edge_error, 1e-24);
+  // Both centred maps are the same up to a rotation (the same puncture, so the same one).
+  const test::OrthogonalFit fit = test::fit_orthogonal_map(in_double.positions, in_quad.positions);
+  EXPECT_LT(fit.max_residual, 1e-11);
+  EXPECT_LT(in_quad.max_log_cross_ratio_error, 1e-12);
+}
+
 TEST(SphericalUniformization, EggStaysInItsDiscreteConformalClass) {
   const test::SphereInput in = test::egg(2000);
   const SphericalUniformization map = map_to_sphere(in);

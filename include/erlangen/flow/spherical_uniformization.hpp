@@ -50,6 +50,16 @@ enum class SphereFlipPolicy {
 };
 const char* sphere_flip_policy_name(SphereFlipPolicy policy);  // "never", "when-blocked", "always"
 
+// When the flat metric is polished and laid out in quadruple precision (quad_flat_metric.hpp).
+enum class SphereQuadPrecision {
+  // When the double layout of T' misses an edge length by more than max_double_layout_error
+  // (relative; a tenth of the atlas target): scans whose thin parts the map squeezes to 1e-11 of
+  // the sphere (cow.off: 2.4e-2 in double, cheburashka.off 1.8e-10). The round sphere meets it in
+  // double (1.1e-11 at 1M faces), where the quad path would take 8 of its 15 s.
+  WhenNeeded,
+  Always,
+};
+
 struct SphericalUniformizationOptions {
   FlowOptions flow;  // its fixed_vertices are set here (the puncture's link)
   // WhenBlocked: on meshes where the fixed flow converges (most) it is exact on every edge, and
@@ -63,6 +73,8 @@ struct SphericalUniformizationOptions {
   // margin, best first (choose_puncture_vertex's ranking). A caller who knows a better first
   // choice, or a test forcing the retry, puts it first.
   std::vector<Index> puncture_candidates;
+  SphereQuadPrecision quad_precision = SphereQuadPrecision::WhenNeeded;
+  double max_double_layout_error = 1e-10;
   MobiusCenteringOptions centering;
   // The input's vertex positions, when the lengths are theirs: the flow then starts from the
   // input inverted in a sphere centred at the puncture, u_i = -2 ln |x_i - x_p|, a Möbius image of
@@ -94,7 +106,10 @@ struct SphericalUniformization {
   bool delaunay_flips = false;
   // WhenBlocked, when the fixed flow failed first: why (empty otherwise).
   std::string fixed_flow_failure;
-  // The flat metric in quad (quad_flat_metric.hpp): max |K| of the flow's metric evaluated there,
+  // The double layout's relative edge error, and whether it called for the quad path.
+  double double_layout_edge_error = 0;
+  bool quad_precision = false;
+  // With the quad path (quad_flat_metric.hpp): max |K| of the flow's metric evaluated there,
   // after the Newton steps taken there, and their largest log-scale correction.
   double flat_curvature_in_quad = 0;
   double polished_flat_curvature = 0;
@@ -103,7 +118,7 @@ struct SphericalUniformization {
   // Wall time from the converged flow to the image's chord lengths: the quad polish, layout,
   // projection and centring (the centring's iteration is in double).
   double quad_seconds = 0;
-  double max_layout_edge_error = 0;  // of the planar development of T' (in quad), relative
+  double max_layout_edge_error = 0;  // of the planar development of T' used (quad or double), relative
   // Input faces of the disk laid out clockwise in the plane, and input faces whose chord triangle
   // faces the sphere's centre (det(x_a, x_b, x_c) <= 0). Without flips either is a failure; with
   // flips the input's faces are drawn straight between exact vertex positions and may fold where
