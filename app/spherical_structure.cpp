@@ -106,7 +106,7 @@ render::Scene sphere_figure(const HalfedgeMesh& mesh, const std::vector<Vec3>& x
 
 }  // namespace
 
-int run_spherical_structure(const SurfaceWithMetric& input, const SurfaceInput& source, const FlowFlags& flags,
+int run_spherical_structure(const SurfaceWithMetric& input, const SurfaceInput& source, const FlowFlags& flags, bool always_quad,
                             const std::filesystem::path& out, const GlobalOptions& global, nlohmann::json seconds,
                             Clock::time_point start) {
   auto progress = [&](const std::string& stage) {
@@ -118,6 +118,7 @@ int run_spherical_structure(const SurfaceWithMetric& input, const SurfaceInput& 
   EdgeData<double> lengths = input.lengths;
   std::optional<DoubleCover> dc;
   SphericalUniformizationOptions options;
+  if (always_quad) options.quad_precision = SphereQuadPrecision::Always;
   options.flow = flow_options(flags, global);
   // --scheme chooses the flip policy; without it the fixed triangulation is tried first.
   if (flags.scheme_given) {

@@ -13,8 +13,9 @@
 namespace erlangen::cli {
 
 // `input` is the surface as loaded (closed of genus 0, or with boundary and a genus-0 double);
-// `seconds` holds the timings so far, `start` is when the command started. Returns the exit status.
-int run_spherical_structure(const SurfaceWithMetric& input, const SurfaceInput& source, const FlowFlags& flags,
+// `seconds` holds the timings so far, `start` is when the command started; `always_quad`: the
+// quad path whatever the double layout's error (SphereQuadPrecision). Returns the exit status.
+int run_spherical_structure(const SurfaceWithMetric& input, const SurfaceInput& source, const FlowFlags& flags, bool always_quad,
                             const std::filesystem::path& out, const GlobalOptions& global, nlohmann::json seconds,
                             std::chrono::steady_clock::time_point start);
 

@@ -113,6 +113,7 @@ Action add_structure_command(CLI::App& app, const GlobalOptions& global) {
     SurfaceInput input;
     FlowFlags flow;
     std::optional<long long> base_vertex;
+    std::string quad_precision = "when-needed";
     int layers = 3;
     double min_tile_size = 0.01;
     std::string output = "out";
@@ -122,6 +123,12 @@ Action add_structure_command(CLI::App& app, const GlobalOptions& global) {
   add_flow_flags(app, o->flow);
   app.add_option("--base-vertex", o->base_vertex, "Base point of the basis: a vertex index of the file")
       ->check(CLI::NonNegativeNumber);
+  app.add_option("--quad-precision", o->quad_precision,
+                 "Polish the metric and lay it out in quadruple precision: when-needed (genus >= 2: a "
+                 "domain reaching beyond 10; genus 0: a double layout missing 1e-10) or always (genus 1: "
+                 "double only)")
+      ->check(CLI::IsMember({"when-needed", "always"}))
+      ->capture_default_str();
   app.add_option("--layers", o->layers, "Universal cover: group elements up to this word length")
       ->check(CLI::Range(0, 6))
       ->capture_default_str();
@@ -154,7 +161,8 @@ Action add_structure_command(CLI::App& app, const GlobalOptions& global) {
       for (Index e = 0; e < closed.edge_count(); ++e) lengths[e] = input.lengths[dc.original_edge[e]];
     }
     const int genus = (2 - closed.euler_characteristic()) / 2;
-    if (genus == 0) return run_spherical_structure(input, o->input, o->flow, out, global, seconds, start);
+    const bool always_quad = o->quad_precision == "always";
+    if (genus == 0) return run_spherical_structure(input, o->input, o->flow, always_quad, out, global, seconds, start);
     if (genus == 1)
       return run_flat_structure(input, o->flow, {o->base_vertex, o->output, seconds}, global);
 
@@ -236,10 +244,10 @@ Action add_structure_command(CLI::App& app, const GlobalOptions& global) {
       };
       measure_reach();
       seconds["layout_and_group"] = seconds.value("layout_and_group", 0.0) + since(s0);
-      if (a->reach > kDoubleMetricReach) {
+      if (a->reach > kDoubleMetricReach || always_quad) {
         if (!polished) {
           progress("polishing the metric in quadruple precision");
-          polished = polish_hyperbolic_metric(closed, metric.mesh_lengths);
+          polished = polish_hyperbolic_metric(closed, metric_lengths);
           seconds["quad_polish"] = polished->seconds;
           if (!polished->converged)
             print_warnings({"quadruple-precision polish: " + polished->reason + "; the double metric is laid out"}, global);

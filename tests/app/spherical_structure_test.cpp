@@ -19,12 +19,15 @@ namespace {
 
 namespace fs = std::filesystem;
 
-nlohmann::json run_structure(const fs::path& dir, const std::vector<std::string>& generate) {
+nlohmann::json run_structure(const fs::path& dir, const std::vector<std::string>& generate,
+                             const std::vector<std::string>& structure_flags = {}) {
   const fs::path mesh = dir / "input.obj";
   std::vector<std::string> args = generate;
   args.insert(args.end(), {"-o", mesh.string(), "-q"});
   EXPECT_EQ(test::run_cli(args).exit_code, 0);
-  const auto r = test::run_cli({"structure", mesh.string(), "-o", (dir / "out").string(), "-q"});
+  std::vector<std::string> structure = {"structure", mesh.string(), "-o", (dir / "out").string(), "-q"};
+  structure.insert(structure.end(), structure_flags.begin(), structure_flags.end());
+  const auto r = test::run_cli(structure);
   EXPECT_EQ(r.exit_code, 0) << r.err;
   std::ifstream in(dir / "out" / "structure.json");
   return nlohmann::json::parse(in);
@@ -47,6 +50,13 @@ TEST(SphericalStructure, BuiltInSphere) {
   EXPECT_FALSE(j["flow"]["quad_polish"]["used"].get<bool>());
   EXPECT_LE(j["flow"]["quad_polish"]["double_layout_edge_error"].get<double>(), 1e-10);
   EXPECT_EQ(j["conformal_map"]["max_layout_edge_error"], j["flow"]["quad_polish"]["double_layout_edge_error"]);
+  // Asked for, the quad path runs on the same sphere (observed max |K| 4.3e-15 -> 2.6e-30).
+  const auto q = run_structure(test::temp_dir("structure_sphere_quad"), {"generate", "sphere", "--faces", "2000"},
+                               {"--quad-precision", "always"});
+  EXPECT_TRUE(q["flow"]["quad_polish"]["used"].get<bool>());
+  EXPECT_LE(q["flow"]["quad_polish"]["max_curvature"].get<double>(), 1e-28);
+  EXPECT_GE(q["flow"]["quad_polish"]["steps"].get<int>(), 1);
+  EXPECT_LT(q["conformal_map"]["max_layout_edge_error"].get<double>(), 1e-24);
   EXPECT_EQ(j["flow"]["puncture_attempts"], 1);
   EXPECT_TRUE(j["flow"]["earlier_punctures_failure"].is_null());
   EXPECT_EQ(j["atlas"]["kind"], "projective_cube");

@@ -163,6 +163,45 @@ TEST(StructureCommand, FoldedStraighteningRunsOnTheCommonRefinement) {
   EXPECT_TRUE(folded) << "no pull folded a face: the refinement went untested";
 }
 
+// `--quad-precision always` on the common refinement: the polish must run on the refinement's own
+// final lengths (it once took the input's, which the refinement does not have), drive their
+// residual (the refinement's ~1e-11 from its crossings) to quad rounding, and lay out from them.
+TEST(StructureCommand, QuadPrecisionOnTheCommonRefinement) {
+  const fs::path dir = test::temp_dir("structure_quad_refinement");
+  bool folded = false;
+  for (const double pull : {0.02, 0.003, 0.01, 0.03}) {
+    const PolygonSoup soup = test::with_slivers(test::genus_soup(2, 600), 3, pull);
+    const fs::path mesh = dir / "slivers.obj";
+    write_obj(mesh.string(), soup.positions, soup.triangles);
+    const fs::path out = dir / "out";
+    const auto r = test::run_cli({"structure", mesh.string(), "-o", out.string(), "--scheme", "vertex-scaling",
+                                  "--quad-precision", "always", "--layers", "1", "-q"});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    std::ifstream in(out / "structure.json");
+    const nlohmann::json j = nlohmann::json::parse(in);
+    if (!j["flow"]["common_refinement"].is_object()) continue;
+    folded = true;
+    ASSERT_TRUE(j["flow"]["common_refinement"]["used"].get<bool>());
+    const nlohmann::json& polish = j["flow"]["quad_polish"];
+    ASSERT_TRUE(polish.is_object());
+    EXPECT_TRUE(polish["converged"].get<bool>());
+    EXPECT_GT(polish["max_curvature_before"].get<double>(), 1e-17);
+    EXPECT_LT(polish["max_curvature_after"].get<double>(), 1e-24);
+    EXPECT_LT(polish["max_relative_change"].get<double>(), 1e-8);
+    EXPECT_EQ(j["layout"]["lengths_precision"], "quad");
+    EXPECT_LT(j["relation_residual"].get<double>(), 1e-9);
+    EXPECT_LT(j["layout"]["max_side_mismatch"].get<double>(), 1e-9);
+    EXPECT_LT(j["atlas"]["max_transition_residual"].get<double>(), 1e-9);
+    EXPECT_NEAR(j["layout"]["domain_area"].get<double>(), 4 * std::numbers::pi, 1e-9 * 4 * std::numbers::pi);
+    std::printf("slivers at %g, quad: max |K| %.3g -> %.3g, lengths moved %.3g; relation %.3g, sides %.3g\n", pull,
+                polish["max_curvature_before"].get<double>(), polish["max_curvature_after"].get<double>(),
+                polish["max_relative_change"].get<double>(), j["relation_residual"].get<double>(),
+                j["layout"]["max_side_mismatch"].get<double>());
+    break;
+  }
+  EXPECT_TRUE(folded) << "no pull folded a face: the refinement went untested";
+}
+
 // Item 10 of issue 5 on real meshes: every closed genus >= 2 model of ../shared that the pipeline
 // handles gets the invariants of the built-in surface. The other closed genus >= 2 models are
 // refused with a reason, not passed on, and are listed in the notes of issue 5: boot.obj (the
