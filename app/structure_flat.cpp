@@ -291,7 +291,7 @@ int run_flat_structure(const SurfaceWithMetric& input, const FlowFlags& flow_fla
     char warning[300];
     std::snprintf(warning, sizeof warning,
                   "the modulus of the flat metric (%s scheme) and of the holomorphic 1-form differ by %.2g relative; "
-                  "the metric is not conformal to the input here, try --scheme vertex-scaling-fixed",
+                  "the metric is not conformal to the input here, try --scheme vertex-scaling (or vertex-scaling-fixed)",
                   conformal_scheme_name(metric.scheme), tau_gap);
     print_warnings({warning}, global);
   }
