@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <fstream>
 #include <numbers>
+#include <optional>
 #include <string>
 
 namespace erlangen {
@@ -111,95 +112,94 @@ TEST(StructureCommand, FlippedVertexScalingMetricIsStraightenedOntoTheInput) {
               st["max_curvature_error"].get<double>(), a["relation_residual"].get<double>(), b["relation_residual"].get<double>());
 }
 
-TEST(StructureCommand, FoldedStraighteningRunsOnTheCommonRefinement) {
-  // The folded case of StraightenedMetric.FoldedInputFacesAreReportedNotPassedOn: slivers pulled
-  // a few percent off their long side fold straightened input faces over, so the structure runs
-  // on the common refinement of the input and the flipped triangulation instead of refusing.
-  // Which pulls fold depends on the generated mesh (see that test): the first that folds is used.
-  const fs::path dir = test::temp_dir("structure_common_refinement");
-  bool folded = false;
+// The folded case of StraightenedMetric.FoldedInputFacesAreReportedNotPassedOn: slivers pulled a
+// few percent off their long side fold straightened input faces over, so `structure --scheme
+// vertex-scaling` runs on the common refinement of the input and the flipped triangulation
+// instead of refusing. The first pull whose straightening folds is used (0.02 on the generated
+// mesh); a pull that does not fold must not use the refinement.
+struct FoldedRun {
+  double pull = 0;
+  nlohmann::json j;
+  fs::path out;
+};
+std::optional<FoldedRun> structure_on_folded_slivers(const std::string& name, const std::vector<std::string>& flags) {
+  const fs::path dir = test::temp_dir(name);
   for (const double pull : {0.02, 0.003, 0.01, 0.03}) {
     const PolygonSoup soup = test::with_slivers(test::genus_soup(2, 600), 3, pull);
     const fs::path mesh = dir / "slivers.obj";
     write_obj(mesh.string(), soup.positions, soup.triangles);
     const fs::path out = dir / "out";
-    const auto r = test::run_cli({"structure", mesh.string(), "-o", out.string(), "--scheme", "vertex-scaling", "--layers", "1", "-q"});
-    ASSERT_EQ(r.exit_code, 0) << r.err;
+    std::vector<std::string> args = {"structure", mesh.string(), "-o", out.string(), "--scheme", "vertex-scaling", "--layers", "1", "-q"};
+    args.insert(args.end(), flags.begin(), flags.end());
+    const auto r = test::run_cli(args);
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    if (r.exit_code != 0) return std::nullopt;
     std::ifstream in(out / "structure.json");
-    const nlohmann::json j = nlohmann::json::parse(in);
+    nlohmann::json j = nlohmann::json::parse(in);
     const nlohmann::json& st = j["flow"]["straightening"];
-    ASSERT_TRUE(st.is_object());
-    if (st["valid"].get<bool>()) {
-      EXPECT_TRUE(j["flow"]["common_refinement"].is_null());
-      continue;
-    }
-    folded = true;
-    EXPECT_GT(st["invalid_faces"].get<long long>(), 0) << st["reason"];
-    const nlohmann::json& cr = j["flow"]["common_refinement"];
-    ASSERT_TRUE(cr.is_object());
-    EXPECT_TRUE(cr["used"].get<bool>()) << cr["reason"];
-    EXPECT_GT(cr["crossings"].get<long long>(), 0);
-    EXPECT_EQ(cr["vertices"].get<long long>() - cr["edges"].get<long long>() + cr["faces"].get<long long>(), -2);
-    EXPECT_LT(cr["max_curvature_error"].get<double>(), 1e-10);
-    EXPECT_NEAR(cr["area"].get<double>(), 4 * std::numbers::pi, 1e-10 * 4 * std::numbers::pi);
-    EXPECT_EQ(j["topology"]["refined_faces"].get<long long>() >= cr["faces"].get<long long>(), true);
-    EXPECT_LT(j["relation_residual"].get<double>(), 1e-9);
-    EXPECT_LT(j["layout"]["max_side_mismatch"].get<double>(), 1e-9);
-    EXPECT_LT(j["atlas"]["max_transition_residual"].get<double>(), 1e-9);
-    EXPECT_LT(j["hyperbolic_atlas"]["max_transition_residual"].get<double>(), 1e-9);
-    EXPECT_TRUE(fs::exists(out / "common_refinement.obj"));
-    std::ifstream faces(out / "common_refinement_faces.txt");
-    std::string line;
-    long long rows = 0;
-    while (std::getline(faces, line)) rows += !line.empty() && line[0] != '#';
-    EXPECT_EQ(rows, cr["faces"].get<long long>());
-    std::printf("slivers at %g: %lld folded faces; refinement %lld faces, %lld crossings; relation residual %.3g, "
-                "side mismatch %.3g, atlas %.3g\n",
-                pull, st["invalid_faces"].get<long long>(), cr["faces"].get<long long>(), cr["crossings"].get<long long>(),
-                j["relation_residual"].get<double>(), j["layout"]["max_side_mismatch"].get<double>(),
-                j["atlas"]["max_transition_residual"].get<double>());
-    break;
+    EXPECT_TRUE(st.is_object());
+    if (!st.is_object()) return std::nullopt;
+    if (!st["valid"].get<bool>()) return FoldedRun{pull, std::move(j), out};
+    EXPECT_TRUE(j["flow"]["common_refinement"].is_null()) << pull;
   }
-  EXPECT_TRUE(folded) << "no pull folded a face: the refinement went untested";
+  ADD_FAILURE() << "no pull folded a face: the refinement went untested";
+  return std::nullopt;
+}
+
+TEST(StructureCommand, FoldedStraighteningRunsOnTheCommonRefinement) {
+  const std::optional<FoldedRun> run = structure_on_folded_slivers("structure_common_refinement", {});
+  ASSERT_TRUE(run);
+  const nlohmann::json& j = run->j;
+  const nlohmann::json& st = j["flow"]["straightening"];
+  EXPECT_GT(st["invalid_faces"].get<long long>(), 0) << st["reason"];
+  const nlohmann::json& cr = j["flow"]["common_refinement"];
+  ASSERT_TRUE(cr.is_object());
+  EXPECT_TRUE(cr["used"].get<bool>()) << cr["reason"];
+  EXPECT_GT(cr["crossings"].get<long long>(), 0);
+  EXPECT_EQ(cr["vertices"].get<long long>() - cr["edges"].get<long long>() + cr["faces"].get<long long>(), -2);
+  EXPECT_LT(cr["max_curvature_error"].get<double>(), 1e-10);
+  EXPECT_NEAR(cr["area"].get<double>(), 4 * std::numbers::pi, 1e-10 * 4 * std::numbers::pi);
+  EXPECT_EQ(j["topology"]["refined_faces"].get<long long>() >= cr["faces"].get<long long>(), true);
+  EXPECT_LT(j["relation_residual"].get<double>(), 1e-9);
+  EXPECT_LT(j["layout"]["max_side_mismatch"].get<double>(), 1e-9);
+  EXPECT_LT(j["atlas"]["max_transition_residual"].get<double>(), 1e-9);
+  EXPECT_LT(j["hyperbolic_atlas"]["max_transition_residual"].get<double>(), 1e-9);
+  EXPECT_TRUE(fs::exists(run->out / "common_refinement.obj"));
+  std::ifstream faces(run->out / "common_refinement_faces.txt");
+  std::string line;
+  long long rows = 0;
+  while (std::getline(faces, line)) rows += !line.empty() && line[0] != '#';
+  EXPECT_EQ(rows, cr["faces"].get<long long>());
+  std::printf("slivers at %g: %lld folded faces; refinement %lld faces, %lld crossings; relation residual %.3g, "
+              "side mismatch %.3g, atlas %.3g\n",
+              run->pull, st["invalid_faces"].get<long long>(), cr["faces"].get<long long>(), cr["crossings"].get<long long>(),
+              j["relation_residual"].get<double>(), j["layout"]["max_side_mismatch"].get<double>(),
+              j["atlas"]["max_transition_residual"].get<double>());
 }
 
 // `--quad-precision always` on the common refinement: the polish must run on the refinement's own
-// final lengths (it once took the input's, which the refinement does not have), drive their
-// residual (the refinement's ~1e-11 from its crossings) to quad rounding, and lay out from them.
+// final lengths (it once took the input's, which the refinement does not have, and crashed), drive
+// their residual to quad rounding, and lay out from them.
 TEST(StructureCommand, QuadPrecisionOnTheCommonRefinement) {
-  const fs::path dir = test::temp_dir("structure_quad_refinement");
-  bool folded = false;
-  for (const double pull : {0.02, 0.003, 0.01, 0.03}) {
-    const PolygonSoup soup = test::with_slivers(test::genus_soup(2, 600), 3, pull);
-    const fs::path mesh = dir / "slivers.obj";
-    write_obj(mesh.string(), soup.positions, soup.triangles);
-    const fs::path out = dir / "out";
-    const auto r = test::run_cli({"structure", mesh.string(), "-o", out.string(), "--scheme", "vertex-scaling",
-                                  "--quad-precision", "always", "--layers", "1", "-q"});
-    ASSERT_EQ(r.exit_code, 0) << r.err;
-    std::ifstream in(out / "structure.json");
-    const nlohmann::json j = nlohmann::json::parse(in);
-    if (!j["flow"]["common_refinement"].is_object()) continue;
-    folded = true;
-    ASSERT_TRUE(j["flow"]["common_refinement"]["used"].get<bool>());
-    const nlohmann::json& polish = j["flow"]["quad_polish"];
-    ASSERT_TRUE(polish.is_object());
-    EXPECT_TRUE(polish["converged"].get<bool>());
-    EXPECT_GT(polish["max_curvature_before"].get<double>(), 1e-17);
-    EXPECT_LT(polish["max_curvature_after"].get<double>(), 1e-24);
-    EXPECT_LT(polish["max_relative_change"].get<double>(), 1e-8);
-    EXPECT_EQ(j["layout"]["lengths_precision"], "quad");
-    EXPECT_LT(j["relation_residual"].get<double>(), 1e-9);
-    EXPECT_LT(j["layout"]["max_side_mismatch"].get<double>(), 1e-9);
-    EXPECT_LT(j["atlas"]["max_transition_residual"].get<double>(), 1e-9);
-    EXPECT_NEAR(j["layout"]["domain_area"].get<double>(), 4 * std::numbers::pi, 1e-9 * 4 * std::numbers::pi);
-    std::printf("slivers at %g, quad: max |K| %.3g -> %.3g, lengths moved %.3g; relation %.3g, sides %.3g\n", pull,
-                polish["max_curvature_before"].get<double>(), polish["max_curvature_after"].get<double>(),
-                polish["max_relative_change"].get<double>(), j["relation_residual"].get<double>(),
-                j["layout"]["max_side_mismatch"].get<double>());
-    break;
-  }
-  EXPECT_TRUE(folded) << "no pull folded a face: the refinement went untested";
+  const std::optional<FoldedRun> run = structure_on_folded_slivers("structure_quad_refinement", {"--quad-precision", "always"});
+  ASSERT_TRUE(run);
+  const nlohmann::json& j = run->j;
+  ASSERT_TRUE(j["flow"]["common_refinement"]["used"].get<bool>());
+  const nlohmann::json& polish = j["flow"]["quad_polish"];
+  ASSERT_TRUE(polish.is_object());
+  EXPECT_TRUE(polish["converged"].get<bool>());
+  EXPECT_GT(polish["max_curvature_before"].get<double>(), 1e-17);
+  EXPECT_LT(polish["max_curvature_after"].get<double>(), 1e-24);
+  EXPECT_LT(polish["max_relative_change"].get<double>(), 1e-8);
+  EXPECT_EQ(j["layout"]["lengths_precision"], "quad");
+  EXPECT_LT(j["relation_residual"].get<double>(), 1e-9);
+  EXPECT_LT(j["layout"]["max_side_mismatch"].get<double>(), 1e-9);
+  EXPECT_LT(j["atlas"]["max_transition_residual"].get<double>(), 1e-9);
+  EXPECT_NEAR(j["layout"]["domain_area"].get<double>(), 4 * std::numbers::pi, 1e-9 * 4 * std::numbers::pi);
+  std::printf("slivers at %g, quad: max |K| %.3g -> %.3g, lengths moved %.3g; relation %.3g, sides %.3g\n", run->pull,
+              polish["max_curvature_before"].get<double>(), polish["max_curvature_after"].get<double>(),
+              polish["max_relative_change"].get<double>(), j["relation_residual"].get<double>(),
+              j["layout"]["max_side_mismatch"].get<double>());
 }
 
 // Item 10 of issue 5 on real meshes: every closed genus >= 2 model of ../shared that the pipeline
