@@ -349,9 +349,11 @@ TEST(CanonicalBasis, DoublesOfSharedMeshesWithBoundary) {
 // The doubles of the larger shared meshes with boundary, one case each so each is timed alone:
 // beetle.obj, bunny_open.obj and plane_holes.obj (doubles of genus 10, 4 and 26); mask.off and
 // face.obj are disks, so their doubles are spheres and must be refused as such.
-// pizza.obj (genus 73 with one boundary: a double of genus 146, 100k faces) is not among them:
-// its basis takes 20-30 s in release (5.3M refined faces), far too long for a test under ASan;
-// bench/bench_basis.cpp measures it (BENCHMARKS.md, canonical basis).
+// pizza.obj (genus 73 with one boundary: a double of genus 146, 100k faces, 5.3M refined faces)
+// is the slowest test of the suite: ~55 s in release with both bases and all their checks
+// (the 292 x 292 intersection numbers included), about three times that under ASan; it is the
+// one shared double whose basis did not finish before the banded diagonals.
+// bench/bench_basis.cpp times its basis alone (BENCHMARKS.md, canonical basis).
 class DoublesOfLargeSharedMeshes : public testing::TestWithParam<std::string> {};
 
 TEST_P(DoublesOfLargeSharedMeshes, PassTheIndependentChecks) {
@@ -381,7 +383,7 @@ std::string case_name(const testing::TestParamInfo<std::string>& info) {
 }
 
 INSTANTIATE_TEST_SUITE_P(CanonicalBasis, DoublesOfLargeSharedMeshes,
-                         testing::Values("beetle.obj", "bunny_open.obj", "mask.off", "face.obj", "plane_holes.obj"),
+                         testing::Values("beetle.obj", "bunny_open.obj", "mask.off", "face.obj", "plane_holes.obj", "pizza.obj"),
                          case_name);
 
 // The retry candidates of `structure`: the default first, then farthest-point samples of the
