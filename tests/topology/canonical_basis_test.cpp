@@ -302,9 +302,8 @@ TEST(BasisCheck, IntersectionOfGridTorusCircles) {
 TEST(CanonicalBasis, SharedClosedMeshesOfPositiveGenus) {
   const auto dir = test::shared_mesh_dir();
   if (dir.empty()) GTEST_SKIP() << "../shared/data/meshes is absent";
-  // Every closed mesh of genus >= 1 listed in the folder's README, up to ~60k faces. Skipped as
-  // too large for a unit test: kitten.obj (106k), hand.off (100k), feline.off (100k),
-  // seahorse.off (100k), feline_900k.ply (898k).
+  // Every closed mesh of genus >= 1 listed in the folder's README, up to ~60k faces; the larger
+  // ones are SharedLargeClosedMeshes' cases.
   const std::vector<std::string> files = {
       "kitten_20k.off", "rocker_arm.off", "bob.obj", "torus.obj", "torus_knot.obj", "dancer.off",
       "eight.off", "eight_11k.off", "double_torus.obj", "genus2.off", "amphora.off", "vase.off",
@@ -326,6 +325,19 @@ TEST(CanonicalBasis, SharedClosedMeshesOfHighGenus) {
     SCOPED_TRACE(file);
     check_surface(from_soup(read_mesh((dir / file).string())));
   }
+}
+
+// The closed shared meshes of genus >= 1 from 100k faces, one case each so each is timed alone:
+// kitten.obj and hand.off (genus 1), feline.off and feline_900k.ply (genus 2, 100k and 898k
+// faces), seahorse.off (genus 8). `erlangen basis` takes 0.5 s on each 100k one, 4.7 s at 898k.
+class SharedLargeClosedMeshes : public testing::TestWithParam<std::string> {};
+
+TEST_P(SharedLargeClosedMeshes, PassTheIndependentChecks) {
+  const auto dir = test::shared_mesh_dir();
+  if (dir.empty()) GTEST_SKIP() << "../shared/data/meshes is absent";
+  const Input in = from_soup(read_mesh((dir / GetParam()).string()));
+  ASSERT_GE(genus_of(in.mesh), 1);
+  check_surface(in);
 }
 
 TEST(CanonicalBasis, DoublesOfSharedMeshesWithBoundary) {
@@ -382,6 +394,9 @@ std::string case_name(const testing::TestParamInfo<std::string>& info) {
   return name;
 }
 
+INSTANTIATE_TEST_SUITE_P(CanonicalBasis, SharedLargeClosedMeshes,
+                         testing::Values("kitten.obj", "hand.off", "feline.off", "seahorse.off", "feline_900k.ply"),
+                         case_name);
 INSTANTIATE_TEST_SUITE_P(CanonicalBasis, DoublesOfLargeSharedMeshes,
                          testing::Values("beetle.obj", "bunny_open.obj", "mask.off", "face.obj", "plane_holes.obj", "pizza.obj"),
                          case_name);
