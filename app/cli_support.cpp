@@ -123,6 +123,27 @@ nlohmann::json flow_summary_json(const FlowResult& flow) {
   return j;
 }
 
+nlohmann::json common_refinement_json(const CommonRefinement& r, bool used) {
+  return {{"used", used},
+          {"valid", r.valid},
+          {"reason", r.reason},
+          {"vertices", r.mesh.vertex_count()},
+          {"edges", r.mesh.edge_count()},
+          {"faces", r.mesh.face_count()},
+          {"crossings", r.crossings.size()},
+          {"pieces", r.pieces},
+          {"coincident_edges", r.coincident_edges},
+          {"longest_route", r.longest_route},
+          {"max_curvature_error", r.max_curvature_error},
+          {"area", r.area},
+          {"max_length_mismatch", r.max_length_mismatch},
+          {"max_input_length_mismatch", r.max_input_length_mismatch},
+          {"shortest_edge", r.shortest_edge},
+          {"longest_edge", r.longest_edge},
+          {"tracking_seconds", r.tracking_seconds},
+          {"geometry_seconds", r.geometry_seconds}};
+}
+
 nlohmann::json uniformization_json(const Uniformization& u, const FlowFlags& flags) {
   nlohmann::json j = flow_summary_json(u.flow);
   j["geometry"] = background_name(u.background);
@@ -159,25 +180,7 @@ nlohmann::json uniformization_json(const Uniformization& u, const FlowFlags& fla
     j["straightening"] = nullptr;  // no flips (or no converged metric to straighten)
   }
   if (u.refinement) {
-    const CommonRefinement& r = *u.refinement;
-    j["common_refinement"] = {{"used", uses_common_refinement(u)},
-                              {"valid", r.valid},
-                              {"reason", r.reason},
-                              {"vertices", r.mesh.vertex_count()},
-                              {"edges", r.mesh.edge_count()},
-                              {"faces", r.mesh.face_count()},
-                              {"crossings", r.crossings.size()},
-                              {"pieces", r.pieces},
-                              {"coincident_edges", r.coincident_edges},
-                              {"longest_route", r.longest_route},
-                              {"max_curvature_error", r.max_curvature_error},
-                              {"area", r.area},
-                              {"max_length_mismatch", r.max_length_mismatch},
-                              {"max_input_length_mismatch", r.max_input_length_mismatch},
-                              {"shortest_edge", r.shortest_edge},
-                              {"longest_edge", r.longest_edge},
-                              {"tracking_seconds", r.tracking_seconds},
-                              {"geometry_seconds", r.geometry_seconds}};
+    j["common_refinement"] = common_refinement_json(*u.refinement, uses_common_refinement(u));
   } else {
     j["common_refinement"] = nullptr;  // not needed: no flips, or the straightened input is valid
   }

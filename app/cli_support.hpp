@@ -57,6 +57,8 @@ SurfaceWithMetric load_surface_with_metric(const SurfaceInput& input, const Flow
 // metric.json (docs/metric.md).
 nlohmann::json flow_summary_json(const FlowResult& flow);
 nlohmann::json uniformization_json(const Uniformization& u, const FlowFlags& flags);
+// flow.common_refinement (docs/metric.md); `used`: the pipeline ran on it.
+nlohmann::json common_refinement_json(const CommonRefinement& r, bool used);
 
 // The metric the structure pipelines can use, u.mesh_lengths: a converged flow, and after flips a
 // valid straightening of the input's edges, or (accepts_refinement) a valid common refinement. \throw SolverError saying why not (for a failed

@@ -35,10 +35,10 @@ render::Rgb lighter(render::Rgb c) {
 }
 
 // Orthographic view from direction `toward_viewer`; faces turned away are culled and the rest
-// drawn far to near (painter's order), coloured by chart; a doubled surface's mirror half is
-// drawn lighter and its boundary curves black.
+// drawn far to near (painter's order), coloured by chart; a doubled surface's mirror half
+// (`mirror_face`, empty when not doubled) is drawn lighter and its boundary curves black.
 render::Scene sphere_figure(const HalfedgeMesh& mesh, const std::vector<Vec3>& x, const ProjectiveCubeAtlas& atlas,
-                            Index original_faces, const std::vector<std::vector<Index>>& curves) {
+                            const std::vector<char>& mirror_face, const std::vector<std::vector<Index>>& curves) {
   const Vec3 d = Vec3(1.0, 0.8, 0.6).normalized();
   const Vec3 right = Vec3::UnitZ().cross(d).normalized();
   const Vec3 up = d.cross(right);
@@ -59,7 +59,7 @@ render::Scene sphere_figure(const HalfedgeMesh& mesh, const std::vector<Vec3>& x
     render::Polygon face;
     for (Index v : mesh.face_vertices(f)) face.points.push_back(project(x[v]));
     render::Rgb colour = render::categorical_color(atlas.face_chart[f]);
-    if (original_faces >= 0 && f >= original_faces) colour = lighter(colour);
+    if (!mirror_face.empty() && mirror_face[f]) colour = lighter(colour);
     face.style.filled = true;
     face.style.fill = colour;
     face.style.stroke = colour;  // closes the anti-aliasing seams between neighbours
@@ -94,7 +94,7 @@ render::Scene sphere_figure(const HalfedgeMesh& mesh, const std::vector<Vec3>& x
     label.color = render::categorical_color(k);
     scene.items.push_back(label);
   }
-  if (original_faces >= 0) {
+  if (!mirror_face.empty()) {
     render::Text note;
     note.position = {-1.18, -1.2};
     note.text = "saturated: the original surface; light: its mirror copy; black: the boundary";
@@ -106,7 +106,7 @@ render::Scene sphere_figure(const HalfedgeMesh& mesh, const std::vector<Vec3>& x
 
 }  // namespace
 
-int run_spherical_structure(const SurfaceWithMetric& input, const SurfaceInput& source, const FlowFlags& flags, bool always_quad,
+int run_spherical_structure(const SurfaceWithMetric& input, const SurfaceInput& source, const FlowFlags& flags, const SphereFlags& sphere,
                             const std::filesystem::path& out, const GlobalOptions& global, nlohmann::json seconds,
                             Clock::time_point start) {
   auto progress = [&](const std::string& stage) {
@@ -118,7 +118,7 @@ int run_spherical_structure(const SurfaceWithMetric& input, const SurfaceInput& 
   EdgeData<double> lengths = input.lengths;
   std::optional<DoubleCover> dc;
   SphericalUniformizationOptions options;
-  if (always_quad) options.quad_precision = SphereQuadPrecision::Always;
+  if (sphere.always_quad) options.quad_precision = SphereQuadPrecision::Always;
   options.flow = flow_options(flags, global);
   // --scheme chooses the flip policy; without it the fixed triangulation is tried first.
   if (flags.scheme_given) {
@@ -140,6 +140,16 @@ int run_spherical_structure(const SurfaceWithMetric& input, const SurfaceInput& 
     options.puncture_vertex = choose_puncture_vertex(closed, lengths, boundary);
   }
 
+  if (sphere.puncture_vertex) {
+    // A vertex of the file; the double's vertex v is the surface's vertex v (surgery.hpp).
+    const auto& file_vertex = input.surface.input_vertex;
+    const auto found = std::find(file_vertex.begin(), file_vertex.end(), Index(*sphere.puncture_vertex));
+    if (found == file_vertex.end())
+      throw InputError(location_prefix(source.mesh_path) + "--puncture-vertex " + std::to_string(*sphere.puncture_vertex) +
+                       " is not a vertex of the surface (it has " + std::to_string(surface.vertex_count()) + " vertices)");
+    options.puncture_vertex = Index(found - file_vertex.begin());
+  }
+
   if (flags.lengths_path.empty()) {
     options.positions.resize(closed.vertex_count());
     for (Index v = 0; v < closed.vertex_count(); ++v)
@@ -154,9 +164,21 @@ int run_spherical_structure(const SurfaceWithMetric& input, const SurfaceInput& 
   if (!map.converged())
     throw SolverError(location_prefix(source.mesh_path) + "the map to the sphere failed: " + map.reason);
 
+  // After flips whose straight drawing folds, the atlas and the figure run on the common
+  // refinement, where every input edge is drawn along its true curve (SphereRefinement); its
+  // first vertices are the input's, so the boundary curves below keep their indices.
+  const SphereRefinement* refinement = map.refinement_used ? &*map.refinement : nullptr;
+  const HalfedgeMesh& drawn = refinement ? refinement->mesh : closed;
+  const std::vector<Vec3>& drawn_positions = refinement ? refinement->positions : map.positions;
+  seconds["refinement"] = map.refinement ? nlohmann::json(map.refinement->seconds) : nlohmann::json(nullptr);
+  if (map.refinement && !map.refinement_used && !global.quiet)
+    std::fprintf(stderr, "warning: %sthe common refinement failed (%s); the input's faces are drawn straight, %lld of them inverted\n",
+                 location_prefix(source.mesh_path).c_str(), map.refinement->disk.reason.c_str(),
+                 static_cast<long long>(map.straight_inverted_faces));
+
   progress("projective atlas");
   t = Clock::now();
-  const ProjectiveCubeAtlas atlas = projective_cube_atlas(closed, map.positions);
+  const ProjectiveCubeAtlas atlas = projective_cube_atlas(drawn, drawn_positions);
   seconds["atlas"] = since(t);
 
   // The boundary curves of a doubled surface (as double vertices) and the plane each lies in.
@@ -211,13 +233,29 @@ int run_spherical_structure(const SurfaceWithMetric& input, const SurfaceInput& 
   progress("figures");
   t = Clock::now();
   nlohmann::json files = nlohmann::json::array();
-  const render::Scene figure = sphere_figure(closed, map.positions, atlas, doubled ? dc->original_face_count : -1, curves);
+  std::vector<char> mirror_face;
+  if (doubled)
+    for (Index f = 0; f < drawn.face_count(); ++f)
+      mirror_face.push_back((refinement ? refinement->input_face[f] : f) >= dc->original_face_count);
+  const render::Scene figure = sphere_figure(drawn, drawn_positions, atlas, mirror_face, curves);
   render::write_svg(figure, (out / "sphere.svg").string());
   render::write_png(figure, (out / "sphere.png").string());
   write_obj((out / "sphere.obj").string(), map.positions, closed.triangles());
   files.push_back("sphere.svg");
   files.push_back("sphere.png");
   files.push_back("sphere.obj");
+  if (refinement) {
+    // As at genus >= 1 (cli_support.hpp), with the sphere's positions; the star of the puncture
+    // is in no T' face of the disk: -1.
+    write_obj((out / "common_refinement.obj").string(), refinement->positions, refinement->mesh.triangles());
+    std::ofstream faces((out / "common_refinement_faces.txt").string());
+    faces << "# per face of common_refinement.obj: the input face (of the closed mesh the flow ran on) and the final "
+             "triangulation's face of the punctured disk it lies in (-1: the puncture's star)\n";
+    for (Index f = 0; f < refinement->mesh.face_count(); ++f)
+      faces << refinement->input_face[f] << ' ' << (refinement->final_face[f] == kInvalidIndex ? -1 : refinement->final_face[f]) << '\n';
+    files.push_back("common_refinement.obj");
+    files.push_back("common_refinement_faces.txt");
+  }
   seconds["figures"] = since(t);
 
   nlohmann::json j;
@@ -246,6 +284,17 @@ int run_spherical_structure(const SurfaceWithMetric& input, const SurfaceInput& 
                          {"max_curvature", map.polished_flat_curvature},
                          {"max_correction", map.quad_polish_correction},
                          {"steps", map.quad_polish_steps}};
+  if (map.refinement) {
+    nlohmann::json r = common_refinement_json(map.refinement->disk, map.refinement_used);
+    // The closed refinement (the disk's and the puncture's star), which the atlas and figure use.
+    r["sphere_vertices"] = map.refinement->mesh.vertex_count();
+    r["sphere_faces"] = map.refinement->mesh.face_count();
+    r["inverted_pieces"] = map.refinement->inverted_pieces;
+    r["seconds"] = map.refinement->seconds;
+    flow["common_refinement"] = r;
+  } else {
+    flow["common_refinement"] = nullptr;  // not needed: no flips, or the straight drawing folds nowhere
+  }
   j["flow"] = flow;
   j["conformal_map"] = {{"angle_error", {{"mean", map.angle_distortion.mean},
                                          {"max", map.angle_distortion.max},
@@ -254,6 +303,8 @@ int run_spherical_structure(const SurfaceWithMetric& input, const SurfaceInput& 
                         {"cross_ratio_edges", map.cross_ratio_edges},
                         {"interior_edges", closed.edge_count()},
                         {"inverted_faces", map.inverted_faces},
+                        {"straight_inverted_faces", map.straight_inverted_faces},
+                        {"drawn_on", refinement ? "common_refinement" : "input"},
                         {"centroid", vec_json(map.centroid)},
                         {"centroid_norm", map.centroid.norm()},
                         {"centering_iterations", map.centering_iterations},
@@ -274,6 +325,7 @@ int run_spherical_structure(const SurfaceWithMetric& input, const SurfaceInput& 
                            {"shared_vertices", transition.shared_vertices},
                            {"max_residual", transition.max_residual}});
   j["atlas"] = {{"kind", "projective_cube"},
+                {"surface", refinement ? "common_refinement" : "input"},
                 {"charts", charts},
                 {"transitions", transitions},
                 {"max_transition_residual", atlas.max_transition_residual}};
@@ -284,8 +336,9 @@ int run_spherical_structure(const SurfaceWithMetric& input, const SurfaceInput& 
   j["seconds"] = seconds;
   std::ofstream((out / "structure.json").string()) << j.dump(2) << "\n";
   if (!global.quiet)
-    std::printf("%s: genus 0%s, spherical, %lld flips, angle error mean %.3g max %.3g rad, cross-ratio error %.2g, atlas residual %.2g, %.2f s\n",
-                out.string().c_str(), doubled ? " (double)" : "", static_cast<long long>(map.flow.flips), map.angle_distortion.mean,
+    std::printf("%s: genus 0%s, spherical, %lld flips, %lld inverted faces%s, angle error mean %.3g max %.3g rad, cross-ratio error %.2g, atlas residual %.2g, %.2f s\n",
+                out.string().c_str(), doubled ? " (double)" : "", static_cast<long long>(map.flow.flips), static_cast<long long>(map.inverted_faces),
+                refinement ? " (common refinement)" : "", map.angle_distortion.mean,
                 map.angle_distortion.max, map.max_log_cross_ratio_error, atlas.max_transition_residual, since(start));
   return 0;
 }

@@ -113,6 +113,7 @@ Action add_structure_command(CLI::App& app, const GlobalOptions& global) {
     SurfaceInput input;
     FlowFlags flow;
     std::optional<long long> base_vertex;
+    std::optional<long long> puncture_vertex;
     std::string quad_precision = "when-needed";
     int layers = 3;
     double min_tile_size = 0.01;
@@ -122,6 +123,10 @@ Action add_structure_command(CLI::App& app, const GlobalOptions& global) {
   add_surface_input_flags(app, o->input);
   add_flow_flags(app, o->flow);
   app.add_option("--base-vertex", o->base_vertex, "Base point of the basis: a vertex index of the file")
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--puncture-vertex", o->puncture_vertex,
+                 "Genus 0: the vertex sent to the pole (a vertex index of the file; default: the best of "
+                 "three by Delaunay margin, retried in turn when the flow fails)")
       ->check(CLI::NonNegativeNumber);
   app.add_option("--quad-precision", o->quad_precision,
                  "Polish the metric and lay it out in quadruple precision: when-needed (genus >= 2: a "
@@ -162,7 +167,11 @@ Action add_structure_command(CLI::App& app, const GlobalOptions& global) {
     }
     const int genus = (2 - closed.euler_characteristic()) / 2;
     const bool always_quad = o->quad_precision == "always";
-    if (genus == 0) return run_spherical_structure(input, o->input, o->flow, always_quad, out, global, seconds, start);
+    if (genus == 0)
+      return run_spherical_structure(input, o->input, o->flow, {always_quad, o->puncture_vertex}, out, global, seconds, start);
+    if (o->puncture_vertex)
+      throw InputError(location_prefix(o->input.mesh_path) + "--puncture-vertex applies to genus 0 only, this surface has genus " +
+                       std::to_string(genus));
     if (genus == 1)
       return run_flat_structure(input, o->flow, {o->base_vertex, o->output, seconds}, global);
 

@@ -522,8 +522,15 @@ CommonRefinement common_refinement(const HalfedgeMesh& input, const HalfedgeMesh
       corner_twin[std::size_t(c)] = other, corner_twin[std::size_t(other)] = c;
     }
   }
+  // A piece of a T' boundary edge (a surface with boundary: the punctured disk at genus 0) has
+  // one side; any other edge with one side means the pieces do not close up.
+  auto on_final_boundary = [&](Index id) {
+    if (id >= sub_offset.back()) return false;  // a chord or a fan diagonal
+    const Index e = Index(std::upper_bound(sub_offset.begin(), sub_offset.end(), id) - sub_offset.begin()) - 1;
+    return m.is_boundary_edge(e);
+  };
   for (Index c = 0; c < Index(corner_twin.size()); ++c)
-    if (corner_twin[std::size_t(c)] == kInvalidIndex)
+    if (corner_twin[std::size_t(c)] == kInvalidIndex && !on_final_boundary(corner_edge[std::size_t(c)]))
       return fail("refinement edge " + std::to_string(corner_edge[std::size_t(c)]) + " has one side only");
   result.input_vertices = n_vertices;
   result.mesh = HalfedgeMesh::from_glued_corners(triangles, n_vertices + Index(result.crossings.size()), corner_twin);
@@ -535,7 +542,7 @@ CommonRefinement common_refinement(const HalfedgeMesh& input, const HalfedgeMesh
       Index h = result.mesh.face_halfedge(f);
       for (int k = 0; k < 3; ++k, h = result.mesh.next(h)) {
         const double l = per_corner[std::size_t(3 * f + k)];
-        edge_lengths[HalfedgeMesh::edge(h)] += 0.5 * l;
+        edge_lengths[HalfedgeMesh::edge(h)] += result.mesh.is_boundary_edge(HalfedgeMesh::edge(h)) ? l : 0.5 * l;
         if (h % 2 == 1) {
           const double other = per_corner[std::size_t(corner_twin[std::size_t(3 * f + k)])];
           mismatch = std::max(mismatch, std::abs(l - other) / std::max(l, other));
@@ -589,7 +596,7 @@ CommonRefinement common_refinement(const HalfedgeMesh& input, const HalfedgeMesh
     result.area += triangle_area_from_lengths(a, b, c, background);
   }
   for (Index v = 0; v < result.mesh.vertex_count(); ++v)
-    result.max_curvature_error = std::max(result.max_curvature_error, std::abs(2 * std::numbers::pi - angle_sum[v]));
+    if (!result.mesh.is_boundary_vertex(v)) result.max_curvature_error = std::max(result.max_curvature_error, std::abs(2 * std::numbers::pi - angle_sum[v]));
   result.geometry_seconds = since(clock);
   if (!(result.max_curvature_error <= curvature_tolerance * 2 * std::numbers::pi))
     return fail("the common refinement has an angle-sum defect of " + std::to_string(result.max_curvature_error) + " rad");

@@ -13,6 +13,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <numbers>
 #include <stdexcept>
 
@@ -88,6 +89,7 @@ struct PuncturedDisk {
   HalfedgeMesh mesh;
   std::vector<Index> original_edge;  // disk edge -> input edge
   std::vector<Index> disk_face;      // input face -> disk face, kInvalidIndex at p
+  std::vector<Index> source_face;    // disk face -> input face
 };
 
 PuncturedDisk puncture(const HalfedgeMesh& mesh, Index p) {
@@ -104,6 +106,7 @@ PuncturedDisk puncture(const HalfedgeMesh& mesh, Index p) {
   disk.mesh = HalfedgeMesh::from_triangles(triangles, mesh.vertex_count() - 1);
   disk.disk_face.assign(mesh.face_count(), kInvalidIndex);
   for (Index f = 0; f < Index(source_face.size()); ++f) disk.disk_face[source_face[f]] = f;
+  disk.source_face = source_face;
   disk.original_edge.assign(disk.mesh.edge_count(), kInvalidIndex);
   for (Index f = 0; f < disk.mesh.face_count(); ++f) {
     Index h = disk.mesh.face_halfedge(f);
@@ -144,12 +147,108 @@ FlowResult punctured_disk_flow(const HalfedgeMesh& disk, const EdgeData<double>&
       if (t == 0.0) break;  // no valid start of this family: the flow reports the invalid start
     }
   }
-  return ricci_flow(problem, u0, flow);
+  FlowResult result = ricci_flow(problem, u0, flow);
+  // As vertex_scaling_flow does: the flips from `disk` to T', which the common refinement replays.
+  if (result.triangulation) result.flip_log = problem.flip_log();
+  return result;
 }
 
 }  // namespace
 
 namespace {
+
+// Orientation w.r.t. the outward normal: for a chord triangle abc of the unit sphere,
+// ((b - a) x (c - a)) . a = det(a, b, c), the same dotted with b or c. The form with the
+// differences keeps a small face's digits; det(a, b, c) itself cancels them (on cow.off's double
+// positions it calls 78 faces inverted where 6 are).
+bool faces_outward(const QuadPoint& a, const QuadPoint& b, const QuadPoint& c) {
+  const QuadPoint ab = b - a, ac = c - a;
+  return a.dot(ab.cross(ac)) > 0;
+}
+
+// SphereRefinement (see the header): the disk's common refinement, placed from T''s layout
+// (`layout`, per disk vertex) and mapped by `to_sphere` (projection and centring; the input's
+// vertices are taken as already mapped, `vertex_image`), closed up
+// with the puncture's star. A crossing at t along T' halfedge 2e is (1 - t) x_tail + t x_head:
+// in a flat metric the chord coordinates of common_refinement.hpp are affine in the plane.
+template <class ToSphere>
+SphereRefinement refine_on_sphere(const HalfedgeMesh& mesh, const PuncturedDisk& disk, const HalfedgeMesh& final_disk,
+                                  const FlowResult& flow, const EdgeData<double>& disk_lengths, Index p,
+                                  const std::vector<QuadPoint>& vertex_image, const ToSphere& to_sphere,
+                                  const QuadFlatLayout& layout) {
+  const auto start = std::chrono::steady_clock::now();
+  SphereRefinement result;
+  result.disk = common_refinement(disk.mesh, final_disk, flow.lengths, Background::Euclidean, flow.flip_log, disk_lengths, flow.u);
+  if (!result.disk.valid) return result;
+  const CommonRefinement& r = result.disk;
+  const Index V = mesh.vertex_count();
+  auto to_input = [&](Index v) -> Index {  // refinement vertex -> vertex of the closed refinement
+    return v < r.input_vertices ? v + (v >= p ? 1 : 0) : V + (v - r.input_vertices);
+  };
+  std::vector<QuadPoint> x = vertex_image;  // the input's vertices, the puncture included
+  x.resize(std::size_t(V + Index(r.crossings.size())));
+  for (std::size_t k = 0; k < r.crossings.size(); ++k) {
+    const Index g = HalfedgeMesh::edge_halfedge(r.crossings[k].final_edge);
+    const Quad t = r.crossings[k].t;
+    const QuadPoint2 w = (Quad(1) - t) * layout.position[std::size_t(final_disk.tail(g))] + t * layout.position[std::size_t(final_disk.head(g))];
+    x[std::size_t(V) + k] = to_sphere(w);
+  }
+
+  // Triangles and gluing: the refinement's corners (face f's halfedges in order are corners
+  // 3f, 3f+1, 3f+2), then the star's faces, glued to the refinement's boundary and to each other.
+  std::vector<Triangle> triangles;
+  std::vector<Index> corner_of(std::size_t(r.mesh.halfedge_count()), kInvalidIndex);
+  for (Index f = 0; f < r.mesh.face_count(); ++f) {
+    Index h = r.mesh.face_halfedge(f);
+    Triangle t;
+    for (int k = 0; k < 3; ++k, h = r.mesh.next(h)) corner_of[std::size_t(h)] = 3 * f + k, t[k] = to_input(r.mesh.tail(h));
+    triangles.push_back(t);
+    result.input_face.push_back(disk.source_face[std::size_t(r.input_face[std::size_t(f)])]);
+    result.final_face.push_back(r.final_face[std::size_t(f)]);
+  }
+  std::vector<Index> twin(3 * triangles.size(), kInvalidIndex);
+  std::map<std::pair<Index, Index>, Index> open;  // directed edge (tail, head) -> its corner, not yet glued
+  for (Index h = 0; h < r.mesh.halfedge_count(); ++h) {
+    if (r.mesh.is_boundary_halfedge(h)) continue;
+    const Index t = HalfedgeMesh::twin(h);
+    if (r.mesh.is_boundary_halfedge(t))
+      open[{to_input(r.mesh.tail(h)), to_input(r.mesh.head(h))}] = corner_of[std::size_t(h)];
+    else
+      twin[std::size_t(corner_of[std::size_t(h)])] = corner_of[std::size_t(t)];
+  }
+  for (Index f = 0; f < mesh.face_count(); ++f) {
+    if (disk.disk_face[std::size_t(f)] != kInvalidIndex) continue;
+    const Triangle t = mesh.face_vertices(f);
+    const Index face = Index(triangles.size());
+    triangles.push_back(t);
+    twin.resize(twin.size() + 3, kInvalidIndex);
+    result.input_face.push_back(f);
+    result.final_face.push_back(kInvalidIndex);
+    for (int k = 0; k < 3; ++k) {
+      const Index c = 3 * face + k;
+      const auto other = open.find({t[(k + 1) % 3], t[k]});
+      if (other != open.end()) {
+        twin[std::size_t(c)] = other->second, twin[std::size_t(other->second)] = c;
+        open.erase(other);
+      } else {
+        open[{t[k], t[(k + 1) % 3]}] = c;
+      }
+    }
+  }
+  if (!open.empty()) {
+    result.disk.valid = false;
+    result.disk.reason = "the puncture's star does not close the disk's refinement (" + std::to_string(open.size()) + " open edges)";
+    return result;
+  }
+  result.mesh = HalfedgeMesh::from_glued_corners(triangles, Index(x.size()), twin);
+  result.positions.resize(x.size());
+  for (std::size_t v = 0; v < x.size(); ++v)
+    result.positions[v] = Vec3(double(x[v].x()), double(x[v].y()), double(x[v].z()));
+  for (const Triangle& t : triangles)
+    if (!faces_outward(x[std::size_t(t[0])], x[std::size_t(t[1])], x[std::size_t(t[2])])) ++result.inverted_pieces;
+  result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return result;
+}
 
 SphericalUniformization map_punctured_at(const HalfedgeMesh& mesh, const EdgeData<double>& lengths,
                                          const SphericalUniformizationOptions& options, Index p) {
@@ -253,7 +352,7 @@ SphericalUniformization map_punctured_at(const HalfedgeMesh& mesh, const EdgeDat
   // metric is not an embedding: a failure. With flips the input's faces are only drawn straight
   // between exact vertex positions, which folds where the map is far from conformal at the
   // input's resolution (thin tubes, a few edges round, squeezed by factors of 1e-6 on cow.off); the
-  // folds are reported (inverted_faces), the common refinement would draw them exactly (issue 7).
+  // input is then drawn as its common refinement with T' (refine_on_sphere), which does not fold.
   if (result.flipped_layout_faces > 0 && !result.delaunay_flips) {
     result.reason = std::to_string(result.flipped_layout_faces) + " faces of the planar layout are folded over";
     return result;
@@ -278,16 +377,13 @@ SphericalUniformization map_punctured_at(const HalfedgeMesh& mesh, const EdgeDat
   }
   // Inverse stereographic projection from the south pole, which keeps the outward orientation
   // (near the north pole, z = 0, the map is (2x, 2y, 1)); the puncture goes to the south pole.
-  std::vector<QuadPoint> sphere(mesh.vertex_count());
-  for (Index v = 0; v < mesh.vertex_count(); ++v) {
-    if (v == p) {
-      sphere[v] = QuadPoint(0, 0, -1);
-      continue;
-    }
-    const QuadPoint2& w = layout.position[v - (v > p ? 1 : 0)];
+  auto project = [&](const QuadPoint2& w) -> QuadPoint {
     const Quad x = (w.x() - median_x) / scale, y = (w.y() - median_y) / scale, r2 = x * x + y * y;
-    sphere[v] = QuadPoint(2 * x, 2 * y, 1 - r2) / (1 + r2);
-  }
+    return QuadPoint(2 * x, 2 * y, 1 - r2) / (1 + r2);
+  };
+  std::vector<QuadPoint> sphere(mesh.vertex_count());
+  for (Index v = 0; v < mesh.vertex_count(); ++v)
+    sphere[v] = v == p ? QuadPoint(0, 0, -1) : project(layout.position[v - (v > p ? 1 : 0)]);
 
   const MobiusCentering centred = mobius_center(sphere, vertex_areas(mesh, lengths), options.centering);
   result.positions = centred.points;
@@ -300,14 +396,21 @@ SphericalUniformization map_punctured_at(const HalfedgeMesh& mesh, const EdgeDat
     return result;
   }
   const std::vector<QuadPoint>& x = centred.quad_points;
-  // Orientation w.r.t. the outward normal: for a chord triangle abc of the unit sphere,
-  // ((b - a) x (c - a)) . a = det(a, b, c), the same dotted with b or c. The form with the
-  // differences keeps a small face's digits; det(a, b, c) itself cancels them (on cow.off's double
-  // positions it calls 78 faces inverted where 6 are).
   for (Index f = 0; f < mesh.face_count(); ++f) {
     const Triangle t = mesh.face_vertices(f);
-    const QuadPoint &a = x[t[0]], ab = x[t[1]] - a, ac = x[t[2]] - a;
-    if (a.dot(ab.cross(ac)) <= 0) ++result.inverted_faces;
+    if (!faces_outward(x[t[0]], x[t[1]], x[t[2]])) ++result.straight_inverted_faces;
+  }
+  result.inverted_faces = result.straight_inverted_faces;
+  const bool folded = result.flipped_layout_faces > 0 || result.straight_inverted_faces > 0;
+  if (result.delaunay_flips && result.flow.flips > 0 && folded && options.refine_when_folded) {
+    result.refinement = refine_on_sphere(
+        mesh, disk, final_disk, result.flow, disk_lengths, p, x,
+        [&](const QuadPoint2& w) -> QuadPoint {
+          const QuadPoint q = project(w);  // normalized first, as mobius_center does
+          return apply_mobius_boost(centred.map, q / quad_sqrt(q.squaredNorm()));
+        }, layout);
+    result.refinement_used = result.refinement->disk.valid;
+    if (result.refinement_used) result.inverted_faces = result.refinement->inverted_pieces;
   }
   if (result.inverted_faces > 0 && !result.delaunay_flips) {
     result.reason = std::to_string(result.inverted_faces) + " faces of the spherical image are inverted";

@@ -72,6 +72,27 @@ TEST(SphericalStructure, BuiltInSphere) {
   for (const auto& f : j["files"]) EXPECT_TRUE(fs::exists(dir / "out" / f.get<std::string>())) << f;
 }
 
+TEST(SphericalStructure, PunctureVertexFlag) {
+  // The vertex asked for is the puncture, with no retry; it goes to the pole before centring, so
+  // the centred map is the default puncture's up to a rotation (the solution is unique).
+  const fs::path dir = test::temp_dir("structure_sphere_puncture");
+  const auto chosen = run_structure(dir, {"generate", "sphere", "--faces", "500"}, {"--puncture-vertex", "17"});
+  EXPECT_EQ(chosen["flow"]["puncture_vertex"], 17);
+  EXPECT_EQ(chosen["flow"]["puncture_attempts"], 1);
+  const std::vector<Vec3> a = read_mesh((dir / "out" / "sphere.obj").string()).positions;
+  const fs::path default_dir = test::temp_dir("structure_sphere_puncture_default");
+  const auto fallback = run_structure(default_dir, {"generate", "sphere", "--faces", "500"});
+  EXPECT_NE(fallback["flow"]["puncture_vertex"], 17);
+  const std::vector<Vec3> b = read_mesh((default_dir / "out" / "sphere.obj").string()).positions;
+  EXPECT_LT(test::fit_orthogonal_map(a, b).max_residual, 1e-9);
+  const long vertices = chosen["topology"]["vertices"].get<long>();
+  const auto bad = test::run_cli({"structure", (dir / "input.obj").string(), "-o", (dir / "bad").string(), "-q",
+                                  "--puncture-vertex", std::to_string(vertices)});
+  EXPECT_NE(bad.exit_code, 0);
+  EXPECT_NE(bad.err.find("--puncture-vertex " + std::to_string(vertices) + " is not a vertex"), std::string::npos) << bad.err;
+  EXPECT_EQ(bad.err.find('\n'), bad.err.size() - 1) << bad.err;  // one line
+}
+
 TEST(SphericalStructure, DiskThroughItsDouble) {
   // The double of a disk is a sphere with a reflection symmetry swapping the halves; after
   // centering it is a reflection in a plane through the origin, so the boundary lies on a great
@@ -154,12 +175,13 @@ SphereCover sphere_cover(const fs::path& obj) {
 }
 
 // cow.off and cheburashka.off block the fixed-triangulation flow (a triangle degenerates); the
-// flipping flow converges. Every vertex is exact (T' laid out), the input's faces are drawn
-// straight between them, and that drawing folds a few faces where the map squeezes thin parts
-// (a few edges round) far below the input's resolution: observed 6 of 5520 faces on cow.off
-// (82 before the quad layout and the orientation test without cancellation), 1 of 13334 on
-// cheburashka.off covering 5.7e-6; mean angle errors 0.125 and 0.051 rad. The bounds are those observations with a margin of about 2; the image is
-// still a degree-1 cover (signed area 4 pi).
+// flipping flow converges. Every vertex is exact (T' laid out); the input's faces drawn straight
+// between them (sphere.obj) fold a few faces where the map squeezes thin parts (a few edges
+// round) far below the input's resolution: observed 6 of 5520 faces on cow.off (82 before the
+// quad layout and the orientation test without cancellation), 1 of 13334 on cheburashka.off
+// covering 5.7e-6; mean angle errors 0.125 and 0.051 rad. The bounds are those observations with
+// a margin of about 2; the image is still a degree-1 cover (signed area 4 pi). The common
+// refinement (common_refinement.obj) folds none, and the atlas and figure run on it.
 void expect_shared_scan_maps_with_flips(const std::string& name, double max_mean_angle_error, double max_inverted_share) {
   const auto dir = test::shared_mesh_dir();
   if (dir.empty() || !fs::exists(dir / name)) GTEST_SKIP() << "shared meshes absent";
@@ -176,8 +198,22 @@ void expect_shared_scan_maps_with_flips(const std::string& name, double max_mean
   const SphereCover cover = sphere_cover(out / "sphere.obj");
   EXPECT_LT(cover.max_radius_error, 1e-14);
   EXPECT_NEAR(cover.signed_area, 4 * std::numbers::pi, 1e-9);
-  EXPECT_EQ(cover.inverted_faces, map["inverted_faces"].get<long>());
+  EXPECT_EQ(cover.inverted_faces, map["straight_inverted_faces"].get<long>());
+  EXPECT_GT(cover.inverted_faces, 0);
   EXPECT_LT(cover.inverted_area, max_inverted_share * 4 * std::numbers::pi) << cover.inverted_faces << " faces";
+  EXPECT_EQ(map["inverted_faces"], 0);
+  EXPECT_EQ(map["drawn_on"], "common_refinement");
+  const auto& refinement = j["flow"]["common_refinement"];
+  ASSERT_TRUE(refinement.is_object());
+  EXPECT_TRUE(refinement["used"].get<bool>());
+  EXPECT_EQ(refinement["inverted_pieces"], 0);
+  const SphereCover refined = sphere_cover(out / "common_refinement.obj");
+  EXPECT_LT(refined.max_radius_error, 1e-14);
+  EXPECT_NEAR(refined.signed_area, 4 * std::numbers::pi, 1e-9);
+  EXPECT_EQ(j["atlas"]["surface"], "common_refinement");
+  long atlas_faces = 0;
+  for (const auto& chart : j["atlas"]["charts"]) atlas_faces += chart["faces"].get<long>();
+  EXPECT_EQ(atlas_faces, refinement["sphere_faces"].get<long>());
   EXPECT_LT(map["angle_error"]["mean"].get<double>(), max_mean_angle_error);
   EXPECT_GT(map["cross_ratio_edges"].get<long>(), 0);
   EXPECT_LE(j["atlas"]["max_transition_residual"].get<double>(), 1e-9);

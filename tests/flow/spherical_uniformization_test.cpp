@@ -11,6 +11,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <numbers>
@@ -145,10 +146,11 @@ TEST(SphericalUniformization, SymmetricInputKeepsItsSymmetry) {
   EXPECT_NEAR(fit.map.determinant(), -1.0, 1e-12);
 }
 
-// A built-in sphere with every fourth face split at a point 4% of the way from one of its edges to
-// the opposite corner: a degree-3 vertex, a sliver with an angle near pi there, and two thin
-// triangles. The fixed triangulation has no solution (the slivers must degenerate on the way).
-test::SphereInput sphere_with_slivers(long faces) {
+// A built-in sphere with every fourth face split at a point `apex` of the way from one of its edges
+// to the opposite corner (4% unless told): a degree-3 vertex, a sliver with an angle near pi
+// there, and two thin triangles. The fixed triangulation has no solution (the slivers must
+// degenerate on the way).
+test::SphereInput sphere_with_slivers(long faces, double apex = 0.04) {
   SurfaceOptions options;
   options.kind = SurfaceKind::Sphere;
   options.target_faces = faces;
@@ -162,7 +164,7 @@ test::SphereInput sphere_with_slivers(long faces) {
     }
     const Vec3 a = soup.positions[t[0]], b = soup.positions[t[1]], c = soup.positions[t[2]];
     const Index n = Index(soup.positions.size());
-    soup.positions.push_back(0.48 * a + 0.48 * b + 0.04 * c);
+    soup.positions.push_back(0.5 * (1 - apex) * (a + b) + apex * c);
     triangles.push_back({t[0], t[1], n});
     triangles.push_back({t[1], t[2], n});
     triangles.push_back({t[2], t[0], n});
@@ -206,6 +208,73 @@ TEST(SphericalUniformization, AdversarialMeshNeedsTheFlippingFlow) {
   EXPECT_LT(map.cross_ratio_edges, mesh.edge_count());
   EXPECT_LT(map.max_log_cross_ratio_error, 1e-9);
   EXPECT_LT(map.max_layout_edge_error, 1e-9);
+}
+
+// What a drawn refinement must be, whatever the mesh: closed of genus 0, every piece facing
+// outward (the quad test of inverted_faces, and again on the double positions by signed spherical
+// area), the pieces covering the sphere once (signed areas add up to 4 pi), the input's vertices
+// where the map put them, and each input face tiled by pieces touching its three corners.
+void expect_valid_sphere_refinement(const HalfedgeMesh& mesh, const SphericalUniformization& map) {
+  ASSERT_TRUE(map.refinement.has_value());
+  ASSERT_TRUE(map.refinement_used) << map.refinement->disk.reason;
+  const SphereRefinement& r = *map.refinement;
+  EXPECT_EQ(map.inverted_faces, r.inverted_pieces);
+  EXPECT_EQ(r.inverted_pieces, 0);
+  EXPECT_EQ(r.mesh.boundary_loop_count(), 0);
+  EXPECT_EQ(r.mesh.euler_characteristic(), 2);
+  EXPECT_EQ(r.mesh.vertex_count(), mesh.vertex_count() + Index(r.disk.crossings.size()));
+  EXPECT_GT(r.disk.crossings.size(), 0u);
+  EXPECT_LE(r.disk.max_curvature_error, 1e-10 * 2 * std::numbers::pi);
+  for (Index v = 0; v < mesh.vertex_count(); ++v) ASSERT_EQ(r.positions[v], map.positions[v]) << v;
+  double max_radius_error = 0, area = 0, smallest = 1;
+  for (const Vec3& x : r.positions) max_radius_error = std::max(max_radius_error, std::abs(x.norm() - 1));
+  EXPECT_LT(max_radius_error, 1e-15);
+  std::vector<std::vector<Index>> corners(mesh.face_count());
+  for (Index f = 0; f < r.mesh.face_count(); ++f) {
+    const Triangle t = r.mesh.face_vertices(f);
+    const double a = spherical_triangle_area(r.positions[t[0]], r.positions[t[1]], r.positions[t[2]]);
+    area += a;
+    smallest = std::min(smallest, a);
+    for (Index v : t)
+      if (v < mesh.vertex_count()) corners[r.input_face[f]].push_back(v);
+  }
+  EXPECT_NEAR(area, 4 * std::numbers::pi, 1e-9);
+  EXPECT_GE(smallest, 0.0);  // 0: a piece too small for double positions
+  for (Index f = 0; f < mesh.face_count(); ++f) {
+    std::vector<Index> c = corners[f];
+    std::sort(c.begin(), c.end());
+    c.erase(std::unique(c.begin(), c.end()), c.end());
+    Triangle t = mesh.face_vertices(f);
+    std::sort(t.begin(), t.end());
+    ASSERT_EQ(c, std::vector<Index>(t.begin(), t.end())) << "input face " << f;
+  }
+}
+
+// Sharper slivers (0.1% from the edge): the flipping flow converges, and the input's faces drawn
+// straight between the exact vertex positions fold; drawn as the common refinement, none does.
+constexpr double kFoldingApex = 0.001;
+constexpr Index kFoldingFaces = 1;
+TEST(SphericalUniformization, RefinementUnfoldsTheStraightDrawingOfSlivers) {
+  const test::SphereInput in = sphere_with_slivers(400, kFoldingApex);
+  const HalfedgeMesh& mesh = in.surface.mesh;
+  SphericalUniformizationOptions options;
+  options.positions = in.surface.positions;
+  options.refine_when_folded = false;
+  const SphericalUniformization straight = uniformize_sphere(mesh, in.lengths, options);
+  ASSERT_TRUE(straight.converged()) << straight.reason;
+  EXPECT_FALSE(straight.refinement.has_value());
+  EXPECT_EQ(straight.inverted_faces, straight.straight_inverted_faces);
+  EXPECT_GE(straight.straight_inverted_faces, kFoldingFaces);
+  options.refine_when_folded = true;
+  const SphericalUniformization map = uniformize_sphere(mesh, in.lengths, options);
+  ASSERT_TRUE(map.converged()) << map.reason;
+  EXPECT_GT(map.flow.flips, 0);
+  EXPECT_EQ(map.straight_inverted_faces, straight.straight_inverted_faces);
+  expect_valid_sphere_refinement(mesh, map);
+  // The refinement changes nothing of the map at the input's vertices, nor its measures.
+  for (Index v = 0; v < mesh.vertex_count(); ++v) EXPECT_EQ(map.positions[v], straight.positions[v]);
+  EXPECT_EQ(map.max_log_cross_ratio_error, straight.max_log_cross_ratio_error);
+  EXPECT_EQ(map.angle_distortion.mean, straight.angle_distortion.mean);
 }
 
 TEST(SphericalUniformization, FlipsChangeNothingWhereNoneAreNeeded) {
@@ -312,7 +381,28 @@ TEST(SphericalUniformization, SharedCowIsExactInQuad) {
   EXPECT_LT(map.max_layout_edge_error, 1e-24);
   EXPECT_GT(map.cross_ratio_edges, 2000);
   EXPECT_LT(map.max_log_cross_ratio_error, 1e-12);
-  EXPECT_LE(map.inverted_faces, 12);
+  EXPECT_LE(map.straight_inverted_faces, 12);
+  EXPECT_EQ(map.inverted_faces, 0);  // drawn as the common refinement
+  EXPECT_LE(map.centroid.norm(), 1e-12);
+}
+
+// cheburashka.off after flips: the straight drawing folds 1 face, the refinement none, and the
+// measures on the input's vertices keep their values (observed before the refinement: cross
+// ratios 7.1e-15, mean angle error 0.051 rad).
+TEST(SphericalUniformization, SharedCheburashkaDrawnWithoutFolds) {
+  const auto dir = test::shared_mesh_dir();
+  if (dir.empty() || !std::filesystem::exists(dir / "cheburashka.off")) GTEST_SKIP() << "shared meshes absent";
+  const Surface s = build_surface(read_mesh((dir / "cheburashka.off").string()));
+  const EdgeData<double> lengths = edge_lengths_from_positions(s.mesh, s.positions);
+  SphericalUniformizationOptions options;
+  options.positions = s.positions;
+  const SphericalUniformization map = uniformize_sphere(s.mesh, lengths, options);
+  ASSERT_TRUE(map.converged()) << map.reason;
+  EXPECT_TRUE(map.delaunay_flips);
+  EXPECT_GE(map.straight_inverted_faces, 1);
+  expect_valid_sphere_refinement(s.mesh, map);
+  EXPECT_LT(map.max_log_cross_ratio_error, 1e-12);
+  EXPECT_LT(map.angle_distortion.mean, 0.1);
   EXPECT_LE(map.centroid.norm(), 1e-12);
 }
 

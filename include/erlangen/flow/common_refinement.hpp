@@ -75,7 +75,7 @@ struct CommonRefinement {
   Index pieces = 0;               // polygons of the refinement before the fans
   Index coincident_edges = 0;     // input edges that are T' edges
   Index longest_route = 0;        // most crossings on one input edge
-  double max_curvature_error = 0;  // max |2 pi - angle sum| over the refinement's vertices
+  double max_curvature_error = 0;  // max |2 pi - angle sum| over the refinement's interior vertices
   double area = 0;                 // of the refinement with `lengths`
   // Relative difference of a refinement edge's length measured in its two triangles' frames
   // (final metric: the two T' triangles' maps agreeing on their shared edge; input metric: the
@@ -87,7 +87,10 @@ struct CommonRefinement {
   double tracking_seconds = 0, geometry_seconds = 0;
 };
 
-// `input`: the closed triangulation the flow started from; `triangulation`, `lengths`: its final
+// `input`: the triangulation the flow started from, closed, or a disk whose boundary edges the
+// flow never flipped (the punctured sphere of spherical_uniformization.hpp: its boundary edges
+// are T' edges, pieces along them have one side, and only interior vertices are flat);
+// `triangulation`, `lengths`: its final
 // one and metric (flat or hyperbolic, zero curvature), reached by `flips`; `input_lengths`: the
 // input's Euclidean edge lengths; `u`: the flow's final
 // log scale factors (lambda_final = lambda_input + u_i + u_j + const), used only for the

@@ -26,12 +26,16 @@
 // input's own edges: an input edge that T' flipped away is not a straight segment of the flat
 // metric, so its chord is not e^{(u_i + u_j)/2} l_ij. The cross ratios are therefore compared
 // only on input edges whose two triangles are triangles of T' (or at p), and the angle distortion
-// of the input's corners measures the rest.
+// of the input's corners measures the rest. Drawn straight between their exact vertices, a few
+// input faces can fold where the map squeezes a thin part far below the input's resolution; the
+// input is then drawn as its common refinement with T' instead (SphereRefinement), every input
+// edge along its true curve, and nothing folds.
 //
 // The image is then Möbius-normalized (mobius_centering.hpp) with the input's vertex areas as
 // masses, which leaves it unique up to a rotation and independent of the puncture.
 #pragma once
 
+#include "erlangen/flow/common_refinement.hpp"
 #include "erlangen/flow/ricci_flow.hpp"
 #include "erlangen/geometry/conformal_distortion.hpp"
 #include "erlangen/geometry/mobius_centering.hpp"
@@ -76,6 +80,9 @@ struct SphericalUniformizationOptions {
   SphereQuadPrecision quad_precision = SphereQuadPrecision::WhenNeeded;
   double max_double_layout_error = 1e-10;
   MobiusCenteringOptions centering;
+  // After flips, when the input's faces drawn straight fold: draw the common refinement instead
+  // (SphereRefinement). Off: the straight drawing only, its folds reported.
+  bool refine_when_folded = true;
   // The input's vertex positions, when the lengths are theirs: the flow then starts from the
   // input inverted in a sphere centred at the puncture, u_i = -2 ln |x_i - x_p|, a Möbius image of
   // the input and so a valid metric whatever the shape (and the exact answer for an inscribed
@@ -88,6 +95,25 @@ struct SphericalUniformizationOptions {
   // (Edge-path distances, used before, jitter by up to an edge length between neighbours; on the
   // built-in sphere at 2000 faces they gave a start that violates the triangle inequality.)
   std::vector<Vec3> positions;
+};
+
+// The input drawn exactly on the sphere after flips: the common refinement (common_refinement.hpp)
+// of the punctured disk and T', each piece a flat triangle inside a T' triangle, so its vertices
+// (input vertices, and crossings at t along T' edges) are placed by interpolating T''s own planar
+// layout (no second development, and in quad when T' was laid out in quad), then projected and
+// centred by the same maps as the input's vertices. The puncture's star is a star of both
+// triangulations (its link edges never flip) and joins the refinement as it is, its faces the
+// input's chord triangles, exact since every edge at p and on the link is.
+struct SphereRefinement {
+  CommonRefinement disk;  // of the punctured disk (its vertex and face indices), final flat metric
+  // The closed refinement of the sphere: vertices [0, V) are the input's (the puncture included),
+  // V + k is disk.crossings[k]; faces: the disk refinement's, then the star of the puncture.
+  HalfedgeMesh mesh;
+  std::vector<Vec3> positions;   // on the unit sphere, with SphericalUniformization::positions' map
+  std::vector<Index> input_face;  // per face of `mesh`: the input face it lies in
+  std::vector<Index> final_face;  // per face: its T' face of the disk, kInvalidIndex in the star
+  Index inverted_pieces = 0;      // faces of `mesh` facing the centre (the test of inverted_faces)
+  double seconds = 0;             // tracking, geometry, placement and orientation test
 };
 
 struct SphericalUniformization {
@@ -124,7 +150,14 @@ struct SphericalUniformization {
   // flips the input's faces are drawn straight between exact vertex positions and may fold where
   // the map is far from conformal at the input's resolution: reported, not a failure (see .cpp).
   Index flipped_layout_faces = 0;
+  // The drawn surface's inverted faces: the refinement's pieces when `refinement` is used, else
+  // the input's faces drawn straight (straight_inverted_faces).
   Index inverted_faces = 0;
+  Index straight_inverted_faces = 0;
+  // Built when the flow flipped and the straight drawing folds (flipped_layout_faces or
+  // straight_inverted_faces > 0), with the option on; used when valid (refinement_used).
+  std::optional<SphereRefinement> refinement;
+  bool refinement_used = false;
   std::vector<Vec3> positions;      // per vertex, on the unit sphere, centred
   EdgeData<double> image_lengths;   // chord lengths of `positions`
   Vec3 centroid = Vec3::Zero();     // input-vertex-area weighted centroid of `positions`
