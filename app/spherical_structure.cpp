@@ -290,6 +290,8 @@ int run_spherical_structure(const SurfaceWithMetric& input, const SurfaceInput& 
     r["sphere_vertices"] = map.refinement->mesh.vertex_count();
     r["sphere_faces"] = map.refinement->mesh.face_count();
     r["inverted_pieces"] = map.refinement->inverted_pieces;
+    r["subdivided_pieces"] = map.refinement->subdivided_pieces;
+    r["subdivision_rounds"] = map.refinement->subdivision_rounds;
     r["seconds"] = map.refinement->seconds;
     flow["common_refinement"] = r;
   } else {

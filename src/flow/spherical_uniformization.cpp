@@ -166,6 +166,109 @@ bool faces_outward(const QuadPoint& a, const QuadPoint& b, const QuadPoint& c) {
   return a.dot(ab.cross(ac)) > 0;
 }
 
+// Near the pole (the puncture's image) a piece's curved image, bounded by arcs of circles through
+// the pole, can have corners whose chord triangle faces the centre: on cow.off a sliver piece
+// (176 degrees) 2e-5 from the pole, inside its circumcircle (radius 1.9e-4 on the sphere). Such
+// pieces are split in the plane at their edges' midpoints, red-green (a face with two or three
+// split edges is split into four, with one into two; the puncture's star only across its link
+// edge), which keeps every new vertex on its edge's true curve and the pieces similar to
+// themselves, until no piece faces the centre or after max_rounds (a piece still inverted then
+// is reported; 6 rounds make at most 4^6 faces of one). Returns the faces split.
+template <class ToSphere>
+Index split_pieces_facing_the_centre(std::vector<Triangle>& tri, std::vector<Index>& twin, std::vector<Index>& input_face,
+                                     std::vector<Index>& final_face, std::vector<QuadPoint2>& plane, std::vector<QuadPoint>& x,
+                                     Index p, const ToSphere& to_sphere, int& rounds, int max_rounds = 6) {
+  Index split = 0;
+  for (rounds = 0; rounds < max_rounds; ++rounds) {
+    const Index corners = 3 * Index(tri.size());
+    std::vector<char> marked(std::size_t(corners), 0);
+    auto corner_tail = [&](Index c) { return tri[std::size_t(c / 3)][std::size_t(c % 3)]; };
+    auto corner_head = [&](Index c) { return tri[std::size_t(c / 3)][std::size_t((c % 3 + 1) % 3)]; };
+    auto mark = [&](Index c) {
+      if (corner_tail(c) == p || corner_head(c) == p) return false;  // an edge to infinity in the plane
+      const bool was = marked[std::size_t(c)];
+      marked[std::size_t(c)] = 1, marked[std::size_t(twin[std::size_t(c)])] = 1;
+      return !was;
+    };
+    bool any = false;
+    for (Index f = 0; f < Index(tri.size()); ++f) {
+      const Triangle& t = tri[std::size_t(f)];
+      // A face of the puncture's star is the input's own chord triangle (its edges are exact); a
+      // split across its link edge would not turn it (observed: a cigar's star face, inverted
+      // after 12 splits), so only pieces start a split.
+      if (t[0] == p || t[1] == p || t[2] == p) continue;
+      if (faces_outward(x[std::size_t(t[0])], x[std::size_t(t[1])], x[std::size_t(t[2])])) continue;
+      any = true;
+      for (int k = 0; k < 3; ++k) mark(3 * f + k);
+    }
+    if (!any) break;
+    for (bool changed = true; changed;) {  // red where two sides split
+      changed = false;
+      for (Index f = 0; f < Index(tri.size()); ++f) {
+        const int count = marked[std::size_t(3 * f)] + marked[std::size_t(3 * f + 1)] + marked[std::size_t(3 * f + 2)];
+        if (count == 2)
+          for (int k = 0; k < 3; ++k) changed |= mark(3 * f + k);
+      }
+    }
+    std::vector<Index> mid(std::size_t(corners), kInvalidIndex);
+    for (Index c = 0; c < corners; ++c) {
+      if (!marked[std::size_t(c)] || mid[std::size_t(c)] != kInvalidIndex) continue;
+      const QuadPoint2 w = Quad(0.5) * (plane[std::size_t(corner_tail(c))] + plane[std::size_t(corner_head(c))]);
+      mid[std::size_t(c)] = mid[std::size_t(twin[std::size_t(c)])] = Index(x.size());
+      plane.push_back(w);
+      x.push_back(to_sphere(w));
+    }
+    // New corners: whole[c] for an unsplit side, first[c] (tail -> mid) and second[c] (mid -> head).
+    std::vector<Index> whole(std::size_t(corners), kInvalidIndex), first(whole), second(whole);
+    std::vector<Triangle> new_tri;
+    std::vector<Index> new_twin, new_input, new_final;
+    auto add = [&](Index f, Index a, Index b, Index c) {
+      new_tri.push_back({a, b, c});
+      new_twin.resize(new_twin.size() + 3, kInvalidIndex);
+      new_input.push_back(input_face[std::size_t(f)]), new_final.push_back(final_face[std::size_t(f)]);
+      return 3 * Index(new_tri.size() - 1);
+    };
+    auto glue = [&](Index a, Index b) { new_twin[std::size_t(a)] = b, new_twin[std::size_t(b)] = a; };
+    for (Index f = 0; f < Index(tri.size()); ++f) {
+      const Triangle v = tri[std::size_t(f)];
+      const Index c0 = 3 * f;
+      const int count = marked[std::size_t(c0)] + marked[std::size_t(c0 + 1)] + marked[std::size_t(c0 + 2)];
+      if (count == 0) {
+        const Index n = add(f, v[0], v[1], v[2]);
+        for (int k = 0; k < 3; ++k) whole[std::size_t(c0 + k)] = n + k;
+      } else if (count == 1) {
+        int k = 0;
+        while (!marked[std::size_t(c0 + k)]) ++k;
+        const Index a = v[k], b = v[(k + 1) % 3], o = v[(k + 2) % 3], m = mid[std::size_t(c0 + k)];
+        const Index n1 = add(f, a, m, o), n2 = add(f, m, b, o);
+        first[std::size_t(c0 + k)] = n1, second[std::size_t(c0 + k)] = n2;
+        glue(n1 + 1, n2 + 2);
+        whole[std::size_t(c0 + (k + 2) % 3)] = n1 + 2, whole[std::size_t(c0 + (k + 1) % 3)] = n2 + 1;
+        ++split;
+      } else {
+        const Index m0 = mid[std::size_t(c0)], m1 = mid[std::size_t(c0 + 1)], m2 = mid[std::size_t(c0 + 2)];
+        const Index n0 = add(f, v[0], m0, m2), n1 = add(f, m0, v[1], m1), n2 = add(f, m2, m1, v[2]), n3 = add(f, m0, m1, m2);
+        first[std::size_t(c0)] = n0, second[std::size_t(c0)] = n1;
+        first[std::size_t(c0 + 1)] = n1 + 1, second[std::size_t(c0 + 1)] = n2 + 1;
+        first[std::size_t(c0 + 2)] = n2 + 2, second[std::size_t(c0 + 2)] = n0 + 2;
+        glue(n0 + 1, n3 + 2), glue(n1 + 2, n3), glue(n2, n3 + 1);
+        ++split;
+      }
+    }
+    for (Index c = 0; c < corners; ++c) {
+      const Index t = twin[std::size_t(c)];
+      if (t < c) continue;
+      if (marked[std::size_t(c)]) {
+        glue(first[std::size_t(c)], second[std::size_t(t)]), glue(second[std::size_t(c)], first[std::size_t(t)]);
+      } else {
+        glue(whole[std::size_t(c)], whole[std::size_t(t)]);
+      }
+    }
+    tri = std::move(new_tri), twin = std::move(new_twin), input_face = std::move(new_input), final_face = std::move(new_final);
+  }
+  return split;
+}
+
 // SphereRefinement (see the header): the disk's common refinement, placed from T''s layout
 // (`layout`, per disk vertex) and mapped by `to_sphere` (projection and centring; the input's
 // vertices are taken as already mapped, `vertex_image`), closed up
@@ -187,10 +290,13 @@ SphereRefinement refine_on_sphere(const HalfedgeMesh& mesh, const PuncturedDisk&
   };
   std::vector<QuadPoint> x = vertex_image;  // the input's vertices, the puncture included
   x.resize(std::size_t(V + Index(r.crossings.size())));
+  std::vector<QuadPoint2> plane(x.size(), QuadPoint2(Quad(0), Quad(0)));  // unused at p
+  for (Index v = 0; v < r.input_vertices; ++v) plane[std::size_t(to_input(v))] = layout.position[std::size_t(v)];
   for (std::size_t k = 0; k < r.crossings.size(); ++k) {
     const Index g = HalfedgeMesh::edge_halfedge(r.crossings[k].final_edge);
     const Quad t = r.crossings[k].t;
     const QuadPoint2 w = (Quad(1) - t) * layout.position[std::size_t(final_disk.tail(g))] + t * layout.position[std::size_t(final_disk.head(g))];
+    plane[std::size_t(V) + k] = w;
     x[std::size_t(V) + k] = to_sphere(w);
   }
 
@@ -240,6 +346,8 @@ SphereRefinement refine_on_sphere(const HalfedgeMesh& mesh, const PuncturedDisk&
     result.disk.reason = "the puncture's star does not close the disk's refinement (" + std::to_string(open.size()) + " open edges)";
     return result;
   }
+  result.subdivided_pieces = split_pieces_facing_the_centre(triangles, twin, result.input_face, result.final_face, plane, x, p,
+                                                            to_sphere, result.subdivision_rounds);
   result.mesh = HalfedgeMesh::from_glued_corners(triangles, Index(x.size()), twin);
   result.positions.resize(x.size());
   for (std::size_t v = 0; v < x.size(); ++v)

@@ -150,11 +150,12 @@ TEST(SphericalUniformization, SymmetricInputKeepsItsSymmetry) {
 // to the opposite corner (4% unless told): a degree-3 vertex, a sliver with an angle near pi
 // there, and two thin triangles. The fixed triangulation has no solution (the slivers must
 // degenerate on the way).
-test::SphereInput sphere_with_slivers(long faces, double apex = 0.04) {
+test::SphereInput sphere_with_slivers(long faces, double apex = 0.04, double stretch = 1) {
   SurfaceOptions options;
   options.kind = SurfaceKind::Sphere;
   options.target_faces = faces;
   PolygonSoup soup = generate_surface(options);
+  for (Vec3& x : soup.positions) x.z() *= stretch;  // a cigar for stretch > 1
   std::vector<Triangle> triangles;
   for (std::size_t f = 0; f < soup.triangles.size(); ++f) {
     const Triangle t = soup.triangles[f];
@@ -250,21 +251,22 @@ void expect_valid_sphere_refinement(const HalfedgeMesh& mesh, const SphericalUni
   }
 }
 
-// Sharper slivers (0.1% from the edge): the flipping flow converges, and the input's faces drawn
-// straight between the exact vertex positions fold; drawn as the common refinement, none does.
-constexpr double kFoldingApex = 0.001;
-constexpr Index kFoldingFaces = 1;
+// The sliver sphere stretched to a cigar (z x 3, slivers 1% from the edge, 1000 faces): the map
+// squeezes the cigar's ends, the flipping flow converges, and the input's faces drawn straight
+// between the exact vertex positions fold (observed 40; on the round sliver sphere none, at any
+// sliver height down to 1e-4); drawn as the common refinement, none does.
 TEST(SphericalUniformization, RefinementUnfoldsTheStraightDrawingOfSlivers) {
-  const test::SphereInput in = sphere_with_slivers(400, kFoldingApex);
+  const test::SphereInput in = sphere_with_slivers(1000, 0.01, 3);
   const HalfedgeMesh& mesh = in.surface.mesh;
   SphericalUniformizationOptions options;
   options.positions = in.surface.positions;
+  options.flips = SphereFlipPolicy::Always;  // the fixed flow fails here (slivers), as with WhenBlocked
   options.refine_when_folded = false;
   const SphericalUniformization straight = uniformize_sphere(mesh, in.lengths, options);
   ASSERT_TRUE(straight.converged()) << straight.reason;
   EXPECT_FALSE(straight.refinement.has_value());
   EXPECT_EQ(straight.inverted_faces, straight.straight_inverted_faces);
-  EXPECT_GE(straight.straight_inverted_faces, kFoldingFaces);
+  EXPECT_GE(straight.straight_inverted_faces, 20);
   options.refine_when_folded = true;
   const SphericalUniformization map = uniformize_sphere(mesh, in.lengths, options);
   ASSERT_TRUE(map.converged()) << map.reason;
@@ -396,6 +398,7 @@ TEST(SphericalUniformization, SharedCheburashkaDrawnWithoutFolds) {
   const EdgeData<double> lengths = edge_lengths_from_positions(s.mesh, s.positions);
   SphericalUniformizationOptions options;
   options.positions = s.positions;
+  options.flips = SphereFlipPolicy::Always;  // the fixed flow is blocked here anyway; this skips it
   const SphericalUniformization map = uniformize_sphere(s.mesh, lengths, options);
   ASSERT_TRUE(map.converged()) << map.reason;
   EXPECT_TRUE(map.delaunay_flips);

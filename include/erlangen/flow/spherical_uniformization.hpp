@@ -113,6 +113,11 @@ struct SphereRefinement {
   std::vector<Index> input_face;  // per face of `mesh`: the input face it lies in
   std::vector<Index> final_face;  // per face: its T' face of the disk, kInvalidIndex in the star
   Index inverted_pieces = 0;      // faces of `mesh` facing the centre (the test of inverted_faces)
+  // Pieces near the pole split in the plane because their chord triangle faced the centre (see
+  // the .cpp), and the rounds of splitting; `mesh` is the result, every new vertex on its
+  // edge's true curve.
+  Index subdivided_pieces = 0;
+  int subdivision_rounds = 0;
   double seconds = 0;             // tracking, geometry, placement and orientation test
 };
 
