@@ -91,6 +91,12 @@ TEST(SphericalStructure, PunctureVertexFlag) {
   EXPECT_NE(bad.exit_code, 0);
   EXPECT_NE(bad.err.find("--puncture-vertex " + std::to_string(vertices) + " is not a vertex"), std::string::npos) << bad.err;
   EXPECT_EQ(bad.err.find('\n'), bad.err.size() - 1) << bad.err;  // one line
+  // Other genera have no puncture: refused before the flow.
+  ASSERT_EQ(test::run_cli({"generate", "torus", "--faces", "500", "-o", (dir / "torus.obj").string(), "-q"}).exit_code, 0);
+  const auto torus = test::run_cli({"structure", (dir / "torus.obj").string(), "-o", (dir / "torus").string(), "-q",
+                                    "--puncture-vertex", "0"});
+  EXPECT_NE(torus.exit_code, 0);
+  EXPECT_NE(torus.err.find("--puncture-vertex applies to genus 0 only, this surface has genus 1"), std::string::npos) << torus.err;
 }
 
 TEST(SphericalStructure, DiskThroughItsDouble) {
