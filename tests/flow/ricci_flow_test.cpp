@@ -1,5 +1,7 @@
 #include "erlangen/flow/ricci_flow.hpp"
 
+#include "erlangen/flow/quad_polish.hpp"
+
 #include "erlangen/generate/builtin_surface.hpp"
 #include "erlangen/geometry/edge_length_geometry.hpp"
 #include "erlangen/mesh/surface_builder.hpp"
@@ -8,7 +10,10 @@
 #include <Eigen/Dense>
 #include <gtest/gtest.h>
 
+#include <quadmath.h>
+
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 
 namespace erlangen {
@@ -191,6 +196,49 @@ TEST(CirclePackingFlow, BuiltinGenusTwoToSixConverge) {
     const FlowResult r = circle_packing_flow(in.surface.mesh, packing, Background::Hyperbolic, {});
     ASSERT_TRUE(r.converged()) << r.reason;
     EXPECT_NEAR(r.total_area, 4 * std::numbers::pi * (genus - 1), 1e-9 * in.surface.mesh.vertex_count());
+  }
+}
+
+// double(2 pi) is 2.45e-16 short of 2 pi: a curvature 2 pi - angle sum with it would leave a
+// true curvature of +2.45e-16 at every vertex of the converged metric, summed by the layout over
+// the domain (genus 2 at 1M faces: paired sides 1e-9 apart). Directly: the flow's curvature at
+// its solution against the same lengths' curvature in quadruple precision differs by rounding
+// only, ~sqrt(V) 3e-16 summed, where the bias summed to exactly V 2.45e-16. Then the metric's own
+// two measures of it: the sum of the quadruple K, and the area's excess over Gauss-Bonnet's
+// 4 pi (g - 1) (L'Huilier's area, not the angle defect). Both were ~1.0 V 2.45e-16 with the bias;
+// without it the flow's smooth residual remains (it stops once max |K| <= 1e-14), measured 0.10
+// and 0.31 V 2.45e-16 here, ~0.06 at 50k vertices.
+TEST(CirclePackingFlow, HyperbolicMetricCarriesNoAngleSumBias) {
+  constexpr double kTwoPiLow = 2.4492935982947064e-16;  // 2 pi - double(2 pi)
+  for (int genus : {2, 3}) {
+    SCOPED_TRACE("genus " + std::to_string(genus));
+    const Input in = genus_surface(genus, 8000);
+    const HalfedgeMesh& mesh = in.surface.mesh;
+    const CirclePacking packing = fit_circle_packing(mesh, in.lengths);
+    const FlowResult r = circle_packing_flow(mesh, packing, Background::Hyperbolic, {});
+    ASSERT_TRUE(r.converged()) << r.reason;
+    const CirclePackingProblem problem(mesh, packing.phi, Background::Hyperbolic);
+    const Eigen::VectorXd u = Eigen::Map<const Eigen::VectorXd>(r.u.values.data(), mesh.vertex_count());
+    const Eigen::VectorXd k_double = problem.curvature(u);
+    const EdgeData<double> l = problem.lengths(u);
+    EdgeData<Quad> lengths(mesh, Quad(0));
+    for (Index e = 0; e < mesh.edge_count(); ++e) lengths[e] = l[e];
+    const VertexData<Quad> k = hyperbolic_curvature(mesh, lengths);
+    Quad sum = 0, sum_abs = 0, rounding = 0, rounding_abs = 0;
+    for (Index v = 0; v < mesh.vertex_count(); ++v) {
+      sum += k[v], sum_abs += fabsq(k[v]);
+      rounding += k_double[v] - k[v], rounding_abs += fabsq(k_double[v] - k[v]);
+    }
+    const double bias = mesh.vertex_count() * kTwoPiLow;
+    EXPECT_LT(std::abs(double(rounding)), 0.25 * bias);  // measured 0.014 and 0.074; the bias gave 1.0
+    EXPECT_GT(double(rounding_abs), 0.25 * bias);  // not vacuous: the rounding is there, unbiased
+    const double area_excess = r.total_area - 4 * std::numbers::pi * (genus - 1);
+    EXPECT_LT(std::abs(double(sum)), 0.5 * bias);
+    EXPECT_LT(std::abs(area_excess), 0.5 * bias);
+    std::printf("genus %d, %d vertices, V (2 pi - double(2 pi)) %.3g: double K - quad K summed %.3g (|.| %.3g); "
+                "sum K %.3g (|.| %.3g), area - 4 pi (g - 1) %.3g\n",
+                genus, int(mesh.vertex_count()), bias, double(rounding), double(rounding_abs), double(sum), double(sum_abs),
+                area_excess);
   }
 }
 
