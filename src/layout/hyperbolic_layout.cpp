@@ -77,16 +77,6 @@ Eigen::Matrix<Real, 3, 3> translation_x(long double d) {
   return m;
 }
 
-template <typename Real>
-Eigen::Matrix<Real, 3, 3> rotation(long double theta) {
-  Real c = std::cos(theta), s = std::sin(theta);
-  const Real r = root(c * c + s * s);  // c^2 + s^2 = 1 in the working precision, as above
-  c /= r, s /= r;
-  Eigen::Matrix<Real, 3, 3> m;
-  m << c, -s, 0, s, c, 0, 0, 0, 1;
-  return m;
-}
-
 // Quadruple-precision lengths: the translation by sinhq and the turn from the corner's cosine and
 // sine (quad_triangle_geometry.hpp), so that nothing is rounded to long double.
 QuadFrame translation_x(Quad d) {
@@ -112,9 +102,15 @@ struct DoubleLengthSteps {
   const HalfedgeMesh& disk;
   const std::function<double(Index)>& length;
   Eigen::Matrix<Real, 3, 3> translation(Index h) const { return translation_x<Real>(length(h)); }
+  // Rotation by pi - theta for the corner theta at head(h), opposite prev(h).
   Eigen::Matrix<Real, 3, 3> turn(Index h) const {
-    const double at_head = corner_angle_from_lengths(length(disk.prev(h)), length(h), length(disk.next(h)), Background::Hyperbolic);
-    return rotation<Real>(std::numbers::pi_v<long double> - at_head);
+    const ExtendedCorner corner = hyperbolic_corner_cos_sin(length(disk.prev(h)), length(h), length(disk.next(h)));
+    Real c = -corner.cos, s = corner.sin;
+    const Real r = root(c * c + s * s);  // c^2 + s^2 = 1 in the working precision, as rotation()
+    c /= r, s /= r;
+    Eigen::Matrix<Real, 3, 3> m;
+    m << c, -s, 0, s, c, 0, 0, 0, 1;
+    return m;
   }
 };
 
