@@ -24,6 +24,7 @@ add_executable(erlangen_tests
   geometry/geodesic_distance_test.cpp
   geometry/mobius_centering_test.cpp
   geometry/triangle_geometry_test.cpp
+  geometry/quad_triangle_geometry_test.cpp
   hyperbolic/klein_test.cpp
   hyperbolic/mobius_test.cpp
   io/bad_input_test.cpp
