@@ -36,6 +36,28 @@ bool violates(const std::array<double, 2>& terms, double tolerance) {
   return terms[0] + terms[1] < -tolerance * (std::abs(terms[0]) + std::abs(terms[1]));
 }
 
+// The corner term opposite every halfedge in its face (0 on boundary halfedges), the same as
+// criterion_terms' but from the face's three lengths relative to its longest: three exponentials
+// a face instead of four an edge, for the scan of every edge at a new u (the flow's most frequent
+// call). Overflow cannot occur (the ratios are <= 1); an underflowed ratio gives a non-finite
+// term, which the caller replaces by criterion_terms'.
+std::vector<double> corner_terms(const HalfedgeMesh& mesh, const EdgeData<double>& lambda, const Eigen::VectorXd& u) {
+  std::vector<double> terms(2 * std::size_t(mesh.edge_count()), 0.0);
+#pragma omp parallel for schedule(static)
+  for (Index f = 0; f < mesh.face_count(); ++f) {
+    const Index h0 = mesh.face_halfedge(f), h[3] = {h0, mesh.next(h0), mesh.prev(h0)};
+    double half_log[3], l[3];
+    for (int i = 0; i < 3; ++i) half_log[i] = 0.5 * scaled_log_length(mesh, lambda, u, h[i]);
+    const double top = std::max({half_log[0], half_log[1], half_log[2]});
+    for (int i = 0; i < 3; ++i) l[i] = std::exp(half_log[i] - top);
+    for (int i = 0; i < 3; ++i) {
+      const double a = l[(i + 1) % 3], b = l[(i + 2) % 3];  // the other two sides (next, prev)
+      terms[std::size_t(h[i])] = (a * a + b * b - l[i] * l[i]) / (a * b);
+    }
+  }
+  return terms;
+}
+
 }  // namespace
 
 double ptolemy_flipped_log_length(const HalfedgeMesh& mesh, const EdgeData<double>& lambda, Index e) {
@@ -64,8 +86,13 @@ DelaunayFlips make_delaunay(HalfedgeMesh& mesh, EdgeData<double>& lambda, const 
   DelaunayFlips result;
   std::vector<Index> queue;
   std::vector<char> queued(mesh.edge_count(), 0);
-  for (Index e = mesh.edge_count() - 1; e >= 0; --e)
-    if (flippable(mesh, e) && violates(criterion_terms(mesh, lambda, u, e), tolerance)) queue.push_back(e), queued[e] = 1;
+  const std::vector<double> corner = corner_terms(mesh, lambda, u);
+  for (Index e = mesh.edge_count() - 1; e >= 0; --e) {
+    if (!flippable(mesh, e)) continue;
+    std::array<double, 2> terms = {corner[std::size_t(2 * e)], corner[std::size_t(2 * e + 1)]};
+    if (!std::isfinite(terms[0]) || !std::isfinite(terms[1])) terms = criterion_terms(mesh, lambda, u, e);
+    if (violates(terms, tolerance)) queue.push_back(e), queued[e] = 1;
+  }
   // Penner's theorem bounds the flips; the budget only guards against a bug turning into a hang.
   const Index budget = 100 * mesh.edge_count() + 1000;
   while (!queue.empty()) {

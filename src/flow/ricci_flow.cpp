@@ -9,6 +9,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <numbers>
 #include <stdexcept>
 #include <utility>
@@ -168,9 +169,14 @@ FlowResult ricci_flow(ConformalMetricProblem& problem, const Eigen::VectorXd& in
   }
 
   FlowSolver solver(problem, options.fixed_vertices);
-  // Every evaluation at a u goes through these: a flipping problem first adapts its triangulation.
+  // Every evaluation at a u goes through these: a flipping problem first adapts its triangulation,
+  // once per u (its Delaunay scan costs as much as a curvature evaluation; at the same u again it
+  // would find nothing to flip).
+  Eigen::VectorXd adapted_at;
   auto adapt = [&](const Eigen::VectorXd& at) {
+    if (adapted_at.size() == at.size() && adapted_at == at) return;
     if (problem.adapt_triangulation(at)) solver.triangulation_changed();
+    adapted_at = at;
   };
   auto valid = [&](const Eigen::VectorXd& at) {
     adapt(at);
@@ -260,6 +266,12 @@ FlowResult ricci_flow(ConformalMetricProblem& problem, const Eigen::VectorXd& in
     return full;
   };
 
+  // With a convex energy on all of R^n a Newton step needs no cap; instead its first trial is
+  // bounded by a trust radius on max |du| that grows after full steps and follows the accepted
+  // length after cut ones, so that Newton's steps, which overshoot far from the solution, cost few
+  // trials (each a Delaunay flip sequence and one or two curvature evaluations).
+  const bool convex_everywhere = problem.convex_everywhere();
+  double trust_radius = std::numeric_limits<double>::infinity();
   int iteration = 0;
   int polish_left = options.method == FlowMethod::Newton ? options.polish_steps : 0;
   int blocked_steps = 0;  // consecutive Newton steps cut below 1e-4 of the full step
@@ -344,8 +356,9 @@ FlowResult ricci_flow(ConformalMetricProblem& problem, const Eigen::VectorXd& in
       }
       direction = extend(free_direction);
       // Far from the solution a full step can change a radius by orders of magnitude, beyond
-      // where the quadrature of the energy is reliable: cap any |du| at 1 (radius ratio e).
-      t = std::min(1.0, 1.0 / direction.cwiseAbs().maxCoeff());
+      // where the quadrature of the energy is reliable: cap any |du| at 1 (radius ratio e), unless
+      // the energy is convex everywhere (its decrease is then bounded without quadrature, below).
+      t = std::min(1.0, (convex_everywhere ? trust_radius : 1.0) / direction.cwiseAbs().maxCoeff());
     } else {
       direction = -extend(restrict(k));
       t = gradient_step;
@@ -355,14 +368,52 @@ FlowResult ricci_flow(ConformalMetricProblem& problem, const Eigen::VectorXd& in
     // Backtracking: keep u valid, decrease the energy (Armijo), or, once the decrease is below
     // what rounding can resolve, at least halve the curvature error.
     bool accepted = false;
+    const double first_t = t;
+    Eigen::VectorXd k_next;  // convex_everywhere: K at the next trial's end point, when known
     for (int trial = 0; trial < 60; ++trial, t *= 0.5) {
       const Eigen::VectorXd candidate = u + t * direction;
-      if (!valid(candidate)) continue;
+      if (!valid(candidate)) {
+        k_next.resize(0);
+        continue;
+      }
+      if (convex_everywhere) {
+        // The energy is convex, so its slope s -> K(u + s d) . d does not decrease along the
+        // segment: f(u + t d) - f(u) <= t * end_slope, and <= t/2 (mid_slope + end_slope) with the
+        // midpoint. Both bounds are rigorous at any step length, flips or not (a quadrature is
+        // exact only to O(t^2) across a flip). The end point alone decides most trials; a
+        // midpoint, when needed, is the next trial's end point (0.5 * t is exact).
+        const Eigen::VectorXd k_candidate = k_next.size() > 0 ? k_next : curvature(candidate);
+        k_next.resize(0);
+        const double end_slope = k_candidate.dot(direction);
+        double bound = t * end_slope;
+        double delta = 0.5 * t * (slope + end_slope);  // the trapezoid's estimate, for the history
+        const bool halved = options.method == FlowMethod::Newton && max_abs(k_candidate) <= 0.5 * error;
+        bool armijo = bound <= 1e-4 * t * slope;
+        if (!armijo && !halved) {
+          const Eigen::VectorXd midpoint = u + 0.5 * t * direction;
+          if (valid(midpoint)) {
+            k_next = curvature(midpoint);
+            const double mid_slope = k_next.dot(direction);
+            bound = 0.5 * t * (mid_slope + end_slope);
+            delta = t / 6 * (slope + 4 * mid_slope + end_slope);
+            armijo = bound <= 1e-4 * t * slope;
+          }
+        }
+        const bool tiny = std::abs(t * slope) < 1e-20 * (1 + std::abs(energy));
+        if (armijo || (options.method == FlowMethod::Newton && (halved || tiny))) {
+          u = candidate;
+          k = k_candidate;
+          energy += delta;
+          step = t;
+          accepted = true;
+          break;
+        }
+        if (options.method == FlowMethod::Gradient) gradient_step = 0.5 * t;  // keep the smaller step
+        continue;
+      }
       // Simpson's rule on the segment: f(u + t d) - f(u) = int_0^t K(u + s d) . d ds, from the
       // slope at u (known), at the midpoint and at the end point (needed anyway): as accurate as
-      // two-point Gauss-Legendre (O(t^5)) for one curvature evaluation fewer. With flips K is only
-      // continuous at a flip, so the rule is exact to O(t^2) there: still far below the Armijo
-      // margin for the steps near a flip.
+      // two-point Gauss-Legendre (O(t^5)) for one curvature evaluation fewer.
       const Eigen::VectorXd midpoint = u + 0.5 * t * direction;
       if (!valid(midpoint)) continue;
       const double mid_slope = curvature(midpoint).dot(direction);
@@ -379,6 +430,10 @@ FlowResult ricci_flow(ConformalMetricProblem& problem, const Eigen::VectorXd& in
         break;
       }
       if (options.method == FlowMethod::Gradient) gradient_step = 0.5 * t;  // keep the smaller step
+    }
+    if (accepted && options.method == FlowMethod::Newton && convex_everywhere) {
+      const double length = step * direction.cwiseAbs().maxCoeff();
+      trust_radius = step == 1 ? std::numeric_limits<double>::infinity() : step == first_t ? 4 * length : 2 * length;
     }
     if (accepted && options.method == FlowMethod::Newton) {
       blocked_steps = step < 1e-4 ? blocked_steps + 1 : 0;

@@ -40,6 +40,10 @@ class ConformalMetricProblem {
   virtual bool adapt_triangulation(const Eigen::VectorXd&) { return false; }
   // Edge flips made by adapt_triangulation so far.
   virtual Index flip_count() const { return 0; }
+  // Whether every u is valid and the energy is C^1 and convex on all of R^n (vertex scaling with
+  // Delaunay flips): the solver's steps then need no cap, and its line search can bound the
+  // energy by the monotone slope instead of trusting a quadrature (ricci_flow.cpp).
+  virtual bool convex_everywhere() const { return false; }
   // Whether a global shift of u leaves the curvature unchanged (Euclidean schemes): the solver
   // then pins one vertex.
   bool scale_invariant() const { return background_ == Background::Euclidean; }

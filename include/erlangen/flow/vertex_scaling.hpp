@@ -34,6 +34,7 @@ class VertexScalingProblem : public ConformalMetricProblem {
   bool valid(const Eigen::VectorXd& u) const override;
   bool adapt_triangulation(const Eigen::VectorXd& u) override;
   Index flip_count() const override { return flips_; }
+  bool convex_everywhere() const override { return delaunay_flips_; }
 
   bool delaunay_flips() const { return delaunay_flips_; }
   // Logarithmic lengths at u = 0 on the current triangulation mesh().
