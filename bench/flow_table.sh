@@ -3,7 +3,7 @@
 # the built-in surfaces at ~20k faces, flowed by each scheme; prints markdown rows.
 #   bash bench/flow_table.sh [build-dir] [mesh-dir] > rows.md
 # Env: TIMEOUT (s per run, default 300), SCHEMES (default: all three), GENUS0=0 to skip the
-# genus-0 meshes. `erlangen flow` has no genus-0 target (it refuses and points to `structure`), so
+# genus-0 meshes, BUILTIN=0 to skip the built-in surfaces. `erlangen flow` has no genus-0 target (it refuses and points to `structure`), so
 # a genus-0 mesh gets one row from `erlangen structure` instead (its map to the sphere, default
 # flip policy: the fixed triangulation first, flips when that is blocked); its seconds are the
 # spherical map's, its accuracy the laid-out cross ratios of structure.json's conformal_map.
@@ -16,9 +16,11 @@ meshes=${2:-/work/shared/data/meshes}
 timeout_s=${TIMEOUT:-300}
 schemes=${SCHEMES:-circle-packing vertex-scaling vertex-scaling-fixed}
 genus0=${GENUS0:-1}
+builtin=${BUILTIN:-1}
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 for kind in torus "genus --genus 2" "genus --genus 3" pants annulus; do
+  [ "$builtin" = 1 ] || break
   name=$(echo "$kind" | awk '{print $1 $3}')  # torus, genus2, genus3, ...
   "$build/erlangen" generate $kind --faces 20000 -o "$tmp/builtin_$name.obj" -q
 done
@@ -54,7 +56,10 @@ print(f"| {name} | {j['surface']['faces']} | {scheme} | {result} | {j['iteration
       f"{j.get('flips', 0)} | {j.get('symbolic_analyses', 0)} | {acc} | {fit} |")
 PY
     [ $? -eq 3 ] || continue
-    [ "$genus0" = 1 ] || break
+    if [ "$genus0" != 1 ]; then
+      echo "| $(basename "$f") | | structure (sphere) | genus 0: not run (GENUS0=0); \`erlangen flow\` has no genus-0 target | | | | | | | |"
+      break
+    fi
     rm -rf "$out"
     /usr/bin/time -f "%U" -o "$tmp/user" timeout "$timeout_s" "$build/erlangen" structure "$f" -o "$out" \
       --component largest -q >/dev/null 2>"$tmp/err"

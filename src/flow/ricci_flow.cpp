@@ -267,11 +267,13 @@ FlowResult ricci_flow(ConformalMetricProblem& problem, const Eigen::VectorXd& in
   };
 
   // With a convex energy on all of R^n a Newton step needs no cap; instead its first trial is
-  // bounded by a trust radius on max |du| that grows after full steps and follows the accepted
-  // length after cut ones, so that Newton's steps, which overshoot far from the solution, cost few
-  // trials (each a Delaunay flip sequence and one or two curvature evaluations).
+  // bounded by a trust radius on max |du|: 1 at first (the cap's step), 4 times the step after a
+  // first trial was accepted, twice the accepted step (at least 1) after a cut. Where u must move
+  // far it reaches full steps within a few iterations, and no trial runs far beyond where Newton's
+  // model holds: each costs a Delaunay flip sequence, and a hyperbolic genus-2 surface with a
+  // conformal bump of height 12 made 1.5M flips in 12 halvings from an unbounded first trial.
   const bool convex_everywhere = problem.convex_everywhere();
-  double trust_radius = std::numeric_limits<double>::infinity();
+  double trust_radius = 1;
   int iteration = 0;
   int polish_left = options.method == FlowMethod::Newton ? options.polish_steps : 0;
   int blocked_steps = 0;  // consecutive Newton steps cut below 1e-4 of the full step
@@ -433,7 +435,7 @@ FlowResult ricci_flow(ConformalMetricProblem& problem, const Eigen::VectorXd& in
     }
     if (accepted && options.method == FlowMethod::Newton && convex_everywhere) {
       const double length = step * direction.cwiseAbs().maxCoeff();
-      trust_radius = step == 1 ? std::numeric_limits<double>::infinity() : step == first_t ? 4 * length : 2 * length;
+      trust_radius = step == first_t ? std::max(trust_radius, 4 * length) : std::max(1.0, 2 * length);
     }
     if (accepted && options.method == FlowMethod::Newton) {
       blocked_steps = step < 1e-4 ? blocked_steps + 1 : 0;

@@ -213,5 +213,48 @@ TEST(VertexScalingFlips, DelaunayAfterEveryStepAndFailsWithoutFlips) {
   }
 }
 
+TEST(VertexScalingFlips, FarConformalFactorTakesFullNewtonSteps) {
+  // A conformal bump w of height 12 on the input (lambda + w_i + w_j) moves the solution by
+  // exactly -w: the flow must recover u_bumped + w = u_plain. A cap |du| <= 1 needs at least 12
+  // steps; with flips the energy is convex everywhere, the line search bounds it by the slope's
+  // monotonicity and the trust radius grows (ricci_flow.cpp). Flat: 9 steps. Hyperbolic: the
+  // bump's long edges make near-ideal triangles whose curvature barely responds to u, so Newton's
+  // first direction is ~3e4 long and the steps stay cut for a while (13 observed): the bound is
+  // asserted for the flat target only.
+  for (Background bg : {Background::Euclidean, Background::Hyperbolic}) {
+    SCOPED_TRACE(background_name(bg));
+    const Input in = bg == Background::Hyperbolic ? genus_surface(2, 1200) : make(test::grid_torus(24, 12));
+    const HalfedgeMesh& mesh = in.surface.mesh;
+    const EdgeData<double> start = bg == Background::Hyperbolic
+                                       ? hyperbolic_lengths_in_conformal_class(mesh, in.lengths, 4 * std::numbers::pi)
+                                       : in.lengths;
+    const Vec3 centre = in.surface.positions[0];
+    Eigen::VectorXd w(mesh.vertex_count());
+    for (Index v = 0; v < mesh.vertex_count(); ++v)
+      w[v] = 12 * std::exp(-(in.surface.positions[std::size_t(v)] - centre).squaredNorm() / 0.5);
+    EdgeData<double> lambda(mesh), bumped(mesh);
+    for (Index e = 0; e < mesh.edge_count(); ++e) {
+      const Index h = HalfedgeMesh::edge_halfedge(e);
+      lambda[e] = 2 * std::log(bg == Background::Hyperbolic ? std::sinh(0.5 * start[e]) : start[e]);
+      bumped[e] = lambda[e] + w[mesh.tail(h)] + w[mesh.head(h)];
+    }
+    VertexScalingProblem plain(mesh, lengths_from_log(lambda, bg), bg, true);
+    VertexScalingProblem far(mesh, lengths_from_log(bumped, bg), bg, true);
+    const Eigen::VectorXd zero = Eigen::VectorXd::Zero(mesh.vertex_count());
+    const FlowResult ra = ricci_flow(plain, zero, {}), rb = ricci_flow(far, zero, {});
+    ASSERT_TRUE(ra.converged() && rb.converged()) << ra.reason << " / " << rb.reason;
+    // Euclidean: both pin u_0 = 0, so the bumped solution is -w shifted by w_0.
+    const double shift = bg == Background::Euclidean ? w[0] : 0.0;
+    double worst = 0;
+    for (Index v = 0; v < mesh.vertex_count(); ++v) worst = std::max(worst, std::abs(rb.u[v] + w[v] - shift - ra.u[v]));
+    EXPECT_LT(worst, 1e-9);
+    if (bg == Background::Euclidean) EXPECT_LT(rb.iterations, 12);
+    EXPECT_LT(rb.iterations, 20);
+    EXPECT_GT(rb.flips, 0);
+    std::printf("%s: bump 12, %d iterations (plain %d), %lld flips, max |u_b + w - u_a| %.3g, first step %.3g\n",
+                background_name(bg), rb.iterations, ra.iterations, (long long)rb.flips, worst, rb.history[1].step);
+  }
+}
+
 }  // namespace
 }  // namespace erlangen
