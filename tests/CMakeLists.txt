@@ -39,6 +39,7 @@ add_executable(erlangen_tests
   render/surface_figure_test.cpp
   structure/flat_structure_test.cpp
   structure/fuchsian_group_test.cpp
+  structure/word_group_test.cpp
   structure/projective_cube_atlas_test.cpp
   structure/atlas_test.cpp
   structure/geodesic_domain_test.cpp

@@ -1,0 +1,116 @@
+#include "erlangen/structure/word_group.hpp"
+
+#include "erlangen/flow/quad_polish.hpp"
+
+#include "structure_pipeline.hpp"
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cstdio>
+
+namespace erlangen {
+namespace {
+
+// The pipeline's basis and domain with the metric polished in quad and carried to the refined
+// mesh, and the word group from it.
+struct WordPipeline {
+  EdgeData<Quad> refined;
+  WordGroup words;
+};
+
+QuadFrame inverse_of(const QuadFrame& f) {
+  const QuadFrame J = QuadPoint(1, 1, -1).asDiagonal();
+  return J * f.transpose() * J;
+}
+
+WordPipeline word_pipeline(const test::Pipeline& p) {
+  WordPipeline w;
+  const QuadPolishedMetric polished = polish_hyperbolic_metric(p.surface.mesh, p.metric.mesh_lengths);
+  EXPECT_TRUE(polished.converged) << polished.reason;
+  w.refined = refined_hyperbolic_lengths(p.basis.refined, p.surface.mesh, polished.lengths);
+  w.words = word_group(p.basis.refined.mesh, w.refined, p.domain);
+  EXPECT_TRUE(w.words.ok) << w.words.reason;
+  return w;
+}
+
+TEST(QuadSu11, RoundTripsLorentzMatricesAndComposesLikeThem) {
+  const QuadFrame a = (lorentz_rotation(0.7) * lorentz_translation_x(3.2) * lorentz_rotation(-2.1)).cast<Quad>();
+  const QuadFrame b = (lorentz_translation_x(1.3) * lorentz_rotation(2.9)).cast<Quad>();
+  const QuadSu11 sa = su11_from_lorentz(a), sb = su11_from_lorentz(b);
+  EXPECT_LT((lorentz_from_su11(sa) - a).cast<double>().cwiseAbs().maxCoeff(), 1e-14);
+  EXPECT_LT((lorentz_from_su11(sa * sb) - a * b).cast<double>().cwiseAbs().maxCoeff(), 1e-13);
+  EXPECT_LT(displacement(sa * inverse(sa)), 1e-30);
+  EXPECT_GT(displacement(sa), 3.0);  // translates by 3.2
+}
+
+// Genus 3 at a few thousand faces: the canonical domain reaches ~8, where the direct quad layout
+// is exact to ~1e-20, so the word group must be the same group up to one conjugation.
+TEST(WordGroup, AgreesWithTheDirectLayoutsGroupAtGenusThree) {
+  const test::Pipeline p = test::run_pipeline(3, 4000);
+  const WordPipeline w = word_pipeline(p);
+  ASSERT_TRUE(w.words.ok);
+  // The direct group from the same quad metric.
+  std::vector<Quad> halfedge_length(std::size_t(p.domain.disk.halfedge_count()));
+  for (Index h = 0; h < p.domain.disk.halfedge_count(); ++h)
+    halfedge_length[std::size_t(h)] = w.refined[HalfedgeMesh::edge(p.domain.surface_halfedge[std::size_t(h)])];
+  const HyperbolicLayout direct_layout = layout_hyperbolic_disk(p.domain.disk, halfedge_length);
+  const FuchsianGroup direct = fuchsian_group(p.domain, direct_layout, halfedge_length);
+  // The conjugation: the two frames of one halfedge of the root face.
+  const Index x = p.domain.disk.face_halfedge(0);
+  const QuadFrame Q = direct_layout.halfedge_frame[std::size_t(x)] * inverse_of(w.words.canonical_layout.halfedge_frame[std::size_t(x)]);
+  double worst = 0;
+  for (std::size_t i = 0; i < direct.quad_generators.size(); ++i) {
+    const QuadFrame conjugated = Q * w.words.group.quad_generators[i] * inverse_of(Q);
+    worst = std::max(worst, (conjugated - direct.quad_generators[i]).cast<double>().norm() / direct.quad_generators[i].cast<double>().norm());
+  }
+  // Every frame of the placed domain against the direct one, in its own frame.
+  double frames = 0;
+  for (Index h = 0; h < p.domain.disk.halfedge_count(); ++h) {
+    if (p.domain.disk.is_boundary_halfedge(h)) continue;
+    const QuadFrame local = inverse_of(direct_layout.halfedge_frame[std::size_t(h)]) * Q * w.words.canonical_layout.halfedge_frame[std::size_t(h)];
+    frames = std::max(frames, (local - QuadFrame::Identity()).cast<double>().cwiseAbs().maxCoeff());
+  }
+  std::printf("genus 3: compact reach %.2f (%d runs, crossing mismatch %.3g), canonical reach %.2f, words up to %g; "
+              "generators agree to %.3g, frames to %.3g; sides %.3g (direct %.3g), relation %.3g (direct %.3g), %.2f s\n",
+              w.words.compact_reach, w.words.crossing_runs, w.words.max_crossing_mismatch, w.words.canonical_reach,
+              w.words.max_word_length, worst, frames, w.words.group.max_side_mismatch, direct.max_side_mismatch,
+              w.words.group.relation_residual, direct.relation_residual, w.words.seconds);
+  EXPECT_LT(worst, 1e-20);
+  EXPECT_LT(frames, 1e-18);
+  EXPECT_LT(w.words.group.max_side_mismatch, 1e-20);
+  EXPECT_LT(w.words.group.relation_residual, 1e-20);
+  EXPECT_LT(w.words.compact_reach, w.words.canonical_reach);
+  for (const Eigen::Matrix3d& g : w.words.group.generators) EXPECT_GT(su11_trace_of_lorentz(g), 2.0);
+}
+
+// boot.obj (genus 12), whose canonical domain reaches 32: refused by the direct layout (sides 1e-5).
+TEST(WordGroup, SharedBootMeetsTheTargets) {
+  if (test::shared_mesh_dir().empty()) GTEST_SKIP() << "../shared/data/meshes is absent";
+  const auto start = std::chrono::steady_clock::now();
+  test::Pipeline p;
+  {
+    // run_pipeline without its direct layout: the flow, the basis, the loops shortened.
+    p.surface = build_surface(read_mesh((test::shared_mesh_dir() / "boot.obj").string()));
+    const EdgeData<double> input_lengths = edge_lengths_from_positions(p.surface.mesh, p.surface.positions);
+    p.basis = canonical_basis(p.surface.mesh, input_lengths);
+    ASSERT_EQ(p.basis.status, CanonicalBasisStatus::Ok) << p.basis.reason;
+    p.metric = uniformize(p.surface.mesh, input_lengths, UniformizationOptions{});
+    ASSERT_EQ(p.metric.mesh_lengths.size(), p.surface.mesh.edge_count());
+    p.hyperbolic = refined_hyperbolic_lengths(p.basis.refined, p.surface.mesh, p.metric.mesh_lengths);
+    p.basis.loops = shorten_loops(p.basis, p.hyperbolic).loops;
+    p.domain = fundamental_domain(p.basis);
+  }
+  const double before = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const WordPipeline w = word_pipeline(p);
+  ASSERT_TRUE(w.words.ok);
+  std::printf("boot: pipeline %.1f s; compact reach %.2f (%d runs, crossing mismatch %.3g), canonical reach %.2f, words "
+              "up to %g; sides %.3g, relation %.3g, word group %.2f s\n",
+              before, w.words.compact_reach, w.words.crossing_runs, w.words.max_crossing_mismatch, w.words.canonical_reach,
+              w.words.max_word_length, w.words.group.max_side_mismatch, w.words.group.relation_residual, w.words.seconds);
+  EXPECT_LT(w.words.group.max_side_mismatch, 1e-9);
+  EXPECT_LT(w.words.group.relation_residual, 1e-9);
+}
+
+}  // namespace
+}  // namespace erlangen
