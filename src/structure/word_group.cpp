@@ -187,8 +187,9 @@ WordGroup word_group(const HalfedgeMesh& surface, const EdgeData<Quad>& lengths,
     crossing[partner] = inverse(crossing[r]);
     crossing_set[r] = crossing_set[partner] = 1;
     for (std::size_t k : runs[r]) {
-      const QuadFrame local = lorentz_inverse(adjacent_frame(k)) * map * frame[std::size_t(ring[glued[k]])];
-      out.max_crossing_mismatch = std::max(out.max_crossing_mismatch, displacement(su11_from_lorentz(local)));
+      // In SU(1,1): the Lorentz product cancels from e^(2 reach) to O(1) (2e-16 at reach 11).
+      const QuadSu11 local = inverse(su11_from_lorentz(adjacent_frame(k))) * crossing[r] * su11_from_lorentz(frame[std::size_t(ring[glued[k]])]);
+      out.max_crossing_mismatch = std::max(out.max_crossing_mismatch, displacement(local));
     }
   }
   // The crossing run of surface halfedge s (from face(s) into face(twin s)), or -1.
@@ -255,17 +256,22 @@ WordGroup word_group(const HalfedgeMesh& surface, const EdgeData<Quad>& lengths,
     }
   }
 
-  // 4. Side maps T_X = w(face of X) . crossing . w(face of X^-1)^-1, and how well one reference
-  // pair's map glues every pair, in the frame of each pair.
-  auto side_map_at = [&](const DomainSide& side, std::size_t k) -> QuadSu11 {
+  // 4. Side maps T_X = w(face of X) . crossing . w(face of X^-1)^-1, kept as the pair
+  // (w(face of X) . crossing, w(face of X^-1)). Products are formed so that each one multiplies
+  // two words from the root and cancels at most e^reach (SU(1,1) entries ~e^(d/2)): a triple such
+  // as C^-1 T C would cancel from e^(2 reach) (the relation read 83 on boot.obj that way).
+  struct Factored {
+    QuadSu11 left, right;  // the map is left . right^-1
+  };
+  auto side_map_at = [&](const DomainSide& side, std::size_t k) -> Factored {
     const DomainSide& partner = domain.sides[std::size_t(side.partner)];
     const Index s = side.halfedges[k], p = partner.halfedges[side.halfedges.size() - 1 - k];
     const int r = run_across(domain.surface_halfedge[std::size_t(s)]);
     const QuadSu11& ws = out.face_element[std::size_t(canonical.face(s))];
     const QuadSu11& wp = out.face_element[std::size_t(canonical.face(p))];
-    return (r < 0 ? ws : ws * crossing[std::size_t(r)]) * inverse(wp);
+    return {r < 0 ? ws : ws * crossing[std::size_t(r)], wp};
   };
-  std::map<std::string, QuadSu11> by_label;
+  std::map<std::string, Factored> by_label;
   double side_mismatch = 0;
   for (const DomainSide& side : domain.sides) {
     const DomainSide& partner = domain.sides[std::size_t(side.partner)];
@@ -274,25 +280,28 @@ WordGroup word_group(const HalfedgeMesh& surface, const EdgeData<Quad>& lengths,
       out.reason = "paired sides of different lengths";
       return out;
     }
-    const QuadSu11 T = side_map_at(side, n / 2);
-    const QuadSu11 T_inverse = inverse(T);
+    const Factored T = side_map_at(side, n / 2);
     for (std::size_t k = 0; k < n; ++k) {
+      // T^-1 T_k in the frame F of the pair's partner halfedge p (word w_p):
+      // F^-1 (w_p^-1 T.right) (T.left^-1 T_k.left) F, T_k.right being w_p.
       const Index p = partner.halfedges[n - 1 - k];
-      const QuadSu11 at_pair = out.face_element[std::size_t(canonical.face(p))] * compact_frame(p);
-      side_mismatch = std::max(side_mismatch, displacement(inverse(at_pair) * T_inverse * side_map_at(side, k) * at_pair));
+      const Factored Tk = side_map_at(side, k);
+      const QuadSu11 F = compact_frame(p);
+      const QuadSu11 local = inverse(F) * (inverse(Tk.right) * T.right) * (inverse(T.left) * Tk.left) * F;
+      side_mismatch = std::max(side_mismatch, displacement(local));
     }
-    out.side_maps.push_back(T);
+    out.side_maps.push_back(T.left * inverse(T.right));
     by_label[side.label] = T;
   }
 
   // 5. The group in fuchsian_group()'s convention, and the canonical relation in SU(1,1).
   FuchsianGroup& group = out.group;
   group.names = generator_names(genus);
-  std::vector<QuadSu11> generators;
+  std::vector<Factored> generators;
   for (int i = 1; i <= genus; ++i)
     for (const std::string& label : {"a" + std::to_string(i) + "^-1", "b" + std::to_string(i)}) generators.push_back(by_label.at(label));
-  for (const QuadSu11& g : generators) {
-    group.quad_generators.push_back(lorentz_from_su11(g));
+  for (const Factored& g : generators) {
+    group.quad_generators.push_back(lorentz_from_su11(g.left * inverse(g.right)));
     group.generators.push_back(group.quad_generators.back().cast<double>());
   }
   for (const QuadSu11& T : out.side_maps) {
@@ -301,16 +310,47 @@ WordGroup word_group(const HalfedgeMesh& surface, const EdgeData<Quad>& lengths,
     group.factored_side_maps.push_back({m, QuadFrame::Identity()});
   }
   group.max_side_mismatch = std::max(side_mismatch, out.max_crossing_mismatch);
-  QuadSu11 relation;  // eta(g1 ... gn) = eta(gn) ... eta(g1): each letter multiplies on the left
-  for (int i = 0; i < genus; ++i) {
-    const QuadSu11 &A = generators[std::size_t(2 * i)], &B = generators[std::size_t(2 * i + 1)];
-    for (const QuadSu11& m : {A, B, inverse(A), inverse(B)}) relation = m * relation;
-  }
-  // At every corner (a lift of the base point), in the frame there: the worst.
+  // The relation walked from corner to corner (fuchsian_group.cpp's relation_residual_on_domain
+  // in local letters): each letter T, applied at corner C_from = w_from F_from, lands on the
+  // corner C_to = w_to F_to nearest T's image, and contributes
+  // L = F_to^-1 (w_to^-1 T.left) (T.right^-1 w_from) F_from, an O(1) matrix. The product of
+  // the 4g letters is the relation's matrix conjugated by the starting corner; its residual is
+  // taken at the best starting corner, as there.
+  std::vector<QuadSu11> corner_word, corner_frame;
   for (const DomainSide& side : domain.sides) {
     const Index x = side.halfedges.front();
-    const QuadSu11 corner = out.face_element[std::size_t(canonical.face(x))] * compact_frame(x);
-    group.relation_residual = std::max(group.relation_residual, displacement(inverse(corner) * relation * corner));
+    corner_word.push_back(out.face_element[std::size_t(canonical.face(x))]);
+    corner_frame.push_back(compact_frame(x));
+  }
+  std::vector<Factored> word;  // eta(g1 ... gn) = eta(gn) ... eta(g1): g1 acts first
+  for (int i = 0; i < genus; ++i) {
+    const Factored &A = generators[std::size_t(2 * i)], &B = generators[std::size_t(2 * i + 1)];
+    for (const Factored& m : {A, B, Factored{A.right, A.left}, Factored{B.right, B.left}}) word.push_back(m);
+  }
+  const std::size_t corners = corner_word.size();
+  group.relation_residual = std::numeric_limits<double>::infinity();
+  for (std::size_t first = 0; first < corners; ++first) {
+    std::size_t at = first;
+    QuadSu11 product;
+    bool walked = true;
+    for (const Factored& T : word) {
+      const QuadSu11 leave = (inverse(T.right) * corner_word[at]) * corner_frame[at];
+      double nearest = std::numeric_limits<double>::infinity();
+      std::size_t to = corners;
+      QuadSu11 local;
+      for (std::size_t k = 0; k < corners; ++k) {
+        const QuadSu11 L = inverse(corner_frame[k]) * (inverse(corner_word[k]) * T.left) * leave;
+        const double d = double(2 * std::asinh(std::sqrt(static_cast<long double>(norm(L.b)))));
+        if (d < nearest) nearest = d, to = k, local = L;
+      }
+      if (!(nearest < 1e-3)) {
+        walked = false;
+        break;
+      }
+      product = local * product;
+      at = to;
+    }
+    if (walked && at == first) group.relation_residual = std::min(group.relation_residual, displacement(product));
   }
   if (options.layout) {
     // Every canonical face where its word puts its compact copy: no development beyond the
