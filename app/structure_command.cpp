@@ -22,6 +22,7 @@
 #include "erlangen/structure/fuchsian_group.hpp"
 #include "erlangen/structure/geodesic_domain.hpp"
 #include "erlangen/structure/universal_cover.hpp"
+#include "erlangen/structure/word_group.hpp"
 #include "erlangen/topology/canonical_basis.hpp"
 #include "erlangen/topology/fundamental_domain.hpp"
 #include "erlangen/topology/homotopy_basis.hpp"
@@ -114,6 +115,7 @@ Action add_structure_command(CLI::App& app, const GlobalOptions& global) {
     FlowFlags flow;
     std::optional<long long> base_vertex;
     std::string quad_precision = "when-needed";
+    std::string group_path = "when-needed";
     int layers = 3;
     double min_tile_size = 0.01;
     std::string output = "out";
@@ -128,6 +130,12 @@ Action add_structure_command(CLI::App& app, const GlobalOptions& global) {
                  "domain reaching beyond 10; genus 0: a double layout missing 1e-10) or always (genus 1: "
                  "double only)")
       ->check(CLI::IsMember({"when-needed", "always"}))
+      ->capture_default_str();
+  app.add_option("--group-path", o->group_path,
+                 "Genus >= 2: the Fuchsian group from the developed domain, and when that misses the 1e-9 side "
+                 "target from words in a compact domain's side maps (when-needed), or from the words always "
+                 "(words; with the quadruple-precision metric)")
+      ->check(CLI::IsMember({"when-needed", "words"}))
       ->capture_default_str();
   app.add_option("--layers", o->layers, "Universal cover: group elements up to this word length")
       ->check(CLI::Range(0, 6))
@@ -204,6 +212,7 @@ Action add_structure_command(CLI::App& app, const GlobalOptions& global) {
       FuchsianGroup group;
       double reach = 0;  // the domain's largest distance from its centre
       bool quad_lengths = false;  // laid out from the metric polished in quadruple precision
+      nlohmann::json word_group;  // when the group came as words in a compact domain's side maps
     };
     // A curvature residual K moves a vertex at reach d by ~K sinh(d) (quad_polish.hpp): the
     // double metric's K ~ 5e-15 keeps the 1e-9 targets up to d ~ 10, beyond which the domain is
@@ -244,7 +253,8 @@ Action add_structure_command(CLI::App& app, const GlobalOptions& global) {
       };
       measure_reach();
       seconds["layout_and_group"] = seconds.value("layout_and_group", 0.0) + since(s0);
-      if (a->reach > kDoubleMetricReach || always_quad) {
+      const bool force_words = o->group_path == "words";
+      if (a->reach > kDoubleMetricReach || always_quad || force_words) {
         if (!polished) {
           progress("polishing the metric in quadruple precision");
           polished = polish_hyperbolic_metric(closed, metric_lengths);
@@ -264,6 +274,26 @@ Action add_structure_command(CLI::App& app, const GlobalOptions& global) {
           a->quad_lengths = true;
           measure_reach();
           seconds["quad_layout_and_group"] = seconds.value("quad_layout_and_group", 0.0) + since(s0);
+          // Still short of the target: the domain reaches beyond quad's eps e^(2 reach) (boot.obj,
+          // 32). The group and the domain's place come from a compact domain instead (word_group.hpp).
+          if (!(a->group.max_side_mismatch <= 1e-9) || force_words) {
+            progress("Fuchsian group as words in the side maps of a compact domain");
+            s0 = Clock::now();
+            WordGroup words = word_group(a->basis.refined.mesh, refined, domain);
+            seconds["word_group"] = seconds.value("word_group", 0.0) + since(s0);
+            a->word_group = {{"ok", words.ok}, {"reason", words.reason}, {"compact_base_vertex", words.compact_base_vertex},
+                             {"compact_reach", words.compact_reach}, {"crossing_runs", words.crossing_runs},
+                             {"max_crossing_mismatch", words.max_crossing_mismatch},
+                             {"max_word_length", words.max_word_length}, {"max_side_mismatch", words.group.max_side_mismatch},
+                             {"relation_residual", words.group.relation_residual}, {"seconds", words.seconds}};
+            if (words.ok && (force_words || words.group.max_side_mismatch < a->group.max_side_mismatch)) {
+              a->group = std::move(words.group);
+              a->layout = std::move(words.canonical_layout);
+              measure_reach();
+            } else {
+              a->word_group["used"] = false;
+            }
+          }
         }
       }
       return a;
@@ -435,6 +465,8 @@ Action add_structure_command(CLI::App& app, const GlobalOptions& global) {
                    {"domain_area", metric.flow.total_area},
                    {"reach", reach},
                    {"lengths_precision", chosen->quad_lengths ? "quad" : "double"},
+                   {"group_path", chosen->word_group.empty() || chosen->word_group.contains("used") ? "direct" : "words"},
+                   {"word_group", chosen->word_group.empty() ? nlohmann::json(nullptr) : chosen->word_group},
                    {"tiles", tiles.size()}};
     j["geodesic_domain"] = {{"area", geodesic.area},
                             {"interior_angles", geodesic.interior_angles},

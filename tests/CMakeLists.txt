@@ -7,6 +7,7 @@ add_executable(erlangen_tests
   app/cli_test.cpp
   app/flow_command_test.cpp
   app/structure_command_test.cpp
+  app/structure_word_path_test.cpp
   app/structure_flat_test.cpp
   app/group_command_test.cpp
   app/spherical_structure_test.cpp

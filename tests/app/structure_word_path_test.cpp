@@ -1,0 +1,52 @@
+// `erlangen structure --group-path words`: the Fuchsian group and the domain's placement from words
+// in a compact domain's side maps (structure/word_group.hpp), forced on a built-in genus-3 surface
+// whose direct layout also works (WordGroup.AgreesWithTheDirectLayoutsGroupAtGenusThree compares
+// the two groups; from the CLI the traces agreed with a default run's to 3.1e-13, the double
+// metric's rounding).
+#include "../test_support.hpp"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+
+namespace erlangen {
+namespace {
+
+namespace fs = std::filesystem;
+
+nlohmann::json read_json(const fs::path& file) {
+  std::ifstream in(file);
+  return nlohmann::json::parse(in);
+}
+
+TEST(StructureCommand, TheWordPathMeetsTheTargets) {
+  const fs::path dir = test::temp_dir("structure_word_path");
+  const fs::path mesh = dir / "genus3.obj";
+  ASSERT_EQ(test::run_cli({"generate", "genus", "--genus", "3", "--faces", "3000", "-o", mesh.string(), "-q"}).exit_code, 0);
+  const test::CliResult words = test::run_cli({"structure", mesh.string(), "-o", (dir / "words").string(), "--group-path", "words", "-q"});
+  ASSERT_EQ(words.exit_code, 0) << words.err;
+  const nlohmann::json w = read_json(dir / "words" / "structure.json");
+  EXPECT_EQ(w["layout"]["group_path"], "words");
+  EXPECT_TRUE(w["layout"]["word_group"]["ok"].get<bool>());
+  // From the metric polished in quad: the targets far below 1e-9 (measured 4.6e-24, 4.5e-24, 1.1e-18).
+  EXPECT_LT(w["relation_residual"].get<double>(), 1e-20);
+  EXPECT_LT(w["layout"]["max_side_mismatch"].get<double>(), 1e-20);
+  EXPECT_NEAR(w["layout"]["domain_area"].get<double>(), 8 * std::numbers::pi, 1e-9 * 8 * std::numbers::pi);
+  for (const auto& atlas : {w["atlas"], w["hyperbolic_atlas"]}) {
+    EXPECT_TRUE(atlas["covers_every_face"].get<bool>());
+    EXPECT_TRUE(atlas["all_injective"].get<bool>());
+    EXPECT_LT(atlas["max_transition_residual"].get<double>(), 1e-15);
+  }
+  for (const auto& g : w["fuchsian_group"]) EXPECT_GT(std::abs(g["trace"].get<double>()), 2.0) << g["name"];
+  std::printf("words: relation %.3g, sides %.3g, atlas %.3g / %.3g\n", w["relation_residual"].get<double>(),
+              w["layout"]["max_side_mismatch"].get<double>(), w["atlas"]["max_transition_residual"].get<double>(),
+              w["hyperbolic_atlas"]["max_transition_residual"].get<double>());
+}
+
+}  // namespace
+}  // namespace erlangen
