@@ -220,6 +220,32 @@ Action add_structure_command(CLI::App& app, const GlobalOptions& global) {
     // needed (genus 2 at 100k and 1M faces reaches less and pays nothing).
     constexpr double kDoubleMetricReach = 10;
     std::optional<QuadPolishedMetric> polished;
+    // The group and the domain's placement from words in the side maps of a compact domain (the
+    // surface cut along short loops), for domains reaching beyond quad's eps e^(2 reach) (boot.obj,
+    // 32; word_group.hpp). `refined`: the polished metric on the attempt's refined mesh.
+    const bool force_words = o->group_path == "words";
+    auto group_from_words = [&](Attempt& a, const EdgeData<Quad>& refined) {
+      progress("Fuchsian group as words in the side maps of a compact domain");
+      const Clock::time_point s0 = Clock::now();
+      WordGroup words = word_group(a.basis.refined.mesh, refined, a.domain);
+      seconds["word_group"] = seconds.value("word_group", 0.0) + since(s0);
+      if (!global.quiet)
+        std::fprintf(stderr, "structure: word group: sides %.2g, relation %.2g (compact domain reach %.1f, words up to %g)\n",
+                     words.group.max_side_mismatch, words.group.relation_residual, words.compact_reach, words.max_word_length);
+      a.word_group = {{"ok", words.ok}, {"reason", words.reason}, {"compact_base_vertex", words.compact_base_vertex},
+                      {"compact_reach", words.compact_reach}, {"crossing_runs", words.crossing_runs},
+                      {"max_crossing_mismatch", words.max_crossing_mismatch}, {"max_word_length", words.max_word_length},
+                      {"max_side_mismatch", words.group.max_side_mismatch},
+                      {"relation_residual", words.group.relation_residual}, {"seconds", words.seconds}};
+      if (words.ok && (force_words || words.group.max_side_mismatch < a.group.max_side_mismatch)) {
+        a.group = std::move(words.group);
+        a.layout = std::move(words.canonical_layout);
+        a.reach = 0;
+        for (const HyperboloidPoint& p : a.layout.hyperboloid) a.reach = std::max(a.reach, std::acosh(std::max(1.0, p.z())));
+      } else {
+        a.word_group["used"] = false;
+      }
+    };
     auto attempt = [&](std::optional<Index> base_vertex) -> std::unique_ptr<Attempt> {
       auto a = std::make_unique<Attempt>();
       progress("canonical basis");
@@ -253,7 +279,6 @@ Action add_structure_command(CLI::App& app, const GlobalOptions& global) {
       };
       measure_reach();
       seconds["layout_and_group"] = seconds.value("layout_and_group", 0.0) + since(s0);
-      const bool force_words = o->group_path == "words";
       if (a->reach > kDoubleMetricReach || always_quad || force_words) {
         if (!polished) {
           progress("polishing the metric in quadruple precision");
@@ -274,26 +299,7 @@ Action add_structure_command(CLI::App& app, const GlobalOptions& global) {
           a->quad_lengths = true;
           measure_reach();
           seconds["quad_layout_and_group"] = seconds.value("quad_layout_and_group", 0.0) + since(s0);
-          // Still short of the target: the domain reaches beyond quad's eps e^(2 reach) (boot.obj,
-          // 32). The group and the domain's place come from a compact domain instead (word_group.hpp).
-          if (!(a->group.max_side_mismatch <= 1e-9) || force_words) {
-            progress("Fuchsian group as words in the side maps of a compact domain");
-            s0 = Clock::now();
-            WordGroup words = word_group(a->basis.refined.mesh, refined, domain);
-            seconds["word_group"] = seconds.value("word_group", 0.0) + since(s0);
-            a->word_group = {{"ok", words.ok}, {"reason", words.reason}, {"compact_base_vertex", words.compact_base_vertex},
-                             {"compact_reach", words.compact_reach}, {"crossing_runs", words.crossing_runs},
-                             {"max_crossing_mismatch", words.max_crossing_mismatch},
-                             {"max_word_length", words.max_word_length}, {"max_side_mismatch", words.group.max_side_mismatch},
-                             {"relation_residual", words.group.relation_residual}, {"seconds", words.seconds}};
-            if (words.ok && (force_words || words.group.max_side_mismatch < a->group.max_side_mismatch)) {
-              a->group = std::move(words.group);
-              a->layout = std::move(words.canonical_layout);
-              measure_reach();
-            } else {
-              a->word_group["used"] = false;
-            }
-          }
+          if (force_words) group_from_words(*a, refined);
         }
       }
       return a;
@@ -319,6 +325,11 @@ Action add_structure_command(CLI::App& app, const GlobalOptions& global) {
         if (next->group.max_side_mismatch < chosen->group.max_side_mismatch) chosen = std::move(next);
       }
     }
+    // Only after the base points: the atlas still works from the domain's developed frames
+    // (Lorentz, ~eps e^(2 reach)), and a word group that stopped the retries left casting.off at
+    // its default base point (reach 35), whose atlas charts fold; its third reaches 20.9.
+    if (!(chosen->group.max_side_mismatch <= kSideTarget) && chosen->quad_lengths && chosen->word_group.empty())
+      group_from_words(*chosen, refined_hyperbolic_lengths(chosen->basis.refined, closed, polished->lengths));
     CanonicalBasis& basis = chosen->basis;
     const LoopShortening& shortening = chosen->shortening;
     const FundamentalDomain& domain = chosen->domain;
