@@ -7,6 +7,7 @@ add_executable(erlangen_tests
   app/cli_test.cpp
   app/flow_command_test.cpp
   app/structure_command_test.cpp
+  app/structure_word_path_test.cpp
   app/structure_flat_test.cpp
   app/group_command_test.cpp
   app/spherical_structure_test.cpp
@@ -40,6 +41,7 @@ add_executable(erlangen_tests
   render/surface_figure_test.cpp
   structure/flat_structure_test.cpp
   structure/fuchsian_group_test.cpp
+  structure/word_group_test.cpp
   structure/projective_cube_atlas_test.cpp
   structure/atlas_test.cpp
   structure/geodesic_domain_test.cpp
