@@ -3,11 +3,11 @@
 #include "erlangen/mesh/surgery.hpp"
 
 #include "erlangen/geometry/triangle_geometry.hpp"
+#include "erlangen/layout/face_walk.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <numbers>
-#include <queue>
 
 namespace erlangen {
 
@@ -58,24 +58,10 @@ FlatLayout layout_flat_disk(const HalfedgeMesh& disk, const std::function<double
     }
   };
   const Index root = central_face(disk);
-  std::vector<char> done(disk.face_count(), 0);
-  std::queue<Index> queue;
-  done[root] = 1;
   set_face_frames(disk.face_halfedge(root), Eigen::Matrix3d::Identity());
-  queue.push(root);
-  while (!queue.empty()) {
-    const Index f = queue.front();
-    queue.pop();
-    Index h = disk.face_halfedge(f);
-    for (int k = 0; k < 3; ++k, h = disk.next(h)) {
-      const Index t = HalfedgeMesh::twin(h);
-      const Index g = disk.face(t);
-      if (g == kInvalidIndex || done[g]) continue;
-      done[g] = 1;
-      set_face_frames(t, layout.halfedge_frame[h] * affine_translation({length(h), 0}) * affine_rotation(std::numbers::pi));
-      queue.push(g);
-    }
-  }
+  for_each_face_breadth_first(disk, root, [&](Index h, Index t) {
+    set_face_frames(t, layout.halfedge_frame[h] * affine_translation({length(h), 0}) * affine_rotation(std::numbers::pi));
+  });
 
   Eigen::Vector2d centre = Eigen::Vector2d::Zero();
   for (const Eigen::Vector2d& p : layout.position) centre += p;
@@ -96,22 +82,31 @@ FlatLayout layout_flat_disk(const HalfedgeMesh& disk, const std::function<double
 
 namespace {
 
+Quad inverse_root(Quad x) { return quad_inverse_sqrt(x); }
+long double inverse_root(long double x) { return 1 / std::sqrt(x); }
+double inverse_root(double x) { return 1 / std::sqrt(x); }
+template <typename Real>
+Real absolute(Real x) { return x < 0 ? -x : x; }
+
 // Twice the area of a triangle with sides a, b, c, by Kahan's ordering of Heron's formula
-// (accurate for needles too), in quad.
-Quad twice_area(Quad a, Quad b, Quad c) {
+// (accurate for needles too).
+template <typename Real>
+Real twice_area(Real a, Real b, Real c) {
   if (a < b) std::swap(a, b);
   if (b < c) std::swap(b, c);
   if (a < b) std::swap(a, b);
-  const Quad product = (a + (b + c)) * (c - (a - b)) * (c + (a - b)) * (a + (b - c));
-  return product > 0 ? product * quad_inverse_sqrt(product) / 2 : Quad(0);
+  const Real product = (a + (b + c)) * (c - (a - b)) * (c + (a - b)) * (a + (b - c));
+  return product > 0 ? product * inverse_root(product) / 2 : Real(0);
 }
 
 }  // namespace
 
-QuadFlatLayout layout_flat_disk_quad(const HalfedgeMesh& disk, const std::function<Quad(Index)>& length) {
-  QuadFlatLayout layout;
+template <typename Real>
+FlatDevelopment<Real> develop_flat_disk(const HalfedgeMesh& disk, const std::function<Real(Index)>& length, Index root_face) {
+  using Point = PlanarPoint<Real>;
+  FlatDevelopment<Real> layout;
   const Index V = disk.vertex_count();
-  layout.position.assign(V, QuadPoint2::Zero());
+  layout.position.assign(V, Point::Zero());
   std::vector<char> placed(V, 0);
   // Places head(next h), the corner of face(h) opposite h, from tail(h) = a and head(h) = b:
   // along the placed edge's unit direction e by the law of cosines, to its left by the height,
@@ -121,49 +116,40 @@ QuadFlatLayout layout_flat_disk_quad(const HalfedgeMesh& disk, const std::functi
   auto place_opposite = [&](Index h) {
     const Index w = disk.head(disk.next(h));
     if (placed[w]) return;
-    const QuadPoint2& a = layout.position[disk.tail(h)];
-    const QuadPoint2 d = layout.position[disk.head(h)] - a;
-    const Quad l = length(h), to_head = length(disk.next(h)), to_tail = length(disk.prev(h));
-    const Quad inverse_l = 1 / l;
-    const Quad along = (l * l + to_tail * to_tail - to_head * to_head) * inverse_l / 2;
-    const Quad height = twice_area(l, to_head, to_tail) * inverse_l;
-    const Quad inverse = quad_inverse_sqrt(d.squaredNorm());
-    const Quad ex = d.x() * inverse, ey = d.y() * inverse;
-    layout.position[w] = QuadPoint2(a.x() + along * ex - height * ey, a.y() + along * ey + height * ex);
+    const Point& a = layout.position[disk.tail(h)];
+    const Point d = layout.position[disk.head(h)] - a;
+    const Real l = length(h), to_head = length(disk.next(h)), to_tail = length(disk.prev(h));
+    const Real inverse_l = 1 / l;
+    const Real along = (l * l + to_tail * to_tail - to_head * to_head) * inverse_l / 2;
+    const Real height = twice_area(l, to_head, to_tail) * inverse_l;
+    const Real inverse = inverse_root(Real(d.squaredNorm()));
+    const Real ex = d.x() * inverse, ey = d.y() * inverse;
+    layout.position[w] = Point(a.x() + along * ex - height * ey, a.y() + along * ey + height * ex);
     placed[w] = 1;
   };
-  const Index root = central_face(disk);
-  const Index first = disk.face_halfedge(root);
-  layout.position[disk.tail(first)] = QuadPoint2::Zero();
-  layout.position[disk.head(first)] = QuadPoint2(length(first), 0);
+  const Index first = disk.face_halfedge(root_face);
+  layout.position[disk.tail(first)] = Point::Zero();
+  layout.position[disk.head(first)] = Point(length(first), 0);
   placed[disk.tail(first)] = placed[disk.head(first)] = 1;
   place_opposite(first);
-  std::vector<char> done(disk.face_count(), 0);
-  std::queue<Index> queue;
-  done[root] = 1;
-  queue.push(root);
-  while (!queue.empty()) {
-    const Index f = queue.front();
-    queue.pop();
-    Index h = disk.face_halfedge(f);
-    for (int k = 0; k < 3; ++k, h = disk.next(h)) {
-      const Index t = HalfedgeMesh::twin(h);
-      const Index g = disk.face(t);
-      if (g == kInvalidIndex || done[g]) continue;
-      done[g] = 1;
-      place_opposite(t);
-      queue.push(g);
-    }
-  }
+  for_each_face_breadth_first(disk, root_face, [&](Index, Index into) { place_opposite(into); });
 
   for (Index e = 0; e < disk.edge_count(); ++e) {
     const Index h = HalfedgeMesh::edge_halfedge(e);
     // |d - l| / l = |d^2 - l^2| / (l (d + l)), to first order |d^2 - l^2| / 2 l^2 (no root).
-    const Quad l = length(disk.is_boundary_halfedge(h) ? HalfedgeMesh::twin(h) : h), l2 = l * l;
-    const Quad d2 = (layout.position[disk.tail(h)] - layout.position[disk.head(h)]).squaredNorm();
-    layout.max_relative_edge_error = std::max(layout.max_relative_edge_error, std::abs(double(d2 - l2) / double(2 * l2)));
+    const Real l = length(disk.is_boundary_halfedge(h) ? HalfedgeMesh::twin(h) : h), l2 = l * l;
+    const Real d2 = (layout.position[disk.tail(h)] - layout.position[disk.head(h)]).squaredNorm();
+    layout.max_relative_edge_error = std::max(layout.max_relative_edge_error, double(absolute(Real(d2 - l2)) / (2 * l2)));
   }
   return layout;
+}
+
+template FlatDevelopment<double> develop_flat_disk(const HalfedgeMesh&, const std::function<double(Index)>&, Index);
+template FlatDevelopment<long double> develop_flat_disk(const HalfedgeMesh&, const std::function<long double(Index)>&, Index);
+template FlatDevelopment<Quad> develop_flat_disk(const HalfedgeMesh&, const std::function<Quad(Index)>&, Index);
+
+QuadFlatLayout layout_flat_disk_quad(const HalfedgeMesh& disk, const std::function<Quad(Index)>& length) {
+  return develop_flat_disk<Quad>(disk, length, central_face(disk));
 }
 
 }  // namespace erlangen

@@ -3,6 +3,7 @@
 #include "erlangen/geometry/quad_triangle_geometry.hpp"
 #include "erlangen/geometry/triangle_geometry.hpp"
 #include "erlangen/hyperbolic/poincare.hpp"
+#include "erlangen/layout/face_walk.hpp"
 #include "erlangen/mesh/surgery.hpp"
 
 #include <Eigen/Geometry>
@@ -12,7 +13,6 @@
 #include <limits>
 #include <cmath>
 #include <numbers>
-#include <queue>
 
 namespace erlangen {
 
@@ -143,24 +143,9 @@ std::vector<Eigen::Matrix<Real, 3, 3>> develop(const HalfedgeMesh& disk, const S
   };
   Frame half_turn;  // rotation by pi
   half_turn << -1, 0, 0, 0, -1, 0, 0, 0, 1;
-  std::vector<char> done(disk.face_count(), 0);
-  std::queue<Index> queue;
-  done[root_face] = 1;
   set_face_frames(disk.face_halfedge(root_face), Frame::Identity());
-  queue.push(root_face);
-  while (!queue.empty()) {
-    const Index f = queue.front();
-    queue.pop();
-    Index h = disk.face_halfedge(f);
-    for (int k = 0; k < 3; ++k, h = disk.next(h)) {
-      const Index t = HalfedgeMesh::twin(h);
-      const Index g = disk.face(t);
-      if (g == kInvalidIndex || done[g]) continue;
-      done[g] = 1;
-      set_face_frames(t, frame[h] * steps.translation(h) * half_turn);
-      queue.push(g);
-    }
-  }
+  for_each_face_breadth_first(disk, root_face,
+                              [&](Index h, Index t) { set_face_frames(t, frame[h] * steps.translation(h) * half_turn); });
   return frame;
 }
 

@@ -2,6 +2,9 @@
 // the mesh up to a rigid motion), and the quad layout on edges spanning many orders of magnitude.
 #include "erlangen/layout/flat_layout.hpp"
 
+#include "erlangen/layout/face_walk.hpp"
+#include "erlangen/mesh/surgery.hpp"
+
 #include "../test_meshes.hpp"
 #include "erlangen/geometry/edge_length_geometry.hpp"
 #include "erlangen/mesh/surface_builder.hpp"
@@ -9,6 +12,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
+#include <functional>
 
 namespace erlangen {
 namespace {
@@ -76,6 +81,51 @@ TEST(FlatLayoutQuad, AgreesWithTheDoubleLayoutOnAnOrdinaryDisk) {
   const QuadFlatLayout quad = layout_flat_disk_quad(s.mesh, [&](Index h) { return lengths[HalfedgeMesh::edge(h)]; });
   EXPECT_LT(plain.max_relative_edge_error, 1e-13);  // observed 1.6e-14
   EXPECT_LT(quad.max_relative_edge_error, 1e-30);   // observed 5.8e-33
+}
+
+TEST(FaceWalk, EntersEveryFaceOnceFromAFaceEnteredBefore) {
+  const Surface s = exponential_strip(2.0);
+  const Index root = central_face(s.mesh);
+  std::vector<int> entered(s.mesh.face_count(), 0);
+  entered[root] = 1;
+  Index visits = 0;
+  for_each_face_breadth_first(s.mesh, root, [&](Index from, Index into) {
+    ++visits;
+    EXPECT_EQ(into, HalfedgeMesh::twin(from));
+    EXPECT_EQ(entered[s.mesh.face(from)], 1) << "entered from a face not yet entered";
+    ++entered[s.mesh.face(into)];
+  });
+  EXPECT_EQ(visits, s.mesh.face_count() - 1);
+  for (Index f = 0; f < s.mesh.face_count(); ++f) EXPECT_EQ(entered[f], 1) << f;
+}
+
+TEST(FlatDevelopment, PositionsOnlyMatchTheFramedLayout) {
+  // The same spanning tree and root: after layout_flat_disk's re-centring the positions of the
+  // frame-free development (double and long double) are the framed layout's, to rounding.
+  const Surface s = exponential_strip(3.0);
+  const EdgeData<Quad> lengths = quad_lengths(s);
+  const std::function<double(Index)> length = [&](Index h) { return double(lengths[HalfedgeMesh::edge(h)]); };
+  const FlatLayout framed = layout_flat_disk(s.mesh, length);
+  const FlatDevelopment<double> plain = develop_flat_disk<double>(s.mesh, length, central_face(s.mesh));
+  const FlatDevelopment<long double> extended = develop_flat_disk<long double>(
+      s.mesh, [&](Index h) { return static_cast<long double>(lengths[HalfedgeMesh::edge(h)]); }, central_face(s.mesh));
+  Eigen::Vector2d centre = Eigen::Vector2d::Zero();
+  PlanarPoint<long double> extended_centre = PlanarPoint<long double>::Zero();
+  for (Index v = 0; v < s.mesh.vertex_count(); ++v) centre += plain.position[v], extended_centre += extended.position[v];
+  centre /= double(s.mesh.vertex_count());
+  extended_centre /= static_cast<long double>(s.mesh.vertex_count());
+  double worst = 0, worst_extended = 0;
+  for (Index v = 0; v < s.mesh.vertex_count(); ++v) {
+    worst = std::max(worst, (plain.position[v] - centre - framed.position[v]).norm());
+    const PlanarPoint<long double> q = extended.position[v] - extended_centre;
+    worst_extended = std::max(worst_extended, (Eigen::Vector2d(double(q.x()), double(q.y())) - framed.position[v]).norm());
+  }
+  EXPECT_LT(worst, 3e-14);  // observed 7.8e-15 and 7.7e-15: the framed layout's own rounding
+  EXPECT_LT(worst_extended, 3e-14);
+  EXPECT_LT(plain.max_relative_edge_error, 1e-13);      // observed 1.4e-14
+  EXPECT_LT(extended.max_relative_edge_error, 1e-16);  // observed 8.3e-18
+  std::printf("positions-only development: %.3g (double), %.3g (long double) from the framed layout; edge errors %.3g, %.3g\n",
+              worst, worst_extended, plain.max_relative_edge_error, extended.max_relative_edge_error);
 }
 
 }  // namespace

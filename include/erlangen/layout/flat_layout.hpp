@@ -31,20 +31,33 @@ struct FlatLayout {
 // `length(h)` gives the Euclidean length of the edge of disk halfedge h.
 FlatLayout layout_flat_disk(const HalfedgeMesh& disk, const std::function<double(Index)>& length);
 
-// The same development in quadruple precision (quad_precision.hpp), for metrics whose edges
-// span many orders of magnitude: a conformal map to the sphere squeezes thin parts of a scan
-// (cow.off's legs and tail) to edges 1e-11 of the layout's size, which double coordinates of
-// order 1 keep only to ~1e-5 relative (max_relative_edge_error was 2.4e-2 on cow.off). Every
-// face's third vertex is placed from the two already placed across its edge by the law of
-// cosines and Heron's area, with no angles: software quad has no trig, and placing from the
-// placed edge keeps the rounding at ~1e-34 of the coordinates per face. Positions only (no
-// frames), not re-centred; the root face's first vertex is at the origin.
-using QuadPoint2 = Eigen::Matrix<Quad, 2, 1>;
-struct QuadFlatLayout {
-  std::vector<QuadPoint2> position;  // per disk vertex
-  double max_relative_edge_error = 0;  // as in FlatLayout, measured in quad
+// The development by positions only (no frames), in the working precision Real (double, long
+// double or Quad from quad_precision.hpp), for metrics whose edges span many orders of
+// magnitude: a conformal map to the sphere squeezes thin parts of a scan (cow.off's legs and
+// tail) to edges 1e-11 of the layout's size, which double coordinates of order 1 keep only to
+// ~1e-5 relative (max_relative_edge_error was 2.4e-2 on cow.off), and a flat torus's metric
+// (dancer.off, conformal factors to e^-38) does the same. Every face's third vertex is placed from
+// the two already placed across its edge by the law of cosines and Heron's area, with no angles:
+// software quad has no trig, and placing from the placed edge keeps the rounding at ~eps of the
+// coordinates per face. Not re-centred; the root face's first vertex is at the origin and its
+// first halfedge along the positive x axis. In double it is the cheap check of whether double
+// suffices (no Matrix3d per halfedge, which layout_flat_disk stores).
+template <typename Real>
+using PlanarPoint = Eigen::Matrix<Real, 2, 1>;
+template <typename Real>
+struct FlatDevelopment {
+  std::vector<PlanarPoint<Real>> position;  // per disk vertex
+  // As in FlatLayout, measured in Real as |d^2 - l^2| / 2 l^2 (|d - l| / l to first order).
+  double max_relative_edge_error = 0;
 };
-// `length(h)` as above, in quad (a metric polished in quad keeps its last digits).
+// `length(h)` as for layout_flat_disk, in Real (a metric polished in quad keeps its last digits).
+// Instantiated for double, long double and Quad.
+template <typename Real>
+FlatDevelopment<Real> develop_flat_disk(const HalfedgeMesh& disk, const std::function<Real(Index)>& length, Index root_face);
+
+using QuadPoint2 = PlanarPoint<Quad>;
+using QuadFlatLayout = FlatDevelopment<Quad>;
+// develop_flat_disk in quad from central_face(disk).
 QuadFlatLayout layout_flat_disk_quad(const HalfedgeMesh& disk, const std::function<Quad(Index)>& length);
 
 // Rigid motions of the plane as 3x3 affine matrices.
