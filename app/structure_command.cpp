@@ -125,8 +125,7 @@ Action add_structure_command(CLI::App& app, const GlobalOptions& global) {
       ->check(CLI::NonNegativeNumber);
   app.add_option("--quad-precision", o->quad_precision,
                  "Polish the metric and lay it out in quadruple precision: when-needed (genus >= 2: a "
-                 "domain reaching beyond 10; genus 0: a double layout missing 1e-10) or always (genus 1: "
-                 "double only)")
+                 "domain reaching beyond 10; genus 0 and 1: a double layout missing 1e-10) or always")
       ->check(CLI::IsMember({"when-needed", "always"}))
       ->capture_default_str();
   app.add_option("--layers", o->layers, "Universal cover: group elements up to this word length")
@@ -164,7 +163,7 @@ Action add_structure_command(CLI::App& app, const GlobalOptions& global) {
     const bool always_quad = o->quad_precision == "always";
     if (genus == 0) return run_spherical_structure(input, o->input, o->flow, always_quad, out, global, seconds, start);
     if (genus == 1)
-      return run_flat_structure(input, o->flow, {o->base_vertex, o->output, seconds}, global);
+      return run_flat_structure(input, o->flow, {o->base_vertex, o->output, seconds, always_quad}, global);
 
     progress("Ricci flow");
     Clock::time_point t = Clock::now();

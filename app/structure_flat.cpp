@@ -6,6 +6,7 @@
 #include "erlangen/core/error.hpp"
 #include "erlangen/geometry/triangle_geometry.hpp"
 #include "erlangen/io/write_mesh.hpp"
+#include "erlangen/flow/quad_flat_metric.hpp"
 #include "erlangen/layout/flat_layout.hpp"
 #include "erlangen/mesh/surgery.hpp"
 #include "erlangen/render/canvas.hpp"
@@ -24,6 +25,7 @@
 #include <fstream>
 #include <future>
 #include <numbers>
+#include <optional>
 
 namespace erlangen::cli {
 
@@ -35,6 +37,9 @@ using Clock = std::chrono::steady_clock;
 // edge) is replaced by vertex scaling unless --scheme asks for it: the built-in tori and
 // annuli fit to 1e-15, the shared skinny tori (torus.obj, torus_knot.obj) miss by 245% and 217%.
 constexpr double kLargeCirclePackingFitError = 0.01;
+// Above this relative edge error of the double development the domain is laid out again in quad
+// (a tenth of the atlas's 1e-9 target, as genus 0's SphereQuadPrecision).
+constexpr double kMaxDoubleLayoutError = 1e-10;
 double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
 nlohmann::json complex_json(std::complex<double> z) { return {z.real(), z.imag()}; }
@@ -172,16 +177,75 @@ int run_flat_structure(const SurfaceWithMetric& input, const FlowFlags& flow_fla
 
   progress("layout and lattice");
   t = Clock::now();
+  // The domain is developed in double first (positions only); where that misses an edge by more
+  // than kMaxDoubleLayoutError relative, the flat metric is polished in quad, carried to the
+  // refined mesh in quad and the domain developed again in quad (as genus 0 does,
+  // SphereQuadPrecision): dancer.off's flat metric has conformal factors down to e^-38, faces
+  // below what double coordinates of order 1 resolve, and its double atlas left 1631 of them in no
+  // chart. Lattice and atlas are then computed from the quad positions, rounded to double only for
+  // the output and the figures.
   const EdgeData<double> flat = refined_flat_lengths(basis.refined, closed, metric_lengths);
-  const auto edge_length = [&](Index h) { return flat[HalfedgeMesh::edge(domain.surface_halfedge[h])]; };
-  const FlatLayout layout = layout_flat_disk(domain.disk, edge_length);
-  const FlatLattice lattice = flat_lattice(domain, layout, edge_length);
+  const auto edge_length = [&](Index h) -> double { return flat[HalfedgeMesh::edge(domain.surface_halfedge[h])]; };
+  const Index root_face = central_face(domain.disk);
+  FlatDevelopment<double> in_double = develop_flat_disk<double>(domain.disk, edge_length, root_face);
+  const double double_layout_edge_error = in_double.max_relative_edge_error;
+  const bool quad_precision = request.always_quad || !(double_layout_edge_error <= kMaxDoubleLayoutError);
+  std::optional<QuadFlatMetric> polished;
+  QuadFlatLayout in_quad;
+  double layout_edge_error = double_layout_edge_error;
+  if (quad_precision) {
+    progress("flat metric and layout in quadruple precision");
+    const Clock::time_point tq = Clock::now();
+    // One vertex keeps its scale: the Hessian of a closed surface is singular along constant w,
+    // and the curvature there is minus the others' sum (Gauss-Bonnet), so it goes to zero with them.
+    polished = polish_flat_metric_in_quad(closed, metric_lengths, {0});
+    seconds["quad_polish"] = since(tq);
+    const EdgeData<Quad> flat_quad = refined_flat_lengths(basis.refined, closed, polished->length);
+    in_quad = develop_flat_disk<Quad>(
+        domain.disk, [&](Index h) -> Quad { return flat_quad[HalfedgeMesh::edge(domain.surface_halfedge[h])]; }, root_face);
+    layout_edge_error = in_quad.max_relative_edge_error;
+    in_double = {};  // its memory: not needed any more
+  }
+  // Centred at the vertices' centre of mass (the figures' labels are pulled towards the origin).
+  std::vector<Eigen::Vector2d> position;
+  if (quad_precision) {
+    QuadPoint2 centre = QuadPoint2::Zero();
+    for (const QuadPoint2& p : in_quad.position) centre += p;
+    centre /= Quad(std::max<Index>(domain.disk.vertex_count(), 1));
+    for (QuadPoint2& p : in_quad.position) {
+      p -= centre;
+      position.emplace_back(double(p.x()), double(p.y()));
+    }
+  } else {
+    Eigen::Vector2d centre = Eigen::Vector2d::Zero();
+    for (const Eigen::Vector2d& p : in_double.position) centre += p;
+    centre /= double(std::max<Index>(domain.disk.vertex_count(), 1));
+    for (Eigen::Vector2d& p : in_double.position) p -= centre;
+    position = in_double.position;
+  }
+  const FlatLattice lattice = quad_precision ? flat_lattice(domain, in_quad.position) : flat_lattice(domain, position);
   seconds["layout_and_lattice"] = since(t);
 
   progress("affine atlas");
   t = Clock::now();
-  const AffineAtlas atlas = affine_atlas(domain, layout, lattice);
+  const AffineAtlas atlas = quad_precision ? affine_atlas(domain, in_quad.position, lattice) : affine_atlas(domain, position, lattice);
   seconds["atlas"] = since(t);
+  in_quad = {};
+  // An atlas that misses faces or folds is no atlas: refuse, as genus >= 2 does (the faces are
+  // of the refined mesh, their input face in brackets).
+  if (atlas.uncovered_faces > 0 || atlas.folded_faces > 0) {
+    const bool misses = atlas.uncovered_faces > 0;
+    const Index face = misses ? atlas.first_uncovered_face : atlas.first_folded_face;
+    char message[400];
+    std::snprintf(message, sizeof message,
+                  "the flat atlas lost precision: %lld faces in no chart and %lld folded in a chart (first: refined face %lld, "
+                  "input face %lld); the domain was laid out in %s (double layout edge error %.2g)%s",
+                  static_cast<long long>(atlas.uncovered_faces), static_cast<long long>(atlas.folded_faces),
+                  static_cast<long long>(face), static_cast<long long>(basis.refined.input_face[face]),
+                  quad_precision ? "quad" : "double", double_layout_edge_error,
+                  quad_precision ? "" : "; try --quad-precision always");
+    throw SolverError(message);
+  }
 
   // The original half of a double: refined faces whose double face is not a mirror one.
   std::vector<char> original_face(basis.refined.mesh.face_count(), 1);
@@ -205,7 +269,7 @@ int run_flat_structure(const SurfaceWithMetric& input, const FlowFlags& flow_fla
   for (int m = -1; m <= 1; ++m)
     for (int n = -1; n <= 1; ++n)
       for (Index v : cycle) {
-        const Eigen::Vector2d p = layout.position[v] + shift_of(m, n);
+        const Eigen::Vector2d p = position[v] + shift_of(m, n);
         x_min = std::min(x_min, p.x()), x_max = std::max(x_max, p.x());
         y_min = std::min(y_min, p.y()), y_max = std::max(y_max, p.y());
       }
@@ -219,7 +283,7 @@ int run_flat_structure(const SurfaceWithMetric& input, const FlowFlags& flow_fla
   for (int m = -1; m <= 1; ++m)
     for (int n = -1; n <= 1; ++n, ++tile) {
       render::Polygon polygon;
-      for (Index v : cycle) polygon.points.push_back(layout.position[v] + shift_of(m, n));
+      for (Index v : cycle) polygon.points.push_back(position[v] + shift_of(m, n));
       const bool centre = m == 0 && n == 0;
       polygon.style.filled = true;
       polygon.style.fill = centre ? render::Rgb{250, 250, 250} : render::categorical_color(tile % 10);
@@ -237,8 +301,8 @@ int run_flat_structure(const SurfaceWithMetric& input, const FlowFlags& flow_fla
     for (int m = -1; m <= 1; ++m)
       for (int n = -1; n <= 1; ++n) {
         render::Polyline segment;
-        segment.points = {layout.position[domain.disk.tail(h)] + shift_of(m, n),
-                          layout.position[domain.disk.head(h)] + shift_of(m, n)};
+        segment.points = {position[domain.disk.tail(h)] + shift_of(m, n),
+                          position[domain.disk.head(h)] + shift_of(m, n)};
         segment.style.stroke = {200, 30, 30};
         segment.style.stroke_width = 2.0;
         scene.items.push_back(segment);
@@ -247,7 +311,7 @@ int run_flat_structure(const SurfaceWithMetric& input, const FlowFlags& flow_fla
   for (const DomainSide& side : domain.sides) {
     const Index mid = domain.disk.tail(side.halfedges[side.halfedges.size() / 2]);
     render::Text label;
-    label.position = layout.position[mid] * 0.85;  // pulled towards the centre of mass (the origin)
+    label.position = position[mid] * 0.85;  // pulled towards the centre of mass (the origin)
     label.text = side.label;
     label.size = 16;
     label.anchor = render::TextAnchor::Middle;
@@ -271,7 +335,7 @@ int run_flat_structure(const SurfaceWithMetric& input, const FlowFlags& flow_fla
     std::vector<Vec3> planar;
     MeshAttributes attributes;
     for (Index v = 0; v < domain.disk.vertex_count(); ++v) {
-      const Eigen::Vector2d& p = layout.position[v];
+      const Eigen::Vector2d& p = position[v];
       planar.push_back(Vec3(p.x(), p.y(), 0));
       attributes.texcoords.push_back({(p.x() - scene.view.x_min) / (2 * half), (p.y() - scene.view.y_min) / (2 * half)});
     }
@@ -308,7 +372,6 @@ int run_flat_structure(const SurfaceWithMetric& input, const FlowFlags& flow_fla
   flow.erase("history");
   flow.erase("files");
   flow["scheme_switch"] = scheme_switch;
-  j["flow"] = flow;
   j["fundamental_group"] = {{"generators", basis.names}, {"relation", relation_string(basis.genus)},
                             {"base_vertex", basis.base_vertex}};
   const auto& M = lattice.reduced.matrix;
@@ -331,13 +394,28 @@ int run_flat_structure(const SurfaceWithMetric& input, const FlowFlags& flow_fla
                             {"dirichlet", matrix_json(holomorphic.dirichlet)},
                             {"wedge", matrix_json(holomorphic.wedge)},
                             {"harmonic_residual", holomorphic.harmonic_residual}}}};
-  j["layout"] = {{"max_relative_edge_error", layout.max_relative_edge_error},
+  if (polished)
+    flow["quad_polish"] = {{"used", true},
+                           {"double_layout_edge_error", double_layout_edge_error},
+                           {"initial_max_curvature", polished->initial_max_curvature},
+                           {"max_curvature", polished->max_curvature},
+                           {"max_correction", polished->max_correction},
+                           {"steps", polished->steps}};
+  else
+    flow["quad_polish"] = {{"used", false}, {"double_layout_edge_error", double_layout_edge_error}, {"initial_max_curvature", 0},
+                           {"max_curvature", 0}, {"max_correction", 0}, {"steps", 0}};
+  j["flow"] = flow;
+  j["layout"] = {{"max_relative_edge_error", layout_edge_error},
+                 {"lengths_precision", quad_precision ? "quad" : "double"},
                  {"domain_area", metric.flow.total_area},
                  {"lattice_area", std::abs((std::conj(w1) * w2).imag())},
                  {"tiles", 9}};
   nlohmann::json charts = nlohmann::json::array(), transitions = nlohmann::json::array();
   for (const AffineChart& chart : atlas.charts)
-    charts.push_back({{"name", chart.name}, {"vertices", chart.vertices.size()}, {"faces", chart.faces.size()}});
+    charts.push_back({{"name", chart.name},
+                      {"vertices", chart.vertices.size()},
+                      {"faces", chart.faces.size()},
+                      {"folded_faces", chart.folded_faces.size()}});
   for (const AffineTransition& tr : atlas.transitions)
     transitions.push_back({{"from", tr.from},
                            {"to", tr.to},
@@ -349,7 +427,8 @@ int run_flat_structure(const SurfaceWithMetric& input, const FlowFlags& flow_fla
                 {"charts", charts},
                 {"transitions", transitions},
                 {"max_transition_residual", atlas.max_transition_residual},
-                {"uncovered_faces", atlas.uncovered_faces}};
+                {"uncovered_faces", atlas.uncovered_faces},
+                {"folded_faces", atlas.folded_faces}};
   if (doubled) {
     // Where the input sits in the double: its faces, and its boundary curves with their flat
     // lengths and geodesic curvature (|pi - angle sum over the original half| at each vertex).

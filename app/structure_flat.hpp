@@ -16,6 +16,7 @@ struct FlatStructureRequest {
   std::optional<long long> base_vertex;
   std::string output;             // folder
   nlohmann::json seconds;         // stages timed so far (load)
+  bool always_quad = false;       // --quad-precision always: polish and lay out in quad whatever the double error
 };
 
 // Writes OUT/structure.json (docs/structure.md, genus 1) and the figures; returns the exit status.

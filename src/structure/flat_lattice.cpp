@@ -52,49 +52,73 @@ std::vector<Index> side_vertices(const HalfedgeMesh& disk, const DomainSide& sid
   return v;
 }
 
-}  // namespace
-
-FlatLattice flat_lattice(const FundamentalDomain& domain, const FlatLayout& layout,
-                         const std::function<double(Index)>& edge_length) {
+template <typename Real>
+FlatLattice lattice_from_positions(const FundamentalDomain& domain, const std::vector<PlanarPoint<Real>>& P) {
+  using Point = PlanarPoint<Real>;
   if (domain.sides.size() != 4)
     throw std::invalid_argument("flat_lattice: needs a genus-1 domain (4 sides), got " + std::to_string(domain.sides.size()) +
                                 " sides");
   FlatLattice lattice;
   const HalfedgeMesh& disk = domain.disk;
-  const auto& P = layout.position;
-  std::vector<double> mismatch(domain.sides.size(), 0.0);
-  std::map<std::string, Eigen::Matrix3d> by_label;
+  std::vector<Real> mismatch(domain.sides.size(), Real(0));
+  std::map<std::string, QuadPoint2> by_label;
   for (std::size_t i = 0; i < domain.sides.size(); ++i) {
     const DomainSide& side = domain.sides[i];
     const DomainSide& partner = domain.sides[side.partner];
-    const std::size_t n = side.halfedges.size(), mid = n / 2;
-    if (partner.halfedges.size() != n) throw std::logic_error("paired sides of different lengths");
-    // The partner halfedge glued to the middle one of this side, turned round, is carried onto it.
-    const Index hs = side.halfedges[mid], hp = partner.halfedges[n - 1 - mid];
-    const Eigen::Matrix3d turned =
-        layout.halfedge_frame[hp] * affine_translation({edge_length(hp), 0}) * affine_rotation(std::numbers::pi);
-    const Eigen::Matrix3d T = layout.halfedge_frame[hs] * rigid_inverse(turned);
     const std::vector<Index> s = side_vertices(disk, side), p = side_vertices(disk, partner);
-    for (std::size_t k = 0; k < s.size(); ++k) {
-      const Eigen::Vector3d q = T * P[p[p.size() - 1 - k]].homogeneous();
-      mismatch[i] = std::max(mismatch[i], (q.head<2>() - P[s[k]]).norm());
+    if (p.size() != s.size()) throw std::logic_error("paired sides of different lengths");
+    // T_X carries partner vertex p[n - k] onto s[k]. The deck translation is the difference of
+    // the two sides' centres of mass; the rotation is fitted by least squares (2D Procrustes:
+    // the argument of sum conj(p - cp) (s - cs)) and measured, not applied: a flat torus has
+    // trivial holonomy. Departs from the paper's side map from one halfedge's frame: positions
+    // are all the quad development has, and a whole side averages their rounding.
+    const std::size_t n = s.size();
+    Point cs = Point::Zero(), cp = Point::Zero();
+    for (std::size_t k = 0; k < n; ++k) cs += P[s[k]], cp += P[p[n - 1 - k]];
+    cs /= Real(n), cp /= Real(n);
+    Real dot = 0, cross = 0;
+    for (std::size_t k = 0; k < n; ++k) {
+      const Point a = P[p[n - 1 - k]] - cp, b = P[s[k]] - cs;
+      dot += a.x() * b.x() + a.y() * b.y();
+      cross += a.x() * b.y() - a.y() * b.x();
     }
-    lattice.max_rotation_error = std::max(lattice.max_rotation_error, std::abs(std::atan2(T(1, 0), T(0, 0))));
-    lattice.side_maps.push_back(T);
-    by_label[side.label] = T;
+    const double theta = std::atan2(double(cross), double(dot));
+    const Point t = cs - cp;
+    for (std::size_t k = 0; k < n; ++k) {
+      const Point miss = P[p[n - 1 - k]] + t - P[s[k]];
+      mismatch[i] = std::max(mismatch[i], Real(miss.squaredNorm()));
+    }
+    lattice.max_rotation_error = std::max(lattice.max_rotation_error, std::abs(theta));
+    const Eigen::Vector2d centre_s(double(cs.x()), double(cs.y())), centre_p(double(cp.x()), double(cp.y()));
+    const Eigen::Matrix2d rotation = Eigen::Rotation2Dd(theta).toRotationMatrix();
+    lattice.side_maps.push_back(affine_translation(centre_s - rotation * centre_p) * affine_rotation(theta));
+    lattice.side_translation.push_back(t.template cast<Quad>());
+    by_label[side.label] = lattice.side_translation.back();
   }
   lattice.names = {"a1", "b1"};
-  const Eigen::Matrix3d A = by_label.at("b1"), B = by_label.at("a1^-1");  // eta(a1), eta(b1)
-  lattice.w1 = {A(0, 2), A(1, 2)};
-  lattice.w2 = {B(0, 2), B(1, 2)};
+  lattice.exact_w1 = by_label.at("b1");     // eta(a1)
+  lattice.exact_w2 = by_label.at("a1^-1");  // eta(b1)
+  lattice.w1 = {double(lattice.exact_w1.x()), double(lattice.exact_w1.y())};
+  lattice.w2 = {double(lattice.exact_w2.x()), double(lattice.exact_w2.y())};
   if ((lattice.w2 / lattice.w1).imag() < 0) {
     lattice.w2 = -lattice.w2;
+    lattice.exact_w2 = -lattice.exact_w2;
     lattice.w2_negated = true;
   }
   lattice.tau = lattice.w2 / lattice.w1;
   lattice.reduced = reduce_modulus(lattice.tau);
-  for (double m : mismatch) lattice.max_side_mismatch = std::max(lattice.max_side_mismatch, m / std::abs(lattice.w1));
+  for (Real m : mismatch) lattice.max_side_mismatch = std::max(lattice.max_side_mismatch, std::sqrt(double(m)) / std::abs(lattice.w1));
   return lattice;
+}
+
+}  // namespace
+
+FlatLattice flat_lattice(const FundamentalDomain& domain, const std::vector<Eigen::Vector2d>& position) {
+  return lattice_from_positions<double>(domain, position);
+}
+
+FlatLattice flat_lattice(const FundamentalDomain& domain, const std::vector<QuadPoint2>& position) {
+  return lattice_from_positions<Quad>(domain, position);
 }
 
 std::array<long long, 2> nearest_lattice_vector(const FlatLattice& lattice, const Eigen::Vector2d& d) {
@@ -107,6 +131,10 @@ std::array<long long, 2> nearest_lattice_vector(const FlatLattice& lattice, cons
 Eigen::Vector2d lattice_vector(const FlatLattice& lattice, const std::array<long long, 2>& mn) {
   const std::complex<double> z = double(mn[0]) * lattice.w1 + double(mn[1]) * lattice.w2;
   return {z.real(), z.imag()};
+}
+
+QuadPoint2 exact_lattice_vector(const FlatLattice& lattice, const std::array<long long, 2>& mn) {
+  return Quad(mn[0]) * lattice.exact_w1 + Quad(mn[1]) * lattice.exact_w2;
 }
 
 }  // namespace erlangen

@@ -103,6 +103,10 @@ EdgeData<double> refined_flat_lengths(const RefinedMesh& refined, const Halfedge
   return refined_lengths(refined, input, lengths, Background::Euclidean);
 }
 
+EdgeData<Quad> refined_flat_lengths(const RefinedMesh& refined, const HalfedgeMesh& input, const EdgeData<Quad>& lengths) {
+  return refined_lengths(refined, input, lengths, Background::Euclidean);
+}
+
 EdgeData<double> refined_hyperbolic_lengths(const RefinedMesh& refined, const HalfedgeMesh& input, const EdgeData<double>& lengths) {
   return refined_lengths(refined, input, lengths, Background::Hyperbolic);
 }

@@ -66,6 +66,49 @@ TEST(StructureFlat, TorusOfRevolution) {
   EXPECT_FALSE(j.contains("double"));
 }
 
+TEST(StructureFlat, QuadPrecisionAlwaysAgreesWithTheDoublePath) {
+  // The built-in torus stays in double by default (its double layout keeps every edge to ~1e-15);
+  // --quad-precision always polishes the flat metric and lays the domain out in quad: the same
+  // modulus to rounding, and a metric flat to quad's rounding.
+  const fs::path dir = test::temp_dir("structure_flat_quad");
+  const fs::path mesh = dir / "torus.obj";
+  ASSERT_EQ(test::run_cli({"generate", "torus", "--faces", "1000", "-o", mesh.string(), "-q"}).exit_code, 0);
+  nlohmann::json j[2];
+  for (int quad = 0; quad < 2; ++quad) {
+    const fs::path out = dir / (quad ? "quad" : "double");
+    std::vector<std::string> args = {"structure", mesh.string(), "-o", out.string(), "-q"};
+    if (quad) args.insert(args.end(), {"--quad-precision", "always"});
+    const auto r = test::run_cli(args);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    std::ifstream in(out / "structure.json");
+    j[quad] = nlohmann::json::parse(in);
+    EXPECT_EQ(j[quad]["atlas"]["uncovered_faces"], 0);
+    EXPECT_EQ(j[quad]["atlas"]["folded_faces"], 0);
+    EXPECT_LT(j[quad]["atlas"]["max_transition_residual"].get<double>(), 1e-12);
+    EXPECT_LT(j[quad]["lattice"]["max_side_mismatch"].get<double>(), 1e-12);
+  }
+  const nlohmann::json &plain = j[0]["flow"]["quad_polish"], &polished = j[1]["flow"]["quad_polish"];
+  EXPECT_FALSE(plain["used"].get<bool>());
+  EXPECT_EQ(j[0]["layout"]["lengths_precision"], "double");
+  // Chosen with a margin below the 1e-10 rule (observed 1.5e-13: the flow's max |K| 2.8e-15 times
+  // the domain's size over its shortest edges).
+  EXPECT_LT(plain["double_layout_edge_error"].get<double>(), 1e-11);
+  EXPECT_TRUE(polished["used"].get<bool>());
+  EXPECT_EQ(j[1]["layout"]["lengths_precision"], "quad");
+  EXPECT_LT(polished["max_curvature"].get<double>(), 1e-30);  // observed 9.2e-34, from 2.8e-15
+  EXPECT_GT(polished["steps"].get<int>(), 0);
+  EXPECT_LT(j[1]["layout"]["max_relative_edge_error"].get<double>(), 1e-30);  // observed 2.8e-32
+  EXPECT_LT(polished["max_correction"].get<double>(), 1e-12);  // the polish moves the flow's metric by its rounding
+  const std::complex<double> tau = as_complex(j[0]["lattice"]["tau"]), quad_tau = as_complex(j[1]["lattice"]["tau"]);
+  EXPECT_LT(std::abs(quad_tau - tau) / std::abs(tau), 1e-13) << tau << " " << quad_tau;  // observed 3.2e-15
+  std::printf("torus 1000 faces: double layout edge error %.3g; quad: max |K| %.3g -> %.3g in %d steps, layout %.3g, "
+              "tau %.15f%+.15fi vs double %.15f%+.15fi (%.3g relative)\n",
+              plain["double_layout_edge_error"].get<double>(), polished["initial_max_curvature"].get<double>(),
+              polished["max_curvature"].get<double>(), polished["steps"].get<int>(),
+              j[1]["layout"]["max_relative_edge_error"].get<double>(), quad_tau.real(), quad_tau.imag(), tau.real(), tau.imag(),
+              std::abs(quad_tau - tau) / std::abs(tau));
+}
+
 TEST(StructureFlat, AnnulusThroughItsDouble) {
   // The annulus 0.4 <= |z| <= 1 is conformal to the cylinder [log 0.4, 0] x S^1 of height
   // log 2.5 and circumference 2 pi; its double is the torus with periods 2 pi and 2 i log 2.5,
@@ -147,21 +190,33 @@ TEST(StructureFlat, SharedDancerRunsOnTheCommonRefinement) {
   const double area = j["flow"]["total_area"].get<double>();
   EXPECT_NEAR(cr["area"].get<double>(), area, 1e-11 * area);
   EXPECT_NEAR(j["layout"]["lattice_area"].get<double>(), area, 1e-9 * area);
-  EXPECT_LT(j["lattice"]["max_side_mismatch"].get<double>(), 1e-9);
-  EXPECT_LT(j["atlas"]["max_transition_residual"].get<double>(), 1e-9);
-  // Not asserted: atlas.uncovered_faces (1631 observed) and layout.max_relative_edge_error (46).
-  // dancer's flat metric itself has conformal factors down to e^-38 (the flipped triangulation's
-  // own edges span 9.4e-18 to 2.7, the refinement's 1.4e-18 to 2.4), below what double-precision
-  // layout positions resolve in a domain ~100 across, so those faces lay out degenerate.
+  EXPECT_LT(j["lattice"]["max_side_mismatch"].get<double>(), 1e-20);  // observed 9.1e-31 (4.3e-13 in double)
+  EXPECT_LT(j["atlas"]["max_transition_residual"].get<double>(), 1e-9);  // 1.6e-16: of the coordinates rounded to double
+  // dancer's flat metric has conformal factors down to e^-38 (the flipped triangulation's own
+  // edges span 9.4e-18 to 2.7, the refinement's 1.4e-18 to 2.4), below what double-precision
+  // positions resolve in a domain ~100 across: the double development misses edges (2.4e-2
+  // observed), so the metric is polished and the domain laid out in quad, and the atlas then
+  // covers every face (the double one left 1631 in no chart).
+  const nlohmann::json& polish = j["flow"]["quad_polish"];
+  EXPECT_TRUE(polish["used"].get<bool>());
+  EXPECT_GT(polish["double_layout_edge_error"].get<double>(), 1e-10);
+  EXPECT_LT(polish["max_curvature"].get<double>(), 1e-28);  // observed 1.3e-32, from 9.3e-14
+  EXPECT_EQ(j["layout"]["lengths_precision"], "quad");
+  EXPECT_LT(j["layout"]["max_relative_edge_error"].get<double>(), 1e-15);  // observed 8.9e-20 (refinement slivers' heights)
+  EXPECT_EQ(j["atlas"]["uncovered_faces"], 0);
+  EXPECT_EQ(j["atlas"]["folded_faces"], 0);
+  for (const auto& chart : j["atlas"]["charts"]) EXPECT_EQ(chart["folded_faces"], 0) << chart["name"];
   // The modulus of vertex scaling's discrete conformal class against the holomorphic form of
   // the input (a cotangent discretization): observed 2.0e-2 apart on this mesh, which neither
   // fixed-triangulation scheme can map; a wrong gluing of the refinement would break the sides.
   const std::complex<double> tau = as_complex(j["lattice"]["tau"]), form = as_complex(j["lattice"]["tau_holomorphic_form"]);
   EXPECT_LT(std::abs(tau - form) / std::abs(form), 5e-2);
-  std::printf("dancer: %lld flips, %lld folded faces; refinement %lld faces (%lld crossings), max |K| %.3g; side mismatch %.3g, "
-              "atlas %.3g, tau %.6f%+.6fi (holomorphic form %.6f%+.6fi)\n",
+  std::printf("dancer: %lld flips, %lld folded faces; refinement %lld faces (%lld crossings), max |K| %.3g; quad polish %.3g -> "
+              "%.3g, layout %.3g; %lld uncovered faces; side mismatch %.3g, atlas %.3g, tau %.6f%+.6fi (holomorphic form %.6f%+.6fi)\n",
               st["flips"].get<long long>(), st["invalid_faces"].get<long long>(), cr["faces"].get<long long>(),
-              cr["crossings"].get<long long>(), cr["max_curvature_error"].get<double>(),
+              cr["crossings"].get<long long>(), cr["max_curvature_error"].get<double>(), polish["initial_max_curvature"].get<double>(),
+              polish["max_curvature"].get<double>(), j["layout"]["max_relative_edge_error"].get<double>(),
+              j["atlas"]["uncovered_faces"].get<long long>(),
               j["lattice"]["max_side_mismatch"].get<double>(), j["atlas"]["max_transition_residual"].get<double>(), tau.real(),
               tau.imag(), form.real(), form.imag());
 }

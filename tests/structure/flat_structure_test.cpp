@@ -11,6 +11,7 @@
 #include "erlangen/io/read_mesh.hpp"
 #include "erlangen/layout/flat_layout.hpp"
 #include "erlangen/mesh/surface_builder.hpp"
+#include "erlangen/mesh/surgery.hpp"
 #include "erlangen/structure/affine_atlas.hpp"
 #include "erlangen/structure/flat_lattice.hpp"
 #include "erlangen/structure/holomorphic_form.hpp"
@@ -20,6 +21,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <complex>
 #include <numbers>
@@ -81,9 +83,9 @@ FlatPipeline run_pipeline(const HalfedgeMesh& mesh, const EdgeData<double>& leng
   p.flat = refined_flat_lengths(p.basis.refined, mesh, metric);
   const auto length = [&](Index h) { return p.flat[HalfedgeMesh::edge(p.domain.surface_halfedge[h])]; };
   p.layout = layout_flat_disk(p.domain.disk, length);
-  p.lattice = flat_lattice(p.domain, p.layout, length);
+  p.lattice = flat_lattice(p.domain, p.layout.position);
   p.holomorphic = holomorphic_form_modulus(p.basis, p.domain);
-  p.atlas = affine_atlas(p.domain, p.layout, p.lattice);
+  p.atlas = affine_atlas(p.domain, p.layout.position, p.lattice);
   return p;
 }
 
@@ -174,6 +176,54 @@ TEST(FlatStructure, TorusOfRevolutionConvergesToTheConformalModulus) {
     EXPECT_LT(p.lattice.max_rotation_error, 1e-9);
     EXPECT_EQ(p.atlas.uncovered_faces, 0);
     EXPECT_LT(p.atlas.max_transition_residual, 1e-9);
+  }
+}
+
+TEST(FlatStructure, QuadPositionsGiveTheSameLatticeAndAtlas) {
+  // The lattice and atlas from positions held in quad (the rounding-free path of dancer.off) on an
+  // exactly flat sheared grid: the same periods and charts as from the double positions.
+  const Surface s = build_surface(test::grid_torus(6, 6));
+  const FlatPipeline p = run_pipeline(s.mesh, flat_grid_lengths(s, 6, 6, 0.3), false);
+  std::vector<QuadPoint2> quad;
+  for (const Eigen::Vector2d& x : p.layout.position) quad.push_back(x.cast<Quad>());
+  const FlatLattice lattice = flat_lattice(p.domain, quad);
+  const AffineAtlas atlas = affine_atlas(p.domain, quad, lattice);
+  EXPECT_LT(std::abs(lattice.tau - p.lattice.tau), 1e-15);
+  EXPECT_LT(std::abs(lattice.w1 - p.lattice.w1), 1e-15 * std::abs(p.lattice.w1));
+  EXPECT_LT(lattice.max_side_mismatch, 1e-12);
+  ASSERT_EQ(atlas.charts.size(), p.atlas.charts.size());
+  for (std::size_t c = 0; c < atlas.charts.size(); ++c) EXPECT_EQ(atlas.charts[c].faces, p.atlas.charts[c].faces);
+  EXPECT_EQ(atlas.transitions.size(), p.atlas.transitions.size());
+  EXPECT_EQ(atlas.uncovered_faces, 0);
+  EXPECT_EQ(atlas.folded_faces, 0);
+  EXPECT_EQ(atlas.first_uncovered_face, kInvalidIndex);
+  EXPECT_LT(atlas.max_transition_residual, 1e-12);
+}
+
+TEST(FlatStructure, AFoldedLayoutIsReportedAsFoldedAndUncovered) {
+  // One interior vertex of the domain reflected across the opposite edge of one of its faces:
+  // that face is laid out clockwise, so the domain chart folds there and (away from the sides, in
+  // no other chart) the face is covered by none.
+  const Surface s = build_surface(test::grid_torus(8, 8));
+  const FlatPipeline p = run_pipeline(s.mesh, flat_grid_lengths(s, 8, 8, 0.0), false);
+  const HalfedgeMesh& disk = p.domain.disk;
+  const Index f = central_face(disk);
+  const Index h = disk.face_halfedge(f);
+  const Index v = disk.head(disk.next(h)), a = disk.tail(h), b = disk.head(h);
+  ASSERT_FALSE(disk.is_boundary_vertex(v));
+  std::vector<Eigen::Vector2d> position = p.layout.position;
+  const Eigen::Vector2d e = (position[b] - position[a]).normalized(), d = position[v] - position[a];
+  position[v] = position[a] + 2 * d.dot(e) * e - d;  // the mirror image across line ab
+  const AffineAtlas atlas = affine_atlas(p.domain, position, p.lattice);
+  EXPECT_GE(atlas.folded_faces, 1);
+  EXPECT_GE(atlas.uncovered_faces, 1);
+  ASSERT_NE(atlas.first_folded_face, kInvalidIndex);
+  ASSERT_NE(atlas.first_uncovered_face, kInvalidIndex);
+  const std::vector<Index>& folded = atlas.charts[0].folded_faces;
+  EXPECT_NE(std::find(folded.begin(), folded.end(), f), folded.end());
+  for (Index g : folded) {  // only faces around the moved vertex
+    const Triangle t = disk.face_vertices(g);
+    EXPECT_TRUE(t[0] == v || t[1] == v || t[2] == v) << g;
   }
 }
 

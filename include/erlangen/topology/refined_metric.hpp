@@ -18,6 +18,9 @@ namespace erlangen {
 // basis was computed on). \throw std::logic_error when a refined face's vertex does not lie on its
 // input face (which a valid refinement rules out).
 EdgeData<double> refined_flat_lengths(const RefinedMesh& refined, const HalfedgeMesh& input, const EdgeData<double>& lengths);
+// The same in quadruple precision, for a flat metric polished in it (quad_flat_metric.hpp): a
+// refined edge inside a face of size e^-38 (dancer.off's flat metric) keeps its digits.
+EdgeData<Quad> refined_flat_lengths(const RefinedMesh& refined, const HalfedgeMesh& input, const EdgeData<Quad>& lengths);
 
 // Hyperbolic lengths of refined.mesh's edges from hyperbolic `lengths` on `input`: each input
 // face is the hyperbolic triangle of its lengths, a refined vertex the point of it with the same
