@@ -125,7 +125,7 @@ Action add_structure_command(CLI::App& app, const GlobalOptions& global) {
       ->check(CLI::NonNegativeNumber);
   app.add_option("--quad-precision", o->quad_precision,
                  "Polish the metric and lay it out in quadruple precision: when-needed (genus >= 2: a "
-                 "domain reaching beyond 10; genus 0 and 1: a double layout missing 1e-10) or always")
+                 "domain reaching beyond 10; genus 0: a double layout missing 1e-10; genus 1: a double atlas or lattice missing its targets) or always")
       ->check(CLI::IsMember({"when-needed", "always"}))
       ->capture_default_str();
   app.add_option("--layers", o->layers, "Universal cover: group elements up to this word length")

@@ -37,9 +37,8 @@ using Clock = std::chrono::steady_clock;
 // edge) is replaced by vertex scaling unless --scheme asks for it: the built-in tori and
 // annuli fit to 1e-15, the shared skinny tori (torus.obj, torus_knot.obj) miss by 245% and 217%.
 constexpr double kLargeCirclePackingFitError = 0.01;
-// Above this relative edge error of the double development the domain is laid out again in quad
-// (a tenth of the atlas's 1e-9 target, as genus 0's SphereQuadPrecision).
-constexpr double kMaxDoubleLayoutError = 1e-10;
+// The targets for paired sides and atlas transitions (relative to |w1|), as at genus >= 2.
+constexpr double kFlatTarget = 1e-9;
 double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
 nlohmann::json complex_json(std::complex<double> z) { return {z.real(), z.imag()}; }
@@ -177,60 +176,78 @@ int run_flat_structure(const SurfaceWithMetric& input, const FlowFlags& flow_fla
 
   progress("layout and lattice");
   t = Clock::now();
-  // The domain is developed in double first (positions only); where that misses an edge by more
-  // than kMaxDoubleLayoutError relative, the flat metric is polished in quad, carried to the
-  // refined mesh in quad and the domain developed again in quad (as genus 0 does,
-  // SphereQuadPrecision): dancer.off's flat metric has conformal factors down to e^-38, faces
-  // below what double coordinates of order 1 resolve, and its double atlas left 1631 of them in no
-  // chart. Lattice and atlas are then computed from the quad positions, rounded to double only for
-  // the output and the figures.
+  // The domain is developed in double first (positions only), and the lattice and atlas computed
+  // from it. Where those miss the targets (an atlas missing or folding faces, sides or
+  // transitions off by more than 1e-9), or with --quad-precision always, the flat metric is
+  // polished in quad, carried to the refined mesh in quad, the domain developed again in quad and
+  // lattice and atlas computed from the quad positions (rounded to double only for the output and
+  // the figures): dancer.off's flat metric has conformal factors down to e^-38, faces below what
+  // double coordinates of order 1 resolve, and its double atlas left 1631 of them in no chart.
+  // Departs from genus 0's rule (a double layout missing an edge by more than 1e-10 relative,
+  // SphereQuadPrecision): on the built-in torus at 1M faces the double development misses the
+  // refinement's shortest edges by 2.1e-10 relative, the flow's own curvature (max |K| 4.7e-15;
+  // a long double development gives the same 2.12e-10), while sides and atlas meet their targets
+  // by far; that rule would send it through the quad polish and miss the 15 s target threefold.
   const EdgeData<double> flat = refined_flat_lengths(basis.refined, closed, metric_lengths);
   const auto edge_length = [&](Index h) -> double { return flat[HalfedgeMesh::edge(domain.surface_halfedge[h])]; };
   const Index root_face = central_face(domain.disk);
-  FlatDevelopment<double> in_double = develop_flat_disk<double>(domain.disk, edge_length, root_face);
-  const double double_layout_edge_error = in_double.max_relative_edge_error;
-  const bool quad_precision = request.always_quad || !(double_layout_edge_error <= kMaxDoubleLayoutError);
+  std::vector<Eigen::Vector2d> position;  // centred at the vertices' centre of mass, in double
+  double double_layout_edge_error = 0;
+  {
+    FlatDevelopment<double> in_double = develop_flat_disk<double>(domain.disk, edge_length, root_face);
+    double_layout_edge_error = in_double.max_relative_edge_error;
+    position = std::move(in_double.position);
+  }
+  Eigen::Vector2d double_centre = Eigen::Vector2d::Zero();
+  for (const Eigen::Vector2d& p : position) double_centre += p;
+  double_centre /= double(std::max<Index>(domain.disk.vertex_count(), 1));
+  for (Eigen::Vector2d& p : position) p -= double_centre;
+  FlatLattice lattice = flat_lattice(domain, position);
+  seconds["layout_and_lattice"] = since(t);
+  progress("affine atlas");
+  t = Clock::now();
+  AffineAtlas atlas = affine_atlas(domain, position, lattice);
+  seconds["atlas"] = since(t);
+  // Why the double result is not kept (empty: it is).
+  auto shortfall = [](const FlatLattice& l, const AffineAtlas& a) -> std::string {
+    char text[200] = "";
+    if (a.uncovered_faces > 0 || a.folded_faces > 0)
+      std::snprintf(text, sizeof text, "%lld faces in no chart, %lld folded", static_cast<long long>(a.uncovered_faces),
+                    static_cast<long long>(a.folded_faces));
+    else if (!(l.max_side_mismatch <= kFlatTarget))
+      std::snprintf(text, sizeof text, "sides mismatch by %.2g", l.max_side_mismatch);
+    else if (!(a.max_transition_residual <= kFlatTarget))
+      std::snprintf(text, sizeof text, "transitions miss by %.2g", a.max_transition_residual);
+    return text;
+  };
+  const std::string double_shortfall = shortfall(lattice, atlas);
+  const bool quad_precision = request.always_quad || !double_shortfall.empty();
   std::optional<QuadFlatMetric> polished;
-  QuadFlatLayout in_quad;
   double layout_edge_error = double_layout_edge_error;
   if (quad_precision) {
-    progress("flat metric and layout in quadruple precision");
-    const Clock::time_point tq = Clock::now();
+    progress("flat metric, layout and atlas in quadruple precision" +
+             (double_shortfall.empty() ? std::string() : " (in double: " + double_shortfall + ")"));
+    t = Clock::now();
     // One vertex keeps its scale: the Hessian of a closed surface is singular along constant w,
     // and the curvature there is minus the others' sum (Gauss-Bonnet), so it goes to zero with them.
     polished = polish_flat_metric_in_quad(closed, metric_lengths, {0});
-    seconds["quad_polish"] = since(tq);
+    seconds["quad_polish"] = since(t);
     const EdgeData<Quad> flat_quad = refined_flat_lengths(basis.refined, closed, polished->length);
-    in_quad = develop_flat_disk<Quad>(
+    QuadFlatLayout in_quad = develop_flat_disk<Quad>(
         domain.disk, [&](Index h) -> Quad { return flat_quad[HalfedgeMesh::edge(domain.surface_halfedge[h])]; }, root_face);
     layout_edge_error = in_quad.max_relative_edge_error;
-    in_double = {};  // its memory: not needed any more
-  }
-  // Centred at the vertices' centre of mass (the figures' labels are pulled towards the origin).
-  std::vector<Eigen::Vector2d> position;
-  if (quad_precision) {
     QuadPoint2 centre = QuadPoint2::Zero();
     for (const QuadPoint2& p : in_quad.position) centre += p;
     centre /= Quad(std::max<Index>(domain.disk.vertex_count(), 1));
-    for (QuadPoint2& p : in_quad.position) {
+    for (Index v = 0; v < domain.disk.vertex_count(); ++v) {
+      QuadPoint2& p = in_quad.position[v];
       p -= centre;
-      position.emplace_back(double(p.x()), double(p.y()));
+      position[v] = {double(p.x()), double(p.y())};
     }
-  } else {
-    Eigen::Vector2d centre = Eigen::Vector2d::Zero();
-    for (const Eigen::Vector2d& p : in_double.position) centre += p;
-    centre /= double(std::max<Index>(domain.disk.vertex_count(), 1));
-    for (Eigen::Vector2d& p : in_double.position) p -= centre;
-    position = in_double.position;
+    lattice = flat_lattice(domain, in_quad.position);
+    atlas = affine_atlas(domain, in_quad.position, lattice);
+    seconds["quad_layout_and_atlas"] = since(t);
   }
-  const FlatLattice lattice = quad_precision ? flat_lattice(domain, in_quad.position) : flat_lattice(domain, position);
-  seconds["layout_and_lattice"] = since(t);
-
-  progress("affine atlas");
-  t = Clock::now();
-  const AffineAtlas atlas = quad_precision ? affine_atlas(domain, in_quad.position, lattice) : affine_atlas(domain, position, lattice);
-  seconds["atlas"] = since(t);
-  in_quad = {};
   // An atlas that misses faces or folds is no atlas: refuse, as genus >= 2 does (the faces are
   // of the refined mesh, their input face in brackets).
   if (atlas.uncovered_faces > 0 || atlas.folded_faces > 0) {
@@ -239,12 +256,18 @@ int run_flat_structure(const SurfaceWithMetric& input, const FlowFlags& flow_fla
     char message[400];
     std::snprintf(message, sizeof message,
                   "the flat atlas lost precision: %lld faces in no chart and %lld folded in a chart (first: refined face %lld, "
-                  "input face %lld); the domain was laid out in %s (double layout edge error %.2g)%s",
+                  "input face %lld), with the domain laid out in %s (double layout edge error %.2g)",
                   static_cast<long long>(atlas.uncovered_faces), static_cast<long long>(atlas.folded_faces),
                   static_cast<long long>(face), static_cast<long long>(basis.refined.input_face[face]),
-                  quad_precision ? "quad" : "double", double_layout_edge_error,
-                  quad_precision ? "" : "; try --quad-precision always");
+                  quad_precision ? "quad" : "double", double_layout_edge_error);
     throw SolverError(message);
+  }
+  for (const auto& [what, value] : {std::pair<const char*, double>{"paired sides mismatch", lattice.max_side_mismatch},
+                                    std::pair<const char*, double>{"the atlas's transitions miss", atlas.max_transition_residual}}) {
+    if (!(value > kFlatTarget)) continue;
+    char warning[200];
+    std::snprintf(warning, sizeof warning, "%s by %.2g (relative to |w1|), above the 1e-9 target", what, value);
+    print_warnings({warning}, global);
   }
 
   // The original half of a double: refined faces whose double face is not a mirror one.
@@ -396,13 +419,14 @@ int run_flat_structure(const SurfaceWithMetric& input, const FlowFlags& flow_fla
                             {"harmonic_residual", holomorphic.harmonic_residual}}}};
   if (polished)
     flow["quad_polish"] = {{"used", true},
+                           {"double_shortfall", double_shortfall.empty() ? nlohmann::json(nullptr) : nlohmann::json(double_shortfall)},
                            {"double_layout_edge_error", double_layout_edge_error},
                            {"initial_max_curvature", polished->initial_max_curvature},
                            {"max_curvature", polished->max_curvature},
                            {"max_correction", polished->max_correction},
                            {"steps", polished->steps}};
   else
-    flow["quad_polish"] = {{"used", false}, {"double_layout_edge_error", double_layout_edge_error}, {"initial_max_curvature", 0},
+    flow["quad_polish"] = {{"used", false}, {"double_shortfall", nullptr}, {"double_layout_edge_error", double_layout_edge_error}, {"initial_max_curvature", 0},
                            {"max_curvature", 0}, {"max_correction", 0}, {"steps", 0}};
   j["flow"] = flow;
   j["layout"] = {{"max_relative_edge_error", layout_edge_error},

@@ -67,7 +67,7 @@ TEST(StructureFlat, TorusOfRevolution) {
 }
 
 TEST(StructureFlat, QuadPrecisionAlwaysAgreesWithTheDoublePath) {
-  // The built-in torus stays in double by default (its double layout keeps every edge to ~1e-15);
+  // The built-in torus stays in double by default (its double lattice and atlas meet the targets);
   // --quad-precision always polishes the flat metric and lays the domain out in quad: the same
   // modulus to rounding, and a metric flat to quad's rounding.
   const fs::path dir = test::temp_dir("structure_flat_quad");
@@ -89,9 +89,10 @@ TEST(StructureFlat, QuadPrecisionAlwaysAgreesWithTheDoublePath) {
   }
   const nlohmann::json &plain = j[0]["flow"]["quad_polish"], &polished = j[1]["flow"]["quad_polish"];
   EXPECT_FALSE(plain["used"].get<bool>());
+  EXPECT_TRUE(plain["double_shortfall"].is_null());
+  EXPECT_TRUE(polished["double_shortfall"].is_null());  // forced, not needed
   EXPECT_EQ(j[0]["layout"]["lengths_precision"], "double");
-  // Chosen with a margin below the 1e-10 rule (observed 1.5e-13: the flow's max |K| 2.8e-15 times
-  // the domain's size over its shortest edges).
+  // Observed 1.5e-13: the flow's max |K| 2.8e-15 times the domain's size over its shortest edges.
   EXPECT_LT(plain["double_layout_edge_error"].get<double>(), 1e-11);
   EXPECT_TRUE(polished["used"].get<bool>());
   EXPECT_EQ(j[1]["layout"]["lengths_precision"], "quad");
@@ -195,11 +196,14 @@ TEST(StructureFlat, SharedDancerRunsOnTheCommonRefinement) {
   // dancer's flat metric has conformal factors down to e^-38 (the flipped triangulation's own
   // edges span 9.4e-18 to 2.7, the refinement's 1.4e-18 to 2.4), below what double-precision
   // positions resolve in a domain ~100 across: the double development misses edges (2.4e-2
-  // observed), so the metric is polished and the domain laid out in quad, and the atlas then
-  // covers every face (the double one left 1631 in no chart).
+  // observed) and its atlas misses faces, so the metric is polished and the domain laid out in
+  // quad, and the atlas then covers every face.
   const nlohmann::json& polish = j["flow"]["quad_polish"];
   EXPECT_TRUE(polish["used"].get<bool>());
-  EXPECT_GT(polish["double_layout_edge_error"].get<double>(), 1e-10);
+  // Why: the double atlas misses faces (1632 observed, each folded in its chart).
+  ASSERT_TRUE(polish["double_shortfall"].is_string());
+  EXPECT_NE(polish["double_shortfall"].get<std::string>().find("faces in no chart"), std::string::npos) << polish["double_shortfall"];
+  EXPECT_GT(polish["double_layout_edge_error"].get<double>(), 1e-3);  // observed 2.4e-2
   EXPECT_LT(polish["max_curvature"].get<double>(), 1e-28);  // observed 1.3e-32, from 9.3e-14
   EXPECT_EQ(j["layout"]["lengths_precision"], "quad");
   EXPECT_LT(j["layout"]["max_relative_edge_error"].get<double>(), 1e-15);  // observed 8.9e-20 (refinement slivers' heights)
