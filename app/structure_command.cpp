@@ -132,8 +132,7 @@ Action add_structure_command(CLI::App& app, const GlobalOptions& global) {
       ->check(CLI::NonNegativeNumber);
   app.add_option("--quad-precision", o->quad_precision,
                  "Polish the metric and lay it out in quadruple precision: when-needed (genus >= 2: a "
-                 "domain reaching beyond 10; genus 0: a double layout missing 1e-10) or always (genus 1: "
-                 "double only)")
+                 "domain reaching beyond 10; genus 0: a double layout missing 1e-10; genus 1: a double atlas or lattice missing its targets) or always")
       ->check(CLI::IsMember({"when-needed", "always"}))
       ->capture_default_str();
   app.add_option("--group-path", o->group_path,
@@ -181,7 +180,7 @@ Action add_structure_command(CLI::App& app, const GlobalOptions& global) {
       throw InputError(location_prefix(o->input.mesh_path) + "--puncture-vertex applies to genus 0 only, this surface has genus " +
                        std::to_string(genus));
     if (genus == 1)
-      return run_flat_structure(input, o->flow, {o->base_vertex, o->output, seconds}, global);
+      return run_flat_structure(input, o->flow, {o->base_vertex, o->output, seconds, always_quad}, global);
 
     progress("Ricci flow");
     Clock::time_point t = Clock::now();
