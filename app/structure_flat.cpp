@@ -375,11 +375,17 @@ int run_flat_structure(const SurfaceWithMetric& input, const FlowFlags& flow_fla
   // fitted badly to skinny triangles does this), not that either computation failed.
   const double tau_gap = std::abs(lattice.reduced.tau - holomorphic.reduced.tau) / std::abs(holomorphic.reduced.tau);
   if (tau_gap > 1e-2) {
-    char warning[300];
+    // Vertex scaling is discretely conformal to the input to rounding (its cross ratios are kept),
+    // so there the gap is between two discretizations of one conformal class (dancer.off: 2e-2; a
+    // torus with a sliver in every third face keeps a gap of 9e-2 at four times the faces);
+    // advice to switch schemes would send the user in a circle.
+    const bool fitted = metric.scheme == ConformalScheme::CirclePacking;
+    char warning[400];
     std::snprintf(warning, sizeof warning,
-                  "the modulus of the flat metric (%s scheme) and of the holomorphic 1-form differ by %.2g relative; "
-                  "the metric is not conformal to the input here, try --scheme vertex-scaling (or vertex-scaling-fixed)",
-                  conformal_scheme_name(metric.scheme), tau_gap);
+                  "the modulus of the flat metric (%s scheme) and of the holomorphic 1-form differ by %.2g relative; %s",
+                  conformal_scheme_name(metric.scheme), tau_gap,
+                  fitted ? "the fitted metric is not conformal to the input here, try --scheme vertex-scaling"
+                         : "the metric is discretely conformal to the input, so the two discretizations of its conformal class disagree (slivers, or a mesh coarse for its conformal distortion)");
     print_warnings({warning}, global);
   }
 

@@ -2,6 +2,7 @@
 #include "../test_support.hpp"
 #include "../test_meshes.hpp"
 
+#include "erlangen/flow/quad_flat_metric.hpp"
 #include "erlangen/io/write_mesh.hpp"
 
 #include <gtest/gtest.h>
@@ -96,9 +97,14 @@ TEST(StructureFlat, QuadPrecisionAlwaysAgreesWithTheDoublePath) {
   EXPECT_LT(plain["double_layout_edge_error"].get<double>(), 1e-11);
   EXPECT_TRUE(polished["used"].get<bool>());
   EXPECT_EQ(j[1]["layout"]["lengths_precision"], "quad");
-  EXPECT_LT(polished["max_curvature"].get<double>(), 1e-30);  // observed 9.2e-34, from 2.8e-15
+  // The polish stops once max |K| <= 1e-28 (QuadFlatMetricOptions::tolerance): one Newton step
+  // from the flow's 2.7e-15 lands at 3.9e-30, quadratically; the branch that wrote this test saw
+  // 9.2e-34 after two steps from a flow that still carried the 2 pi rounding bias.
+  EXPECT_LE(polished["max_curvature"].get<double>(), QuadFlatMetricOptions{}.tolerance);
   EXPECT_GT(polished["steps"].get<int>(), 0);
-  EXPECT_LT(j[1]["layout"]["max_relative_edge_error"].get<double>(), 1e-30);  // observed 2.8e-32
+  // The layout error is the residual curvature times the domain's size over its shortest edges,
+  // ~50 here (double: 2.7e-15 -> 1.4e-13); observed 8.1e-29.
+  EXPECT_LT(j[1]["layout"]["max_relative_edge_error"].get<double>(), 100 * QuadFlatMetricOptions{}.tolerance);
   EXPECT_LT(polished["max_correction"].get<double>(), 1e-12);  // the polish moves the flow's metric by its rounding
   const std::complex<double> tau = as_complex(j[0]["lattice"]["tau"]), quad_tau = as_complex(j[1]["lattice"]["tau"]);
   EXPECT_LT(std::abs(quad_tau - tau) / std::abs(tau), 1e-13) << tau << " " << quad_tau;  // observed 3.2e-15

@@ -399,8 +399,14 @@ TEST(SphericalUniformization, SharedCheburashkaDrawnWithoutFolds) {
   SphericalUniformizationOptions options;
   options.positions = s.positions;
   options.flips = SphereFlipPolicy::Always;  // the fixed flow is blocked here anyway; this skips it
+  // The double layout's edge error sits near the 1e-10 that sends a map to quad (1.8e-10 before
+  // the flow's 2 pi bias fix and trust-region steps; below it after, when the double path's cross
+  // ratios are 6.8e-11), so the path "when needed" takes moves with the flow's last digits; the
+  // bounds below are the quad path's.
+  options.quad_precision = SphereQuadPrecision::Always;
   const SphericalUniformization map = uniformize_sphere(s.mesh, lengths, options);
   ASSERT_TRUE(map.converged()) << map.reason;
+  EXPECT_TRUE(map.quad_precision);
   EXPECT_TRUE(map.delaunay_flips);
   EXPECT_GE(map.straight_inverted_faces, 1);
   expect_valid_sphere_refinement(s.mesh, map);
