@@ -85,6 +85,7 @@ nlohmann::json atlas_summary_json(const HyperbolicAtlas& atlas, const FuchsianGr
           {"base_radius", atlas.base_radius},
           {"patches", atlas.patches},
           {"all_injective", atlas.all_injective},
+          {"placement", atlas.word_placement ? "words" : "layout"},
           {"max_transition_residual", klein ? atlas.max_klein_transition_residual : atlas.max_transition_residual}};
 }
 
@@ -222,6 +223,7 @@ Action add_structure_command(CLI::App& app, const GlobalOptions& global) {
       double reach = 0;  // the domain's largest distance from its centre
       bool quad_lengths = false;  // laid out from the metric polished in quadruple precision
       nlohmann::json word_group;  // when the group came as words in a compact domain's side maps
+      std::optional<WordPlacement> placement;  // the words' factored placement of the layout, when used
     };
     // A curvature residual K moves a vertex at reach d by ~K sinh(d) (quad_polish.hpp): the
     // double metric's K ~ 5e-15 keeps the 1e-9 targets up to d ~ 10, beyond which the domain is
@@ -249,6 +251,7 @@ Action add_structure_command(CLI::App& app, const GlobalOptions& global) {
       if (words.ok && (force_words || words.group.max_side_mismatch < a.group.max_side_mismatch)) {
         a.group = std::move(words.group);
         a.layout = std::move(words.canonical_layout);
+        a.placement = std::move(words.placement);
         a.reach = 0;
         for (const HyperboloidPoint& p : a.layout.hyperboloid) a.reach = std::max(a.reach, std::acosh(std::max(1.0, p.z())));
       } else {
@@ -362,7 +365,7 @@ Action add_structure_command(CLI::App& app, const GlobalOptions& global) {
 
     progress("atlases");
     t = Clock::now();
-    const HyperbolicAtlas atlas = hyperbolic_atlas(domain, layout, group);
+    const HyperbolicAtlas atlas = hyperbolic_atlas(domain, layout, group, chosen->placement ? &*chosen->placement : nullptr);
     seconds["atlas"] = since(t);
     // As for the sides: charts that fold or transitions that miss by more than the side threshold
     // are no atlas (seen at genus 6 with a far-reaching base point), so refuse; between the 1e-9

@@ -1,5 +1,7 @@
 #include "erlangen/structure/atlas.hpp"
 
+#include "erlangen/structure/word_group.hpp"
+
 #include <algorithm>
 #include <tuple>
 #include <cmath>
@@ -152,16 +154,37 @@ QuadFrame lorentz_inverse(const QuadFrame& f) {
 // word (for the empty word it is origin^-1 times the layout's frame).
 struct ChartPlacement {
   std::vector<QuadPoint> coordinates;          // per entry of AtlasChart::vertices
-  std::unordered_map<Index, QuadFrame> frame;  // faces with a non-empty word
+  std::unordered_map<Index, QuadFrame> frame;  // faces with a non-empty word (every face when factored)
   QuadFrame origin_inverse = QuadFrame::Identity();
   bool recentred = false;
+  // From a WordPlacement: the chart frame of face f is lorentz(origin_compact^-1 element[f]
+  // su11(compact frame of f)), and each vertex's coordinate came from the corner at the tail of
+  // source_halfedge (per entry of AtlasChart::vertices), so that quotients of two chart frames
+  // and a vertex's coordinate in a face's frame are formed from O(1) factors.
+  bool factored = false;
+  std::unordered_map<Index, QuadSu11> element;
+  QuadSu11 origin_compact;
+  std::vector<Index> source_halfedge;
 };
+
+QuadSu11 compact_element(const WordPlacement& wp, Index h) { return su11_from_lorentz(wp.compact_frame[std::size_t(h)]); }
+
+// The corner at the tail of h in the frame of its face's first halfedge (compact frames: O(1)).
+QuadPoint corner_in_face(const WordPlacement& wp, const HalfedgeMesh& disk, Index h) {
+  return lorentz_inverse(wp.compact_frame[std::size_t(disk.face_halfedge(disk.face(h)))]) * wp.compact_frame[std::size_t(h)].col(2);
+}
+
+// Q_a^-1 Q_b for two faces of one factored chart: k_a^-1 (g_a^-1 g_b) k_b.
+QuadFrame frame_quotient(const ChartPlacement& chart, const WordPlacement& wp, const HalfedgeMesh& disk, Index a, Index b) {
+  const QuadSu11 g = inverse(chart.element.at(a)) * chart.element.at(b);
+  return lorentz_from_su11(inverse(compact_element(wp, disk.face_halfedge(a))) * g * compact_element(wp, disk.face_halfedge(b)));
+}
 
 // The chart's frame of f's first halfedge.
 QuadFrame chart_frame(const ChartPlacement& chart, const std::vector<QuadFrame>& F, const HalfedgeMesh& disk, Index f,
                       const GroupWord& word) {
   const QuadFrame& layout_frame = F[std::size_t(disk.face_halfedge(f))];
-  if (!word.empty()) return chart.frame.at(f);
+  if (!word.empty() || chart.factored) return chart.frame.at(f);
   return chart.recentred ? QuadFrame(chart.origin_inverse * layout_frame) : layout_frame;
 }
 
@@ -184,7 +207,7 @@ QuadFrame chart_frame(const ChartPlacement& chart, const std::vector<QuadFrame>&
 AtlasChart build_chart(const std::string& name, const std::vector<char>& core, const FundamentalDomain& domain,
                        const std::vector<QuadPoint>& layout, const std::vector<QuadFrame>& F, const FuchsianGroup& group,
                        const std::vector<Index>& glued, const std::vector<int>& glued_side, std::size_t surface_vertices,
-                       Index first_root, bool recentre, ChartPlacement& placement) {
+                       Index first_root, bool recentre, const WordPlacement* wp, ChartPlacement& placement) {
   const HalfedgeMesh& disk = domain.disk;
   const std::vector<FactoredSideMap>& side_maps = group.factored_side_maps;
   AtlasChart chart;
@@ -198,17 +221,27 @@ AtlasChart build_chart(const std::string& name, const std::vector<char>& core, c
   placement.frame.clear();
   placement.origin_inverse = lorentz_inverse(chart.origin);
   placement.recentred = recentre;
-  // Faces of the empty word take origin^-1 times the layout's coordinates (in "interior", which
+  placement.factored = wp != nullptr;
+  placement.element.clear();
+  if (wp) placement.origin_compact = compact_element(*wp, disk.face_halfedge(first_root));
+  std::vector<Index> source(surface_vertices, kInvalidIndex);
+  // The factored chart frame of f with chart element g (see ChartPlacement).
+  auto factored_frame = [&](Index f, const QuadSu11& g) -> QuadFrame {
+    return lorentz_from_su11(inverse(placement.origin_compact) * g * compact_element(*wp, disk.face_halfedge(f)));
+  };  // Faces of the empty word take origin^-1 times the layout's coordinates (in "interior", which
   // is not re-centred, the layout's as they are: most faces, no quadruple-precision products).
   // Faces of other words are placed by `frame`, the chart's frame of their first halfedge.
   // Returns whether f was placed (not when that would move one of its vertices).
-  auto place = [&](Index f, const GroupWord& word, const QuadFrame& frame) -> bool {
-    const Triangle t = disk.face_vertices(f);
+  auto place = [&](Index f, const GroupWord& word, const QuadFrame& frame, const QuadSu11& element) -> bool {
+    Index t[3], corner_halfedge[3];
+    for (Index h = disk.face_halfedge(f), c = 0; c < 3; ++c, h = disk.next(h)) t[c] = disk.tail(h), corner_halfedge[c] = h;
     QuadPoint p[3];
     const QuadFrame inverse_frame = lorentz_inverse(F[std::size_t(disk.face_halfedge(f))]);
     for (int c = 0; c < 3; ++c) {
       const QuadPoint& x = layout[std::size_t(t[c])];
-      if (!word.empty())
+      if (wp)
+        p[c] = on_hyperboloid(frame * corner_in_face(*wp, disk, corner_halfedge[c]));
+      else if (!word.empty())
         p[c] = on_hyperboloid(frame * (inverse_frame * x));
       else
         p[c] = recentre ? QuadPoint(placement.origin_inverse * x) : x;
@@ -221,12 +254,13 @@ AtlasChart build_chart(const std::string& name, const std::vector<char>& core, c
       if (known[s] && at[s] != p[c])
         chart.seam_mismatch = std::max(chart.seam_mismatch, chord_distance(at[s], p[c]));
       else
-        at[s] = p[c], known[s] = 1;
+        at[s] = p[c], known[s] = 1, source[s] = corner_halfedge[c];
     }
     placed[std::size_t(f)] = 1;
     chart.faces.push_back(f);
     chart.face_words.push_back(word);
-    if (!word.empty()) placement.frame.emplace(f, frame);
+    if (!word.empty() || wp) placement.frame.emplace(f, frame);
+    if (wp) placement.element.emplace(f, element);
     return true;
   };
   auto frame_of = [&](Index f, const GroupWord& word) -> QuadFrame { return chart_frame(placement, F, disk, f, word); };
@@ -235,7 +269,10 @@ AtlasChart build_chart(const std::string& name, const std::vector<char>& core, c
   for (Index r = -1; r < disk.face_count(); ++r) {
     const Index root = r < 0 ? first_root : r;
     if (!member[std::size_t(root)] || placed[std::size_t(root)]) continue;
-    if (!place(root, {}, QuadFrame::Identity())) continue;
+    // Factored: the root's element relative to the chart's first root, w_first^-1 w_root.
+    const QuadSu11 root_element =
+        wp ? inverse(wp->face_element[std::size_t(first_root)]) * wp->face_element[std::size_t(root)] : QuadSu11{};
+    if (!place(root, {}, wp ? factored_frame(root, root_element) : QuadFrame::Identity(), root_element)) continue;
     for (std::size_t q = chart.faces.size() - 1; q < chart.faces.size(); ++q) {
       const Index f = chart.faces[q];
       const GroupWord word_f = chart.face_words[q];
@@ -247,7 +284,17 @@ AtlasChart build_chart(const std::string& name, const std::vector<char>& core, c
         const int side = seam ? glued_side[std::size_t(h)] : -1;
         const GroupWord word = seam ? concat({side_map_word(domain, group, side), word_f}) : word_f;
         QuadFrame frame = QuadFrame::Identity();
-        if (!word.empty()) {
+        QuadSu11 element;
+        if (wp) {
+          // g_g = g_f (w_f^-1 w_g), or g_f (w_f^-1 T.left)(T.right^-1 w_g) across a seam: the
+          // factors cancel to O(1) from ~e^(reach / 2) each, not from a far frame's e^reach.
+          const QuadSu11 &wf = wp->face_element[std::size_t(f)], &wg = wp->face_element[std::size_t(g)];
+          const QuadSu11 step = seam ? QuadSu11((inverse(wf) * wp->side_left[std::size_t(side)]) *
+                                                (inverse(wp->side_right[std::size_t(side)]) * wg))
+                                     : QuadSu11(inverse(wf) * wg);
+          element = placement.element.at(f) * step;
+          frame = factored_frame(g, element);
+        } else if (!word.empty()) {
           // The chart's frame of g's first halfedge: the placement P_f = frame_f F_f^-1 (times
           // T_side across a seam) applied to F_g, grouped into products of two frames each.
           const QuadFrame& Fg = F[std::size_t(disk.face_halfedge(g))];
@@ -259,7 +306,7 @@ AtlasChart build_chart(const std::string& name, const std::vector<char>& core, c
             frame = frame_of(f, word_f) * (lorentz_inverse(F[std::size_t(disk.face_halfedge(f))]) * Fg);
           }
         }
-        place(g, word, frame);
+        place(g, word, frame, element);
       }
     }
   }
@@ -268,6 +315,7 @@ AtlasChart build_chart(const std::string& name, const std::vector<char>& core, c
       chart.vertices.push_back(Index(v));
       chart.coordinates.push_back(at[v].cast<double>());
       placement.coordinates.push_back(at[v]);
+      placement.source_halfedge.push_back(source[v]);
     }
   chart.min_signed_area = std::numeric_limits<double>::infinity();
   for (Index f : chart.faces) {
@@ -290,7 +338,7 @@ AtlasChart build_chart(const std::string& name, const std::vector<char>& core, c
 }  // namespace
 
 HyperbolicAtlas hyperbolic_atlas(const FundamentalDomain& domain, const HyperbolicLayout& hyperbolic_layout,
-                                 const FuchsianGroup& group) {
+                                 const FuchsianGroup& group, const WordPlacement* wp) {
   const HalfedgeMesh& disk = domain.disk;
   const std::vector<QuadFrame>& F = hyperbolic_layout.halfedge_frame;
   const std::vector<QuadPoint> layout = vertex_positions(disk, F);
@@ -342,7 +390,8 @@ HyperbolicAtlas hyperbolic_atlas(const FundamentalDomain& domain, const Hyperbol
   for (std::size_t v = 0; v < nv; ++v) core[v] = from_cut[v] >= 2;
   std::vector<ChartPlacement> placements(1);
   const AtlasChart interior =
-      build_chart("interior", core, domain, layout, F, group, glued, glued_side, nv, 0, false, placements[0]);
+      build_chart("interior", core, domain, layout, F, group, glued, glued_side, nv,
+                                                   wp ? wp->centre_face : 0, wp != nullptr, wp, placements[0]);
   const ChartPlacement interior_placement = placements[0];
   HyperbolicAtlas atlas;
   std::vector<char> covered;
@@ -357,12 +406,12 @@ HyperbolicAtlas hyperbolic_atlas(const FundamentalDomain& domain, const Hyperbol
       const std::vector<Index>& hs = domain.sides[k].halfedges;
       placements.emplace_back();
       atlas.charts.push_back(build_chart("side " + domain.sides[k].label, core, domain, layout, F, group, glued, glued_side,
-                                         nv, disk.face(hs[hs.size() / 2]), true, placements.back()));
+                                         nv, disk.face(hs[hs.size() / 2]), true, wp, placements.back()));
     }
     for (std::size_t v = 0; v < nv; ++v) core[v] = from_base[v] <= base_radius;
     placements.emplace_back();
     atlas.charts.push_back(build_chart("base point", core, domain, layout, F, group, glued, glued_side, nv,
-                                       disk.face(domain.sides[0].halfedges[0]), true, placements.back()));
+                                       disk.face(domain.sides[0].halfedges[0]), true, wp, placements.back()));
     covered.assign(std::size_t(disk.face_count()), 0);
     atlas.all_injective = true;
     for (const AtlasChart& c : atlas.charts) {
@@ -393,11 +442,12 @@ HyperbolicAtlas hyperbolic_atlas(const FundamentalDomain& domain, const Hyperbol
         }
     placements.emplace_back();
     atlas.charts.push_back(build_chart("patch " + std::to_string(++atlas.patches), core, domain, layout, F, group,
-                                       glued, glued_side, nv, root, true, placements.back()));
+                                       glued, glued_side, nv, root, true, wp, placements.back()));
     for (Index f : atlas.charts.back().faces) covered[std::size_t(f)] = 1;
     atlas.all_injective = atlas.all_injective && atlas.charts.back().injective;
   }
   atlas.covers_every_face = std::find(covered.begin(), covered.end(), 0) == covered.end();
+  atlas.word_placement = wp != nullptr;
 
   // Transitions: per pair of charts, the shared faces grouped by the group element relating the
   // two placements; every vertex of the shared faces is checked with the charts' own coordinates.
@@ -465,6 +515,30 @@ HyperbolicAtlas hyperbolic_atlas(const FundamentalDomain& domain, const Hyperbol
         };
         auto local_residuals = [&](int c) -> std::pair<double, double> {
           double residual = 0, klein_residual = 0;
+          if (wp) {
+            // Factored charts: Q_j^-1 M Q_i = (Q_j^-1 Q_j0)(Q_i0^-1 Q_i) and chart i's coordinate
+            // of a corner in f's frame, Q_i^-1 z_i = (Q_i^-1 Q_src) (the corner in its source
+            // face's frame), all from O(1) factors; mapped back by Q_j and compared with z_j.
+            for (std::size_t s : faces) {
+              const Index f = ci.faces[s];
+              const QuadFrame local = frame_quotient(pj, *wp, disk, f, f0) * frame_quotient(pi, *wp, disk, f0, f);
+              const QuadFrame& Qj = pj.frame.at(f);
+              Index h = disk.face_halfedge(f);
+              for (int k = 0; k < 3; ++k, h = disk.next(h)) {
+                const Index v = domain.surface_vertex[std::size_t(disk.tail(h))];
+                const std::size_t at_i = std::size_t(std::lower_bound(ci.vertices.begin(), ci.vertices.end(), v) - ci.vertices.begin());
+                const Index src = pi.source_halfedge[at_i];
+                const QuadPoint zi_local = frame_quotient(pi, *wp, disk, f, disk.face(src)) * corner_in_face(*wp, disk, src);
+                const QuadPoint& zj = coordinate(cj, pj, v);
+                const QuadPoint kj = Qj * (local * zi_local);
+                const double d = chord_distance(on_hyperboloid(kj), on_hyperboloid(zj));
+                residual = std::isfinite(d) ? std::max(residual, d) : std::numeric_limits<double>::infinity();
+                const Eigen::Vector2d dk(double(kj.x() / kj.z() - zj.x() / zj.z()), double(kj.y() / kj.z() - zj.y() / zj.z()));
+                klein_residual = std::max(klein_residual, dk.norm());
+              }
+            }
+            return {residual, klein_residual};
+          }
           for (std::size_t s : faces) {
             const Index f = ci.faces[s];
             const QuadFrame Qi = chart_frame(pi, F, disk, f, ci.face_words[s]);
@@ -490,7 +564,8 @@ HyperbolicAtlas hyperbolic_atlas(const FundamentalDomain& domain, const Hyperbol
           }
           return {residual, klein_residual};
         };
-        for (int c = 0; c < 2; ++c) {
+        // Factored charts keep the frames' candidate only: the word's product cancels far out.
+        for (int c = 0; c < (wp ? 1 : 2); ++c) {
           auto [residual, klein_residual] = direct_residuals(candidates[c]);
           if (!(std::max(residual, klein_residual) <= kDirectResidual)) std::tie(residual, klein_residual) = local_residuals(c);
           // The better candidate by both residuals (a hyperbolic residual alone once picked a

@@ -250,6 +250,17 @@ WordGroup word_group(const HalfedgeMesh& surface, const EdgeData<Quad>& lengths,
       if (minus_dot < nearest) nearest = minus_dot, root = f;
     }
     walk(root);
+    out.placement.centre_face = root;
+    // And placed with that centre at the origin (the compact layout's origin is the root's copy's
+    // centre, not the canonical domain's): boot.obj's reach 34.0 became 32.3.
+    centre = QuadPoint::Zero();
+    for (Index f = 0; f < F; ++f) centre += place(f);
+    centre /= quad_sqrt(centre.z() * centre.z() - centre.x() * centre.x() - centre.y() * centre.y());
+    const Quad planar = quad_sqrt(centre.x() * centre.x() + centre.y() * centre.y());
+    if (planar > 0) {
+      const QuadSu11 to_centre = inverse(translation_from_origin(acoshq(centre.z()), centre.x() / planar, centre.y() / planar));
+      for (QuadSu11& w : out.face_element) w = to_centre * w;
+    }
     for (Index f = 0; f < F; ++f) {
       out.canonical_reach = std::max(out.canonical_reach, double(acoshq(std::max(Quad(1), place(f).z()))));
       out.max_word_length = std::max(out.max_word_length, double(depth[std::size_t(f)]));
@@ -292,6 +303,8 @@ WordGroup word_group(const HalfedgeMesh& surface, const EdgeData<Quad>& lengths,
     }
     out.side_maps.push_back(T.left * inverse(T.right));
     by_label[side.label] = T;
+    out.placement.side_left.push_back(T.left);
+    out.placement.side_right.push_back(T.right);
   }
 
   // 5. The group in fuchsian_group()'s convention, and the canonical relation in SU(1,1).
@@ -360,6 +373,11 @@ WordGroup word_group(const HalfedgeMesh& surface, const EdgeData<Quad>& lengths,
     for (Index x = 0; x < canonical.halfedge_count(); ++x)
       if (!canonical.is_boundary_halfedge(x))
         placed.halfedge_frame[std::size_t(x)] = lorentz_from_su11(out.face_element[std::size_t(canonical.face(x))] * compact_frame(x));
+    out.placement.face_element = out.face_element;
+    out.placement.compact_frame.assign(std::size_t(canonical.halfedge_count()), QuadFrame::Zero());
+    for (Index x = 0; x < canonical.halfedge_count(); ++x)
+      if (!canonical.is_boundary_halfedge(x))
+        out.placement.compact_frame[std::size_t(x)] = frame[std::size_t(copy_of[std::size_t(domain.surface_halfedge[std::size_t(x)])])];
     for (const QuadPoint& p : vertex_positions(canonical, placed.halfedge_frame)) {
       placed.hyperboloid.push_back(p.cast<double>());
       placed.poincare.push_back(hyperboloid_to_poincare(placed.hyperboloid.back()));

@@ -40,6 +40,8 @@ TEST(StructureCommand, TheWordPathMeetsTheTargets) {
   for (const auto& atlas : {w["atlas"], w["hyperbolic_atlas"]}) {
     EXPECT_TRUE(atlas["covers_every_face"].get<bool>());
     EXPECT_TRUE(atlas["all_injective"].get<bool>());
+    // Placed from the word group's factored per-face elements (atlas.hpp).
+    EXPECT_EQ(atlas["placement"], "words");
     EXPECT_LT(atlas["max_transition_residual"].get<double>(), 1e-15);
   }
   for (const auto& g : w["fuchsian_group"]) EXPECT_GT(std::abs(g["trace"].get<double>()), 2.0) << g["name"];

@@ -103,11 +103,20 @@ struct HyperbolicAtlas {
   bool all_injective = false;
   double max_transition_residual = 0;
   double max_klein_transition_residual = 0;
+  bool word_placement = false;  // placed from a WordPlacement (hyperbolic_atlas)
 };
 
-// Precondition: `group` was computed from `domain` and `layout`.
+struct WordPlacement;  // word_group.hpp
+
+// Precondition: `group` was computed from `domain` and `layout`. `placement`: when the layout
+// and group came from word_group() (its WordGroup::placement), every chart is placed from the
+// factored per-face elements and compact frames (each step across an edge or seam an O(1)
+// product, w_f^-1 w_g or (w_f^-1 T.left)(T.right^-1 w_g), in SU(1,1)), "interior" re-centred
+// on the placement's centre face too, and the transitions are checked in the same local
+// factors: the layout's own frames keep only ~eps e^(2 reach) in their quotients (boot.obj,
+// reach 32: an interior chart that folded).
 HyperbolicAtlas hyperbolic_atlas(const FundamentalDomain& domain, const HyperbolicLayout& layout,
-                                 const FuchsianGroup& group);
+                                 const FuchsianGroup& group, const WordPlacement* placement = nullptr);
 
 // Homogeneous Klein coordinates (x/t, y/t, 1) of a hyperboloid point.
 Eigen::Vector3d klein_homogeneous(const HyperboloidPoint& p);

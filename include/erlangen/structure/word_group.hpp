@@ -44,6 +44,20 @@ QuadFrame lorentz_from_su11(const QuadSu11& x);
 // distance): 0 for the identity (either sign of the lift).
 double displacement(const QuadSu11& x);
 
+// Where the word path puts each face of the canonical domain, in factors that are each O(1) or
+// one word's element: the canonical frame of halfedge x is lorentz(face_element[face x] .
+// su11(compact_frame[x])), but a product of two such frames far out cancels from e^(2 reach)
+// (Lorentz) where w_f^-1 w_g in SU(1,1) cancels from e^(reach) only. The atlas places its charts
+// from these (hyperbolic_atlas).
+struct WordPlacement {
+  std::vector<QuadSu11> face_element;   // per face of the canonical domain
+  std::vector<QuadFrame> compact_frame;  // per halfedge of the canonical domain (zero on the boundary)
+  // Per side of the canonical domain, T_X = side_left[X] . side_right[X]^-1, each factor one
+  // face's element (times a crossing): w_f^-1 T w_g is formed as (w_f^-1 left)(right^-1 w_g).
+  std::vector<QuadSu11> side_left, side_right;
+  Index centre_face = 0;  // the face the placement is centred on (its element's image of the origin)
+};
+
 struct WordGroupOptions {
   std::optional<Index> compact_base_vertex;  // of the surface; none: default_base_vertex()
   bool layout = true;                        // also place the canonical domain (canonical_layout)
@@ -73,6 +87,7 @@ struct WordGroup {
   // the side maps; hyperboloid/poincare rounded to double (fine for figures, not for far
   // comparisons: compare frames). Its max_relative_edge_error is the compact layout's.
   HyperbolicLayout canonical_layout;
+  WordPlacement placement;  // the same placement, factored (with `layout`)
   double seconds = 0;
 };
 
