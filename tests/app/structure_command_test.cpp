@@ -204,9 +204,12 @@ TEST(StructureCommand, QuadPrecisionOnTheCommonRefinement) {
 
 // Item 10 of issue 5 on real meshes: every closed genus >= 2 model of ../shared that the pipeline
 // handles gets the invariants of the built-in surface. The other closed genus >= 2 models are
-// refused with a reason, not passed on, and are listed in the notes of issue 5: boot.obj (the
-// sides mismatch by 1e-5 at reach 32.3, beyond quadruple precision), feline.off and seahorse.off
-// (no circle pattern on that triangulation). casting.off is RetriesOtherBasePointsWhenTheSidesMismatch's.
+// refused with a reason, not passed on, and are listed in the notes of issue 5: feline.off and
+// seahorse.off (no circle pattern on that triangulation). casting.off is
+// RetriesOtherBasePointsWhenTheSidesMismatch's. boot.obj (genus 12, reach 32.3, where the direct
+// layout's sides mismatch by 1.6e-5) gets its group and its atlas from the word path
+// (word_group.hpp, atlas placement "words"): relation 6.5e-16, sides 8.3e-16, atlases 4.7e-12 /
+// 5.7e-12, ~49 s wall on the shared 2-core machine (most of it the five base points' quad layouts).
 struct SharedClosedMesh {
   const char* file;
   int genus;
@@ -259,7 +262,8 @@ INSTANTIATE_TEST_SUITE_P(ClosedGenusTwoAndMore, StructureOnSharedMeshes,
                                            SharedClosedMesh{"fertility_46k.off", 4}, SharedClosedMesh{"9handles.off", 9, 5718},
                                            SharedClosedMesh{"genus2.off", 2}, SharedClosedMesh{"genus3.off", 3},
                                            SharedClosedMesh{"joint.off", 2}, SharedClosedMesh{"triple_torus.off", 3},
-                                           SharedClosedMesh{"vase.off", 2}, SharedClosedMesh{"double_torus.obj", 2}),
+                                           SharedClosedMesh{"vase.off", 2}, SharedClosedMesh{"double_torus.obj", 2},
+                                           SharedClosedMesh{"boot.obj", 12}),
                          [](const ::testing::TestParamInfo<SharedClosedMesh>& info) {
                            std::string name = info.param.file;
                            name = name.substr(0, name.find('.'));
