@@ -403,7 +403,7 @@ Action add_structure_command(CLI::App& app, const GlobalOptions& global) {
       render::write_svg(figure, (out / "surface.svg").string());
       files.push_back("surface.svg");
     }
-    const GeodesicDomain geodesic = geodesic_domain(domain, layout, group);
+    const GeodesicDomain geodesic = geodesic_domain(domain, layout, group, chosen->placement ? &*chosen->placement : nullptr);
     {
       const render::Scene figure = render::geodesic_domain_figure(tiles, geodesic, group);
       render::write_svg(figure, (out / "poincare_geodesic.svg").string());

@@ -566,7 +566,9 @@ HyperbolicAtlas hyperbolic_atlas(const FundamentalDomain& domain, const Hyperbol
         };
         // Factored charts keep the frames' candidate only: the word's product cancels far out.
         for (int c = 0; c < (wp ? 1 : 2); ++c) {
-          auto [residual, klein_residual] = direct_residuals(candidates[c]);
+          // Factored charts are measured locally only: M z_i far out rounds to eps e^(2 reach)
+          // of noise (boot.obj: 5.7e-12 that way, under kDirectResidual).
+          auto [residual, klein_residual] = wp ? std::pair<double, double>{1, 1} : direct_residuals(candidates[c]);
           if (!(std::max(residual, klein_residual) <= kDirectResidual)) std::tie(residual, klein_residual) = local_residuals(c);
           // The better candidate by both residuals (a hyperbolic residual alone once picked a
           // garbage word product).

@@ -234,6 +234,7 @@ void expect_hyperbolic_targets(const nlohmann::json& j, int genus) {
     EXPECT_TRUE(atlas["all_injective"].get<bool>());
     EXPECT_LT(atlas["max_transition_residual"].get<double>(), 1e-9);
   }
+  EXPECT_LT(j["geodesic_domain"]["max_side_mismatch"].get<double>(), 1e-9);
 }
 
 TEST_P(StructureOnSharedMeshes, MeetTheTargets) {

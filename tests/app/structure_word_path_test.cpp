@@ -33,7 +33,8 @@ TEST(StructureCommand, TheWordPathMeetsTheTargets) {
   const nlohmann::json w = read_json(dir / "words" / "structure.json");
   EXPECT_EQ(w["layout"]["group_path"], "words");
   EXPECT_TRUE(w["layout"]["word_group"]["ok"].get<bool>());
-  // From the metric polished in quad: the targets far below 1e-9 (measured 4.6e-24, 4.5e-24, 1.1e-18).
+  // From the metric polished in quad: the targets far below 1e-9 (measured: relation 6.2e-25, sides
+  // 5.9e-25, atlases 5.1e-25 / 6.2e-25 through the word placement, geodesic sides 4.1e-25).
   EXPECT_LT(w["relation_residual"].get<double>(), 1e-20);
   EXPECT_LT(w["layout"]["max_side_mismatch"].get<double>(), 1e-20);
   EXPECT_NEAR(w["layout"]["domain_area"].get<double>(), 8 * std::numbers::pi, 1e-9 * 8 * std::numbers::pi);
@@ -44,9 +45,14 @@ TEST(StructureCommand, TheWordPathMeetsTheTargets) {
     EXPECT_EQ(atlas["placement"], "words");
     EXPECT_LT(atlas["max_transition_residual"].get<double>(), 1e-15);
   }
+  // The geodesic domain from the corners' factored frames (geodesic_domain.hpp).
+  EXPECT_LT(w["geodesic_domain"]["max_side_mismatch"].get<double>(), 1e-15);
+  EXPECT_NEAR(w["geodesic_domain"]["area"].get<double>(), 8 * std::numbers::pi, 1e-12);
   for (const auto& g : w["fuchsian_group"]) EXPECT_GT(std::abs(g["trace"].get<double>()), 2.0) << g["name"];
-  std::printf("words: relation %.3g, sides %.3g, atlas %.3g / %.3g\n", w["relation_residual"].get<double>(),
-              w["layout"]["max_side_mismatch"].get<double>(), w["atlas"]["max_transition_residual"].get<double>(),
+  std::printf("words: relation %.3g, sides %.3g, geodesic sides %.3g, area - 8 pi %.3g, atlas %.3g / %.3g\n",
+              w["relation_residual"].get<double>(), w["layout"]["max_side_mismatch"].get<double>(),
+              w["geodesic_domain"]["max_side_mismatch"].get<double>(), w["geodesic_domain"]["area"].get<double>() - 8 * std::numbers::pi,
+              w["atlas"]["max_transition_residual"].get<double>(),
               w["hyperbolic_atlas"]["max_transition_residual"].get<double>());
 }
 

@@ -25,7 +25,13 @@ struct GeodesicDomain {
   double max_side_mismatch = 0;
 };
 
-// Precondition: `group` was computed from `domain` and `layout`.
-GeodesicDomain geodesic_domain(const FundamentalDomain& domain, const HyperbolicLayout& layout, const FuchsianGroup& group);
+struct WordPlacement;  // word_group.hpp
+
+// Precondition: `group` was computed from `domain` and `layout`. With `placement` (the word
+// path's, word_group.hpp) the angles and the side mismatch are measured on the corners' factored
+// SU(1,1) frames, corner k seen from corner j as (w_j k_j)^-1 (w_k k_k): the layout's double
+// corners at reach 32 (boot.obj) kept no digits there (side mismatch 32.3, area off by 2.5e-4).
+GeodesicDomain geodesic_domain(const FundamentalDomain& domain, const HyperbolicLayout& layout, const FuchsianGroup& group,
+                               const WordPlacement* placement = nullptr);
 
 }  // namespace erlangen
