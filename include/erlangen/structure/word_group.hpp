@@ -72,7 +72,7 @@ struct WordGroup {
   int crossing_runs = 0;               // maximal runs of the compact cut (each with its partner)
   double max_crossing_mismatch = 0;    // how well each run's one map glues all its edges
   double max_word_length = 0;          // longest word (crossings) of a canonical domain face
-  double canonical_reach = 0;          // the canonical domain's reach from its root face, as placed
+  double canonical_reach = 0;          // the canonical domain's reach from its centre of mass, as placed (there at the origin)
   // Per face of the canonical domain (= of the surface): its word's matrix, carrying the
   // compact layout's copy of the face to the canonical domain's.
   std::vector<QuadSu11> face_element;
