@@ -403,6 +403,17 @@ Action add_structure_command(CLI::App& app, const GlobalOptions& global) {
       files.push_back("surface.svg");
     }
     const GeodesicDomain geodesic = geodesic_domain(domain, layout, group, chosen->placement ? &*chosen->placement : nullptr);
+    // Without the words' placement the geodesic polygon is built on the layout's double corners,
+    // which keep ~eps e^(2 reach): garbage beyond reach ~10 (fertility.off 4.1, 9handles.off 19).
+    // The group and the atlases do not depend on it; its figure and JSON do.
+    if (!(geodesic.max_side_mismatch <= kSideTarget)) {
+      char warning[300];
+      std::snprintf(warning, sizeof warning,
+                    "the geodesic domain lost precision: its paired sides mismatch by %.2g (corners in double at reach %.1f); "
+                    "poincare_geodesic.svg is unreliable (--group-path words places it exactly)",
+                    geodesic.max_side_mismatch, reach);
+      print_warnings({warning}, global);
+    }
     {
       const render::Scene figure = render::geodesic_domain_figure(tiles, geodesic, group);
       render::write_svg(figure, (out / "poincare_geodesic.svg").string());

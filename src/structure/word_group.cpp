@@ -203,10 +203,10 @@ WordGroup word_group(const HalfedgeMesh& surface, const EdgeData<Quad>& lengths,
 
   // 3. Each canonical face's word, breadth first within the canonical domain from `root`.
   const HalfedgeMesh& canonical = domain.disk;
-  const Index F = canonical.face_count();
-  std::vector<int> depth(static_cast<std::size_t>(F));
+  const Index face_count = canonical.face_count();
+  std::vector<int> depth(static_cast<std::size_t>(face_count));
   auto walk = [&](Index root) {
-    out.face_element.assign(std::size_t(F), QuadSu11{});
+    out.face_element.assign(std::size_t(face_count), QuadSu11{});
     std::fill(depth.begin(), depth.end(), -1);
     std::queue<Index> queue;
     depth[std::size_t(root)] = 0;
@@ -239,12 +239,12 @@ WordGroup word_group(const HalfedgeMesh& surface, const EdgeData<Quad>& lengths,
     // Re-rooted at the face nearest the canonical domain's centre of mass: words then grow with
     // the distance from the centre, not from an extremity (twice as far).
     QuadPoint centre = QuadPoint::Zero();
-    std::vector<QuadPoint> places(static_cast<std::size_t>(F));
-    for (Index f = 0; f < F; ++f) centre += places[std::size_t(f)] = place(f);
+    std::vector<QuadPoint> places(static_cast<std::size_t>(face_count));
+    for (Index f = 0; f < face_count; ++f) centre += places[std::size_t(f)] = place(f);
     centre /= quad_sqrt(centre.z() * centre.z() - centre.x() * centre.x() - centre.y() * centre.y());
     Index root = 0;
     Quad nearest = std::numeric_limits<double>::infinity();
-    for (Index f = 0; f < F; ++f) {
+    for (Index f = 0; f < face_count; ++f) {
       const QuadPoint& p = places[std::size_t(f)];
       const Quad minus_dot = p.z() * centre.z() - p.x() * centre.x() - p.y() * centre.y();  // cosh of the distance
       if (minus_dot < nearest) nearest = minus_dot, root = f;
@@ -254,14 +254,14 @@ WordGroup word_group(const HalfedgeMesh& surface, const EdgeData<Quad>& lengths,
     // And placed with that centre at the origin (the compact layout's origin is the root's copy's
     // centre, not the canonical domain's): boot.obj's reach 34.0 became 32.3.
     centre = QuadPoint::Zero();
-    for (Index f = 0; f < F; ++f) centre += place(f);
+    for (Index f = 0; f < face_count; ++f) centre += place(f);
     centre /= quad_sqrt(centre.z() * centre.z() - centre.x() * centre.x() - centre.y() * centre.y());
     const Quad planar = quad_sqrt(centre.x() * centre.x() + centre.y() * centre.y());
     if (planar > 0) {
       const QuadSu11 to_centre = inverse(translation_from_origin(acoshq(centre.z()), centre.x() / planar, centre.y() / planar));
       for (QuadSu11& w : out.face_element) w = to_centre * w;
     }
-    for (Index f = 0; f < F; ++f) {
+    for (Index f = 0; f < face_count; ++f) {
       out.canonical_reach = std::max(out.canonical_reach, double(acoshq(std::max(Quad(1), place(f).z()))));
       out.max_word_length = std::max(out.max_word_length, double(depth[std::size_t(f)]));
     }
@@ -342,8 +342,8 @@ WordGroup word_group(const HalfedgeMesh& surface, const EdgeData<Quad>& lengths,
   }
   const std::size_t corners = corner_word.size();
   group.relation_residual = std::numeric_limits<double>::infinity();
-  for (std::size_t first = 0; first < corners; ++first) {
-    std::size_t at = first;
+  for (std::size_t first_corner = 0; first_corner < corners; ++first_corner) {
+    std::size_t at = first_corner;
     QuadSu11 product;
     bool walked = true;
     for (const Factored& T : word) {
@@ -352,9 +352,9 @@ WordGroup word_group(const HalfedgeMesh& surface, const EdgeData<Quad>& lengths,
       std::size_t to = corners;
       QuadSu11 local;
       for (std::size_t k = 0; k < corners; ++k) {
-        const QuadSu11 L = inverse(corner_frame[k]) * (inverse(corner_word[k]) * T.left) * leave;
-        const double d = double(2 * std::asinh(std::sqrt(static_cast<long double>(norm(L.b)))));
-        if (d < nearest) nearest = d, to = k, local = L;
+        const QuadSu11 candidate = inverse(corner_frame[k]) * (inverse(corner_word[k]) * T.left) * leave;
+        const double d = double(2 * std::asinh(std::sqrt(static_cast<long double>(norm(candidate.b)))));
+        if (d < nearest) nearest = d, to = k, local = candidate;
       }
       if (!(nearest < 1e-3)) {
         walked = false;
@@ -363,7 +363,7 @@ WordGroup word_group(const HalfedgeMesh& surface, const EdgeData<Quad>& lengths,
       product = local * product;
       at = to;
     }
-    if (walked && at == first) group.relation_residual = std::min(group.relation_residual, displacement(product));
+    if (walked && at == first_corner) group.relation_residual = std::min(group.relation_residual, displacement(product));
   }
   if (options.layout) {
     // Every canonical face where its word puts its compact copy: no development beyond the
