@@ -138,9 +138,10 @@ Action add_structure_command(CLI::App& app, const GlobalOptions& global) {
       ->capture_default_str();
   app.add_option("--group-path", o->group_path,
                  "Genus >= 2: the Fuchsian group from the developed domain, and when that misses the 1e-9 side "
-                 "target from words in a compact domain's side maps (when-needed), or from the words always "
-                 "(words; with the quadruple-precision metric)")
-      ->check(CLI::IsMember({"when-needed", "words"}))
+                 "target beyond reach 10 from words in a compact domain's side maps, before other base points are "
+                 "tried (when-needed); from the words always (words; with the quadruple-precision metric); or from "
+                 "the developed domain only, other base points tried when it misses (direct)")
+      ->check(CLI::IsMember({"when-needed", "words", "direct"}))
       ->capture_default_str();
   app.add_option("--layers", o->layers, "Universal cover: group elements up to this word length")
       ->check(CLI::Range(0, 6))
@@ -223,6 +224,7 @@ Action add_structure_command(CLI::App& app, const GlobalOptions& global) {
       bool quad_lengths = false;  // laid out from the metric polished in quadruple precision
       nlohmann::json word_group;  // when the group came as words in a compact domain's side maps
       std::optional<WordPlacement> placement;  // the words' factored placement of the layout, when used
+      std::optional<HyperbolicAtlas> atlas;    // once its group meets the side target
     };
     // A curvature residual K moves a vertex at reach d by ~K sinh(d) (quad_polish.hpp): the
     // double metric's K ~ 5e-15 keeps the 1e-9 targets up to d ~ 10, beyond which the domain is
@@ -315,32 +317,68 @@ Action add_structure_command(CLI::App& app, const GlobalOptions& global) {
       }
       return a;
     };
-    std::unique_ptr<Attempt> chosen = attempt(o->base_vertex ? std::optional<Index>(Index(*o->base_vertex)) : std::nullopt);
-    // Paired sides that no longer match mean the layout ran out of digits (domains of high genus
-    // reach far into the disk; the reach swings with the base point, 13-25 over five base points
-    // of fertility_46k.off). Unless the user chose the base point, try a few other central ones
-    // and keep the best.
-    nlohmann::json attempts = nlohmann::json::array();
-    attempts.push_back({{"base_vertex", chosen->basis.base_vertex}, {"reach", chosen->reach},
-                        {"max_side_mismatch", chosen->group.max_side_mismatch}, {"quad_lengths", chosen->quad_lengths}});
     constexpr double kSideTarget = 1e-9;
-    if (!o->base_vertex && !(chosen->group.max_side_mismatch <= kSideTarget)) {
+    // A domain developed in quad that still misses ran out of digits by its reach (quad frames keep
+    // ~eps_quad e^(2 reach)): the words keep ~eps_quad e^reach and cost one compact layout (2.8 s on
+    // boot.obj), where another base point costs a whole quad relayout (19 s of boot's 37.6 s went to
+    // five of them; casting.off's default base point reaches 35, the words place it exactly).
+    auto words_when_needed = [&](Attempt& a) {
+      if (a.group.max_side_mismatch <= kSideTarget || !a.quad_lengths || !a.word_group.empty() || o->group_path == "direct") return;
+      group_from_words(a, refined_hyperbolic_lengths(a.basis.refined, closed, polished->lengths));
+    };
+    // The atlas of an attempt whose sides meet the target, and whether it is one: charts that fold
+    // or miss faces, or transitions that miss, send the run on to another base point like the sides
+    // (the words keep the group at any reach, the charts' Klein coordinates only to ~35 from their
+    // origins, even in quad).
+    auto meets_sides = [&](const Attempt& a) { return a.group.max_side_mismatch <= kSideTarget; };
+    auto atlas_residual_of = [](const HyperbolicAtlas& atlas) {
+      return std::max(atlas.max_transition_residual, atlas.max_klein_transition_residual);
+    };
+    auto usable = [&](Attempt& a) {
+      if (!meets_sides(a)) return false;
+      if (!a.atlas) {
+        progress("atlases");
+        const Clock::time_point s0 = Clock::now();
+        a.atlas = hyperbolic_atlas(a.domain, a.layout, a.group, a.placement ? &*a.placement : nullptr);
+        seconds["atlas"] = seconds.value("atlas", 0.0) + since(s0);
+      }
+      return a.atlas->all_injective && a.atlas->covers_every_face && atlas_residual_of(*a.atlas) <= kSideTarget;
+    };
+    auto attempt_json = [](const Attempt& a) -> nlohmann::json {
+      nlohmann::json j = {{"base_vertex", a.basis.base_vertex}, {"reach", a.reach}, {"max_side_mismatch", a.group.max_side_mismatch},
+                          {"quad_lengths", a.quad_lengths}, {"group_path", a.placement ? "words" : "direct"}};
+      if (a.atlas)
+        j["atlas"] = {{"all_injective", a.atlas->all_injective}, {"covers_every_face", a.atlas->covers_every_face},
+                      {"max_transition_residual", std::max(a.atlas->max_transition_residual, a.atlas->max_klein_transition_residual)}};
+      return j;
+    };
+    // Every base point: the developed domain, then the words where it misses by reach.
+    auto attempt_at = [&](std::optional<Index> base_vertex) {
+      std::unique_ptr<Attempt> a = attempt(base_vertex);
+      words_when_needed(*a);
+      return a;
+    };
+    std::unique_ptr<Attempt> chosen = attempt_at(o->base_vertex ? std::optional<Index>(Index(*o->base_vertex)) : std::nullopt);
+    // Paired sides that still do not match, or an atlas that is none, mean the layout ran out of
+    // digits (domains of high genus reach far into the disk; the reach swings with the base point,
+    // 13-25 over five base points of fertility_46k.off). Unless the user chose the base point, try
+    // a few other central ones and keep the first usable one, or the best sides.
+    nlohmann::json attempts = nlohmann::json::array();
+    const bool first_usable = usable(*chosen);
+    attempts.push_back(attempt_json(*chosen));
+    if (!o->base_vertex && !first_usable) {
       const std::vector<Index> candidates = base_vertex_candidates(closed, lengths, 5);
-      for (std::size_t c = 1; c < candidates.size() && !(chosen->group.max_side_mismatch <= kSideTarget); ++c) {
+      for (std::size_t c = 1; c < candidates.size() && !usable(*chosen); ++c) {
         if (!global.quiet)
-          std::fprintf(stderr, "structure: side mismatch %.2g (reach %.1f); trying base vertex %d\n",
-                       chosen->group.max_side_mismatch, chosen->reach, int(candidates[c]));
-        std::unique_ptr<Attempt> next = attempt(candidates[c]);
-        attempts.push_back({{"base_vertex", next->basis.base_vertex}, {"reach", next->reach},
-                            {"max_side_mismatch", next->group.max_side_mismatch}, {"quad_lengths", next->quad_lengths}});
-        if (next->group.max_side_mismatch < chosen->group.max_side_mismatch) chosen = std::move(next);
+          std::fprintf(stderr, "structure: side mismatch %.2g%s (reach %.1f); trying base vertex %d\n", chosen->group.max_side_mismatch,
+                       meets_sides(*chosen) ? ", the atlas is none" : "", chosen->reach, int(candidates[c]));
+        std::unique_ptr<Attempt> next = attempt_at(candidates[c]);
+        const bool next_usable = usable(*next);
+        attempts.push_back(attempt_json(*next));
+        if (next_usable || (!meets_sides(*chosen) && next->group.max_side_mismatch < chosen->group.max_side_mismatch))
+          chosen = std::move(next);
       }
     }
-    // Only after the base points: the atlas still works from the domain's developed frames
-    // (Lorentz, ~eps e^(2 reach)), and a word group that stopped the retries left casting.off at
-    // its default base point (reach 35), whose atlas charts fold; its third reaches 20.9.
-    if (!(chosen->group.max_side_mismatch <= kSideTarget) && chosen->quad_lengths && chosen->word_group.empty())
-      group_from_words(*chosen, refined_hyperbolic_lengths(chosen->basis.refined, closed, polished->lengths));
     CanonicalBasis& basis = chosen->basis;
     const LoopShortening& shortening = chosen->shortening;
     const FundamentalDomain& domain = chosen->domain;
@@ -362,14 +400,18 @@ Action add_structure_command(CLI::App& app, const GlobalOptions& global) {
       print_warnings({warning}, global);
     }
 
-    progress("atlases");
-    t = Clock::now();
-    const HyperbolicAtlas atlas = hyperbolic_atlas(domain, layout, group, chosen->placement ? &*chosen->placement : nullptr);
-    seconds["atlas"] = since(t);
+    if (!chosen->atlas) {
+      // Sides between the 1e-9 target and the 1e-6 refusal: the atlas was not needed to choose.
+      progress("atlases");
+      t = Clock::now();
+      chosen->atlas = hyperbolic_atlas(domain, layout, group, chosen->placement ? &*chosen->placement : nullptr);
+      seconds["atlas"] = since(t);
+    }
+    const HyperbolicAtlas& atlas = *chosen->atlas;
     // As for the sides: charts that fold or transitions that miss by more than the side threshold
     // are no atlas (seen at genus 6 with a far-reaching base point), so refuse; between the 1e-9
     // target and that, write it and say so.
-    const double atlas_residual = std::max(atlas.max_transition_residual, atlas.max_klein_transition_residual);
+    const double atlas_residual = atlas_residual_of(atlas);
     if (!atlas.all_injective || !atlas.covers_every_face || !(atlas_residual <= 1e-6)) {
       throw SolverError("the atlas lost precision: " +
                         std::string(!atlas.covers_every_face ? "its charts miss faces"
@@ -402,16 +444,16 @@ Action add_structure_command(CLI::App& app, const GlobalOptions& global) {
       render::write_svg(figure, (out / "surface.svg").string());
       files.push_back("surface.svg");
     }
+    // On the words' placement or the layout's quad frames (geodesic_domain.hpp), so it misses
+    // only where the group itself does; the group and the atlases do not depend on it, its
+    // figure and JSON do.
     const GeodesicDomain geodesic = geodesic_domain(domain, layout, group, chosen->placement ? &*chosen->placement : nullptr);
-    // Without the words' placement the geodesic polygon is built on the layout's double corners,
-    // which keep ~eps e^(2 reach): garbage beyond reach ~10 (fertility.off 4.1, 9handles.off 19).
-    // The group and the atlases do not depend on it; its figure and JSON do.
     if (!(geodesic.max_side_mismatch <= kSideTarget)) {
       char warning[300];
       std::snprintf(warning, sizeof warning,
-                    "the geodesic domain lost precision: its paired sides mismatch by %.2g (corners in double at reach %.1f); "
-                    "poincare_geodesic.svg is unreliable (--group-path words places it exactly)",
-                    geodesic.max_side_mismatch, reach);
+                    "the geodesic domain's paired sides mismatch by %.2g, above the 1e-9 target (placed from the %s at reach %.1f); "
+                    "poincare_geodesic.svg is unreliable",
+                    geodesic.max_side_mismatch, chosen->placement ? "words" : "layout's frames", reach);
       print_warnings({warning}, global);
     }
     {
@@ -503,7 +545,8 @@ Action add_structure_command(CLI::App& app, const GlobalOptions& global) {
                    {"tiles", tiles.size()}};
     j["geodesic_domain"] = {{"area", geodesic.area},
                             {"interior_angles", geodesic.interior_angles},
-                            {"max_side_mismatch", geodesic.max_side_mismatch}};
+                            {"max_side_mismatch", geodesic.max_side_mismatch},
+                            {"placement", chosen->placement ? "words" : "layout"}};
     // The real projective atlas is `atlas` for every genus (issue 6); for genus >= 2 it is the
     // Klein atlas induced by the hyperbolic one.
     j["atlas"] = atlas_summary_json(atlas, group, true);

@@ -204,10 +204,19 @@ QuadFrame chart_frame(const ChartPlacement& chart, const std::vector<QuadFrame>&
 // corner onto a near one cancels from ~e^(10 reach) to O(e^reach), more than even quadruple
 // precision holds (this was the 1e-6 transition residual at genus 5). The walk's matrices are
 // quotients of two frames, which keep ~eps e^(2 reach) (quad_precision.hpp).
+// Which faces of the core a chart's walk takes: every one (restarting at faces it did not reach,
+// placed by the empty word like the root), or only those reached from the root. A patch takes
+// its root's piece only: the pieces of its core lie where the domain puts them, which on the word
+// path of 9handles.off (reach 34.7) set one 23-face patch 38 from its origin, beyond what its Klein
+// coordinates resolve even in quad (a face's signed area came out -2e-52); the faces it leaves
+// start patches of their own.
+enum class ChartWalk { EveryCoreFace, RootPiece };
+
 AtlasChart build_chart(const std::string& name, const std::vector<char>& core, const FundamentalDomain& domain,
                        const std::vector<QuadPoint>& layout, const std::vector<QuadFrame>& F, const FuchsianGroup& group,
                        const std::vector<Index>& glued, const std::vector<int>& glued_side, std::size_t surface_vertices,
-                       Index first_root, bool recentre, const WordPlacement* wp, ChartPlacement& placement) {
+                       Index first_root, bool recentre, const WordPlacement* wp, ChartPlacement& placement,
+                       ChartWalk walk = ChartWalk::EveryCoreFace) {
   const HalfedgeMesh& disk = domain.disk;
   const std::vector<FactoredSideMap>& side_maps = group.factored_side_maps;
   AtlasChart chart;
@@ -264,9 +273,10 @@ AtlasChart build_chart(const std::string& name, const std::vector<char>& core, c
     return true;
   };
   auto frame_of = [&](Index f, const GroupWord& word) -> QuadFrame { return chart_frame(placement, F, disk, f, word); };
-  // The walk starts at `first_root` (the chart's origin), then at any member face it did not
-  // reach (placed by the empty word like the root).
-  for (Index r = -1; r < disk.face_count(); ++r) {
+  // The walk starts at `first_root` (the chart's origin), then (EveryCoreFace) at any member face
+  // it did not reach.
+  const Index last_root = walk == ChartWalk::EveryCoreFace ? disk.face_count() : 0;
+  for (Index r = -1; r < last_root; ++r) {
     const Index root = r < 0 ? first_root : r;
     if (!member[std::size_t(root)] || placed[std::size_t(root)]) continue;
     // Factored: the root's element relative to the chart's first root, w_first^-1 w_root.
@@ -442,7 +452,7 @@ HyperbolicAtlas hyperbolic_atlas(const FundamentalDomain& domain, const Hyperbol
         }
     placements.emplace_back();
     atlas.charts.push_back(build_chart("patch " + std::to_string(++atlas.patches), core, domain, layout, F, group,
-                                       glued, glued_side, nv, root, true, wp, placements.back()));
+                                       glued, glued_side, nv, root, true, wp, placements.back(), ChartWalk::RootPiece));
     for (Index f : atlas.charts.back().faces) covered[std::size_t(f)] = 1;
     atlas.all_injective = atlas.all_injective && atlas.charts.back().injective;
   }

@@ -1,13 +1,14 @@
 #include "erlangen/structure/geodesic_domain.hpp"
 
-#include "erlangen/hyperbolic/mobius.hpp"
-#include "erlangen/structure/atlas.hpp"
 #include "erlangen/structure/word_group.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <complex>
 #include <numbers>
+#include <stdexcept>
+#include <string>
+#include <vector>
 
 namespace erlangen {
 
@@ -61,25 +62,47 @@ GeodesicDomain factored_geodesic_domain(const FundamentalDomain& domain, const H
   return g;
 }
 
-}  // namespace
+// F^-1 = J F^T J for F in SO+(2,1), J = diag(1, 1, -1).
+QuadFrame lorentz_inverse(const QuadFrame& f) {
+  const QuadFrame J = QuadPoint(1, 1, -1).asDiagonal();
+  return J * f.transpose() * J;
+}
+// How far a Lorentz matrix moves the origin: sinh d = |(x, y)| of its image, which keeps the
+// digits of a small d where acosh(t) would lose half of them.
+double origin_distance(const QuadFrame& m) {
+  return double(std::asinh(std::sqrt(static_cast<long double>(m(0, 2) * m(0, 2) + m(1, 2) * m(1, 2)))));
+}
 
-GeodesicDomain geodesic_domain(const FundamentalDomain& domain, const HyperbolicLayout& layout, const FuchsianGroup& group,
-                               const WordPlacement* placement) {
-  if (placement) return factored_geodesic_domain(domain, layout, *placement);
-  using hyperbolic::PoincarePoint;
+// The direct layout's corners, in its quadruple-precision frames: corner k is the origin of the
+// frame C_k of the side leaving it, and corner j is seen from it as C_k^-1 C_j, a quotient of two
+// frames with entries ~e^reach that cancels to O(1) keeping ~eps_quad e^(2 reach). The side maps
+// are used factored, T = to from^-1, as (C_k^-1 to)(from^-1 C_j) (fuchsian_group.hpp), so a
+// mismatch is measured as the group's own side mismatch is. The layout's double corners keep
+// ~eps e^(2 reach) of hyperbolic accuracy instead: 1.8e-7 on genus3.off, 19.4 on 9handles.off.
+GeodesicDomain framed_geodesic_domain(const FundamentalDomain& domain, const HyperbolicLayout& layout,
+                                      const FuchsianGroup& group) {
   GeodesicDomain g;
   const std::size_t n = domain.sides.size();
+  if (group.factored_side_maps.size() != n)
+    throw std::invalid_argument("geodesic_domain: the group has " + std::to_string(group.factored_side_maps.size()) +
+                                " factored side maps for " + std::to_string(n) + " sides (not fuchsian_group() of this domain)");
+  std::vector<QuadFrame> corner, corner_inverse;
   for (const DomainSide& side : domain.sides) {
-    g.corners.push_back(layout.hyperboloid[std::size_t(domain.disk.tail(side.halfedges.front()))]);
+    const Index x = side.halfedges.front();
+    g.corners.push_back(layout.hyperboloid[std::size_t(domain.disk.tail(x))]);
     g.labels.push_back(side.label);
+    corner.push_back(layout.halfedge_frame[std::size_t(x)]);
+    corner_inverse.push_back(lorentz_inverse(corner.back()));
   }
-  auto poincare = [](const HyperboloidPoint& p) { return PoincarePoint(hyperboloid_to_poincare(p)); };
+  auto direction = [&](std::size_t from, std::size_t to) {
+    const QuadPoint p = (corner_inverse[from] * corner[to]).col(2);
+    return std::complex<long double>(static_cast<long double>(p.x()), static_cast<long double>(p.y()));
+  };
   double angle_sum = 0;
   for (std::size_t k = 0; k < n; ++k) {
-    // Move the corner to 0 with the next corner on the positive axis; the interior angle is the
-    // counter-clockwise turn from the next corner's direction to the previous one's.
-    const hyperbolic::Mobius m = hyperbolic::Mobius::normalizing(poincare(g.corners[k]), poincare(g.corners[(k + 1) % n]));
-    double angle = std::arg(m.apply(poincare(g.corners[(k + n - 1) % n]).z));
+    // The counter-clockwise turn from the next corner's direction to the previous one's, both
+    // seen from corner k (geodesics from the origin are radial).
+    double angle = double(std::arg(direction(k, (k + n - 1) % n) / direction(k, (k + 1) % n)));
     if (angle <= 0) angle += 2 * std::numbers::pi;
     g.interior_angles.push_back(angle);
     angle_sum += angle;
@@ -88,11 +111,22 @@ GeodesicDomain geodesic_domain(const FundamentalDomain& domain, const Hyperbolic
   for (std::size_t k = 0; k < n; ++k) {
     // T_{side k} carries the partner's end onto side k's start and the partner's start onto its end.
     const std::size_t p = std::size_t(domain.sides[k].partner);
-    const Eigen::Matrix3d t = word_matrix(group, side_map_word(domain, group, int(k)));
-    g.max_side_mismatch = std::max({g.max_side_mismatch, hyperbolic_distance(t * g.corners[(p + 1) % n], g.corners[k]),
-                                    hyperbolic_distance(t * g.corners[p], g.corners[(k + 1) % n])});
+    const FactoredSideMap& T = group.factored_side_maps[k];
+    const QuadFrame from_inverse = lorentz_inverse(T.from);
+    auto mismatch = [&](std::size_t to, std::size_t from) {
+      return origin_distance((corner_inverse[to] * T.to) * (from_inverse * corner[from]));
+    };
+    g.max_side_mismatch = std::max({g.max_side_mismatch, mismatch(k, (p + 1) % n), mismatch((k + 1) % n, p)});
   }
   return g;
+}
+
+}  // namespace
+
+GeodesicDomain geodesic_domain(const FundamentalDomain& domain, const HyperbolicLayout& layout, const FuchsianGroup& group,
+                               const WordPlacement* placement) {
+  if (placement) return factored_geodesic_domain(domain, layout, *placement);
+  return framed_geodesic_domain(domain, layout, group);
 }
 
 }  // namespace erlangen

@@ -206,7 +206,7 @@ TEST(StructureCommand, QuadPrecisionOnTheCommonRefinement) {
 // handles gets the invariants of the built-in surface. The other closed genus >= 2 models are
 // refused with a reason, not passed on, and are listed in the notes of issue 5: feline.off and
 // seahorse.off (no circle pattern on that triangulation). casting.off is
-// RetriesOtherBasePointsWhenTheSidesMismatch's. boot.obj (genus 12, reach 32.3, where the direct
+// TriesTheWordsBeforeOtherBasePoints's and RetriesOtherBasePointsWhenTheDirectPathMisses's. boot.obj (genus 12, reach 32.3, where the direct
 // layout's sides mismatch by 1.6e-5) gets its group and its atlas from the word path
 // (word_group.hpp, atlas placement "words"): relation 6.5e-16, sides 8.3e-16, atlases 4.7e-12 /
 // 5.7e-12, ~49 s wall on the shared 2-core machine (most of it the five base points' quad layouts).
@@ -234,10 +234,13 @@ void expect_hyperbolic_targets(const nlohmann::json& j, int genus) {
     EXPECT_TRUE(atlas["all_injective"].get<bool>());
     EXPECT_LT(atlas["max_transition_residual"].get<double>(), 1e-9);
   }
-  // The geodesic polygon is exact only on the words' placement; on the layout's double corners it
-  // keeps ~eps e^(2 reach) (measured: genus3 1.8e-7, fertility 4.1, fertility_46k 10.5, 9handles
-  // 19.4), which structure reports as a warning. A known defect (issue 5's notes), not a target met.
-  if (j["atlas"]["placement"] == "words") EXPECT_LT(j["geodesic_domain"]["max_side_mismatch"].get<double>(), 1e-9);
+  // The geodesic polygon on the layout's quad frames or the words' placement, as the atlas
+  // (geodesic_domain.hpp). On the layout's double corners it had kept ~eps e^(2 reach): genus3
+  // 1.8e-7, fertility 4.1, fertility_46k 10.5, 9handles 19.4, casting 5.1.
+  const auto& geodesic = j["geodesic_domain"];
+  EXPECT_EQ(geodesic["placement"], j["atlas"]["placement"]);
+  EXPECT_LT(geodesic["max_side_mismatch"].get<double>(), 1e-9);
+  EXPECT_NEAR(geodesic["area"].get<double>(), 4 * std::numbers::pi * (genus - 1), 1e-8 * genus);
 }
 
 TEST_P(StructureOnSharedMeshes, MeetTheTargets) {
@@ -276,15 +279,37 @@ INSTANTIATE_TEST_SUITE_P(ClosedGenusTwoAndMore, StructureOnSharedMeshes,
                          });
 
 // casting.off (genus 9): its default base point gives a domain reaching 29 whose sides mismatch
-// by 1.1e-8 even from the quadruple-precision metric (frames keep ~eps_quad e^(2 reach) ~ 2e-9);
-// structure then tries other central base points and keeps the best, which reaches 20.9 and meets
-// every target (measured: sides 1.1e-15, relation 6.5e-15, atlases 7.4e-15 / 6.1e-13). Slow:
-// 11-16 s in release, three attempts each laid out in quadruple precision.
-TEST(StructureCommand, RetriesOtherBasePointsWhenTheSidesMismatch) {
+// by 1.1e-8 even from the quadruple-precision metric (frames keep ~eps_quad e^(2 reach) ~ 2e-9).
+// The words (word_group.hpp) place that domain before any other base point is tried (measured:
+// sides 1.3e-11, relation 1.1e-13, geodesic sides 4.6e-12, atlases 8.0e-12 / 8.3e-12, one
+// attempt, ~7.5 s user where the three attempts took 7.5-10).
+TEST(StructureCommand, TriesTheWordsBeforeOtherBasePoints) {
+  if (test::shared_mesh_dir().empty()) GTEST_SKIP() << "../shared/data/meshes is absent";
+  const fs::path dir = test::temp_dir("structure_words_first");
+  const auto r = test::run_cli({"structure", (test::shared_mesh_dir() / "casting.off").string(), "-o",
+                                (dir / "out").string(), "--layers", "0"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::ifstream in(dir / "out" / "structure.json");
+  const auto j = nlohmann::json::parse(in);
+  const auto& attempts = j["fundamental_group"]["base_vertex_attempts"];
+  ASSERT_EQ(attempts.size(), 1u);
+  EXPECT_EQ(attempts[0]["group_path"], "words");
+  EXPECT_EQ(r.err.find("trying base vertex"), std::string::npos) << r.err;
+  EXPECT_GT(j["layout"]["reach"].get<double>(), 25.0);
+  EXPECT_EQ(j["layout"]["group_path"], "words");
+  EXPECT_EQ(j["atlas"]["placement"], "words");
+  expect_hyperbolic_targets(j, 9);
+}
+
+// The same with --group-path direct, which never takes the words: structure then tries other
+// central base points and keeps the best, which reaches 20.9 and meets every target (measured:
+// sides 2.4e-15, relation 1.3e-14, geodesic sides on the layout's frames of the same order,
+// atlases 1.3e-14). Slow: 7.5-16 s in release, three attempts each laid out in quadruple precision.
+TEST(StructureCommand, RetriesOtherBasePointsWhenTheDirectPathMisses) {
   if (test::shared_mesh_dir().empty()) GTEST_SKIP() << "../shared/data/meshes is absent";
   const fs::path dir = test::temp_dir("structure_retry");
   const auto r = test::run_cli({"structure", (test::shared_mesh_dir() / "casting.off").string(), "-o",
-                                (dir / "out").string(), "--layers", "0"});
+                                (dir / "out").string(), "--layers", "0", "--group-path", "direct"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   std::ifstream in(dir / "out" / "structure.json");
   const auto j = nlohmann::json::parse(in);
@@ -297,6 +322,8 @@ TEST(StructureCommand, RetriesOtherBasePointsWhenTheSidesMismatch) {
   for (const auto& a : attempts) found = found || (a["base_vertex"] == j["fundamental_group"]["base_vertex"] && a["max_side_mismatch"].get<double>() == chosen);
   EXPECT_TRUE(found) << "the chosen base point is one of the attempts";
   expect_hyperbolic_targets(j, 9);
+  EXPECT_EQ(j["layout"]["group_path"], "direct");
+  for (const auto& a : attempts) EXPECT_EQ(a["group_path"], "direct");
   EXPECT_EQ(j["layout"]["lengths_precision"], "quad");
   const auto& polish = j["flow"]["quad_polish"];
   EXPECT_TRUE(polish["converged"].get<bool>());

@@ -1,13 +1,16 @@
 #include "erlangen/structure/word_group.hpp"
 
 #include "erlangen/flow/quad_polish.hpp"
+#include "erlangen/structure/geodesic_domain.hpp"
 
 #include "structure_pipeline.hpp"
 
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
+#include <numbers>
 
 namespace erlangen {
 namespace {
@@ -82,6 +85,20 @@ TEST(WordGroup, AgreesWithTheDirectLayoutsGroupAtGenusThree) {
   EXPECT_LT(w.words.group.relation_residual, 1e-20);
   EXPECT_LT(w.words.compact_reach, w.words.canonical_reach);
   for (const Eigen::Matrix3d& g : w.words.group.generators) EXPECT_GT(su11_trace_of_lorentz(g), 2.0);
+  // The geodesic polygon on the direct layout's quad frames and on the words' placement: one
+  // polygon up to the conjugation, so the same angles, and both sides paired to quad precision.
+  const GeodesicDomain framed = geodesic_domain(p.domain, direct_layout, direct);
+  const GeodesicDomain placed = geodesic_domain(p.domain, w.words.canonical_layout, w.words.group, &w.words.placement);
+  ASSERT_EQ(framed.interior_angles.size(), placed.interior_angles.size());
+  double angles = 0;
+  for (std::size_t k = 0; k < framed.interior_angles.size(); ++k)
+    angles = std::max(angles, std::abs(framed.interior_angles[k] - placed.interior_angles[k]));
+  std::printf("geodesic domain: sides %.3g (layout frames) / %.3g (words), angles agree to %.3g\n", framed.max_side_mismatch,
+              placed.max_side_mismatch, angles);
+  EXPECT_LT(framed.max_side_mismatch, 1e-20);
+  EXPECT_LT(placed.max_side_mismatch, 1e-20);
+  EXPECT_LT(angles, 1e-14);
+  EXPECT_NEAR(framed.area, 8 * std::numbers::pi, 1e-13);
 }
 
 // boot.obj (genus 12), whose canonical domain reaches 32: refused by the direct layout (sides 1e-5).

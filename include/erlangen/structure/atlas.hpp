@@ -13,7 +13,8 @@
 // (placed by walking across edges and seams), so every face lies in a chart and neighbouring
 // charts overlap in whole faces. A face whose vertices would get a second position in a chart
 // (the walk came round a loop of the surface) is left out of it; faces no chart holds then get
-// extra "patch" charts (genus >= 3 needs them, see hyperbolic_atlas). The real projective atlas has the same charts in the Klein disk,
+// extra "patch" charts, each one connected piece walked from an uncovered face (genus >= 3 needs
+// them, see hyperbolic_atlas). The real projective atlas has the same charts in the Klein disk,
 // homogeneous coordinates (x/t, y/t, 1), and the same Lorentz matrices as transitions (elements
 // of SO+(2,1) in PGL(3,R)).
 #pragma once
