@@ -208,14 +208,15 @@ TEST(StructureCommand, QuadPrecisionOnTheCommonRefinement) {
 // seahorse.off (no circle pattern on that triangulation). casting.off is
 // TriesTheWordsBeforeOtherBasePoints's and RetriesOtherBasePointsWhenTheDirectPathMisses's. boot.obj (genus 12, reach 32.3, where the direct
 // layout's sides mismatch by 1.6e-5) gets its group and its atlas from the word path
-// (word_group.hpp, atlas placement "words"): relation 6.5e-16, sides 8.3e-16, atlases 4.7e-12 /
-// 5.7e-12, ~49 s wall on the shared 2-core machine (most of it the five base points' quad layouts).
+// (word_group.hpp, atlas placement "words") at its first base point: relation 6.5e-16, sides
+// 8.3e-16, atlases 1.1e-15 / 1.5e-14, geodesic sides 6.3e-16, 13 s user (34 s while five other
+// base points were laid out in quad before the words).
 struct SharedClosedMesh {
   const char* file;
   int genus;
-  // Given as --base-vertex when >= 0: 9handles.off's default run finds vertex 5718 as its fifth
-  // base point (reach 24.3; the first four reach 32-35 and mismatch by 1e-4 to 8) in ~27 s; given,
-  // the run takes ~7 s.
+  // Given as --base-vertex when >= 0: 9handles.off's default run takes the words at its first base
+  // point (reach 34.7, 10.4 s user); vertex 5718 (reach 24.3) keeps the direct quad path, whose
+  // geodesic domain on the layout's frames is checked that far out (sides 2.3e-13), in ~7 s.
   int base_vertex = -1;
 };
 
