@@ -1,6 +1,5 @@
 #include "erlangen/hyperbolic/poincare.hpp"
 
-#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -42,12 +41,11 @@ PoincarePoint point_at_distance(double d, double theta) { return PoincarePoint(s
 
 PoincarePoint geodesic_point(const PoincarePoint& p, const PoincarePoint& q, double t) {
   const Complex w = to_origin(p.z, q.z);
-  // Two points within a few ulps of the circle (a domain reaching 35, casting.off on the word
-  // path) can round w onto or past it: their distance is then beyond double's reach, and the
-  // largest one it holds (~37) draws the same, where atanh(1) made the figure non-finite.
-  const double r = std::min(std::abs(w), std::nextafter(1.0, 0.0));
+  const double r = std::abs(w);
   if (r == 0) return p;
-  const double d = 2 * std::atanh(r);
+  // distance() rather than 2 atanh|w|: two points near the circle far apart round |w| to 1 (a
+  // domain reaching 35, casting.off on the word path), where atanh made the figure non-finite.
+  const double d = distance(p, q);
   return PoincarePoint(from_origin(p.z, std::tanh(t * d / 2) * (w / r)));
 }
 

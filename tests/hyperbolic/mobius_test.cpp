@@ -99,6 +99,16 @@ TEST(Poincare, GeodesicIsOrthogonalCircleThroughBothPoints) {
     for (std::size_t k = 1; k < line.size(); ++k) length += distance(PoincarePoint(line[k - 1]), PoincarePoint(line[k]));
     EXPECT_NEAR(length, distance(p, q), 1e-9);
   }
+  // Two points 35 from the origin on opposite sides (corners of casting.off's domain on the word
+  // path): |(q - p) / (1 - conj(p) q)| rounds to 1, where 2 atanh of it was infinite and the
+  // polyline NaN. The midpoint is the origin, to what the inputs hold: a point 35 out lies within
+  // ~11 ulps of the circle, so its own position is known to ~0.1 (hyperbolic).
+  const PoincarePoint far_east = point_at_distance(35, 0), far_west = point_at_distance(35, kPi);
+  const auto far_line = geodesic_arc(far_east, far_west).polyline(32);
+  for (const Complex& z : far_line) EXPECT_TRUE(std::isfinite(z.real()) && std::isfinite(z.imag()));
+  const PoincarePoint middle = geodesic_point(far_east, far_west, 0.5);
+  std::printf("far geodesic: midpoint %.3g from the origin\n", distance(middle, PoincarePoint(0, 0)));
+  EXPECT_LT(distance(middle, PoincarePoint(0, 0)), 0.2);
   const GeodesicArc diameter = geodesic_arc(PoincarePoint(-0.3, -0.3), PoincarePoint(0.5, 0.5));
   EXPECT_TRUE(diameter.geodesic.is_diameter);
   EXPECT_NEAR(std::abs(diameter.geodesic.ideal_end - std::polar(1.0, kPi / 4)), 0, 1e-12);
