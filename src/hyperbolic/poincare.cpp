@@ -43,7 +43,9 @@ PoincarePoint geodesic_point(const PoincarePoint& p, const PoincarePoint& q, dou
   const Complex w = to_origin(p.z, q.z);
   const double r = std::abs(w);
   if (r == 0) return p;
-  const double d = 2 * std::atanh(r);
+  // distance() rather than 2 atanh|w|: two points near the circle far apart round |w| to 1 (a
+  // domain reaching 35, casting.off on the word path), where atanh made the figure non-finite.
+  const double d = distance(p, q);
   return PoincarePoint(from_origin(p.z, std::tanh(t * d / 2) * (w / r)));
 }
 
