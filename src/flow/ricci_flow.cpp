@@ -290,9 +290,14 @@ FlowResult ricci_flow(ConformalMetricProblem& problem, const Eigen::VectorXd& in
       char text[80];
       std::snprintf(text, sizeof text, "max |K| = %.3g <= %.3g", error, threshold);
       result.reason = text;
-      // (Nothing to polish when a step already landed at rounding level: angle sums of 2 pi
-      // carry about 1e-15 each.)
-      if (polish_left-- <= 0 || error <= 1e-14) break;
+      // (Nothing to polish when a step already landed at rounding level: an angle sum of 2 pi
+      // carries a few ulps per corner, so 16 eps 2 pi = 2.2e-14 is rounding. A step from there
+      // solves against rounding noise: on the 1M round sphere, whose start is exact (max |K|
+      // 1.02e-14 once the 2 pi low part is counted, just over the 1e-14 used before), it cost a
+      // factorization (the map 3.4 -> 8.2 s) and doubled the layout's edge error, 1.1e-11 ->
+      // 2.1e-11, for max |K| 1.024e-14 -> 1.019e-14.)
+      constexpr double rounding_level = 16 * std::numeric_limits<double>::epsilon() * 2 * std::numbers::pi;
+      if (polish_left-- <= 0 || error <= rounding_level) break;
       // One more full Newton step, kept only if it lowers the error: from an error at the
       // tolerance (~1e-9), a linear solve to 1e-5 of it leaves rounding level. Plain Newton
       // (no reuse) takes a chord step with the last step's factor instead, as good from there.
