@@ -1,5 +1,7 @@
 #include "erlangen/flow/circle_packing.hpp"
 
+#include "erlangen/core/parallel.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -154,7 +156,7 @@ EdgeData<double> CirclePackingProblem::lengths(const Eigen::VectorXd& u) const {
   std::vector<double> radius(m.vertex_count());
   for (Index v = 0; v < m.vertex_count(); ++v) radius[v] = radius_from_u(u[v], background());
   EdgeData<double> l(m);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (m.edge_count() >= kMinParallelItems)
   for (Index e = 0; e < m.edge_count(); ++e) {
     const Index h = HalfedgeMesh::edge_halfedge(e);
     l[e] = circle_packing_length(radius[m.tail(h)], radius[m.head(h)], phi_[e], background());

@@ -1,5 +1,7 @@
 #include "erlangen/flow/conformal_problem.hpp"
 
+#include "erlangen/core/parallel.hpp"
+
 #include <cmath>
 #include <numbers>
 #include <vector>
@@ -24,7 +26,7 @@ Eigen::VectorXd ConformalMetricProblem::curvature(const Eigen::VectorXd& u) cons
   const EdgeData<double> l = lengths(u);
   // The angles in parallel (the costly part), then a serial scatter to the vertices.
   std::vector<std::array<double, 3>> angles(m.face_count());
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (m.face_count() >= kMinParallelItems)
   for (Index f = 0; f < m.face_count(); ++f) {
     const Index h0 = m.face_halfedge(f), h1 = m.next(h0), h2 = m.next(h1);
     // Side k is opposite vertex k = tail(h_k): it is edge(h_{k+1}).
@@ -65,7 +67,7 @@ void ConformalMetricProblem::for_each_face_block(const Eigen::VectorXd& u, const
   const Background bg = background_;
   const EdgeData<double> l = lengths(u);
   std::vector<std::array<double, 2>> dl(m.edge_count());
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (m.edge_count() >= kMinParallelItems)
   for (Index e = 0; e < m.edge_count(); ++e) dl[e] = length_derivatives(u, l, e);
   // Blocks in parallel into a buffer, then visited in face order (the visitor accumulates).
   struct Block {
@@ -73,7 +75,7 @@ void ConformalMetricProblem::for_each_face_block(const Eigen::VectorXd& u, const
   };
   std::vector<Block> blocks(m.face_count());
   auto F = [bg](double x) { return bg == Background::Hyperbolic ? std::sinh(x) : bg == Background::Spherical ? std::sin(x) : x; };
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (m.face_count() >= kMinParallelItems)
   for (Index f = 0; f < m.face_count(); ++f) {
     const Index h[3] = {m.face_halfedge(f), m.next(m.face_halfedge(f)), m.prev(m.face_halfedge(f))};
     std::array<double, 3> side;

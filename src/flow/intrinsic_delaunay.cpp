@@ -1,5 +1,7 @@
 #include "erlangen/flow/intrinsic_delaunay.hpp"
 
+#include "erlangen/core/parallel.hpp"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -43,7 +45,7 @@ bool violates(const std::array<double, 2>& terms, double tolerance) {
 // term, which the caller replaces by criterion_terms'.
 std::vector<double> corner_terms(const HalfedgeMesh& mesh, const EdgeData<double>& lambda, const Eigen::VectorXd& u) {
   std::vector<double> terms(2 * std::size_t(mesh.edge_count()), 0.0);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (mesh.face_count() >= kMinParallelItems)
   for (Index f = 0; f < mesh.face_count(); ++f) {
     const Index h0 = mesh.face_halfedge(f), h[3] = {h0, mesh.next(h0), mesh.prev(h0)};
     double half_log[3], l[3];

@@ -1,5 +1,7 @@
 #include "erlangen/flow/vertex_scaling.hpp"
 
+#include "erlangen/core/parallel.hpp"
+
 #include <cmath>
 
 namespace erlangen {
@@ -39,7 +41,7 @@ VertexScalingProblem::VertexScalingProblem(const HalfedgeMesh& mesh, const EdgeD
 EdgeData<double> VertexScalingProblem::lengths(const Eigen::VectorXd& u) const {
   const HalfedgeMesh& m = mesh();
   EdgeData<double> l(m);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (m.edge_count() >= kMinParallelItems)
   for (Index e = 0; e < m.edge_count(); ++e) {
     const Index h = HalfedgeMesh::edge_halfedge(e);
     l[e] = length_from_log(lambda_[e] + u[m.tail(h)] + u[m.head(h)], background());
