@@ -569,14 +569,30 @@ SphericalUniformization uniformize_sphere(const HalfedgeMesh& mesh, const EdgeDa
     if (v < 0 || v >= mesh.vertex_count()) throw std::invalid_argument("puncture candidate " + std::to_string(v) + " out of range");
   const std::vector<Index> candidates =
       options.puncture_candidates.empty() ? ranked_punctures(mesh, lengths, 3) : options.puncture_candidates;
+  // A converged map can still draw faces facing the centre: pieces near the pole that the
+  // refinement's splits do not turn, or a face of the puncture's star (the input's own chord
+  // triangle, which no split turns); a 400-face sliver cigar keeps 79 at one puncture, 0 at
+  // another (SphericalUniformization.RetriesAtTheNextPunctureWhenTheDrawingIsInverted). The pole
+  // moves with the puncture, so that case is retried too, and the map with the fewest kept.
+  auto inverted = [](const SphericalUniformization& map) { return map.converged() && map.inverted_faces > 0; };
   SphericalUniformizationOptions attempt = options;
   SphericalUniformization result;
   std::string earlier;
   for (std::size_t i = 0; i < candidates.size(); ++i) {
-    result = map_punctured_at(mesh, lengths, attempt, candidates[i]);
-    result.puncture_attempts = int(i + 1);
-    if (result.flow.converged() || options.flips == SphereFlipPolicy::Never || i + 1 == candidates.size()) break;
-    earlier += (earlier.empty() ? "" : "; ") + std::string("puncture ") + std::to_string(candidates[i]) + ": " + result.reason;
+    SphericalUniformization next = map_punctured_at(mesh, lengths, attempt, candidates[i]);
+    next.puncture_attempts = int(i + 1);
+    // Keep the earlier inverted map when this one is no better (a failure, or as many inverted faces).
+    const bool keep_earlier = i > 0 && inverted(result) && (!next.converged() || next.inverted_faces >= result.inverted_faces);
+    const std::string why = !next.flow.converged() ? next.reason
+                            : inverted(next) ? std::to_string(next.inverted_faces) + " faces of the drawn sphere face its centre"
+                                             : std::string();
+    if (keep_earlier) {
+      result.puncture_attempts = next.puncture_attempts;
+    } else {
+      result = std::move(next);
+    }
+    if (why.empty() || options.flips == SphereFlipPolicy::Never || i + 1 == candidates.size()) break;
+    earlier += (earlier.empty() ? "" : "; ") + std::string("puncture ") + std::to_string(candidates[i]) + ": " + why;
     attempt.flips = SphereFlipPolicy::Always;
   }
   if (result.puncture_attempts > 1) result.earlier_punctures_failure = earlier;

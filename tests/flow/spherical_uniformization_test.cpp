@@ -13,6 +13,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <numbers>
 
@@ -338,6 +339,54 @@ TEST(SphericalUniformization, RetriesAtTheNextPunctureWhenTheFlowFails) {
   // Out of range candidates are refused, naming the vertex.
   options.puncture_candidates = {mesh.vertex_count()};
   EXPECT_THROW(uniformize_sphere(mesh, in.lengths, options), std::invalid_argument);
+}
+
+TEST(SphericalUniformization, RetriesAtTheNextPunctureWhenTheDrawingIsInverted) {
+  // The sliver cigar at 400 faces: at some punctures the flipping flow converges but the drawn
+  // sphere keeps faces facing its centre (observed: puncture 6, 79 pieces of the refinement after
+  // its splits near the pole; a face of the puncture's star, the input's own chord triangle, can
+  // be one). Put such a puncture first: the retry must report it and keep the map of a puncture
+  // that draws nothing inverted (observed: 8).
+  const test::SphereInput in = sphere_with_slivers(400, 0.01, 3);
+  const HalfedgeMesh& mesh = in.surface.mesh;
+  SphericalUniformizationOptions options;
+  options.positions = in.surface.positions;
+  options.flips = SphereFlipPolicy::Always;
+  Index bad = kInvalidIndex, good = kInvalidIndex;
+  Index bad_inverted = 0;
+  std::string bad_drawing;
+  for (Index v = 0; v < mesh.vertex_count() && (bad == kInvalidIndex || good == kInvalidIndex); ++v) {
+    options.puncture_vertex = v;
+    const SphericalUniformization map = uniformize_sphere(mesh, in.lengths, options);
+    if (!map.converged()) continue;
+    if (map.inverted_faces > 0 && bad == kInvalidIndex) {
+      bad = v, bad_inverted = map.inverted_faces;
+      bad_drawing = !map.refinement ? "straight" : map.refinement_used ? "refined" : "straight, refinement failed: " + map.refinement->disk.reason;
+    }
+    if (map.inverted_faces == 0 && good == kInvalidIndex) good = v;
+  }
+  ASSERT_NE(bad, kInvalidIndex) << "no puncture with an inverted face";
+  ASSERT_NE(good, kInvalidIndex);
+  options.puncture_vertex.reset();
+  options.puncture_candidates = {bad, good};
+  const SphericalUniformization map = uniformize_sphere(mesh, in.lengths, options);
+  ASSERT_TRUE(map.converged()) << map.reason;
+  EXPECT_EQ(map.puncture_attempts, 2);
+  EXPECT_EQ(map.puncture_vertex, good);
+  EXPECT_EQ(map.inverted_faces, 0);
+  EXPECT_NE(map.earlier_punctures_failure.find("puncture " + std::to_string(bad) + ": " + std::to_string(bad_inverted) +
+                                                " faces of the drawn sphere face its centre"),
+            std::string::npos)
+      << map.earlier_punctures_failure;
+  EXPECT_LE(map.centroid.norm(), 1e-12);
+  // Both inverted: the one with fewer inverted faces (here the same puncture twice: the first).
+  options.puncture_candidates = {bad, bad};
+  const SphericalUniformization twice = uniformize_sphere(mesh, in.lengths, options);
+  EXPECT_EQ(twice.puncture_attempts, 2);
+  EXPECT_EQ(twice.puncture_vertex, bad);
+  EXPECT_EQ(twice.inverted_faces, bad_inverted);
+  std::printf("sliver cigar: puncture %d draws %d inverted faces (%s), retried at %d: %lld\n", int(bad), int(bad_inverted),
+              bad_drawing.c_str(), int(good), static_cast<long long>(map.inverted_faces));
 }
 
 TEST(SphericalUniformization, RefusesOtherTopologies) {

@@ -124,8 +124,10 @@ struct SphereRefinement {
 struct SphericalUniformization {
   Index puncture_vertex = 0;
   // Without a given puncture, the flow is retried at the next two vertices by margin when it
-  // fails at the first (with flips; see the .cpp): the punctures tried, and why the earlier ones
-  // failed (empty when the first worked).
+  // fails at the first, or converges with faces of the drawn sphere facing its centre (with flips;
+  // see the .cpp): the punctures tried, and why the earlier ones failed (empty when the first
+  // worked). When every attempt leaves inverted faces, the map with the fewest is kept (the first
+  // of them on a tie); earlier_punctures_failure lists every attempt but the last.
   int puncture_attempts = 1;
   std::string earlier_punctures_failure;
   Index link_vertices = 0;   // the Dirichlet boundary of the punctured disk
