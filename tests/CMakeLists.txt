@@ -9,6 +9,7 @@ add_executable(erlangen_tests
   app/structure_command_test.cpp
   app/structure_word_path_test.cpp
   app/structure_flat_test.cpp
+  app/structure_shared_genus01_test.cpp
   app/group_command_test.cpp
   app/spherical_structure_test.cpp
   flow/common_refinement_test.cpp
