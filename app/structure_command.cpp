@@ -146,7 +146,7 @@ Action add_structure_command(CLI::App& app, const GlobalOptions& global) {
       ->check(CLI::Range(0, 6))
       ->capture_default_str();
   app.add_option("--min-tile-size", o->min_tile_size,
-                 "Universal cover: skip tiles whose centre lies within this distance of the unit circle")
+                 "Universal cover: neither draw nor extend tiles whose drawn size in the Poincaré disk (radius 1) is below this")
       ->check(CLI::Range(1e-6, 1.0))
       ->capture_default_str();
   app.add_option("-o,--output", o->output, "Output folder")->capture_default_str();
@@ -385,7 +385,9 @@ Action add_structure_command(CLI::App& app, const GlobalOptions& global) {
 
     progress("universal cover and figures");
     t = Clock::now();
-    const std::vector<CoverTile> tiles = cover_tiles(group, o->layers, 1.0 - o->min_tile_size);
+    const UniversalCover cover = universal_cover(domain, layout, group, chosen->placement ? &*chosen->placement : nullptr,
+                                                 {o->layers, o->min_tile_size});
+    const std::vector<CoverTile>& tiles = cover.tiles;
     {
       // The refined vertices placed on the closed mesh by their barycentric coordinates.
       std::vector<Vec3> refined_positions;
@@ -415,7 +417,7 @@ Action add_structure_command(CLI::App& app, const GlobalOptions& global) {
       print_warnings({warning}, global);
     }
     {
-      const render::Scene figure = render::geodesic_domain_figure(tiles, geodesic, group);
+      const render::Scene figure = render::geodesic_domain_figure(cover, geodesic, group);
       render::write_svg(figure, (out / "poincare_geodesic.svg").string());
       render::write_png(figure, (out / "poincare_geodesic.png").string());
       files.push_back("poincare_geodesic.svg");
@@ -501,6 +503,10 @@ Action add_structure_command(CLI::App& app, const GlobalOptions& global) {
                    {"group_path", chosen->word_group.empty() || chosen->word_group.contains("used") ? "direct" : "words"},
                    {"word_group", chosen->word_group.empty() ? nlohmann::json(nullptr) : chosen->word_group},
                    {"tiles", tiles.size()}};
+    j["universal_cover"] = {{"tiles", tiles.size()}, {"layers", o->layers}, {"min_tile_size", o->min_tile_size},
+                            {"candidates", cover.candidates}, {"shared_sides", cover.shared_sides},
+                            {"max_shared_side_mismatch", cover.max_shared_side_mismatch},
+                            {"placement", cover.placement}, {"seconds", cover.seconds}};
     j["geodesic_domain"] = {{"area", geodesic.area},
                             {"interior_angles", geodesic.interior_angles},
                             {"max_side_mismatch", geodesic.max_side_mismatch}};

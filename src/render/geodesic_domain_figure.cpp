@@ -6,7 +6,8 @@
 
 namespace erlangen::render {
 
-Scene geodesic_domain_figure(const std::vector<CoverTile>& tiles, const GeodesicDomain& domain, const FuchsianGroup& group) {
+Scene geodesic_domain_figure(const UniversalCover& cover, const GeodesicDomain& domain, const FuchsianGroup& group) {
+  const std::vector<CoverTile>& tiles = cover.tiles;
   Scene scene;
   scene.view = {-1.05, -1.05, 1.05, 1.05};
   scene.width = scene.height = 1000;
@@ -14,23 +15,25 @@ Scene geodesic_domain_figure(const std::vector<CoverTile>& tiles, const Geodesic
   rim.radius = 1.0;
   rim.style.stroke_width = 1.5;
   scene.items.push_back(rim);
-  const std::size_t n = domain.corners.size();
+  const std::size_t n = cover.corners.size();
+  auto corner = [&](std::size_t t, std::size_t k) -> hyperbolic::PoincarePoint {
+    return hyperbolic::PoincarePoint(tiles[t].boundary[cover.corners[k % n]]);
+  };
   for (std::size_t t = tiles.size(); t-- > 0;) {
     // A filled region bounded by arcs: each geodesic side sampled finely enough (32 pieces,
     // uniform in hyperbolic length) that the chords are below a pixel even for the central tile.
     Polygon tile;
     for (std::size_t k = 0; k < n; ++k) {
-      const hyperbolic::PoincarePoint p(hyperboloid_to_poincare(tiles[t].map * domain.corners[k]));
-      const hyperbolic::PoincarePoint q(hyperboloid_to_poincare(tiles[t].map * domain.corners[(k + 1) % n]));
+      const hyperbolic::PoincarePoint p = corner(t, k), q = corner(t, k + 1);
       const std::vector<std::complex<double>> arc = hyperbolic::geodesic_arc(p, q).polyline(32);
       for (std::size_t i = 0; i + 1 < arc.size(); ++i) tile.points.push_back(Vec2(arc[i].real(), arc[i].imag()));
     }
     tile.style = tile_style(t);
     scene.items.push_back(tile);
   }
-  for (const HyperboloidPoint& c : domain.corners) {
+  for (std::size_t k = 0; k < n; ++k) {
     Circle dot;
-    const std::complex<double> z = hyperboloid_to_poincare(c);
+    const std::complex<double> z = corner(0, k).z;
     dot.center = Vec2(z.real(), z.imag());
     dot.radius = 0.008;
     dot.style.filled = true;
@@ -41,8 +44,7 @@ Scene geodesic_domain_figure(const std::vector<CoverTile>& tiles, const Geodesic
   // Each side of the central domain labelled at its hyperbolic midpoint, pulled towards the
   // centre so the label sits inside.
   for (std::size_t k = 0; k < n; ++k) {
-    const hyperbolic::PoincarePoint p(hyperboloid_to_poincare(domain.corners[k]));
-    const hyperbolic::PoincarePoint q(hyperboloid_to_poincare(domain.corners[(k + 1) % n]));
+    const hyperbolic::PoincarePoint p = corner(0, k), q = corner(0, k + 1);
     const std::complex<double> mid = hyperbolic::geodesic_point(p, q, 0.5).z;
     Text label;
     label.position = Vec2(mid.real(), mid.imag()) * 0.88;

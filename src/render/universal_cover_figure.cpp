@@ -1,13 +1,9 @@
 #include "erlangen/render/universal_cover_figure.hpp"
 
+#include <complex>
 #include <string>
 
 namespace erlangen::render {
-
-namespace {
-
-
-}  // namespace
 
 Vec2 disk_point(const HyperboloidPoint& p, DiskModel model) {
   if (model == DiskModel::Klein) return Vec2(p.x() / p.z(), p.y() / p.z());
@@ -20,16 +16,29 @@ Scene universal_cover_figure(const std::vector<CoverTile>& tiles, const Fundamen
   Scene scene;
   scene.view = {-1.05, -1.05, 1.05, 1.05};
   scene.width = scene.height = 1000;
+  const double pixel = (scene.view.x_max - scene.view.x_min) / scene.width;
   Circle rim;
   rim.radius = 1.0;
   rim.style.stroke_width = 1.5;
   scene.items.push_back(rim);
-  const std::vector<Index> cycle = boundary_cycle(domain);
+  std::size_t drawn = 0;
   for (std::size_t t = tiles.size(); t-- > 0;) {
     Polygon tile;
-    for (Index v : cycle) tile.points.push_back(disk_point(tiles[t].map * layout.hyperboloid[v], model));
+    Vec2 lo(2, 2), hi(-2, -2);
+    for (const std::complex<double>& z : tiles[t].boundary) {
+      // Klein: beta(z) = 2 z / (1 + |z|^2).
+      const std::complex<double> w = model == DiskModel::Klein ? 2.0 * z / (1.0 + std::norm(z)) : z;
+      const Vec2 q(w.real(), w.imag());
+      lo = lo.cwiseMin(q), hi = hi.cwiseMax(q);
+      // Points within a quarter pixel of the last one kept add no ink: a 1M-face domain's
+      // boundary has ~10^4 vertices per tile, most of them in tiles a few pixels wide.
+      if (tile.points.empty() || (q - tile.points.back()).cwiseAbs().maxCoeff() >= pixel / 4) tile.points.push_back(q);
+    }
+    // A tile smaller than a pixel (e.g. with --min-tile-size 0) draws nothing but its outline's ink.
+    if (t > 0 && (hi - lo).maxCoeff() < pixel) continue;
     tile.style = tile_style(t);
     scene.items.push_back(tile);
+    ++drawn;
   }
   // Label the central domain's sides by their generator letters.
   for (const DomainSide& side : domain.sides) {
@@ -45,7 +54,7 @@ Scene universal_cover_figure(const std::vector<CoverTile>& tiles, const Fundamen
   }
   Text title;
   title.position = {-1.03, 1.0};
-  title.text = std::string(model == DiskModel::Klein ? "Klein" : "Poincaré") + " disk: " + std::to_string(tiles.size()) +
+  title.text = std::string(model == DiskModel::Klein ? "Klein" : "Poincaré") + " disk: " + std::to_string(drawn) +
                " tiles of the universal cover, genus " + std::to_string(group.generators.size() / 2);
   title.size = 18;
   scene.items.push_back(title);

@@ -1,36 +1,199 @@
 #include "erlangen/structure/universal_cover.hpp"
 
+#include <chrono>
 #include <cmath>
-#include <map>
-#include <utility>
+#include <cstdint>
+#include <stdexcept>
+#include <unordered_map>
 
 namespace erlangen {
 
-std::vector<CoverTile> cover_tiles(const FuchsianGroup& group, int layers, double max_radius) {
-  std::vector<CoverTile> tiles = {{Eigen::Matrix3d::Identity(), "", 0}};
-  // Tiles are told apart by where they send the centre, rounded to 1e-6 (far coarser than the
-  // layout's error, far finer than a tile).
-  std::map<std::pair<long long, long long>, int> seen;
-  auto key = [](const Eigen::Matrix3d& m) -> std::pair<long long, long long> {
-    const std::complex<double> z = hyperboloid_to_poincare(m.col(2));
-    return {std::llround(z.real() * 1e6), std::llround(z.imag() * 1e6)};
+namespace {
+
+using Complex = std::complex<double>;
+
+Complex to_double(const QuadComplex& z) { return {double(z.re), double(z.im)}; }
+
+// A boundary vertex of the domain as the image of the origin under an SU(1,1) element (its
+// frame), kept both in quad and rounded to double.
+struct VertexFrame {
+  QuadSu11 quad;
+  Complex a, b;
+};
+
+// (g V)(0) = B / conj(A) with A = g.a V.a + g.b conj(V.b), B = g.a V.b + g.b conj(V.a).
+// In double when the entries' product stays below 1e4: the result then keeps ~1e-12 in the
+// disk, which is the built-in surfaces' case (and 30x cheaper than libgcc's software quad).
+// Beyond it the product cancels from |g| |V| (up to e^32 on boot.obj) and is formed in quad.
+Complex image_of_vertex(const QuadSu11& g, const Complex& ga, const Complex& gb, const VertexFrame& v) {
+  if (std::abs(ga) * std::abs(v.a) < 1e4) {
+    const Complex A = ga * v.a + gb * std::conj(v.b), B = ga * v.b + gb * std::conj(v.a);
+    return B / std::conj(A);
+  }
+  const QuadSu11 p = g * v.quad;
+  const Quad n = p.a.re * p.a.re + p.a.im * p.a.im;
+  // b / conj(a) = b a / |a|^2
+  return {double((p.b.re * p.a.re - p.b.im * p.a.im) / n), double((p.b.re * p.a.im + p.b.im * p.a.re) / n)};
+}
+
+std::vector<Complex> tile_boundary(const QuadSu11& g, const std::vector<VertexFrame>& frames) {
+  const Complex ga = to_double(g.a), gb = to_double(g.b);
+  std::vector<Complex> out;
+  out.reserve(frames.size());
+  for (const VertexFrame& v : frames) out.push_back(image_of_vertex(g, ga, gb, v));
+  return out;
+}
+
+double drawn_size(const std::vector<Complex>& points) {
+  double x0 = 2, x1 = -2, y0 = 2, y1 = -2;
+  for (const Complex& z : points) {
+    x0 = std::min(x0, z.real()), x1 = std::max(x1, z.real());
+    y0 = std::min(y0, z.imag()), y1 = std::max(y1, z.imag());
+  }
+  return std::max(x1 - x0, y1 - y0);
+}
+
+// Tiles are told apart by their boundary vertex nearest the disk's centre: its index and its
+// position, bucketed at 1e-6 and compared to 1e-8 in the neighbouring buckets. The copies of one
+// element agree to the placement's ~1e-12; two elements' images of one vertex lie a hyperbolic
+// distance >= the surface's injectivity radius apart (~0.05 on the built-in surfaces), which at
+// the pruning's smallest tiles near the circle (1 - |z| ~ 1e-5) is still >= 1e-7 in the disk.
+class TileIndex {
+ public:
+  int find(const std::vector<Complex>& boundary, const std::vector<CoverTile>& tiles) const {
+    const auto [i, z] = nearest(boundary);
+    const auto [bx, by] = bucket(z);
+    for (long long dx = -1; dx <= 1; ++dx)
+      for (long long dy = -1; dy <= 1; ++dy) {
+        const auto it = buckets_.find(key(i, bx + dx, by + dy));
+        if (it == buckets_.end()) continue;
+        for (int t : it->second)
+          if (std::abs(tiles[std::size_t(t)].boundary[i] - z) < 1e-8) return t;
+      }
+    return -1;
+  }
+  void add(const std::vector<Complex>& boundary, int tile) {
+    const auto [i, z] = nearest(boundary);
+    const auto [bx, by] = bucket(z);
+    buckets_[key(i, bx, by)].push_back(tile);
+  }
+
+ private:
+  static std::pair<std::size_t, Complex> nearest(const std::vector<Complex>& boundary) {
+    std::size_t best = 0;
+    for (std::size_t i = 1; i < boundary.size(); ++i)
+      if (std::norm(boundary[i]) < std::norm(boundary[best])) best = i;
+    return {best, boundary[best]};
+  }
+  static std::pair<long long, long long> bucket(Complex z) {
+    return {std::llround(std::floor(z.real() * 1e6)), std::llround(std::floor(z.imag() * 1e6))};
+  }
+  static std::uint64_t key(std::size_t i, long long bx, long long by) {
+    // |bx|, |by| <= 1e6 + 1 fit 21 bits each; the vertex index the remaining 22.
+    return (std::uint64_t(i) << 42) ^ (std::uint64_t(bx + (1 << 20)) << 21) ^ std::uint64_t(by + (1 << 20));
+  }
+  std::unordered_map<std::uint64_t, std::vector<int>> buckets_;
+};
+
+}  // namespace
+
+UniversalCover universal_cover(const FundamentalDomain& domain, const HyperbolicLayout& layout, const FuchsianGroup& group,
+                               const WordPlacement* placement, const CoverOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  UniversalCover cover;
+  cover.placement = placement ? "words" : "layout";
+  const HalfedgeMesh& disk = domain.disk;
+
+  // The boundary cycle side by side (boundary_cycle()'s order), each vertex with the frame of
+  // the side halfedge leaving it, the one vertex_positions() and the side maps use.
+  std::vector<VertexFrame> frames;
+  std::vector<std::size_t> side_offset;
+  for (const DomainSide& side : domain.sides) {
+    side_offset.push_back(frames.size());
+    for (Index h : side.halfedges) {
+      VertexFrame v;
+      if (placement)
+        v.quad = placement->face_element[std::size_t(disk.face(h))] * su11_from_lorentz(placement->compact_frame[std::size_t(h)]);
+      else
+        v.quad = su11_from_lorentz(layout.halfedge_frame[std::size_t(h)]);
+      v.a = to_double(v.quad.a), v.b = to_double(v.quad.b);
+      frames.push_back(v);
+    }
+  }
+  cover.corners = side_offset;
+  const std::size_t cycle = frames.size();
+  if (cycle == 0 || cycle >= (std::size_t(1) << 22)) throw std::invalid_argument("universal_cover: domain boundary of " + std::to_string(cycle) + " vertices");
+
+  // Letters: generator g (even) and its inverse (odd). eta(a_i) = T_{a_i^-1} and eta(b_i) = T_{b_i}
+  // (fuchsian_group.hpp), and the tile t . T_X is t's neighbour across t's side X.
+  const std::size_t G = group.generators.size();
+  std::vector<QuadSu11> letter(2 * G);
+  std::vector<int> letter_side(2 * G, -1);
+  auto side_labelled = [&](const std::string& label) -> int {
+    for (std::size_t s = 0; s < domain.sides.size(); ++s)
+      if (domain.sides[s].label == label) return int(s);
+    throw std::invalid_argument("universal_cover: the domain has no side " + label);
   };
-  seen[key(tiles[0].map)] = 0;
+  for (std::size_t g = 0; g < G; ++g) {
+    letter[2 * g] = su11_from_lorentz(group.quad_generators[g]);
+    letter[2 * g + 1] = inverse(letter[2 * g]);
+    const std::string& name = group.names[g];
+    const bool is_a = !name.empty() && name[0] == 'a';
+    letter_side[2 * g] = side_labelled(is_a ? name + "^-1" : name);
+    letter_side[2 * g + 1] = side_labelled(is_a ? name : name + "^-1");
+  }
+
+  auto shared_side_mismatch = [&](const CoverTile& t, const CoverTile& u, int s) -> double {
+    const DomainSide& side = domain.sides[std::size_t(s)];
+    const std::size_t n = side.halfedges.size(), os = side_offset[std::size_t(s)], op = side_offset[std::size_t(side.partner)];
+    double worst = 0;
+    // Side vertex k is glued to the partner's vertex n - k (fuchsian_group.cpp).
+    for (std::size_t k = 0; k <= n; ++k)
+      worst = std::max(worst, std::abs(t.boundary[(os + k) % cycle] - u.boundary[(op + n - k) % cycle]));
+    return worst;
+  };
+
+  std::vector<int> last_letter = {-1};
+  {
+    CoverTile domain_tile;
+    domain_tile.map = Eigen::Matrix3d::Identity();
+    domain_tile.boundary = tile_boundary(domain_tile.element, frames);
+    cover.tiles.push_back(std::move(domain_tile));
+  }
+  TileIndex index;
+  index.add(cover.tiles[0].boundary, 0);
   std::size_t begin = 0;
-  for (int layer = 1; layer <= layers; ++layer) {
-    const std::size_t end = tiles.size();
+  for (int layer = 1; layer <= options.layers; ++layer) {
+    const std::size_t end = cover.tiles.size();
     for (std::size_t t = begin; t < end; ++t)
-      for (std::size_t g = 0; g < group.generators.size(); ++g)
-        for (bool inverse : {false, true}) {
-          const Eigen::Matrix3d step = inverse ? lorentz_inverse(group.generators[g]) : group.generators[g];
-          const Eigen::Matrix3d m = tiles[t].map * step;
-          if (std::abs(hyperboloid_to_poincare(m.col(2))) > max_radius) continue;
-          if (!seen.emplace(key(m), int(tiles.size())).second) continue;
-          tiles.push_back({m, tiles[t].word + (tiles[t].word.empty() ? "" : " ") + group.names[g] + (inverse ? "^-1" : ""), layer});
+      for (std::size_t l = 0; l < 2 * G; ++l) {
+        if (last_letter[t] >= 0 && (std::size_t(last_letter[t]) ^ 1) == l) continue;  // freely reduced
+        const QuadSu11 element = cover.tiles[t].element * letter[l];
+        std::vector<Complex> boundary = tile_boundary(element, frames);
+        ++cover.candidates;
+        int u = index.find(boundary, cover.tiles);
+        if (u < 0) {
+          if (drawn_size(boundary) < options.min_tile_size) continue;
+          CoverTile tile;
+          tile.element = element;
+          tile.map = lorentz_from_su11(element).cast<double>();
+          const std::string& name = group.names[l / 2];
+          tile.word = cover.tiles[t].word + (cover.tiles[t].word.empty() ? "" : " ") + name + (l % 2 ? "^-1" : "");
+          tile.layer = layer;
+          tile.boundary = std::move(boundary);
+          u = int(cover.tiles.size());
+          index.add(tile.boundary, u);
+          cover.tiles.push_back(std::move(tile));
+          last_letter.push_back(int(l));
         }
+        ++cover.shared_sides;
+        cover.max_shared_side_mismatch =
+            std::max(cover.max_shared_side_mismatch, shared_side_mismatch(cover.tiles[t], cover.tiles[std::size_t(u)], letter_side[l]));
+      }
     begin = end;
   }
-  return tiles;
+  cover.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return cover;
 }
 
 }  // namespace erlangen
