@@ -2,6 +2,7 @@
 
 #include "erlangen/hyperbolic/poincare.hpp"
 
+#include <algorithm>
 #include <string>
 
 namespace erlangen::render {
@@ -17,7 +18,19 @@ Scene geodesic_domain_figure(const UniversalCover& cover, const GeodesicDomain& 
   scene.items.push_back(rim);
   const std::size_t n = cover.corners.size();
   auto corner = [&](std::size_t t, std::size_t k) -> hyperbolic::PoincarePoint {
-    return hyperbolic::PoincarePoint(tiles[t].boundary[cover.corners[k % n]]);
+    // A far tile's corner may lie within 1e-16 of the circle and round onto it; pulled in by a
+    // sub-pixel 1e-12 the arcs through it stay finite.
+    const std::complex<double> z = tiles[t].boundary[cover.corners[k % n]];
+    return hyperbolic::PoincarePoint(std::abs(z) < 1 - 1e-12 ? z : z * ((1 - 1e-12) / std::abs(z)));
+  };
+  // Samples uniform in hyperbolic length near the centre; towards the circle (where that
+  // crowds them at the ends and its Möbius maps divide by 1 - |z|^2) uniform along the circle arc.
+  auto arc_points = [](const hyperbolic::PoincarePoint& p, const hyperbolic::PoincarePoint& q) -> std::vector<std::complex<double>> {
+    const hyperbolic::GeodesicArc arc = hyperbolic::geodesic_arc(p, q);
+    if (std::max(std::abs(p.z), std::abs(q.z)) < 0.999) return arc.polyline(32);
+    std::vector<std::complex<double>> points;
+    for (int i = 0; i <= 32; ++i) points.push_back(arc.euclidean_point(i / 32.0));
+    return points;
   };
   for (std::size_t t = tiles.size(); t-- > 0;) {
     // A filled region bounded by arcs: each geodesic side sampled finely enough (32 pieces,
@@ -25,7 +38,7 @@ Scene geodesic_domain_figure(const UniversalCover& cover, const GeodesicDomain& 
     Polygon tile;
     for (std::size_t k = 0; k < n; ++k) {
       const hyperbolic::PoincarePoint p = corner(t, k), q = corner(t, k + 1);
-      const std::vector<std::complex<double>> arc = hyperbolic::geodesic_arc(p, q).polyline(32);
+      const std::vector<std::complex<double>> arc = arc_points(p, q);
       for (std::size_t i = 0; i + 1 < arc.size(); ++i) tile.points.push_back(Vec2(arc[i].real(), arc[i].imag()));
     }
     tile.style = tile_style(t);
@@ -45,7 +58,8 @@ Scene geodesic_domain_figure(const UniversalCover& cover, const GeodesicDomain& 
   // centre so the label sits inside.
   for (std::size_t k = 0; k < n; ++k) {
     const hyperbolic::PoincarePoint p = corner(0, k), q = corner(0, k + 1);
-    const std::complex<double> mid = hyperbolic::geodesic_point(p, q, 0.5).z;
+    const std::complex<double> mid = std::max(std::abs(p.z), std::abs(q.z)) < 0.999 ? hyperbolic::geodesic_point(p, q, 0.5).z
+                                                                                 : hyperbolic::geodesic_arc(p, q).euclidean_point(0.5);
     Text label;
     label.position = Vec2(mid.real(), mid.imag()) * 0.88;
     label.text = domain.labels[k];

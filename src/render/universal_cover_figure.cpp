@@ -1,5 +1,6 @@
 #include "erlangen/render/universal_cover_figure.hpp"
 
+#include <algorithm>
 #include <complex>
 #include <string>
 
@@ -40,11 +41,16 @@ Scene universal_cover_figure(const std::vector<CoverTile>& tiles, const Fundamen
     scene.items.push_back(tile);
     ++drawn;
   }
-  // Label the central domain's sides by their generator letters.
+  // Label the central domain's sides by their generator letters, leaving out a label that would
+  // overprint one already placed: a far-reaching domain's sides crowd into its thin arms near the
+  // circle (boot.obj: up to 8 sides in one arm).
+  std::vector<Vec2> placed;
   for (const DomainSide& side : domain.sides) {
     const Index mid = domain.disk.tail(side.halfedges[side.halfedges.size() / 2]);
     Text label;
     label.position = disk_point(layout.hyperboloid[mid], model) * 0.9;
+    if (std::any_of(placed.begin(), placed.end(), [&](const Vec2& p) { return (p - label.position).norm() < 0.06; })) continue;
+    placed.push_back(label.position);
     label.text = side.label;
     label.size = 16;
     label.anchor = TextAnchor::Middle;

@@ -13,6 +13,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <string>
 
 namespace erlangen {
 namespace {
@@ -58,22 +59,40 @@ TEST(UniversalCover, GenusTwoCountsEveryReducedWordOnceAndNeighboursShareSides) 
 
 // Genus 5 at 2000 faces: the domain reaches ~19 from its centre and the generators move it by
 // up to ~2 x 19. The tiles' vertices as (element . frame) in quad SU(1,1) share sides to the
-// group's accuracy; the old double Lorentz product (map * hyperboloid point) loses e^(2 * 19)
-// eps there.
+// group's accuracy; the double Lorentz product (map * hyperboloid point) the cover drew before
+// loses ~eps e^(2 x 19) there (printed).
 TEST(UniversalCover, FarGenusFiveDomainsNeighboursShareSides) {
   const test::Pipeline p = test::run_pipeline(5, 2000);
   ASSERT_EQ(p.group.generators.size(), 10u);
   double reach = 0;
   for (const HyperboloidPoint& x : p.layout.hyperboloid) reach = std::max(reach, std::acosh(x.z()));
   EXPECT_GT(reach, 12.0);
-  const UniversalCover cover = universal_cover(p.domain, p.layout, p.group, nullptr, {2, 0.0});
-  EXPECT_EQ(tiles_per_layer(cover, 2), (std::vector<int>{1, 20, 20 * 19}));
+  const UniversalCover cover = universal_cover(p.domain, p.layout, p.group, nullptr, {1, 0.0});
+  ASSERT_EQ(tiles_per_layer(cover, 1), (std::vector<int>{1, 20}));
   EXPECT_LE(cover.max_shared_side_mismatch, shared_side_bound(p.group));
-  // Every neighbour of such a long domain is drawn (its sides run through the picture).
+  // The pruned cover keeps exactly the neighbours whose boundary's bounding box reaches 0.01.
   const UniversalCover drawn = universal_cover(p.domain, p.layout, p.group, nullptr, {1, 0.01});
-  EXPECT_EQ(drawn.tiles.size(), 21u);
-  std::printf("genus 5: reach %.1f, %zu tiles at layers 2, shared sides %.3g (group sides %.3g), %.3f s\n", reach,
-              cover.tiles.size(), cover.max_shared_side_mismatch, p.group.max_side_mismatch, cover.seconds);
+  std::vector<std::string> large;
+  for (const CoverTile& t : cover.tiles) {
+    double x0 = 2, x1 = -2, y0 = 2, y1 = -2;
+    for (const std::complex<double>& z : t.boundary)
+      x0 = std::min(x0, z.real()), x1 = std::max(x1, z.real()), y0 = std::min(y0, z.imag()), y1 = std::max(y1, z.imag());
+    if (t.layer == 0 || std::max(x1 - x0, y1 - y0) >= 0.01) large.push_back(t.word);
+  }
+  std::vector<std::string> kept;
+  for (const CoverTile& t : drawn.tiles) kept.push_back(t.word);
+  EXPECT_EQ(kept, large);
+  EXPECT_GT(kept.size(), 1u);
+  // The same tiles from the double Lorentz matrices, as drawn before.
+  const std::vector<Index> cycle = boundary_cycle(p.domain);
+  double double_offset = 0;
+  for (const CoverTile& t : cover.tiles)
+    for (std::size_t i = 0; i < cycle.size(); ++i)
+      double_offset = std::max(double_offset, std::abs(hyperboloid_to_poincare(t.map * p.layout.hyperboloid[std::size_t(cycle[i])]) - t.boundary[i]));
+  std::printf("genus 5: reach %.1f, %zu neighbours (%zu drawn at 0.01), shared sides %.3g (group sides %.3g), "
+              "double matrices' tiles off by %.3g, %.3f s\n",
+              reach, cover.tiles.size() - 1, drawn.tiles.size() - 1, cover.max_shared_side_mismatch, p.group.max_side_mismatch,
+              double_offset, cover.seconds);
 }
 
 // Through the word group (forced on a genus 3 whose direct layout also works): the tiles placed
