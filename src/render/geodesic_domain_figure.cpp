@@ -3,6 +3,7 @@
 #include "erlangen/hyperbolic/poincare.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <string>
 
 namespace erlangen::render {
@@ -17,6 +18,7 @@ Scene geodesic_domain_figure(const UniversalCover& cover, const GeodesicDomain& 
   rim.style.stroke_width = 1.5;
   scene.items.push_back(rim);
   const std::size_t n = cover.corners.size();
+  const double pixel = (scene.view.x_max - scene.view.x_min) / scene.width;
   auto corner = [&](std::size_t t, std::size_t k) -> hyperbolic::PoincarePoint {
     // A far tile's corner may lie within 1e-16 of the circle and round onto it; pulled in by a
     // sub-pixel 1e-12 the arcs through it stay finite.
@@ -26,7 +28,12 @@ Scene geodesic_domain_figure(const UniversalCover& cover, const GeodesicDomain& 
   // Samples uniform in hyperbolic length near the centre; towards the circle (where that
   // crowds them at the ends and its Möbius maps divide by 1 - |z|^2) uniform along the circle arc.
   auto arc_points = [](const hyperbolic::PoincarePoint& p, const hyperbolic::PoincarePoint& q) -> std::vector<std::complex<double>> {
+    // Corners within 1e-6 (a two-thousandth of a pixel) are joined by their chord: the circle
+    // through two nearby points at the rim (radius ~ their distance) is not defined in double,
+    // sqrt(|c|^2 - 1) cancels to noise or below 0.
+    if (std::abs(p.z - q.z) < 1e-6) return {p.z, q.z};
     const hyperbolic::GeodesicArc arc = hyperbolic::geodesic_arc(p, q);
+    if (!arc.geodesic.is_diameter && !std::isfinite(arc.geodesic.radius)) return {p.z, q.z};
     if (std::max(std::abs(p.z), std::abs(q.z)) < 0.999) return arc.polyline(32);
     std::vector<std::complex<double>> points;
     for (int i = 0; i <= 32; ++i) points.push_back(arc.euclidean_point(i / 32.0));
@@ -39,7 +46,11 @@ Scene geodesic_domain_figure(const UniversalCover& cover, const GeodesicDomain& 
     for (std::size_t k = 0; k < n; ++k) {
       const hyperbolic::PoincarePoint p = corner(t, k), q = corner(t, k + 1);
       const std::vector<std::complex<double>> arc = arc_points(p, q);
-      for (std::size_t i = 0; i + 1 < arc.size(); ++i) tile.points.push_back(Vec2(arc[i].real(), arc[i].imag()));
+      for (std::size_t i = 0; i + 1 < arc.size(); ++i) {
+        // As universal_cover_figure: points within a quarter pixel of the last one kept add no ink.
+        const Vec2 point(arc[i].real(), arc[i].imag());
+        if (tile.points.empty() || (point - tile.points.back()).cwiseAbs().maxCoeff() >= pixel / 4) tile.points.push_back(point);
+      }
     }
     tile.style = tile_style(t);
     scene.items.push_back(tile);
