@@ -22,11 +22,12 @@ struct VertexFrame {
 };
 
 // (g V)(0) = B / conj(A) with A = g.a V.a + g.b conj(V.b), B = g.a V.b + g.b conj(V.a).
-// In double when the entries' product stays below 1e4: the result then keeps ~1e-12 in the
-// disk, which is the built-in surfaces' case (and 30x cheaper than libgcc's software quad).
-// Beyond it the product cancels from |g| |V| (up to e^32 on boot.obj) and is formed in quad.
+// In double when the entries' product stays below 1e3: the result then keeps ~eps 1e3, 2e-13,
+// in the disk (1e4 let a built-in genus 3's shared sides part by 1.1e-12), which covers most of
+// the built-in surfaces' tiles at 30x less than libgcc's software quad. Beyond it the product
+// cancels from |g| |V| (up to e^32 on boot.obj) and is formed in quad.
 Complex image_of_vertex(const QuadSu11& g, const Complex& ga, const Complex& gb, const VertexFrame& v) {
-  if (std::abs(ga) * std::abs(v.a) < 1e4) {
+  if (std::abs(ga) * std::abs(v.a) < 1e3) {
     const Complex A = ga * v.a + gb * std::conj(v.b), B = ga * v.b + gb * std::conj(v.a);
     return B / std::conj(A);
   }

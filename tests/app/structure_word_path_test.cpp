@@ -48,6 +48,11 @@ TEST(StructureCommand, TheWordPathMeetsTheTargets) {
   // The geodesic domain from the corners' factored frames (geodesic_domain.hpp).
   EXPECT_LT(w["geodesic_domain"]["max_side_mismatch"].get<double>(), 1e-15);
   EXPECT_NEAR(w["geodesic_domain"]["area"].get<double>(), 8 * std::numbers::pi, 1e-12);
+  // The cover's tiles placed from the same factored elements, the 12 neighbours all drawn, and
+  // neighbours sharing sides to the double rounding of the drawing (structure/universal_cover.hpp).
+  EXPECT_EQ(w["universal_cover"]["placement"], "words");
+  EXPECT_GE(w["universal_cover"]["tiles"].get<int>(), 13);
+  EXPECT_LT(w["universal_cover"]["max_shared_side_mismatch"].get<double>(), 1e-12);
   for (const auto& g : w["fuchsian_group"]) EXPECT_GT(std::abs(g["trace"].get<double>()), 2.0) << g["name"];
   std::printf("words: relation %.3g, sides %.3g, geodesic sides %.3g, area - 8 pi %.3g, atlas %.3g / %.3g\n",
               w["relation_residual"].get<double>(), w["layout"]["max_side_mismatch"].get<double>(),
