@@ -39,6 +39,7 @@ add_executable(erlangen_tests
   render/canvas_test.cpp
   render/line_plot_test.cpp
   render/surface_figure_test.cpp
+  render/universal_cover_figure_test.cpp
   structure/flat_structure_test.cpp
   structure/fuchsian_group_test.cpp
   structure/word_group_test.cpp

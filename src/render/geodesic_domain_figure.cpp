@@ -69,8 +69,8 @@ Scene geodesic_domain_figure(const UniversalCover& cover, const GeodesicDomain& 
   // centre so the label sits inside.
   for (std::size_t k = 0; k < n; ++k) {
     const hyperbolic::PoincarePoint p = corner(0, k), q = corner(0, k + 1);
-    const std::complex<double> mid = std::max(std::abs(p.z), std::abs(q.z)) < 0.999 ? hyperbolic::geodesic_point(p, q, 0.5).z
-                                                                                 : hyperbolic::geodesic_arc(p, q).euclidean_point(0.5);
+    const std::vector<std::complex<double>> side = arc_points(p, q);
+    const std::complex<double> mid = side.size() == 2 ? (side[0] + side[1]) / 2.0 : side[side.size() / 2];
     Text label;
     label.position = Vec2(mid.real(), mid.imag()) * 0.88;
     label.text = domain.labels[k];
