@@ -45,6 +45,15 @@ std::vector<Complex> tile_boundary(const QuadSu11& g, const std::vector<VertexFr
   return out;
 }
 
+// The same at the sampled vertices only.
+std::vector<Complex> tile_sample(const QuadSu11& g, const std::vector<VertexFrame>& frames, const std::vector<std::size_t>& sample) {
+  const Complex ga = to_double(g.a), gb = to_double(g.b);
+  std::vector<Complex> out;
+  out.reserve(sample.size());
+  for (std::size_t i : sample) out.push_back(image_of_vertex(g, ga, gb, frames[i]));
+  return out;
+}
+
 double drawn_size(const std::vector<Complex>& points) {
   double x0 = 2, x1 = -2, y0 = 2, y1 = -2;
   for (const Complex& z : points) {
@@ -54,27 +63,29 @@ double drawn_size(const std::vector<Complex>& points) {
   return std::max(x1 - x0, y1 - y0);
 }
 
-// Tiles are told apart by their boundary vertex nearest the disk's centre: its index and its
+// Tiles are told apart by their sampled boundary vertex nearest the disk's centre: its index and its
 // position, bucketed at 1e-6 and compared to 1e-8 in the neighbouring buckets. The copies of one
 // element agree to the placement's ~1e-12; two elements' images of one vertex lie a hyperbolic
 // distance >= the surface's injectivity radius apart (~0.05 on the built-in surfaces), which at
 // the pruning's smallest tiles near the circle (1 - |z| ~ 1e-5) is still >= 1e-7 in the disk.
 class TileIndex {
  public:
-  int find(const std::vector<Complex>& boundary, const std::vector<CoverTile>& tiles) const {
-    const auto [i, z] = nearest(boundary);
+  explicit TileIndex(std::vector<std::size_t> sample) : sample_(std::move(sample)) {}
+  // `points`: a tile's boundary at the sampled vertices.
+  int find(const std::vector<Complex>& points, const std::vector<CoverTile>& tiles) const {
+    const auto [i, z] = nearest(points);
     const auto [bx, by] = bucket(z);
     for (long long dx = -1; dx <= 1; ++dx)
       for (long long dy = -1; dy <= 1; ++dy) {
         const auto it = buckets_.find(key(i, bx + dx, by + dy));
         if (it == buckets_.end()) continue;
         for (int t : it->second)
-          if (std::abs(tiles[std::size_t(t)].boundary[i] - z) < 1e-8) return t;
+          if (std::abs(tiles[std::size_t(t)].boundary[sample_[i]] - z) < 1e-8) return t;
       }
     return -1;
   }
-  void add(const std::vector<Complex>& boundary, int tile) {
-    const auto [i, z] = nearest(boundary);
+  void add(const std::vector<Complex>& points, int tile) {
+    const auto [i, z] = nearest(points);
     const auto [bx, by] = bucket(z);
     buckets_[key(i, bx, by)].push_back(tile);
   }
@@ -93,6 +104,7 @@ class TileIndex {
     // |bx|, |by| <= 1e6 + 1 fit 21 bits each; the vertex index the remaining 22.
     return (std::uint64_t(i) << 42) ^ (std::uint64_t(bx + (1 << 20)) << 21) ^ std::uint64_t(by + (1 << 20));
   }
+  std::vector<std::size_t> sample_;
   std::unordered_map<std::uint64_t, std::vector<int>> buckets_;
 };
 
@@ -161,8 +173,24 @@ UniversalCover universal_cover(const FundamentalDomain& domain, const Hyperbolic
     domain_tile.boundary = tile_boundary(domain_tile.element, frames);
     cover.tiles.push_back(std::move(domain_tile));
   }
-  TileIndex index;
-  index.add(cover.tiles[0].boundary, 0);
+  // Candidates are told apart and sized on a sample, the corners and every 32nd vertex: most are
+  // copies or too small (2310 of boot.obj's 2445 at the defaults), and each full boundary costs
+  // a quad product per vertex there (73 s for the cover before, on a loaded machine). The sample
+  // misses at most 31 consecutive vertices of a tile, a stretch far below the size threshold for
+  // tiles near it.
+  std::vector<std::size_t> sample;
+  for (std::size_t i = 0, k = 0; i < cycle; ++i) {
+    const bool corner = k < side_offset.size() && side_offset[k] == i;
+    if (corner) ++k;
+    if (corner || i % 32 == 0) sample.push_back(i);
+  }
+  auto sampled = [&](const std::vector<Complex>& boundary) -> std::vector<Complex> {
+    std::vector<Complex> out;
+    for (std::size_t i : sample) out.push_back(boundary[i]);
+    return out;
+  };
+  TileIndex index(sample);
+  index.add(sampled(cover.tiles[0].boundary), 0);
   std::size_t begin = 0;
   for (int layer = 1; layer <= options.layers; ++layer) {
     const std::size_t end = cover.tiles.size();
@@ -170,20 +198,20 @@ UniversalCover universal_cover(const FundamentalDomain& domain, const Hyperbolic
       for (std::size_t l = 0; l < 2 * G; ++l) {
         if (last_letter[t] >= 0 && (std::size_t(last_letter[t]) ^ 1) == l) continue;  // freely reduced
         const QuadSu11 element = cover.tiles[t].element * letter[l];
-        std::vector<Complex> boundary = tile_boundary(element, frames);
+        std::vector<Complex> points = tile_sample(element, frames, sample);
         ++cover.candidates;
-        int u = index.find(boundary, cover.tiles);
+        int u = index.find(points, cover.tiles);
         if (u < 0) {
-          if (drawn_size(boundary) < options.min_tile_size) continue;
+          if (drawn_size(points) < options.min_tile_size) continue;
           CoverTile tile;
           tile.element = element;
           tile.map = lorentz_from_su11(element).cast<double>();
           const std::string& name = group.names[l / 2];
           tile.word = cover.tiles[t].word + (cover.tiles[t].word.empty() ? "" : " ") + name + (l % 2 ? "^-1" : "");
           tile.layer = layer;
-          tile.boundary = std::move(boundary);
+          tile.boundary = tile_boundary(element, frames);
           u = int(cover.tiles.size());
-          index.add(tile.boundary, u);
+          index.add(points, u);
           cover.tiles.push_back(std::move(tile));
           last_letter.push_back(int(l));
         }

@@ -41,7 +41,8 @@ struct CoverTile {
 struct CoverOptions {
   int layers = 3;               // word length
   // Tiles whose drawn size (the larger side of their bounding box in the Poincaré disk, whose
-  // radius is 1) is below this are neither drawn nor extended by further letters.
+  // radius is 1, over the corners and every 32nd boundary vertex) is below this are neither
+  // drawn nor extended by further letters.
   double min_tile_size = 0.01;
 };
 
