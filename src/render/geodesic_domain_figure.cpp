@@ -65,20 +65,26 @@ Scene geodesic_domain_figure(const UniversalCover& cover, const GeodesicDomain& 
     dot.style.stroke_width = 0;
     scene.items.push_back(dot);
   }
+  std::vector<Vec2> placed;
   // Each side of the central domain labelled at its hyperbolic midpoint, pulled towards the
   // centre so the label sits inside.
   for (std::size_t k = 0; k < n; ++k) {
     const hyperbolic::PoincarePoint p = corner(0, k), q = corner(0, k + 1);
     const std::vector<std::complex<double>> side = arc_points(p, q);
     const std::complex<double> mid = side.size() == 2 ? (side[0] + side[1]) / 2.0 : side[side.size() / 2];
+    const Vec2 at = Vec2(mid.real(), mid.imag()) * 0.88;
+    // As universal_cover_figure: a label that would overprint one already placed is left out
+    // (boot.obj's corners crowd into its arms).
+    if (std::any_of(placed.begin(), placed.end(), [&](const Vec2& l) { return (l - at).norm() < 0.06; })) continue;
+    placed.push_back(at);
     Text label;
-    label.position = Vec2(mid.real(), mid.imag()) * 0.88;
+    label.position = at;
     label.text = domain.labels[k];
     label.size = 16;
     label.anchor = TextAnchor::Middle;
     label.baseline = TextBaseline::Middle;
     label.bold = true;
-    scene.items.push_back(label);
+    scene.items.emplace_back(std::move(label));
   }
   Text title;
   title.position = {-1.03, 1.0};
