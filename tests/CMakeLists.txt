@@ -40,6 +40,7 @@ add_executable(erlangen_tests
   render/canvas_test.cpp
   render/line_plot_test.cpp
   render/surface_figure_test.cpp
+  render/universal_cover_figure_test.cpp
   structure/flat_structure_test.cpp
   structure/fuchsian_group_test.cpp
   structure/word_group_test.cpp
@@ -48,6 +49,7 @@ add_executable(erlangen_tests
   structure/geodesic_domain_test.cpp
   structure/group_invariance_test.cpp
   structure/high_genus_test.cpp
+  structure/universal_cover_test.cpp
   test_support.cpp
   topology/canonical_basis_test.cpp
   topology/loop_shortening_test.cpp
