@@ -33,6 +33,7 @@ add_executable(erlangen_tests
   io/write_mesh_test.cpp
   layout/flat_layout_test.cpp
   linalg/preconditioned_cg_test.cpp
+  linalg/sparse_cholesky_test.cpp
   mesh/halfedge_mesh_test.cpp
   mesh/surface_builder_test.cpp
   mesh/surgery_test.cpp

@@ -55,10 +55,11 @@ class FlowSolver {
   Index free_count() const { return free_count_; }
   Index free_index(Index v) const { return free_index_[v]; }
 
-  // The problem's triangulation changed: the slots (and maybe the pattern) must be rebuilt.
+  // The problem's triangulation changed: the slots must be looked up again (and the pattern may
+  // grow).
   void triangulation_changed() { slots_.clear(); }
-  // Whether the pattern differs from the one of the previous call to this (the first counts).
-  bool take_pattern_change() { return std::exchange(pattern_changed_, false); }
+  // Whether the pattern grew since the previous call to this (its first build counts).
+  bool take_pattern_growth() { return std::exchange(pattern_grew_, false); }
 
   // Lower triangle of the Hessian over the free variables.
   const Eigen::SparseMatrix<double>& hessian(const Eigen::VectorXd& u) {
@@ -88,14 +89,24 @@ class FlowSolver {
   }
 
  private:
+  // The pattern is the union of those of every triangulation seen so far: a flip only adds the
+  // entries it needs (the ones it removes stay, as explicit zeros), so flips back and forth, or to
+  // vertices joined by another edge too, leave the pattern and its symbolic analysis as they were,
+  // and after flips only the faces' slots are looked up again, without rebuilding the matrix.
   void build_pattern() {
     const HalfedgeMesh& m = problem_.mesh();
-    std::vector<Eigen::Triplet<double>> triplets;
-    triplets.reserve(6 * m.face_count());
     auto lower_entry = [&](Index a, Index b) {
       const Index i = free_index_[a], j = free_index_[b];
       if (i == kInvalidIndex || j == kInvalidIndex) return std::array<Index, 2>{-1, -1};
       return std::array<Index, 2>{std::max(i, j), std::min(i, j)};
+    };
+    // The slot of (row, column) in lower_, or -1 when the pattern lacks it.
+    auto find_slot = [&](const std::array<Index, 2>& e) -> Index {
+      if (lower_.outerSize() != free_count_) return -1;
+      const int* begin = lower_.innerIndexPtr() + lower_.outerIndexPtr()[e[1]];
+      const int* end = lower_.innerIndexPtr() + lower_.outerIndexPtr()[e[1] + 1];
+      const int* found = std::lower_bound(begin, end, e[0]);
+      return found != end && *found == e[0] ? Index(found - lower_.innerIndexPtr()) : -1;
     };
     std::vector<std::array<Index, 2>> entries(6 * m.face_count());
     for (Index f = 0; f < m.face_count(); ++f) {
@@ -104,29 +115,23 @@ class FlowSolver {
       for (int i = 0; i < 3; ++i) entries[6 * f + i] = lower_entry(v[i], v[i]);
       for (int k = 0; k < 3; ++k) entries[6 * f + 3 + k] = lower_entry(v[(k + 1) % 3], v[(k + 2) % 3]);
     }
-    for (const auto& e : entries)
-      if (e[0] >= 0) triplets.emplace_back(e[0], e[1], 0.0);
-    Eigen::SparseMatrix<double> previous = std::move(lower_);
+    slots_.resize(entries.size());
+    std::vector<std::array<Index, 2>> missing;
+    for (std::size_t s = 0; s < entries.size(); ++s) {
+      slots_[s] = entries[s][0] < 0 ? -1 : find_slot(entries[s]);
+      if (entries[s][0] >= 0 && slots_[s] < 0) missing.push_back(entries[s]);
+    }
+    if (missing.empty()) return;
+    std::vector<Eigen::Triplet<double>> triplets;
+    triplets.reserve(lower_.nonZeros() + missing.size());
+    for (int k = 0; k < lower_.outerSize(); ++k)
+      for (Eigen::SparseMatrix<double>::InnerIterator it(lower_, k); it; ++it) triplets.emplace_back(it.row(), it.col(), 0.0);
+    for (const auto& e : missing) triplets.emplace_back(e[0], e[1], 0.0);
     lower_ = Eigen::SparseMatrix<double>(free_count_, free_count_);
     lower_.setFromTriplets(triplets.begin(), triplets.end());
     lower_.makeCompressed();
-    // Flips between vertices joined by another edge too leave the pattern as it was.
-    const bool same = previous.nonZeros() == lower_.nonZeros() && previous.outerSize() == lower_.outerSize() &&
-                      std::equal(lower_.outerIndexPtr(), lower_.outerIndexPtr() + lower_.outerSize() + 1,
-                                 previous.outerIndexPtr()) &&
-                      std::equal(lower_.innerIndexPtr(), lower_.innerIndexPtr() + lower_.nonZeros(), previous.innerIndexPtr());
-    pattern_changed_ = pattern_changed_ || !same;
-    slots_.resize(entries.size());
-    for (std::size_t s = 0; s < entries.size(); ++s) {
-      const auto& e = entries[s];
-      if (e[0] < 0) {
-        slots_[s] = -1;
-        continue;
-      }
-      const int* begin = lower_.innerIndexPtr() + lower_.outerIndexPtr()[e[1]];
-      const int* end = lower_.innerIndexPtr() + lower_.outerIndexPtr()[e[1] + 1];
-      slots_[s] = Index(std::lower_bound(begin, end, e[0]) - lower_.innerIndexPtr());
-    }
+    pattern_grew_ = true;
+    for (std::size_t s = 0; s < entries.size(); ++s) slots_[s] = entries[s][0] < 0 ? -1 : find_slot(entries[s]);
   }
 
   const ConformalMetricProblem& problem_;
@@ -134,7 +139,7 @@ class FlowSolver {
   Index free_count_ = 0;
   Eigen::SparseMatrix<double> lower_;
   std::vector<Index> slots_;
-  bool pattern_changed_ = false;
+  bool pattern_grew_ = false;
 };
 
 namespace {
@@ -195,10 +200,15 @@ FlowResult ricci_flow(ConformalMetricProblem& problem, const Eigen::VectorXd& in
   };
   SparseCholesky cholesky;
   int last_cg_iterations = 0;  // of the last solve with a reused factor
-  // Symbolic analysis once per pattern: again only when flips changed it.
+  // One symbolic analysis with a fill-reducing ordering; after flips grew the pattern, another
+  // one with the same ordering (the fill barely changes, and the ordering is the costly part).
   auto factorize = [&](const Eigen::SparseMatrix<double>& H) {
-    if (solver.take_pattern_change() || !cholesky.analyzed()) {
+    const bool grew = solver.take_pattern_growth();
+    if (!cholesky.analyzed()) {
       cholesky.analyze(H);
+      ++result.symbolic_analyses;
+    } else if (grew) {
+      cholesky.reanalyze_keeping_ordering(H);
       ++result.symbolic_analyses;
     }
     ++result.factorizations;
@@ -212,11 +222,14 @@ FlowResult ricci_flow(ConformalMetricProblem& problem, const Eigen::VectorXd& in
   // residual is bounded in the 2-norm by `forcing` times max |K|, so the curvature of the linear
   // model drops below forcing * max |K| at every vertex. Returns an empty vector when it did not
   // get there, or when the last solve needed more than half the iterations allowed (the factor is
-  // stale: u moved too far since): the caller then factorizes afresh.
+  // stale: u moved too far since): the caller then factorizes afresh. The polish step tries the
+  // factor anyway (`polish`): it starts from the converged u, one step from where the last solve
+  // was made, so the factor is no staler than it was for that solve, and a factorization there
+  // was a third of the whole flow's time on the built-in genus 2 at 100k faces.
   auto reused_factor_step = [&](const Eigen::SparseMatrix<double>& H, const Eigen::VectorXd& minus_k, double error,
-                                double forcing) -> Eigen::VectorXd {
+                                double forcing, bool polish) -> Eigen::VectorXd {
     const int allowed = options.reuse_cg_iterations;
-    if (allowed <= 0 || !cholesky.factorized() || 2 * last_cg_iterations > allowed) return {};
+    if (allowed <= 0 || !cholesky.factorized() || (!polish && 2 * last_cg_iterations > allowed)) return {};
     const double tolerance = forcing * error / std::max(minus_k.norm(), error);
     const PreconditionedCgResult cg = preconditioned_cg(H, cholesky, minus_k, tolerance, allowed);
     result.cg_iterations += cg.iterations;
@@ -227,8 +240,8 @@ FlowResult ricci_flow(ConformalMetricProblem& problem, const Eigen::VectorXd& in
   // The Newton direction over the free variables: by reuse when that reaches the forcing
   // tolerance, else from a new factorization. Empty when the Hessian is not positive definite.
   auto newton_step = [&](const Eigen::SparseMatrix<double>& H, const Eigen::VectorXd& minus_k, double error,
-                         double forcing) -> Eigen::VectorXd {
-    Eigen::VectorXd d = reused_factor_step(H, minus_k, error, forcing);
+                         double forcing, bool polish = false) -> Eigen::VectorXd {
+    Eigen::VectorXd d = reused_factor_step(H, minus_k, error, forcing, polish);
     if (d.size() > 0) return d;
     if (!factorize(H)) return {};
     return cholesky.solve(minus_k);
@@ -298,7 +311,7 @@ FlowResult ricci_flow(ConformalMetricProblem& problem, const Eigen::VectorXd& in
       // (no reuse) takes a chord step with the last step's factor instead, as good from there.
       const Eigen::VectorXd polish = options.reuse_cg_iterations <= 0 && cholesky.factorized()
                                          ? Eigen::VectorXd(cholesky.solve(-restrict(k)))
-                                         : newton_step(hessian(u), -restrict(k), error, 1e-5);
+                                         : newton_step(hessian(u), -restrict(k), error, 1e-5, /*polish=*/true);
       if (polish.size() == 0) break;
       const Eigen::VectorXd candidate = u + extend(polish);
       if (!valid(candidate)) break;

@@ -2,16 +2,47 @@
 
 #ifdef ERLANGEN_HAVE_CHOLMOD
 #include <Eigen/CholmodSupport>
+
+#include <vector>
 #else
 #include <Eigen/SparseCholesky>
 #endif
 
 namespace erlangen {
 
+#ifdef ERLANGEN_HAVE_CHOLMOD
+namespace {
+
+// Eigen's wrapper with one addition: an analysis with a given ordering (cholmod_analyze_p).
+class SupernodalLlt : public Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>, Eigen::Lower> {
+ public:
+  void analyze_with_current_ordering(const Eigen::SparseMatrix<double>& matrix) {
+    const int* current = static_cast<const int*>(m_cholmodFactor->Perm);
+    std::vector<int> ordering(current, current + m_cholmodFactor->n);
+    cholmod_common& common = cholmod();  // (m_cholmod is private in the derived class)
+    cholmod_free_factor(&m_cholmodFactor, &common);
+    cholmod_sparse a = Eigen::viewAsCholmod(matrix.selfadjointView<Eigen::Lower>());
+    const int methods = common.nmethods;
+    const int first_ordering = common.method[0].ordering;
+    common.nmethods = 1;
+    common.method[0].ordering = CHOLMOD_GIVEN;
+    m_cholmodFactor = cholmod_analyze_p(&a, ordering.data(), nullptr, 0, &common);
+    common.nmethods = methods;
+    common.method[0].ordering = first_ordering;
+    this->m_isInitialized = true;
+    m_info = Eigen::Success;
+    m_analysisIsOk = true;
+    m_factorizationIsOk = false;
+  }
+};
+
+}  // namespace
+#endif
+
 struct SparseCholesky::Impl {
 #ifdef ERLANGEN_HAVE_CHOLMOD
   // Lower triangle only: the caller assembles only i >= j.
-  Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>, Eigen::Lower> solver;
+  SupernodalLlt solver;
 #else
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower> solver;
 #endif
@@ -37,6 +68,19 @@ SparseCholesky::~SparseCholesky() = default;
 void SparseCholesky::analyze(const Eigen::SparseMatrix<double>& matrix) {
   impl_->solver.analyzePattern(matrix);
   impl_->analyzed = true;
+  impl_->factorized = false;  // the analysis freed the factor
+}
+
+void SparseCholesky::reanalyze_keeping_ordering(const Eigen::SparseMatrix<double>& matrix) {
+#ifdef ERLANGEN_HAVE_CHOLMOD
+  if (impl_->analyzed && impl_->solver.rows() == matrix.rows()) {
+    impl_->solver.analyze_with_current_ordering(matrix);
+    impl_->factorized = false;
+    return;
+  }
+#endif
+  // (Eigen's SimplicialLDLT has no given-ordering analysis: it orders afresh.)
+  analyze(matrix);
 }
 
 bool SparseCholesky::analyzed() const { return impl_->analyzed; }

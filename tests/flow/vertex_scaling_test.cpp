@@ -256,5 +256,41 @@ TEST(VertexScalingFlips, FarConformalFactorTakesFullNewtonSteps) {
   }
 }
 
+TEST(VertexScalingFlips, ReusedFactorsOnTheUnionPatternMatchPlainNewton) {
+  // A conformal bump of height 4 makes the flow flip edges at many steps (not only at u = 0), so
+  // the Hessian's pattern grows (ricci_flow.cpp keeps the union of the patterns, re-analysed with
+  // the first ordering) while the conjugate-gradient steps and the polish reuse factors of earlier
+  // patterns. Plain Newton (a factorization at every step) must reach the same u.
+  const Input in = genus_surface(2, 1200);
+  const HalfedgeMesh& mesh = in.surface.mesh;
+  const EdgeData<double> start = hyperbolic_lengths_in_conformal_class(mesh, in.lengths, 4 * std::numbers::pi);
+  const Vec3 centre = in.surface.positions[0];
+  EdgeData<double> bumped(mesh);
+  for (Index e = 0; e < mesh.edge_count(); ++e) {
+    const Index h = HalfedgeMesh::edge_halfedge(e);
+    auto w = [&](Index v) { return 4 * std::exp(-(in.surface.positions[std::size_t(v)] - centre).squaredNorm() / 0.5); };
+    bumped[e] = 2 * std::log(std::sinh(0.5 * start[e])) + w(mesh.tail(h)) + w(mesh.head(h));
+  }
+  const EdgeData<double> lengths = lengths_from_log(bumped, Background::Hyperbolic);
+  VertexScalingProblem reusing(mesh, lengths, Background::Hyperbolic, true), plain(mesh, lengths, Background::Hyperbolic, true);
+  FlowOptions plain_newton;
+  plain_newton.reuse_cg_iterations = 0;
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(mesh.vertex_count());
+  const FlowResult ra = ricci_flow(reusing, zero, {}), rb = ricci_flow(plain, zero, plain_newton);
+  ASSERT_TRUE(ra.converged() && rb.converged()) << ra.reason << " / " << rb.reason;
+  EXPECT_GT(ra.symbolic_analyses, 1);  // the flips during the flow grew the pattern
+  EXPECT_GT(ra.cg_iterations, 0);
+  double worst = 0;
+  for (Index v = 0; v < mesh.vertex_count(); ++v) worst = std::max(worst, std::abs(ra.u[v] - rb.u[v]));
+  EXPECT_LT(worst, 1e-10);
+  // Both polished to rounding level: the CG polish on an older factor as well as the chord step.
+  EXPECT_LT(ra.max_curvature_error, 1e-13);
+  EXPECT_LT(rb.max_curvature_error, 1e-13);
+  std::printf("reusing: %d iterations, %lld flips, %d analyses, %d factorizations, %d cg, max |K| %.3g; plain: %d, %d, %d, %.3g; "
+              "max |du| %.3g\n",
+              ra.iterations, (long long)ra.flips, ra.symbolic_analyses, ra.factorizations, ra.cg_iterations,
+              ra.max_curvature_error, rb.iterations, rb.symbolic_analyses, rb.factorizations, rb.max_curvature_error, worst);
+}
+
 }  // namespace
 }  // namespace erlangen

@@ -28,6 +28,10 @@ class SparseCholesky {
   // Symbolic analysis of the lower triangle's pattern of `matrix` (values are ignored).
   void analyze(const Eigen::SparseMatrix<double>& matrix);
   bool analyzed() const;
+  // Symbolic analysis of a changed pattern of the same size with the last analysis's
+  // fill-reducing ordering: after a few edge flips that ordering is still good, and finding it is
+  // most of an analysis's cost. A plain analyze() when nothing was analyzed yet.
+  void reanalyze_keeping_ordering(const Eigen::SparseMatrix<double>& matrix);
   // A numeric factorization is at hand (the last factorize() succeeded).
   bool factorized() const;
 
