@@ -126,36 +126,45 @@ struct QuadLengthSteps {
 
 // Frames of every interior halfedge, breadth first from `root_face`: F(next h) = F(h) T(l_h)
 // R(pi - angle at head(h)) within a face, and across an edge F(twin h) = F(h) T(l_h) R(pi).
-// Boundary halfedges keep the zero matrix.
+// Boundary halfedges keep the zero matrix. Computed in `Real` but stored in quadruple precision,
+// to which a long double converts exactly (and back), so that the development is also the
+// result: a second array of frames was 440 MB of fresh pages at 1M faces, which the kernel
+// zeroes (~1 s of the layout, plus a pass copying them).
 template <typename Real, typename Steps>
-std::vector<Eigen::Matrix<Real, 3, 3>> develop(const HalfedgeMesh& disk, const Steps& steps, Index root_face) {
+std::vector<QuadFrame> develop(const HalfedgeMesh& disk, const Steps& steps, Index root_face) {
   using Frame = Eigen::Matrix<Real, 3, 3>;
-  std::vector<Frame> frame(disk.halfedge_count(), Frame::Zero());
+  // Uninitialised (Eigen's fixed-size default): every interior halfedge is set below.
+  std::vector<QuadFrame> frame(std::size_t(disk.halfedge_count()));
+  for (Index h = 0; h < disk.halfedge_count(); ++h)
+    if (disk.is_boundary_halfedge(h)) frame[std::size_t(h)].setZero();
   auto set_face_frames = [&](Index h, const Frame& frame_h) {
     const Index hn = disk.next(h), hp = disk.prev(h);
-    frame[h] = frame_h;
-    frame[hn] = frame_h * steps.translation(h) * steps.turn(h);
-    frame[hp] = frame[hn] * steps.translation(hn) * steps.turn(hn);
+    const Frame frame_hn = frame_h * steps.translation(h) * steps.turn(h);
+    frame[std::size_t(h)] = frame_h.template cast<Quad>();
+    frame[std::size_t(hn)] = frame_hn.template cast<Quad>();
+    frame[std::size_t(hp)] = (frame_hn * steps.translation(hn) * steps.turn(hn)).template cast<Quad>();
   };
   Frame half_turn;  // rotation by pi
   half_turn << -1, 0, 0, 0, -1, 0, 0, 0, 1;
   set_face_frames(disk.face_halfedge(root_face), Frame::Identity());
-  for_each_face_breadth_first(disk, root_face,
-                              [&](Index h, Index t) { set_face_frames(t, frame[h] * steps.translation(h) * half_turn); });
+  for_each_face_breadth_first(disk, root_face, [&](Index h, Index t) {
+    const Frame frame_h = frame[std::size_t(h)].template cast<Real>();
+    set_face_frames(t, frame_h * steps.translation(h) * half_turn);
+  });
   return frame;
 }
 
-// Moves the developed frames so that the vertices' normalized centre of mass is the origin (a
-// pure boost), returns them in quadruple precision and the positions in double.
+// Moves the developed frames (stored in quad, computed in `Real`) so that the vertices'
+// normalized centre of mass is the origin (a pure boost), in place; the positions in double.
 template <typename Real>
-std::vector<QuadFrame> recentred(const HalfedgeMesh& disk, std::vector<Eigen::Matrix<Real, 3, 3>> frame,
+std::vector<QuadFrame> recentred(const HalfedgeMesh& disk, std::vector<QuadFrame> frame,
                                  std::vector<HyperboloidPoint>& positions) {
   using Frame = Eigen::Matrix<Real, 3, 3>;
   using Point = Eigen::Matrix<Real, 3, 1>;
   // For the centre of mass, any frame of a halfedge leaving the vertex will do.
   std::vector<Point> position(std::size_t(disk.vertex_count()), Point::Zero());
   for (Index h = 0; h < disk.halfedge_count(); ++h)
-    if (!disk.is_boundary_halfedge(h)) position[std::size_t(disk.tail(h))] = frame[std::size_t(h)].col(2);
+    if (!disk.is_boundary_halfedge(h)) position[std::size_t(disk.tail(h))] = frame[std::size_t(h)].col(2).template cast<Real>();
   Point centre = Point::Zero();
   for (const Point& p : position) centre += p;
   centre /= root(centre.z() * centre.z() - centre.x() * centre.x() - centre.y() * centre.y());
@@ -175,16 +184,15 @@ std::vector<QuadFrame> recentred(const HalfedgeMesh& disk, std::vector<Eigen::Ma
     to.col(2) = origin;
     const Frame J = Point(1, 1, -1).asDiagonal();
     const Frame boost = to * (J * from.transpose() * J);
-    for (Point& p : position) p = boost * p;
-    for (Frame& f : frame)
-      if (f(2, 2) != 0) f = boost * f;
+    for (QuadFrame& f : frame)
+      if (f(2, 2) != 0) {
+        const Frame moved = boost * f.template cast<Real>();
+        f = moved.template cast<Quad>();
+      }
   }
-  std::vector<QuadFrame> out;
-  out.reserve(frame.size());
-  for (const Frame& f : frame) out.push_back(f.template cast<Quad>());
   positions.clear();
-  for (const QuadPoint& p : vertex_positions(disk, out)) positions.push_back(p.cast<double>());
-  return out;
+  for (const QuadPoint& p : vertex_positions(disk, frame)) positions.push_back(p.cast<double>());
+  return frame;
 }
 
 }  // namespace
@@ -243,6 +251,7 @@ HyperbolicLayout layout_hyperbolic_disk(const HalfedgeMesh& disk, const std::fun
   for (const HyperboloidPoint& p : layout.hyperboloid) far = std::max(far, p.z());
   if (std::acosh(far) > double(kLongDoubleReach)) {
     const DoubleLengthSteps<Quad> quad_steps{disk, length};
+    layout.halfedge_frame = std::vector<QuadFrame>();  // freed before the second development
     layout.halfedge_frame =
         recentred<Quad>(disk, develop<Quad>(disk, quad_steps, face_nearest_origin(disk, layout.hyperboloid)), layout.hyperboloid);
   }
