@@ -10,6 +10,7 @@
 #include <quadmath.h>
 
 #include <algorithm>
+#include <cstring>
 #include <limits>
 #include <cmath>
 #include <numbers>
@@ -124,12 +125,29 @@ struct QuadLengthSteps {
   }
 };
 
+// One array holds the development and the result: frames computed in `Real` are kept in the
+// storage of the quadruple-precision frames returned (a long double takes 16 bytes as a Quad
+// does), and recentred() turns each into its quad value in place. At 1M faces a second array was
+// 440 MB of fresh pages, which the kernel zeroes (~2 s of CPU in the profile), and storing quad
+// values during the development instead cost two software conversions per entry (~1.3 s).
+template <typename Real>
+Eigen::Matrix<Real, 3, 3> load_frame(const QuadFrame& slot) {
+  static_assert(sizeof(Real) == sizeof(Quad));
+  Eigen::Matrix<Real, 3, 3> f;
+  std::memcpy(f.data(), slot.data(), sizeof(Real) * 9);
+  return f;
+}
+
+template <typename Real>
+void store_frame(QuadFrame& slot, const Eigen::Matrix<Real, 3, 3>& f) {
+  static_assert(sizeof(Real) == sizeof(Quad));
+  std::memcpy(slot.data(), f.data(), sizeof(Real) * 9);
+}
+
 // Frames of every interior halfedge, breadth first from `root_face`: F(next h) = F(h) T(l_h)
 // R(pi - angle at head(h)) within a face, and across an edge F(twin h) = F(h) T(l_h) R(pi).
-// Boundary halfedges keep the zero matrix. Computed in `Real` but stored in quadruple precision,
-// to which a long double converts exactly (and back), so that the development is also the
-// result: a second array of frames was 440 MB of fresh pages at 1M faces, which the kernel
-// zeroes (~1 s of the layout, plus a pass copying them).
+// Boundary halfedges keep the zero matrix (zero bytes in either precision). Stored in `Real`
+// (load_frame); recentred() makes them quad.
 template <typename Real, typename Steps>
 std::vector<QuadFrame> develop(const HalfedgeMesh& disk, const Steps& steps, Index root_face) {
   using Frame = Eigen::Matrix<Real, 3, 3>;
@@ -140,22 +158,21 @@ std::vector<QuadFrame> develop(const HalfedgeMesh& disk, const Steps& steps, Ind
   auto set_face_frames = [&](Index h, const Frame& frame_h) {
     const Index hn = disk.next(h), hp = disk.prev(h);
     const Frame frame_hn = frame_h * steps.translation(h) * steps.turn(h);
-    frame[std::size_t(h)] = frame_h.template cast<Quad>();
-    frame[std::size_t(hn)] = frame_hn.template cast<Quad>();
-    frame[std::size_t(hp)] = (frame_hn * steps.translation(hn) * steps.turn(hn)).template cast<Quad>();
+    store_frame(frame[std::size_t(h)], frame_h);
+    store_frame(frame[std::size_t(hn)], frame_hn);
+    store_frame<Real>(frame[std::size_t(hp)], frame_hn * steps.translation(hn) * steps.turn(hn));
   };
   Frame half_turn;  // rotation by pi
   half_turn << -1, 0, 0, 0, -1, 0, 0, 0, 1;
   set_face_frames(disk.face_halfedge(root_face), Frame::Identity());
   for_each_face_breadth_first(disk, root_face, [&](Index h, Index t) {
-    const Frame frame_h = frame[std::size_t(h)].template cast<Real>();
-    set_face_frames(t, frame_h * steps.translation(h) * half_turn);
+    set_face_frames(t, load_frame<Real>(frame[std::size_t(h)]) * steps.translation(h) * half_turn);
   });
   return frame;
 }
 
-// Moves the developed frames (stored in quad, computed in `Real`) so that the vertices'
-// normalized centre of mass is the origin (a pure boost), in place; the positions in double.
+// Moves the developed frames (in `Real`, see load_frame) so that the vertices' normalized centre
+// of mass is the origin (a pure boost) and makes them quad, in place; the positions in double.
 template <typename Real>
 std::vector<QuadFrame> recentred(const HalfedgeMesh& disk, std::vector<QuadFrame> frame,
                                  std::vector<HyperboloidPoint>& positions) {
@@ -164,12 +181,14 @@ std::vector<QuadFrame> recentred(const HalfedgeMesh& disk, std::vector<QuadFrame
   // For the centre of mass, any frame of a halfedge leaving the vertex will do.
   std::vector<Point> position(std::size_t(disk.vertex_count()), Point::Zero());
   for (Index h = 0; h < disk.halfedge_count(); ++h)
-    if (!disk.is_boundary_halfedge(h)) position[std::size_t(disk.tail(h))] = frame[std::size_t(h)].col(2).template cast<Real>();
+    if (!disk.is_boundary_halfedge(h)) position[std::size_t(disk.tail(h))] = load_frame<Real>(frame[std::size_t(h)]).col(2);
   Point centre = Point::Zero();
   for (const Point& p : position) centre += p;
   centre /= root(centre.z() * centre.z() - centre.x() * centre.x() - centre.y() * centre.y());
   const Point origin(0, 0, 1);
-  if ((centre - origin).squaredNorm() > Real(1e-24)) {
+  Frame boost = Frame::Identity();
+  const bool boosted = (centre - origin).squaredNorm() > Real(1e-24);
+  if (boosted) {
     // Frame at the centre pointing away from the origin, mapped to the frame at the origin
     // pointing in the same spatial direction, then continued: a pure boost.
     const Real s = root(centre.x() * centre.x() + centre.y() * centre.y());
@@ -183,12 +202,17 @@ std::vector<QuadFrame> recentred(const HalfedgeMesh& disk, std::vector<QuadFrame
     to.col(1) = Point(-towards.y(), towards.x(), 0);
     to.col(2) = origin;
     const Frame J = Point(1, 1, -1).asDiagonal();
-    const Frame boost = to * (J * from.transpose() * J);
-    for (QuadFrame& f : frame)
-      if (f(2, 2) != 0) {
-        const Frame moved = boost * f.template cast<Real>();
-        f = moved.template cast<Quad>();
-      }
+    boost = to * (J * from.transpose() * J);
+  }
+  for (QuadFrame& f : frame) {
+    const Frame developed = load_frame<Real>(f);
+    if (developed(2, 2) == 0) continue;  // a boundary halfedge's zero frame
+    if (boosted) {
+      const Frame moved = boost * developed;
+      f = moved.template cast<Quad>();
+    } else {
+      f = developed.template cast<Quad>();
+    }
   }
   positions.clear();
   for (const QuadPoint& p : vertex_positions(disk, frame)) positions.push_back(p.cast<double>());
