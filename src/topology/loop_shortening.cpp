@@ -140,10 +140,22 @@ LoopShortening shorten_loops(const CanonicalBasis& basis, const EdgeData<double>
   };
   AnnulusRouter router(mesh, lengths, base);
   std::vector<char> blocked(std::size_t(mesh.vertex_count()), 0);
+  // A loop's search depends only on the other loops (its blocked vertices and the walls of its
+  // wedges, which hold its own ends whatever they are), so when none of them changed since it was
+  // last routed it would find the same path again: it is skipped. Each route searches about
+  // the whole surface (a loop's length exceeds the radius of a disk of the surface's area).
+  std::vector<int> routed_at(result.loops.size(), -1);  // the replacement count when last routed
+  std::vector<int> changed_at(result.loops.size(), -1);  // the replacement count when last replaced
+  int replacements = 0;
   for (; result.passes < options.max_passes;) {
     ++result.passes;
     bool shortened = false;
-    for (SurfaceLoop& loop : result.loops) {
+    for (std::size_t i = 0; i < result.loops.size(); ++i) {
+      SurfaceLoop& loop = result.loops[i];
+      bool due = routed_at[i] < 0;  // never routed, or another loop replaced since
+      for (std::size_t j = 0; j < result.loops.size(); ++j) due = due || (j != i && changed_at[j] > routed_at[i]);
+      if (!due) continue;
+      routed_at[i] = replacements;
       mark(loop, -1);
       for (Index v = 0; v < mesh.vertex_count(); ++v) blocked[std::size_t(v)] = users[std::size_t(v)] > 0;
       blocked[std::size_t(base)] = 1;
@@ -156,6 +168,8 @@ LoopShortening shorten_loops(const CanonicalBasis& basis, const EdgeData<double>
       if (!path.empty() && new_length < (1 - 1e-9) * old_length) {
         loop = loop_of(mesh, basis.refined.lengths, path);
         ++result.replaced;
+        changed_at[i] = ++replacements;
+        routed_at[i] = replacements;
         shortened = true;
       }
       mark(loop, +1);
