@@ -30,6 +30,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <charconv>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -38,6 +39,7 @@
 #include <memory>
 #include <numbers>
 #include <optional>
+#include <string_view>
 
 namespace erlangen::cli {
 
@@ -89,23 +91,66 @@ nlohmann::json atlas_summary_json(const HyperbolicAtlas& atlas, const FuchsianGr
           {"max_transition_residual", klein ? atlas.max_klein_transition_residual : atlas.max_transition_residual}};
 }
 
-// Per chart: its faces, its vertices and their coordinates in both disks.
-nlohmann::json atlas_coordinates_json(const HyperbolicAtlas& atlas) {
-  nlohmann::json charts = nlohmann::json::array();
-  for (const AtlasChart& c : atlas.charts) {
-    nlohmann::json poincare = nlohmann::json::array(), klein = nlohmann::json::array();
-    for (const HyperboloidPoint& p : c.coordinates) {
-      const std::complex<double> z = hyperboloid_to_poincare(p);
+// Per chart: its faces, its vertices and their coordinates in both disks, in the document
+// nlohmann's dump() gave (keys in order, no spaces), written as text directly: at 1M faces it holds
+// ~5M numbers in ~1M two- and three-element arrays, whose DOM took ~0.5 s to build, dump and free.
+// Numbers in std::to_chars' shortest round-trip form (as the mesh writers), so they read back
+// bitwise equal; a whole double keeps its ".0", as in dump().
+void append_json_number(std::string& out, double x) {
+  if (!std::isfinite(x)) {  // as dump()
+    out += "null";
+    return;
+  }
+  char buf[40];
+  const auto r = std::to_chars(buf, buf + sizeof buf, x);
+  out.append(buf, r.ptr);
+  if (std::string_view(buf, std::size_t(r.ptr - buf)).find_first_of(".e") == std::string_view::npos) out += ".0";
+}
+
+template <typename Number, typename Append>
+void append_json_array(std::string& out, const std::vector<Number>& values, const Append& append) {
+  out += '[';
+  for (std::size_t k = 0; k < values.size(); ++k) {
+    if (k) out += ',';
+    append(out, values[k]);
+  }
+  out += ']';
+}
+
+void write_atlas_coordinates(const std::string& path, const HyperbolicAtlas& atlas) {
+  std::string out = "{\"charts\":[";
+  for (std::size_t i = 0; i < atlas.charts.size(); ++i) {
+    const AtlasChart& c = atlas.charts[i];
+    auto append_index = [](std::string& text, Index v) {
+      char buf[16];
+      text.append(buf, std::to_chars(buf, buf + sizeof buf, v).ptr);
+    };
+    if (i) out += ',';
+    out += "{\"faces\":";
+    append_json_array(out, c.faces, append_index);
+    out += ",\"klein\":";
+    append_json_array(out, c.coordinates, [](std::string& text, const HyperboloidPoint& p) {
       const Eigen::Vector3d k = klein_homogeneous(p);
-      poincare.push_back({z.real(), z.imag()});
-      klein.push_back({k.x(), k.y(), k.z()});
-    }
+      text += '[', append_json_number(text, k.x()), text += ',', append_json_number(text, k.y());
+      text += ',', append_json_number(text, k.z()), text += ']';
+    });
+    out += ",\"name\":" + nlohmann::json(c.name).dump();
     // The chart's origin in the layout's coordinates: a transition's matrix is
     // origin_to^-1 eta(word) origin_from.
-    charts.push_back({{"name", c.name}, {"origin", matrix_json(c.origin.cast<double>())}, {"faces", c.faces},
-                      {"vertices", c.vertices}, {"poincare", poincare}, {"klein", klein}});
+    out += ",\"origin\":" + matrix_json(c.origin.cast<double>()).dump();
+    out += ",\"poincare\":";
+    append_json_array(out, c.coordinates, [](std::string& text, const HyperboloidPoint& p) {
+      const std::complex<double> z = hyperboloid_to_poincare(p);
+      text += '[', append_json_number(text, z.real()), text += ',', append_json_number(text, z.imag()), text += ']';
+    });
+    out += ",\"vertices\":";
+    append_json_array(out, c.vertices, append_index);
+    out += '}';
   }
-  return {{"charts", charts}};
+  out += "]}\n";
+  std::ofstream file(path, std::ios::binary);
+  file.write(out.data(), std::streamsize(out.size()));
+  if (!file.flush()) throw InputError(location_prefix(path) + "cannot write");
 }
 
 }  // namespace
@@ -508,7 +553,7 @@ Action add_structure_command(CLI::App& app, const GlobalOptions& global) {
     // Klein atlas induced by the hyperbolic one.
     j["atlas"] = atlas_summary_json(atlas, group, true);
     j["hyperbolic_atlas"] = atlas_summary_json(atlas, group, false);
-    std::ofstream((out / "atlas.json").string()) << atlas_coordinates_json(atlas).dump() << "\n";
+    write_atlas_coordinates((out / "atlas.json").string(), atlas);
     files.push_back("atlas.json");
     files.push_back("structure.json");
     j["files"] = files;
