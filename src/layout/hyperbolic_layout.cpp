@@ -14,6 +14,7 @@
 #include <limits>
 #include <cmath>
 #include <numbers>
+#include <stdexcept>
 
 namespace erlangen {
 
@@ -165,9 +166,13 @@ std::vector<QuadFrame> develop(const HalfedgeMesh& disk, const Steps& steps, Ind
   Frame half_turn;  // rotation by pi
   half_turn << -1, 0, 0, 0, -1, 0, 0, 0, 1;
   set_face_frames(disk.face_halfedge(root_face), Frame::Identity());
+  Index reached = 1;
   for_each_face_breadth_first(disk, root_face, [&](Index h, Index t) {
     set_face_frames(t, load_frame<Real>(frame[std::size_t(h)]) * steps.translation(h) * half_turn);
+    ++reached;
   });
+  // The frames of faces not reached would be uninitialised.
+  if (reached != disk.face_count()) throw std::invalid_argument("layout_hyperbolic_disk: the disk is not connected");
   return frame;
 }
 
