@@ -7,6 +7,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <unordered_map>
@@ -148,6 +149,34 @@ QuadFrame lorentz_inverse(const QuadFrame& f) {
   return g;
 }
 
+// The inverse of a matrix by cofactors; only for well-conditioned ones (see LeftQuotient).
+QuadFrame cofactor_inverse(const QuadFrame& m) {
+  QuadFrame adjugate;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) {
+      const int i1 = (i + 1) % 3, i2 = (i + 2) % 3, j1 = (j + 1) % 3, j2 = (j + 2) % 3;
+      adjugate(j, i) = m(i1, j1) * m(i2, j2) - m(i1, j2) * m(i2, j1);
+    }
+  return adjugate / (m.row(0) * adjugate.col(0))(0, 0);
+}
+
+// A^-1 X for a frame A of the layout (or one built from them) and X near it. Developed in long
+// double, the layout's frames lie in O(2,1) only to |F^T J F - J| ~ 7e-16 e^(2d) (~1000 faces
+// deep at 1M faces: 2e-12 at d = 4-5 on the 1M-face genus 2), so J A^T J X is off by that much,
+// and a chart's walk multiplies hundreds of such quotients along a seam: its faces drifted from
+// the layout by ~1e-12 per face (seam mismatch 1.25e-9 and a transition 3.8e-9 on that surface,
+// where the sides matched to 1.2e-11). The exact A^-1 = (J A^T J A)^-1 J A^T J makes the walk's
+// quotients telescope (F_a^-1 F_b F_b^-1 F_c = F_a^-1 F_c), so a walked face lands where the layout
+// (times a side map) puts it. Formed this way, not by A's cofactors: J A^T J A is I + O(|A^T J A - J|)
+// and inverts to eps, where A's 2x2 minors cancel from e^(2d) to e^d and would cost ~eps e^(3d)
+// instead of the quotient's eps e^(2d) (at d = 26, genus 6, that is O(1) even in quad).
+struct LeftQuotient {
+  QuadFrame lorentz, correction;  // A^-1 X = correction (lorentz X)
+  explicit LeftQuotient(const QuadFrame& A) : lorentz(lorentz_inverse(A)), correction(cofactor_inverse(lorentz * A)) {}
+  QuadFrame operator()(const QuadFrame& X) const { return correction * (lorentz * X); }
+  QuadPoint operator()(const QuadPoint& x) const { return correction * (lorentz * x); }
+  QuadFrame inverse() const { return correction * lorentz; }
+};
 
 // What hyperbolic_atlas keeps of a chart beyond AtlasChart, in quadruple precision: its
 // coordinates, and the chart's frame of the first halfedge of each face placed by a non-empty
@@ -245,13 +274,14 @@ AtlasChart build_chart(const std::string& name, const std::vector<char>& core, c
     Index t[3], corner_halfedge[3];
     for (Index h = disk.face_halfedge(f), c = 0; c < 3; ++c, h = disk.next(h)) t[c] = disk.tail(h), corner_halfedge[c] = h;
     QuadPoint p[3];
-    const QuadFrame inverse_frame = lorentz_inverse(F[std::size_t(disk.face_halfedge(f))]);
+    std::optional<LeftQuotient> in_face_frame;  // f's first frame's inverse, for faces it places
+    if (!wp && !word.empty()) in_face_frame.emplace(F[std::size_t(disk.face_halfedge(f))]);
     for (int c = 0; c < 3; ++c) {
       const QuadPoint& x = layout[std::size_t(t[c])];
       if (wp)
         p[c] = on_hyperboloid(frame * corner_in_face(*wp, disk, corner_halfedge[c]));
       else if (!word.empty())
-        p[c] = on_hyperboloid(frame * (inverse_frame * x));
+        p[c] = on_hyperboloid(frame * (*in_face_frame)(x));
       else
         p[c] = recentre ? QuadPoint(placement.origin_inverse * x) : x;
       const std::size_t s = std::size_t(domain.surface_vertex[std::size_t(t[c])]);
@@ -310,10 +340,10 @@ AtlasChart build_chart(const std::string& name, const std::vector<char>& core, c
           const QuadFrame& Fg = F[std::size_t(disk.face_halfedge(g))];
           if (seam) {
             const FactoredSideMap& T = side_maps[std::size_t(side)];
-            frame = (frame_of(f, word_f) * (lorentz_inverse(F[std::size_t(disk.face_halfedge(f))]) * T.to)) *
-                    (lorentz_inverse(T.from) * Fg);
+            frame = (frame_of(f, word_f) * LeftQuotient(F[std::size_t(disk.face_halfedge(f))])(T.to)) *
+                    LeftQuotient(T.from)(Fg);
           } else {
-            frame = frame_of(f, word_f) * (lorentz_inverse(F[std::size_t(disk.face_halfedge(f))]) * Fg);
+            frame = frame_of(f, word_f) * LeftQuotient(F[std::size_t(disk.face_halfedge(f))])(Fg);
           }
         }
         place(g, word, frame, element);
@@ -491,14 +521,15 @@ HyperbolicAtlas hyperbolic_atlas(const FundamentalDomain& domain, const Hyperbol
         // Two computations of origin_j^-1 eta(word) origin_i: from the two charts' frames of one
         // shared face, Q_j Q_i^-1 (one product of two frames), and multiplied out of the
         // generators. The first keeps ~eps e^(2 reach) where the second cancels from ~e^(2 reach)
-        // per letter (genus >= 5, see build_chart); where both are well conditioned the second
-        // can fit better (genus 2 at 1M faces: 4.2e-10 against 8.5e-10; why is not understood
-        // yet). Each is checked on every shared vertex and the better one kept.
+        // per letter (genus >= 5, see build_chart). (On genus 2 at 1M faces the second once fit
+        // better, 4.2e-10 against 8.5e-10: the charts were off the layout by J F^T J inverses of
+        // frames not quite in O(2,1), see LeftQuotient.) Each is checked on every shared vertex
+        // and the better one kept.
         const std::size_t s0 = faces.front();
         const Index f0 = ci.faces[s0];
         const QuadFrame Qi0 = chart_frame(pi, F, disk, f0, ci.face_words[s0]);
         const QuadFrame Qj0 = chart_frame(pj, F, disk, f0, cj.face_words[std::size_t(in_j[std::size_t(f0)])]);
-        const QuadFrame candidates[2] = {Qj0 * lorentz_inverse(Qi0), lorentz_inverse(cj.origin) * quad_word_matrix(group, word) * ci.origin};
+        const QuadFrame candidates[2] = {Qj0 * LeftQuotient(Qi0).inverse(), lorentz_inverse(cj.origin) * quad_word_matrix(group, word) * ci.origin};
         // Each shared vertex is checked as dist(M z_i, z_j) in chart j's coordinates. M has
         // entries up to e^(2 reach), and its product with a point far from the chart's origin
         // rounds to eps e^(3 reach) (casting.off's atlas read 8.9e-7 that way where the frames
@@ -553,9 +584,9 @@ HyperbolicAtlas hyperbolic_atlas(const FundamentalDomain& domain, const Hyperbol
             const Index f = ci.faces[s];
             const QuadFrame Qi = chart_frame(pi, F, disk, f, ci.face_words[s]);
             const QuadFrame Qj = chart_frame(pj, F, disk, f, cj.face_words[std::size_t(in_j[std::size_t(f)])]);
-            const QuadFrame Qj_inverse = lorentz_inverse(Qj);
-            const QuadFrame local = c == 0 ? QuadFrame((Qj_inverse * Qj0) * (lorentz_inverse(Qi0) * Qi))
-                                           : QuadFrame(Qj_inverse * (candidates[1] * Qi));
+            const QuadFrame local = c == 0 ? QuadFrame(LeftQuotient(Qj)(Qj0) * LeftQuotient(Qi0)(Qi))
+                                           : LeftQuotient(Qj)(QuadFrame(candidates[1] * Qi));
+            const LeftQuotient from_Qi(Qi);
             for (Index corner : disk.face_vertices(f)) {
               const Index v = domain.surface_vertex[std::size_t(corner)];
               const QuadPoint& zi = coordinate(ci, pi, v);
@@ -564,7 +595,7 @@ HyperbolicAtlas hyperbolic_atlas(const FundamentalDomain& domain, const Hyperbol
               // e^(2 reach)) and compared with z_j there: compared in Q_j's frame instead, a
               // transition and a frame that are wrong together (9handles.off, words of 13-21
               // letters) read 0 while their Klein residual was 1.9.
-              const QuadPoint mapped_local = local * (lorentz_inverse(Qi) * zi);
+              const QuadPoint mapped_local = local * from_Qi(zi);
               const QuadPoint k = Qj * mapped_local;
               const double d = chord_distance(on_hyperboloid(k), on_hyperboloid(zj));
               residual = std::isfinite(d) ? std::max(residual, d) : std::numeric_limits<double>::infinity();

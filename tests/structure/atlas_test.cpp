@@ -122,5 +122,33 @@ TEST(HyperbolicAtlas, TransitionsHoldOnEverySharedVertex) {
   EXPECT_GT(checked, 1000u);
 }
 
+// The layout's frames, developed in long double, lie in O(2,1) only to |F^T J F - J| ~ 7e-16 e^(2d)
+// (2e-12 near the seams of the 1M-face genus 2). Charts walk along their seams by quotients of
+// frames, and with J F^T J as the inverse each quotient was off by that much: the 1M atlas's side
+// b1 chart drifted 1.25e-9 from the layout, its transitions 3.8e-9, where the sides matched to
+// 1.2e-11. Here the frames are moved off the group by F diag(1 + 1e-11, 1, 1), which keeps every
+// vertex where it was (the third column) and so the sides' match: the charts must not notice.
+TEST(HyperbolicAtlas, FramesSlightlyOffTheLorentzGroupKeepTheCharts) {
+  const test::Pipeline& p = genus_two();
+  HyperbolicLayout off_group = p.layout;
+  QuadFrame stretch = QuadFrame::Identity();
+  stretch(0, 0) += Quad(1e-11);
+  for (QuadFrame& f : off_group.halfedge_frame)
+    if (f(2, 2) != 0) f = f * stretch;  // boundary halfedges keep their zero frames
+  const HyperbolicAtlas off = hyperbolic_atlas(p.domain, off_group, p.group);
+  const HyperbolicAtlas& on = genus_two_atlas();
+  ASSERT_EQ(off.charts.size(), on.charts.size());
+  // Before the charts used exact frame inverses: transitions 1.0e-8 and seams up to 3.2e-9 here;
+  // now 2.3e-12 and 2.4e-12, as on the layout's own frames (2.3e-12).
+  EXPECT_LT(off.max_transition_residual, 1e-11);
+  EXPECT_LT(off.max_klein_transition_residual, 1e-11);
+  for (std::size_t c = 0; c < off.charts.size(); ++c) {
+    EXPECT_EQ(off.charts[c].name, on.charts[c].name);
+    EXPECT_LT(off.charts[c].seam_mismatch, 1e-11) << off.charts[c].name;
+  }
+  EXPECT_TRUE(off.all_injective);
+  EXPECT_TRUE(off.covers_every_face);
+}
+
 }  // namespace
 }  // namespace erlangen
