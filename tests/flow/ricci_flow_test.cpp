@@ -14,6 +14,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <numbers>
 
 namespace erlangen {
@@ -195,7 +196,12 @@ TEST(CirclePackingFlow, BuiltinGenusTwoToSixConverge) {
     const CirclePacking packing = fit_circle_packing(in.surface.mesh, in.lengths);
     const FlowResult r = circle_packing_flow(in.surface.mesh, packing, Background::Hyperbolic, {});
     ASSERT_TRUE(r.converged()) << r.reason;
-    EXPECT_NEAR(r.total_area, 4 * std::numbers::pi * (genus - 1), 1e-9 * in.surface.mesh.vertex_count());
+    // Gauss-Bonnet for the discrete metric: area = 4 pi (g - 1) + sum of K, so the excess is
+    // bounded by V max |K| (the flow's stopping point) plus the area sum's own rounding.
+    const double area = 4 * std::numbers::pi * (genus - 1);
+    const double bound = in.surface.mesh.vertex_count() * r.max_curvature_error + 64 * std::numeric_limits<double>::epsilon() * area;
+    EXPECT_NEAR(r.total_area, area, bound);
+    std::printf("genus %d: area excess %.3g, bound %.3g\n", genus, r.total_area - area, bound);
   }
 }
 
