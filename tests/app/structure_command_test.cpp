@@ -202,15 +202,18 @@ TEST(StructureCommand, QuadPrecisionOnTheCommonRefinement) {
               j["layout"]["max_side_mismatch"].get<double>());
 }
 
-// Item 10 of issue 5 on real meshes: every closed genus >= 2 model of ../shared that the pipeline
-// handles gets the invariants of the built-in surface. The other closed genus >= 2 models are
-// refused with a reason, not passed on, and are listed in the notes of issue 5: feline.off and
-// seahorse.off (no circle pattern on that triangulation). casting.off is
-// TriesTheWordsBeforeOtherBasePoints's and RetriesOtherBasePointsWhenTheDirectPathMisses's. boot.obj (genus 12, reach 32.3, where the direct
+// Item 10 of issue 5 on real meshes: every closed genus >= 2 model of ../shared gets the
+// invariants of the built-in surface. casting.off is TriesTheWordsBeforeOtherBasePoints's and
+// RetriesOtherBasePointsWhenTheDirectPathMisses's. boot.obj (genus 12, reach 32.3, where the direct
 // layout's sides mismatch by 1.6e-5) gets its group and its atlas from the word path
 // (word_group.hpp, atlas placement "words") at its first base point: relation 6.5e-16, sides
 // 8.3e-16, atlases 1.1e-15 / 1.5e-14, geodesic sides 6.3e-16, 13 s user (34 s while five other
-// base points were laid out in quad before the words).
+// base points were laid out in quad before the words). On feline.off and seahorse.off circle
+// packing's Newton steps are blocked on the fixed triangulation (feline: at max |K| 0.52), so they
+// run with vertex scaling and its flips (BENCHMARKS.md, "Every shared mesh in the structure
+// tests"): feline relation 4.2e-10, sides 8.8e-11, atlases 3.7e-12, 5.3 s user; seahorse (genus
+// 8, reach 23.6, quad) relation 5.2e-13, sides 4.1e-13, atlases 1.05e-10, 28 s user, the slowest
+// case of this suite.
 struct SharedClosedMesh {
   const char* file;
   int genus;
@@ -218,6 +221,9 @@ struct SharedClosedMesh {
   // point (reach 34.7, 10.4 s user); vertex 5718 (reach 24.3) keeps the direct quad path, whose
   // geodesic domain on the layout's frames is checked that far out (sides 2.3e-13), in ~7 s.
   int base_vertex = -1;
+  // Given as --scheme when set: explicit where circle packing fails, so the case stays right
+  // whichever scheme is the default.
+  const char* scheme = nullptr;
 };
 
 class StructureOnSharedMeshes : public ::testing::TestWithParam<SharedClosedMesh> {};
@@ -251,6 +257,7 @@ TEST_P(StructureOnSharedMeshes, MeetTheTargets) {
   std::vector<std::string> args = {"structure", (test::shared_mesh_dir() / m.file).string(), "-o", (dir / "out").string(),
                                    "--layers", "1", "-q"};
   if (m.base_vertex >= 0) args.insert(args.end(), {"--base-vertex", std::to_string(m.base_vertex)});
+  if (m.scheme) args.insert(args.end(), {"--scheme", m.scheme});
   const auto r = test::run_cli(args);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   std::ifstream in(dir / "out" / "structure.json");
@@ -271,7 +278,9 @@ INSTANTIATE_TEST_SUITE_P(ClosedGenusTwoAndMore, StructureOnSharedMeshes,
                                            SharedClosedMesh{"genus2.off", 2}, SharedClosedMesh{"genus3.off", 3},
                                            SharedClosedMesh{"joint.off", 2}, SharedClosedMesh{"triple_torus.off", 3},
                                            SharedClosedMesh{"vase.off", 2}, SharedClosedMesh{"double_torus.obj", 2},
-                                           SharedClosedMesh{"boot.obj", 12}),
+                                           SharedClosedMesh{"boot.obj", 12},
+                                           SharedClosedMesh{"feline.off", 2, -1, "vertex-scaling"},
+                                           SharedClosedMesh{"seahorse.off", 8, -1, "vertex-scaling"}),
                          [](const ::testing::TestParamInfo<SharedClosedMesh>& info) {
                            std::string name = info.param.file;
                            name = name.substr(0, name.find('.'));

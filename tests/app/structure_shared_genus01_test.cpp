@@ -28,7 +28,7 @@ struct SharedSurface {
   // Genus 1: the relative gap allowed between the layout's tau (vertex scaling's discrete
   // conformal class) and the holomorphic form's (cotangent harmonic forms). Both converge to the
   // smooth modulus at O(h^2) but from different discretizations, so the gap is the mesh's
-  // resolution, not rounding: measured 4.5e-4 (torus.obj) to 5.3e-3 (torus_knot.obj, 2880 faces
+  // resolution, not rounding: measured 2.9e-4 (kitten.obj) to 5.3e-3 (torus_knot.obj, 2880 faces
   // round a thin knotted tube), so 1e-2 leaves a factor 1.9 over the coarsest.
   double tau_gap = 1e-2;
 };
@@ -137,9 +137,9 @@ TEST_P(StructureOnSharedGenusZeroAndOne, MeetTheTargets) {
 
 // Every shared closed mesh of genus 0 and 1, and every disk (its double is a sphere); measured
 // user CPU seconds of the whole run (release, --layers 1, -q) in BENCHMARKS.md (genus 0 and 1 on
-// the shared meshes). Left out for time, each measured there: igea.off (269k faces), nefertiti.obj,
-// horse.ply, venus.off, hand.off and kitten.obj (~100k faces each). dancer.off has no solution on
-// its fixed triangulation (the default) and is run with flips by
+// the shared meshes; the six largest in "Every shared mesh in the structure tests": igea.off, 269k
+// faces, 21.7 s user loaded, the slowest here). dancer.off has no solution on its fixed
+// triangulation (the default) and is run with flips by
 // StructureFlat.SharedDancerRunsOnTheCommonRefinement.
 INSTANTIATE_TEST_SUITE_P(GenusZeroAndOne, StructureOnSharedGenusZeroAndOne,
                          ::testing::Values(SharedSurface{"cow.off", 0}, SharedSurface{"cheburashka.off", 0},
@@ -149,9 +149,12 @@ INSTANTIATE_TEST_SUITE_P(GenusZeroAndOne, StructureOnSharedGenusZeroAndOne,
                                            SharedSurface{"lion_head.off", 0}, SharedSurface{"camel_head.off", 0},
                                            SharedSurface{"cow_head.obj", 0}, SharedSurface{"demosthenes.obj", 0},
                                            SharedSurface{"face.obj", 0}, SharedSurface{"mask.off", 0},
+                                           SharedSurface{"igea.off", 0}, SharedSurface{"nefertiti.obj", 0},
+                                           SharedSurface{"horse.ply", 0}, SharedSurface{"venus.off", 0},
                                            SharedSurface{"torus.obj", 1}, SharedSurface{"torus_knot.obj", 1},
                                            SharedSurface{"bob.obj", 1}, SharedSurface{"kitten_20k.off", 1},
-                                           SharedSurface{"rocker_arm.off", 1}),
+                                           SharedSurface{"rocker_arm.off", 1}, SharedSurface{"hand.off", 1},
+                                           SharedSurface{"kitten.obj", 1}),
                          [](const ::testing::TestParamInfo<SharedSurface>& info) {
                            std::string name = info.param.file;
                            name = name.substr(0, name.find('.'));
