@@ -66,6 +66,10 @@ target_compile_definitions(erlangen_tests PRIVATE
   ERLANGEN_SHARED_MESH_DIR="${CMAKE_SOURCE_DIR}/../shared/data/meshes"
   ERLANGEN_CLI="$<TARGET_FILE:erlangen_cli>")
 # ctest runs two tests at a time on the two cores: OpenBLAS's own threads would only contend
-# with them (its idle threads spin), which made flows several times slower under load.
-gtest_discover_tests(erlangen_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 ENVIRONMENT "OPENBLAS_NUM_THREADS=1")
+# with them (its idle threads spin), which made flows several times slower under load. For the
+# same reason OpenMP's idle threads sleep instead of spinning between parallel loops: a spinning
+# team takes the core the other test runs on (venus.off's structure: 22.9 s user -> 11.3 s).
+gtest_discover_tests(erlangen_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600
+                     ENVIRONMENT "OPENBLAS_NUM_THREADS=1"
+                     ENVIRONMENT_MODIFICATION "OMP_WAIT_POLICY=set:passive")
 add_dependencies(erlangen_tests erlangen_cli)  # the CLI tests run it
