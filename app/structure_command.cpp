@@ -36,6 +36,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <future>
 #include <memory>
 #include <numbers>
 #include <optional>
@@ -475,9 +476,15 @@ Action add_structure_command(CLI::App& app, const GlobalOptions& global) {
     const UniversalCover cover = universal_cover(domain, layout, group, chosen->placement ? &*chosen->placement : nullptr,
                                                  {o->layers, o->min_tile_size});
     const std::vector<CoverTile>& tiles = cover.tiles;
-    {
+    // The outputs below are independent of each other and serial (cairo's drawing, zlib's
+    // deflate of five 1000-pixel images, the OBJ and atlas.json text): the surface figure, the two
+    // domain meshes and atlas.json are written on a second thread beside the three disk figures,
+    // which keeps the machine's second core busy (the stages before are serial too). The future
+    // is destroyed before anything it reads, so it is waited for even when the main thread throws.
+    std::future<void> beside = std::async(std::launch::async, [&] {
       // The refined vertices placed on the closed mesh by their barycentric coordinates.
       std::vector<Vec3> refined_positions;
+      refined_positions.reserve(basis.refined.input_point.size());
       for (const SurfacePoint& p : basis.refined.input_point) {
         const Triangle tri = closed.face_vertices(p.face);
         refined_positions.push_back(p.bary[0] * closed_positions[std::size_t(tri[0])] + p.bary[1] * closed_positions[std::size_t(tri[1])] +
@@ -486,11 +493,29 @@ Action add_structure_command(CLI::App& app, const GlobalOptions& global) {
       const render::Scene figure =
           render::surface_figure(basis.refined.mesh, refined_positions, basis.loops, basis.names, basis.base_vertex);
       render::write_png(figure, (out / "surface.png").string());
-      files.push_back("surface.png");
       // Small: one polygon per visible face, or for large meshes one embedded image.
       render::write_svg(figure, (out / "surface.svg").string());
-      files.push_back("surface.svg");
-    }
+      // The domain as a planar mesh in each disk, textured with that disk's figure (the figure's
+      // square [-1.05, 1.05]^2 is the texture's [0, 1]^2).
+      for (bool klein : {false, true}) {
+        std::vector<Vec3> planar;
+        MeshAttributes attributes;
+        planar.reserve(std::size_t(domain.disk.vertex_count()));
+        attributes.texcoords.reserve(std::size_t(domain.disk.vertex_count()));
+        for (Index v = 0; v < domain.disk.vertex_count(); ++v) {
+          const HyperboloidPoint& p = layout.hyperboloid[v];
+          const double x = klein ? p.x() / p.z() : layout.poincare[v].real();
+          const double y = klein ? p.y() / p.z() : layout.poincare[v].imag();
+          planar.push_back(Vec3(x, y, 0));
+          attributes.texcoords.push_back({(x + 1.05) / 2.1, (y + 1.05) / 2.1});
+        }
+        attributes.texture_image = klein ? "klein.png" : "poincare.png";
+        write_obj((out / (klein ? "domain_klein.obj" : "domain_poincare.obj")).string(), planar, domain.disk.triangles(), attributes);
+      }
+      write_atlas_coordinates((out / "atlas.json").string(), atlas);
+    });
+    files.push_back("surface.png");
+    files.push_back("surface.svg");
     // On the words' placement or the layout's quad frames (geodesic_domain.hpp), so it misses
     // only where the group itself does; the group and the atlases do not depend on it, its
     // figure and JSON do.
@@ -519,23 +544,8 @@ Action add_structure_command(CLI::App& app, const GlobalOptions& global) {
       files.push_back(stem + ".svg");
       files.push_back(stem + ".png");
     }
-    // The domain as a planar mesh in each disk, textured with that disk's figure (the figure's
-    // square [-1.05, 1.05]^2 is the texture's [0, 1]^2).
-    for (bool klein : {false, true}) {
-      std::vector<Vec3> planar;
-      MeshAttributes attributes;
-      for (Index v = 0; v < domain.disk.vertex_count(); ++v) {
-        const HyperboloidPoint& p = layout.hyperboloid[v];
-        const double x = klein ? p.x() / p.z() : layout.poincare[v].real();
-        const double y = klein ? p.y() / p.z() : layout.poincare[v].imag();
-        planar.push_back(Vec3(x, y, 0));
-        attributes.texcoords.push_back({(x + 1.05) / 2.1, (y + 1.05) / 2.1});
-      }
-      attributes.texture_image = klein ? "klein.png" : "poincare.png";
-      const std::string name = klein ? "domain_klein.obj" : "domain_poincare.obj";
-      write_obj((out / name).string(), planar, domain.disk.triangles(), attributes);
-      files.push_back(name);
-    }
+    beside.get();
+    for (const char* name : {"domain_poincare.obj", "domain_klein.obj", "atlas.json"}) files.push_back(name);
     seconds["figures"] = since(t);
 
     nlohmann::json j;
@@ -602,8 +612,6 @@ Action add_structure_command(CLI::App& app, const GlobalOptions& global) {
     // Klein atlas induced by the hyperbolic one.
     j["atlas"] = atlas_summary_json(atlas, group, true);
     j["hyperbolic_atlas"] = atlas_summary_json(atlas, group, false);
-    write_atlas_coordinates((out / "atlas.json").string(), atlas);
-    files.push_back("atlas.json");
     files.push_back("structure.json");
     j["files"] = files;
     j["seconds"] = seconds;
