@@ -404,13 +404,129 @@ Action add_structure_command(CLI::App& app, const GlobalOptions& global) {
       words_when_needed(*a);
       return a;
     };
+    // The universal cover and every figure and mesh of an attempt: they need its basis, domain,
+    // layout and group, not its atlas, so they are drawn on a thread beside the atlas that decides
+    // whether the attempt is used (redrawn for another attempt when it is not; the files are then
+    // overwritten). `seconds` is their own time, overlapping the atlas's.
+    struct Figures {
+      UniversalCover cover;
+      GeodesicDomain geodesic;
+      std::string geodesic_warning;
+      std::vector<std::string> files;
+      double seconds = 0;
+    };
+    auto draw_figures = [&](const Attempt& a) -> Figures {
+      const Clock::time_point s0 = Clock::now();
+      Figures r;
+      const CanonicalBasis& basis = a.basis;
+      const FundamentalDomain& domain = a.domain;
+      const HyperbolicLayout& layout = a.layout;
+      const FuchsianGroup& group = a.group;
+      r.cover = universal_cover(domain, layout, group, a.placement ? &*a.placement : nullptr,
+                                                   {o->layers, o->min_tile_size});
+      // The outputs below are independent of each other and serial (cairo's drawing, zlib's
+      // deflate of five 1000-pixel images, the OBJ text): the surface figure and the two domain
+      // meshes are written on a second thread beside the three disk figures,
+      // which keeps the machine's second core busy (the stages before are serial too). The future
+      // is destroyed before anything it reads, so it is waited for even when the main thread throws.
+      std::future<void> beside = std::async(std::launch::async, [&] {
+        // The refined vertices placed on the closed mesh by their barycentric coordinates.
+        std::vector<Vec3> refined_positions;
+        refined_positions.reserve(basis.refined.input_point.size());
+        for (const SurfacePoint& p : basis.refined.input_point) {
+          const Triangle tri = closed.face_vertices(p.face);
+          refined_positions.push_back(p.bary[0] * closed_positions[std::size_t(tri[0])] + p.bary[1] * closed_positions[std::size_t(tri[1])] +
+                                      p.bary[2] * closed_positions[std::size_t(tri[2])]);
+        }
+        const render::Scene figure =
+            render::surface_figure(basis.refined.mesh, refined_positions, basis.loops, basis.names, basis.base_vertex);
+        render::write_png(figure, (out / "surface.png").string());
+        // Small: one polygon per visible face, or for large meshes one embedded image.
+        render::write_svg(figure, (out / "surface.svg").string());
+        // The domain as a planar mesh in each disk, textured with that disk's figure (the figure's
+        // square [-1.05, 1.05]^2 is the texture's [0, 1]^2).
+        for (bool klein : {false, true}) {
+          std::vector<Vec3> planar;
+          MeshAttributes attributes;
+          planar.reserve(std::size_t(domain.disk.vertex_count()));
+          attributes.texcoords.reserve(std::size_t(domain.disk.vertex_count()));
+          for (Index v = 0; v < domain.disk.vertex_count(); ++v) {
+            const HyperboloidPoint& p = layout.hyperboloid[v];
+            const double x = klein ? p.x() / p.z() : layout.poincare[v].real();
+            const double y = klein ? p.y() / p.z() : layout.poincare[v].imag();
+            planar.push_back(Vec3(x, y, 0));
+            attributes.texcoords.push_back({(x + 1.05) / 2.1, (y + 1.05) / 2.1});
+          }
+          attributes.texture_image = klein ? "klein.png" : "poincare.png";
+          write_obj((out / (klein ? "domain_klein.obj" : "domain_poincare.obj")).string(), planar, domain.disk.triangles(), attributes);
+        }
+      });
+      r.files.push_back("surface.png");
+      r.files.push_back("surface.svg");
+      // On the words' placement or the layout's quad frames (geodesic_domain.hpp), so it misses
+      // only where the group itself does; the group and the atlases do not depend on it, its
+      // figure and JSON do.
+      r.geodesic = geodesic_domain(domain, layout, group, a.placement ? &*a.placement : nullptr);
+      if (!(r.geodesic.max_side_mismatch <= kSideTarget)) {
+        char warning[300];
+        std::snprintf(warning, sizeof warning,
+                      "the geodesic domain's paired sides mismatch by %.2g, above the 1e-9 target (placed from the %s at reach %.1f); "
+                      "poincare_geodesic.svg is unreliable",
+                      r.geodesic.max_side_mismatch, a.placement ? "words" : "layout's frames", a.reach);
+        r.geodesic_warning = warning;
+      }
+      {
+        const render::Scene figure = render::geodesic_domain_figure(r.cover, r.geodesic, group);
+        render::write_svg(figure, (out / "poincare_geodesic.svg").string());
+        render::write_png(figure, (out / "poincare_geodesic.png").string());
+        r.files.push_back("poincare_geodesic.svg");
+        r.files.push_back("poincare_geodesic.png");
+      }
+      for (bool klein : {false, true}) {
+        const render::Scene figure =
+            render::universal_cover_figure(r.cover.tiles, domain, layout, klein ? render::DiskModel::Klein : render::DiskModel::Poincare, group);
+        const std::string stem = klein ? "klein" : "poincare";
+        render::write_svg(figure, (out / (stem + ".svg")).string());
+        render::write_png(figure, (out / (stem + ".png")).string());
+        r.files.push_back(stem + ".svg");
+        r.files.push_back(stem + ".png");
+      }
+      beside.get();
+      for (const char* name : {"domain_poincare.obj", "domain_klein.obj"}) r.files.push_back(name);
+      r.seconds = since(s0);
+      return r;
+    };
     std::unique_ptr<Attempt> chosen = attempt_at(o->base_vertex ? std::optional<Index>(Index(*o->base_vertex)) : std::nullopt);
+    // Declared after `chosen`, so that leaving by an exception waits for the figures before the
+    // attempt they read is freed.
+    std::future<Figures> figures_beside;  // of `figures_for`, drawn beside its atlas
+    const Attempt* figures_for = nullptr;
+    auto draw_figures_beside = [&](const Attempt& a) {
+      progress("universal cover and figures (beside the atlas)");
+      figures_beside = std::async(std::launch::async, draw_figures, std::cref(a));
+      figures_for = &a;
+    };
+    auto figures_of = [&](const Attempt& a) -> Figures {
+      if (figures_for == &a) {
+        figures_for = nullptr;
+        return figures_beside.get();
+      }
+      progress("universal cover and figures");
+      return draw_figures(a);
+    };
     // Paired sides that still do not match, or an atlas that is none, mean the layout ran out of
     // digits (domains of high genus reach far into the disk; the reach swings with the base point,
     // 13-25 over five base points of fertility_46k.off). Unless the user chose the base point, try
     // a few other central ones and keep the first usable one, or the best sides.
     nlohmann::json attempts = nlohmann::json::array();
+    if (meets_sides(*chosen)) draw_figures_beside(*chosen);
     const bool first_usable = usable(*chosen);
+    // The figures read the attempt, which another base point may replace: they are dropped (and
+    // drawn again should it stay the chosen one, which then warns or fails).
+    if (!first_usable && figures_beside.valid()) {
+      figures_beside.wait();
+      figures_for = nullptr;
+    }
     attempts.push_back(attempt_json(*chosen));
     if (!o->base_vertex && !first_usable) {
       const std::vector<Index> candidates = base_vertex_candidates(closed, lengths, 5);
@@ -448,6 +564,7 @@ Action add_structure_command(CLI::App& app, const GlobalOptions& global) {
 
     if (!chosen->atlas) {
       // Sides between the 1e-9 target and the 1e-6 refusal: the atlas was not needed to choose.
+      if (figures_for != chosen.get()) draw_figures_beside(*chosen);
       progress("atlases");
       t = Clock::now();
       chosen->atlas = hyperbolic_atlas(domain, layout, group, chosen->placement ? &*chosen->placement : nullptr);
@@ -471,82 +588,13 @@ Action add_structure_command(CLI::App& app, const GlobalOptions& global) {
       print_warnings({warning}, global);
     }
 
-    progress("universal cover and figures");
-    t = Clock::now();
-    const UniversalCover cover = universal_cover(domain, layout, group, chosen->placement ? &*chosen->placement : nullptr,
-                                                 {o->layers, o->min_tile_size});
+    Figures figures = figures_of(*chosen);
+    seconds["figures"] = figures.seconds;
+    if (!figures.geodesic_warning.empty()) print_warnings({figures.geodesic_warning}, global);
+    for (const std::string& name : figures.files) files.push_back(name);
+    const UniversalCover& cover = figures.cover;
     const std::vector<CoverTile>& tiles = cover.tiles;
-    // The outputs below are independent of each other and serial (cairo's drawing, zlib's
-    // deflate of five 1000-pixel images, the OBJ and atlas.json text): the surface figure, the two
-    // domain meshes and atlas.json are written on a second thread beside the three disk figures,
-    // which keeps the machine's second core busy (the stages before are serial too). The future
-    // is destroyed before anything it reads, so it is waited for even when the main thread throws.
-    std::future<void> beside = std::async(std::launch::async, [&] {
-      // The refined vertices placed on the closed mesh by their barycentric coordinates.
-      std::vector<Vec3> refined_positions;
-      refined_positions.reserve(basis.refined.input_point.size());
-      for (const SurfacePoint& p : basis.refined.input_point) {
-        const Triangle tri = closed.face_vertices(p.face);
-        refined_positions.push_back(p.bary[0] * closed_positions[std::size_t(tri[0])] + p.bary[1] * closed_positions[std::size_t(tri[1])] +
-                                    p.bary[2] * closed_positions[std::size_t(tri[2])]);
-      }
-      const render::Scene figure =
-          render::surface_figure(basis.refined.mesh, refined_positions, basis.loops, basis.names, basis.base_vertex);
-      render::write_png(figure, (out / "surface.png").string());
-      // Small: one polygon per visible face, or for large meshes one embedded image.
-      render::write_svg(figure, (out / "surface.svg").string());
-      // The domain as a planar mesh in each disk, textured with that disk's figure (the figure's
-      // square [-1.05, 1.05]^2 is the texture's [0, 1]^2).
-      for (bool klein : {false, true}) {
-        std::vector<Vec3> planar;
-        MeshAttributes attributes;
-        planar.reserve(std::size_t(domain.disk.vertex_count()));
-        attributes.texcoords.reserve(std::size_t(domain.disk.vertex_count()));
-        for (Index v = 0; v < domain.disk.vertex_count(); ++v) {
-          const HyperboloidPoint& p = layout.hyperboloid[v];
-          const double x = klein ? p.x() / p.z() : layout.poincare[v].real();
-          const double y = klein ? p.y() / p.z() : layout.poincare[v].imag();
-          planar.push_back(Vec3(x, y, 0));
-          attributes.texcoords.push_back({(x + 1.05) / 2.1, (y + 1.05) / 2.1});
-        }
-        attributes.texture_image = klein ? "klein.png" : "poincare.png";
-        write_obj((out / (klein ? "domain_klein.obj" : "domain_poincare.obj")).string(), planar, domain.disk.triangles(), attributes);
-      }
-      write_atlas_coordinates((out / "atlas.json").string(), atlas);
-    });
-    files.push_back("surface.png");
-    files.push_back("surface.svg");
-    // On the words' placement or the layout's quad frames (geodesic_domain.hpp), so it misses
-    // only where the group itself does; the group and the atlases do not depend on it, its
-    // figure and JSON do.
-    const GeodesicDomain geodesic = geodesic_domain(domain, layout, group, chosen->placement ? &*chosen->placement : nullptr);
-    if (!(geodesic.max_side_mismatch <= kSideTarget)) {
-      char warning[300];
-      std::snprintf(warning, sizeof warning,
-                    "the geodesic domain's paired sides mismatch by %.2g, above the 1e-9 target (placed from the %s at reach %.1f); "
-                    "poincare_geodesic.svg is unreliable",
-                    geodesic.max_side_mismatch, chosen->placement ? "words" : "layout's frames", reach);
-      print_warnings({warning}, global);
-    }
-    {
-      const render::Scene figure = render::geodesic_domain_figure(cover, geodesic, group);
-      render::write_svg(figure, (out / "poincare_geodesic.svg").string());
-      render::write_png(figure, (out / "poincare_geodesic.png").string());
-      files.push_back("poincare_geodesic.svg");
-      files.push_back("poincare_geodesic.png");
-    }
-    for (bool klein : {false, true}) {
-      const render::Scene figure =
-          render::universal_cover_figure(tiles, domain, layout, klein ? render::DiskModel::Klein : render::DiskModel::Poincare, group);
-      const std::string stem = klein ? "klein" : "poincare";
-      render::write_svg(figure, (out / (stem + ".svg")).string());
-      render::write_png(figure, (out / (stem + ".png")).string());
-      files.push_back(stem + ".svg");
-      files.push_back(stem + ".png");
-    }
-    beside.get();
-    for (const char* name : {"domain_poincare.obj", "domain_klein.obj", "atlas.json"}) files.push_back(name);
-    seconds["figures"] = since(t);
+    const GeodesicDomain& geodesic = figures.geodesic;
 
     nlohmann::json j;
     j["topology"] = {{"vertices", input.surface.mesh.vertex_count()},
@@ -612,6 +660,8 @@ Action add_structure_command(CLI::App& app, const GlobalOptions& global) {
     // Klein atlas induced by the hyperbolic one.
     j["atlas"] = atlas_summary_json(atlas, group, true);
     j["hyperbolic_atlas"] = atlas_summary_json(atlas, group, false);
+    write_atlas_coordinates((out / "atlas.json").string(), atlas);
+    files.push_back("atlas.json");
     files.push_back("structure.json");
     j["files"] = files;
     j["seconds"] = seconds;
