@@ -588,6 +588,8 @@ Action add_structure_command(CLI::App& app, const GlobalOptions& global) {
       print_warnings({warning}, global);
     }
 
+    // atlas.json on this thread while the figures' one may still be drawing (55 MB at 1M faces).
+    write_atlas_coordinates((out / "atlas.json").string(), atlas);
     Figures figures = figures_of(*chosen);
     seconds["figures"] = figures.seconds;
     if (!figures.geodesic_warning.empty()) print_warnings({figures.geodesic_warning}, global);
@@ -660,7 +662,6 @@ Action add_structure_command(CLI::App& app, const GlobalOptions& global) {
     // Klein atlas induced by the hyperbolic one.
     j["atlas"] = atlas_summary_json(atlas, group, true);
     j["hyperbolic_atlas"] = atlas_summary_json(atlas, group, false);
-    write_atlas_coordinates((out / "atlas.json").string(), atlas);
     files.push_back("atlas.json");
     files.push_back("structure.json");
     j["files"] = files;
