@@ -108,18 +108,27 @@ void append_json_number(std::string& out, double x) {
   if (std::string_view(buf, std::size_t(r.ptr - buf)).find_first_of(".e") == std::string_view::npos) out += ".0";
 }
 
-template <typename Number, typename Append>
-void append_json_array(std::string& out, const std::vector<Number>& values, const Append& append) {
+// `flush_when_full` hands the text to the file now and then, so that the whole document (55 MB at
+// 1M faces, written while the figures' thread draws) is never in memory at once.
+template <typename Number, typename Append, typename Flush>
+void append_json_array(std::string& out, const std::vector<Number>& values, const Append& append, const Flush& flush_when_full) {
   out += '[';
   for (std::size_t k = 0; k < values.size(); ++k) {
     if (k) out += ',';
     append(out, values[k]);
+    flush_when_full();
   }
   out += ']';
 }
 
 void write_atlas_coordinates(const std::string& path, const HyperbolicAtlas& atlas) {
+  std::ofstream file(path, std::ios::binary);
   std::string out = "{\"charts\":[";
+  const auto flush_when_full = [&] {
+    if (out.size() < (std::size_t(1) << 20)) return;
+    file.write(out.data(), std::streamsize(out.size()));
+    out.clear();
+  };
   for (std::size_t i = 0; i < atlas.charts.size(); ++i) {
     const AtlasChart& c = atlas.charts[i];
     auto append_index = [](std::string& text, Index v) {
@@ -128,13 +137,13 @@ void write_atlas_coordinates(const std::string& path, const HyperbolicAtlas& atl
     };
     if (i) out += ',';
     out += "{\"faces\":";
-    append_json_array(out, c.faces, append_index);
+    append_json_array(out, c.faces, append_index, flush_when_full);
     out += ",\"klein\":";
     append_json_array(out, c.coordinates, [](std::string& text, const HyperboloidPoint& p) {
       const Eigen::Vector3d k = klein_homogeneous(p);
       text += '[', append_json_number(text, k.x()), text += ',', append_json_number(text, k.y());
       text += ',', append_json_number(text, k.z()), text += ']';
-    });
+    }, flush_when_full);
     out += ",\"name\":" + nlohmann::json(c.name).dump();
     // The chart's origin in the layout's coordinates: a transition's matrix is
     // origin_to^-1 eta(word) origin_from.
@@ -143,13 +152,12 @@ void write_atlas_coordinates(const std::string& path, const HyperbolicAtlas& atl
     append_json_array(out, c.coordinates, [](std::string& text, const HyperboloidPoint& p) {
       const std::complex<double> z = hyperboloid_to_poincare(p);
       text += '[', append_json_number(text, z.real()), text += ',', append_json_number(text, z.imag()), text += ']';
-    });
+    }, flush_when_full);
     out += ",\"vertices\":";
-    append_json_array(out, c.vertices, append_index);
+    append_json_array(out, c.vertices, append_index, flush_when_full);
     out += '}';
   }
   out += "]}\n";
-  std::ofstream file(path, std::ios::binary);
   file.write(out.data(), std::streamsize(out.size()));
   if (!file.flush()) throw InputError(location_prefix(path) + "cannot write");
 }

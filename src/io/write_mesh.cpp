@@ -1,5 +1,6 @@
-// Writers build the whole file in memory and write it with one call, so a failed write never
-// leaves a half-written mesh unnoticed. Text numbers use std::to_chars' shortest round-trip form:
+// Writers check everything before they open the file, build its text in memory and write it with
+// one call (write_obj in pieces of 1 MB), and throw on a failed write, so a half-written mesh is
+// never left unnoticed. Text numbers use std::to_chars' shortest round-trip form:
 // reading a written file gives back bitwise-equal doubles.
 #include "erlangen/io/write_mesh.hpp"
 
@@ -13,6 +14,7 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <utility>
 
 namespace erlangen {
 namespace {
@@ -50,6 +52,42 @@ void write_file(const std::string& path, const std::string& bytes) {
   if (written != bytes.size()) fail(path, std::string("cannot write (") + std::strerror(write_errno) + ")");
   if (!closed) fail(path, std::string("cannot write (") + std::strerror(errno) + ")");
 }
+
+// A file written in pieces: text is appended to `text` and handed to the file whenever it holds
+// 1 MB. For the large OBJ files (86 MB at 1M faces, two of them written by `structure` beside
+// its atlas), whose whole text in memory raised the run's peak.
+class PiecewiseFile {
+ public:
+  explicit PiecewiseFile(const std::string& path) : path_(path), file_(std::fopen(path.c_str(), "wb")) {
+    if (!file_) fail(path_, std::string("cannot write (") + std::strerror(errno) + ")");
+    text.reserve(kPiece + 4096);
+  }
+  PiecewiseFile(const PiecewiseFile&) = delete;
+  PiecewiseFile& operator=(const PiecewiseFile&) = delete;
+  ~PiecewiseFile() {
+    if (file_) std::fclose(file_);
+  }
+  void flush_when_full() {
+    if (text.size() >= kPiece) flush();
+  }
+  void close() {
+    flush();
+    std::FILE* f = std::exchange(file_, nullptr);
+    if (std::fclose(f) != 0) fail(path_, std::string("cannot write (") + std::strerror(errno) + ")");
+  }
+
+  std::string text;
+
+ private:
+  static constexpr std::size_t kPiece = std::size_t(1) << 20;
+  void flush() {
+    if (std::fwrite(text.data(), 1, text.size(), file_) != text.size())
+      fail(path_, std::string("cannot write (") + std::strerror(errno) + ")");
+    text.clear();
+  }
+  std::string path_;
+  std::FILE* file_;
+};
 
 // The checks every writer needs: finite positions and triangles indexing existing vertices.
 void check_mesh(const std::string& path, const std::vector<Vec3>& positions, const std::vector<Triangle>& triangles) {
@@ -105,9 +143,7 @@ void write_obj(const std::string& path, const std::vector<Vec3>& positions, cons
     if (!std::isfinite(tc[i][0]) || !std::isfinite(tc[i][1]))
       fail(path, "cannot write texture coordinate " + std::to_string(i) + ": non-finite value");
 
-  std::string out;
-  out.reserve(positions.size() * 60 + triangles.size() * 40 + tc.size() * 40 + 256);
-  out += "# written by erlangen\n";
+  std::string mtl_name;
   if (!attributes.texture_image.empty()) {
     const std::filesystem::path obj(path);
     std::filesystem::path mtl = obj;
@@ -116,15 +152,23 @@ void write_obj(const std::string& path, const std::vector<Vec3>& positions, cons
     material += attributes.texture_image;
     material += "\n";
     write_file(mtl.string(), material);
-    out += "mtllib " + mtl.filename().string() + "\n";
+    mtl_name = mtl.filename().string();
   }
-  for (const Vec3& p : positions) append_position_line(out, "v ", p);
+  PiecewiseFile file(path);
+  std::string& out = file.text;
+  out += "# written by erlangen\n";
+  if (!mtl_name.empty()) out += "mtllib " + mtl_name + "\n";
+  for (const Vec3& p : positions) {
+    append_position_line(out, "v ", p);
+    file.flush_when_full();
+  }
   for (const auto& uv : tc) {
     out += "vt ";
     append_number(out, uv[0]);
     out += ' ';
     append_number(out, uv[1]);
     out += '\n';
+    file.flush_when_full();
   }
   if (!attributes.texture_image.empty()) out += "usemtl material0\n";
   for (std::size_t t = 0; t < triangles.size(); ++t) {
@@ -138,8 +182,9 @@ void write_obj(const std::string& path, const std::vector<Vec3>& positions, cons
       }
     }
     out += '\n';
+    file.flush_when_full();
   }
-  write_file(path, out);
+  file.close();
 }
 
 void write_ply(const std::string& path, const std::vector<Vec3>& positions, const std::vector<Triangle>& triangles,
