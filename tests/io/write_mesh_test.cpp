@@ -2,6 +2,7 @@
 
 #include "erlangen/core/error.hpp"
 #include "erlangen/io/read_mesh.hpp"
+#include "test_meshes.hpp"
 #include "test_support.hpp"
 
 #include <gtest/gtest.h>
@@ -70,6 +71,26 @@ TEST(WriteMesh, ObjRoundTripIsBitwiseExact) {
   expect_bitwise_equal(m.positions, s.positions);
   EXPECT_EQ(s.triangles, m.triangles);
   EXPECT_EQ(slurp(path).find("vt"), std::string::npos);
+}
+
+// write_obj hands its text to the file in 1 MB pieces: a mesh of several pieces, with texture
+// coordinates, reads back bitwise, and the pieces join whole lines.
+TEST(WriteMesh, ObjOfManyPiecesRoundTripsBitwise) {
+  const PolygonSoup torus = test::grid_torus(150, 150);  // 22500 vertices, 45000 triangles
+  MeshAttributes a;
+  for (const Vec3& p : torus.positions) a.texcoords.push_back({p.x() / 3.0, p.y() / 7.0});
+  a.texture_image = "texture.png";
+  const auto path = test::temp_dir("write_obj_pieces") / "m.obj";
+  write_obj(path.string(), torus.positions, torus.triangles, a);
+  const std::string text = slurp(path);
+  ASSERT_GT(text.size(), std::size_t(3) << 20);
+  const PolygonSoup s = read_mesh(path.string());
+  expect_bitwise_equal(torus.positions, s.positions);
+  EXPECT_EQ(s.triangles, torus.triangles);
+  std::size_t vt = 0;
+  for (std::size_t at = text.find("\nvt "); at != std::string::npos; at = text.find("\nvt ", at + 1)) ++vt;
+  EXPECT_EQ(vt, torus.positions.size());
+  EXPECT_EQ(text.substr(text.size() - 1), "\n");
 }
 
 TEST(WriteMesh, ObjWithPerVertexTexcoords) {
