@@ -398,12 +398,12 @@ Action add_structure_command(CLI::App& app, const GlobalOptions& global) {
       }
       return a.atlas->all_injective && a.atlas->covers_every_face && atlas_residual_of(*a.atlas) <= kSideTarget;
     };
-    auto attempt_json = [](const Attempt& a) -> nlohmann::json {
+    auto attempt_json = [&atlas_residual_of](const Attempt& a) -> nlohmann::json {
       nlohmann::json j = {{"base_vertex", a.basis.base_vertex}, {"reach", a.reach}, {"max_side_mismatch", a.group.max_side_mismatch},
                           {"quad_lengths", a.quad_lengths}, {"group_path", a.placement ? "words" : "direct"}};
       if (a.atlas)
         j["atlas"] = {{"all_injective", a.atlas->all_injective}, {"covers_every_face", a.atlas->covers_every_face},
-                      {"max_transition_residual", std::max(a.atlas->max_transition_residual, a.atlas->max_klein_transition_residual)}};
+                      {"max_transition_residual", atlas_residual_of(*a.atlas)}};
       return j;
     };
     // Every base point: the developed domain, then the words where it misses by reach.
