@@ -12,7 +12,10 @@
 #include <algorithm>
 #include <cstdio>
 #include <fstream>
+#include <functional>
+#include <future>
 #include <numeric>
+#include <tuple>
 
 namespace erlangen::cli {
 
@@ -34,9 +37,54 @@ render::Rgb lighter(render::Rgb c) {
   return c;
 }
 
+// Above this many front faces the sphere figure draws each colour region as one polygon instead
+// of one polygon per face (as render::SurfaceFigureOptions::max_vector_faces): at 1M faces the
+// faces are ~2 pixels wide and 500k polygons made a 59 MB SVG.
+constexpr std::size_t kMaxVectorFaces = 20000;
+
+// The outlines of the regions of equally coloured front faces (`colour_class` per face, -1 for
+// faces not drawn), as projected polygons, each with its class. Each boundary halfedge (its face
+// in the region, its twin's face not) is followed to the next one around its head, which makes
+// closed loops with the region on their left; loops of negative area are the holes. The front of
+// an image inscribed in the sphere projects one-to-one to the screen, so the regions tile the
+// visible disk and a region inside another's hole has the smaller outline: painting the outer
+// outlines largest first gives every pixel the colour of the face over it.
+std::vector<std::pair<int, render::Polygon>> region_outlines(const HalfedgeMesh& mesh, const std::vector<int>& colour_class,
+                                                             const std::function<render::Vec2(Index)>& screen) {
+  auto on_boundary = [&](Index h) {
+    const int c = colour_class[std::size_t(mesh.face(h))];
+    return c >= 0 && colour_class[std::size_t(mesh.face(HalfedgeMesh::twin(h)))] != c;
+  };
+  std::vector<char> used(std::size_t(mesh.halfedge_count()), 0);
+  std::vector<std::tuple<double, int, render::Polygon>> outer;
+  for (Index h0 = 0; h0 < mesh.halfedge_count(); ++h0) {
+    if (used[std::size_t(h0)] || !on_boundary(h0)) continue;
+    render::Polygon loop;
+    double twice_area = 0;
+    Index h = h0;
+    do {
+      used[std::size_t(h)] = 1;
+      loop.points.push_back(screen(mesh.tail(h)));
+      Index next = mesh.next(h);  // the region's halfedges out of head(h), turning until one leaves it
+      while (!on_boundary(next)) next = mesh.next(HalfedgeMesh::twin(next));
+      h = next;
+    } while (h != h0);
+    for (std::size_t i = 0; i < loop.points.size(); ++i) {
+      const render::Vec2 &p = loop.points[i], &q = loop.points[(i + 1) % loop.points.size()];
+      twice_area += p.x() * q.y() - p.y() * q.x();
+    }
+    if (twice_area > 0) outer.emplace_back(twice_area, colour_class[std::size_t(mesh.face(h0))], std::move(loop));
+  }
+  std::sort(outer.begin(), outer.end(), [](const auto& a, const auto& b) { return std::get<0>(a) > std::get<0>(b); });
+  std::vector<std::pair<int, render::Polygon>> result;
+  for (auto& [area, c, loop] : outer) result.emplace_back(c, std::move(loop));
+  return result;
+}
+
 // Orthographic view from direction `toward_viewer`; faces turned away are culled and the rest
 // drawn far to near (painter's order), coloured by chart; a doubled surface's mirror half
-// (`mirror_face`, empty when not doubled) is drawn lighter and its boundary curves black.
+// (`mirror_face`, empty when not doubled) is drawn lighter and its boundary curves black. Large
+// meshes are drawn as the outlines of their colour regions (region_outlines).
 render::Scene sphere_figure(const HalfedgeMesh& mesh, const std::vector<Vec3>& x, const ProjectiveCubeAtlas& atlas,
                             const std::vector<char>& mirror_face, const std::vector<std::vector<Index>>& curves) {
   const Vec3 d = Vec3(1.0, 0.8, 0.6).normalized();
@@ -54,17 +102,33 @@ render::Scene sphere_figure(const HalfedgeMesh& mesh, const std::vector<Vec3>& x
     if (normal.dot(d) <= 0) continue;
     visible.emplace_back(d.dot(x[t[0]] + x[t[1]] + x[t[2]]), f);
   }
-  std::sort(visible.begin(), visible.end());
-  for (const auto& [depth, f] : visible) {
-    render::Polygon face;
-    for (Index v : mesh.face_vertices(f)) face.points.push_back(project(x[v]));
-    render::Rgb colour = render::categorical_color(atlas.face_chart[f]);
-    if (!mirror_face.empty() && mirror_face[f]) colour = lighter(colour);
-    face.style.filled = true;
-    face.style.fill = colour;
-    face.style.stroke = colour;  // closes the anti-aliasing seams between neighbours
-    face.style.stroke_width = 0.4;
-    scene.items.push_back(face);
+  // A face's colour class: its chart, and whether it is on the mirror half (drawn lighter).
+  auto colour_class = [&](Index f) { return 2 * atlas.face_chart[f] + (!mirror_face.empty() && mirror_face[f] ? 1 : 0); };
+  auto colour_of = [](int c) {
+    const render::Rgb colour = render::categorical_color(c / 2);
+    return c % 2 ? lighter(colour) : colour;
+  };
+  auto filled = [](render::Polygon& polygon, render::Rgb colour) {
+    polygon.style.filled = true;
+    polygon.style.fill = colour;
+    polygon.style.stroke = colour;  // closes the anti-aliasing seams between neighbours
+    polygon.style.stroke_width = 0.4;
+  };
+  if (visible.size() > kMaxVectorFaces) {
+    std::vector<int> face_class(std::size_t(mesh.face_count()), -1);
+    for (const auto& [depth, f] : visible) face_class[std::size_t(f)] = colour_class(f);
+    for (auto& [c, outline] : region_outlines(mesh, face_class, [&](Index v) -> render::Vec2 { return project(x[v]); })) {
+      filled(outline, colour_of(c));
+      scene.items.push_back(std::move(outline));
+    }
+  } else {
+    std::sort(visible.begin(), visible.end());
+    for (const auto& [depth, f] : visible) {
+      render::Polygon face;
+      for (Index v : mesh.face_vertices(f)) face.points.push_back(project(x[v]));
+      filled(face, colour_of(colour_class(f)));
+      scene.items.push_back(face);
+    }
   }
   for (const std::vector<Index>& curve : curves)
     for (std::size_t i = 0; i < curve.size(); ++i) {
@@ -237,10 +301,15 @@ int run_spherical_structure(const SurfaceWithMetric& input, const SurfaceInput& 
   if (doubled)
     for (Index f = 0; f < drawn.face_count(); ++f)
       mirror_face.push_back((refinement ? refinement->input_face[f] : f) >= dc->original_face_count);
+  // The OBJ is written in a second thread beside the figure (at 1M faces each takes seconds,
+  // mostly formatting numbers); get() rethrows a failed write.
+  std::future<void> sphere_obj = std::async(std::launch::async, [&] {
+    write_obj((out / "sphere.obj").string(), map.positions, closed.triangles());
+  });
   const render::Scene figure = sphere_figure(drawn, drawn_positions, atlas, mirror_face, curves);
   render::write_svg(figure, (out / "sphere.svg").string());
   render::write_png(figure, (out / "sphere.png").string());
-  write_obj((out / "sphere.obj").string(), map.positions, closed.triangles());
+  sphere_obj.get();
   files.push_back("sphere.svg");
   files.push_back("sphere.png");
   files.push_back("sphere.obj");

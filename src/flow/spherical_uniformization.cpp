@@ -1,6 +1,7 @@
 #include "erlangen/flow/spherical_uniformization.hpp"
 
 #include "erlangen/core/error.hpp"
+#include "erlangen/core/parallel.hpp"
 #include "erlangen/flow/quad_flat_metric.hpp"
 #include "erlangen/flow/vertex_scaling.hpp"
 #include "erlangen/geometry/edge_length_geometry.hpp"
@@ -157,12 +158,29 @@ FlowResult punctured_disk_flow(const HalfedgeMesh& disk, const EdgeData<double>&
 
 namespace {
 
+// Below this the double filter's products may be subnormal, where rounding is not relative.
+constexpr double kFilterMinPermanent = 1e-280;
+
 // Orientation w.r.t. the outward normal: for a chord triangle abc of the unit sphere,
 // ((b - a) x (c - a)) . a = det(a, b, c), the same dotted with b or c. The form with the
 // differences keeps a small face's digits; det(a, b, c) itself cancels them (on cow.off's double
 // positions it calls 78 faces inverted where 6 are).
+//
+// The sign is first taken from the differences rounded to double, where it is certain: rounding
+// the inputs (relative u = 2^-53 each) and the double products and sums moves the determinant by
+// at most ~8.1 u times its permanent sum_i |a_i| (|ab_j ac_k| + |ab_k ac_j|); above 16 u times
+// that, the double sign is the sign of the exact determinant of the quad values, and so the one
+// quad computes (whose own error is ~1e-34 of the permanent). Only faces nearer to degenerate
+// than that (none on the 1M round sphere) are decided in quad: the same answers, at a fifth of
+// the software-quad operations.
 bool faces_outward(const QuadPoint& a, const QuadPoint& b, const QuadPoint& c) {
   const QuadPoint ab = b - a, ac = c - a;
+  const Vec3 a_d = a.cast<double>(), ab_d = ab.cast<double>(), ac_d = ac.cast<double>();
+  const double det = a_d.dot(ab_d.cross(ac_d));
+  const double permanent = std::abs(a_d.x()) * (std::abs(ab_d.y() * ac_d.z()) + std::abs(ab_d.z() * ac_d.y())) +
+                           std::abs(a_d.y()) * (std::abs(ab_d.z() * ac_d.x()) + std::abs(ab_d.x() * ac_d.z())) +
+                           std::abs(a_d.z()) * (std::abs(ab_d.x() * ac_d.y()) + std::abs(ab_d.y() * ac_d.x()));
+  if (permanent > kFilterMinPermanent && std::abs(det) > 8 * std::numeric_limits<double>::epsilon() * permanent) return det > 0;
   return a.dot(ab.cross(ac)) > 0;
 }
 
@@ -447,15 +465,27 @@ SphericalUniformization map_punctured_at(const HalfedgeMesh& mesh, const EdgeDat
     layout = layout_flat_disk_quad(final_disk, [&](Index g) { return metric.length[HalfedgeMesh::edge(g)]; });
   }
   result.max_layout_edge_error = layout.max_relative_edge_error;
-  auto orientation = [](const QuadPoint2& a, const QuadPoint2& b, const QuadPoint2& c) {
+  // The sign of the layout's orientation, certain in double above 16 u of the permanent (as in
+  // faces_outward: inputs and products rounded), else in quad; +1, 0 or -1.
+  auto orientation = [](const QuadPoint2& a, const QuadPoint2& b, const QuadPoint2& c) -> int {
     const QuadPoint2 ab = b - a, ac = c - a;
-    return ab.x() * ac.y() - ab.y() * ac.x();
+    const double x1 = double(ab.x()), y1 = double(ab.y()), x2 = double(ac.x()), y2 = double(ac.y());
+    const double det = x1 * y2 - y1 * x2, permanent = std::abs(x1 * y2) + std::abs(y1 * x2);
+    if (permanent > kFilterMinPermanent && std::abs(det) > 8 * std::numeric_limits<double>::epsilon() * permanent)
+      return det > 0 ? 1 : -1;
+    const Quad q = ab.x() * ac.y() - ab.y() * ac.x();
+    return q > 0 ? 1 : q < 0 ? -1 : 0;
   };
   // An input face laid out clockwise folds the map over: the flat metric is not an embedding there.
+  // The quad loops from here on are per element and run in parallel (software quad arithmetic is
+  // most of this stage's time; the results are the same bits as serially).
+  Index flipped_layout_faces = 0;
+#pragma omp parallel for schedule(static) reduction(+ : flipped_layout_faces) if (disk.mesh.face_count() >= kMinParallelItems)
   for (Index f = 0; f < disk.mesh.face_count(); ++f) {
     const Triangle t = disk.mesh.face_vertices(f);
-    if (orientation(layout.position[t[0]], layout.position[t[1]], layout.position[t[2]]) <= 0) ++result.flipped_layout_faces;
+    if (orientation(layout.position[t[0]], layout.position[t[1]], layout.position[t[2]]) <= 0) ++flipped_layout_faces;
   }
+  result.flipped_layout_faces = flipped_layout_faces;
   // Without flips every input face is a face of the laid-out metric, so a fold means the flat
   // metric is not an embedding: a failure. With flips the input's faces are only drawn straight
   // between exact vertex positions, which folds where the map is far from conformal at the
@@ -490,6 +520,7 @@ SphericalUniformization map_punctured_at(const HalfedgeMesh& mesh, const EdgeDat
     return QuadPoint(2 * x, 2 * y, 1 - r2) / (1 + r2);
   };
   std::vector<QuadPoint> sphere(mesh.vertex_count());
+#pragma omp parallel for schedule(static) if (mesh.vertex_count() >= kMinParallelItems)
   for (Index v = 0; v < mesh.vertex_count(); ++v)
     sphere[v] = v == p ? QuadPoint(0, 0, -1) : project(layout.position[v - (v > p ? 1 : 0)]);
 
@@ -504,10 +535,13 @@ SphericalUniformization map_punctured_at(const HalfedgeMesh& mesh, const EdgeDat
     return result;
   }
   const std::vector<QuadPoint>& x = centred.quad_points;
+  Index straight_inverted_faces = 0;
+#pragma omp parallel for schedule(static) reduction(+ : straight_inverted_faces) if (mesh.face_count() >= kMinParallelItems)
   for (Index f = 0; f < mesh.face_count(); ++f) {
     const Triangle t = mesh.face_vertices(f);
-    if (!faces_outward(x[t[0]], x[t[1]], x[t[2]])) ++result.straight_inverted_faces;
+    if (!faces_outward(x[t[0]], x[t[1]], x[t[2]])) ++straight_inverted_faces;
   }
+  result.straight_inverted_faces = straight_inverted_faces;
   result.inverted_faces = result.straight_inverted_faces;
   const bool folded = result.flipped_layout_faces > 0 || result.straight_inverted_faces > 0;
   if (result.delaunay_flips && result.flow.flips > 0 && folded && options.refine_when_folded) {
@@ -525,6 +559,7 @@ SphericalUniformization map_punctured_at(const HalfedgeMesh& mesh, const EdgeDat
     return result;
   }
   result.image_lengths = EdgeData<double>(mesh);
+#pragma omp parallel for schedule(static) if (mesh.edge_count() >= kMinParallelItems)
   for (Index e = 0; e < mesh.edge_count(); ++e) {
     const Index g = HalfedgeMesh::edge_halfedge(e);
     result.image_lengths[e] = std::sqrt(double((x[mesh.tail(g)] - x[mesh.head(g)]).squaredNorm()));  // as exact as quad's root rounded

@@ -1,5 +1,7 @@
 #include "erlangen/geometry/mobius_centering.hpp"
 
+#include "erlangen/core/parallel.hpp"
+
 #include <Eigen/Dense>
 
 #include <cmath>
@@ -44,6 +46,9 @@ MobiusCentering mobius_center(const std::vector<QuadPoint>& points, const std::v
   const std::size_t n = points.size();
   result.quad_points.resize(n);
   result.points.resize(n);
+  // The per-point quad loops run in parallel (software quad arithmetic; the same bits as serially).
+  const bool parallel = n >= std::size_t(kMinParallelItems);
+#pragma omp parallel for schedule(static) if (parallel)
   for (std::size_t i = 0; i < n; ++i) {
     result.quad_points[i] = points[i] / quad_sqrt(points[i].squaredNorm());
     result.points[i] = result.quad_points[i].cast<double>();
@@ -77,6 +82,7 @@ MobiusCentering mobius_center(const std::vector<QuadPoint>& points, const std::v
       result.map = mobius_sphere_boost(a) * result.map;
     }
     if (result.iterations > round_start) {
+#pragma omp parallel for schedule(static) if (parallel)
       for (std::size_t i = 0; i < n; ++i) {
         result.quad_points[i] = apply_mobius_boost(result.map, points[i] / quad_sqrt(points[i].squaredNorm()));
         result.points[i] = result.quad_points[i].cast<double>();
