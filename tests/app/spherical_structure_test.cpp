@@ -35,6 +35,34 @@ nlohmann::json run_structure(const fs::path& dir, const std::vector<std::string>
   return nlohmann::json::parse(in);
 }
 
+// The polygons of an SVG written by render::write_svg: their count and the sum of their areas in
+// pixels (shoelace), and the radius of its circle (the sphere's rim).
+struct SvgPolygons {
+  int count = 0;
+  double area = 0, rim_radius = 0;
+};
+
+SvgPolygons svg_polygons(const fs::path& svg) {
+  std::ifstream in(svg);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  SvgPolygons result;
+  for (std::size_t at = text.find("<polygon points=\""); at != std::string::npos; at = text.find("<polygon points=\"", at + 1)) {
+    const std::size_t begin = at + 17, end = text.find('"', begin);
+    std::istringstream points(text.substr(begin, end - begin));
+    std::vector<std::pair<double, double>> p;
+    double x, y;
+    char comma;
+    while (points >> x >> comma >> y) p.emplace_back(x, y);
+    double twice = 0;
+    for (std::size_t i = 0; i < p.size(); ++i)
+      twice += p[i].first * p[(i + 1) % p.size()].second - p[i].second * p[(i + 1) % p.size()].first;
+    result.area += std::abs(twice) / 2, ++result.count;
+  }
+  const std::size_t r = text.find(" r=\"");
+  if (r != std::string::npos) result.rim_radius = std::stod(text.substr(r + 4));
+  return result;
+}
+
 TEST(SphericalStructure, BuiltInSphere) {
   const fs::path dir = test::temp_dir("structure_sphere");
   const auto j = run_structure(dir, {"generate", "sphere", "--faces", "2000"});
@@ -72,53 +100,26 @@ TEST(SphericalStructure, BuiltInSphere) {
   }
   EXPECT_EQ(faces, j["topology"]["faces"].get<long>());
   for (const auto& f : j["files"]) EXPECT_TRUE(fs::exists(dir / "out" / f.get<std::string>())) << f;
-}
-
-// The polygons of an SVG written by render::write_svg: their count and the sum of their areas in
-// pixels (shoelace), and the radius of its circle (the sphere's rim).
-struct SvgPolygons {
-  int count = 0;
-  double area = 0, rim_radius = 0;
-};
-
-SvgPolygons svg_polygons(const fs::path& svg) {
-  std::ifstream in(svg);
-  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  SvgPolygons result;
-  for (std::size_t at = text.find("<polygon points=\""); at != std::string::npos; at = text.find("<polygon points=\"", at + 1)) {
-    const std::size_t begin = at + 17, end = text.find('"', begin);
-    std::istringstream points(text.substr(begin, end - begin));
-    std::vector<std::pair<double, double>> p;
-    double x, y;
-    char comma;
-    while (points >> x >> comma >> y) p.emplace_back(x, y);
-    double twice = 0;
-    for (std::size_t i = 0; i < p.size(); ++i)
-      twice += p[i].first * p[(i + 1) % p.size()].second - p[i].second * p[(i + 1) % p.size()].first;
-    result.area += std::abs(twice) / 2, ++result.count;
-  }
-  const std::size_t r = text.find(" r=\"");
-  if (r != std::string::npos) result.rim_radius = std::stod(text.substr(r + 4));
-  return result;
+  // Below 20000 front faces the figure paints a polygon per front face (about half of them),
+  // which tile the rim's disk but for the chords' sagitta (LargeSphereFigureDrawsTheChartRegions).
+  const SvgPolygons drawn = svg_polygons(dir / "out" / "sphere.svg");
+  EXPECT_GT(drawn.count, j["topology"]["faces"].get<int>() / 3);
+  EXPECT_NEAR(drawn.area / (std::numbers::pi * drawn.rim_radius * drawn.rim_radius), 1.0, 1e-2);
 }
 
 // Above 20000 front faces the sphere figure draws each chart's region as one outline
 // (region_outlines in app/spherical_structure.cpp) instead of a polygon per face: the outlines
-// must tile the front of the sphere, whose projection is the rim's disk less the chords'
-// sagitta (relative ~h^2/8 for edges of length h: 8e-5 at 44k faces, h ~ 0.026), as the
-// per-face drawing of a smaller sphere does.
+// must tile the front of the sphere, whose projection is the rim's disk less a band of about
+// the chords' sagitta h^2/8 at the rim (relative area ~h^2/4 for edges of length h: 1.7e-4 at 44k
+// faces, h ~ 0.026; observed 1.35e-4 with 6 outlines), as the per-face drawing of a smaller
+// sphere does (2000 faces, h ~ 0.12: 3.6e-3; observed 3.06e-3 with 1000 polygons).
 TEST(SphericalStructure, LargeSphereFigureDrawsTheChartRegions) {
   const fs::path dir = test::temp_dir("structure_sphere_regions");
   run_structure(dir, {"generate", "sphere", "--faces", "44000"});
   const SvgPolygons large = svg_polygons(dir / "out" / "sphere.svg");
   ASSERT_GT(large.rim_radius, 0);
   EXPECT_LE(large.count, 30);  // 6 charts' visible parts and a few single-face islands on their borders
-  EXPECT_NEAR(large.area / (std::numbers::pi * large.rim_radius * large.rim_radius), 1.0, 1e-3);
-  const fs::path small_dir = test::temp_dir("structure_sphere_faces");
-  const auto j = run_structure(small_dir, {"generate", "sphere", "--faces", "2000"});
-  const SvgPolygons small = svg_polygons(small_dir / "out" / "sphere.svg");
-  EXPECT_GT(small.count, j["topology"]["faces"].get<int>() / 3);  // per face
-  EXPECT_NEAR(small.area / (std::numbers::pi * small.rim_radius * small.rim_radius), 1.0, 1e-2);
+  EXPECT_NEAR(large.area / (std::numbers::pi * large.rim_radius * large.rim_radius), 1.0, 4e-4);
 }
 
 TEST(SphericalStructure, PunctureVertexFlag) {
