@@ -18,7 +18,6 @@
 #include "erlangen/topology/refined_metric.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -80,31 +79,6 @@ std::vector<BoundaryCurve> original_boundary_curves(const HalfedgeMesh& mesh, co
 }
 
 
-// The canonical basis of a closed surface and its fundamental domain, with the basis's own time;
-// the domain is left empty when the basis failed (the caller reports basis.status).
-struct BasisAndDomain {
-  CanonicalBasis basis;
-  FundamentalDomain domain;
-  double seconds = 0;
-};
-
-BasisAndDomain basis_and_domain(const HalfedgeMesh& mesh, const EdgeData<double>& lengths, const CanonicalBasisOptions& options) {
-  const Clock::time_point t = Clock::now();
-  BasisAndDomain result;
-  result.basis = canonical_basis(mesh, lengths, options);
-  if (result.basis.status == CanonicalBasisStatus::Ok) result.domain = fundamental_domain(result.basis);
-  result.seconds = since(t);
-  return result;
-}
-
-using TimedForm = std::pair<HolomorphicFormModulus, double>;
-
-TimedForm timed_holomorphic_form(const BasisAndDomain& b) {
-  const Clock::time_point t = Clock::now();
-  HolomorphicFormModulus form = holomorphic_form_modulus(b.basis, b.domain);
-  return {std::move(form), since(t)};
-}
-
 }  // namespace
 
 int run_flat_structure(const SurfaceWithMetric& input, const FlowFlags& flow_flags, const FlatStructureRequest& request,
@@ -120,39 +94,6 @@ int run_flat_structure(const SurfaceWithMetric& input, const FlowFlags& flow_fla
   // The flat metric on the input itself (uniformize() replaces a surface with boundary, an
   // annulus, by its double, a torus), then carried over to the mesh the basis refines: a flow on
   // the refined mesh would see the refinement's asymmetry and bend the double's mirror line.
-  CanonicalBasisOptions basis_options;
-  if (request.base_vertex) basis_options.base_vertex = Index(*request.base_vertex);
-  // A closed input keeps its own triangulation unless the flow's flips make the rest run on the
-  // common refinement, and its canonical basis and holomorphic form need nothing from the flow:
-  // they start now, in a second thread beside the flow, which keeps the two cores busy only part
-  // of its time (1M torus: 15.0 s wall for 12.6 s user CPU before). After the flow they are used
-  // when it leaves the input's triangulation (the same mesh and lengths, so the same basis);
-  // otherwise the form is skipped, the basis thrown away and computed on the refinement.
-  // Declared before the thread, so the thread ends (the future's destructor waits) before they go.
-  const bool basis_beside_flow = input.surface.mesh.boundary_loop_count() == 0;
-  std::optional<BasisAndDomain> early;
-  std::promise<void> early_basis_done;
-  std::future<void> early_basis = early_basis_done.get_future();
-  std::atomic<bool> early_form_wanted{true};
-  std::future<TimedForm> early_form;
-  if (basis_beside_flow)
-    early_form = std::async(std::launch::async, [&]() -> TimedForm {
-      try {
-        early.emplace(basis_and_domain(input.surface.mesh, input.lengths, basis_options));
-      } catch (...) {
-        early_basis_done.set_exception(std::current_exception());
-        return {};
-      }
-      early_basis_done.set_value();
-      if (!early_form_wanted || early->basis.status != CanonicalBasisStatus::Ok) return {};
-      return timed_holomorphic_form(*early);
-    });
-  // Leaving by an exception skips the form the thread has not started yet.
-  struct SkipFormOnExit {
-    std::atomic<bool>& wanted;
-    ~SkipFormOnExit() { wanted = false; }
-  } skip_form_on_exit{early_form_wanted};
-
   progress("Ricci flow (flat)");
   Clock::time_point t = Clock::now();
   UniformizationOptions uniform;
@@ -211,32 +152,27 @@ int run_flat_structure(const SurfaceWithMetric& input, const FlowFlags& flow_fla
       files.push_back(name);
   }
 
-  // The basis computed beside the flow is the one of `closed` when the flow kept the input's
-  // triangulation (closed is then a copy of the input mesh, closed_lengths of its lengths).
-  const bool early_basis_used = basis_beside_flow && !refinement && !doubled;
-  progress(early_basis_used ? "canonical basis (beside the flow)" : "canonical basis");
-  std::optional<BasisAndDomain> late;
-  if (early_basis_used) {
-    early_basis.get();  // rethrows the thread's exception
-  } else {
-    early_form_wanted = false;
-    late.emplace(basis_and_domain(closed, closed_lengths, basis_options));
-  }
-  const BasisAndDomain& basis_result = early_basis_used ? *early : *late;
-  const CanonicalBasis& basis = basis_result.basis;
+  progress("canonical basis");
+  t = Clock::now();
+  CanonicalBasisOptions basis_options;
+  if (request.base_vertex) basis_options.base_vertex = Index(*request.base_vertex);
+  const CanonicalBasis basis = canonical_basis(closed, closed_lengths, basis_options);
   if (basis.status != CanonicalBasisStatus::Ok)
     throw SolverError("canonical basis: " + canonical_basis_status_message(basis.status) + ": " + basis.reason);
-  const FundamentalDomain& domain = basis_result.domain;
-  seconds["basis"] = basis_result.seconds;  // its own time (beside the flow's when early_basis_used)
+  const FundamentalDomain domain = fundamental_domain(basis);
+  seconds["basis"] = since(t);
 
   // The holomorphic form needs only the basis and its domain. Its one factorization runs in a
-  // second thread beside the flow (early_basis_used) or else beside the stages up to the
-  // figures, which are serial; "holomorphic_form" is its own time, overlapping theirs.
-  // (Destroyed before basis and domain, the future waits for it even when a later stage throws.)
-  progress(early_basis_used ? "holomorphic 1-form (beside the flow)" : "holomorphic 1-form (beside the layout, the atlas and the figures)");
-  std::future<TimedForm> holomorphic_task =
-      early_basis_used ? std::move(early_form)
-                       : std::async(std::launch::async, [&basis_result]() -> TimedForm { return timed_holomorphic_form(basis_result); });
+  // second thread beside the stages up to the figures, which are serial; "holomorphic_form" is
+  // its own time, overlapping theirs. (Destroyed before basis and domain, the future waits for
+  // it even when a later stage throws.)
+  progress("holomorphic 1-form (beside the layout, the atlas and the figures)");
+  std::future<std::pair<HolomorphicFormModulus, double>> holomorphic_task =
+      std::async(std::launch::async, [&basis, &domain]() -> std::pair<HolomorphicFormModulus, double> {
+        const Clock::time_point t0 = Clock::now();
+        HolomorphicFormModulus form = holomorphic_form_modulus(basis, domain);
+        return {std::move(form), since(t0)};
+      });
 
   progress("layout and lattice");
   t = Clock::now();
