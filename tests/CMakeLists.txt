@@ -33,6 +33,7 @@ add_executable(erlangen_tests
   io/read_mesh_test.cpp
   io/write_mesh_test.cpp
   layout/flat_layout_test.cpp
+  layout/quad_precision_test.cpp
   linalg/preconditioned_cg_test.cpp
   linalg/sparse_cholesky_test.cpp
   mesh/halfedge_mesh_test.cpp

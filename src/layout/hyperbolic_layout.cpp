@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <type_traits>
 #include <limits>
 #include <cmath>
 #include <numbers>
@@ -79,15 +80,6 @@ Eigen::Matrix<Real, 3, 3> translation_x(long double d) {
   return m;
 }
 
-// Quadruple-precision lengths: the translation by sinhq and the turn from the corner's cosine and
-// sine (quad_triangle_geometry.hpp), so that nothing is rounded to long double.
-QuadFrame translation_x(Quad d) {
-  const Quad s = sinhq(d), c = quad_sqrt(1 + s * s);
-  QuadFrame m;
-  m << c, 0, s, 0, 1, 0, s, 0, c;
-  return m;
-}
-
 // Rotation by pi - theta, the turn at a corner of angle theta.
 QuadFrame turn(const QuadCorner& corner) {
   const Quad r = quad_sqrt(corner.cos * corner.cos + corner.sin * corner.sin);
@@ -116,10 +108,13 @@ struct DoubleLengthSteps {
   }
 };
 
+// Quadruple-precision lengths: the translation by sinhq (lorentz_translation_x) and the turn from
+// the corner's cosine and sine (quad_triangle_geometry.hpp), so that nothing is rounded to long
+// double.
 struct QuadLengthSteps {
   const HalfedgeMesh& disk;
   const std::vector<Quad>& length;
-  QuadFrame translation(Index h) const { return translation_x(length[std::size_t(h)]); }
+  QuadFrame translation(Index h) const { return lorentz_translation_x(length[std::size_t(h)]); }
   QuadFrame turn(Index h) const {
     return erlangen::turn(
         hyperbolic_corner(length[std::size_t(disk.prev(h))], length[std::size_t(h)], length[std::size_t(disk.next(h))], false));
@@ -212,12 +207,23 @@ std::vector<QuadFrame> recentred(const HalfedgeMesh& disk, std::vector<QuadFrame
   for (QuadFrame& f : frame) {
     const Frame developed = load_frame<Real>(f);
     if (developed(2, 2) == 0) continue;  // a boundary halfedge's zero frame
-    if (boosted) {
-      const Frame moved = boost * developed;
-      f = moved.template cast<Quad>();
-    } else {
-      f = developed.template cast<Quad>();
+    const Frame moved = boosted ? Frame(boost * developed) : developed;
+    // Developed ~1000 faces deep in long double, the frames leave SO+(2,1) by |F^T J F - J| ~
+    // 7e-16 e^(2d) (2.2e-12 at 1M faces), and every consumer inverts them as J F^T J
+    // (lorentz_inverse), exact only on the group; projected here they keep eps e^(2d) (1.7e-16),
+    // their vertices (column 2) keeping their rays to 1e-19. Quad developments are left as they
+    // are: their eps is 1e15 times smaller.
+    // Beyond long double's reach, in the first pass of a domain then developed again in quad, a
+    // frame can be too far off the group to project (9handles.off: |F^T J F - J| ~ 1e25, a column
+    // no longer time- or spacelike, whose root would be NaN); it only places the centre, as before.
+    if constexpr (std::is_same_v<Real, long double>) {
+      const Real norm = moved(2, 2) * moved(2, 2) - moved(0, 2) * moved(0, 2) - moved(1, 2) * moved(1, 2);  // 1 on the group
+      if (std::abs(norm - 1) < Real(1e-6)) {
+        f = lorentz_projected(moved).template cast<Quad>();
+        continue;
+      }
     }
+    f = moved.template cast<Quad>();
   }
   positions.clear();
   for (const QuadPoint& p : vertex_positions(disk, frame)) positions.push_back(p.cast<double>());

@@ -92,11 +92,10 @@ GroupWord side_map_word(const FundamentalDomain& domain, const FuchsianGroup& gr
 Eigen::Vector3d klein_homogeneous(const HyperboloidPoint& p) { return Eigen::Vector3d(p.x() / p.z(), p.y() / p.z(), 1.0); }
 
 QuadFrame quad_word_matrix(const FuchsianGroup& group, const GroupWord& word) {
-  const QuadFrame J = QuadPoint(1, 1, -1).asDiagonal();
   QuadFrame m = QuadFrame::Identity();
   for (int letter : word) {  // the first letter acts first
     const QuadFrame& g = group.quad_generators.at(std::size_t(std::abs(letter) - 1));
-    m = (letter > 0 ? g : QuadFrame(J * g.transpose() * J)) * m;
+    m = (letter > 0 ? g : lorentz_inverse(g)) * m;
   }
   return m;
 }
@@ -139,14 +138,6 @@ std::vector<int> hop_distance(const std::vector<std::vector<Index>>& neighbours,
         queue.push_back(w);
       }
   return distance;
-}
-
-// F^-1 = J F^T J for F in O(2,1), J = diag(1, 1, -1), by sign changes.
-QuadFrame lorentz_inverse(const QuadFrame& f) {
-  QuadFrame g = f.transpose();
-  g.block<2, 1>(0, 2) = -g.block<2, 1>(0, 2);
-  g.block<1, 2>(2, 0) = -g.block<1, 2>(2, 0);
-  return g;
 }
 
 // The inverse of a matrix by cofactors; only for well-conditioned ones (see LeftQuotient).

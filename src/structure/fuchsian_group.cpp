@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <numbers>
 #include <limits>
+#include <type_traits>
 
 namespace erlangen {
 
@@ -18,27 +19,20 @@ namespace {
 using Frame = QuadFrame;
 using Point = QuadPoint;
 
-Frame inverse(const Frame& f) {
-  const Frame J = Point(1, 1, -1).asDiagonal();
-  return J * f.transpose() * J;
-}
-
-// cosh from sinh in quadruple precision, so that c^2 - s^2 = 1 holds to quadruple precision: a
-// long double pair misses it by 1e-19, and frames that leave SO+(2,1) by that much per face
-// drift off the group by ~1e-19 e^(2d) (points left the hyperboloid by 1e-10 at genus 3).
-Frame translation_x(long double d) {
-  const Quad s = std::sinh(d), c = quad_sqrt(1 + s * s);
-  Frame m;
-  m << c, 0, s, 0, 1, 0, s, 0, c;
-  return m;
-}
-Frame translation_x(double d) { return translation_x(static_cast<long double>(d)); }
-// For quadruple-precision lengths: sinh in it too.
-Frame translation_x(Quad d) {
-  const Quad s = sinhq(d), c = quad_sqrt(1 + s * s);
-  Frame m;
-  m << c, 0, s, 0, 1, 0, s, 0, c;
-  return m;
+// The translation along an edge in the precision of its length: a double length's sinh in long
+// double and cosh from it in quad, so that c^2 - s^2 = 1 holds to quad (a long double pair misses
+// it by 1e-19, and frames that leave SO+(2,1) by that much per face drift off the group by
+// ~1e-19 e^(2d): points left the hyperboloid by 1e-10 at genus 3); a quad length's in quad.
+template <typename Length>
+Frame edge_translation(Length d) {
+  if constexpr (std::is_same_v<Length, Quad>) {
+    return lorentz_translation_x(d);
+  } else {
+    const Quad s = std::sinh(static_cast<long double>(d)), c = quad_sqrt(1 + s * s);
+    Frame m;
+    m << c, 0, s, 0, 1, 0, s, 0, c;
+    return m;
+  }
 }
 
 // Hyperbolic distance of two hyperboloid points from their Minkowski chord: <a - b, a - b> =
@@ -69,11 +63,11 @@ Frame boost_to_origin(const Point& p) {
 // eta(g1) first), with the generators conjugated to put the corner at the origin.
 double relation_residual_at(const std::vector<Frame>& generators, const Point& corner) {
   const int genus = int(generators.size()) / 2;
-  const Frame C = boost_to_origin(corner), Cinv = inverse(C);
+  const Frame C = boost_to_origin(corner), Cinv = lorentz_inverse(C);
   std::vector<Frame> word;
   for (int i = 0; i < genus; ++i) {
     const Frame A = C * generators[2 * i] * Cinv, B = C * generators[2 * i + 1] * Cinv;
-    for (const Frame& m : {A, B, inverse(A), inverse(B)}) word.push_back(m);
+    for (const Frame& m : {A, B, lorentz_inverse(A), lorentz_inverse(B)}) word.push_back(m);
   }
   double worst = 0;
   const long double s = std::sinh(0.5L), c = std::cosh(0.5L);
@@ -121,12 +115,12 @@ double relation_residual_around_corners(const std::vector<FactoredMap>& generato
     Frame product = Frame::Identity();
     bool walked = true;
     for (const FactoredMap& T : word) {
-      const Frame leave = inverse(T.from) * corners[at];
+      const Frame leave = lorentz_inverse(T.from) * corners[at];
       std::size_t to = corners.size();
       long double nearest = std::numeric_limits<long double>::infinity();
       Frame local;
       for (std::size_t k = 0; k < corners.size(); ++k) {
-        const Frame L = (inverse(corners[k]) * T.to) * leave;
+        const Frame L = (lorentz_inverse(corners[k]) * T.to) * leave;
         const long double d = distance(L.col(2), origin);
         if (d < nearest) nearest = d, to = k, local = L;
       }
@@ -177,7 +171,7 @@ double relation_residual_on_domain(const std::vector<Eigen::Matrix3d>& generator
 
 namespace {
 
-// `edge_length(h)` returns a double or a Quad; translation_x follows its precision.
+// `edge_length(h)` returns a double or a Quad; edge_translation follows its precision.
 template <typename EdgeLength>
 FuchsianGroup side_pairing_group(const FundamentalDomain& domain, const HyperbolicLayout& layout, const EdgeLength& edge_length) {
   FuchsianGroup group;
@@ -209,17 +203,17 @@ FuchsianGroup side_pairing_group(const FundamentalDomain& domain, const Hyperbol
     // (turned^-1 F_p) e3 multiplies two quotients of nearby frames instead.
     auto side_map = [&](std::size_t ref) -> std::pair<FactoredMap, double> {
       const Index hs = side.halfedges[ref], hp = partner.halfedges[n - 1 - ref];
-      const Frame turned = F[hp] * translation_x(edge_length(hp)) * half_turn;
-      const Frame from_partner = inverse(turned);
+      const Frame turned = F[hp] * edge_translation(edge_length(hp)) * half_turn;
+      const Frame from_partner = lorentz_inverse(turned);
       auto glued_distance = [&](const Frame& at_side, const Frame& at_partner) {
-        return double(distance((inverse(at_side) * F[hs]) * ((from_partner * at_partner) * origin), origin));
+        return double(distance((lorentz_inverse(at_side) * F[hs]) * ((from_partner * at_partner) * origin), origin));
       };
       double worst = 0;
       for (std::size_t k = 0; k < n; ++k) {
         const Index s = side.halfedges[k], p = partner.halfedges[n - 1 - k];
         // Side vertex k is tail(s); it is glued to head(p). The side's last vertex likewise.
-        worst = std::max(worst, glued_distance(F[s], F[p] * translation_x(edge_length(p))));
-        if (k + 1 == n) worst = std::max(worst, glued_distance(F[s] * translation_x(edge_length(s)), F[p]));
+        worst = std::max(worst, glued_distance(F[s], F[p] * edge_translation(edge_length(p))));
+        if (k + 1 == n) worst = std::max(worst, glued_distance(F[s] * edge_translation(edge_length(s)), F[p]));
       }
       return {FactoredMap{F[hs], turned}, worst};
     };
@@ -228,7 +222,7 @@ FuchsianGroup side_pairing_group(const FundamentalDomain& domain, const Hyperbol
       auto [other, other_mismatch] = side_map(nearest);
       if (other_mismatch < mismatch) map = other, mismatch = other_mismatch;
     }
-    const Frame T = map.to * inverse(map.from);
+    const Frame T = map.to * lorentz_inverse(map.from);
     factored[side.label] = map;
     group.factored_side_maps.push_back(map);
     group.max_side_mismatch = std::max(group.max_side_mismatch, mismatch);

@@ -62,11 +62,6 @@ GeodesicDomain factored_geodesic_domain(const FundamentalDomain& domain, const H
   return g;
 }
 
-// F^-1 = J F^T J for F in SO+(2,1), J = diag(1, 1, -1).
-QuadFrame lorentz_inverse(const QuadFrame& f) {
-  const QuadFrame J = QuadPoint(1, 1, -1).asDiagonal();
-  return J * f.transpose() * J;
-}
 // How far a Lorentz matrix moves the origin: sinh d = |(x, y)| of its image, which keeps the
 // digits of a small d where acosh(t) would lose half of them.
 double origin_distance(const QuadFrame& m) {

@@ -49,18 +49,6 @@ QuadSu11 translation_from_origin(Quad distance, Quad cos_direction, Quad sin_dir
   return {{c, 0}, {s * cos_direction, s * sin_direction}};
 }
 
-QuadFrame translation_x(Quad d) {
-  const Quad s = sinhq(d), c = quad_sqrt(1 + s * s);
-  QuadFrame m;
-  m << c, 0, s, 0, 1, 0, s, 0, c;
-  return m;
-}
-
-QuadFrame lorentz_inverse(const QuadFrame& f) {
-  const QuadFrame J = QuadPoint(1, 1, -1).asDiagonal();
-  return J * f.transpose() * J;
-}
-
 }  // namespace
 
 QuadSu11 operator*(const QuadSu11& x, const QuadSu11& y) {
@@ -171,7 +159,7 @@ WordGroup word_group(const HalfedgeMesh& surface, const EdgeData<Quad>& lengths,
   // The frame the partner's copy of ring[k]'s twin should have: F[d] T(l) R(pi), as developed.
   auto adjacent_frame = [&](std::size_t k) -> QuadFrame {
     const Index d = ring[k];
-    return frame[std::size_t(d)] * translation_x(halfedge_length[std::size_t(d)]) * half_turn;
+    return frame[std::size_t(d)] * lorentz_translation_x(halfedge_length[std::size_t(d)]) * half_turn;
   };
   std::vector<QuadSu11> crossing(runs.size());
   std::vector<char> crossing_set(runs.size(), 0);

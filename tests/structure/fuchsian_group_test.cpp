@@ -5,7 +5,11 @@
 #include <Eigen/LU>
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cfloat>
+#include <iostream>
 #include <map>
+#include <utility>
 
 #include <cmath>
 #include <numbers>
@@ -72,6 +76,53 @@ TEST(FuchsianGroup, SidesPairAndTheCanonicalRelationHolds) {
       EXPECT_GT(su11_trace_of_lorentz(g), 2.0);                              // hyperbolic
     }
   }
+}
+
+// |F^T J F - J| over the layout's frames, and the largest frame's t^2 (the scale of its rounding).
+std::pair<long double, long double> frames_off_the_group(const HyperbolicLayout& layout) {
+  const QuadFrame J = QuadPoint(1, 1, -1).asDiagonal();
+  long double worst = 0, scale = 0;
+  for (const QuadFrame& f : layout.halfedge_frame) {
+    if (f(2, 2) == 0) continue;  // a boundary halfedge
+    const Eigen::Matrix<long double, 3, 3> defect = QuadFrame(f.transpose() * J * f - J).cast<long double>();
+    worst = std::max(worst, defect.cwiseAbs().maxCoeff());
+    scale = std::max(scale, static_cast<long double>(f(2, 2) * f(2, 2)));
+  }
+  return {worst, scale};
+}
+
+// The frames, developed in long double, are handed out on SO+(2,1) to their rounding, so that
+// J F^T J (lorentz_inverse) is their inverse. Before the projection this layout's were off by
+// 26 eps_ld t^2 (7.8e-16; 116 eps_ld t^2 at 20k faces, 2.2e-12 at 1M); now 0.93 eps_ld t^2.
+TEST(HyperbolicLayout, FramesLieOnTheLorentzGroupToRounding) {
+  const Pipeline p = run(2, 3000);
+  const auto [off, t2] = frames_off_the_group(p.layout);
+  EXPECT_LT(off, 4 * LDBL_EPSILON * t2) << "off the group by " << double(off) << ", t^2 = " << double(t2);
+}
+
+// Frames off the group by a known amount (each times diag(1 + 1e-11, 1, 1), which moves no
+// vertex) spoil the side maps, quotients J F^T J F'; projected back (lorentz_projected) the group
+// pairs the sides and meets the relation as from the layout's own frames.
+TEST(FuchsianGroup, FramesProjectedBackOntoTheGroupPairTheSidesAsBefore) {
+  const Pipeline p = run(2, 3000);
+  const auto length = [&](Index h) { return p.hyperbolic[HalfedgeMesh::edge(p.domain.surface_halfedge[h])]; };
+  HyperbolicLayout off = p.layout, projected = p.layout;
+  QuadFrame stretch = QuadFrame::Identity();
+  stretch(0, 0) += Quad(1e-11);
+  for (std::size_t h = 0; h < off.halfedge_frame.size(); ++h) {
+    if (off.halfedge_frame[h](2, 2) == 0) continue;  // a boundary halfedge's zero frame
+    off.halfedge_frame[h] = off.halfedge_frame[h] * stretch;
+    projected.halfedge_frame[h] = lorentz_projected(off.halfedge_frame[h]);
+  }
+  const FuchsianGroup spoiled = fuchsian_group(p.domain, off, length);
+  const FuchsianGroup restored = fuchsian_group(p.domain, projected, length);
+  std::cout << "sides " << p.group.max_side_mismatch << " off " << spoiled.max_side_mismatch << " projected " << restored.max_side_mismatch
+            << "; relation " << p.group.relation_residual << " off " << spoiled.relation_residual << " projected "
+            << restored.relation_residual << "\n";
+  EXPECT_GT(spoiled.max_side_mismatch, 100 * p.group.max_side_mismatch);
+  EXPECT_GT(spoiled.relation_residual, 100 * p.group.relation_residual);
+  EXPECT_LT(restored.max_side_mismatch, 1.01 * p.group.max_side_mismatch);
+  EXPECT_LT(restored.relation_residual, 1.01 * p.group.relation_residual);
 }
 
 }  // namespace

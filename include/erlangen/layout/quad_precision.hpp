@@ -9,9 +9,11 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <quadmath.h>
 
 #include <cmath>
 #include <limits>
+#include <type_traits>
 
 namespace erlangen {
 
@@ -57,3 +59,57 @@ struct NumTraits<__float128> {
 };
 
 }  // namespace Eigen
+
+namespace erlangen {
+
+// F^-1 = J F^T J for F in O(2,1), J = diag(1, 1, -1), by sign changes. Exact only on the group,
+// to |F^T J F - J| |F|^2: frames handed out by the layout are projected onto it first
+// (lorentz_projected); products of them are off by their rounding, eps_quad e^(2d).
+inline QuadFrame lorentz_inverse(const QuadFrame& f) {
+  QuadFrame g = f.transpose();
+  g.block<2, 1>(0, 2) = -g.block<2, 1>(0, 2);
+  g.block<1, 2>(2, 0) = -g.block<1, 2>(2, 0);
+  return g;
+}
+
+// Lorentz translation by d along the x axis, cosh from sinh in quad so that c^2 - s^2 = 1 holds to
+// it: a pair rounded each on its own leaves the group by its rounding per face developed.
+inline QuadFrame lorentz_translation_x(Quad d) {
+  const Quad s = sinhq(d), c = quad_sqrt(1 + s * s);
+  QuadFrame m;
+  m << c, 0, s, 0, 1, 0, s, 0, c;
+  return m;
+}
+
+// The frame of SO+(2,1) obtained from f, a frame slightly off the group, by orthonormalising its
+// columns in the Minkowski metric <a, b> = a0 b0 + a1 b1 - a2 b2, the time column first: column 2
+// (the image of the origin, which carries the frame's vertex) is only rescaled onto the
+// hyperboloid, so the vertex keeps its ray (Klein coordinates) to rounding; column 0 loses its
+// component along column 2, and column 1 its components along both. The polar factor
+// f (3I - J f^T J f) / 2 would be as close to the group but moves the vertex by the defect.
+// For f near the group (|f^T J f - J| << 1; far off it a column's norm can change sign). A frame at
+// distance d keeps eps e^(2d) of the group afterwards (eps of Real), whatever it had.
+template <typename Real>
+Eigen::Matrix<Real, 3, 3> lorentz_projected(const Eigen::Matrix<Real, 3, 3>& f) {
+  using Column = Eigen::Matrix<Real, 3, 1>;
+  auto dot = [](const Column& a, const Column& b) -> Real { return a.x() * b.x() + a.y() * b.y() - a.z() * b.z(); };
+  // 1 / sqrt(n): for the layout's n = 1 + O(1e-12) by its series, whose error 5 e^3 / 16 is below
+  // eps for |n - 1| < 1e-7 in long double (1e-12 in quad), sparing a root and a division per
+  // column on the 3M frames of a 1M-face layout.
+  auto inverse_root = [](Real n) -> Real {
+    const Real e = n - 1, series_limit = std::is_same_v<Real, Quad> ? Real(1e-12) : Real(1e-7);
+    if (e < series_limit && e > -series_limit) return 1 - e / 2 + 3 * e * e / 8;
+    if constexpr (std::is_same_v<Real, Quad>) return 1 / quad_sqrt(n);
+    else return 1 / std::sqrt(n);
+  };
+  const Column t = f.col(2) * inverse_root(-dot(f.col(2), f.col(2)));
+  Column x = f.col(0) + dot(f.col(0), t) * t;
+  x *= inverse_root(dot(x, x));
+  Column y = f.col(1) + dot(f.col(1), t) * t - dot(f.col(1), x) * x;
+  y *= inverse_root(dot(y, y));
+  Eigen::Matrix<Real, 3, 3> p;
+  p << x, y, t;
+  return p;
+}
+
+}  // namespace erlangen
