@@ -92,17 +92,19 @@ std::pair<long double, long double> frames_off_the_group(const HyperbolicLayout&
 }
 
 // The frames, developed in long double, are handed out on SO+(2,1) to their rounding, so that
-// J F^T J (lorentz_inverse) is their inverse. Before the projection this layout's were off by
-// 26 eps_ld t^2 (7.8e-16; 116 eps_ld t^2 at 20k faces, 2.2e-12 at 1M); now 0.93 eps_ld t^2.
+// J F^T J (lorentz_inverse) is their inverse. Without the projection this layout's were off by
+// 79 eps_ld t^2 (2.4e-15; 2.2e-12 at 1M faces), with it 0.80 eps_ld t^2 (2.4e-17).
 TEST(HyperbolicLayout, FramesLieOnTheLorentzGroupToRounding) {
   const Pipeline p = run(2, 3000);
   const auto [off, t2] = frames_off_the_group(p.layout);
-  EXPECT_LT(off, 4 * LDBL_EPSILON * t2) << "off the group by " << double(off) << ", t^2 = " << double(t2);
+  std::cout << "layout frames off the group by " << double(off) << " = " << double(off / (LDBL_EPSILON * t2)) << " eps_ld t^2\n";
+  EXPECT_LT(off, 4 * LDBL_EPSILON * t2);
 }
 
 // Frames off the group by a known amount (each times diag(1 + 1e-11, 1, 1), which moves no
 // vertex) spoil the side maps, quotients J F^T J F'; projected back (lorentz_projected) the group
-// pairs the sides and meets the relation as from the layout's own frames.
+// pairs the sides and meets the relation as from the layout's own frames. Observed: sides 2.3e-13
+// -> 7.0e-10 -> 2.3e-13, relation 7.8e-13 -> 8.7e-10 -> 7.8e-13 (equal to 1e-4 relative).
 TEST(FuchsianGroup, FramesProjectedBackOntoTheGroupPairTheSidesAsBefore) {
   const Pipeline p = run(2, 3000);
   const auto length = [&](Index h) { return p.hyperbolic[HalfedgeMesh::edge(p.domain.surface_halfedge[h])]; };
