@@ -152,15 +152,19 @@ QuadFrame cofactor_inverse(const QuadFrame& m) {
 }
 
 // A^-1 X for a frame A of the layout (or one built from them) and X near it. Developed in long
-// double, the layout's frames lie in O(2,1) only to |F^T J F - J| ~ 7e-16 e^(2d) (~1000 faces
-// deep at 1M faces: 2e-12 at d = 4-5 on the 1M-face genus 2), so J A^T J X is off by that much,
+// double, the layout's frames lay in O(2,1) only to |F^T J F - J| ~ 7e-16 e^(2d) (~1000 faces
+// deep at 1M faces: 2e-12 at d = 4-5 on the 1M-face genus 2) until the layout projected them onto
+// the group (lorentz_projected: 1.7e-16 there), so J A^T J X was off by that much,
 // and a chart's walk multiplies hundreds of such quotients along a seam: its faces drifted from
 // the layout by ~1e-12 per face (seam mismatch 1.25e-9 and a transition 3.8e-9 on that surface,
 // where the sides matched to 1.2e-11). The exact A^-1 = (J A^T J A)^-1 J A^T J makes the walk's
 // quotients telescope (F_a^-1 F_b F_b^-1 F_c = F_a^-1 F_c), so a walked face lands where the layout
 // (times a side map) puts it. Formed this way, not by A's cofactors: J A^T J A is I + O(|A^T J A - J|)
 // and inverts to eps, where A's 2x2 minors cancel from e^(2d) to e^d and would cost ~eps e^(3d)
-// instead of the quotient's eps e^(2d) (at d = 26, genus 6, that is O(1) even in quad).
+// instead of the quotient's eps e^(2d) (at d = 26, genus 6, that is O(1) even in quad). On the
+// projected frames a plain lorentz_inverse gives the 1M atlas the same 1.545e-11; this stays for
+// frames that reach the atlas off the group all the same (FramesSlightlyOffTheLorentzGroupKeepTheCharts:
+// 1.0e-8 with the plain inverse, 2.3e-12 with this).
 struct LeftQuotient {
   QuadFrame lorentz, correction;  // A^-1 X = correction (lorentz X)
   explicit LeftQuotient(const QuadFrame& A) : lorentz(lorentz_inverse(A)), correction(cofactor_inverse(lorentz * A)) {}
