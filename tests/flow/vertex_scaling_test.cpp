@@ -3,6 +3,7 @@
 
 #include "erlangen/generate/builtin_surface.hpp"
 #include "erlangen/geometry/edge_length_geometry.hpp"
+#include "erlangen/geometry/triangle_geometry.hpp"
 #include "erlangen/mesh/surface_builder.hpp"
 #include "../test_meshes.hpp"
 
@@ -70,6 +71,26 @@ TEST(VertexScaling, HessianIsTheJacobianOfTheCurvature) {
       EXPECT_GT(eig.eigenvalues().minCoeff(), 0.0);
     else
       EXPECT_GT(eig.eigenvalues()[1], 0.0);  // one zero eigenvalue: the global scale
+  }
+}
+
+TEST(VertexScaling, HyperbolicStartHasTheGaussBonnetArea) {
+  // The flow's start (ricci_flow.cpp) is the input's conformal class at hyperbolic area 4 pi for
+  // genus 2: then u has no global shift to make. It was scaled to *Euclidean* area 4 pi once,
+  // which (sinh(l_h / 2) = s l, so l_h ~ 2 s l) is ~16 pi hyperbolic, and cost Newton a step.
+  for (long faces : {1200L, 5000L}) {
+    const Input in = genus_surface(2, faces);
+    const HalfedgeMesh& m = in.surface.mesh;
+    const EdgeData<double> start = hyperbolic_lengths_in_conformal_class(m, in.lengths, 4 * std::numbers::pi);
+    double area = 0;
+    for (Index f = 0; f < m.face_count(); ++f) {
+      const Index h0 = m.face_halfedge(f), h1 = m.next(h0), h2 = m.next(h1);
+      area += triangle_area_from_lengths(start[HalfedgeMesh::edge(h0)], start[HalfedgeMesh::edge(h1)],
+                                         start[HalfedgeMesh::edge(h2)], Background::Hyperbolic);
+    }
+    // Off by the relative O(face area) of hyperbolic trigonometry: 4 pi / F ~ 1e-2 at 1200 faces.
+    EXPECT_NEAR(area / (4 * std::numbers::pi), 1.0, 4 * std::numbers::pi / m.face_count()) << faces << " faces";
+    std::printf("genus 2 at %ld faces: start's hyperbolic area / 4 pi = %.6f\n", faces, area / (4 * std::numbers::pi));
   }
 }
 
@@ -254,6 +275,26 @@ TEST(VertexScalingFlips, FarConformalFactorTakesFullNewtonSteps) {
     std::printf("%s: bump 12, %d iterations (plain %d), %lld flips, max |u_b + w - u_a| %.3g, first step %.3g\n",
                 background_name(bg), rb.iterations, ra.iterations, (long long)rb.flips, worst, rb.history[1].step);
   }
+}
+
+TEST(VertexScalingFlips, BuiltinGenusTwoTakesNoMoreNewtonStepsThanCirclePacking) {
+  // From u = 0 at the Gauss-Bonnet area the Newton steps are full from the start (max |du| 0.6),
+  // and the last one's solve aims at rounding level, so no polish step follows (ricci_flow.cpp):
+  // 5 steps, as circle packing from its fitted radii. (Before: 7, the start at 4x the area, u
+  // falling by ln 2 more than it needs to, and a polish from 3e-14.)
+  const Input in = genus_surface(2, 5000);
+  const HalfedgeMesh& mesh = in.surface.mesh;
+  const FlowResult vs = vertex_scaling_flow(mesh, in.lengths, Background::Hyperbolic, {});
+  const FlowResult cp = circle_packing_flow(mesh, fit_circle_packing(mesh, in.lengths), Background::Hyperbolic, {});
+  ASSERT_TRUE(vs.converged() && cp.converged()) << vs.reason << " / " << cp.reason;
+  EXPECT_LE(vs.iterations, 5);
+  EXPECT_LE(vs.iterations, cp.iterations);
+  EXPECT_LT(vs.max_curvature_error, 2.2e-14);
+  for (std::size_t i = 1; i < vs.history.size(); ++i) EXPECT_EQ(vs.history[i].step, 1.0) << "step " << i;
+  std::printf("genus 2, %lld faces: vertex scaling %d steps (%d factorizations, %d CG, %lld flips, max |K| %.3g), "
+              "circle packing %d\n",
+              (long long)mesh.face_count(), vs.iterations, vs.factorizations, vs.cg_iterations, (long long)vs.flips,
+              vs.max_curvature_error, cp.iterations);
 }
 
 TEST(VertexScalingFlips, ReusedFactorsOnTheUnionPatternMatchPlainNewton) {

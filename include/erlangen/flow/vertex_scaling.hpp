@@ -53,8 +53,9 @@ class VertexScalingProblem : public ConformalMetricProblem {
 };
 
 // Hyperbolic lengths in the discrete conformal class of Euclidean lengths (equal logarithmic
-// lengths, lambda = 2 ln(s l) = 2 ln sinh(l_h / 2)) after scaling by s so that the Euclidean
-// area becomes `target_area`: a start of the right size for the hyperbolic flow.
+// lengths, lambda = 2 ln(s l) = 2 ln sinh(l_h / 2)), scaled by s so that their hyperbolic area is
+// `target_area` (to O(face area), vertex_scaling.cpp): the flow's start, at the size Gauss-Bonnet
+// asks for.
 EdgeData<double> hyperbolic_lengths_in_conformal_class(const HalfedgeMesh& mesh, const EdgeData<double>& euclidean,
                                                        double target_area);
 
