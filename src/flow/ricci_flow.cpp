@@ -286,6 +286,14 @@ FlowResult ricci_flow(ConformalMetricProblem& problem, const Eigen::VectorXd& in
   // model holds: each costs a Delaunay flip sequence, and a hyperbolic genus-2 surface with a
   // conformal bump of height 12 made 1.5M flips in 12 halvings from an unbounded first trial.
   const bool convex_everywhere = problem.convex_everywhere();
+  // An angle sum of 2 pi carries a few ulps per corner: max |K| <= 16 eps 2 pi is rounding.
+  constexpr double rounding_level = 16 * std::numeric_limits<double>::epsilon() * 2 * std::numbers::pi;
+  // Where the last Newton step's linear solve aims. With a polish to come, at half the rounding
+  // level itself: a step from ~1e-9 then lands there directly (its quadratic term is ~1e-16), and
+  // the polish is skipped, where aiming 1e-3 below the tolerance (~6e-13) landed at 2-8e-14 on
+  // most vertex-scaling runs and paid one more iteration (Hessian, solve, curvature, Delaunay
+  // scan) for it: the built-in genus 2 at 5k faces 6 -> 5 Newton steps, 12 -> 11 CG iterations.
+  const double landing = options.polish_steps > 0 ? 0.5 * rounding_level : 1e-3 * threshold;
   double trust_radius = 1;
   int iteration = 0;
   int polish_left = options.method == FlowMethod::Newton ? options.polish_steps : 0;
@@ -309,14 +317,17 @@ FlowResult ricci_flow(ConformalMetricProblem& problem, const Eigen::VectorXd& in
       // 1.02e-14 once the 2 pi low part is counted, just over the 1e-14 used before), it cost a
       // factorization (the map 3.4 -> 8.2 s) and doubled the layout's edge error, 1.1e-11 ->
       // 2.1e-11, for max |K| 1.024e-14 -> 1.019e-14.)
-      constexpr double rounding_level = 16 * std::numeric_limits<double>::epsilon() * 2 * std::numbers::pi;
       if (polish_left-- <= 0 || error <= rounding_level) break;
       // One more full Newton step, kept only if it lowers the error: from an error at the
-      // tolerance (~1e-9), a linear solve to 1e-5 of it leaves rounding level. Plain Newton
-      // (no reuse) takes a chord step with the last step's factor instead, as good from there.
+      // tolerance (~1e-9), a linear solve to 1e-5 of it leaves rounding level; from nearer, a
+      // solve to `landing`: below it CG only chases rounding (on the built-in torus at 20k
+      // faces, from 8.3e-14, where both reach the same max |K|, one CG iteration instead of two).
+      // Plain Newton (no reuse) takes a chord step with the last step's factor instead, as good
+      // from there.
+      const double polish_forcing = std::max(1e-5, landing / error);
       const Eigen::VectorXd polish = options.reuse_cg_iterations <= 0 && cholesky.factorized()
                                          ? Eigen::VectorXd(cholesky.solve(-restrict(k)))
-                                         : newton_step(hessian(u), -restrict(k), error, 1e-5, /*polish=*/true);
+                                         : newton_step(hessian(u), -restrict(k), error, polish_forcing, /*polish=*/true);
       if (polish.size() == 0) break;
       const Eigen::VectorXd candidate = u + extend(polish);
       if (!valid(candidate)) break;
@@ -366,8 +377,8 @@ FlowResult ricci_flow(ConformalMetricProblem& problem, const Eigen::VectorXd& in
       const Eigen::VectorXd minus_k = -restrict(k);
       // Forcing term min(0.1, max |K|): crude solves far from the solution, where the step is
       // cut anyway, and quadratic convergence near it (Eisenstat-Walker's choice 2 in spirit);
-      // but never tighter than needed to land 1e-3 below the tolerance.
-      const double forcing = std::min(0.1, std::max(error, 1e-3 * threshold / error));
+      // but never tighter than needed to land at `landing`.
+      const double forcing = std::min(0.1, std::max(error, landing / error));
       const Eigen::VectorXd free_direction = newton_step(H, minus_k, error, forcing);
       if (free_direction.size() == 0) {
         result.status = FlowStatus::NotPositiveDefinite;
