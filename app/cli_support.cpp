@@ -41,8 +41,8 @@ Surface load_surface(const SurfaceInput& input, const GlobalOptions& global, boo
 
 void add_flow_flags(CLI::App& command, FlowFlags& flags) {
   command.add_option("--scheme", flags.scheme,
-                     "circle-packing (the paper's), vertex-scaling (exactly discretely conformal, with intrinsic "
-                     "Delaunay flips) or vertex-scaling-fixed (the same on the input triangulation, no flips)")
+                     "vertex-scaling (exactly discretely conformal, with intrinsic Delaunay flips), circle-packing "
+                     "(the paper's) or vertex-scaling-fixed (vertex scaling on the input triangulation, no flips)")
       ->check(CLI::IsMember({"circle-packing", "vertex-scaling", "vertex-scaling-fixed"}))
       ->each([&flags](const std::string&) { flags.scheme_given = true; })
       ->capture_default_str();

@@ -34,7 +34,7 @@ Surface load_surface(const SurfaceInput& input, const GlobalOptions& global,
 
 // Flags of every command that runs the Ricci flow.
 struct FlowFlags {
-  std::string scheme = "circle-packing";
+  std::string scheme = "vertex-scaling";
   bool scheme_given = false;  // --scheme was on the command line (not the default)
   std::string method = "newton";
   double tolerance = 1e-10;
