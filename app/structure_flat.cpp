@@ -97,7 +97,10 @@ int run_flat_structure(const SurfaceWithMetric& input, const FlowFlags& flow_fla
   progress("Ricci flow (flat)");
   Clock::time_point t = Clock::now();
   UniformizationOptions uniform;
-  uniform.scheme = conformal_scheme_from_name(flow_flags.scheme);
+  // Without --scheme, genus 1 keeps circle packing (replaced below where it fits poorly): the
+  // flipped vertex-scaling tau departs from the holomorphic form's by 1.1% (torus_knot) and 1.6%
+  // (kitten_20k), past the 1e-2 cross-check, where vertex-scaling-fixed agrees (issue 7).
+  uniform.scheme = flow_flags.scheme_given ? conformal_scheme_from_name(flow_flags.scheme) : ConformalScheme::CirclePacking;
   uniform.flow = flow_options(flow_flags, global);
   Uniformization metric = uniformize(input.surface.mesh, input.lengths, uniform);
   end_progress(global);

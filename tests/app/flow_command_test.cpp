@@ -51,7 +51,7 @@ TEST(FlowCommand, HyperbolicMetricOfAGenusTwoSurface) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = read_json(dir / "out" / "metric.json");
   EXPECT_EQ(j["geometry"], "hyperbolic");
-  EXPECT_EQ(j["scheme"], "circle-packing");
+  EXPECT_EQ(j["scheme"], "vertex-scaling");  // the default (issue 7)
   EXPECT_EQ(j["method"], "newton");
   EXPECT_EQ(j["converged"], true);
   EXPECT_LE(j["max_curvature_error"].get<double>(), 1e-10 * 2 * std::numbers::pi);

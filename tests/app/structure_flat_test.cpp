@@ -257,13 +257,12 @@ TEST(StructureFlat, LengthsGiveTheStructureOfThePositions) {
   EXPECT_LT(b["atlas"]["max_transition_residual"].get<double>(), 1e-9);
 }
 
-TEST(StructureFlat, DefaultVertexScalingGetsTauWhereCirclePackingFails) {
+TEST(StructureFlat, PoorlyFittedCirclePackingIsReplacedByVertexScaling) {
   if (test::shared_mesh_dir().empty()) GTEST_SKIP() << "../shared/data/meshes is absent";
   // torus.obj (R = 1, r = 0.25, skinny triangles): the circle packing misses the input lengths by
-  // up to 245% and its tau is 1.91i against the exact i sqrt(R^2 - r^2) / r = 3.873i. The default
-  // scheme, vertex scaling with flips, starts from the input metric itself, so nothing is switched
-  // (the circle packing's fallback to vertex-scaling-fixed applies to a default circle packing
-  // only); an explicit --scheme circle-packing is kept (and warned about).
+  // up to 245% and its tau is 1.91i against the exact i sqrt(R^2 - r^2) / r = 3.873i. By default
+  // structure then uses vertex-scaling-fixed (observed tau 3.87503i, relative error 4.4e-4);
+  // an explicit --scheme circle-packing is kept (and warned about).
   const fs::path dir = test::temp_dir("structure_flat_scheme_switch");
   const fs::path mesh = test::shared_mesh_dir() / "torus.obj";
   auto run = [&](const std::string& name, const std::vector<std::string>& extra) {
@@ -276,14 +275,13 @@ TEST(StructureFlat, DefaultVertexScalingGetsTauWhereCirclePackingFails) {
   };
   const std::complex<double> exact(0, std::sqrt(1 - 0.25 * 0.25) / 0.25);
   const auto [by_default, default_err] = run("default", {});
-  EXPECT_EQ(by_default["flow"]["scheme"], "vertex-scaling");
-  EXPECT_TRUE(by_default["flow"]["scheme_switch"].is_null());
+  EXPECT_EQ(by_default["flow"]["scheme"], "vertex-scaling-fixed");
+  const auto& change = by_default["flow"]["scheme_switch"];
+  EXPECT_TRUE(change["switched"].get<bool>());
+  EXPECT_GT(change["circle_packing_max_relative_length_error"].get<double>(), 2.0);
+  EXPECT_NE(default_err.find("vertex-scaling-fixed is used instead"), std::string::npos) << default_err;
   EXPECT_LT(std::abs(as_complex(by_default["lattice"]["tau"]) - exact) / std::abs(exact), 1e-3);
   EXPECT_LT(by_default["lattice"]["tau_difference"].get<double>() / std::abs(exact), 1e-3);
-  std::printf("torus.obj by default: tau %.6f + %.6fi, relative error %.3g\n", as_complex(by_default["lattice"]["tau"]).real(),
-              as_complex(by_default["lattice"]["tau"]).imag(),
-              std::abs(as_complex(by_default["lattice"]["tau"]) - exact) / std::abs(exact));
-  std::fflush(stdout);  // before run_cli forks
 
   const auto [asked, asked_err] = run("circle_packing", {"--scheme", "circle-packing"});
   EXPECT_EQ(asked["flow"]["scheme"], "circle-packing");
