@@ -135,6 +135,27 @@ int run_flat_structure(const SurfaceWithMetric& input, const FlowFlags& flow_fla
     if (!switched) scheme_switch["reason"] = alternative.flow.reason;
     if (switched) metric = std::move(alternative);
   }
+  // Both flows on the input's triangulation can have no solution (dancer.off: a scale factor
+  // shrinks to zero under each), while vertex scaling with intrinsic Delaunay flips always has one
+  // (Gillespie-Springborn-Crane 2021): without --scheme it is the last resort.
+  nlohmann::json last_resort = nullptr;
+  if (!flow_flags.scheme_given && !metric.flow.converged()) {
+    progress("Ricci flow (flat, vertex-scaling with flips: the fixed triangulation has no solution)");
+    UniformizationOptions flips = uniform;
+    flips.scheme = ConformalScheme::VertexScaling;
+    Uniformization alternative = uniformize(input.surface.mesh, input.lengths, flips);
+    end_progress(global);
+    last_resort = {{"failed", conformal_scheme_name(metric.scheme)},
+                   {"failed_reason", metric.flow.reason},
+                   {"to", "vertex-scaling"},
+                   {"converged", alternative.flow.converged()}};
+    if (alternative.flow.converged()) {
+      print_warnings({std::string(conformal_scheme_name(metric.scheme)) + " found no flat metric on the input's triangulation (" +
+                      metric.flow.reason + "); vertex-scaling with intrinsic Delaunay flips is used"},
+                     global);
+      metric = std::move(alternative);
+    }
+  }
   seconds["flow"] = since(t);
   require_usable_metric(metric, /*accepts_refinement=*/true);
   const HalfedgeMesh& original = input.surface.mesh;
@@ -404,6 +425,7 @@ int run_flat_structure(const SurfaceWithMetric& input, const FlowFlags& flow_fla
   flow.erase("history");
   flow.erase("files");
   flow["scheme_switch"] = scheme_switch;
+  flow["last_resort"] = last_resort;
   j["fundamental_group"] = {{"generators", basis.names}, {"relation", relation_string(basis.genus)},
                             {"base_vertex", basis.base_vertex}};
   const auto& M = lattice.reduced.matrix;

@@ -175,16 +175,25 @@ TEST(StructureFlat, SliverTorusThroughFlipsAndStraightening) {
 }
 
 TEST(StructureFlat, SharedDancerRunsOnTheCommonRefinement) {
-  // dancer.off: the flipping flow converges (about 11k flips), but straightening its edges folds
-  // input face 6313, so the flat structure runs on the common refinement (about 15 s in release,
-  // the flow being 13 of them).
+  // dancer.off: neither flow on the input's triangulation has a solution (circle packing's and
+  // vertex-scaling-fixed's scale factors shrink to zero), so by default the flipping flow is the
+  // last resort; it converges (about 11k flips), but straightening its edges folds input face
+  // 6313, so the flat structure runs on the common refinement.
   if (test::shared_mesh_dir().empty()) GTEST_SKIP() << "../shared/data/meshes is absent";
   const fs::path dir = test::temp_dir("structure_flat_dancer");
-  const auto r = test::run_cli({"structure", (test::shared_mesh_dir() / "dancer.off").string(), "-o", (dir / "out").string(),
-                                "--scheme", "vertex-scaling", "-q"});
+  const auto r = test::run_cli({"structure", (test::shared_mesh_dir() / "dancer.off").string(), "-o", (dir / "out").string(), "-q"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   std::ifstream in(dir / "out" / "structure.json");
   const nlohmann::json j = nlohmann::json::parse(in);
+  const nlohmann::json& last_resort = j["flow"]["last_resort"];
+  ASSERT_TRUE(last_resort.is_object());
+  EXPECT_EQ(last_resort["to"], "vertex-scaling");
+  EXPECT_TRUE(last_resort["converged"].get<bool>());
+  // Circle packing fits dancer poorly, so vertex-scaling-fixed was tried first and failed too.
+  EXPECT_EQ(last_resort["failed"], "circle-packing");
+  ASSERT_TRUE(j["flow"]["scheme_switch"].is_object());
+  EXPECT_FALSE(j["flow"]["scheme_switch"]["switched"].get<bool>());
+  EXPECT_EQ(j["flow"]["scheme"], "vertex-scaling");
   const nlohmann::json& st = j["flow"]["straightening"];
   ASSERT_TRUE(st.is_object());
   EXPECT_FALSE(st["valid"].get<bool>());
