@@ -12,6 +12,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <numbers>
 #include <optional>
 #include <string>
@@ -110,6 +111,43 @@ TEST(StructureCommand, FlippedVertexScalingMetricIsStraightenedOntoTheInput) {
   std::printf("flips %lld, moved edges %lld, longest path %lld, max |K| %.3g; relation residual %.3g (fixed %.3g)\n",
               st["flips"].get<long long>(), st["moved_edges"].get<long long>(), st["longest_path"].get<long long>(),
               st["max_curvature_error"].get<double>(), a["relation_residual"].get<double>(), b["relation_residual"].get<double>());
+}
+
+TEST(StructureCommand, SchemesGroupsConvergeToEachOtherUnderRefinement) {
+  // Circle packing (fitted to the input's lengths, clamped where it cannot) and vertex scaling
+  // (discretely conformal to the input) are two discretizations of one smooth uniformization: on
+  // the same mesh they share the canonical basis (it follows the input's lengths), so each
+  // generator's translation length, a conjugation invariant, must agree better as the built-in
+  // surface is meshed finer. Measured max relative differences: 1.36e-2 (1968 faces), 9.5e-3
+  // (7872), 7.2e-3 (31488): slow, as circle packing's fit error does not vanish with h.
+  const fs::path dir = test::temp_dir("structure_schemes_refined");
+  double previous = 1;
+  for (const char* faces : {"2000", "8000", "32000"}) {
+    SCOPED_TRACE(std::string("faces ") + faces);
+    const fs::path mesh = dir / (std::string("genus2_") + faces + ".obj");
+    ASSERT_EQ(test::run_cli({"generate", "genus", "--genus", "2", "--faces", faces, "-o", mesh.string(), "-q"}).exit_code, 0);
+    std::map<std::string, double> length[2];
+    for (int k = 0; k < 2; ++k) {
+      const char* scheme = k ? "vertex-scaling" : "circle-packing";
+      const fs::path out = dir / (std::string(scheme) + faces);
+      const auto r = test::run_cli({"structure", mesh.string(), "-o", out.string(), "--scheme", scheme, "--layers", "1", "-q"});
+      ASSERT_EQ(r.exit_code, 0) << r.err;
+      std::ifstream in(out / "structure.json");
+      const nlohmann::json j = nlohmann::json::parse(in);
+      for (const auto& g : j["fuchsian_group"])
+        length[k][g["name"].get<std::string>()] = g["translation_length"].get<double>();
+    }
+    ASSERT_EQ(length[0].size(), 4u);
+    double worst = 0;
+    for (const auto& [name, l] : length[0]) {
+      ASSERT_EQ(length[1].count(name), 1u) << name;
+      worst = std::max(worst, std::abs(length[1][name] - l) / l);
+    }
+    std::printf("%s faces: translation lengths differ by %.3g at most (relative)\n", faces, worst);
+    EXPECT_LT(worst, previous);
+    EXPECT_LT(worst, 0.02);
+    previous = worst;
+  }
 }
 
 // The folded case of StraightenedMetric.FoldedInputFacesAreReportedNotPassedOn: slivers pulled a
