@@ -109,6 +109,7 @@ nlohmann::json flow_summary_json(const FlowResult& flow) {
   j["seconds"] = flow.seconds;
   if (!flow.linear_solver.empty()) j["linear_solver"] = flow.linear_solver;
   j["flips"] = flow.flips;
+  j["input_delaunay_flips"] = flow.input_delaunay_flips;
   j["symbolic_analyses"] = flow.symbolic_analyses;
   j["factorizations"] = flow.factorizations;
   j["cg_iterations"] = flow.cg_iterations;

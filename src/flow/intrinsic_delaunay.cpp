@@ -2,9 +2,12 @@
 
 #include "erlangen/core/parallel.hpp"
 
+#include "erlangen/geometry/triangle_geometry.hpp"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <stdexcept>
 #include <vector>
 
 namespace erlangen {
@@ -72,6 +75,17 @@ double ptolemy_flipped_log_length(const HalfedgeMesh& mesh, const EdgeData<doubl
   return 2 * (top + std::log(std::exp(x - top) + std::exp(y - top))) - lambda[e];
 }
 
+double geodesic_flipped_log_length(const HalfedgeMesh& mesh, const EdgeData<double>& lambda, Index e) {
+  // Quadrilateral a -> d -> b -> c: the corners at a of (a, b, c) and (b, a, d) add up to the angle
+  // between a -> c and a -> d. Lengths relative to l_ab keep the law of cosines free of overflow.
+  const Index h = 2 * e, t = 2 * e + 1;
+  auto rel = [&](Index g) { return std::exp(0.5 * (lambda[HalfedgeMesh::edge(g)] - lambda[e])); };
+  const double bc = rel(mesh.next(h)), ca = rel(mesh.prev(h)), ad = rel(mesh.next(t)), db = rel(mesh.prev(t));
+  const double angle = corner_angle_from_lengths(bc, 1, ca) + corner_angle_from_lengths(db, 1, ad);
+  const double cd2 = ca * ca + ad * ad - 2 * ca * ad * std::cos(angle);
+  return lambda[e] + std::log(cd2);
+}
+
 double delaunay_criterion(const HalfedgeMesh& mesh, const EdgeData<double>& lambda, const Eigen::VectorXd& u, Index e) {
   const auto terms = criterion_terms(mesh, lambda, u, e);
   return terms[0] + terms[1];
@@ -84,7 +98,7 @@ bool is_delaunay(const HalfedgeMesh& mesh, const EdgeData<double>& lambda, const
 }
 
 DelaunayFlips make_delaunay(HalfedgeMesh& mesh, EdgeData<double>& lambda, const Eigen::VectorXd& u, double tolerance,
-                            std::vector<EdgeFlip>* log) {
+                            std::vector<EdgeFlip>* log, FlipLength length) {
   DelaunayFlips result;
   std::vector<Index> queue;
   std::vector<char> queued(mesh.edge_count(), 0);
@@ -106,7 +120,9 @@ DelaunayFlips make_delaunay(HalfedgeMesh& mesh, EdgeData<double>& lambda, const 
       result.complete = false;
       break;
     }
-    const double flipped = ptolemy_flipped_log_length(mesh, lambda, e);
+    // Geodesic diagonals are lengths of the metric at u = 0 (the only place they are asked for).
+    const double flipped = length == FlipLength::Ptolemy ? ptolemy_flipped_log_length(mesh, lambda, e)
+                                                         : geodesic_flipped_log_length(mesh, lambda, e);
     const EdgeFlip flip{e, mesh.next(2 * e), mesh.prev(2 * e)};
     if (!mesh.flip_edge(e, /*allow_self_folded=*/true)) {
       ++result.unflippable;
@@ -122,6 +138,38 @@ DelaunayFlips make_delaunay(HalfedgeMesh& mesh, EdgeData<double>& lambda, const 
       if (!queued[side]) queue.push_back(side), queued[side] = 1;
     }
   }
+  return result;
+}
+
+DelaunayClass delaunay_class_log_lengths(const HalfedgeMesh& mesh, const EdgeData<double>& lambda, double tolerance) {
+  DelaunayClass result{lambda, 0, true};
+  for (Index f = 0; f < mesh.face_count() && result.valid; ++f) {
+    const Index h0 = mesh.face_halfedge(f);
+    auto l = [&](Index g) { return std::exp(0.5 * lambda[HalfedgeMesh::edge(g)]); };
+    result.valid = satisfies_triangle_inequality(l(h0), l(mesh.next(h0)), l(mesh.prev(h0)));
+  }
+  if (!result.valid) return result;
+  HalfedgeMesh t = mesh;
+  std::vector<EdgeFlip> flips;
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(mesh.vertex_count());
+  make_delaunay(t, result.log_lengths, zero, tolerance, &flips, FlipLength::GeodesicDiagonal);
+  result.geodesic_flips = Index(flips.size());
+  // Back from D to T: flipping edge k again in the k-th triangulation restores the (k-1)-th's
+  // diagonal (the quadrilateral's sides are the same), now with its length in D's class.
+  for (auto it = flips.rbegin(); it != flips.rend(); ++it) {
+    const double back = ptolemy_flipped_log_length(t, result.log_lengths, it->edge);
+    if (!t.flip_edge(it->edge, /*allow_self_folded=*/true))
+      throw std::logic_error("delaunay_class_log_lengths: a Delaunay flip cannot be undone");
+    result.log_lengths[it->edge] = back;
+  }
+  return result;
+}
+
+EdgeData<double> delaunay_class_lengths(const HalfedgeMesh& mesh, const EdgeData<double>& lengths) {
+  EdgeData<double> lambda(mesh);
+  for (Index e = 0; e < mesh.edge_count(); ++e) lambda[e] = 2 * std::log(lengths[e]);
+  EdgeData<double> result = delaunay_class_log_lengths(mesh, lambda).log_lengths;
+  for (Index e = 0; e < mesh.edge_count(); ++e) result[e] = std::exp(0.5 * result[e]);
   return result;
 }
 

@@ -522,6 +522,7 @@ FlowResult vertex_scaling_flow(const HalfedgeMesh& mesh, const EdgeData<double>&
   VertexScalingProblem problem(mesh, start, background, delaunay_flips);
   FlowResult result = ricci_flow(problem, Eigen::VectorXd::Zero(mesh.vertex_count()), options);
   if (result.triangulation) result.flip_log = problem.flip_log();
+  result.input_delaunay_flips = problem.input_delaunay_flips();
   return result;
 }
 

@@ -580,7 +580,14 @@ SphericalUniformization map_punctured_at(const HalfedgeMesh& mesh, const EdgeDat
     compared[e] = face_kept[mesh.face(2 * e)] && face_kept[mesh.face(2 * e + 1)];
     result.cross_ratio_edges += compared[e];
   }
-  result.max_log_cross_ratio_error = max_log_cross_ratio_change(mesh, lengths, result.image_lengths, compared);
+  // With flips the flow ran in the class of the disk's intrinsic Delaunay triangulation
+  // (intrinsic_delaunay.hpp), the one the image's cross ratios keep.
+  EdgeData<double> class_lengths = lengths;
+  if (result.delaunay_flips) {
+    const EdgeData<double> on_disk = delaunay_class_lengths(disk.mesh, disk_lengths);
+    for (Index e = 0; e < disk.mesh.edge_count(); ++e) class_lengths[disk.original_edge[e]] = on_disk[e];
+  }
+  result.max_log_cross_ratio_error = max_log_cross_ratio_change(mesh, class_lengths, result.image_lengths, compared);
   return result;
 }
 

@@ -60,7 +60,9 @@ Uniformization uniformize(const HalfedgeMesh& mesh, const EdgeData<double>& leng
     result.flow.reason = "genus 0: the flow has no spherical metric; run `erlangen structure`, which maps the surface "
                          "conformally onto the unit sphere (sphere.obj, structure.json)";
   if (result.flow.lengths.size() == result.mesh.edge_count())
-    result.accuracy = conformal_accuracy(result.mesh, result.input_lengths,
+    result.accuracy = conformal_accuracy(result.mesh,
+                                         result.flow.triangulation ? delaunay_class_lengths(result.mesh, result.input_lengths)
+                                                                   : result.input_lengths,
                                          result.flow.triangulation ? *result.flow.triangulation : result.mesh,
                                          result.flow.lengths, result.background);
   if (!result.flow.triangulation) {

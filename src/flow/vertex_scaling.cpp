@@ -36,6 +36,14 @@ VertexScalingProblem::VertexScalingProblem(const HalfedgeMesh& mesh, const EdgeD
       lambda_(mesh),
       delaunay_flips_(delaunay_flips) {
   for (Index e = 0; e < mesh.edge_count(); ++e) lambda_[e] = log_length(lengths[e], background);
+  if (!delaunay_flips) return;
+  // The class of the piecewise flat surface, not of its triangulation (intrinsic_delaunay.hpp).
+  // Hyperbolic starts share the Euclidean input's lambda up to a constant (a uniform scaling,
+  // under which the Delaunay triangulation and the geodesic diagonals' lambda keep their form).
+  DelaunayClass surface_class = delaunay_class_log_lengths(triangulation_, lambda_);
+  if (!surface_class.valid) return;
+  lambda_ = std::move(surface_class.log_lengths);
+  input_delaunay_flips_ = surface_class.geodesic_flips;
 }
 
 EdgeData<double> VertexScalingProblem::lengths(const Eigen::VectorXd& u) const {

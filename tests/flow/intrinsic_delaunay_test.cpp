@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
@@ -184,6 +185,94 @@ TEST(IntrinsicDelaunay, FlipsASliverTorusToDelaunay) {
   EXPECT_LE(worst, 1e-10);
   // Delaunay already: nothing more to flip.
   EXPECT_EQ(make_delaunay(mesh, lambda, u).flips, 0);
+}
+
+TEST(IntrinsicDelaunay, GeodesicFlipIsTheOtherDiagonalWherePtolemyIsNot) {
+  // The quadrilateral (0,0), (1,0), (0.5,1), (0.5,-1): the geodesic diagonal joins the last two,
+  // length 2; Ptolemy's is (1.25 + 1.25) / 1 = 2.5, the diagonal of another surface.
+  const Quad q = two_triangles();
+  const Vec3 p[4] = {Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0.5, 1, 0), Vec3(0.5, -1, 0)};
+  const EdgeData<double> lambda = log_lengths(q.mesh, [&](Index a, Index b) { return (p[a] - p[b]).norm(); }, false);
+  EXPECT_NEAR(geodesic_flipped_log_length(q.mesh, lambda, q.diagonal), 2 * std::log(2.0), 1e-14);
+  EXPECT_NEAR(ptolemy_flipped_log_length(q.mesh, lambda, q.diagonal), 2 * std::log(2.5), 1e-14);
+  // On a circle both are the chord.
+  const double phi[4] = {0.3, 2.9, 1.4, 4.6};  // i, j on the circle, k on one arc, l on the other
+  const EdgeData<double> cyclic = log_lengths(
+      q.mesh, [&](Index a, Index b) { return std::hypot(std::cos(phi[a]) - std::cos(phi[b]), std::sin(phi[a]) - std::sin(phi[b])); },
+      false);
+  const double chord = 2 * std::log(std::hypot(std::cos(phi[2]) - std::cos(phi[3]), std::sin(phi[2]) - std::sin(phi[3])));
+  EXPECT_NEAR(geodesic_flipped_log_length(q.mesh, cyclic, q.diagonal), chord, 1e-13);
+  EXPECT_NEAR(ptolemy_flipped_log_length(q.mesh, cyclic, q.diagonal), chord, 1e-13);
+}
+
+// A torus of revolution with every vertex moved off the grid: many edges are not Delaunay.
+Surface jittered_torus() {
+  PolygonSoup soup = test::grid_torus(18, 9);
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> jitter(-0.06, 0.06);
+  for (Vec3& x : soup.positions) x += Vec3(jitter(rng), jitter(rng), jitter(rng));
+  return build_surface(soup);
+}
+
+TEST(IntrinsicDelaunay, SurfaceClassOfADelaunayInputIsItsOwn) {
+  const Surface s = build_surface(test::grid_torus(12, 12, 1.0, 0.45));
+  const EdgeData<double> l = edge_lengths_from_positions(s.mesh, s.positions);
+  EdgeData<double> lambda(s.mesh);
+  for (Index e = 0; e < s.mesh.edge_count(); ++e) lambda[e] = 2 * std::log(l[e]);
+  HalfedgeMesh t = s.mesh;
+  EdgeData<double> flipped = lambda;
+  make_delaunay(t, flipped, Eigen::VectorXd::Zero(s.mesh.vertex_count()));  // ties (cyclic quads) aside
+  const DelaunayClass c = delaunay_class_log_lengths(t, flipped);
+  ASSERT_TRUE(c.valid);
+  EXPECT_EQ(c.geodesic_flips, 0);
+  for (Index e = 0; e < t.edge_count(); ++e) EXPECT_EQ(c.log_lengths[e], flipped[e]);
+}
+
+TEST(IntrinsicDelaunay, SurfaceClassFlipsByPtolemyToTheGeodesicDelaunayTriangulation) {
+  // lambda* on the input's edges: Ptolemy flips from it at u = 0 reach the intrinsic Delaunay
+  // triangulation of the surface itself, the one geodesic flips reach, with the same lengths
+  // (compared as sorted lists: the two flip sequences may order the edge indices differently).
+  const Surface s = jittered_torus();
+  const EdgeData<double> l = edge_lengths_from_positions(s.mesh, s.positions);
+  EdgeData<double> lambda(s.mesh);
+  for (Index e = 0; e < s.mesh.edge_count(); ++e) lambda[e] = 2 * std::log(l[e]);
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(s.mesh.vertex_count());
+  ASSERT_FALSE(is_delaunay(s.mesh, lambda, zero));
+  const DelaunayClass c = delaunay_class_log_lengths(s.mesh, lambda);
+  ASSERT_TRUE(c.valid);
+  EXPECT_GT(c.geodesic_flips, 20);
+  Index changed = 0;
+  for (Index e = 0; e < s.mesh.edge_count(); ++e) changed += c.log_lengths[e] != lambda[e];
+  EXPECT_GT(changed, 0);
+  EXPECT_LE(changed, c.geodesic_flips);
+
+  HalfedgeMesh geodesic = s.mesh, ptolemy = s.mesh;
+  EdgeData<double> geodesic_lambda = lambda, ptolemy_lambda = c.log_lengths;
+  make_delaunay(geodesic, geodesic_lambda, zero, 1e-12, nullptr, FlipLength::GeodesicDiagonal);
+  make_delaunay(ptolemy, ptolemy_lambda, zero);
+  EXPECT_TRUE(is_delaunay(ptolemy, ptolemy_lambda, zero));
+  std::vector<double> a = geodesic_lambda.values, b = ptolemy_lambda.values;
+  std::sort(a.begin(), a.end()), std::sort(b.begin(), b.end());
+  double worst = 0;
+  for (std::size_t k = 0; k < a.size(); ++k) worst = std::max(worst, std::abs(a[k] - b[k]));
+  EXPECT_LT(worst, 1e-12);
+  // Geodesic flips keep the surface: its area. Ptolemy flips from the input's own lambda do not.
+  auto area = [](const HalfedgeMesh& m, const EdgeData<double>& lam) {
+    double total = 0;
+    for (Index f = 0; f < m.face_count(); ++f) {
+      const Index h = m.face_halfedge(f);
+      auto len = [&](Index g) { return std::exp(0.5 * lam[HalfedgeMesh::edge(g)]); };
+      total += triangle_area_from_lengths(len(h), len(m.next(h)), len(m.prev(h)));
+    }
+    return total;
+  };
+  EXPECT_NEAR(area(ptolemy, ptolemy_lambda), area(s.mesh, lambda), 1e-12 * area(s.mesh, lambda));
+  HalfedgeMesh own = s.mesh;
+  EdgeData<double> own_lambda = lambda;
+  make_delaunay(own, own_lambda, zero);
+  EXPECT_GT(std::abs(area(own, own_lambda) - area(s.mesh, lambda)), 1e-6 * area(s.mesh, lambda));
+  std::printf("%lld geodesic flips, %lld edges re-decorated, sorted lengths within %.3g\n", (long long)c.geodesic_flips,
+              (long long)changed, worst);
 }
 
 }  // namespace

@@ -15,35 +15,42 @@
 namespace erlangen {
 namespace {
 
-TEST(StraightenedMetric, AdversarialGenusTwoGivesTheStructure) {
-  // Every third triangle split with a sliver at a degree-3 vertex (angle ~170 degrees).
+TEST(StraightenedMetric, AdversarialGenusTwoLivesOnTheCommonRefinement) {
+  // Every third triangle split with a sliver at a degree-3 vertex (angle ~170 degrees). In the
+  // surface's class a few input faces fold with straight edges (2 here), so the hyperbolic metric
+  // lives on the common refinement; `erlangen structure` computes the group on it
+  // (tests/app/structure_command_test.cpp, StructureCommand.*CommonRefinement*).
   const PolygonSoup soup = test::with_slivers(test::genus_soup(2, 600), 3, 0.1);
+  const Surface s = build_surface(soup);
+  const EdgeData<double> lengths = edge_lengths_from_positions(s.mesh, s.positions);
   {
-    const Surface s = build_surface(soup);
     FlowOptions fixed_options;
     fixed_options.max_iterations = 25;  // it stalls within 25 steps
-    const FlowResult fixed = vertex_scaling_flow(s.mesh, edge_lengths_from_positions(s.mesh, s.positions),
-                                                 Background::Hyperbolic, fixed_options, false);
-    EXPECT_FALSE(fixed.converged());
+    EXPECT_FALSE(vertex_scaling_flow(s.mesh, lengths, Background::Hyperbolic, fixed_options, false).converged());
   }
-  const test::Pipeline p = test::run_pipeline(soup, std::nullopt, ConformalScheme::VertexScaling);
-  ASSERT_TRUE(p.metric.straightened.has_value());
-  const StraightenedMetric& st = *p.metric.straightened;
-  EXPECT_TRUE(st.valid) << st.reason;
+  UniformizationOptions options;
+  options.scheme = ConformalScheme::VertexScaling;
+  const Uniformization u = uniformize(s.mesh, lengths, options);
+  ASSERT_TRUE(u.flow.converged()) << u.flow.reason;
+  ASSERT_TRUE(u.straightened.has_value());
+  const StraightenedMetric& st = *u.straightened;
   EXPECT_GT(st.flips, 0);
   EXPECT_GT(st.moved_edges, 0);
-  EXPECT_TRUE(st.invalid_faces.empty());
-  EXPECT_LT(st.max_curvature_error, 1e-9);
-  // Gauss-Bonnet: the straightened input's hyperbolic area is -2 pi chi = 4 pi.
-  EXPECT_NEAR(st.area, 4 * std::numbers::pi, 1e-9 * 4 * std::numbers::pi);
-  ASSERT_EQ(p.metric.mesh_lengths.size(), p.surface.mesh.edge_count());
-  EXPECT_LT(p.group.relation_residual, 1e-9);
-  EXPECT_LT(p.group.max_side_mismatch, 1e-9);
-  std::printf("genus 2 with slivers: %lld flips, %lld of %lld edges moved, longest path %lld, max |K| %.3g, area - 4 pi %.3g, "
-              "relation residual %.3g, side mismatch %.3g\n",
-              (long long)st.flips, (long long)st.moved_edges, (long long)p.surface.mesh.edge_count(),
-              (long long)st.longest_path, st.max_curvature_error, st.area - 4 * std::numbers::pi, p.group.relation_residual,
-              p.group.max_side_mismatch);
+  if (st.valid) {
+    // Not on this build's mesh, but CGAL's mesher differs slightly between builds.
+    EXPECT_LT(st.max_curvature_error, 1e-9);
+    EXPECT_NEAR(st.area, 4 * std::numbers::pi, 1e-9 * 4 * std::numbers::pi);
+  } else {
+    EXPECT_NE(st.reason.find("common refinement"), std::string::npos) << st.reason;
+    ASSERT_TRUE(u.refinement.has_value());
+    EXPECT_TRUE(u.refinement->valid) << u.refinement->reason;
+    EXPECT_LT(u.refinement->max_curvature_error, 1e-9);
+    // Gauss-Bonnet: the hyperbolic area is -2 pi chi = 4 pi.
+    EXPECT_NEAR(u.refinement->area, 4 * std::numbers::pi, 1e-9 * 4 * std::numbers::pi);
+  }
+  std::printf("genus 2 with slivers: %lld flips (%lld geodesic at the input), %lld of %lld edges moved, %zu folded faces\n",
+              (long long)st.flips, (long long)u.flow.input_delaunay_flips, (long long)st.moved_edges,
+              (long long)s.mesh.edge_count(), st.invalid_faces.size());
 }
 
 TEST(StraightenedMetric, FoldedInputFacesAreReportedNotPassedOn) {
@@ -82,22 +89,38 @@ TEST(StraightenedMetric, FoldedInputFacesAreReportedNotPassedOn) {
   EXPECT_GT(folding, 0) << "no pull folded a face: the refusal went untested";
 }
 
-TEST(StraightenedMetric, AdversarialTorusIsFlatOnTheInput) {
+TEST(StraightenedMetric, AdversarialTorusIsFlatOnTheCommonRefinement) {
+  // Slivers 2% off their long side: the fixed triangulation cannot reach zero curvature, and in
+  // the surface's class (its intrinsic Delaunay triangulation's, intrinsic_delaunay.hpp) the
+  // final metric pushes sliver vertices across their long sides, so the straightened input folds
+  // (33 faces here; in the class of the input triangulation itself, which the flow used before,
+  // it did not). The refusal names the faces, and the common refinement carries the flat metric.
   const Surface s = build_surface(test::with_slivers(test::grid_torus(14, 8), 3, 0.02));
+  const EdgeData<double> lengths = edge_lengths_from_positions(s.mesh, s.positions);
+  FlowOptions fixed_options;
+  fixed_options.max_iterations = 25;
+  EXPECT_FALSE(vertex_scaling_flow(s.mesh, lengths, Background::Euclidean, fixed_options, false).converged());
   UniformizationOptions options;
   options.scheme = ConformalScheme::VertexScaling;
-  const Uniformization u = uniformize(s.mesh, edge_lengths_from_positions(s.mesh, s.positions), options);
+  const Uniformization u = uniformize(s.mesh, lengths, options);
   ASSERT_TRUE(u.flow.converged()) << u.flow.reason;
+  EXPECT_GT(u.flow.input_delaunay_flips, 0);
   ASSERT_TRUE(u.straightened.has_value());
   const StraightenedMetric& st = *u.straightened;
-  EXPECT_TRUE(st.valid) << st.reason;
-  EXPECT_GT(st.moved_edges, 0);
-  EXPECT_LT(st.max_curvature_error, 1e-9);
-  // Flat: the input's triangles with the straightened lengths tile the same area.
-  EXPECT_NEAR(st.area, u.flow.total_area, 1e-10 * u.flow.total_area);
-  std::printf("torus with slivers: %lld flips, %lld of %lld edges moved, longest path %lld, max |K| %.3g, area ratio - 1 %.3g\n",
-              (long long)st.flips, (long long)st.moved_edges, (long long)s.mesh.edge_count(), (long long)st.longest_path,
-              st.max_curvature_error, st.area / u.flow.total_area - 1);
+  EXPECT_FALSE(st.valid);
+  EXPECT_FALSE(st.invalid_faces.empty());
+  EXPECT_NE(st.reason.find("common refinement"), std::string::npos) << st.reason;
+  EXPECT_EQ(u.mesh_lengths.size(), 0);
+  ASSERT_TRUE(u.refinement.has_value());
+  const CommonRefinement& r = *u.refinement;
+  EXPECT_TRUE(r.valid) << r.reason;
+  EXPECT_LT(r.max_curvature_error, 1e-9);
+  // Flat: the refinement's pieces tile the final metric's area.
+  EXPECT_NEAR(r.area, u.flow.total_area, 1e-10 * u.flow.total_area);
+  std::printf("torus with slivers: %lld flips (%lld geodesic at the input), %zu folded input faces; refinement %lld faces, "
+              "max |K| %.3g, area ratio - 1 %.3g\n",
+              (long long)u.flow.flips, (long long)u.flow.input_delaunay_flips, st.invalid_faces.size(),
+              (long long)r.mesh.face_count(), r.max_curvature_error, r.area / u.flow.total_area - 1);
 }
 
 }  // namespace

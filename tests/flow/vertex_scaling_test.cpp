@@ -1,4 +1,5 @@
 #include "erlangen/flow/conformal_accuracy.hpp"
+#include "erlangen/flow/intrinsic_delaunay.hpp"
 #include "erlangen/flow/ricci_flow.hpp"
 
 #include "erlangen/generate/builtin_surface.hpp"
@@ -136,17 +137,29 @@ TEST(VertexScaling, AgreesWithCirclePackingOnlyRoughly) {
   EXPECT_NEAR(total_vs / total_cp, 1.0, 0.2);
 }
 
-// Starts in one discrete conformal class: `lambda` and, with edge `e` flipped by Ptolemy, the
-// same class on another triangulation.
+// Another triangulation of the same piecewise flat surface: every `stride`-th edge whose
+// quadrilateral is convex (where both new triangles are valid) flipped to its geodesic diagonal.
 struct FlippedStart {
   HalfedgeMesh mesh;
   EdgeData<double> lambda;
+  Index flips = 0;
 };
-FlippedStart flip_one(const HalfedgeMesh& mesh, const EdgeData<double>& lambda, Index e) {
+FlippedStart retriangulate(const HalfedgeMesh& mesh, const EdgeData<double>& lambda, Index stride) {
   FlippedStart s{mesh, lambda};
-  const double flipped = ptolemy_flipped_log_length(s.mesh, s.lambda, e);
-  EXPECT_TRUE(s.mesh.flip_edge(e));
-  s.lambda[e] = flipped;
+  auto l = [&](Index h) { return std::exp(0.5 * s.lambda[HalfedgeMesh::edge(h)]); };
+  auto corner = [&](Index h) {  // the angle at tail(h) of face(h)
+    return corner_angle_from_lengths(l(s.mesh.next(h)), l(h), l(s.mesh.prev(h)));
+  };
+  for (Index e = 0; e < s.mesh.edge_count(); e += stride) {
+    const Index h = 2 * e, t = 2 * e + 1;
+    if (corner(h) + corner(s.mesh.next(t)) > std::numbers::pi - 0.05 ||
+        corner(t) + corner(s.mesh.next(h)) > std::numbers::pi - 0.05)
+      continue;
+    const double flipped = geodesic_flipped_log_length(s.mesh, s.lambda, e);
+    if (!s.mesh.flip_edge(e)) continue;
+    s.lambda[e] = flipped;
+    ++s.flips;
+  }
   return s;
 }
 
@@ -156,9 +169,12 @@ EdgeData<double> lengths_from_log(const EdgeData<double>& lambda, Background bg)
   return l;
 }
 
-TEST(VertexScalingFlips, FlippedStartReachesTheSameMetric) {
-  // A Ptolemy flip stays in the discrete conformal class, so the flow from either start ends at
-  // the same u (Euclidean: up to the pinned vertex 0, the same in both) and the same area.
+TEST(VertexScalingFlips, EveryTriangulationOfTheSurfaceReachesTheSameMetric) {
+  // The flow runs in the class of the surface's intrinsic Delaunay triangulation (Gillespie,
+  // Springborn and Crane 2021), not of the triangulation it is given: two triangulations of one
+  // piecewise flat surface end at the same u (Euclidean: up to the pinned vertex 0, the same in
+  // both) and the same area. Ptolemy flips from the given triangulation at u = 0 stay in that
+  // triangulation's class instead, a different metric, which the test measures as well.
   for (Background bg : {Background::Euclidean, Background::Hyperbolic}) {
     SCOPED_TRACE(background_name(bg));
     const Input in = bg == Background::Hyperbolic ? genus_surface(2, 1200) : make(test::with_slivers(test::grid_torus(14, 8), 5, 0.05));
@@ -169,18 +185,34 @@ TEST(VertexScalingFlips, FlippedStartReachesTheSameMetric) {
                                        : in.lengths;
     for (Index e = 0; e < mesh.edge_count(); ++e)
       lambda[e] = 2 * std::log(bg == Background::Hyperbolic ? std::sinh(0.5 * start[e]) : start[e]);
-    const FlippedStart other = flip_one(mesh, lambda, 7);
+    const FlippedStart other = retriangulate(mesh, lambda, 3);
+    EXPECT_GT(other.flips, mesh.edge_count() / 20);
+    const Eigen::VectorXd zero = Eigen::VectorXd::Zero(mesh.vertex_count());
+    ASSERT_FALSE(is_delaunay(other.mesh, other.lambda, zero));
     VertexScalingProblem a(mesh, lengths_from_log(lambda, bg), bg, true);
     VertexScalingProblem b(other.mesh, lengths_from_log(other.lambda, bg), bg, true);
-    const Eigen::VectorXd zero = Eigen::VectorXd::Zero(mesh.vertex_count());
+    EXPECT_GT(b.input_delaunay_flips(), 0);
     const FlowResult ra = ricci_flow(a, zero, {}), rb = ricci_flow(b, zero, {});
     ASSERT_TRUE(ra.converged() && rb.converged()) << ra.reason << " / " << rb.reason;
     double worst = 0;
     for (Index v = 0; v < mesh.vertex_count(); ++v) worst = std::max(worst, std::abs(ra.u[v] - rb.u[v]));
     EXPECT_LT(worst, 1e-9);
     EXPECT_NEAR(ra.total_area, rb.total_area, 1e-10 * ra.total_area);
-    std::printf("%s: flips %lld / %lld, max |du| %.3g, area %.15g\n", background_name(bg), (long long)ra.flips,
-                (long long)rb.flips, worst, ra.total_area);
+
+    // The other triangulation's own class: made Delaunay by Ptolemy at u = 0, where the flow has
+    // no geodesic flips left to make.
+    HalfedgeMesh own = other.mesh;
+    EdgeData<double> own_lambda = other.lambda;
+    make_delaunay(own, own_lambda, zero);
+    VertexScalingProblem c(own, lengths_from_log(own_lambda, bg), bg, true);
+    EXPECT_EQ(c.input_delaunay_flips(), 0);
+    const FlowResult rc = ricci_flow(c, zero, {});
+    ASSERT_TRUE(rc.converged()) << rc.reason;
+    double apart = 0;
+    for (Index v = 0; v < mesh.vertex_count(); ++v) apart = std::max(apart, std::abs(ra.u[v] - rc.u[v]));
+    EXPECT_GT(apart, 1e3 * worst + 1e-6);
+    std::printf("%s: %lld geodesic flips, flow flips %lld / %lld, max |du| %.3g (the triangulation's own class: %.3g)\n",
+                background_name(bg), (long long)other.flips, (long long)ra.flips, (long long)rb.flips, worst, apart);
   }
 }
 
@@ -223,7 +255,9 @@ TEST(VertexScalingFlips, DelaunayAfterEveryStepAndFailsWithoutFlips) {
       if (reuse == 0) EXPECT_GE(r.symbolic_analyses, 2);
       EXPECT_LE(r.symbolic_analyses, r.factorizations);
       if (bg == Background::Hyperbolic) EXPECT_NEAR(r.total_area, 4 * std::numbers::pi, 1e-9 * mesh.vertex_count());
-      const ConformalAccuracy accuracy = conformal_accuracy(mesh, in.lengths, *r.triangulation, r.lengths, bg);
+      // Against the surface's class (its intrinsic Delaunay triangulation's, on the input's edges).
+      const ConformalAccuracy accuracy =
+          conformal_accuracy(mesh, delaunay_class_lengths(mesh, in.lengths), *r.triangulation, r.lengths, bg);
       EXPECT_GT(accuracy.compared_edges, 0);
       EXPECT_LT(accuracy.max_log_cross_ratio_error, 1e-10);
       std::printf("%s flips (reuse %d): %d iterations, %lld flips, %d analyses, %d factorizations, %lld/%lld edges compared, max error %.3g\n",
@@ -235,8 +269,10 @@ TEST(VertexScalingFlips, DelaunayAfterEveryStepAndFailsWithoutFlips) {
 }
 
 TEST(VertexScalingFlips, FarConformalFactorTakesFullNewtonSteps) {
-  // A conformal bump w of height 12 on the input (lambda + w_i + w_j) moves the solution by
-  // exactly -w: the flow must recover u_bumped + w = u_plain. A cap |du| <= 1 needs at least 12
+  // A conformal bump w of height 12 as the start (the metric lambda + w_i + w_j, in the input's
+  // class): the flow must come back to the plain solution. (Bumping lambda itself instead would
+  // give another piecewise flat surface, whose intrinsic Delaunay class is another class.) A cap
+  // |du| <= 1 needs at least 12
   // steps; with flips the energy is convex everywhere, the line search bounds it by the slope's
   // monotonicity and the trust radius grows (ricci_flow.cpp). Flat: 9 steps. Hyperbolic: the
   // bump's long edges make near-ideal triangles whose curvature barely responds to u, so Newton's
@@ -253,26 +289,19 @@ TEST(VertexScalingFlips, FarConformalFactorTakesFullNewtonSteps) {
     Eigen::VectorXd w(mesh.vertex_count());
     for (Index v = 0; v < mesh.vertex_count(); ++v)
       w[v] = 12 * std::exp(-(in.surface.positions[std::size_t(v)] - centre).squaredNorm() / 0.5);
-    EdgeData<double> lambda(mesh), bumped(mesh);
-    for (Index e = 0; e < mesh.edge_count(); ++e) {
-      const Index h = HalfedgeMesh::edge_halfedge(e);
-      lambda[e] = 2 * std::log(bg == Background::Hyperbolic ? std::sinh(0.5 * start[e]) : start[e]);
-      bumped[e] = lambda[e] + w[mesh.tail(h)] + w[mesh.head(h)];
-    }
-    VertexScalingProblem plain(mesh, lengths_from_log(lambda, bg), bg, true);
-    VertexScalingProblem far(mesh, lengths_from_log(bumped, bg), bg, true);
+    VertexScalingProblem plain(mesh, start, bg, true), far(mesh, start, bg, true);
     const Eigen::VectorXd zero = Eigen::VectorXd::Zero(mesh.vertex_count());
-    const FlowResult ra = ricci_flow(plain, zero, {}), rb = ricci_flow(far, zero, {});
+    const FlowResult ra = ricci_flow(plain, zero, {}), rb = ricci_flow(far, w, {});
     ASSERT_TRUE(ra.converged() && rb.converged()) << ra.reason << " / " << rb.reason;
-    // Euclidean: both pin u_0 = 0, so the bumped solution is -w shifted by w_0.
+    // Euclidean: the flow keeps u_0 at its start, so the far solution is the plain one shifted by w_0.
     const double shift = bg == Background::Euclidean ? w[0] : 0.0;
     double worst = 0;
-    for (Index v = 0; v < mesh.vertex_count(); ++v) worst = std::max(worst, std::abs(rb.u[v] + w[v] - shift - ra.u[v]));
+    for (Index v = 0; v < mesh.vertex_count(); ++v) worst = std::max(worst, std::abs(rb.u[v] - shift - ra.u[v]));
     EXPECT_LT(worst, 1e-9);
     if (bg == Background::Euclidean) EXPECT_LT(rb.iterations, 12);
     EXPECT_LT(rb.iterations, 20);
     EXPECT_GT(rb.flips, 0);
-    std::printf("%s: bump 12, %d iterations (plain %d), %lld flips, max |u_b + w - u_a| %.3g, first step %.3g\n",
+    std::printf("%s: bump 12, %d iterations (plain %d), %lld flips, max |u_far - u_plain| %.3g, first step %.3g\n",
                 background_name(bg), rb.iterations, ra.iterations, (long long)rb.flips, worst, rb.history[1].step);
   }
 }

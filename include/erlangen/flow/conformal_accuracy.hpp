@@ -5,7 +5,9 @@
 //   c_ij = F(l_jk) F(l_il) / (F(l_ki) F(l_lj))   over the triangles ijk and jil,
 // with F(l) = l (Euclidean), sinh(l/2) (hyperbolic), the invariant of lambda_ij + u_i + u_j. The
 // circle-packing scheme changes the cross ratios (its fit and the clamped angles); vertex scaling
-// keeps them to rounding on the edges whose two triangles survive the flips. Edges in flipped
+// keeps them to rounding on the edges whose two triangles survive the flips (with flips, those of
+// the surface's class: the input's own cross ratios differ next to its non-Delaunay edges,
+// intrinsic_delaunay.hpp). Edges in flipped
 // regions have no counterpart in the final triangulation and are not compared (their error is
 // the subject of the correspondence, issue 7 item 2).
 #pragma once
@@ -24,7 +26,8 @@ struct ConformalAccuracy {
   Index interior_edges = 0;
 };
 
-// `input_lengths` are Euclidean on `input`; `final_lengths` in `background` on `final_mesh`, which
+// `input_lengths` are Euclidean on `input`: its own lengths for a fixed triangulation, its
+// intrinsic Delaunay class (delaunay_class_lengths) for a flow with flips, which runs in that class; `final_lengths` in `background` on `final_mesh`, which
 // is `input` or a flipped copy of it (same edge indices, flip_edge keeps them).
 ConformalAccuracy conformal_accuracy(const HalfedgeMesh& input, const EdgeData<double>& input_lengths,
                                      const HalfedgeMesh& final_mesh, const EdgeData<double>& final_lengths,

@@ -33,6 +33,16 @@ namespace erlangen {
 // lambda of the new diagonal of edge e's quadrilateral (flip_edge's orientation) by Ptolemy.
 double ptolemy_flipped_log_length(const HalfedgeMesh& mesh, const EdgeData<double>& lambda, Index e);
 
+// lambda of the new diagonal as the geodesic of the Euclidean metric l = e^{lambda/2}: the
+// distance between the two opposite corners of the quadrilateral developed in the plane (law of
+// cosines across the old diagonal). It changes the metric's discrete conformal class unless the
+// quadrilateral is cyclic, where it equals Ptolemy's. Requires valid Euclidean triangles.
+double geodesic_flipped_log_length(const HalfedgeMesh& mesh, const EdgeData<double>& lambda, Index e);
+
+// How make_delaunay gives a flipped edge its length: Ptolemy (stays in the conformal class, the
+// flow's flips) or the geodesic diagonal (stays on the same piecewise flat surface).
+enum class FlipLength { Ptolemy, GeodesicDiagonal };
+
 // The left side of the Delaunay criterion for interior edge e of the metric lambda_ij + u_i + u_j,
 // in units where it is 2 cos(theta_k) + ... for valid Euclidean triangles: >= 0 means Delaunay.
 double delaunay_criterion(const HalfedgeMesh& mesh, const EdgeData<double>& lambda, const Eigen::VectorXd& u, Index e);
@@ -64,6 +74,31 @@ struct EdgeFlip {
 // tolerance of cyclic are left alone, so ties cannot make flips cycle. Every flip made is appended
 // to `log` when given.
 DelaunayFlips make_delaunay(HalfedgeMesh& mesh, EdgeData<double>& lambda, const Eigen::VectorXd& u,
-                            double tolerance = 1e-12, std::vector<EdgeFlip>* log = nullptr);
+                            double tolerance = 1e-12, std::vector<EdgeFlip>* log = nullptr,
+                            FlipLength length = FlipLength::Ptolemy);
+
+// The discrete conformal class of a piecewise flat surface, in Penner coordinates on its own
+// triangulation T. Ptolemy flips of T at u = 0 would stay in T's class, which for a non-Delaunay
+// T is not the surface's: Gillespie, Springborn and Crane 2021 define the class of a piecewise
+// flat surface as that of its intrinsic Delaunay triangulation D, which geodesic flips reach
+// without changing the surface. Undoing those flips in reverse order by Ptolemy expresses D's
+// class on T's edges: lambda*, the Penner coordinates of the ideal geodesics of D's decorated
+// ideal surface homotopic to T's edges (lambda* = lambda on every edge the flips never touched).
+// A flow started from (T, lambda*) reaches the surface's class, and since every flip it makes is
+// a Ptolemy flip, edge routes and the common refinement stay exact (common_refinement.hpp).
+// Departure from GSC 2021: their map from the input is projective on D's triangles; here it is
+// projective on the chord triangles of (T, lambda*), which differ from the input's own triangles
+// next to the flipped edges (same vertices, same class, another interpolation between them).
+struct DelaunayClass {
+  EdgeData<double> log_lengths;  // lambda* on T's edges
+  Index geodesic_flips = 0;      // flips from T to D (0 for an intrinsically Delaunay input)
+  bool valid = true;  // false when a triangle of lambda is not Euclidean: log_lengths is lambda
+};
+DelaunayClass delaunay_class_log_lengths(const HalfedgeMesh& mesh, const EdgeData<double>& lambda,
+                                         double tolerance = 1e-12);
+
+// The same for Euclidean lengths, as the lengths e^{lambda*/2} of the chord triangles: what a
+// flipping flow's result is discretely conformal to on T's edges (conformal_accuracy.hpp).
+EdgeData<double> delaunay_class_lengths(const HalfedgeMesh& mesh, const EdgeData<double>& lengths);
 
 }  // namespace erlangen

@@ -95,6 +95,10 @@ struct FlowResult {
   // Vertex scaling with intrinsic Delaunay flips: the flips made, and the triangulation `lengths`
   // and `curvature` live on when it differs from the input's (edge indices kept, connectivity not).
   Index flips = 0;
+  // The geodesic flips that take the input to its intrinsic Delaunay triangulation, which fix the
+  // surface's conformal class before the flow (intrinsic_delaunay.hpp); the flow's first flips
+  // make them again, by Ptolemy, in that class.
+  Index input_delaunay_flips = 0;
   std::optional<HalfedgeMesh> triangulation;
   // Those flips in order, from the input to `triangulation` (edge_paths.hpp replays them).
   std::vector<EdgeFlip> flip_log;

@@ -172,7 +172,8 @@ struct SphericalUniformization {
   bool centered = false;
   AngleDistortion angle_distortion;       // input corners vs the image's (chord) triangles
   // Over the input's edges whose two triangles are triangles of T' (or at p): 0 up to rounding,
-  // the image is in the input's conformal class there. Every edge without flips.
+  // the image is in the input's conformal class there (with flips: the class of its intrinsic
+  // Delaunay triangulation, intrinsic_delaunay.hpp). Every edge without flips.
   double max_log_cross_ratio_error = 0;
   Index cross_ratio_edges = 0;            // the edges compared
   std::string reason;  // why it failed, when it did

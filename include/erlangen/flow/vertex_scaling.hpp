@@ -23,7 +23,9 @@ namespace erlangen {
 class VertexScalingProblem : public ConformalMetricProblem {
  public:
   // `lengths` are the background's own lengths at u = 0 on `mesh`, which is copied: with
-  // `delaunay_flips` the problem's own triangulation (mesh()) changes with u.
+  // `delaunay_flips` the problem's own triangulation (mesh()) changes with u, and the flow runs in
+  // the class of the surface's intrinsic Delaunay triangulation (delaunay_class_log_lengths; its
+  // Penner coordinates replace lambda on the input's non-Delaunay edges).
   VertexScalingProblem(const HalfedgeMesh& mesh, const EdgeData<double>& lengths, Background background,
                        bool delaunay_flips = false);
   VertexScalingProblem(const VertexScalingProblem&) = delete;  // the base points at triangulation_
@@ -37,6 +39,9 @@ class VertexScalingProblem : public ConformalMetricProblem {
   bool convex_everywhere() const override { return delaunay_flips_; }
 
   bool delaunay_flips() const { return delaunay_flips_; }
+  // Geodesic flips from the input to its intrinsic Delaunay triangulation at u = 0, which fixed
+  // the class (0 without flips or for a Delaunay input).
+  Index input_delaunay_flips() const { return input_delaunay_flips_; }
   // Logarithmic lengths at u = 0 on the current triangulation mesh().
   const EdgeData<double>& log_lengths() const { return lambda_; }
   // Every flip made so far, in order (line-search trials included: their flips are kept), from
@@ -48,6 +53,7 @@ class VertexScalingProblem : public ConformalMetricProblem {
   EdgeData<double> lambda_;  // logarithmic lengths at u = 0
   bool delaunay_flips_ = false;
   Index flips_ = 0;
+  Index input_delaunay_flips_ = 0;
   std::vector<EdgeFlip> flip_log_;
   bool flips_complete_ = true;  // the last adapt_triangulation reached a Delaunay triangulation
 };
