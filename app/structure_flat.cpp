@@ -33,10 +33,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-// A circle packing whose fitted lengths miss the input's by more than this (relative, on some
-// edge) is replaced by vertex scaling unless --scheme asks for it: the built-in tori and
-// annuli fit to 1e-15, the shared skinny tori (torus.obj, torus_knot.obj) miss by 245% and 217%.
-constexpr double kLargeCirclePackingFitError = 0.01;
 // The targets for paired sides and atlas transitions (relative to |w1|), as at genus >= 2.
 constexpr double kFlatTarget = 1e-9;
 double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
@@ -97,65 +93,16 @@ int run_flat_structure(const SurfaceWithMetric& input, const FlowFlags& flow_fla
   progress("Ricci flow (flat)");
   Clock::time_point t = Clock::now();
   UniformizationOptions uniform;
-  // Without --scheme, genus 1 keeps circle packing (replaced below where it fits poorly): the
-  // flipped vertex-scaling tau departs from the holomorphic form's by 1.1% (torus_knot) and 1.6%
-  // (kitten_20k), past the 1e-2 cross-check, where vertex-scaling-fixed agrees (issue 7).
-  uniform.scheme = flow_flags.scheme_given ? conformal_scheme_from_name(flow_flags.scheme) : ConformalScheme::CirclePacking;
+  // Vertex scaling with intrinsic Delaunay flips by default, as at genus >= 2: it always has a
+  // solution (dancer.off, where both flows on the input's triangulation have none) and is exactly
+  // discretely conformal to the surface, so tau converges to the holomorphic form's under
+  // refinement (torus_knot.obj and two midpoint subdivisions, 2.9k, 11.5k, 46k faces: |tau -
+  // tau_form| = 0.035, 0.0092, 0.0023), where a poorly fitted circle packing misses it by 26%
+  // (torus_knot.obj: 8.95i against 7.10i).
+  uniform.scheme = conformal_scheme_from_name(flow_flags.scheme);
   uniform.flow = flow_options(flow_flags, global);
   Uniformization metric = uniformize(input.surface.mesh, input.lengths, uniform);
   end_progress(global);
-  // Circle packing first fits radii to the input; where that fit is poor (skinny triangles) its
-  // flat metric is not conformal to the input and tau comes out wrong (the shared torus.obj, fit
-  // error 245%: 1.91i against 3.873i). Vertex scaling on the input triangulation starts from the
-  // input metric itself, so by default (no --scheme) it replaces a poorly fitted circle packing;
-  // an explicit --scheme circle-packing is kept.
-  nlohmann::json scheme_switch = nullptr;
-  if (!flow_flags.scheme_given && metric.scheme == ConformalScheme::CirclePacking &&
-      metric.packing.max_relative_length_error > kLargeCirclePackingFitError) {
-    const double fit_error = metric.packing.max_relative_length_error;
-    progress("Ricci flow (flat, vertex-scaling-fixed: the circle packing fits the input poorly)");
-    UniformizationOptions fixed = uniform;
-    fixed.scheme = ConformalScheme::VertexScalingFixed;
-    Uniformization alternative = uniformize(input.surface.mesh, input.lengths, fixed);
-    end_progress(global);
-    const bool switched = alternative.flow.converged();
-    char warning[300];
-    std::snprintf(warning, sizeof warning,
-                  switched ? "the circle packing fits the input with a length error up to %.3g (> %.2g): its metric is not "
-                             "conformal to the input, so vertex-scaling-fixed is used instead"
-                           : "the circle packing fits the input with a length error up to %.3g (> %.2g), but "
-                             "vertex-scaling-fixed did not converge either: circle packing is kept",
-                  fit_error, kLargeCirclePackingFitError);
-    print_warnings({warning}, global);
-    scheme_switch = {{"from", "circle-packing"},
-                     {"to", "vertex-scaling-fixed"},
-                     {"switched", switched},
-                     {"circle_packing_max_relative_length_error", fit_error},
-                     {"threshold", kLargeCirclePackingFitError}};
-    if (!switched) scheme_switch["reason"] = alternative.flow.reason;
-    if (switched) metric = std::move(alternative);
-  }
-  // Both flows on the input's triangulation can have no solution (dancer.off: a scale factor
-  // shrinks to zero under each), while vertex scaling with intrinsic Delaunay flips always has one
-  // (Gillespie-Springborn-Crane 2021): without --scheme it is the last resort.
-  nlohmann::json last_resort = nullptr;
-  if (!flow_flags.scheme_given && !metric.flow.converged()) {
-    progress("Ricci flow (flat, vertex-scaling with flips: the fixed triangulation has no solution)");
-    UniformizationOptions flips = uniform;
-    flips.scheme = ConformalScheme::VertexScaling;
-    Uniformization alternative = uniformize(input.surface.mesh, input.lengths, flips);
-    end_progress(global);
-    last_resort = {{"failed", conformal_scheme_name(metric.scheme)},
-                   {"failed_reason", metric.flow.reason},
-                   {"to", "vertex-scaling"},
-                   {"converged", alternative.flow.converged()}};
-    if (alternative.flow.converged()) {
-      print_warnings({std::string(conformal_scheme_name(metric.scheme)) + " found no flat metric on the input's triangulation (" +
-                      metric.flow.reason + "); vertex-scaling with intrinsic Delaunay flips is used"},
-                     global);
-      metric = std::move(alternative);
-    }
-  }
   seconds["flow"] = since(t);
   require_usable_metric(metric, /*accepts_refinement=*/true);
   const HalfedgeMesh& original = input.surface.mesh;
@@ -424,8 +371,6 @@ int run_flat_structure(const SurfaceWithMetric& input, const FlowFlags& flow_fla
   nlohmann::json flow = uniformization_json(metric, flow_flags);
   flow.erase("history");
   flow.erase("files");
-  flow["scheme_switch"] = scheme_switch;
-  flow["last_resort"] = last_resort;
   j["fundamental_group"] = {{"generators", basis.names}, {"relation", relation_string(basis.genus)},
                             {"base_vertex", basis.base_vertex}};
   const auto& M = lattice.reduced.matrix;

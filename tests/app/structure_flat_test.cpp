@@ -3,6 +3,7 @@
 #include "../test_meshes.hpp"
 
 #include "erlangen/flow/quad_flat_metric.hpp"
+#include "erlangen/io/read_mesh.hpp"
 #include "erlangen/io/write_mesh.hpp"
 
 #include <gtest/gtest.h>
@@ -13,6 +14,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <numbers>
 
 namespace erlangen {
@@ -176,23 +178,16 @@ TEST(StructureFlat, SliverTorusThroughFlipsAndStraightening) {
 
 TEST(StructureFlat, SharedDancerRunsOnTheCommonRefinement) {
   // dancer.off: neither flow on the input's triangulation has a solution (circle packing's and
-  // vertex-scaling-fixed's scale factors shrink to zero), so by default the flipping flow is the
-  // last resort; it converges (about 11k flips), but straightening its edges folds input face
-  // 6313, so the flat structure runs on the common refinement.
+  // vertex-scaling-fixed's scale factors shrink to zero); the default flipping flow converges,
+  // but straightening its edges folds input faces, so the flat structure runs on the common
+  // refinement.
   if (test::shared_mesh_dir().empty()) GTEST_SKIP() << "../shared/data/meshes is absent";
   const fs::path dir = test::temp_dir("structure_flat_dancer");
   const auto r = test::run_cli({"structure", (test::shared_mesh_dir() / "dancer.off").string(), "-o", (dir / "out").string(), "-q"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   std::ifstream in(dir / "out" / "structure.json");
   const nlohmann::json j = nlohmann::json::parse(in);
-  const nlohmann::json& last_resort = j["flow"]["last_resort"];
-  ASSERT_TRUE(last_resort.is_object());
-  EXPECT_EQ(last_resort["to"], "vertex-scaling");
-  EXPECT_TRUE(last_resort["converged"].get<bool>());
-  // Circle packing fits dancer poorly, so vertex-scaling-fixed was tried first and failed too.
-  EXPECT_EQ(last_resort["failed"], "circle-packing");
-  ASSERT_TRUE(j["flow"]["scheme_switch"].is_object());
-  EXPECT_FALSE(j["flow"]["scheme_switch"]["switched"].get<bool>());
+  EXPECT_GT(j["flow"]["input_delaunay_flips"].get<long long>(), 0);
   EXPECT_EQ(j["flow"]["scheme"], "vertex-scaling");
   const nlohmann::json& st = j["flow"]["straightening"];
   ASSERT_TRUE(st.is_object());
@@ -266,13 +261,13 @@ TEST(StructureFlat, LengthsGiveTheStructureOfThePositions) {
   EXPECT_LT(b["atlas"]["max_transition_residual"].get<double>(), 1e-9);
 }
 
-TEST(StructureFlat, PoorlyFittedCirclePackingIsReplacedByVertexScaling) {
+TEST(StructureFlat, SkinnyTorusByDefaultIsVertexScalingNotThePoorlyFittedCirclePacking) {
   if (test::shared_mesh_dir().empty()) GTEST_SKIP() << "../shared/data/meshes is absent";
   // torus.obj (R = 1, r = 0.25, skinny triangles): the circle packing misses the input lengths by
-  // up to 245% and its tau is 1.91i against the exact i sqrt(R^2 - r^2) / r = 3.873i. By default
-  // structure then uses vertex-scaling-fixed (observed tau 3.87503i, relative error 4.4e-4);
-  // an explicit --scheme circle-packing is kept (and warned about).
-  const fs::path dir = test::temp_dir("structure_flat_scheme_switch");
+  // up to 245% and its tau is 1.91i against the exact i sqrt(R^2 - r^2) / r = 3.873i. The default
+  // scheme (vertex scaling with flips) is exactly discretely conformal to the surface; an explicit
+  // --scheme circle-packing is kept, and its disagreement with the holomorphic form warned about.
+  const fs::path dir = test::temp_dir("structure_flat_skinny_torus");
   const fs::path mesh = test::shared_mesh_dir() / "torus.obj";
   auto run = [&](const std::string& name, const std::vector<std::string>& extra) {
     std::vector<std::string> args = {"structure", mesh.string(), "-o", (dir / name).string()};
@@ -284,19 +279,71 @@ TEST(StructureFlat, PoorlyFittedCirclePackingIsReplacedByVertexScaling) {
   };
   const std::complex<double> exact(0, std::sqrt(1 - 0.25 * 0.25) / 0.25);
   const auto [by_default, default_err] = run("default", {});
-  EXPECT_EQ(by_default["flow"]["scheme"], "vertex-scaling-fixed");
-  const auto& change = by_default["flow"]["scheme_switch"];
-  EXPECT_TRUE(change["switched"].get<bool>());
-  EXPECT_GT(change["circle_packing_max_relative_length_error"].get<double>(), 2.0);
-  EXPECT_NE(default_err.find("vertex-scaling-fixed is used instead"), std::string::npos) << default_err;
-  EXPECT_LT(std::abs(as_complex(by_default["lattice"]["tau"]) - exact) / std::abs(exact), 1e-3);
+  EXPECT_EQ(by_default["flow"]["scheme"], "vertex-scaling");
+  const double error = std::abs(as_complex(by_default["lattice"]["tau"]) - exact) / std::abs(exact);
+  EXPECT_LT(error, 1e-3);
   EXPECT_LT(by_default["lattice"]["tau_difference"].get<double>() / std::abs(exact), 1e-3);
+  std::printf("torus.obj: vertex scaling tau %.6f%+.6fi, relative error %.3g\n", as_complex(by_default["lattice"]["tau"]).real(),
+              as_complex(by_default["lattice"]["tau"]).imag(), error);
 
   const auto [asked, asked_err] = run("circle_packing", {"--scheme", "circle-packing"});
   EXPECT_EQ(asked["flow"]["scheme"], "circle-packing");
-  EXPECT_TRUE(asked["flow"]["scheme_switch"].is_null());
   EXPECT_GT(std::abs(as_complex(asked["lattice"]["tau"]) - exact) / std::abs(exact), 0.3);  // the known failure
   EXPECT_NE(asked_err.find("differ by"), std::string::npos) << asked_err;
+}
+
+// One 1-to-4 midpoint subdivision: the same surface (each triangle split flat in its plane) on a
+// finer mesh, keeping its non-Delaunay edges' shapes at every level.
+PolygonSoup midpoint_subdivision(const PolygonSoup& coarse) {
+  PolygonSoup fine;
+  fine.positions = coarse.positions;
+  std::map<std::pair<Index, Index>, Index> midpoint;
+  auto mid = [&](Index a, Index b) {
+    const auto key = std::minmax(a, b);
+    auto [it, added] = midpoint.try_emplace(key, Index(fine.positions.size()));
+    if (added) fine.positions.push_back(0.5 * (coarse.positions[a] + coarse.positions[b]));
+    return it->second;
+  };
+  for (const Triangle& t : coarse.triangles) {
+    const Index ab = mid(t[0], t[1]), bc = mid(t[1], t[2]), ca = mid(t[2], t[0]);
+    fine.triangles.push_back({t[0], ab, ca});
+    fine.triangles.push_back({ab, t[1], bc});
+    fine.triangles.push_back({ca, bc, t[2]});
+    fine.triangles.push_back({ab, bc, ca});
+  }
+  return fine;
+}
+
+TEST(StructureFlat, TorusKnotModulusConvergesUnderSubdivision) {
+  // torus_knot.obj has 1295 edges that are not intrinsically Delaunay, and a midpoint subdivision
+  // keeps them so. The flow runs in the surface's class (its intrinsic Delaunay triangulation's),
+  // so tau approaches the holomorphic form's at O(h^2): |tau - tau_form| = 0.035 and 0.0092
+  // observed at 2880 and 11520 faces (at 46080: 0.0023). In the input triangulation's own class,
+  // as the flow ran before, it stayed near -0.372 + 7.1525i, 1e-2 from the form's at every level.
+  if (test::shared_mesh_dir().empty()) GTEST_SKIP() << "../shared/data/meshes is absent";
+  const fs::path dir = test::temp_dir("structure_flat_torus_knot");
+  const PolygonSoup coarse = read_mesh((test::shared_mesh_dir() / "torus_knot.obj").string());
+  const PolygonSoup fine = midpoint_subdivision(coarse);
+  write_obj((dir / "torus_knot_1.obj").string(), fine.positions, fine.triangles);
+  double gap[2] = {0, 0};
+  std::complex<double> tau[2];
+  for (int level = 0; level < 2; ++level) {
+    const fs::path mesh = level == 0 ? test::shared_mesh_dir() / "torus_knot.obj" : dir / "torus_knot_1.obj";
+    const fs::path out = dir / ("out" + std::to_string(level));
+    const auto r = test::run_cli({"structure", mesh.string(), "-o", out.string(), "-q"});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    std::ifstream in(out / "structure.json");
+    const nlohmann::json j = nlohmann::json::parse(in);
+    EXPECT_EQ(j["flow"]["scheme"], "vertex-scaling");
+    EXPECT_GT(j["flow"]["input_delaunay_flips"].get<long long>(), 1000);
+    tau[level] = as_complex(j["lattice"]["tau"]);
+    gap[level] = std::abs(tau[level] - as_complex(j["lattice"]["tau_holomorphic_form"]));
+    std::printf("level %d: %lld faces, tau %.6f%+.6fi, |tau - tau_form| %.3g\n", level,
+                j["topology"]["faces"].get<long long>(), tau[level].real(), tau[level].imag(), gap[level]);
+    std::fflush(stdout);  // before the next run's child process inherits the buffer
+  }
+  EXPECT_LT(gap[1], gap[0] / 3);  // O(h^2) would be / 4
+  EXPECT_LT(gap[1], 0.012);
 }
 
 }  // namespace

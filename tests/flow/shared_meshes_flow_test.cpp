@@ -16,9 +16,12 @@
 namespace erlangen {
 namespace {
 
-Uniformization flow_file(const std::string& file) {
+// The paper's circle-packing scheme (the library's default is vertex scaling with flips).
+Uniformization circle_packing_flow_file(const std::string& file) {
   const Surface s = build_surface(read_mesh((test::shared_mesh_dir() / file).string()));
-  return uniformize(s.mesh, edge_lengths_from_positions(s.mesh, s.positions));
+  UniformizationOptions options;
+  options.scheme = ConformalScheme::CirclePacking;
+  return uniformize(s.mesh, edge_lengths_from_positions(s.mesh, s.positions), options);
 }
 
 TEST(SharedMeshesFlow, ConvergeWhereACirclePatternExists) {
@@ -31,7 +34,7 @@ TEST(SharedMeshesFlow, ConvergeWhereACirclePatternExists) {
         "triple_torus.off", "fertility.off", "fertility_46k.off", "9handles.off", "casting.off",
         "boot.obj", "punctured_torus.obj", "eight_hole.off"}) {
     SCOPED_TRACE(file);
-    const Uniformization u = flow_file(file);
+    const Uniformization u = circle_packing_flow_file(file);
     ASSERT_TRUE(u.flow.converged()) << u.flow.reason;
     EXPECT_LE(u.flow.max_curvature_error, 1e-10 * 2 * std::numbers::pi);
     if (u.background == Background::Hyperbolic)
@@ -45,7 +48,7 @@ TEST(SharedMeshesFlow, FailCleanlyWhereNoCirclePatternExists) {
   // Known failures of the paper's scheme (issue 7's vertex scaling with flips is the remedy).
   for (const std::string file : {"dancer.off", "rocker_arm.off"}) {
     SCOPED_TRACE(file);
-    const Uniformization u = flow_file(file);
+    const Uniformization u = circle_packing_flow_file(file);
     // A circle collapses; the solver notices either the collapse itself or the blocked steps.
     EXPECT_FALSE(u.flow.converged());
     EXPECT_TRUE(u.flow.status == FlowStatus::NoSolution || u.flow.status == FlowStatus::LineSearchFailed)

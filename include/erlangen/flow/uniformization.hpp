@@ -1,7 +1,8 @@
 // The uniformization metric of a surface given by its edge lengths: the background is chosen by
 // the Euler characteristic (hyperbolic for chi < 0, flat for chi = 0), and a surface with boundary
 // is replaced by its double cover (paper §4; Gu and Yau 2003) so that its boundary becomes
-// geodesic. The flow itself is circle_packing_flow (ricci_flow.hpp).
+// geodesic. The flow is vertex_scaling_flow with intrinsic Delaunay flips by default, or
+// circle_packing_flow (the paper's scheme), ricci_flow.hpp.
 #pragma once
 
 #include "erlangen/flow/common_refinement.hpp"
@@ -26,7 +27,8 @@ const char* conformal_scheme_name(ConformalScheme scheme);
 ConformalScheme conformal_scheme_from_name(const std::string& name);
 
 struct UniformizationOptions {
-  ConformalScheme scheme = ConformalScheme::CirclePacking;
+  // The CLI's default too: exactly discretely conformal to the surface, always solvable.
+  ConformalScheme scheme = ConformalScheme::VertexScaling;
   FlowOptions flow;
 };
 
@@ -45,7 +47,7 @@ struct Uniformization {
   int genus = 0;                    // of `mesh`
   std::optional<DoubleCover> double_cover;
   std::optional<DoubleCoverReport> double_report;
-  ConformalScheme scheme = ConformalScheme::CirclePacking;
+  ConformalScheme scheme = ConformalScheme::VertexScaling;
   CirclePacking packing;  // circle-packing scheme only
   FlowResult flow;  // with flips, its lengths live on flow.triangulation
   ConformalAccuracy accuracy;  // of flow's metric against input_lengths, on `mesh`
