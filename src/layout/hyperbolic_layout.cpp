@@ -69,17 +69,6 @@ constexpr long double kLongDoubleReach = 6;
 long double root(long double x) { return std::sqrt(x); }
 Quad root(Quad x) { return quad_sqrt(x); }
 
-// cosh from sinh in the working precision, so that c^2 - s^2 = 1 holds to it: cosh and sinh
-// each rounded miss it by their own rounding, and frames that leave SO+(2,1) by that much per
-// face drift off the group by ~eps e^(2d) (points left the hyperboloid by 1e-10 at genus 3).
-template <typename Real>
-Eigen::Matrix<Real, 3, 3> translation_x(long double d) {
-  const Real s = std::sinh(d), c = root(Real(1) + s * s);
-  Eigen::Matrix<Real, 3, 3> m;
-  m << c, 0, s, 0, 1, 0, s, 0, c;
-  return m;
-}
-
 // Rotation by pi - theta, the turn at a corner of angle theta.
 QuadFrame turn(const QuadCorner& corner) {
   const Quad r = quad_sqrt(corner.cos * corner.cos + corner.sin * corner.sin);
@@ -95,7 +84,7 @@ template <typename Real>
 struct DoubleLengthSteps {
   const HalfedgeMesh& disk;
   const std::function<double(Index)>& length;
-  Eigen::Matrix<Real, 3, 3> translation(Index h) const { return translation_x<Real>(length(h)); }
+  Eigen::Matrix<Real, 3, 3> translation(Index h) const { return lorentz_translation_x<Real>(length(h)); }
   // Rotation by pi - theta for the corner theta at head(h), opposite prev(h).
   Eigen::Matrix<Real, 3, 3> turn(Index h) const {
     const ExtendedCorner corner = hyperbolic_corner_cos_sin(length(disk.prev(h)), length(h), length(disk.next(h)));

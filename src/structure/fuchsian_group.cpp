@@ -19,20 +19,12 @@ namespace {
 using Frame = QuadFrame;
 using Point = QuadPoint;
 
-// The translation along an edge in the precision of its length: a double length's sinh in long
-// double and cosh from it in quad, so that c^2 - s^2 = 1 holds to quad (a long double pair misses
-// it by 1e-19, and frames that leave SO+(2,1) by that much per face drift off the group by
-// ~1e-19 e^(2d): points left the hyperboloid by 1e-10 at genus 3); a quad length's in quad.
+// The translation along an edge in the precision of its length (quad_precision.hpp): a double
+// length's sinh in long double and cosh from it in quad, a quad length's in quad.
 template <typename Length>
 Frame edge_translation(Length d) {
-  if constexpr (std::is_same_v<Length, Quad>) {
-    return lorentz_translation_x(d);
-  } else {
-    const Quad s = std::sinh(static_cast<long double>(d)), c = quad_sqrt(1 + s * s);
-    Frame m;
-    m << c, 0, s, 0, 1, 0, s, 0, c;
-    return m;
-  }
+  if constexpr (std::is_same_v<Length, Quad>) return lorentz_translation_x(d);
+  else return lorentz_translation_x<Quad>(d);
 }
 
 // Hyperbolic distance of two hyperboloid points from their Minkowski chord: <a - b, a - b> =

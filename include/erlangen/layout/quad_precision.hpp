@@ -81,6 +81,22 @@ inline QuadFrame lorentz_translation_x(Quad d) {
   return m;
 }
 
+// The same for a long double length, in `Real` (long double or Quad): sinh in long double and
+// cosh from it in `Real`, so that c^2 - s^2 = 1 holds to `Real` (a long double pair rounded each
+// on its own misses it by 1e-19, and frames that leave SO+(2,1) by that much per face drift off
+// the group by ~1e-19 e^(2d): points left the hyperboloid by 1e-10 at genus 3).
+template <typename Real>
+Eigen::Matrix<Real, 3, 3> lorentz_translation_x(long double d) {
+  static_assert(std::is_same_v<Real, long double> || std::is_same_v<Real, Quad>);
+  const Real s = std::sinh(d);
+  Real c;
+  if constexpr (std::is_same_v<Real, Quad>) c = quad_sqrt(1 + s * s);
+  else c = std::sqrt(1 + s * s);
+  Eigen::Matrix<Real, 3, 3> m;
+  m << c, 0, s, 0, 1, 0, s, 0, c;
+  return m;
+}
+
 // The frame of SO+(2,1) obtained from f, a frame slightly off the group, by orthonormalising its
 // columns in the Minkowski metric <a, b> = a0 b0 + a1 b1 - a2 b2, the time column first: column 2
 // (the image of the origin, which carries the frame's vertex) is only rescaled onto the
