@@ -161,6 +161,16 @@ namespace {
 // Below this the double filter's products may be subnormal, where rounding is not relative.
 constexpr double kFilterMinPermanent = 1e-280;
 
+// The sign of a determinant formed in double from inputs rounded to double, where it is certain:
+// +1 or -1 when |det| is above 8 eps = 16 u of its permanent (the sum of its products'
+// magnitudes), which bounds the rounding of the inputs, products and sums; 0 when it is not,
+// for the caller to decide in quad.
+int certain_sign(double det, double permanent) {
+  if (permanent > kFilterMinPermanent && std::abs(det) > 8 * std::numeric_limits<double>::epsilon() * permanent)
+    return det > 0 ? 1 : -1;
+  return 0;
+}
+
 // Orientation w.r.t. the outward normal: for a chord triangle abc of the unit sphere,
 // ((b - a) x (c - a)) . a = det(a, b, c), the same dotted with b or c. The form with the
 // differences keeps a small face's digits; det(a, b, c) itself cancels them (on cow.off's double
@@ -180,7 +190,7 @@ bool faces_outward(const QuadPoint& a, const QuadPoint& b, const QuadPoint& c) {
   const double permanent = std::abs(a_d.x()) * (std::abs(ab_d.y() * ac_d.z()) + std::abs(ab_d.z() * ac_d.y())) +
                            std::abs(a_d.y()) * (std::abs(ab_d.z() * ac_d.x()) + std::abs(ab_d.x() * ac_d.z())) +
                            std::abs(a_d.z()) * (std::abs(ab_d.x() * ac_d.y()) + std::abs(ab_d.y() * ac_d.x()));
-  if (permanent > kFilterMinPermanent && std::abs(det) > 8 * std::numeric_limits<double>::epsilon() * permanent) return det > 0;
+  if (const int sign = certain_sign(det, permanent)) return sign > 0;
   return a.dot(ab.cross(ac)) > 0;
 }
 
@@ -466,13 +476,12 @@ SphericalUniformization map_punctured_at(const HalfedgeMesh& mesh, const EdgeDat
   }
   result.max_layout_edge_error = layout.max_relative_edge_error;
   // The sign of the layout's orientation, certain in double above 16 u of the permanent (as in
-  // faces_outward: inputs and products rounded), else in quad; +1, 0 or -1.
+  // faces_outward: certain_sign), else in quad; +1, 0 or -1.
   auto orientation = [](const QuadPoint2& a, const QuadPoint2& b, const QuadPoint2& c) -> int {
     const QuadPoint2 ab = b - a, ac = c - a;
     const double x1 = double(ab.x()), y1 = double(ab.y()), x2 = double(ac.x()), y2 = double(ac.y());
     const double det = x1 * y2 - y1 * x2, permanent = std::abs(x1 * y2) + std::abs(y1 * x2);
-    if (permanent > kFilterMinPermanent && std::abs(det) > 8 * std::numeric_limits<double>::epsilon() * permanent)
-      return det > 0 ? 1 : -1;
+    if (const int sign = certain_sign(det, permanent)) return sign;
     const Quad q = ab.x() * ac.y() - ab.y() * ac.x();
     return q > 0 ? 1 : q < 0 ? -1 : 0;
   };
