@@ -5,6 +5,7 @@
 #include "erlangen/io/write_mesh.hpp"
 #include "erlangen/mesh/surgery.hpp"
 #include "erlangen/render/canvas.hpp"
+#include "erlangen/render/surface_figure.hpp"
 #include "erlangen/structure/projective_cube_atlas.hpp"
 
 #include <Eigen/Dense>
@@ -36,11 +37,6 @@ render::Rgb lighter(render::Rgb c) {
   for (auto& channel : c) channel = std::uint8_t((int(channel) + 255) / 2);
   return c;
 }
-
-// Above this many front faces the sphere figure draws each colour region as one polygon instead
-// of one polygon per face (as render::SurfaceFigureOptions::max_vector_faces): at 1M faces the
-// faces are ~2 pixels wide and 500k polygons made a 59 MB SVG.
-constexpr std::size_t kMaxVectorFaces = 20000;
 
 // The outlines of the regions of equally coloured front faces (`colour_class` per face, -1 for
 // faces not drawn), as projected polygons, each with its class. Each boundary halfedge (its face
@@ -114,7 +110,10 @@ render::Scene sphere_figure(const HalfedgeMesh& mesh, const std::vector<Vec3>& x
     polygon.style.stroke = colour;  // closes the anti-aliasing seams between neighbours
     polygon.style.stroke_width = 0.4;
   };
-  if (visible.size() > kMaxVectorFaces) {
+  // Above as many front faces as the surface figure draws one by one (its options' default
+  // max_vector_faces), each colour region is drawn as one polygon instead of one polygon per
+  // face: at 1M faces the faces are ~2 pixels wide and 500k polygons made a 59 MB SVG.
+  if (visible.size() > std::size_t(render::SurfaceFigureOptions{}.max_vector_faces)) {
     std::vector<int> face_class(std::size_t(mesh.face_count()), -1);
     for (const auto& [depth, f] : visible) face_class[std::size_t(f)] = colour_class(f);
     for (auto& [c, outline] : region_outlines(mesh, face_class, [&](Index v) -> render::Vec2 { return project(x[v]); })) {
