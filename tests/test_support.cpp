@@ -31,14 +31,12 @@ std::filesystem::path temp_dir(const std::string& name) {
   return dir;
 }
 
-namespace {
 std::string slurp(const std::filesystem::path& p) {
   std::ifstream in(p, std::ios::binary);
   std::stringstream ss;
   ss << in.rdbuf();
   return ss.str();
 }
-}  // namespace
 
 CliResult run_cli(const std::vector<std::string>& args) {
   static int counter = 0;

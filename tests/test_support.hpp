@@ -17,6 +17,9 @@ std::filesystem::path shared_mesh_dir();
 // A fresh, empty temporary directory for one test.
 std::filesystem::path temp_dir(const std::string& name);
 
+// The bytes of the file at `p` ("" when it cannot be read).
+std::string slurp(const std::filesystem::path& p);
+
 struct CliResult {
   int exit_code = -1;
   std::string out;  // stdout

@@ -9,19 +9,10 @@
 
 #include <bit>
 #include <cmath>
-#include <fstream>
 #include <limits>
-#include <sstream>
 
 namespace erlangen {
 namespace {
-
-std::string slurp(const std::filesystem::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 template <class F>
 void expect_input_error(F write, std::initializer_list<std::string> parts) {
@@ -60,7 +51,7 @@ TEST(WriteMesh, OffRoundTripIsBitwiseExact) {
   const PolygonSoup s = read_mesh(path.string());
   expect_bitwise_equal(m.positions, s.positions);
   EXPECT_EQ(s.triangles, m.triangles);
-  EXPECT_EQ(slurp(path).substr(0, 10), "OFF\n4 3 0\n");
+  EXPECT_EQ(test::slurp(path).substr(0, 10), "OFF\n4 3 0\n");
 }
 
 TEST(WriteMesh, ObjRoundTripIsBitwiseExact) {
@@ -70,7 +61,7 @@ TEST(WriteMesh, ObjRoundTripIsBitwiseExact) {
   const PolygonSoup s = read_mesh(path.string());
   expect_bitwise_equal(m.positions, s.positions);
   EXPECT_EQ(s.triangles, m.triangles);
-  EXPECT_EQ(slurp(path).find("vt"), std::string::npos);
+  EXPECT_EQ(test::slurp(path).find("vt"), std::string::npos);
 }
 
 // write_obj hands its text to the file in 1 MB pieces: a mesh of several pieces, with texture
@@ -82,7 +73,7 @@ TEST(WriteMesh, ObjOfManyPiecesRoundTripsBitwise) {
   a.texture_image = "texture.png";
   const auto path = test::temp_dir("write_obj_pieces") / "m.obj";
   write_obj(path.string(), torus.positions, torus.triangles, a);
-  const std::string text = slurp(path);
+  const std::string text = test::slurp(path);
   ASSERT_GT(text.size(), std::size_t(3) << 20);
   const PolygonSoup s = read_mesh(path.string());
   expect_bitwise_equal(torus.positions, s.positions);
@@ -99,7 +90,7 @@ TEST(WriteMesh, ObjWithPerVertexTexcoords) {
   a.texcoords = {{0, 0}, {1, 0}, {0.5, 1}, {0.25, 0.125}};
   const auto path = test::temp_dir("write_obj_vt") / "m.obj";
   write_obj(path.string(), m.positions, m.triangles, a);
-  const std::string text = slurp(path);
+  const std::string text = test::slurp(path);
   EXPECT_NE(text.find("\nvt 0.5 1\n"), std::string::npos);
   EXPECT_NE(text.find("\nf 1/1 3/3 4/4\n"), std::string::npos);
   EXPECT_EQ(text.find("mtllib"), std::string::npos);
@@ -116,11 +107,11 @@ TEST(WriteMesh, ObjWithSeparateTexcoordTrianglesAndTexture) {
   const auto dir = test::temp_dir("write_obj_mtl");
   const auto path = dir / "textured.obj";
   write_obj(path.string(), m.positions, m.triangles, a);
-  const std::string text = slurp(path);
+  const std::string text = test::slurp(path);
   EXPECT_NE(text.find("mtllib textured.mtl\n"), std::string::npos);
   EXPECT_NE(text.find("usemtl material0\n"), std::string::npos);
   EXPECT_NE(text.find("\nf 2/5 4/4 3/3\n"), std::string::npos);
-  const std::string mtl = slurp(dir / "textured.mtl");
+  const std::string mtl = test::slurp(dir / "textured.mtl");
   EXPECT_NE(mtl.find("newmtl material0\n"), std::string::npos);
   EXPECT_NE(mtl.find("map_Kd checker.png\n"), std::string::npos);
   const PolygonSoup s = read_mesh(path.string());
@@ -135,7 +126,7 @@ TEST(WriteMesh, PlyBinaryAndAsciiRoundTrip) {
     SCOPED_TRACE(ascii ? "ascii" : "binary");
     const auto path = test::temp_dir(ascii ? "write_ply_ascii" : "write_ply_binary") / "m.ply";
     write_ply(path.string(), m.positions, m.triangles, {}, encoding);
-    const std::string bytes = slurp(path);
+    const std::string bytes = test::slurp(path);
     EXPECT_NE(bytes.find(ascii ? "format ascii 1.0\n" : "format binary_little_endian 1.0\n"), std::string::npos);
     const PolygonSoup s = read_mesh(path.string());
     expect_bitwise_equal(m.positions, s.positions);
@@ -152,7 +143,7 @@ TEST(WriteMesh, PlyColorsHeaderSizeAndValues) {
 
   const auto binary = dir / "b.ply";
   write_ply(binary.string(), m.positions, m.triangles, a);
-  const std::string bytes = slurp(binary);
+  const std::string bytes = test::slurp(binary);
   const std::string end = "end_header\n";
   const std::size_t body = bytes.find(end) + end.size();
   const std::string header = bytes.substr(0, body);
@@ -171,7 +162,7 @@ TEST(WriteMesh, PlyColorsHeaderSizeAndValues) {
 
   const auto ascii = dir / "a.ply";
   write_ply(ascii.string(), m.positions, m.triangles, a, PlyEncoding::Ascii);
-  const std::string text = slurp(ascii);
+  const std::string text = test::slurp(ascii);
   EXPECT_NE(text.find(" 1 2 3\n"), std::string::npos);
   EXPECT_NE(text.find("\n3 0 2 3 40 50 60\n"), std::string::npos);
   expect_bitwise_equal(m.positions, read_mesh(ascii.string()).positions);
@@ -187,7 +178,7 @@ TEST(WriteMesh, DispatchOnExtension) {
     expect_bitwise_equal(m.positions, s.positions);
     EXPECT_EQ(s.triangles, m.triangles);
   }
-  EXPECT_EQ(slurp(dir / "m.PLY").substr(0, 36), "ply\nformat binary_little_endian 1.0\n");
+  EXPECT_EQ(test::slurp(dir / "m.PLY").substr(0, 36), "ply\nformat binary_little_endian 1.0\n");
   const std::string stl = (dir / "m.stl").string();
   expect_input_error([&] { write_mesh(stl, m.positions, m.triangles); }, {stl + ": unknown mesh format '.stl'"});
 }
