@@ -62,6 +62,7 @@ add_library(erlangen STATIC
   src/hyperbolic/mobius.cpp
   src/hyperbolic/poincare.cpp
   src/io/edge_lengths.cpp
+  src/io/piecewise_file.cpp
   src/io/read_mesh.cpp
   src/io/read_obj.cpp
   src/io/read_off.cpp

@@ -10,6 +10,7 @@
 #include "erlangen/flow/quad_polish.hpp"
 #include "erlangen/geometry/edge_length_geometry.hpp"
 #include "erlangen/hyperbolic/klein.hpp"
+#include "erlangen/io/piecewise_file.hpp"
 #include "erlangen/io/write_mesh.hpp"
 #include "erlangen/layout/hyperbolic_layout.hpp"
 #include "erlangen/mesh/surgery.hpp"
@@ -108,8 +109,8 @@ void append_json_number(std::string& out, double x) {
   if (std::string_view(buf, std::size_t(r.ptr - buf)).find_first_of(".e") == std::string_view::npos) out += ".0";
 }
 
-// `flush_when_full` hands the text to the file now and then, so that the whole document (55 MB at
-// 1M faces, written while the figures' thread draws) is never in memory at once.
+// `flush_when_full` hands the text to the file now and then (PiecewiseFile), so that the whole
+// document (55 MB at 1M faces, written while the figures' thread draws) is never in memory at once.
 template <typename Number, typename Append, typename Flush>
 void append_json_array(std::string& out, const std::vector<Number>& values, const Append& append, const Flush& flush_when_full) {
   out += '[';
@@ -122,13 +123,10 @@ void append_json_array(std::string& out, const std::vector<Number>& values, cons
 }
 
 void write_atlas_coordinates(const std::string& path, const HyperbolicAtlas& atlas) {
-  std::ofstream file(path, std::ios::binary);
-  std::string out = "{\"charts\":[";
-  const auto flush_when_full = [&] {
-    if (out.size() < (std::size_t(1) << 20)) return;
-    file.write(out.data(), std::streamsize(out.size()));
-    out.clear();
-  };
+  PiecewiseFile file(path);
+  std::string& out = file.text;
+  out += "{\"charts\":[";
+  const auto flush_when_full = [&file] { file.flush_when_full(); };
   for (std::size_t i = 0; i < atlas.charts.size(); ++i) {
     const AtlasChart& c = atlas.charts[i];
     auto append_index = [](std::string& text, Index v) {
@@ -158,8 +156,7 @@ void write_atlas_coordinates(const std::string& path, const HyperbolicAtlas& atl
     out += '}';
   }
   out += "]}\n";
-  file.write(out.data(), std::streamsize(out.size()));
-  if (!file.flush()) throw InputError(location_prefix(path) + "cannot write");
+  file.close();
 }
 
 }  // namespace

@@ -1,10 +1,11 @@
 // Writers check everything before they open the file, build its text in memory and write it with
-// one call (write_obj in pieces of 1 MB), and throw on a failed write, so a half-written mesh is
-// never left unnoticed. Text numbers use std::to_chars' shortest round-trip form:
-// reading a written file gives back bitwise-equal doubles.
+// one call (write_obj in pieces of 1 MB: piecewise_file.hpp), and throw on a failed write, so a
+// half-written mesh is never left unnoticed. Text numbers use std::to_chars' shortest round-trip
+// form: reading a written file gives back bitwise-equal doubles.
 #include "erlangen/io/write_mesh.hpp"
 
 #include "erlangen/core/error.hpp"
+#include "erlangen/io/piecewise_file.hpp"
 
 #include <algorithm>
 #include <bit>
@@ -14,7 +15,6 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
-#include <utility>
 
 namespace erlangen {
 namespace {
@@ -52,42 +52,6 @@ void write_file(const std::string& path, const std::string& bytes) {
   if (written != bytes.size()) fail(path, std::string("cannot write (") + std::strerror(write_errno) + ")");
   if (!closed) fail(path, std::string("cannot write (") + std::strerror(errno) + ")");
 }
-
-// A file written in pieces: text is appended to `text` and handed to the file whenever it holds
-// 1 MB. For the large OBJ files (86 MB at 1M faces, two of them written by `structure` beside
-// its atlas), whose whole text in memory raised the run's peak.
-class PiecewiseFile {
- public:
-  explicit PiecewiseFile(const std::string& path) : path_(path), file_(std::fopen(path.c_str(), "wb")) {
-    if (!file_) fail(path_, std::string("cannot write (") + std::strerror(errno) + ")");
-    text.reserve(kPiece + 4096);
-  }
-  PiecewiseFile(const PiecewiseFile&) = delete;
-  PiecewiseFile& operator=(const PiecewiseFile&) = delete;
-  ~PiecewiseFile() {
-    if (file_) std::fclose(file_);
-  }
-  void flush_when_full() {
-    if (text.size() >= kPiece) flush();
-  }
-  void close() {
-    flush();
-    std::FILE* f = std::exchange(file_, nullptr);
-    if (std::fclose(f) != 0) fail(path_, std::string("cannot write (") + std::strerror(errno) + ")");
-  }
-
-  std::string text;
-
- private:
-  static constexpr std::size_t kPiece = std::size_t(1) << 20;
-  void flush() {
-    if (std::fwrite(text.data(), 1, text.size(), file_) != text.size())
-      fail(path_, std::string("cannot write (") + std::strerror(errno) + ")");
-    text.clear();
-  }
-  std::string path_;
-  std::FILE* file_;
-};
 
 // The checks every writer needs: finite positions and triangles indexing existing vertices.
 void check_mesh(const std::string& path, const std::vector<Vec3>& positions, const std::vector<Triangle>& triangles) {

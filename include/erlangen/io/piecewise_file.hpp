@@ -1,0 +1,40 @@
+// A file written in pieces: text is appended to `text` and handed to the file whenever it holds
+// 1 MB, so that a large document is written without holding it whole in memory (the OBJ meshes,
+// 86 MB at 1M faces, two of them written by `structure` beside its atlas, and atlas.json, 55 MB,
+// written while the figures' thread draws: their whole text raised the run's peak).
+#pragma once
+
+#include <cstddef>
+#include <cstdio>
+#include <string>
+
+namespace erlangen {
+
+class PiecewiseFile {
+ public:
+  // Opens `path` for writing (binary, truncated).
+  // \throw InputError "PATH: cannot write (REASON)" when it cannot be opened.
+  explicit PiecewiseFile(const std::string& path);
+  PiecewiseFile(const PiecewiseFile&) = delete;
+  PiecewiseFile& operator=(const PiecewiseFile&) = delete;
+  // Closes the file without writing what `text` still holds (a writer that threw leaves it).
+  ~PiecewiseFile();
+
+  // Writes `text` out and clears it once it holds a piece; cheap to call after every element.
+  void flush_when_full() {
+    if (text.size() >= kPiece) flush();
+  }
+  // Writes the rest of `text` and closes the file.
+  // \throw InputError "PATH: cannot write (REASON)" when a write or the close fails.
+  void close();
+
+  std::string text;
+
+ private:
+  static constexpr std::size_t kPiece = std::size_t(1) << 20;
+  void flush();
+  std::string path_;
+  std::FILE* file_;
+};
+
+}  // namespace erlangen
