@@ -159,6 +159,120 @@ void write_atlas_coordinates(const std::string& path, const HyperbolicAtlas& atl
   file.close();
 }
 
+// The target for the Fuchsian group's paired sides (hyperbolic distance), the atlas's transitions
+// and the geodesic domain's sides.
+constexpr double kSideTarget = 1e-9;
+
+// What the figures of one attempt read: its basis, domain, layout and group (with the words'
+// placement when the group came from them), the closed mesh the basis refines with its vertices on
+// the input, the universal cover's options and the output folder. Referred to, not copied: they
+// outlive the figures' thread.
+struct FigureInputs {
+  const CanonicalBasis& basis;
+  const FundamentalDomain& domain;
+  const HyperbolicLayout& layout;
+  const FuchsianGroup& group;
+  const WordPlacement* placement;  // null unless the group came as words
+  double reach;                    // the domain's largest distance from its centre
+  const HalfedgeMesh& closed;
+  const std::vector<Vec3>& closed_positions;
+  CoverOptions cover;
+  const std::filesystem::path& out;
+};
+
+// The universal cover and every figure and mesh of an attempt: they need its basis, domain, layout
+// and group, not its atlas, so they are drawn on a thread beside the atlas that decides whether the
+// attempt is used. `seconds` is their own time, overlapping the atlas's.
+struct Figures {
+  UniversalCover cover;
+  GeodesicDomain geodesic;
+  std::string geodesic_warning;
+  std::vector<std::string> files;
+  double seconds = 0;
+};
+
+Figures draw_figures(const FigureInputs& in) {
+  const Clock::time_point s0 = Clock::now();
+  Figures r;
+  const CanonicalBasis& basis = in.basis;
+  const FundamentalDomain& domain = in.domain;
+  const HyperbolicLayout& layout = in.layout;
+  const FuchsianGroup& group = in.group;
+  r.cover = universal_cover(domain, layout, group, in.placement, in.cover);
+  // The outputs below are independent of each other and serial (cairo's drawing, zlib's
+  // deflate of five 1000-pixel images, the OBJ text): the surface figure and the two domain
+  // meshes are written on a second thread beside the three disk figures,
+  // which keeps the machine's second core busy (the stages before are serial too). The future
+  // is destroyed before anything it reads, so it is waited for even when the main thread throws.
+  std::future<void> beside = std::async(std::launch::async, [&] {
+    // The refined vertices placed on the closed mesh by their barycentric coordinates.
+    std::vector<Vec3> refined_positions;
+    refined_positions.reserve(basis.refined.input_point.size());
+    for (const SurfacePoint& p : basis.refined.input_point) {
+      const Triangle tri = in.closed.face_vertices(p.face);
+      refined_positions.push_back(p.bary[0] * in.closed_positions[std::size_t(tri[0])] +
+                                  p.bary[1] * in.closed_positions[std::size_t(tri[1])] +
+                                  p.bary[2] * in.closed_positions[std::size_t(tri[2])]);
+    }
+    const render::Scene figure =
+        render::surface_figure(basis.refined.mesh, refined_positions, basis.loops, basis.names, basis.base_vertex);
+    render::write_png(figure, (in.out / "surface.png").string());
+    // Small: one polygon per visible face, or for large meshes one embedded image.
+    render::write_svg(figure, (in.out / "surface.svg").string());
+    // The domain as a planar mesh in each disk, textured with that disk's figure (the figure's
+    // square [-1.05, 1.05]^2 is the texture's [0, 1]^2).
+    for (bool klein : {false, true}) {
+      std::vector<Vec3> planar;
+      MeshAttributes attributes;
+      planar.reserve(std::size_t(domain.disk.vertex_count()));
+      attributes.texcoords.reserve(std::size_t(domain.disk.vertex_count()));
+      for (Index v = 0; v < domain.disk.vertex_count(); ++v) {
+        const HyperboloidPoint& p = layout.hyperboloid[v];
+        const double x = klein ? p.x() / p.z() : layout.poincare[v].real();
+        const double y = klein ? p.y() / p.z() : layout.poincare[v].imag();
+        planar.push_back(Vec3(x, y, 0));
+        attributes.texcoords.push_back({(x + 1.05) / 2.1, (y + 1.05) / 2.1});
+      }
+      attributes.texture_image = klein ? "klein.png" : "poincare.png";
+      write_obj((in.out / (klein ? "domain_klein.obj" : "domain_poincare.obj")).string(), planar, domain.disk.triangles(), attributes);
+    }
+  });
+  r.files.push_back("surface.png");
+  r.files.push_back("surface.svg");
+  // On the words' placement or the layout's quad frames (geodesic_domain.hpp), so it misses
+  // only where the group itself does; the group and the atlases do not depend on it, its
+  // figure and JSON do.
+  r.geodesic = geodesic_domain(domain, layout, group, in.placement);
+  if (!(r.geodesic.max_side_mismatch <= kSideTarget)) {
+    char warning[300];
+    std::snprintf(warning, sizeof warning,
+                  "the geodesic domain's paired sides mismatch by %.2g, above the 1e-9 target (placed from the %s at reach %.1f); "
+                  "poincare_geodesic.svg is unreliable",
+                  r.geodesic.max_side_mismatch, in.placement ? "words" : "layout's frames", in.reach);
+    r.geodesic_warning = warning;
+  }
+  {
+    const render::Scene figure = render::geodesic_domain_figure(r.cover, r.geodesic, group);
+    render::write_svg(figure, (in.out / "poincare_geodesic.svg").string());
+    render::write_png(figure, (in.out / "poincare_geodesic.png").string());
+    r.files.push_back("poincare_geodesic.svg");
+    r.files.push_back("poincare_geodesic.png");
+  }
+  for (bool klein : {false, true}) {
+    const render::Scene figure =
+        render::universal_cover_figure(r.cover.tiles, domain, layout, klein ? render::DiskModel::Klein : render::DiskModel::Poincare, group);
+    const std::string stem = klein ? "klein" : "poincare";
+    render::write_svg(figure, (in.out / (stem + ".svg")).string());
+    render::write_png(figure, (in.out / (stem + ".png")).string());
+    r.files.push_back(stem + ".svg");
+    r.files.push_back(stem + ".png");
+  }
+  beside.get();
+  for (const char* name : {"domain_poincare.obj", "domain_klein.obj"}) r.files.push_back(name);
+  r.seconds = since(s0);
+  return r;
+}
+
 }  // namespace
 
 Action add_structure_command(CLI::App& app, const GlobalOptions& global) {
@@ -368,7 +482,6 @@ Action add_structure_command(CLI::App& app, const GlobalOptions& global) {
       }
       return a;
     };
-    constexpr double kSideTarget = 1e-9;
     // A domain developed in quad that still misses ran out of digits by its reach (quad frames keep
     // ~eps_quad e^(2 reach)): the words keep ~eps_quad e^reach and cost one compact layout (2.8 s on
     // boot.obj), where another base point costs a whole quad relayout (19 s of boot's 37.6 s went to
@@ -409,97 +522,12 @@ Action add_structure_command(CLI::App& app, const GlobalOptions& global) {
       words_when_needed(*a);
       return a;
     };
-    // The universal cover and every figure and mesh of an attempt: they need its basis, domain,
-    // layout and group, not its atlas, so they are drawn on a thread beside the atlas that decides
-    // whether the attempt is used (redrawn for another attempt when it is not; the files are then
-    // overwritten). `seconds` is their own time, overlapping the atlas's.
-    struct Figures {
-      UniversalCover cover;
-      GeodesicDomain geodesic;
-      std::string geodesic_warning;
-      std::vector<std::string> files;
-      double seconds = 0;
-    };
-    auto draw_figures = [&](const Attempt& a) -> Figures {
-      const Clock::time_point s0 = Clock::now();
-      Figures r;
-      const CanonicalBasis& basis = a.basis;
-      const FundamentalDomain& domain = a.domain;
-      const HyperbolicLayout& layout = a.layout;
-      const FuchsianGroup& group = a.group;
-      r.cover = universal_cover(domain, layout, group, a.placement ? &*a.placement : nullptr,
-                                                   {o->layers, o->min_tile_size});
-      // The outputs below are independent of each other and serial (cairo's drawing, zlib's
-      // deflate of five 1000-pixel images, the OBJ text): the surface figure and the two domain
-      // meshes are written on a second thread beside the three disk figures,
-      // which keeps the machine's second core busy (the stages before are serial too). The future
-      // is destroyed before anything it reads, so it is waited for even when the main thread throws.
-      std::future<void> beside = std::async(std::launch::async, [&] {
-        // The refined vertices placed on the closed mesh by their barycentric coordinates.
-        std::vector<Vec3> refined_positions;
-        refined_positions.reserve(basis.refined.input_point.size());
-        for (const SurfacePoint& p : basis.refined.input_point) {
-          const Triangle tri = closed.face_vertices(p.face);
-          refined_positions.push_back(p.bary[0] * closed_positions[std::size_t(tri[0])] + p.bary[1] * closed_positions[std::size_t(tri[1])] +
-                                      p.bary[2] * closed_positions[std::size_t(tri[2])]);
-        }
-        const render::Scene figure =
-            render::surface_figure(basis.refined.mesh, refined_positions, basis.loops, basis.names, basis.base_vertex);
-        render::write_png(figure, (out / "surface.png").string());
-        // Small: one polygon per visible face, or for large meshes one embedded image.
-        render::write_svg(figure, (out / "surface.svg").string());
-        // The domain as a planar mesh in each disk, textured with that disk's figure (the figure's
-        // square [-1.05, 1.05]^2 is the texture's [0, 1]^2).
-        for (bool klein : {false, true}) {
-          std::vector<Vec3> planar;
-          MeshAttributes attributes;
-          planar.reserve(std::size_t(domain.disk.vertex_count()));
-          attributes.texcoords.reserve(std::size_t(domain.disk.vertex_count()));
-          for (Index v = 0; v < domain.disk.vertex_count(); ++v) {
-            const HyperboloidPoint& p = layout.hyperboloid[v];
-            const double x = klein ? p.x() / p.z() : layout.poincare[v].real();
-            const double y = klein ? p.y() / p.z() : layout.poincare[v].imag();
-            planar.push_back(Vec3(x, y, 0));
-            attributes.texcoords.push_back({(x + 1.05) / 2.1, (y + 1.05) / 2.1});
-          }
-          attributes.texture_image = klein ? "klein.png" : "poincare.png";
-          write_obj((out / (klein ? "domain_klein.obj" : "domain_poincare.obj")).string(), planar, domain.disk.triangles(), attributes);
-        }
-      });
-      r.files.push_back("surface.png");
-      r.files.push_back("surface.svg");
-      // On the words' placement or the layout's quad frames (geodesic_domain.hpp), so it misses
-      // only where the group itself does; the group and the atlases do not depend on it, its
-      // figure and JSON do.
-      r.geodesic = geodesic_domain(domain, layout, group, a.placement ? &*a.placement : nullptr);
-      if (!(r.geodesic.max_side_mismatch <= kSideTarget)) {
-        char warning[300];
-        std::snprintf(warning, sizeof warning,
-                      "the geodesic domain's paired sides mismatch by %.2g, above the 1e-9 target (placed from the %s at reach %.1f); "
-                      "poincare_geodesic.svg is unreliable",
-                      r.geodesic.max_side_mismatch, a.placement ? "words" : "layout's frames", a.reach);
-        r.geodesic_warning = warning;
-      }
-      {
-        const render::Scene figure = render::geodesic_domain_figure(r.cover, r.geodesic, group);
-        render::write_svg(figure, (out / "poincare_geodesic.svg").string());
-        render::write_png(figure, (out / "poincare_geodesic.png").string());
-        r.files.push_back("poincare_geodesic.svg");
-        r.files.push_back("poincare_geodesic.png");
-      }
-      for (bool klein : {false, true}) {
-        const render::Scene figure =
-            render::universal_cover_figure(r.cover.tiles, domain, layout, klein ? render::DiskModel::Klein : render::DiskModel::Poincare, group);
-        const std::string stem = klein ? "klein" : "poincare";
-        render::write_svg(figure, (out / (stem + ".svg")).string());
-        render::write_png(figure, (out / (stem + ".png")).string());
-        r.files.push_back(stem + ".svg");
-        r.files.push_back(stem + ".png");
-      }
-      beside.get();
-      for (const char* name : {"domain_poincare.obj", "domain_klein.obj"}) r.files.push_back(name);
-      r.seconds = since(s0);
-      return r;
+    // The universal cover and every figure and mesh of an attempt (draw_figures), drawn on a thread
+    // beside the atlas that decides whether the attempt is used (redrawn for another attempt when it
+    // is not; the files are then overwritten).
+    auto figure_inputs = [&](const Attempt& a) -> FigureInputs {
+      return {a.basis, a.domain, a.layout, a.group, a.placement ? &*a.placement : nullptr, a.reach,
+              closed, closed_positions, {o->layers, o->min_tile_size}, out};
     };
     std::unique_ptr<Attempt> chosen = attempt_at(o->base_vertex ? std::optional<Index>(Index(*o->base_vertex)) : std::nullopt);
     // Declared after `chosen`, so that leaving by an exception waits for the figures before the
@@ -508,7 +536,7 @@ Action add_structure_command(CLI::App& app, const GlobalOptions& global) {
     const Attempt* figures_for = nullptr;
     auto draw_figures_beside = [&](const Attempt& a) {
       progress("universal cover and figures (beside the atlas)");
-      figures_beside = std::async(std::launch::async, draw_figures, std::cref(a));
+      figures_beside = std::async(std::launch::async, draw_figures, figure_inputs(a));
       figures_for = &a;
     };
     auto figures_of = [&](const Attempt& a) -> Figures {
@@ -517,7 +545,7 @@ Action add_structure_command(CLI::App& app, const GlobalOptions& global) {
         return figures_beside.get();
       }
       progress("universal cover and figures");
-      return draw_figures(a);
+      return draw_figures(figure_inputs(a));
     };
     // Paired sides that still do not match, or an atlas that is none, mean the layout ran out of
     // digits (domains of high genus reach far into the disk; the reach swings with the base point,
