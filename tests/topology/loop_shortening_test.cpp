@@ -29,7 +29,7 @@ TEST(LoopShortening, HyperbolicMetricShortensAndKeepsTheSchema) {
   ASSERT_EQ(basis.status, CanonicalBasisStatus::Ok) << basis.reason;
   const Uniformization metric = uniformize(basis.refined.mesh, basis.refined.lengths);
   ASSERT_TRUE(metric.flow.converged());
-  const EdgeData<double>& hyperbolic = metric.flow.lengths;
+  const EdgeData<double>& hyperbolic = metric.mesh_lengths;
 
   const LoopShortening shortened = shorten_loops(basis, hyperbolic);
   EXPECT_TRUE(shortened.verified);

@@ -34,7 +34,9 @@ TEST(RefinedHyperbolicLengths, CarryTheInputsMetricIsometrically) {
   ASSERT_GT(refined.vertex_count(), s.mesh.vertex_count());  // the test needs new vertices
   const Uniformization metric = uniformize(s.mesh, input_lengths);
   ASSERT_TRUE(metric.flow.converged()) << metric.flow.reason;
-  const EdgeData<double> carried = refined_hyperbolic_lengths(basis.refined, s.mesh, metric.flow.lengths);
+  // The metric on the mesh's own edges (after flips: straightened onto them).
+  ASSERT_EQ(metric.mesh_lengths.size(), metric.mesh.edge_count());
+  const EdgeData<double> carried = refined_hyperbolic_lengths(basis.refined, s.mesh, metric.mesh_lengths);
 
   std::vector<double> angle_sum(std::size_t(refined.vertex_count()), 0.0);
   double area = 0;
@@ -66,7 +68,7 @@ TEST(RefinedHyperbolicLengths, CarryTheInputsMetricIsometrically) {
     if (p.input_vertex == kInvalidIndex || q.input_vertex == kInvalidIndex) continue;
     const auto it = input_edge.find({std::min(p.input_vertex, q.input_vertex), std::max(p.input_vertex, q.input_vertex)});
     if (it == input_edge.end()) continue;
-    EXPECT_NEAR(carried[e], metric.flow.lengths[it->second], 1e-12 * metric.flow.lengths[it->second]);
+    EXPECT_NEAR(carried[e], metric.mesh_lengths[it->second], 1e-12 * metric.mesh_lengths[it->second]);
     ++kept;
   }
   EXPECT_GT(kept, s.mesh.edge_count() / 2);
@@ -88,6 +90,8 @@ TEST(RefinedHyperbolicLengths, QuadrupleCarryThePolishedMetric) {
   ASSERT_GT(basis.refined.mesh.vertex_count(), s.mesh.vertex_count());
   const Uniformization metric = uniformize(s.mesh, input_lengths);
   ASSERT_TRUE(metric.flow.converged()) << metric.flow.reason;
+  // The metric on the mesh's own edges (after flips: straightened onto them).
+  ASSERT_EQ(metric.mesh_lengths.size(), metric.mesh.edge_count());
   const QuadPolishedMetric polished = polish_hyperbolic_metric(s.mesh, metric.mesh_lengths);
   ASSERT_TRUE(polished.converged) << polished.reason;
   const EdgeData<Quad> quad = refined_hyperbolic_lengths(basis.refined, s.mesh, polished.lengths);
