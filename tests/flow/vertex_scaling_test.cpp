@@ -216,6 +216,36 @@ TEST(VertexScalingFlips, EveryTriangulationOfTheSurfaceReachesTheSameMetric) {
   }
 }
 
+TEST(VertexScalingFlips, PtolemyFlipsKeepTheClass) {
+  // Flip, flow, compare: the surface's class in Penner coordinates on its own triangulation
+  // (lambda*), with every third edge then flipped by Ptolemy (non-Delaunay quadrilaterals
+  // included) and made Delaunay again by Ptolemy, is the same decorated ideal surface: the flow
+  // from it (which finds nothing to flip geodesically) ends at the same u.
+  const Input in = make(test::with_slivers(test::grid_torus(14, 8), 5, 0.05));
+  const HalfedgeMesh& mesh = in.surface.mesh;
+  EdgeData<double> lambda(mesh);
+  for (Index e = 0; e < mesh.edge_count(); ++e) lambda[e] = 2 * std::log(in.lengths[e]);
+  const DelaunayClass surface_class = delaunay_class_log_lengths(mesh, lambda);
+  HalfedgeMesh flipped = mesh;
+  EdgeData<double> flipped_lambda = surface_class.log_lengths;
+  Index flips = 0;
+  for (Index e = 0; e < mesh.edge_count(); e += 3) {
+    const double l = ptolemy_flipped_log_length(flipped, flipped_lambda, e);
+    if (flipped.flip_edge(e)) flipped_lambda[e] = l, ++flips;
+  }
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(mesh.vertex_count());
+  EXPECT_GT(make_delaunay(flipped, flipped_lambda, zero).flips, 0);
+  VertexScalingProblem a(mesh, in.lengths, Background::Euclidean, true);
+  VertexScalingProblem b(flipped, lengths_from_log(flipped_lambda, Background::Euclidean), Background::Euclidean, true);
+  EXPECT_EQ(b.input_delaunay_flips(), 0);
+  const FlowResult ra = ricci_flow(a, zero, {}), rb = ricci_flow(b, zero, {});
+  ASSERT_TRUE(ra.converged() && rb.converged()) << ra.reason << " / " << rb.reason;
+  double worst = 0;
+  for (Index v = 0; v < mesh.vertex_count(); ++v) worst = std::max(worst, std::abs(ra.u[v] - rb.u[v]));
+  EXPECT_LT(worst, 1e-9);
+  std::printf("%lld Ptolemy flips, max |du| %.3g\n", (long long)flips, worst);
+}
+
 TEST(VertexScalingFlips, DelaunayAfterEveryStepAndFailsWithoutFlips) {
   // The adversarial meshes: slivers at degree-3 vertices, on a torus (flat target) and a genus-2
   // surface (hyperbolic target). The fixed triangulation cannot reach zero curvature; with flips
