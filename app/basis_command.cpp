@@ -4,6 +4,7 @@
 #include "cli_support.hpp"
 #include "commands.hpp"
 
+#include "erlangen/io/piecewise_file.hpp"
 #include "erlangen/core/error.hpp"
 #include "erlangen/geometry/edge_length_geometry.hpp"
 #include "erlangen/io/write_mesh.hpp"
@@ -17,7 +18,6 @@
 
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <memory>
 #include <optional>
 
@@ -128,7 +128,7 @@ Action add_basis_command(CLI::App& app, const GlobalOptions& global) {
     write_obj((out / "fundamental_domain.obj").string(), disk_positions, disk_triangles);
 
     j["files"] = {"basis.json", "loops.ply", "fundamental_domain.obj"};
-    std::ofstream((out / "basis.json").string()) << j.dump(2) << "\n";
+    write_text_file((out / "basis.json").string(), j.dump(2) + "\n");
     if (!global.quiet)
       std::printf("%s: genus %d%s, %zu loops through vertex %s, %lld -> %lld faces after refinement\n",
                   o->output.c_str(), basis.genus, doubled ? " (double cover)" : "", basis.loops.size(),

@@ -1,5 +1,6 @@
 #include "cli_support.hpp"
 
+#include "erlangen/io/piecewise_file.hpp"
 #include "erlangen/core/error.hpp"
 #include "erlangen/geometry/edge_length_geometry.hpp"
 #include "erlangen/io/edge_lengths.hpp"
@@ -10,7 +11,6 @@
 
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <iostream>
 #include <numbers>
 #include <stdexcept>
@@ -231,10 +231,14 @@ std::vector<Vec3> common_refinement_positions(const CommonRefinement& r, const H
 std::vector<std::string> write_common_refinement(const std::filesystem::path& folder, const CommonRefinement& r,
                                                  const std::vector<Vec3>& positions) {
   write_obj((folder / "common_refinement.obj").string(), positions, r.mesh.triangles());
-  std::ofstream faces((folder / "common_refinement_faces.txt").string());
-  faces << "# per face of common_refinement.obj: the input face (of the closed mesh the flow ran on) and the final "
-           "triangulation's face it lies in\n";
-  for (Index f = 0; f < r.mesh.face_count(); ++f) faces << r.input_face[std::size_t(f)] << ' ' << r.final_face[std::size_t(f)] << '\n';
+  PiecewiseFile faces((folder / "common_refinement_faces.txt").string());
+  faces.text += "# per face of common_refinement.obj: the input face (of the closed mesh the flow ran on) and the final "
+                "triangulation's face it lies in\n";
+  for (Index f = 0; f < r.mesh.face_count(); ++f) {
+    faces.text += std::to_string(r.input_face[std::size_t(f)]) + ' ' + std::to_string(r.final_face[std::size_t(f)]) + '\n';
+    faces.flush_when_full();
+  }
+  faces.close();
   return {"common_refinement.obj", "common_refinement_faces.txt"};
 }
 

@@ -1,6 +1,7 @@
 #include "cli_support.hpp"
 #include "commands.hpp"
 
+#include "erlangen/io/piecewise_file.hpp"
 #include "erlangen/core/error.hpp"
 #include "erlangen/flow/uniformization.hpp"
 #include "erlangen/geometry/edge_length_geometry.hpp"
@@ -12,7 +13,6 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <memory>
 
@@ -69,7 +69,7 @@ Action add_flow_command(CLI::App& app, const GlobalOptions& global) {
       j["files"].push_back("lengths.txt");
     }
     j["files"].push_back("metric.json");
-    std::ofstream((out / "metric.json").string()) << j.dump(2) << "\n";
+    write_text_file((out / "metric.json").string(), j.dump(2) + "\n");
     if (!u.flow.converged())
       throw SolverError("the flow did not converge (" + std::string(flow_status_name(u.flow.status)) + "): " +
                           u.flow.reason + "; see " + (out / "metric.json").string());

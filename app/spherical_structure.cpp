@@ -1,5 +1,6 @@
 #include "spherical_structure.hpp"
 
+#include "erlangen/io/piecewise_file.hpp"
 #include "erlangen/core/error.hpp"
 #include "erlangen/flow/spherical_uniformization.hpp"
 #include "erlangen/io/write_mesh.hpp"
@@ -12,7 +13,6 @@
 
 #include <algorithm>
 #include <cstdio>
-#include <fstream>
 #include <functional>
 #include <future>
 #include <numeric>
@@ -316,11 +316,15 @@ int run_spherical_structure(const SurfaceWithMetric& input, const SurfaceInput& 
     // As at genus >= 1 (cli_support.hpp), with the sphere's positions; the star of the puncture
     // is in no T' face of the disk: -1.
     write_obj((out / "common_refinement.obj").string(), refinement->positions, refinement->mesh.triangles());
-    std::ofstream faces((out / "common_refinement_faces.txt").string());
-    faces << "# per face of common_refinement.obj: the input face (of the closed mesh the flow ran on) and the final "
-             "triangulation's face of the punctured disk it lies in (-1: the puncture's star)\n";
-    for (Index f = 0; f < refinement->mesh.face_count(); ++f)
-      faces << refinement->input_face[f] << ' ' << (refinement->final_face[f] == kInvalidIndex ? -1 : refinement->final_face[f]) << '\n';
+    PiecewiseFile faces((out / "common_refinement_faces.txt").string());
+    faces.text += "# per face of common_refinement.obj: the input face (of the closed mesh the flow ran on) and the final "
+                  "triangulation's face of the punctured disk it lies in (-1: the puncture's star)\n";
+    for (Index f = 0; f < refinement->mesh.face_count(); ++f) {
+      const Index final_face = refinement->final_face[f] == kInvalidIndex ? -1 : refinement->final_face[f];
+      faces.text += std::to_string(refinement->input_face[f]) + ' ' + std::to_string(final_face) + '\n';
+      faces.flush_when_full();
+    }
+    faces.close();
     files.push_back("common_refinement.obj");
     files.push_back("common_refinement_faces.txt");
   }
@@ -404,7 +408,7 @@ int run_spherical_structure(const SurfaceWithMetric& input, const SurfaceInput& 
   j["files"] = files;
   seconds["total"] = since(start);
   j["seconds"] = seconds;
-  std::ofstream((out / "structure.json").string()) << j.dump(2) << "\n";
+  write_text_file((out / "structure.json").string(), j.dump(2) + "\n");
   if (!global.quiet)
     std::printf("%s: genus 0%s, spherical, %lld flips, %lld inverted faces%s, angle error mean %.3g max %.3g rad, cross-ratio error %.2g, atlas residual %.2g, %.2f s\n",
                 out.string().c_str(), doubled ? " (double)" : "", static_cast<long long>(map.flow.flips), static_cast<long long>(map.inverted_faces),

@@ -36,7 +36,6 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <future>
 #include <memory>
 #include <numbers>
@@ -699,7 +698,7 @@ Action add_structure_command(CLI::App& app, const GlobalOptions& global) {
     files.push_back("structure.json");
     j["files"] = files;
     j["seconds"] = seconds;
-    std::ofstream((out / "structure.json").string()) << j.dump(2) << "\n";
+    write_text_file((out / "structure.json").string(), j.dump(2) + "\n");
     if (!global.quiet)
       std::printf("%s: genus %d, relation residual %.2g, side mismatch %.2g, %zu charts (transition residual %.2g), %zu tiles, %.2f s\n",
                   o->output.c_str(), genus, group.relation_residual, group.max_side_mismatch, atlas.charts.size(),

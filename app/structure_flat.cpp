@@ -3,6 +3,7 @@
 // again from the holomorphic 1-form, the affine atlas, a 3x3 block of the universal cover.
 #include "structure_flat.hpp"
 
+#include "erlangen/io/piecewise_file.hpp"
 #include "erlangen/core/error.hpp"
 #include "erlangen/geometry/triangle_geometry.hpp"
 #include "erlangen/io/write_mesh.hpp"
@@ -22,7 +23,6 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <future>
 #include <numbers>
 #include <optional>
@@ -469,7 +469,7 @@ int run_flat_structure(const SurfaceWithMetric& input, const FlowFlags& flow_fla
   j["files"] = files;
   seconds["structure"] = since(start);
   j["seconds"] = seconds;
-  std::ofstream((out / "structure.json").string()) << j.dump(2) << "\n";
+  write_text_file((out / "structure.json").string(), j.dump(2) + "\n");
   if (!global.quiet)
     std::printf("%s: genus 1 (flat), tau = %.9f + %.9f i, holomorphic form %.9f + %.9f i, side mismatch %.2g, %.2f s\n",
                 request.output.c_str(), lattice.reduced.tau.real(), lattice.reduced.tau.imag(),

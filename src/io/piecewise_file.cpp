@@ -35,4 +35,10 @@ void PiecewiseFile::flush() {
   text.clear();
 }
 
+void write_text_file(const std::string& path, std::string text) {
+  PiecewiseFile file(path);
+  file.text = std::move(text);
+  file.close();
+}
+
 }  // namespace erlangen

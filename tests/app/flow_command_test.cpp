@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -181,6 +182,18 @@ TEST(FlowCommand, UnconvergedRunsFailAndWriteNoMetric) {
   EXPECT_EQ(j["converged"], false);
   EXPECT_EQ(j["status"], "max_iterations");
   EXPECT_FALSE(fs::exists(dir / "o" / "lengths.txt"));
+}
+
+TEST(FlowCommand, AnOutputThatCannotBeWrittenIsAnError) {
+  // metric.json in the way as a folder: the write fails, and the run says so and fails, rather
+  // than exiting 0 without its document.
+  const fs::path dir = test::temp_dir("flow_unwritable");
+  const fs::path mesh = generate(dir, "torus", "1000");
+  fs::create_directories(dir / "o" / "metric.json");
+  const auto r = test::run_cli({"flow", mesh.string(), "-o", (dir / "o").string(), "-q"});
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.err.find((dir / "o" / "metric.json").string() + ": cannot write (Is a directory)"), std::string::npos) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
 }
 
 TEST(FlowCommand, SurfacesWithBoundaryFlowThroughTheirDouble) {

@@ -37,4 +37,10 @@ class PiecewiseFile {
   std::FILE* file_;
 };
 
+// Writes `text` to `path` whole (the JSON documents), with the same checks as PiecewiseFile: a
+// file that cannot be opened, written or closed gives "PATH: cannot write (REASON)", never a
+// silently missing or truncated output.
+// \throw InputError
+void write_text_file(const std::string& path, std::string text);
+
 }  // namespace erlangen
