@@ -9,12 +9,11 @@
 
 #include <algorithm>
 #include <bit>
-#include <cerrno>
 #include <charconv>
 #include <cmath>
-#include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <utility>
 
 namespace erlangen {
 namespace {
@@ -41,16 +40,6 @@ void append_le(std::string& out, T x) {
   std::memcpy(raw, &x, sizeof(T));
   if constexpr (std::endian::native == std::endian::big) std::reverse(raw, raw + sizeof(T));
   out.append(raw, sizeof(T));
-}
-
-void write_file(const std::string& path, const std::string& bytes) {
-  std::FILE* f = std::fopen(path.c_str(), "wb");
-  if (!f) fail(path, std::string("cannot write (") + std::strerror(errno) + ")");
-  const std::size_t written = std::fwrite(bytes.data(), 1, bytes.size(), f);
-  const int write_errno = errno;
-  const bool closed = std::fclose(f) == 0;
-  if (written != bytes.size()) fail(path, std::string("cannot write (") + std::strerror(write_errno) + ")");
-  if (!closed) fail(path, std::string("cannot write (") + std::strerror(errno) + ")");
 }
 
 // The checks every writer needs: finite positions and triangles indexing existing vertices.
@@ -115,7 +104,7 @@ void write_obj(const std::string& path, const std::vector<Vec3>& positions, cons
     std::string material = "newmtl material0\nKa 1 1 1\nKd 1 1 1\nKs 0 0 0\nillum 1\nmap_Kd ";
     material += attributes.texture_image;
     material += "\n";
-    write_file(mtl.string(), material);
+    write_text_file(mtl.string(), std::move(material));
     mtl_name = mtl.filename().string();
   }
   PiecewiseFile file(path);
@@ -208,7 +197,7 @@ void write_ply(const std::string& path, const std::vector<Vec3>& positions, cons
       if (!fc.empty()) out.append(reinterpret_cast<const char*>(fc[t].data()), 3);
     }
   }
-  write_file(path, out);
+  write_text_file(path, std::move(out));
 }
 
 void write_off(const std::string& path, const std::vector<Vec3>& positions, const std::vector<Triangle>& triangles) {
@@ -225,7 +214,7 @@ void write_off(const std::string& path, const std::vector<Vec3>& positions, cons
     }
     out += '\n';
   }
-  write_file(path, out);
+  write_text_file(path, std::move(out));
 }
 
 void write_mesh(const std::string& path, const std::vector<Vec3>& positions, const std::vector<Triangle>& triangles,
