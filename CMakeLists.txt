@@ -32,6 +32,7 @@ set(ERLANGEN_WARNINGS -Wall -Wextra -Wpedantic -Wswitch -Wshadow=local)
 
 add_library(erlangen STATIC
   src/core/error.cpp
+  src/core/status.cpp
   src/flow/circle_packing.cpp
   src/flow/common_refinement.cpp
   src/flow/conformal_accuracy.cpp
@@ -62,6 +63,8 @@ add_library(erlangen STATIC
   src/hyperbolic/mobius.cpp
   src/hyperbolic/poincare.cpp
   src/io/edge_lengths.cpp
+  src/io/metric_json.cpp
+  src/io/structure_json.cpp
   src/io/piecewise_file.cpp
   src/io/read_mesh.cpp
   src/io/read_obj.cpp
@@ -87,11 +90,17 @@ add_library(erlangen STATIC
   src/structure/atlas.cpp
   src/structure/geodesic_domain.cpp
   src/structure/universal_cover.cpp
+  src/structure/surface_structure.cpp
+  src/structure/flat_structure.cpp
+  src/structure/hyperbolic_structure.cpp
+  src/structure/spherical_structure.cpp
   src/render/convergence_plot.cpp
   src/render/line_plot.cpp
   src/render/geodesic_domain_figure.cpp
   src/render/surface_figure.cpp
   src/render/universal_cover_figure.cpp
+  src/render/structure_figures.cpp
+  src/render/structure_outputs.cpp
   src/topology/basis_check.cpp
   src/topology/canonical_basis.cpp
   src/topology/fundamental_domain.cpp
@@ -105,7 +114,7 @@ add_library(erlangen STATIC
 target_include_directories(erlangen PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 # libquadmath (ships with GCC): __float128 transcendental functions for the quadruple-precision
 # metric polish and layouts (quad_polish.hpp).
-target_link_libraries(erlangen PUBLIC Eigen3::Eigen quadmath PRIVATE CHOLMOD::CHOLMOD OpenMP::OpenMP_CXX)
+target_link_libraries(erlangen PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json quadmath PRIVATE CHOLMOD::CHOLMOD OpenMP::OpenMP_CXX)
 set_source_files_properties(src/linalg/sparse_cholesky.cpp PROPERTIES COMPILE_DEFINITIONS ERLANGEN_HAVE_CHOLMOD)
 target_compile_options(erlangen PRIVATE ${ERLANGEN_WARNINGS})
 
@@ -126,9 +135,7 @@ add_executable(erlangen_cli
   app/group_command.cpp
   app/info_command.cpp
   app/main.cpp
-  app/spherical_structure.cpp
   app/structure_command.cpp
-  app/structure_flat.cpp
 )
 set_target_properties(erlangen_cli PROPERTIES OUTPUT_NAME erlangen RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 target_link_libraries(erlangen_cli PRIVATE erlangen CLI11::CLI11 nlohmann_json::nlohmann_json)

@@ -1,18 +1,15 @@
 #include "cli_support.hpp"
 
-#include "erlangen/io/piecewise_file.hpp"
 #include "erlangen/core/error.hpp"
 #include "erlangen/geometry/edge_length_geometry.hpp"
 #include "erlangen/io/edge_lengths.hpp"
 #include "erlangen/io/read_mesh.hpp"
-#include "erlangen/io/write_mesh.hpp"
 
 #include <unistd.h>
 
 #include <cmath>
 #include <cstdio>
 #include <iostream>
-#include <numbers>
 #include <stdexcept>
 
 namespace erlangen::cli {
@@ -97,149 +94,8 @@ SurfaceWithMetric load_surface_with_metric(const SurfaceInput& input, const Flow
   return result;
 }
 
-nlohmann::json flow_summary_json(const FlowResult& flow) {
-  nlohmann::json j;
-  j["method"] = flow_method_name(flow.method);
-  j["converged"] = flow.converged();
-  j["status"] = flow_status_name(flow.status);
-  j["reason"] = flow.reason;
-  j["iterations"] = flow.iterations;
-  j["max_curvature_error"] = flow.max_curvature_error;
-  j["total_area"] = flow.total_area;
-  j["seconds"] = flow.seconds;
-  if (!flow.linear_solver.empty()) j["linear_solver"] = flow.linear_solver;
-  j["flips"] = flow.flips;
-  j["input_delaunay_flips"] = flow.input_delaunay_flips;
-  j["symbolic_analyses"] = flow.symbolic_analyses;
-  j["factorizations"] = flow.factorizations;
-  j["cg_iterations"] = flow.cg_iterations;
-  nlohmann::json history = nlohmann::json::array();
-  for (const FlowIterate& it : flow.history)
-    history.push_back({{"iteration", it.iteration},
-                       {"max_curvature_error", it.max_curvature_error},
-                       {"energy", it.energy},
-                       {"step", it.step},
-                       {"seconds", it.seconds}});
-  j["history"] = std::move(history);
-  return j;
-}
-
-nlohmann::json common_refinement_json(const CommonRefinement& r, bool used) {
-  return {{"used", used},
-          {"valid", r.valid},
-          {"reason", r.reason},
-          {"vertices", r.mesh.vertex_count()},
-          {"edges", r.mesh.edge_count()},
-          {"faces", r.mesh.face_count()},
-          {"crossings", r.crossings.size()},
-          {"pieces", r.pieces},
-          {"coincident_edges", r.coincident_edges},
-          {"longest_route", r.longest_route},
-          {"max_curvature_error", r.max_curvature_error},
-          {"area", r.area},
-          {"max_length_mismatch", r.max_length_mismatch},
-          {"max_input_length_mismatch", r.max_input_length_mismatch},
-          {"shortest_edge", r.shortest_edge},
-          {"longest_edge", r.longest_edge},
-          {"tracking_seconds", r.tracking_seconds},
-          {"geometry_seconds", r.geometry_seconds}};
-}
-
-nlohmann::json uniformization_json(const Uniformization& u, const FlowFlags& flags) {
-  nlohmann::json j = flow_summary_json(u.flow);
-  j["geometry"] = background_name(u.background);
-  j["scheme"] = conformal_scheme_name(u.scheme);
-  j["tolerance"] = flags.tolerance;
-  j["metric_source"] = flags.lengths_path.empty() ? "positions" : "lengths";
-  const double chi = u.mesh.euler_characteristic();
-  if (u.background == Background::Hyperbolic) j["expected_area"] = -2 * std::numbers::pi * chi;
-  j["surface"] = {{"vertices", u.mesh.vertex_count()},
-                  {"edges", u.mesh.edge_count()},
-                  {"faces", u.mesh.face_count()},
-                  {"genus", u.genus},
-                  {"euler_characteristic", int(chi)}};
-  if (u.scheme == ConformalScheme::CirclePacking)
-    j["fit"] = {{"max_relative_length_error", u.packing.max_relative_length_error},
-                {"mean_relative_length_error", u.packing.mean_relative_length_error},
-                {"clamped_edges", u.packing.clamped_edges},
-                {"reduced_vertices", u.packing.reduced_vertices}};
-  else
-    j["fit"] = nullptr;  // vertex scaling starts from the input metric itself
-  if (u.straightened) {
-    const StraightenedMetric& s = *u.straightened;
-    j["straightening"] = {{"valid", s.valid},
-                          {"reason", s.reason},
-                          {"flips", s.flips},
-                          {"moved_edges", s.moved_edges},
-                          {"longest_path", s.longest_path},
-                          {"max_curvature_error", s.max_curvature_error},
-                          {"area", s.area},
-                          {"invalid_faces", s.invalid_faces.size()},
-                          {"tracking_seconds", s.tracking_seconds},
-                          {"straightening_seconds", s.straightening_seconds}};
-  } else {
-    j["straightening"] = nullptr;  // no flips (or no converged metric to straighten)
-  }
-  if (u.refinement) {
-    j["common_refinement"] = common_refinement_json(*u.refinement, uses_common_refinement(u));
-  } else {
-    j["common_refinement"] = nullptr;  // not needed: no flips, or the straightened input is valid
-  }
-  j["conformal_accuracy"] = {{"max_log_cross_ratio_error", u.accuracy.max_log_cross_ratio_error},
-                             {"mean_log_cross_ratio_error", u.accuracy.mean_log_cross_ratio_error},
-                             {"compared_edges", u.accuracy.compared_edges},
-                             {"interior_edges", u.accuracy.interior_edges}};
-  if (u.double_report) {
-    const DoubleCoverReport& d = *u.double_report;
-    j["double_cover"] = {{"genus", d.genus},
-                         {"original_faces", d.original_faces},
-                         {"mirror_symmetry_error", d.mirror_symmetry_error},
-                         {"boundary_geodesic_curvature", d.boundary_geodesic_curvature}};
-  } else {
-    j["double_cover"] = nullptr;
-  }
-  j["files"] = nlohmann::json::array();
-  return j;
-}
-
-bool uses_common_refinement(const Uniformization& u) {
-  return u.flow.converged() && u.mesh_lengths.size() != u.mesh.edge_count() && u.refinement && u.refinement->valid;
-}
-
-void require_usable_metric(const Uniformization& u, bool accepts_refinement) {
-  const FlowResult& flow = u.flow;
-  if (!flow.converged())
-    throw SolverError("the flow did not converge (" + std::string(flow_status_name(flow.status)) + "): " + flow.reason);
-  if (accepts_refinement && uses_common_refinement(u)) return;
-  if (u.mesh_lengths.size() != u.mesh.edge_count())
-    throw SolverError("the vertex-scaling flow flipped " + std::to_string(flow.flips) + " edges and " +
-                      (u.straightened ? u.straightened->reason : std::string("the input's edges were not straightened")) +
-                      (u.refinement && !u.refinement->valid ? "; the common refinement failed too: " + u.refinement->reason
-                                                            : std::string()) +
-                      "; use --scheme vertex-scaling-fixed or circle-packing");
-}
-
-std::vector<Vec3> common_refinement_positions(const CommonRefinement& r, const HalfedgeMesh& closed,
-                                              const std::vector<Vec3>& closed_positions) {
-  std::vector<Vec3> positions(closed_positions.begin(), closed_positions.begin() + r.input_vertices);
-  for (const RefinementCrossing& x : r.crossings)
-    positions.push_back((1 - x.s) * closed_positions[std::size_t(closed.tail(2 * x.input_edge))] +
-                        x.s * closed_positions[std::size_t(closed.head(2 * x.input_edge))]);
-  return positions;
-}
-
-std::vector<std::string> write_common_refinement(const std::filesystem::path& folder, const CommonRefinement& r,
-                                                 const std::vector<Vec3>& positions) {
-  write_obj((folder / "common_refinement.obj").string(), positions, r.mesh.triangles());
-  PiecewiseFile faces((folder / "common_refinement_faces.txt").string());
-  faces.text += "# per face of common_refinement.obj: the input face (of the closed mesh the flow ran on) and the final "
-                "triangulation's face it lies in\n";
-  for (Index f = 0; f < r.mesh.face_count(); ++f) {
-    faces.text += std::to_string(r.input_face[std::size_t(f)]) + ' ' + std::to_string(r.final_face[std::size_t(f)]) + '\n';
-    faces.flush_when_full();
-  }
-  faces.close();
-  return {"common_refinement.obj", "common_refinement_faces.txt"};
+MetricSource metric_source(const FlowFlags& flags) {
+  return flags.lengths_path.empty() ? MetricSource::Positions : MetricSource::Lengths;
 }
 
 }  // namespace erlangen::cli

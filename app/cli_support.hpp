@@ -8,10 +8,6 @@
 #include "erlangen/mesh/polygon_soup.hpp"
 #include "erlangen/mesh/surface_builder.hpp"
 
-#include <nlohmann/json.hpp>
-
-#include <filesystem>
-
 #include <string>
 #include <vector>
 
@@ -54,24 +50,7 @@ struct SurfaceWithMetric {
 SurfaceWithMetric load_surface_with_metric(const SurfaceInput& input, const FlowFlags& flags,
                                            const GlobalOptions& global);
 
-// metric.json (docs/metric.md).
-nlohmann::json flow_summary_json(const FlowResult& flow);
-nlohmann::json uniformization_json(const Uniformization& u, const FlowFlags& flags);
-// flow.common_refinement (docs/metric.md); `used`: the pipeline ran on it.
-nlohmann::json common_refinement_json(const CommonRefinement& r, bool used);
-
-// The metric the structure pipelines can use, u.mesh_lengths: a converged flow, and after flips a
-// valid straightening of the input's edges, or (accepts_refinement) a valid common refinement. \throw SolverError saying why not (for a failed
-// straightening naming the schemes that work on the input's own triangulation).
-void require_usable_metric(const Uniformization& u, bool accepts_refinement = false);
-// Whether the metric lives on u.refinement (the straightening was refused, the refinement valid).
-bool uses_common_refinement(const Uniformization& u);
-// The refinement's vertices on the closed mesh (crossings at s along their input edge).
-std::vector<Vec3> common_refinement_positions(const CommonRefinement& r, const HalfedgeMesh& closed,
-                                              const std::vector<Vec3>& closed_positions);
-// common_refinement.obj (3D positions) and common_refinement_faces.txt (per face: input face,
-// final face); returns the files' names.
-std::vector<std::string> write_common_refinement(const std::filesystem::path& folder, const CommonRefinement& r,
-                                                 const std::vector<Vec3>& positions);
+// What the lengths are: the positions' (no --lengths) or given.
+MetricSource metric_source(const FlowFlags& flags);
 
 }  // namespace erlangen::cli

@@ -9,6 +9,8 @@
 #include "erlangen/render/canvas.hpp"
 #include "erlangen/render/convergence_plot.hpp"
 
+#include "erlangen/io/metric_json.hpp"
+
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -41,7 +43,7 @@ Action add_flow_command(CLI::App& app, const GlobalOptions& global) {
     const Uniformization u = uniformize(input.surface.mesh, input.lengths, options);
     end_progress(global);
 
-    nlohmann::json j = uniformization_json(u, o->flow);
+    nlohmann::json j = uniformization_json(u, o->flow.tolerance, metric_source(o->flow));
     if (o->compare) {
       // The other method from the same start, for the paper's Fig. 9.
       // Gradient descent converges linearly: it runs to max(tolerance, 1e-8) (the paper's
@@ -71,8 +73,7 @@ Action add_flow_command(CLI::App& app, const GlobalOptions& global) {
     j["files"].push_back("metric.json");
     write_text_file((out / "metric.json").string(), j.dump(2) + "\n");
     if (!u.flow.converged())
-      throw SolverError("the flow did not converge (" + std::string(flow_status_name(u.flow.status)) + "): " +
-                          u.flow.reason + "; see " + (out / "metric.json").string());
+      throw SolverError(u.flow.outcome().reason + "; see " + (out / "metric.json").string());
     if (!global.quiet)
       std::printf("%s: %s metric, %d iterations, max |K| %.3g, area %.12g, %.2f s\n", o->output.c_str(),
                   background_name(u.background), u.flow.iterations, u.flow.max_curvature_error, u.flow.total_area,

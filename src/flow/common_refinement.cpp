@@ -604,4 +604,18 @@ CommonRefinement common_refinement(const HalfedgeMesh& input, const HalfedgeMesh
   return result;
 }
 
+Outcome CommonRefinement::outcome() const {
+  return valid ? Outcome::success() : Outcome::failure(Status::Failed, "the common refinement failed: " + reason);
+}
+
+std::vector<Vec3> common_refinement_positions(const CommonRefinement& r, const HalfedgeMesh& input,
+                                              const std::vector<Vec3>& input_positions) {
+  std::vector<Vec3> positions(input_positions.begin(), input_positions.begin() + r.input_vertices);
+  positions.reserve(positions.size() + r.crossings.size());
+  for (const RefinementCrossing& x : r.crossings)
+    positions.push_back((1 - x.s) * input_positions[std::size_t(input.tail(2 * x.input_edge))] +
+                        x.s * input_positions[std::size_t(input.head(2 * x.input_edge))]);
+  return positions;
+}
+
 }  // namespace erlangen

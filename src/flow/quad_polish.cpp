@@ -96,4 +96,8 @@ QuadPolishedMetric polish_hyperbolic_metric(const HalfedgeMesh& mesh, const Edge
   return finish();
 }
 
+Outcome QuadPolishedMetric::outcome() const {
+  return converged ? Outcome::success() : Outcome::failure(Status::NotConverged, "quadruple-precision polish: " + reason);
+}
+
 }  // namespace erlangen

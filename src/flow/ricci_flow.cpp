@@ -24,6 +24,12 @@ const char* flow_method_name(FlowMethod method) {
   return "unknown";
 }
 
+Outcome FlowResult::outcome() const {
+  if (converged()) return Outcome::success();
+  return Outcome::failure(status == FlowStatus::NoSolution ? Status::NoSolution : Status::NotConverged,
+                          "the flow did not converge (" + std::string(flow_status_name(status)) + "): " + reason);
+}
+
 const char* flow_status_name(FlowStatus status) {
   switch (status) {
     case FlowStatus::Converged: return "converged";

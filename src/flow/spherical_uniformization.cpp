@@ -650,4 +650,10 @@ SphericalUniformization uniformize_sphere(const HalfedgeMesh& mesh, const EdgeDa
   return result;
 }
 
+Outcome SphericalUniformization::outcome() const {
+  if (converged()) return Outcome::success();
+  return Outcome::failure(flow.status == FlowStatus::NoSolution ? Status::NoSolution : Status::NotConverged,
+                          "the map to the sphere failed: " + reason);
+}
+
 }  // namespace erlangen

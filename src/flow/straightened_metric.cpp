@@ -102,4 +102,8 @@ StraightenedMetric straighten_input_edges(const HalfedgeMesh& input, const Halfe
   return result;
 }
 
+Outcome StraightenedMetric::outcome() const {
+  return valid ? Outcome::success() : Outcome::failure(Status::Failed, reason);
+}
+
 }  // namespace erlangen

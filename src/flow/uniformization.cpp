@@ -118,4 +118,22 @@ Uniformization uniformize(const HalfedgeMesh& mesh, const EdgeData<double>& leng
   return result;
 }
 
+const char* metric_source_name(MetricSource s) { return s == MetricSource::Lengths ? "lengths" : "positions"; }
+
+bool Uniformization::uses_common_refinement() const {
+  return flow.converged() && mesh_lengths.size() != mesh.edge_count() && refinement && refinement->valid;
+}
+
+Outcome Uniformization::usable_metric(bool accepts_refinement) const {
+  if (!flow.converged()) return flow.outcome();
+  if (accepts_refinement && uses_common_refinement()) return Outcome::success();
+  if (mesh_lengths.size() == mesh.edge_count()) return Outcome::success();
+  return Outcome::failure(
+      Status::Failed, "the vertex-scaling flow flipped " + std::to_string(flow.flips) + " edges and " +
+                          (straightened ? straightened->reason : std::string("the input's edges were not straightened")) +
+                          (refinement && !refinement->valid ? "; the common refinement failed too: " + refinement->reason
+                                                            : std::string()) +
+                          "; use --scheme vertex-scaling-fixed or circle-packing");
+}
+
 }  // namespace erlangen

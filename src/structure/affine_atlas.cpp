@@ -161,4 +161,10 @@ AffineAtlas affine_atlas(const FundamentalDomain& domain, const std::vector<Quad
   return atlas_from_positions<Quad>(domain, position, lattice);
 }
 
+Outcome AffineAtlas::outcome() const {
+  if (uncovered_faces == 0 && folded_faces == 0) return Outcome::success();
+  return Outcome::failure(Status::PrecisionLost, "the flat atlas lost precision: " + std::to_string(uncovered_faces) +
+                                                     " faces in no chart and " + std::to_string(folded_faces) + " folded in a chart");
+}
+
 }  // namespace erlangen

@@ -623,4 +623,13 @@ HyperbolicAtlas hyperbolic_atlas(const FundamentalDomain& domain, const Hyperbol
   return atlas;
 }
 
+Outcome HyperbolicAtlas::outcome(double max_residual_allowed) const {
+  const double residual = max_residual();
+  if (all_injective && covers_every_face && residual <= max_residual_allowed) return Outcome::success();
+  return Outcome::failure(Status::PrecisionLost,
+                          "the atlas lost precision: " + std::string(!covers_every_face ? "its charts miss faces"
+                                                                     : !all_injective   ? "a chart folds over itself"
+                                                                                        : "transitions miss by " + std::to_string(residual)));
+}
+
 }  // namespace erlangen

@@ -377,4 +377,8 @@ WordGroup word_group(const HalfedgeMesh& surface, const EdgeData<Quad>& lengths,
   return out;
 }
 
+Outcome WordGroup::outcome() const {
+  return ok ? Outcome::success() : Outcome::failure(Status::Failed, "word group: " + reason);
+}
+
 }  // namespace erlangen

@@ -47,6 +47,12 @@ std::string canonical_basis_status_message(CanonicalBasisStatus status) {
   return "unknown status";
 }
 
+Outcome CanonicalBasis::outcome() const {
+  if (status == CanonicalBasisStatus::Ok) return Outcome::success();
+  return Outcome::failure(status == CanonicalBasisStatus::Failed ? Status::Failed : Status::InvalidInput,
+                          "canonical basis: " + canonical_basis_status_message(status) + (reason.empty() ? "" : ": " + reason));
+}
+
 namespace {
 
 struct Failure : std::runtime_error {

@@ -1,5 +1,5 @@
 // `erlangen structure` end to end on the built-in genus-2 surface (the main job).
-#include "../structure/structure_pipeline.hpp"
+#include "structure_test_support.hpp"
 #include "../test_meshes.hpp"
 #include "../test_support.hpp"
 #include "erlangen/io/write_mesh.hpp"

@@ -5,7 +5,7 @@
 #include "erlangen/flow/common_refinement.hpp"
 
 #include "erlangen/flow/uniformization.hpp"
-#include "../structure/structure_pipeline.hpp"
+#include "structure_test_support.hpp"
 #include "../test_meshes.hpp"
 
 #include <gtest/gtest.h>

@@ -3,7 +3,7 @@
 // cannot reach zero curvature.
 #include "erlangen/flow/straightened_metric.hpp"
 
-#include "../structure/structure_pipeline.hpp"
+#include "structure_test_support.hpp"
 #include "../test_meshes.hpp"
 
 #include <gtest/gtest.h>

@@ -3,7 +3,7 @@
 #include "erlangen/structure/atlas.hpp"
 
 #include "erlangen/hyperbolic/klein.hpp"
-#include "structure_pipeline.hpp"
+#include "structure_test_support.hpp"
 
 #include <gtest/gtest.h>
 
@@ -17,54 +17,54 @@ namespace {
 
 // Coarser meshes and genus >= 3 do not reach the 1e-9 side mismatch yet (see
 // FuchsianGroup.SidesPairAndTheCanonicalRelationHolds).
-const test::Pipeline& genus_two() { return test::shared_genus_two(); }
+const test::StructureRun& genus_two() { return test::shared_genus_two(); }
 
 const HyperbolicAtlas& genus_two_atlas() {
-  static const HyperbolicAtlas a = hyperbolic_atlas(genus_two().domain, genus_two().layout, genus_two().group);
+  static const HyperbolicAtlas a = hyperbolic_atlas(genus_two().domain(), genus_two().layout(), genus_two().group());
   return a;
 }
 
 TEST(GroupWord, ReducesInvertsAndRoundTrips) {
-  const test::Pipeline& p = genus_two();
+  const test::StructureRun& p = genus_two();
   EXPECT_EQ(reduced({1, 2, -2, -1, 3}), GroupWord({3}));
-  EXPECT_EQ(inverse({1, -2, 3}), GroupWord({-3, 2, -1}));
-  EXPECT_EQ(word_string(p.group, {1, -4}), "a1 b2^-1");
-  EXPECT_EQ(parse_word(p.group, "a1 b2^-1"), GroupWord({1, -4}));
-  EXPECT_EQ(word_string(p.group, {}), "1");
-  EXPECT_THROW(parse_word(p.group, "c1"), std::invalid_argument);
+  EXPECT_EQ(inverse(GroupWord{1, -2, 3}), GroupWord({-3, 2, -1}));
+  EXPECT_EQ(word_string(p.group(), {1, -4}), "a1 b2^-1");
+  EXPECT_EQ(parse_word(p.group(), "a1 b2^-1"), GroupWord({1, -4}));
+  EXPECT_EQ(word_string(p.group(), {}), "1");
+  EXPECT_THROW(parse_word(p.group(), "c1"), std::invalid_argument);
   // The paper's convention: in "a1 b1" a1 acts first.
-  const Eigen::Matrix3d ab = word_matrix(p.group, {1, 2});
-  EXPECT_LT((ab - p.group.generators[1] * p.group.generators[0]).cwiseAbs().maxCoeff(), 1e-9 * ab.cwiseAbs().maxCoeff());
+  const Eigen::Matrix3d ab = word_matrix(p.group(), {1, 2});
+  EXPECT_LT((ab - p.group().generators[1] * p.group().generators[0]).cwiseAbs().maxCoeff(), 1e-9 * ab.cwiseAbs().maxCoeff());
   // The canonical relation as a word is the identity.
-  const Eigen::Matrix3d relator = word_matrix(p.group, {1, 2, -1, -2, 3, 4, -3, -4});
+  const Eigen::Matrix3d relator = word_matrix(p.group(), {1, 2, -1, -2, 3, 4, -3, -4});
   EXPECT_LT(hyperbolic_distance(relator * HyperboloidPoint(0, 0, 1), HyperboloidPoint(0, 0, 1)), 1e-8);
 }
 
 TEST(HyperbolicAtlas, SideWordsAgreeWithTheLayout) {
-  const test::Pipeline& p = genus_two();
-  const std::size_t n = p.domain.sides.size();
+  const test::StructureRun& p = genus_two();
+  const std::size_t n = p.domain().sides.size();
   for (std::size_t k = 0; k < n; ++k) {
     // The word's matrix moves the partner side's vertices onto this side's like the side map does.
-    const Eigen::Matrix3d t = word_matrix(p.group, side_map_word(p.domain, p.group, int(k)));
-    const DomainSide& side = p.domain.sides[k];
-    const DomainSide& partner = p.domain.sides[std::size_t(side.partner)];
+    const Eigen::Matrix3d t = word_matrix(p.group(), side_map_word(p.domain(), p.group(), int(k)));
+    const DomainSide& side = p.domain().sides[k];
+    const DomainSide& partner = p.domain().sides[std::size_t(side.partner)];
     double worst = 0;
     for (std::size_t i = 0; i < side.halfedges.size(); ++i) {
-      const Index v = p.domain.disk.tail(side.halfedges[i]);
-      const Index w = p.domain.disk.head(partner.halfedges[partner.halfedges.size() - 1 - i]);
-      worst = std::max(worst, hyperbolic_distance(t * p.layout.hyperboloid[std::size_t(w)], p.layout.hyperboloid[std::size_t(v)]));
+      const Index v = p.domain().disk.tail(side.halfedges[i]);
+      const Index w = p.domain().disk.head(partner.halfedges[partner.halfedges.size() - 1 - i]);
+      worst = std::max(worst, hyperbolic_distance(t * p.layout().hyperboloid[std::size_t(w)], p.layout().hyperboloid[std::size_t(v)]));
     }
     EXPECT_LT(worst, 1e-9) << side.label;
   }
 }
 
 TEST(HyperbolicAtlas, ChartsCoverTheSurfaceInjectively) {
-  const test::Pipeline& p = genus_two();
+  const test::StructureRun& p = genus_two();
   const HyperbolicAtlas& atlas = genus_two_atlas();
   ASSERT_EQ(atlas.charts.size(), 6u);  // interior, 2g side pairs, base point
   EXPECT_EQ(atlas.charts.front().name, "interior");
   EXPECT_EQ(atlas.charts.back().name, "base point");
-  std::vector<int> covered(std::size_t(p.basis.refined.mesh.face_count()), 0);
+  std::vector<int> covered(std::size_t(p.basis().refined.mesh.face_count()), 0);
   for (const AtlasChart& c : atlas.charts) {
     SCOPED_TRACE(c.name);
     EXPECT_TRUE(c.injective);
@@ -81,12 +81,12 @@ TEST(HyperbolicAtlas, ChartsCoverTheSurfaceInjectively) {
   // it (the 4g copies of the base vertex get one position: seam_mismatch above), by 4g different
   // group elements.
   const AtlasChart& base = atlas.charts.back();
-  EXPECT_TRUE(std::binary_search(base.vertices.begin(), base.vertices.end(), p.basis.base_vertex));
+  EXPECT_TRUE(std::binary_search(base.vertices.begin(), base.vertices.end(), p.basis().base_vertex));
   EXPECT_GE(std::set<GroupWord>(base.face_words.begin(), base.face_words.end()).size(), 8u);
 }
 
 TEST(HyperbolicAtlas, TransitionsHoldOnEverySharedVertex) {
-  const test::Pipeline& p = genus_two();
+  const test::StructureRun& p = genus_two();
   const HyperbolicAtlas& atlas = genus_two_atlas();
   EXPECT_LT(atlas.max_transition_residual, 1e-9);
   EXPECT_LT(atlas.max_klein_transition_residual, 1e-9);
@@ -103,7 +103,7 @@ TEST(HyperbolicAtlas, TransitionsHoldOnEverySharedVertex) {
     // origins, it gives the same matrix.
     const QuadFrame Jq = QuadPoint(1, 1, -1).asDiagonal();
     const QuadFrame& to = atlas.charts[std::size_t(t.to)].origin;
-    const Eigen::Matrix3d again = QuadFrame(Jq * to.transpose() * Jq * quad_word_matrix(p.group, parse_word(p.group, word_string(p.group, t.word))) *
+    const Eigen::Matrix3d again = QuadFrame(Jq * to.transpose() * Jq * quad_word_matrix(p.group(), parse_word(p.group(), word_string(p.group(), t.word))) *
                                             atlas.charts[std::size_t(t.from)].origin)
                                       .cast<double>();
     EXPECT_LT((again - t.map).cwiseAbs().maxCoeff(), 1e-12 * t.map.cwiseAbs().maxCoeff());
@@ -129,13 +129,13 @@ TEST(HyperbolicAtlas, TransitionsHoldOnEverySharedVertex) {
 // 1.2e-11. Here the frames are moved off the group by F diag(1 + 1e-11, 1, 1), which keeps every
 // vertex where it was (the third column) and so the sides' match: the charts must not notice.
 TEST(HyperbolicAtlas, FramesSlightlyOffTheLorentzGroupKeepTheCharts) {
-  const test::Pipeline& p = genus_two();
-  HyperbolicLayout off_group = p.layout;
+  const test::StructureRun& p = genus_two();
+  HyperbolicLayout off_group = p.layout();
   QuadFrame stretch = QuadFrame::Identity();
   stretch(0, 0) += Quad(1e-11);
   for (QuadFrame& f : off_group.halfedge_frame)
     if (f(2, 2) != 0) f = f * stretch;  // boundary halfedges keep their zero frames
-  const HyperbolicAtlas off = hyperbolic_atlas(p.domain, off_group, p.group);
+  const HyperbolicAtlas off = hyperbolic_atlas(p.domain(), off_group, p.group());
   const HyperbolicAtlas& on = genus_two_atlas();
   ASSERT_EQ(off.charts.size(), on.charts.size());
   // Before the charts used exact frame inverses: transitions 1.0e-8 and seams up to 3.2e-9 here;

@@ -3,7 +3,9 @@
 // conjugation invariants, the traces of generators and of a few products.
 #include "erlangen/structure/atlas.hpp"
 
-#include "structure_pipeline.hpp"
+#include "erlangen/topology/refined_metric.hpp"
+
+#include "structure_test_support.hpp"
 
 #include <gtest/gtest.h>
 
@@ -39,13 +41,13 @@ constexpr double kRelative = 1e-6;
 
 TEST(GroupInvariance, RescaledInputGivesTheSameGroup) {
   const PolygonSoup soup = test::genus_soup(2, 6000);
-  const test::Pipeline original = test::run_pipeline(soup);
+  const test::StructureRun original = test::structure_run(soup);
   PolygonSoup scaled = soup;
   for (Vec3& x : scaled.positions) x *= 3.7;
-  const test::Pipeline rescaled = test::run_pipeline(scaled, original.basis.base_vertex);
-  for (const Eigen::Matrix3d& g : original.group.generators) EXPECT_GT(su11_trace_of_lorentz(g), 2.0);
-  EXPECT_NEAR(rescaled.metric.flow.total_area, 4 * std::numbers::pi, 1e-9 * 4 * std::numbers::pi);
-  expect_same_traces(original.group, rescaled.group, kRelative);
+  const test::StructureRun rescaled = test::structure_run(scaled, original.basis().base_vertex);
+  for (const Eigen::Matrix3d& g : original.group().generators) EXPECT_GT(su11_trace_of_lorentz(g), 2.0);
+  EXPECT_NEAR(rescaled.metric().flow.total_area, 4 * std::numbers::pi, 1e-9 * 4 * std::numbers::pi);
+  expect_same_traces(original.group(), rescaled.group(), kRelative);
 }
 
 // Renumbering the input's vertices, with the base vertex carried through the permutation. The
@@ -60,7 +62,7 @@ constexpr double kRenumbered = 1e-9;
 
 TEST(GroupInvariance, RenumberedInputGivesTheSameGroup) {
   const PolygonSoup soup = test::genus_soup(2, 3000);
-  const test::Pipeline original = test::run_pipeline(soup);
+  const test::StructureRun original = test::structure_run(soup);
   // A fixed pseudo-random permutation of the soup's vertices.
   std::vector<Index> to_new(soup.positions.size());
   for (std::size_t v = 0; v < to_new.size(); ++v) to_new[v] = Index(v);
@@ -73,16 +75,16 @@ TEST(GroupInvariance, RenumberedInputGivesTheSameGroup) {
   for (std::size_t v = 0; v < to_new.size(); ++v) renumbered.positions[std::size_t(to_new[v])] = soup.positions[v];
   for (Triangle& t : renumbered.triangles)
     for (Index& v : t) v = to_new[std::size_t(v)];
-  ASSERT_NE(to_new[std::size_t(original.surface.input_vertex[std::size_t(original.basis.base_vertex)])],
-            original.surface.input_vertex[std::size_t(original.basis.base_vertex)]);
+  ASSERT_NE(to_new[std::size_t(original.surface.input_vertex[std::size_t(original.basis().base_vertex)])],
+            original.surface.input_vertex[std::size_t(original.basis().base_vertex)]);
   // The base vertex: built mesh -> soup -> renumbered soup -> renumbered built mesh.
   const Surface built = build_surface(renumbered);
-  const Index soup_base = to_new[std::size_t(original.surface.input_vertex[std::size_t(original.basis.base_vertex)])];
+  const Index soup_base = to_new[std::size_t(original.surface.input_vertex[std::size_t(original.basis().base_vertex)])];
   const Index base = Index(std::find(built.input_vertex.begin(), built.input_vertex.end(), soup_base) - built.input_vertex.begin());
   ASSERT_LT(base, built.mesh.vertex_count());
-  const test::Pipeline moved = test::run_pipeline(renumbered, base);
-  EXPECT_LT(moved.group.relation_residual, 1e-9);
-  const std::vector<double> ta = trace_invariants(original.group), tb = trace_invariants(moved.group);
+  const test::StructureRun moved = test::structure_run(renumbered, base);
+  EXPECT_LT(moved.group().relation_residual, 1e-9);
+  const std::vector<double> ta = trace_invariants(original.group()), tb = trace_invariants(moved.group());
   for (std::size_t i = 0; i < ta.size(); ++i) EXPECT_NEAR(ta[i], tb[i], kRenumbered * ta[i]) << "invariant " << i;
 }
 

@@ -3,7 +3,7 @@
 // long double alone left side mismatches of 1e-4 (genus 4, 3k faces) to 1.7 (genus 5).
 #include "erlangen/structure/atlas.hpp"
 
-#include "structure_pipeline.hpp"
+#include "structure_test_support.hpp"
 
 #include <gtest/gtest.h>
 
@@ -32,25 +32,25 @@ double lorentz_defect(const QuadFrame& g) {
   return double(worst / (size * size));
 }
 
-void expect_group_to_target(const test::Pipeline& p, int genus) {
-  ASSERT_EQ(p.group.generators.size(), std::size_t(2 * genus));
-  EXPECT_GT(reach(p.layout), 6.0);  // beyond the long double layout's range: the quad path ran
-  EXPECT_LT(p.group.max_side_mismatch, 1e-9);
-  EXPECT_LT(p.group.relation_residual, 1e-9);
-  EXPECT_GT(p.group.relation_residual, 0.0);  // a real number, not a cancellation to 0
-  for (std::size_t g = 0; g < p.group.quad_generators.size(); ++g) {
-    const Su11Lift lift = su11_lift(p.group.quad_generators[g]);
-    EXPECT_GT(std::abs(lift.trace), 2.0) << p.group.names[g];  // hyperbolic
-    EXPECT_LT(lorentz_defect(p.group.quad_generators[g]), 1e-24) << p.group.names[g];
+void expect_group_to_target(const test::StructureRun& p, int genus) {
+  ASSERT_EQ(p.group().generators.size(), std::size_t(2 * genus));
+  EXPECT_GT(reach(p.layout()), 6.0);  // beyond the long double layout's range: the quad path ran
+  EXPECT_LT(p.group().max_side_mismatch, 1e-9);
+  EXPECT_LT(p.group().relation_residual, 1e-9);
+  EXPECT_GT(p.group().relation_residual, 0.0);  // a real number, not a cancellation to 0
+  for (std::size_t g = 0; g < p.group().quad_generators.size(); ++g) {
+    const Su11Lift lift = su11_lift(p.group().quad_generators[g]);
+    EXPECT_GT(std::abs(lift.trace), 2.0) << p.group().names[g];  // hyperbolic
+    EXPECT_LT(lorentz_defect(p.group().quad_generators[g]), 1e-24) << p.group().names[g];
     // |a|^2 - |b|^2 = 1, relative to |a|^2 (the rounding of a and b to double).
-    EXPECT_NEAR((std::norm(lift.a) - std::norm(lift.b)) / std::norm(lift.a), 1 / std::norm(lift.a), 1e-14) << p.group.names[g];
+    EXPECT_NEAR((std::norm(lift.a) - std::norm(lift.b)) / std::norm(lift.a), 1 / std::norm(lift.a), 1e-14) << p.group().names[g];
   }
 }
 
 TEST(HighGenusGroup, GenusFourToTheTarget) {
-  const test::Pipeline p = test::cli_generated_pipeline(4, 5000);
+  const test::StructureRun p = test::cli_generated_structure(4, 5000);
   expect_group_to_target(p, 4);
-  const HyperbolicAtlas atlas = hyperbolic_atlas(p.domain, p.layout, p.group);
+  const HyperbolicAtlas atlas = hyperbolic_atlas(p.domain(), p.layout(), p.group());
   EXPECT_TRUE(atlas.covers_every_face);
   EXPECT_LT(atlas.max_klein_transition_residual, 1e-9);
 }
@@ -61,8 +61,8 @@ TEST(HighGenusGroup, GenusFourToTheTarget) {
 // residuals were measured on double hyperboloid coordinates, which keep ~1e-16 e^(2d): 5e-7 to
 // 3 (hyperbolic) and 2e-3 (Klein) on this mesh. Now charts are walked in local frames, centred on
 // themselves, and checked in quadruple precision (atlas.cpp).
-void expect_atlas_to_target(const test::Pipeline& p) {
-  const HyperbolicAtlas atlas = hyperbolic_atlas(p.domain, p.layout, p.group);
+void expect_atlas_to_target(const test::StructureRun& p) {
+  const HyperbolicAtlas atlas = hyperbolic_atlas(p.domain(), p.layout(), p.group());
   EXPECT_TRUE(atlas.covers_every_face);
   EXPECT_TRUE(atlas.all_injective);
   EXPECT_LT(atlas.max_transition_residual, 1e-9);
@@ -83,7 +83,7 @@ void expect_atlas_to_target(const test::Pipeline& p) {
 
 TEST(HighGenusGroup, GenusFiveToTheTarget) {
   // 2000 faces: the domain reaches ~19 from its centre.
-  const test::Pipeline p = test::cli_generated_pipeline(5, 2000);
+  const test::StructureRun p = test::cli_generated_structure(5, 2000);
   expect_group_to_target(p, 5);
   expect_atlas_to_target(p);
 }
@@ -91,7 +91,7 @@ TEST(HighGenusGroup, GenusFiveToTheTarget) {
 TEST(HighGenusGroup, GenusSixAtlasToTheTarget) {
   // 5000 faces: the domain reaches ~12 from its centre (at 3000 faces the basis' loops are twice
   // as long and it reaches 31, beyond what the layout holds; see docs/structure.md).
-  const test::Pipeline p = test::cli_generated_pipeline(6, 5000);
+  const test::StructureRun p = test::cli_generated_structure(6, 5000);
   expect_group_to_target(p, 6);
   expect_atlas_to_target(p);
 }

@@ -7,7 +7,9 @@
 #include "erlangen/flow/quad_polish.hpp"
 #include "erlangen/structure/word_group.hpp"
 
-#include "structure_pipeline.hpp"
+#include "erlangen/topology/refined_metric.hpp"
+
+#include "structure_test_support.hpp"
 
 #include <gtest/gtest.h>
 
@@ -35,25 +37,25 @@ double shared_side_bound(const FuchsianGroup& group) { return group.max_side_mis
 // genus 2 every reduced word up to length 3 is its own element, and among the 8 * 7^3 of length
 // 4 exactly 8 pairs coincide (the relator's 16 cyclic words, each pair met twice).
 TEST(UniversalCover, GenusTwoCountsEveryReducedWordOnceAndNeighboursShareSides) {
-  const test::Pipeline& p = test::shared_genus_two();
-  ASSERT_EQ(p.group.generators.size(), 4u);
-  const UniversalCover cover = universal_cover(p.domain, p.layout, p.group, nullptr, {4, 0.0});
+  const test::StructureRun& p = test::shared_genus_two();
+  ASSERT_EQ(p.group().generators.size(), 4u);
+  const UniversalCover cover = universal_cover(p.domain(), p.layout(), p.group(), nullptr, {4, 0.0});
   EXPECT_EQ(cover.placement, "layout");
   EXPECT_EQ(tiles_per_layer(cover, 4), (std::vector<int>{1, 8, 56, 392, 8 * 7 * 7 * 7 - 8}));
   EXPECT_GT(cover.shared_sides, 3000);
-  EXPECT_LE(cover.max_shared_side_mismatch, shared_side_bound(p.group));
+  EXPECT_LE(cover.max_shared_side_mismatch, shared_side_bound(p.group()));
   // Every corner of every tile is a lift of the base point: the 4g corners of a tile meet the
   // neighbours' corners, so the cover's corner positions are where its boundary's side starts are.
   ASSERT_EQ(cover.corners.size(), 8u);
   EXPECT_EQ(cover.corners[0], 0u);
   // The default pruning (drawn size 0.01) keeps the 8 neighbours and part of the second ring.
-  const UniversalCover drawn = universal_cover(p.domain, p.layout, p.group, nullptr, {});
+  const UniversalCover drawn = universal_cover(p.domain(), p.layout(), p.group(), nullptr, {});
   const std::vector<int> per_layer = tiles_per_layer(drawn, 3);
   EXPECT_EQ(per_layer[1], 8);
-  EXPECT_LE(drawn.max_shared_side_mismatch, shared_side_bound(p.group));
+  EXPECT_LE(drawn.max_shared_side_mismatch, shared_side_bound(p.group()));
   std::printf("genus 2: %zu tiles at layers 4 (min size 0), shared sides %.3g (group sides %.3g), %.3f s; "
               "default: %zu tiles (%d, %d, %d, %d), %.3f s\n",
-              cover.tiles.size(), cover.max_shared_side_mismatch, p.group.max_side_mismatch, cover.seconds, drawn.tiles.size(),
+              cover.tiles.size(), cover.max_shared_side_mismatch, p.group().max_side_mismatch, cover.seconds, drawn.tiles.size(),
               per_layer[0], per_layer[1], per_layer[2], per_layer[3], drawn.seconds);
 }
 
@@ -62,16 +64,16 @@ TEST(UniversalCover, GenusTwoCountsEveryReducedWordOnceAndNeighboursShareSides) 
 // group's accuracy; the double Lorentz product (map * hyperboloid point) the cover drew before
 // loses ~eps e^(2 x 19) there (printed).
 TEST(UniversalCover, FarGenusFiveDomainsNeighboursShareSides) {
-  const test::Pipeline p = test::run_pipeline(5, 2000);
-  ASSERT_EQ(p.group.generators.size(), 10u);
+  const test::StructureRun p = test::structure_run(5, 2000);
+  ASSERT_EQ(p.group().generators.size(), 10u);
   double reach = 0;
-  for (const HyperboloidPoint& x : p.layout.hyperboloid) reach = std::max(reach, std::acosh(x.z()));
+  for (const HyperboloidPoint& x : p.layout().hyperboloid) reach = std::max(reach, std::acosh(x.z()));
   EXPECT_GT(reach, 12.0);
-  const UniversalCover cover = universal_cover(p.domain, p.layout, p.group, nullptr, {1, 0.0});
+  const UniversalCover cover = universal_cover(p.domain(), p.layout(), p.group(), nullptr, {1, 0.0});
   ASSERT_EQ(tiles_per_layer(cover, 1), (std::vector<int>{1, 20}));
-  EXPECT_LE(cover.max_shared_side_mismatch, shared_side_bound(p.group));
+  EXPECT_LE(cover.max_shared_side_mismatch, shared_side_bound(p.group()));
   // The pruned cover keeps exactly the neighbours whose boundary's bounding box reaches 0.01.
-  const UniversalCover drawn = universal_cover(p.domain, p.layout, p.group, nullptr, {1, 0.01});
+  const UniversalCover drawn = universal_cover(p.domain(), p.layout(), p.group(), nullptr, {1, 0.01});
   std::vector<std::string> large;
   for (const CoverTile& t : cover.tiles) {
     double x0 = 2, x1 = -2, y0 = 2, y1 = -2;
@@ -84,32 +86,32 @@ TEST(UniversalCover, FarGenusFiveDomainsNeighboursShareSides) {
   EXPECT_EQ(kept, large);
   EXPECT_GT(kept.size(), 1u);
   // The same tiles from the double Lorentz matrices, as drawn before.
-  const std::vector<Index> cycle = boundary_cycle(p.domain);
+  const std::vector<Index> cycle = boundary_cycle(p.domain());
   double double_offset = 0;
   for (const CoverTile& t : cover.tiles)
     for (std::size_t i = 0; i < cycle.size(); ++i)
-      double_offset = std::max(double_offset, std::abs(hyperboloid_to_poincare(t.map * p.layout.hyperboloid[std::size_t(cycle[i])]) - t.boundary[i]));
+      double_offset = std::max(double_offset, std::abs(hyperboloid_to_poincare(t.map * p.layout().hyperboloid[std::size_t(cycle[i])]) - t.boundary[i]));
   std::printf("genus 5: reach %.1f, %zu neighbours (%zu drawn at 0.01), shared sides %.3g (group sides %.3g), "
               "double matrices' tiles off by %.3g, %.3f s\n",
-              reach, cover.tiles.size() - 1, drawn.tiles.size() - 1, cover.max_shared_side_mismatch, p.group.max_side_mismatch,
+              reach, cover.tiles.size() - 1, drawn.tiles.size() - 1, cover.max_shared_side_mismatch, p.group().max_side_mismatch,
               double_offset, cover.seconds);
 }
 
 // Through the word group (forced on a genus 3 whose direct layout also works): the tiles placed
 // from its factored per-face elements, the domain's own tile where its canonical layout is.
 TEST(UniversalCover, WordPlacementsTilesShareSides) {
-  const test::Pipeline p = test::run_pipeline(3, 4000);
-  const QuadPolishedMetric polished = polish_hyperbolic_metric(p.surface.mesh, p.metric.mesh_lengths);
+  const test::StructureRun p = test::structure_run(3, 4000);
+  const QuadPolishedMetric polished = polish_hyperbolic_metric(p.surface.mesh, p.metric().mesh_lengths);
   ASSERT_TRUE(polished.converged) << polished.reason;
-  const EdgeData<Quad> refined = refined_hyperbolic_lengths(p.basis.refined, p.surface.mesh, polished.lengths);
-  const WordGroup words = word_group(p.basis.refined.mesh, refined, p.domain);
+  const EdgeData<Quad> refined = refined_hyperbolic_lengths(p.basis().refined, p.surface.mesh, polished.lengths);
+  const WordGroup words = word_group(p.basis().refined.mesh, refined, p.domain());
   ASSERT_TRUE(words.ok) << words.reason;
-  const UniversalCover cover = universal_cover(p.domain, words.canonical_layout, words.group, &words.placement, {2, 0.0});
+  const UniversalCover cover = universal_cover(p.domain(), words.canonical_layout, words.group, &words.placement, {2, 0.0});
   EXPECT_EQ(cover.placement, "words");
   EXPECT_EQ(tiles_per_layer(cover, 2), (std::vector<int>{1, 12, 12 * 11}));
   EXPECT_LE(cover.max_shared_side_mismatch, shared_side_bound(words.group));
   double domain_offset = 0;
-  const std::vector<Index> cycle = boundary_cycle(p.domain);
+  const std::vector<Index> cycle = boundary_cycle(p.domain());
   ASSERT_EQ(cycle.size(), cover.tiles[0].boundary.size());
   for (std::size_t i = 0; i < cycle.size(); ++i)
     domain_offset = std::max(domain_offset, std::abs(cover.tiles[0].boundary[i] - words.canonical_layout.poincare[std::size_t(cycle[i])]));

@@ -2,8 +2,9 @@
 
 #include "erlangen/flow/quad_polish.hpp"
 #include "erlangen/structure/geodesic_domain.hpp"
+#include "erlangen/topology/refined_metric.hpp"
 
-#include "structure_pipeline.hpp"
+#include "structure_test_support.hpp"
 
 #include <gtest/gtest.h>
 
@@ -27,14 +28,19 @@ QuadFrame inverse_of(const QuadFrame& f) {
   return J * f.transpose() * J;
 }
 
-WordPipeline word_pipeline(const test::Pipeline& p) {
+WordPipeline word_pipeline(const HalfedgeMesh& mesh, const Uniformization& metric, const CanonicalBasis& basis,
+                           const FundamentalDomain& domain) {
   WordPipeline w;
-  const QuadPolishedMetric polished = polish_hyperbolic_metric(p.surface.mesh, p.metric.mesh_lengths);
+  const QuadPolishedMetric polished = polish_hyperbolic_metric(mesh, metric.mesh_lengths);
   EXPECT_TRUE(polished.converged) << polished.reason;
-  w.refined = refined_hyperbolic_lengths(p.basis.refined, p.surface.mesh, polished.lengths);
-  w.words = word_group(p.basis.refined.mesh, w.refined, p.domain);
+  w.refined = refined_hyperbolic_lengths(basis.refined, mesh, polished.lengths);
+  w.words = word_group(basis.refined.mesh, w.refined, domain);
   EXPECT_TRUE(w.words.ok) << w.words.reason;
   return w;
+}
+
+WordPipeline word_pipeline(const test::StructureRun& p) {
+  return word_pipeline(p.surface.mesh, p.metric(), p.basis(), p.domain());
 }
 
 TEST(QuadSu11, RoundTripsLorentzMatricesAndComposesLikeThem) {
@@ -50,17 +56,17 @@ TEST(QuadSu11, RoundTripsLorentzMatricesAndComposesLikeThem) {
 // Genus 3 at a few thousand faces: the canonical domain reaches ~8, where the direct quad layout
 // is exact to ~1e-20, so the word group must be the same group up to one conjugation.
 TEST(WordGroup, AgreesWithTheDirectLayoutsGroupAtGenusThree) {
-  const test::Pipeline p = test::run_pipeline(3, 4000);
+  const test::StructureRun p = test::structure_run(3, 4000);
   const WordPipeline w = word_pipeline(p);
   ASSERT_TRUE(w.words.ok);
   // The direct group from the same quad metric.
-  std::vector<Quad> halfedge_length(std::size_t(p.domain.disk.halfedge_count()));
-  for (Index h = 0; h < p.domain.disk.halfedge_count(); ++h)
-    halfedge_length[std::size_t(h)] = w.refined[HalfedgeMesh::edge(p.domain.surface_halfedge[std::size_t(h)])];
-  const HyperbolicLayout direct_layout = layout_hyperbolic_disk(p.domain.disk, halfedge_length);
-  const FuchsianGroup direct = fuchsian_group(p.domain, direct_layout, halfedge_length);
+  std::vector<Quad> halfedge_length(std::size_t(p.domain().disk.halfedge_count()));
+  for (Index h = 0; h < p.domain().disk.halfedge_count(); ++h)
+    halfedge_length[std::size_t(h)] = w.refined[HalfedgeMesh::edge(p.domain().surface_halfedge[std::size_t(h)])];
+  const HyperbolicLayout direct_layout = layout_hyperbolic_disk(p.domain().disk, halfedge_length);
+  const FuchsianGroup direct = fuchsian_group(p.domain(), direct_layout, halfedge_length);
   // The conjugation: the two frames of one halfedge of the root face.
-  const Index x = p.domain.disk.face_halfedge(0);
+  const Index x = p.domain().disk.face_halfedge(0);
   const QuadFrame Q = direct_layout.halfedge_frame[std::size_t(x)] * inverse_of(w.words.canonical_layout.halfedge_frame[std::size_t(x)]);
   double worst = 0;
   for (std::size_t i = 0; i < direct.quad_generators.size(); ++i) {
@@ -69,8 +75,8 @@ TEST(WordGroup, AgreesWithTheDirectLayoutsGroupAtGenusThree) {
   }
   // Every frame of the placed domain against the direct one, in its own frame.
   double frames = 0;
-  for (Index h = 0; h < p.domain.disk.halfedge_count(); ++h) {
-    if (p.domain.disk.is_boundary_halfedge(h)) continue;
+  for (Index h = 0; h < p.domain().disk.halfedge_count(); ++h) {
+    if (p.domain().disk.is_boundary_halfedge(h)) continue;
     const QuadFrame local = inverse_of(direct_layout.halfedge_frame[std::size_t(h)]) * Q * w.words.canonical_layout.halfedge_frame[std::size_t(h)];
     frames = std::max(frames, (local - QuadFrame::Identity()).cast<double>().cwiseAbs().maxCoeff());
   }
@@ -87,8 +93,8 @@ TEST(WordGroup, AgreesWithTheDirectLayoutsGroupAtGenusThree) {
   for (const Eigen::Matrix3d& g : w.words.group.generators) EXPECT_GT(su11_trace_of_lorentz(g), 2.0);
   // The geodesic polygon on the direct layout's quad frames and on the words' placement: one
   // polygon up to the conjugation, so the same angles, and both sides paired to quad precision.
-  const GeodesicDomain framed = geodesic_domain(p.domain, direct_layout, direct);
-  const GeodesicDomain placed = geodesic_domain(p.domain, w.words.canonical_layout, w.words.group, &w.words.placement);
+  const GeodesicDomain framed = geodesic_domain(p.domain(), direct_layout, direct);
+  const GeodesicDomain placed = geodesic_domain(p.domain(), w.words.canonical_layout, w.words.group, &w.words.placement);
   ASSERT_EQ(framed.interior_angles.size(), placed.interior_angles.size());
   double angles = 0;
   for (std::size_t k = 0; k < framed.interior_angles.size(); ++k)
@@ -105,21 +111,18 @@ TEST(WordGroup, AgreesWithTheDirectLayoutsGroupAtGenusThree) {
 TEST(WordGroup, SharedBootMeetsTheTargets) {
   if (test::shared_mesh_dir().empty()) GTEST_SKIP() << "../shared/data/meshes is absent";
   const auto start = std::chrono::steady_clock::now();
-  test::Pipeline p;
-  {
-    // run_pipeline without its direct layout: the flow, the basis, the loops shortened.
-    p.surface = build_surface(read_mesh((test::shared_mesh_dir() / "boot.obj").string()));
-    const EdgeData<double> input_lengths = edge_lengths_from_positions(p.surface.mesh, p.surface.positions);
-    p.basis = canonical_basis(p.surface.mesh, input_lengths);
-    ASSERT_EQ(p.basis.status, CanonicalBasisStatus::Ok) << p.basis.reason;
-    p.metric = uniformize(p.surface.mesh, input_lengths, UniformizationOptions{});
-    ASSERT_EQ(p.metric.mesh_lengths.size(), p.surface.mesh.edge_count());
-    p.hyperbolic = refined_hyperbolic_lengths(p.basis.refined, p.surface.mesh, p.metric.mesh_lengths);
-    p.basis.loops = shorten_loops(p.basis, p.hyperbolic).loops;
-    p.domain = fundamental_domain(p.basis);
-  }
+  // The stages before the word group, without the direct layout: the flow, the basis, the
+  // loops shortened.
+  const Surface surface = build_surface(read_mesh((test::shared_mesh_dir() / "boot.obj").string()));
+  const EdgeData<double> input_lengths = edge_lengths_from_positions(surface.mesh, surface.positions);
+  CanonicalBasis basis = canonical_basis(surface.mesh, input_lengths);
+  ASSERT_EQ(basis.status, CanonicalBasisStatus::Ok) << basis.reason;
+  const Uniformization metric = uniformize(surface.mesh, input_lengths, UniformizationOptions{});
+  ASSERT_EQ(metric.mesh_lengths.size(), surface.mesh.edge_count());
+  basis.loops = shorten_loops(basis, refined_hyperbolic_lengths(basis.refined, surface.mesh, metric.mesh_lengths)).loops;
+  const FundamentalDomain domain = fundamental_domain(basis);
   const double before = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  const WordPipeline w = word_pipeline(p);
+  const WordPipeline w = word_pipeline(surface.mesh, metric, basis, domain);
   ASSERT_TRUE(w.words.ok);
   std::printf("boot: pipeline %.1f s; compact reach %.2f (%d runs, crossing mismatch %.3g), canonical reach %.2f, words "
               "up to %g; sides %.3g, relation %.3g, word group %.2f s\n",

@@ -28,10 +28,13 @@
 // t = n.v_i / (n.v_i - n.v_j), n = v_a x v_b.
 #pragma once
 
+#include "erlangen/core/status.hpp"
+
 #include "erlangen/flow/intrinsic_delaunay.hpp"
 #include "erlangen/geometry/triangle_geometry.hpp"
 #include "erlangen/mesh/halfedge_mesh.hpp"
 #include "erlangen/mesh/mesh_data.hpp"
+#include "erlangen/mesh/polygon_soup.hpp"
 
 #include <string>
 #include <vector>
@@ -85,6 +88,7 @@ struct CommonRefinement {
   bool valid = false;
   std::string reason;  // why not, when not valid
   double tracking_seconds = 0, geometry_seconds = 0;
+  Outcome outcome() const;  // Ok when valid, or Failed with "the common refinement failed: REASON"
 };
 
 // `input`: the triangulation the flow started from, closed, or a disk whose boundary edges the
@@ -100,5 +104,10 @@ CommonRefinement common_refinement(const HalfedgeMesh& input, const HalfedgeMesh
                                    const EdgeData<double>& lengths, Background background,
                                    const std::vector<EdgeFlip>& flips, const EdgeData<double>& input_lengths,
                                    const VertexData<double>& u, double curvature_tolerance = 1e-10);
+
+// The refinement's vertices placed on `input` with its vertex positions: the input's own, then
+// each crossing at s along its input edge.
+std::vector<Vec3> common_refinement_positions(const CommonRefinement& refinement, const HalfedgeMesh& input,
+                                              const std::vector<Vec3>& input_positions);
 
 }  // namespace erlangen

@@ -14,6 +14,8 @@
 // discretization's conformal error, and makes one factorization of its own Hessian.
 #pragma once
 
+#include "erlangen/core/status.hpp"
+
 #include "erlangen/layout/quad_precision.hpp"
 #include "erlangen/mesh/halfedge_mesh.hpp"
 #include "erlangen/mesh/mesh_data.hpp"
@@ -36,6 +38,7 @@ struct QuadPolishedMetric {
   double max_curvature_after = 0;
   double max_relative_change = 0;    // max over edges of |l_quad - l_double| / l_double
   double seconds = 0;
+  Outcome outcome() const;  // Ok when converged, or NotConverged with "quadruple-precision polish: REASON"
 };
 
 // K_v = 2 pi - angle sum (pi - angle sum at boundary vertices), in quadruple precision.

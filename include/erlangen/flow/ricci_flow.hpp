@@ -17,6 +17,8 @@
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
 
+#include "erlangen/core/status.hpp"
+
 #include <functional>
 #include <optional>
 #include <string>
@@ -110,6 +112,9 @@ struct FlowResult {
   int factorizations = 0;
   int cg_iterations = 0;
   bool converged() const { return status == FlowStatus::Converged; }
+  // Ok when converged; otherwise "the flow did not converge (STATUS): REASON" (NoSolution for
+  // FlowStatus::NoSolution, NotConverged for the rest).
+  Outcome outcome() const;
 };
 
 // Runs the flow of `problem` from `initial_u` to zero curvature. Never returns an unconverged

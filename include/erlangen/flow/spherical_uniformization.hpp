@@ -35,6 +35,8 @@
 // masses, which leaves it unique up to a rotation and independent of the puncture.
 #pragma once
 
+#include "erlangen/core/status.hpp"
+
 #include "erlangen/flow/common_refinement.hpp"
 #include "erlangen/flow/ricci_flow.hpp"
 #include "erlangen/geometry/conformal_distortion.hpp"
@@ -180,6 +182,9 @@ struct SphericalUniformization {
   bool converged() const {
     return flow.converged() && centered && (delaunay_flips || (flipped_layout_faces == 0 && inverted_faces == 0));
   }
+  // Ok when converged(); otherwise "the map to the sphere failed: REASON" (NoSolution when the
+  // flow found none, NotConverged otherwise).
+  Outcome outcome() const;
 };
 
 // \throw TopologyError unless `mesh` is closed with Euler characteristic 2;

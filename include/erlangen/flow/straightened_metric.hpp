@@ -11,6 +11,8 @@
 // these lengths are then reported unusable.
 #pragma once
 
+#include "erlangen/core/status.hpp"
+
 #include "erlangen/flow/edge_paths.hpp"
 
 #include <string>
@@ -31,6 +33,7 @@ struct StraightenedMetric {
   bool valid = false;  // no invalid face and max |K| <= the tolerance
   std::string reason;  // why not, when not valid
   double tracking_seconds = 0, straightening_seconds = 0;
+  Outcome outcome() const;  // Ok when valid, or Failed with REASON
 };
 
 // `input`: the triangulation the flow started from; `triangulation` and `lengths`: its final

@@ -26,6 +26,13 @@ const char* conformal_scheme_name(ConformalScheme scheme);
 // The inverse; throws InputError naming the unknown name.
 ConformalScheme conformal_scheme_from_name(const std::string& name);
 
+// What a metric's edge lengths are.
+enum class MetricSource {
+  Positions,  // the Euclidean lengths of the vertex positions' edges
+  Lengths,    // an intrinsic metric, given as lengths (positions, if any, only place figures)
+};
+const char* metric_source_name(MetricSource source);  // "positions", "lengths"
+
 struct UniformizationOptions {
   // The CLI's default too: exactly discretely conformal to the surface, always solvable.
   ConformalScheme scheme = ConformalScheme::VertexScaling;
@@ -65,6 +72,15 @@ struct Uniformization {
   EdgeData<double> mesh_lengths;
   // The same on the input's own edges (for a double, its original half).
   EdgeData<double> lengths_on_input;
+
+  // Whether the metric lives on `refinement` only: a converged flow whose straightened input was
+  // refused and whose common refinement is valid.
+  bool uses_common_refinement() const;
+  // Whether the structure pipelines can use the metric: a converged flow, and after flips a valid
+  // straightening of `mesh`'s edges or (accepts_refinement) a valid common refinement. The reason
+  // says why not; for a refused straightening it names the schemes that work on the input's own
+  // triangulation.
+  Outcome usable_metric(bool accepts_refinement = true) const;
 };
 
 // Background for a closed orientable surface with Euler characteristic chi.

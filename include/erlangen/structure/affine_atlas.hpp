@@ -17,6 +17,8 @@
 // shared vertex.
 #pragma once
 
+#include "erlangen/core/status.hpp"
+
 #include "erlangen/layout/flat_layout.hpp"
 #include "erlangen/structure/flat_lattice.hpp"
 #include "erlangen/topology/fundamental_domain.hpp"
@@ -53,6 +55,8 @@ struct AffineAtlas {
   Index first_uncovered_face = kInvalidIndex;
   Index folded_faces = 0;              // sum over charts of their folded faces (0 for a valid atlas)
   Index first_folded_face = kInvalidIndex;
+  // Ok when no face is uncovered or folded, otherwise PrecisionLost naming the counts.
+  Outcome outcome() const;
 };
 
 // `position` per disk vertex (a flat development of the domain) and the lattice computed from it.

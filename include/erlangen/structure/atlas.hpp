@@ -19,12 +19,15 @@
 // of SO+(2,1) in PGL(3,R)).
 #pragma once
 
+#include "erlangen/core/status.hpp"
+
 #include "erlangen/layout/hyperbolic_layout.hpp"
 #include "erlangen/structure/fuchsian_group.hpp"
 #include "erlangen/topology/fundamental_domain.hpp"
 
 #include <Eigen/Core>
 
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -105,6 +108,11 @@ struct HyperbolicAtlas {
   double max_transition_residual = 0;
   double max_klein_transition_residual = 0;
   bool word_placement = false;  // placed from a WordPlacement (hyperbolic_atlas)
+  // The larger of the two transition residuals.
+  double max_residual() const { return std::max(max_transition_residual, max_klein_transition_residual); }
+  // Ok when every chart is injective, every face covered and max_residual() <= `max_residual`;
+  // otherwise PrecisionLost with "the atlas lost precision: WHAT".
+  Outcome outcome(double max_residual) const;
 };
 
 struct WordPlacement;  // word_group.hpp

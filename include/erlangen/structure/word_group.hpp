@@ -14,6 +14,8 @@
 // (Lorentz matrices, quadratic in them, keep only eps e^(2d)).
 #pragma once
 
+#include "erlangen/core/status.hpp"
+
 #include "erlangen/layout/hyperbolic_layout.hpp"
 #include "erlangen/structure/fuchsian_group.hpp"
 #include "erlangen/topology/fundamental_domain.hpp"
@@ -66,6 +68,7 @@ struct WordGroupOptions {
 struct WordGroup {
   bool ok = false;
   std::string reason;  // when not
+  Outcome outcome() const;  // Ok, or Failed with "word group: REASON"
   Index compact_base_vertex = kInvalidIndex;
   double compact_reach = 0;            // the compact domain's largest distance from its centre
   int compact_faces = 0;

@@ -16,6 +16,8 @@
 // vertices; the flat metric of every input triangle is preserved exactly.
 #pragma once
 
+#include "erlangen/core/status.hpp"
+
 #include "erlangen/mesh/halfedge_mesh.hpp"
 #include "erlangen/mesh/mesh_data.hpp"
 #include "erlangen/topology/homotopy_basis.hpp"
@@ -69,6 +71,9 @@ struct CanonicalBasis {
   std::vector<SurfaceLoop> loops;
   std::vector<std::string> names;
   int cut_and_paste_steps = 0;  // loops replaced while bringing the schema to normal form
+  // Ok, or "canonical basis: MESSAGE: REASON" (InvalidInput for a surface or base vertex the basis
+  // does not apply to, Failed otherwise).
+  Outcome outcome() const;
 };
 
 // Computes the canonical basis, or a status other than Ok with the reason; a result with status
