@@ -146,7 +146,7 @@ TEST(SphericalStructure, PunctureVertexFlag) {
   const auto torus = test::run_cli({"structure", (dir / "torus.obj").string(), "-o", (dir / "torus").string(), "-q",
                                     "--puncture-vertex", "0"});
   EXPECT_NE(torus.exit_code, 0);
-  EXPECT_NE(torus.err.find("--puncture-vertex applies to genus 0 only, this surface has genus 1"), std::string::npos) << torus.err;
+  EXPECT_NE(torus.err.find("puncture vertex applies to genus 0 only, this surface has genus 1"), std::string::npos) << torus.err;
 }
 
 TEST(SphericalStructure, DiskThroughItsDouble) {
