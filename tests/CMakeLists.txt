@@ -52,6 +52,7 @@ add_executable(erlangen_tests
   structure/geodesic_domain_test.cpp
   structure/group_invariance_test.cpp
   structure/high_genus_test.cpp
+  structure/surface_structure_test.cpp
   structure/universal_cover_test.cpp
   test_support.cpp
   topology/canonical_basis_test.cpp

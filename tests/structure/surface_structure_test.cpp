@@ -24,14 +24,14 @@ PolygonSoup builtin(SurfaceKind kind, long faces) {
   return generate_surface(options);
 }
 
-struct Run {
+struct StructureCase {
   Surface surface;
   EdgeData<double> lengths;
   SurfaceStructure s;
 };
 
-Run run(const PolygonSoup& soup, const StructureOptions& options = {}, bool with_positions = true) {
-  Run r;
+StructureCase run(const PolygonSoup& soup, const StructureOptions& options = {}, bool with_positions = true) {
+  StructureCase r;
   r.surface = build_surface(soup);
   r.lengths = edge_lengths_from_positions(r.surface.mesh, r.surface.positions);
   r.s = surface_structure(r.surface.mesh, r.lengths, options,
@@ -40,7 +40,7 @@ Run run(const PolygonSoup& soup, const StructureOptions& options = {}, bool with
 }
 
 TEST(SurfaceStructure, EveryGenusGoesThroughOneCall) {
-  const Run sphere = run(builtin(SurfaceKind::Sphere, 2000));
+  const StructureCase sphere = run(builtin(SurfaceKind::Sphere, 2000));
   ASSERT_TRUE(sphere.s.ok()) << sphere.s.reason;
   EXPECT_EQ(sphere.s.genus, 0);
   ASSERT_NE(sphere.s.spherical(), nullptr);
@@ -48,7 +48,7 @@ TEST(SurfaceStructure, EveryGenusGoesThroughOneCall) {
   EXPECT_LT(sphere.s.spherical()->atlas.max_transition_residual, 1e-9);
   EXPECT_FALSE(sphere.s.metric.has_value());  // genus 0 keeps its own flow in the map
 
-  const Run torus = run(builtin(SurfaceKind::Torus, 2000));
+  const StructureCase torus = run(builtin(SurfaceKind::Torus, 2000));
   ASSERT_TRUE(torus.s.ok()) << torus.s.reason;
   ASSERT_NE(torus.s.flat(), nullptr);
   const FlatStructure& flat = *torus.s.flat();
@@ -57,7 +57,7 @@ TEST(SurfaceStructure, EveryGenusGoesThroughOneCall) {
   EXPECT_LT(flat.tau_gap, 1e-2);  // the holomorphic form's modulus agrees
   EXPECT_EQ(flat.atlas.uncovered_faces, 0);
 
-  const Run genus2 = run(test::genus_soup(2, 3000));
+  const StructureCase genus2 = run(test::genus_soup(2, 3000));
   ASSERT_TRUE(genus2.s.ok()) << genus2.s.reason;
   ASSERT_NE(genus2.s.hyperbolic(), nullptr);
   const HyperbolicStructure& h = *genus2.s.hyperbolic();
@@ -73,7 +73,7 @@ TEST(SurfaceStructure, EveryGenusGoesThroughOneCall) {
 }
 
 TEST(SurfaceStructure, SurfacesWithBoundaryAreDoubled) {
-  const Run disk = run(builtin(SurfaceKind::Disk, 1000));
+  const StructureCase disk = run(builtin(SurfaceKind::Disk, 1000));
   ASSERT_TRUE(disk.s.ok()) << disk.s.reason;
   EXPECT_TRUE(disk.s.doubled);
   ASSERT_NE(disk.s.spherical(), nullptr);
@@ -81,7 +81,7 @@ TEST(SurfaceStructure, SurfacesWithBoundaryAreDoubled) {
   // The double's mirror line is a great circle.
   EXPECT_LT(disk.s.spherical()->boundary_curves[0].max_distance_from_great_circle, 1e-8);
 
-  const Run annulus = run(builtin(SurfaceKind::Annulus, 1000));
+  const StructureCase annulus = run(builtin(SurfaceKind::Annulus, 1000));
   ASSERT_TRUE(annulus.s.ok()) << annulus.s.reason;
   EXPECT_EQ(annulus.s.genus, 1);
   ASSERT_NE(annulus.s.flat(), nullptr);
@@ -91,7 +91,7 @@ TEST(SurfaceStructure, SurfacesWithBoundaryAreDoubled) {
     EXPECT_LT(c.max_geodesic_curvature, 1e-9);  // the boundary is geodesic on the flat double
   }
 
-  const Run pants = run(builtin(SurfaceKind::Pants, 2000));
+  const StructureCase pants = run(builtin(SurfaceKind::Pants, 2000));
   ASSERT_TRUE(pants.s.ok()) << pants.s.reason;
   EXPECT_EQ(pants.s.genus, 2);
   ASSERT_TRUE(pants.s.metric->double_report.has_value());
@@ -102,7 +102,7 @@ TEST(SurfaceStructure, SurfacesWithBoundaryAreDoubled) {
 TEST(SurfaceStructure, AnUnconvergedFlowIsAStatusWithItsReason) {
   StructureOptions options;
   options.flow.max_iterations = 1;
-  const Run r = run(test::genus_soup(2, 2000), options);
+  const StructureCase r = run(test::genus_soup(2, 2000), options);
   EXPECT_EQ(r.s.status, Status::NotConverged);
   EXPECT_NE(r.s.reason.find("did not converge (max_iterations)"), std::string::npos) << r.s.reason;
   // What was computed before the failure is kept; nothing after it pretends to be there.
@@ -140,7 +140,7 @@ TEST(SurfaceStructure, ProgressNamesTheStagesInOrder) {
   StructureOptions options;
   std::vector<std::string> stages;
   options.progress = [&](std::string_view stage, double) { stages.emplace_back(stage); };
-  const Run r = run(test::genus_soup(2, 2000), options);
+  const StructureCase r = run(test::genus_soup(2, 2000), options);
   ASSERT_TRUE(r.s.ok()) << r.s.reason;
   const auto at = [&](const std::string& name) { return std::find(stages.begin(), stages.end(), name) - stages.begin(); };
   ASSERT_LT(at("Ricci flow"), std::ptrdiff_t(stages.size()));
@@ -158,11 +158,11 @@ TEST(SurfaceStructure, AnIntrinsicMetricNeedsNoPositions) {
   const PolygonSoup soup = test::genus_soup(2, 2000);
   StructureOptions options;
   options.metric_source = MetricSource::Lengths;
-  const Run intrinsic = run(soup, options, /*with_positions=*/false);
+  const StructureCase intrinsic = run(soup, options, /*with_positions=*/false);
   ASSERT_TRUE(intrinsic.s.ok()) << intrinsic.s.reason;
   EXPECT_EQ(intrinsic.s.metric_source, MetricSource::Lengths);
   EXPECT_TRUE(intrinsic.s.closed_positions.empty());
-  const Run placed = run(soup);
+  const StructureCase placed = run(soup);
   ASSERT_TRUE(placed.s.ok()) << placed.s.reason;
   const FuchsianGroup &a = intrinsic.s.hyperbolic()->group, &b = placed.s.hyperbolic()->group;
   ASSERT_EQ(a.generators.size(), b.generators.size());
@@ -174,14 +174,39 @@ TEST(SurfaceStructure, AnIntrinsicMetricNeedsNoPositions) {
   EXPECT_EQ(files.back(), "structure.json");
 }
 
-// The CLI is a client of surface_structure(): on real meshes of each genus it must write exactly
-// what the library computes (every number of structure.json but the timings, the same files).
-void erase_seconds(nlohmann::json& j) {
-  if (j.is_object()) {
-    for (const char* key : {"seconds", "tracking_seconds", "geometry_seconds", "straightening_seconds"}) j.erase(key);
-    for (auto& [key, value] : j.items()) erase_seconds(value);
-  } else if (j.is_array()) {
-    for (auto& value : j) erase_seconds(value);
+// The CLI is a client of surface_structure(): on real meshes of each genus it must write what the
+// library computes. Counts, names, flags and words must be equal; numbers equal to 1e-9 (relative,
+// or absolute for residuals and errors, which the targets bound by 1e-9): the CLI re-executes itself
+// with its own BLAS threads, so the factorizations round differently, but a drift in the pipeline
+// (another base vertex, scheme, precision path or tile set) changes counts or numbers far more.
+// Timings and the flow's reason (which quotes max |K|) are not compared.
+void expect_same_document(const nlohmann::json& a, const nlohmann::json& b, const std::string& path, int& differences) {
+  if (differences > 20) return;
+  const auto differ = [&](const std::string& what) {
+    ++differences;
+    ADD_FAILURE() << path << ": " << what << ": " << a.dump().substr(0, 200) << " vs " << b.dump().substr(0, 200);
+  };
+  if (a.is_number_float() || b.is_number_float()) {
+    if (!a.is_number() || !b.is_number()) return differ("type");
+    const double x = a.get<double>(), y = b.get<double>();
+    if (!(std::abs(x - y) <= 1e-9 * std::max({1.0, std::abs(x), std::abs(y)}))) differ("number");
+  } else if (a.is_object()) {
+    if (!b.is_object()) return differ("type");
+    for (const auto& [key, value] : a.items()) {
+      if (key.find("seconds") != std::string::npos || key == "reason") continue;
+      if (!b.contains(key)) {
+        differ("only in the CLI's: " + key);
+        continue;
+      }
+      expect_same_document(value, b[key], path + "." + key, differences);
+    }
+    for (const auto& [key, value] : b.items())
+      if (!a.contains(key)) differ("only in the library's: " + key);
+  } else if (a.is_array()) {
+    if (!b.is_array() || a.size() != b.size()) return differ("array size");
+    for (std::size_t i = 0; i < a.size(); ++i) expect_same_document(a[i], b[i], path + "[" + std::to_string(i) + "]", differences);
+  } else if (a != b) {
+    differ("value");
   }
 }
 
@@ -198,13 +223,12 @@ TEST(SharedMeshesStructure, TheCliWritesWhatTheLibraryComputes) {
     const SurfaceStructure s =
         surface_structure(surface.mesh, edge_lengths_from_positions(surface.mesh, surface.positions), {}, surface.positions);
     ASSERT_TRUE(s.ok()) << name << ": " << s.reason;
-    nlohmann::json from_library = structure_json(s, from_cli["files"].get<std::vector<std::string>>(), {});
-    erase_seconds(from_cli);
-    erase_seconds(from_library);
-    EXPECT_EQ(from_cli, from_library) << name << ": " << nlohmann::json::diff(from_cli, from_library).dump().substr(0, 2000);
+    const nlohmann::json from_library = structure_json(s, from_cli["files"].get<std::vector<std::string>>(), {});
+    int differences = 0;
+    expect_same_document(from_cli, from_library, name, differences);
     if (const HyperbolicStructure* h = s.hyperbolic()) {
-      EXPECT_EQ(from_cli["relation_residual"].get<double>(), h->group.relation_residual) << name;
       EXPECT_LT(h->group.relation_residual, 1e-9) << name;
+      EXPECT_LT(from_cli["relation_residual"].get<double>(), 1e-9) << name;
     }
   }
 }
