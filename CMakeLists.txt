@@ -50,6 +50,7 @@ add_library(erlangen STATIC
   src/generate/genus_surface.cpp
   src/generate/pants.cpp
   src/generate/planar.cpp
+  src/generate/protrusion.cpp
   src/generate/sphere.cpp
   src/generate/subdivide.cpp
   src/generate/torus.cpp

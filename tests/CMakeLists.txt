@@ -23,6 +23,7 @@ add_executable(erlangen_tests
   flow/straightened_metric_test.cpp
   flow/vertex_scaling_test.cpp
   generate/builtin_surface_test.cpp
+  generate/protrusion_test.cpp
   geometry/geodesic_distance_test.cpp
   geometry/mobius_centering_test.cpp
   geometry/triangle_geometry_test.cpp

@@ -349,26 +349,6 @@ FlowResult ricci_flow(ConformalMetricProblem& problem, const Eigen::VectorXd& in
       result.reason = "stopped after " + std::to_string(max_iterations) + " iterations with max |K| = " + std::to_string(error);
       break;
     }
-    // A circle whose radius collapses (a ratio of e^-30 to the median) means the flow runs to the
-    // boundary of its domain: no zero-curvature pattern with these angles exists, and the
-    // Hessian is about to lose definiteness in floating point.
-    if (iteration > 0) {
-      Eigen::VectorXd sorted = u;
-      std::nth_element(sorted.data(), sorted.data() + sorted.size() / 2, sorted.data() + sorted.size());
-      const double median = sorted[sorted.size() / 2];
-      Index smallest = 0;
-      u.minCoeff(&smallest);
-      const double log_ratio = u[smallest] - median;
-      if (log_ratio < -30) {
-        result.status = FlowStatus::NoSolution;
-        result.reason = "the scale factor at vertex " + std::to_string(smallest) +
-                        " shrinks to zero (the circle there shrinks to a point): no metric of this family has zero "
-                        "curvature on this triangulation (for circle packing: Thurston's condition fails for the "
-                        "fitted angles; max |K| = " +
-                        std::to_string(error) + ")";
-        break;
-      }
-    }
     if (options.max_seconds > 0 && elapsed() > options.max_seconds) {
       result.status = FlowStatus::TimeLimit;
       result.reason = "stopped after " + std::to_string(options.max_seconds) + " s with max |K| = " + std::to_string(error);
@@ -488,6 +468,31 @@ FlowResult ricci_flow(ConformalMetricProblem& problem, const Eigen::VectorXd& in
       result.reason = "iteration " + std::to_string(iteration) + ": no step decreased the energy (max |K| = " +
                       std::to_string(error) + ")";
       break;
+    }
+  }
+
+  // A flow that stalled (iteration limit, blocked line search) with a scale factor collapsed to
+  // below e^-30 of the median, on a problem without guaranteed existence, ran to the boundary of
+  // its domain: for circle packing Thurston's condition fails for the fitted angles, on a fixed
+  // triangulation a triangle degenerates. Only a stalled flow is judged: genuine solutions span
+  // e^30 and more (a long protrusion's far end shrinks like e^(-length/radius)), and a flow that
+  // still converges towards one is never stopped for its span. Vertex scaling with intrinsic
+  // Delaunay flips has a solution for every closed surface and background (Gu, Luo, Sun, Wu 2018;
+  // Springborn 2020): it is never judged so.
+  if ((result.status == FlowStatus::MaxIterations || result.status == FlowStatus::LineSearchFailed) && !convex_everywhere &&
+      u.size() > 0) {
+    Eigen::VectorXd sorted = u;
+    std::nth_element(sorted.data(), sorted.data() + sorted.size() / 2, sorted.data() + sorted.size());
+    Index smallest = 0;
+    const double log_ratio = u.minCoeff(&smallest) - sorted[sorted.size() / 2];
+    if (log_ratio < -30) {
+      char text[600];
+      std::snprintf(text, sizeof text,
+                    "the scale factor at vertex %lld collapsed to e^%.0f of the median and the flow stalled (%s): %s; "
+                    "vertex scaling with intrinsic Delaunay flips (the default scheme) always has a solution",
+                    static_cast<long long>(smallest), log_ratio, result.reason.c_str(), problem.collapse_meaning());
+      result.status = FlowStatus::NoSolution;
+      result.reason = text;
     }
   }
 

@@ -8,6 +8,7 @@
 #include "erlangen/core/stopwatch.hpp"
 #include "erlangen/topology/refined_metric.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <future>
@@ -291,9 +292,23 @@ void HyperbolicPipeline::run() {
   // atlas (seen at genus 6 with a far-reaching base point); between the target and that, kept
   // with a warning.
   const Outcome atlas = h.atlas.outcome(options_.side_refusal);
-  if (!atlas.ok())
-    fail(atlas.status, atlas.reason + " (the domain reaches " + std::to_string(h.reach) +
-                           " from its centre); try a finer mesh or another base vertex");
+  if (!atlas.ok()) {
+    // Charts hold their points in double coordinates about their origins, which resolve a face
+    // down to ~1e-16 (e^-36) of the domain's size: a metric whose scale factors span more (a long
+    // protrusion: e^(-length/radius)) has faces below that, and no base point or mesh helps.
+    const VertexData<double>& u = result_.metric->flow.u;
+    double span = 0;
+    if (u.size() > 0) span = *std::max_element(u.begin(), u.end()) - *std::min_element(u.begin(), u.end());
+    char why[300];
+    if (span > 30)
+      std::snprintf(why, sizeof why,
+                    " (the metric's scale factors span e^%.0f, a long protrusion: its smallest faces are below what double "
+                    "coordinates resolve at the domain's scale)",
+                    span);
+    else
+      std::snprintf(why, sizeof why, " (the domain reaches %.2f from its centre); try a finer mesh or another base vertex", h.reach);
+    fail(atlas.status, atlas.reason + why);
+  }
   if (h.atlas.max_residual() > options_.side_target) {
     std::snprintf(warning, sizeof warning, "the atlas's transitions miss by %.2g, above the %s target", h.atlas.max_residual(),
                   target_text(options_.side_target).c_str());

@@ -55,6 +55,11 @@ TEST(SharedMeshesFlow, FailCleanlyWhereNoCirclePatternExists) {
         << flow_status_name(u.flow.status);
     EXPECT_GT(u.flow.max_curvature_error, 1e-10 * 2 * std::numbers::pi);
     EXPECT_FALSE(u.flow.reason.empty());
+    // Judged only once stalled, and then named: the condition that fails, the scheme that works.
+    if (u.flow.status == FlowStatus::NoSolution) {
+      EXPECT_NE(u.flow.reason.find("Thurston's condition fails"), std::string::npos) << u.flow.reason;
+      EXPECT_NE(u.flow.reason.find("stalled"), std::string::npos) << u.flow.reason;
+    }
   }
 }
 

@@ -56,6 +56,9 @@ class CirclePackingProblem : public ConformalMetricProblem {
   std::array<double, 2> length_derivatives(const Eigen::VectorXd& u, const EdgeData<double>& l, Index e) const override;
   // Hyperbolic: u < 0. Triangles are always valid for Phi in [0, pi/2] (Thurston).
   bool valid(const Eigen::VectorXd& u) const override;
+  const char* collapse_meaning() const override {
+    return "no circle pattern with the fitted intersection angles has zero curvature (Thurston's condition fails)";
+  }
 
  private:
   EdgeData<double> phi_;

@@ -44,6 +44,9 @@ class ConformalMetricProblem {
   // Delaunay flips): the solver's steps then need no cap, and its line search can bound the
   // energy by the monotone slope instead of trusting a quadrature (ricci_flow.cpp).
   virtual bool convex_everywhere() const { return false; }
+  // Without guaranteed existence: what it means that a scale factor collapses during the flow
+  // (the condition under which this family has no solution), for the flow's no_solution reason.
+  virtual const char* collapse_meaning() const { return "no metric of this family has zero curvature here"; }
   // Whether a global shift of u leaves the curvature unchanged (Euclidean schemes): the solver
   // then pins one vertex.
   bool scale_invariant() const { return background_ == Background::Euclidean; }

@@ -37,6 +37,10 @@ class VertexScalingProblem : public ConformalMetricProblem {
   bool adapt_triangulation(const Eigen::VectorXd& u) override;
   Index flip_count() const override { return flips_; }
   bool convex_everywhere() const override { return delaunay_flips_; }
+  const char* collapse_meaning() const override {
+    return "the fixed triangulation has no metric of zero curvature in this conformal class (a triangle degenerates; "
+           "intrinsic Delaunay flips remove the limit)";
+  }
 
   bool delaunay_flips() const { return delaunay_flips_; }
   // Geodesic flips from the input to its intrinsic Delaunay triangulation at u = 0, which fixed
