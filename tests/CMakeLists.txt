@@ -53,6 +53,7 @@ add_executable(erlangen_tests
   structure/geodesic_domain_test.cpp
   structure/group_invariance_test.cpp
   structure/high_genus_test.cpp
+  structure/scale_invariance_test.cpp
   structure/surface_structure_test.cpp
   structure/universal_cover_test.cpp
   test_support.cpp

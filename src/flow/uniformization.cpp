@@ -1,6 +1,7 @@
 #include "erlangen/flow/uniformization.hpp"
 
 #include "erlangen/core/error.hpp"
+#include "erlangen/geometry/edge_length_geometry.hpp"
 #include "erlangen/geometry/triangle_geometry.hpp"
 
 #include <algorithm>
@@ -42,6 +43,9 @@ Uniformization uniformize(const HalfedgeMesh& mesh, const EdgeData<double>& leng
     result.mesh = mesh;
     result.input_lengths = lengths;
   }
+  result.length_scale = normalizing_length_scale(result.input_lengths);
+  if (result.length_scale != 1)
+    for (double& l : result.input_lengths) l /= result.length_scale;
   const int chi = result.mesh.euler_characteristic();
   result.genus = (2 - chi) / 2;
   result.background = uniformization_background(chi);

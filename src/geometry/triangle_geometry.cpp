@@ -52,6 +52,15 @@ const char* background_name(Background background) {
 }
 
 std::array<double, 3> corner_angles_from_lengths(double a, double b, double c, Background background) {
+  // Euclidean angles depend on the ratios only; products of two lengths over- or underflow beyond
+  // 2^+-500, so such triangles are first divided by a power of two (exactly).
+  if (background == Background::Euclidean) {
+    const double m = std::max({a, b, c});
+    if (m > 0 && std::isfinite(m) && !(m > 0x1p-500 && m < 0x1p500)) {
+      const double unit = std::ldexp(1.0, std::ilogb(m));
+      a /= unit, b /= unit, c /= unit;
+    }
+  }
   const HalfPerimeter h = half_perimeter(a, b, c);
   const double fs = half_angle_map(h.s, background);
   std::array<double, 3> fd;

@@ -56,6 +56,7 @@ nlohmann::json uniformization_json(const Uniformization& u, double tolerance, Me
   nlohmann::json j = flow_summary_json(u.flow);
   j["geometry"] = background_name(u.background);
   j["scheme"] = conformal_scheme_name(u.scheme);
+  j["length_scale"] = u.length_scale;
   j["tolerance"] = tolerance;
   j["metric_source"] = metric_source_name(source);
   const double chi = u.mesh.euler_characteristic();

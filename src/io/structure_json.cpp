@@ -44,6 +44,7 @@ nlohmann::json metric_flow_json(const SurfaceStructure& s) {
   nlohmann::json flow = uniformization_json(*s.metric, s.tolerance, s.metric_source);
   flow.erase("history");
   flow.erase("files");
+  flow["length_scale"] = s.length_scale * s.metric->length_scale;
   return flow;
 }
 
@@ -259,6 +260,7 @@ void spherical_json(nlohmann::json& j, const SurfaceStructure& s, const Spherica
   flow["fixed_flow_failure"] = map.fixed_flow_failure.empty() ? nlohmann::json(nullptr) : nlohmann::json(map.fixed_flow_failure);
   flow["tolerance"] = s.tolerance;
   flow["metric_source"] = metric_source_name(s.metric_source);
+  flow["length_scale"] = s.length_scale;
   flow["puncture_vertex"] = map.puncture_vertex;
   flow["puncture_attempts"] = map.puncture_attempts;
   flow["earlier_punctures_failure"] =

@@ -1,6 +1,7 @@
 #include "erlangen/mesh/surface_builder.hpp"
 
 #include "erlangen/core/error.hpp"
+#include "erlangen/geometry/edge_length_geometry.hpp"
 #include "erlangen/topology/mesh_report.hpp"
 #include "erlangen/topology/soup_topology.hpp"
 
@@ -167,7 +168,7 @@ Surface build_surface(const PolygonSoup& soup, const SurfaceBuildOptions& option
   if (options.reject_degenerate_faces) {
     Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
     for (const Vec3& p : surface.positions) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
-    const double diagonal = (hi - lo).norm();
+    const double diagonal = distance(lo, hi);
     for (std::size_t t = 0; t < triangles.size(); ++t) {
       const Triangle& f = triangles[t];
       if (is_zero_area(surface.positions[f[0]], surface.positions[f[1]], surface.positions[f[2]], diagonal))

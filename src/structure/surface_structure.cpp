@@ -4,6 +4,7 @@
 
 #include "erlangen/core/error.hpp"
 #include "erlangen/core/stopwatch.hpp"
+#include "erlangen/geometry/edge_length_geometry.hpp"
 
 #include <string>
 
@@ -94,6 +95,19 @@ SurfaceStructure surface_structure(const HalfedgeMesh& mesh, const EdgeData<doub
                        std::to_string(mesh.vertex_count()) + " vertices)");
 
   SurfaceStructure result;
+  // The structure does not depend on the scale; far from 1 the lengths and positions are divided
+  // by a power of two (exactly) so that no square or product of lengths over- or underflows.
+  result.length_scale = normalizing_length_scale(lengths);
+  EdgeData<double> scaled_lengths;
+  std::vector<Vec3> scaled_positions;
+  if (result.length_scale != 1) {
+    scaled_lengths = lengths;
+    for (double& l : scaled_lengths) l /= result.length_scale;
+    scaled_positions.assign(positions.begin(), positions.end());
+    for (Vec3& p : scaled_positions) p /= result.length_scale;
+  }
+  const EdgeData<double>& metric = result.length_scale != 1 ? scaled_lengths : lengths;
+  const std::span<const Vec3> placed = result.length_scale != 1 ? std::span<const Vec3>(scaled_positions) : positions;
   result.vertices = mesh.vertex_count();
   result.faces = mesh.face_count();
   result.boundary_loops = mesh.boundary_loop_count();
@@ -113,9 +127,9 @@ SurfaceStructure surface_structure(const HalfedgeMesh& mesh, const EdgeData<doub
 
   try {
     if (result.genus == 0) {
-      detail::spherical_structure(result, mesh, lengths, positions, options);
+      detail::spherical_structure(result, mesh, metric, placed, options);
     } else {
-      detail::uniformize_for_structure(result, mesh, lengths, positions, options);
+      detail::uniformize_for_structure(result, mesh, metric, placed, options);
       if (result.genus == 1)
         detail::flat_structure(result, options);
       else

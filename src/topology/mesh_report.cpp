@@ -1,5 +1,6 @@
 #include "erlangen/topology/mesh_report.hpp"
 
+#include "erlangen/geometry/edge_length_geometry.hpp"
 #include "erlangen/geometry/triangle_geometry.hpp"
 #include "erlangen/topology/soup_topology.hpp"
 
@@ -13,7 +14,12 @@
 namespace erlangen {
 
 bool is_zero_area(const Vec3& a, const Vec3& b, const Vec3& c, double bbox_diagonal) {
-  return 0.5 * (b - a).cross(c - a).norm() <= 1e-12 * bbox_diagonal * bbox_diagonal;
+  // Relative to the bounding box, in units of a power of two near its diagonal (an exact division),
+  // so that no square over- or underflows at any scale.
+  if (!(bbox_diagonal > 0) || !std::isfinite(bbox_diagonal)) return !((b - a).cross(c - a).norm() > 0);
+  const double unit = std::ldexp(1.0, std::ilogb(bbox_diagonal));
+  const double d = bbox_diagonal / unit;
+  return 0.5 * ((b - a) / unit).cross((c - a) / unit).norm() <= 1e-12 * d * d;
 }
 
 MeshReport analyze_mesh(const PolygonSoup& soup) {
@@ -37,7 +43,7 @@ MeshReport analyze_mesh(const PolygonSoup& soup) {
       r.bbox_max = r.bbox_max.cwiseMax(soup.positions[v]);
     }
   }
-  const double diagonal = (r.bbox_max - r.bbox_min).norm();
+  const double diagonal = distance(r.bbox_min, r.bbox_max);
 
   const SoupEdges edges = build_soup_edges(tris, vertex_count);
   r.edges = edges.edge_count();
@@ -58,7 +64,7 @@ MeshReport analyze_mesh(const PolygonSoup& soup) {
       ++r.zero_area_faces;
       continue;
     }
-    const auto angles = corner_angles_from_lengths((b - c).norm(), (c - a).norm(), (a - b).norm());
+    const auto angles = corner_angles_from_lengths(distance(c, b), distance(a, c), distance(b, a));
     for (double angle : angles) min_angle = std::min(min_angle, angle), max_angle = std::max(max_angle, angle);
   }
   if (max_angle > 0) {

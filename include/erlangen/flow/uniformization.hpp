@@ -50,7 +50,10 @@ struct DoubleCoverReport {
 struct Uniformization {
   Background background = Background::Hyperbolic;
   HalfedgeMesh mesh;                // the closed surface the flow ran on: the input or its double
-  EdgeData<double> input_lengths;   // on `mesh`
+  EdgeData<double> input_lengths;   // on `mesh`, divided by length_scale
+  // The given lengths were divided by this power of two (normalizing_length_scale(): 1 unless
+  // their median lies beyond 2^+-32), and every Euclidean length and area here is in its units.
+  double length_scale = 1;
   int genus = 0;                    // of `mesh`
   std::optional<DoubleCover> double_cover;
   std::optional<DoubleCoverReport> double_report;

@@ -10,8 +10,17 @@
 
 namespace erlangen {
 
-// |p(head) - p(tail)| per edge.
+// |p(head) - p(tail)| per edge, without overflow or underflow at any finite scale.
 EdgeData<double> edge_lengths_from_positions(const HalfedgeMesh& mesh, const std::vector<Vec3>& positions);
+// |q - p| without overflow or underflow (the plain norm where its square is representable).
+double distance(const Vec3& p, const Vec3& q);
+
+// A uniformization does not depend on the mesh's scale, but a computation with squares and
+// products of lengths overflows or underflows far from 1. The power of two 2^k nearest the median
+// edge length when that lies outside [2^-32, 2^32], else 1: dividing lengths and positions by it is
+// exact, brings them near 1, and leaves every mesh of ordinary size as it is. Euclidean lengths,
+// areas and periods computed from the divided lengths are in units of this scale.
+double normalizing_length_scale(const EdgeData<double>& lengths);
 
 // Angle at tail(h) inside face(h), for every interior halfedge h (0 for boundary halfedges).
 HalfedgeData<double> corner_angles(const HalfedgeMesh& mesh, const EdgeData<double>& lengths);

@@ -203,6 +203,10 @@ struct SurfaceStructure {
   Index vertices = 0, faces = 0, boundary_loops = 0;
   bool doubled = false;
   double tolerance = 0;  // the flow's, as given
+  // The lengths and positions were divided by this power of two before anything else
+  // (normalizing_length_scale(): 1 unless the median edge lies beyond 2^+-32); Euclidean lengths,
+  // areas and periods (genus 1) and closed_positions are in its units.
+  double length_scale = 1;
   MetricSource metric_source = MetricSource::Positions;
   // genus >= 1: the flow on the input (its double cover inside it for a surface with boundary).
   std::optional<Uniformization> metric;
