@@ -39,6 +39,7 @@ add_executable(erlangen_tests
   linalg/preconditioned_cg_test.cpp
   linalg/sparse_cholesky_test.cpp
   mesh/halfedge_mesh_test.cpp
+  mesh/hostile_mesh_test.cpp
   mesh/surface_builder_test.cpp
   mesh/surgery_test.cpp
   render/canvas_test.cpp

@@ -20,9 +20,13 @@ std::string at_face(const PolygonSoup& soup, Index t) {
   return location_prefix(soup.source, line) + "face " + std::to_string(polygon);
 }
 
+// The first few faces at edge e, "and N more" for the rest: a message stays one readable line.
 std::string face_list(const PolygonSoup& soup, const SoupEdges& edges, Index e) {
+  constexpr Index kListed = 4;
   std::string s;
-  for (Index i = edges.corner_offsets[e]; i < edges.corner_offsets[e + 1]; ++i) {
+  const Index begin = edges.corner_offsets[e], end = edges.corner_offsets[e + 1];
+  for (Index i = begin; i < end; ++i) {
+    if (i - begin == kListed) return s + " and " + std::to_string(end - i) + " more";
     const Index t = edges.corners[i] / 3;
     if (!s.empty()) s += ", ";
     s += std::to_string(soup.triangle_polygon.empty() ? t : soup.triangle_polygon[t]);

@@ -39,8 +39,11 @@ SoupEdges build_soup_edges(const std::vector<Triangle>& triangles, Index vertex_
   result.vertices.reserve(order.size() / 2 + 2);
   for (Index v = 0; v < vertex_count; ++v) {
     auto first = order.begin() + start[v], last = order.begin() + start[v + 1];
-    // Buckets hold a vertex's few edges: insertion sort by (high, corner).
-    for (auto it = first + (first != last); it < last; ++it) {
+    // Buckets hold a vertex's few edges: insertion sort by (high, corner); a vertex of huge degree
+    // (hostile files: 100,000 faces at one vertex) a full sort, so that no input is quadratic.
+    const auto by_high_then_corner = [&](Index a, Index b) { return high[a] != high[b] ? high[a] < high[b] : a < b; };
+    if (last - first > 32) std::sort(first, last, by_high_then_corner);
+    for (auto it = first + (first != last); it < last && last - first <= 32; ++it) {
       const Index c = *it;
       auto hole = it;
       while (hole != first && (high[*(hole - 1)] > high[c] || (high[*(hole - 1)] == high[c] && *(hole - 1) > c))) {
@@ -206,30 +209,29 @@ std::vector<BoundaryLoop> boundary_loops(const SoupEdges& edges, Index vertex_co
   return loops;
 }
 
-std::vector<std::array<Index, 2>> duplicate_faces(const std::vector<Triangle>& triangles, const SoupEdges& edges) {
-  auto sorted = [&](Index t) {
-    Triangle key = triangles[t];
+std::vector<std::array<Index, 2>> duplicate_faces(const std::vector<Triangle>& triangles, const SoupEdges&) {
+  // Faces with the same vertex set, found by sorting their sorted triples: O(n log n), where
+  // comparing the faces around each edge pairwise was quadratic in an edge's faces (one triangle
+  // listed 30,000 times took 41 s and 4 GB). Faces repeating a vertex are reported elsewhere.
+  std::vector<std::pair<Triangle, Index>> keyed;
+  keyed.reserve(triangles.size());
+  for (Index t = 0; t < Index(triangles.size()); ++t) {
+    Triangle key = triangles[std::size_t(t)];
     std::sort(key.begin(), key.end());
-    return key;
-  };
-  std::vector<std::array<Index, 2>> result;
-  for (Index e = 0; e < edges.edge_count(); ++e) {
-    const Index begin = edges.corner_offsets[e], end = edges.corner_offsets[e + 1];
-    for (Index i = begin + 1; i < end; ++i) {
-      const Index t = edges.corners[i] / 3;
-      for (Index j = begin; j < i; ++j) {
-        const Index s = edges.corners[j] / 3;
-        // Report each pair once: at the smallest edge of the pair's shared triangle.
-        if (s == t || sorted(s) != sorted(t)) continue;
-        const Triangle key = sorted(t);
-        if (edges.vertices[e][0] != key[0] || edges.vertices[e][1] != key[1]) continue;
-        result.push_back({std::min(s, t), std::max(s, t)});
-      }
-    }
+    if (key[0] == key[1] || key[1] == key[2]) continue;
+    keyed.emplace_back(key, t);
   }
-  std::sort(result.begin(), result.end(), [](auto& a, auto& b) { return a[1] != b[1] ? a[1] < b[1] : a[0] < b[0]; });
-  // A face repeated three times gives pairs (a,b), (a,c), (b,c): keep one pair per duplicate.
-  result.erase(std::unique(result.begin(), result.end(), [](auto& a, auto& b) { return a[1] == b[1]; }), result.end());
+  std::sort(keyed.begin(), keyed.end());
+  // Each repeated face with the first of its group, ordered by the repeated face.
+  std::vector<std::array<Index, 2>> result;
+  for (std::size_t i = 1, first = 0; i < keyed.size(); ++i) {
+    if (keyed[i].first != keyed[first].first) {
+      first = i;
+      continue;
+    }
+    result.push_back({keyed[first].second, keyed[i].second});
+  }
+  std::sort(result.begin(), result.end(), [](auto& a, auto& b) { return a[1] < b[1]; });
   return result;
 }
 
