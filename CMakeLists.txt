@@ -67,6 +67,7 @@ add_library(erlangen STATIC
   src/io/metric_json.cpp
   src/io/structure_json.cpp
   src/io/piecewise_file.cpp
+  src/io/read_file.cpp
   src/io/read_mesh.cpp
   src/io/read_obj.cpp
   src/io/read_off.cpp

@@ -5,6 +5,7 @@
 #include "commands.hpp"
 
 #include "erlangen/core/error.hpp"
+#include "erlangen/io/read_file.hpp"
 #include "erlangen/hyperbolic/klein.hpp"
 
 #include <nlohmann/json.hpp>
@@ -42,11 +43,10 @@ Complex read_pair(const nlohmann::json& j, const std::string& file, const std::s
 }
 
 std::vector<Generator> read_generators(const std::string& file, std::vector<std::string>& warnings) {
-  std::ifstream in(file);
-  if (!in) throw InputError(location_prefix(file) + "cannot open");
+  const FileContents contents = read_regular_file(file);
   nlohmann::json doc;
   try {
-    doc = nlohmann::json::parse(in);
+    doc = nlohmann::json::parse(contents.view());
   } catch (const nlohmann::json::parse_error& e) {
     throw InputError(location_prefix(file) + "not valid JSON: " + e.what());
   }

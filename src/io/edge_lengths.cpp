@@ -1,6 +1,7 @@
 #include "erlangen/io/edge_lengths.hpp"
 
 #include "erlangen/core/error.hpp"
+#include "erlangen/io/read_file.hpp"
 #include "erlangen/geometry/triangle_geometry.hpp"
 
 #include <charconv>
@@ -37,23 +38,8 @@ bool parse(std::string_view token, T& value) {
 }  // namespace
 
 EdgeData<double> read_edge_lengths(const std::string& path, const Surface& surface) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(location_prefix(path) + "cannot open the lengths file");
-  // One read of the whole file (a million-edge file is tens of megabytes); a pipe, which cannot
-  // tell its size, is read through the stream buffer.
-  std::string text;
-  in.seekg(0, std::ios::end);
-  if (const std::streamoff size = in.tellg(); size > 0) {
-    text.resize(static_cast<std::size_t>(size));
-    in.seekg(0, std::ios::beg);
-    in.read(text.data(), static_cast<std::streamsize>(text.size()));
-    text.resize(static_cast<std::size_t>(in.gcount()));
-  } else {
-    in.clear();
-    std::ostringstream buffer;
-    buffer << in.rdbuf();
-    text = std::move(buffer).str();
-  }
+  const FileContents file = read_regular_file(path);
+  const std::string_view text = file.view();
 
   const HalfedgeMesh& mesh = surface.mesh;
   std::unordered_map<std::uint64_t, Index> edge_of;

@@ -1,16 +1,11 @@
 #include "erlangen/io/read_mesh.hpp"
 
 #include "erlangen/core/error.hpp"
+#include "erlangen/io/read_file.hpp"
 
-#include <fcntl.h>
-#include <sys/stat.h>
-#include <unistd.h>
 
 #include <algorithm>
-#include <cerrno>
-#include <cstring>
 #include <filesystem>
-#include <memory>
 #include <string_view>
 
 namespace erlangen {
@@ -20,52 +15,6 @@ std::string lower_extension(const std::string& path) {
   std::string ext = std::filesystem::path(path).extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
   return ext;
-}
-
-// A file's bytes. Not a std::string: its zero fill costs as much as the read itself for large
-// meshes, and the readers only need a string_view.
-struct FileBytes {
-  std::unique_ptr<char[]> data;
-  std::size_t size = 0;
-  std::string_view view() const { return {data.get(), size}; }
-};
-
-[[noreturn]] void fail_errno(const std::string& path, const char* what, int error) {
-  throw InputError(location_prefix(path) + what + " (" + std::strerror(error) + ")");
-}
-
-// The whole file: one fstat and, for a regular file, one read.
-FileBytes read_file(const std::string& path) {
-  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-  if (fd < 0) fail_errno(path, "cannot open", errno);
-  struct Closer {
-    int fd;
-    ~Closer() { ::close(fd); }
-  } closer{fd};
-  struct stat st {};
-  if (::fstat(fd, &st) != 0) fail_errno(path, "cannot open", errno);
-  if (S_ISDIR(st.st_mode)) fail_errno(path, "cannot open", EISDIR);
-  FileBytes bytes;
-  std::size_t capacity = static_cast<std::size_t>(std::max<off_t>(st.st_size, 0)) + 1;
-  bytes.data.reset(new char[capacity]);  // uninitialized on purpose
-  // read() may return less than asked (signals, pipes, very large files) and the file may have
-  // grown since fstat, so read until EOF; the spare byte detects growth without a second buffer.
-  for (;;) {
-    if (bytes.size == capacity) {
-      capacity *= 2;
-      std::unique_ptr<char[]> bigger(new char[capacity]);
-      std::memcpy(bigger.get(), bytes.data.get(), bytes.size);
-      bytes.data = std::move(bigger);
-    }
-    const ssize_t n = ::read(fd, bytes.data.get() + bytes.size, capacity - bytes.size);
-    if (n < 0) {
-      if (errno == EINTR) continue;
-      fail_errno(path, "cannot read", errno);
-    }
-    if (n == 0) break;
-    bytes.size += std::size_t(n);
-  }
-  return bytes;
 }
 
 }  // namespace
@@ -81,7 +30,7 @@ MeshFormat mesh_format_from_path(const std::string& path) {
 
 PolygonSoup read_mesh(const std::string& path) {
   const MeshFormat format = mesh_format_from_path(path);
-  const FileBytes file = read_file(path);
+  const FileContents file = read_regular_file(path);
   const std::string_view bytes = file.view();
   switch (format) {
     case MeshFormat::Obj: return read_obj(bytes, path);

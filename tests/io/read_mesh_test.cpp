@@ -476,7 +476,7 @@ TEST(ReadMesh, FileErrors) {
   expect_input_error([&] { read_mesh(empty); }, {empty + ": file is empty"});
   const std::string directory = (dir / "folder.off").string();
   std::filesystem::create_directory(directory);
-  expect_input_error([&] { read_mesh(directory); }, {directory + ": cannot open (Is a directory)"});
+  expect_input_error([&] { read_mesh(directory); }, {directory + ": not a regular file (a directory)"});
 }
 
 TEST(ReadMesh, ReadsAFileAndNamesIt) {

@@ -8,6 +8,7 @@
 #include "test_support.hpp"
 
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
 #include <cmath>
 #include <fstream>
@@ -66,6 +67,34 @@ TEST(HostileMesh, APolygonWithManyCorners) {
   EXPECT_EQ(soup.triangles.size(), 29998u);
   const std::string message = refusal(soup);
   EXPECT_NE(message.find("polygon.obj:30001: face 0 has zero area"), std::string::npos) << message;
+}
+
+// Files that are not regular files are refused before a byte is read: a FIFO would block forever,
+// a device such as /dev/zero or /dev/urandom would grow the reader's buffer without bound.
+TEST(HostileFiles, NonRegularFilesAreRefusedUpFront) {
+  const std::filesystem::path dir = test::temp_dir("hostile_files");
+  const std::filesystem::path fifo = dir / "fifo.obj", folder = dir / "folder.obj", device = dir / "zero.obj";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  std::filesystem::create_directory(folder);
+  std::filesystem::create_symlink("/dev/zero", device);
+  const auto message = [](const std::filesystem::path& path) -> std::string {
+    try {
+      read_mesh(path.string());
+    } catch (const InputError& e) {
+      return e.what();
+    }
+    return "";
+  };
+  EXPECT_EQ(message(fifo), fifo.string() + ": not a regular file (a FIFO)");
+  EXPECT_EQ(message(folder), folder.string() + ": not a regular file (a directory)");
+  EXPECT_EQ(message(device), device.string() + ": not a regular file (a character device)");
+  // The lengths file and the group command's JSON go through the same reader.
+  test::CliResult r = test::run_cli({"group", folder.string()});
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("not a regular file (a directory)"), std::string::npos) << r.err;
+  r = test::run_cli({"group", fifo.string()});
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("not a regular file (a FIFO)"), std::string::npos) << r.err;
 }
 
 }  // namespace
