@@ -29,7 +29,13 @@ Surface load_surface(const SurfaceInput& input, const GlobalOptions& global, boo
   const PolygonSoup soup = read_mesh(input.mesh_path);
   print_warnings(soup.warnings, global);
   SurfaceBuildOptions options;
-  if (!input.component.empty()) options = component_choice_from_string(input.component);
+  if (!input.component.empty()) {
+    try {
+      options = component_choice_from_string(input.component);
+    } catch (const std::invalid_argument& e) {  // --component's value
+      throw UsageError(e.what());
+    }
+  }
   options.reject_degenerate_faces = reject_degenerate_faces;
   Surface surface = build_surface(soup, options);
   print_warnings(surface.warnings, global);

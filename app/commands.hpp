@@ -5,11 +5,18 @@
 #include <CLI/App.hpp>
 
 #include <functional>
+#include <stdexcept>
 
 namespace erlangen::cli {
 
 struct GlobalOptions {
   bool quiet = false;
+};
+
+// A command line that cannot be carried out as written (an option out of range): exit status 2.
+// Exceptions of other types from the library are never reported as usage errors.
+struct UsageError : std::runtime_error {
+  using std::runtime_error::runtime_error;
 };
 
 // A subcommand's action; returns the process exit status.

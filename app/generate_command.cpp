@@ -26,8 +26,13 @@ Action add_generate_command(CLI::App& app, const GlobalOptions& global) {
   app.add_option("--minor-radius", o->surface.minor_radius, "Torus: radius of the tube")->capture_default_str();
   app.add_option("--inner-radius", o->surface.inner_radius, "Annulus: inner radius (outer is 1)")->capture_default_str();
   return [o, &global]() {
-    o->surface.kind = surface_kind_from_name(o->kind);
-    const PolygonSoup soup = generate_surface(o->surface);
+    PolygonSoup soup;
+    try {
+      o->surface.kind = surface_kind_from_name(o->kind);
+      soup = generate_surface(o->surface);
+    } catch (const std::invalid_argument& e) {  // the options' ranges (builtin_surface.hpp)
+      throw UsageError(e.what());
+    }
     // The generator's output goes through the same validation as any input file.
     const Surface surface = build_surface(soup);
     const auto parent = std::filesystem::path(o->output).parent_path();

@@ -44,10 +44,16 @@ Complex read_pair(const nlohmann::json& j, const std::string& file, const std::s
 
 std::vector<Generator> read_generators(const std::string& file, std::vector<std::string>& warnings) {
   const FileContents contents = read_regular_file(file);
+  // A generator takes ~100 bytes of JSON and ~50 times that as a parsed document: a bound on the
+  // file keeps memory and time bounded (1,000,000 generators took 5 GB).
+  constexpr std::size_t kMaxBytes = std::size_t(8) << 20;
+  if (contents.size > kMaxBytes)
+    throw InputError(location_prefix(file) + "the file holds " + std::to_string(contents.size >> 20) +
+                     " MB; a group file is at most 8 MB (some 80,000 generators)");
   nlohmann::json doc;
   try {
     doc = nlohmann::json::parse(contents.view());
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) {  // a syntax error, or a number beyond double's range
     throw InputError(location_prefix(file) + "not valid JSON: " + e.what());
   }
   std::string root = "fuchsian_group";
@@ -142,9 +148,22 @@ Action add_group_command(CLI::App& app, const GlobalOptions& global) {
       relation += (relation.empty() ? "" : " ") + a + " " + b + " " + a + "^-1 " + b + "^-1";
     }
     const std::string problem = canonical_names_problem(gens);
-    if (problem.empty()) {
+    double residual = 0;
+    bool representable = true;
+    try {
+      if (problem.empty()) residual = hyperbolic::canonical_relation(maps).distance_to_identity();
+    } catch (const std::invalid_argument&) {
+      representable = false;  // the product's entries grew past what double keeps in SU(1,1)
+    }
+    if (problem.empty() && (!representable || !std::isfinite(residual))) {
       out["relation"] = relation;
-      out["relation_residual"] = hyperbolic::canonical_relation(maps).distance_to_identity();
+      out["relation_residual"] = nullptr;
+      out["relation_note"] = "the product of the " + std::to_string(gens.size()) +
+                             " maps in the relation cannot be evaluated in double precision (its SU(1,1) entries grow until "
+                             "|a|^2 - |b|^2 = 1 is lost to rounding or overflow)";
+    } else if (problem.empty()) {
+      out["relation"] = relation;
+      out["relation_residual"] = residual;
     } else {
       out["relation"] = nullptr;
       out["relation_residual"] = nullptr;

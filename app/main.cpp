@@ -1,5 +1,6 @@
 // erlangen: the command-line tool. Exit status 0 on success, 1 when the input cannot be used (with
-// a one-line message naming the problem and where), 2 for usage errors.
+// a one-line message naming the problem and where), 2 for usage errors (the command line only), 3
+// for an internal error.
 #include "commands.hpp"
 
 #include "erlangen/core/error.hpp"
@@ -72,8 +73,8 @@ int main(int argc, char** argv) {
   try {
     for (auto& [sub, action] : actions)
       if (sub->parsed()) return action();
-  } catch (const std::invalid_argument& e) {
-    std::cerr << "erlangen: usage error: " << e.what() << "\n";
+  } catch (const cli::UsageError& e) {
+    std::cerr << "erlangen: usage error: " << e.what() << " (see erlangen --help)\n";
     return 2;
   } catch (const Error& e) {
     std::cerr << "erlangen: error: " << e.what() << "\n";
@@ -82,8 +83,9 @@ int main(int argc, char** argv) {
     std::cerr << "erlangen: error: out of memory\n";
     return 1;
   } catch (const std::exception& e) {
-    std::cerr << "erlangen: internal error: " << e.what() << "\n";
-    return 1;
+    // A bug, not the input's or the command line's fault.
+    std::cerr << "erlangen: internal error: " << e.what() << " (please report it)\n";
+    return 3;
   }
   return 2;
 }

@@ -19,6 +19,7 @@
 #include "surface_kinds.hpp"
 
 #include <numeric>
+#include <cmath>
 #include <stdexcept>
 
 namespace erlangen {
@@ -34,7 +35,7 @@ void validate(const SurfaceOptions& o) {
         throw std::invalid_argument("genus must be in 2..8, got " + std::to_string(o.genus));
       break;
     case SurfaceKind::Torus:
-      if (!(o.minor_radius > 0 && o.minor_radius < o.major_radius))
+      if (!(o.minor_radius > 0 && o.minor_radius < o.major_radius && std::isfinite(o.major_radius)))
         throw std::invalid_argument("torus radii must satisfy 0 < minor_radius < major_radius, got minor_radius " +
                                     std::to_string(o.minor_radius) + " and major_radius " +
                                     std::to_string(o.major_radius));

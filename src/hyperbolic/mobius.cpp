@@ -25,7 +25,10 @@ Mobius Mobius::from_paper(const PaperMobius& p) {
   // e^{iθ}(z − z0)/(1 − z̄0 z) = (u z − u z0)/(−ū z̄0 z + ū) with u² = e^{iθ}, |u| = 1:
   // a = u, b = −u z0, b̄ = −ū z̄0 as required, det = 1 − |z0|².
   Complex u = std::sqrt(p.rotation / r);  // principal root: Re u ≥ 0
-  return Mobius(u, -u * p.z0);
+  // det = 1 − |z0|² as (1 − |z0|)(1 + |z0|), exact to rounding however near the circle z0 is
+  // (|z0| = 1 − 1e-16 is inside the disk; |u|² − |u z0|² would be cancellation noise there).
+  const double s = std::sqrt((1 - std::abs(p.z0)) * (1 + std::abs(p.z0)));
+  return Mobius(u / s, -u * p.z0 / s, Raw{});
 }
 
 Mobius Mobius::normalizing(const PoincarePoint& z0, const PoincarePoint& z1) {

@@ -2,6 +2,8 @@
 
 #include "erlangen/core/error.hpp"
 #include "erlangen/io/read_file.hpp"
+
+#include "text_scanner.hpp"
 #include "erlangen/geometry/triangle_geometry.hpp"
 
 #include <charconv>
@@ -67,9 +69,9 @@ EdgeData<double> read_edge_lengths(const std::string& path, const Surface& surfa
     Index i = 0, j = 0;
     double length = 0;
     if (tj.empty() || tl.empty() || !extra.empty())
-      throw InputError(where() + "expected 'i j length', got '" + std::string(line) + "'");
-    if (!parse(ti, i) || !parse(tj, j)) throw InputError(where() + "bad vertex index in '" + std::string(line) + "'");
-    if (!parse(tl, length)) throw InputError(where() + "bad length '" + std::string(tl) + "'");
+      throw InputError(where() + "expected 'i j length', got " + io_detail::quote(line));
+    if (!parse(ti, i) || !parse(tj, j)) throw InputError(where() + "bad vertex index in " + io_detail::quote(line));
+    if (!parse(tl, length)) throw InputError(where() + "bad length " + io_detail::quote(tl));
     const auto it = edge_of.find(pair_key(i, j));
     if (it == edge_of.end())
       throw InputError(where() + "(" + std::to_string(i) + ", " + std::to_string(j) + ") is not an edge of the mesh");
