@@ -125,8 +125,13 @@ class BinaryReader {
 
 std::string element_name(const Element& e, long long i) { return e.name + " " + std::to_string(i); }
 
-// Converts a list count or vertex index read as double (exact for every integer PLY type).
-long long to_integer(double x) { return static_cast<long long>(x); }
+// Converts a list count or vertex index read as double (exact for every binary integer PLY type;
+// a float type's value beyond long long's range becomes its bound, which every check refuses).
+long long to_integer(double x) {
+  if (!(x > -9.2e18)) return std::numeric_limits<long long>::min();
+  if (!(x < 9.2e18)) return std::numeric_limits<long long>::max();
+  return static_cast<long long>(x);
+}
 
 struct Header {
   Encoding encoding = Encoding::Ascii;
@@ -352,13 +357,23 @@ void read_ascii_body(std::string_view body, const Header& h, const Layout& l, Si
               if (l.xyz[k] == int(pi)) xyz[k] = x;
           continue;
         }
-        const long long count = to_integer(value(p.count_type, p));
+        // Integers as read, not through a double (2^53 + 1 and 2^63 - 1 would come back as others).
+        const auto integer = [&](Type t, const Property& prop) -> long long {
+          if (!is_integer(t)) return to_integer(value(t, prop));
+          const std::string_view tok = tokens.next();
+          long long n;
+          if (tok.empty())
+            fail(source, ln, element_name(e, i) + " has too few values (property '" + prop.name + "' is missing)");
+          if (!io_detail::parse_integer(tok, n)) fail(source, ln, "bad integer " + quote(tok) + " in " + element_name(e, i));
+          return n;
+        };
+        const long long count = integer(p.count_type, p);
         const bool keep = is_face && int(pi) == l.indices;
         if (keep) sink.face_size(i, count, ln);
         else if (count < 0) fail(source, ln, element_name(e, i) + " has a negative list length for '" + p.name + "'");
         for (long long k = 0; k < count; ++k) {
-          const double x = value(p.type, p);
-          if (keep) sink.corner(i, to_integer(x), ln);
+          const long long x = integer(p.type, p);
+          if (keep) sink.corner(i, x, ln);
         }
         if (keep) sink.face_end(ln);
       }

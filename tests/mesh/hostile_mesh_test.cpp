@@ -69,6 +69,25 @@ TEST(HostileMesh, APolygonWithManyCorners) {
   EXPECT_NE(message.find("polygon.obj:30001: face 0 has zero area"), std::string::npos) << message;
 }
 
+// A PLY index is reported as the file wrote it, not through a double (2^63 - 1 came back as -2^63,
+// 2^53 + 1 as 2^53).
+TEST(HostileFiles, HugePlyIndicesAreQuotedExactly) {
+  const std::filesystem::path dir = test::temp_dir("hostile_ply");
+  for (const std::string index : {"9223372036854775807", "9007199254740993"}) {
+    const std::filesystem::path file = dir / "big.ply";
+    std::ofstream(file) << "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+                           "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 "
+                        << index << "\n";
+    try {
+      read_mesh(file.string());
+      ADD_FAILURE() << index << " was accepted";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("big.ply:13: face 0 uses vertex index " + index + ", but only 3 vertices"), std::string::npos)
+          << e.what();
+    }
+  }
+}
+
 // Files that are not regular files are refused before a byte is read: a FIFO would block forever,
 // a device such as /dev/zero or /dev/urandom would grow the reader's buffer without bound.
 TEST(HostileFiles, NonRegularFilesAreRefusedUpFront) {
