@@ -261,6 +261,7 @@ void spherical_json(nlohmann::json& j, const SurfaceStructure& s, const Spherica
   flow["tolerance"] = s.tolerance;
   flow["metric_source"] = metric_source_name(s.metric_source);
   flow["length_scale"] = s.length_scale;
+  flow["subdivisions"] = sp.subdivisions;
   flow["puncture_vertex"] = map.puncture_vertex;
   flow["puncture_attempts"] = map.puncture_attempts;
   flow["earlier_punctures_failure"] =
@@ -329,8 +330,8 @@ void spherical_json(nlohmann::json& j, const SurfaceStructure& s, const Spherica
                         {"original_faces_on_normal_side", c.original_faces_on_normal_side},
                         {"max_mirror_symmetry_error", c.max_mirror_symmetry_error}});
     j["double"] = {{"genus", 0},
-                   {"vertices", sp.closed.vertex_count()},
-                   {"faces", sp.closed.face_count()},
+                   {"vertices", sp.double_cover->mesh.vertex_count()},
+                   {"faces", sp.double_cover->mesh.face_count()},
                    {"original_faces", sp.double_cover->original_face_count},
                    {"original_face_range", {0, sp.double_cover->original_face_count}},
                    {"boundary_curves", curves}};

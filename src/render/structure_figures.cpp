@@ -239,7 +239,7 @@ Scene sphere_figure(const SphericalStructure& sphere) {
   const HalfedgeMesh& drawn = sphere.drawn_mesh();
   if (sphere.double_cover)
     for (Index f = 0; f < drawn.face_count(); ++f)
-      mirror_face.push_back((sphere.map.refinement_used ? sphere.map.refinement->input_face[std::size_t(f)] : f) >=
+      mirror_face.push_back(sphere.unsubdivided_face(sphere.map.refinement_used ? sphere.map.refinement->input_face[std::size_t(f)] : f) >=
                             sphere.double_cover->original_face_count);
   std::vector<std::vector<Index>> curves;
   for (const SphereBoundaryCurve& c : sphere.boundary_curves) curves.push_back(c.vertices);

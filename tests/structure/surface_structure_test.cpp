@@ -174,6 +174,43 @@ TEST(SurfaceStructure, AnIntrinsicMetricNeedsNoPositions) {
   EXPECT_EQ(files.back(), "structure.json");
 }
 
+// The smallest closed surfaces: a tetrahedron and an octahedron are subdivided (exactly, in their
+// metric) until the punctured disk has interior vertices and every face fits a cube chart.
+TEST(SurfaceStructure, TheTetrahedronAndTheOctahedronGetTheirAtlas) {
+  PolygonSoup tetrahedron, octahedron;
+  tetrahedron.positions = {Vec3(1, 1, 1), Vec3(-1, -1, 1), Vec3(-1, 1, -1), Vec3(1, -1, -1)};
+  tetrahedron.triangles = {{0, 1, 2}, {0, 3, 1}, {0, 2, 3}, {1, 3, 2}};
+  octahedron.positions = {Vec3(1, 0, 0), Vec3(-1, 0, 0), Vec3(0, 1, 0), Vec3(0, -1, 0), Vec3(0, 0, 1), Vec3(0, 0, -1)};
+  octahedron.triangles = {{0, 2, 4}, {2, 1, 4}, {1, 3, 4}, {3, 0, 4}, {2, 0, 5}, {1, 2, 5}, {3, 1, 5}, {0, 3, 5}};
+  for (const auto& [soup, rounds] : {std::pair{tetrahedron, 2}, std::pair{octahedron, 1}}) {
+    const StructureCase r = run(soup);
+    ASSERT_TRUE(r.s.ok()) << r.s.reason;
+    const SphericalStructure& sphere = *r.s.spherical();
+    EXPECT_EQ(sphere.subdivisions, rounds);
+    EXPECT_GE(sphere.closed.vertex_count(), 12);
+    EXPECT_EQ(sphere.map.inverted_faces, 0);
+    EXPECT_LT(sphere.atlas.max_transition_residual, 1e-12);
+    // The input's vertices keep their indices: a centred map of these symmetric solids is their
+    // radial projection up to a rotation, so the distances between the images are the projection's.
+    for (std::size_t i = 0; i < soup.positions.size(); ++i)
+      for (std::size_t j = 0; j < i; ++j)
+        EXPECT_NEAR((sphere.map.positions[i] - sphere.map.positions[j]).norm(),
+                    (soup.positions[i].normalized() - soup.positions[j].normalized()).norm(), 1e-6)
+            << i << " " << j;
+  }
+}
+
+// Too small a surface with boundary is refused with the reason, not with an internal message.
+TEST(SurfaceStructure, ASingleTriangleIsRefusedWithTheReason) {
+  PolygonSoup triangle;
+  triangle.positions = {Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0)};
+  triangle.triangles = {{0, 1, 2}};
+  const StructureCase r = run(triangle);
+  EXPECT_EQ(r.s.status, Status::InvalidInput);
+  EXPECT_NE(r.s.reason.find("the surface's double has 3 vertices, too few for the map to the sphere"), std::string::npos)
+      << r.s.reason;
+}
+
 // The CLI is a client of surface_structure(): on real meshes of each genus it must write what the
 // library computes. Counts, names, flags and words must be equal; numbers equal to 1e-9 (relative,
 // or absolute for residuals and errors, which the targets bound by 1e-9): the CLI re-executes itself

@@ -182,7 +182,13 @@ struct SphereBoundaryCurve {
 };
 
 struct SphericalStructure {
-  HalfedgeMesh closed;  // the input, or its double
+  HalfedgeMesh closed;  // the input, or its double, subdivided `subdivisions` times
+  // A mesh with fewer than 12 vertices is first subdivided at its edges' midpoints (exactly, in
+  // its metric) until it has that many: the punctured disk needs vertices off the puncture's star
+  // and the charts faces smaller than a hemisphere. The first vertices stay the input's (or the
+  // double's); face_origin maps a face of `closed` to the one it lies in (empty: not subdivided).
+  int subdivisions = 0;
+  std::vector<Index> face_origin;
   std::optional<DoubleCover> double_cover;
   SphereFlipPolicy flip_policy = SphereFlipPolicy::WhenBlocked;
   SphericalUniformization map;
@@ -192,6 +198,8 @@ struct SphericalStructure {
   // folds (map.refinement_used), else `closed`; and its vertices on the sphere.
   const HalfedgeMesh& drawn_mesh() const { return map.refinement_used ? map.refinement->mesh : closed; }
   const std::vector<Vec3>& drawn_positions() const { return map.refinement_used ? map.refinement->positions : map.positions; }
+  // The face of the input (or its double) a face of `closed` lies in.
+  Index unsubdivided_face(Index f) const { return face_origin.empty() ? f : face_origin[std::size_t(f)]; }
 };
 
 struct SurfaceStructure {
