@@ -12,6 +12,7 @@ add_executable(erlangen_tests
   app/structure_shared_genus01_test.cpp
   app/group_command_test.cpp
   app/spherical_structure_test.cpp
+  core/quad_test.cpp
   flow/common_refinement_test.cpp
   flow/edge_paths_test.cpp
   flow/intrinsic_delaunay_test.cpp
@@ -34,7 +35,6 @@ add_executable(erlangen_tests
   io/read_mesh_test.cpp
   io/write_mesh_test.cpp
   layout/flat_layout_test.cpp
-  layout/quad_precision_test.cpp
   linalg/preconditioned_cg_test.cpp
   linalg/sparse_cholesky_test.cpp
   mesh/halfedge_mesh_test.cpp

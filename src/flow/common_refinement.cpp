@@ -21,15 +21,15 @@ double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::
 // The halfedges of one flip before it is made, flip_edge's names: quadrilateral a -> d -> b -> c,
 // h = a -> b in F1 = (a, b, c), t = b -> a in F2 = (b, a, d). After it, h = d -> c in F1 = (d, c, a)
 // with hp = c -> a and tn = a -> d; t = c -> d in F2 = (c, d, b) with tp = d -> b and hn = b -> c.
-struct Quad {
+struct FlipQuadrilateral {
   Index h, t, hn, hp, tn, tp, f1, f2;
 };
 
 // The face a side of the quadrilateral belongs to after the flip.
-Index face_after(const Quad& q, Index side) { return side == q.hp || side == q.tn ? q.f1 : q.f2; }
+Index face_after(const FlipQuadrilateral& q, Index side) { return side == q.hp || side == q.tn ? q.f1 : q.f2; }
 
 enum class Role { A, B, C, D };
-Role corner_role(const Quad& q, Index g) {
+Role corner_role(const FlipQuadrilateral& q, Index g) {
   if (g == q.h || g == q.tn) return Role::A;
   if (g == q.hn || g == q.t) return Role::B;
   if (g == q.hp) return Role::C;
@@ -37,7 +37,7 @@ Role corner_role(const Quad& q, Index g) {
   throw std::logic_error("common refinement: a route's corner is not one of its quadrilateral's");
 }
 // The corner halfedge (tail at the corner's vertex) of that role in face `face` after the flip.
-Index corner_after(const Quad& q, Role role, Index face) {
+Index corner_after(const FlipQuadrilateral& q, Role role, Index face) {
   switch (role) {
     case Role::A: return q.tn;
     case Role::B: return q.hn;
@@ -48,7 +48,7 @@ Index corner_after(const Quad& q, Role role, Index face) {
 }
 
 // Rewrites `route` (which passes through the quadrilateral of q, or is its diagonal) for the flip.
-void rewrite_route(const HalfedgeMesh& m, const Quad& q, EdgeRoute& route) {
+void rewrite_route(const HalfedgeMesh& m, const FlipQuadrilateral& q, EdgeRoute& route) {
   if (route.coincident == q.h || route.coincident == q.t) {
     // The flipped edge itself: it now crosses the new diagonal from a's new face to b's, or back.
     const bool forward = route.coincident == q.h;
@@ -231,7 +231,7 @@ std::vector<EdgeRoute> track_edge_routes(const HalfedgeMesh& input, const std::v
   std::vector<Index> users;
   for (const EdgeFlip& flip : flips) {
     const Index h = HalfedgeMesh::edge_halfedge(flip.edge), t = HalfedgeMesh::twin(h);
-    const Quad q{h, t, m.next(h), m.prev(h), m.next(t), m.prev(t), m.face(h), m.face(t)};
+    const FlipQuadrilateral q{h, t, m.next(h), m.prev(h), m.next(t), m.prev(t), m.face(h), m.face(t)};
     if (q.hn != flip.next || q.hp != flip.prev)
       throw std::logic_error("common refinement: the flip log does not replay on the input");
     users = visiting[std::size_t(q.f1)];

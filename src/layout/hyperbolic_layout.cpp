@@ -62,7 +62,7 @@ namespace {
 // rounding of these products, not the metric, limited the layout (relative edge errors ~4e-11
 // and relation residuals ~1e-9 on a 20k-face genus-2 domain), and in long double it still did
 // at genus >= 4 (domains reaching 13-26 from their centre). The frames are developed in x87
-// long double first and again in quadruple precision (quad_precision.hpp, ~10x slower) when the
+// long double first and again in quadruple precision (core/quad.hpp, ~10x slower) when the
 // domain reaches beyond kLongDoubleReach, where long double keeps less than ~1e-14.
 constexpr long double kLongDoubleReach = 6;
 

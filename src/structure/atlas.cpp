@@ -227,7 +227,7 @@ QuadFrame chart_frame(const ChartPlacement& chart, const std::vector<QuadFrame>&
 // is a product of generators with entries ~e^(2 reach), and a 4-5-letter word carrying a far
 // corner onto a near one cancels from ~e^(10 reach) to O(e^reach), more than even quadruple
 // precision holds (this was the 1e-6 transition residual at genus 5). The walk's matrices are
-// quotients of two frames, which keep ~eps e^(2 reach) (quad_precision.hpp).
+// quotients of two frames, which keep ~eps e^(2 reach) (core/quad.hpp).
 // Which faces of the core a chart's walk takes: every one (restarting at faces it did not reach,
 // placed by the empty word like the root), or only those reached from the root. A patch takes
 // its root's piece only: the pieces of its core lie where the domain puts them, which on the word

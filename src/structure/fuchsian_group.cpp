@@ -15,11 +15,11 @@ namespace erlangen {
 
 namespace {
 
-// Side maps, mismatch and relation in quadruple precision, like the frames (quad_precision.hpp).
+// Side maps, mismatch and relation in quadruple precision, like the frames (core/quad.hpp).
 using Frame = QuadFrame;
 using Point = QuadPoint;
 
-// The translation along an edge in the precision of its length (quad_precision.hpp): a double
+// The translation along an edge in the precision of its length (core/quad.hpp): a double
 // length's sinh in long double and cosh from it in quad, a quad length's in quad.
 template <typename Length>
 Frame edge_translation(Length d) {

@@ -221,7 +221,7 @@ TEST(IntrinsicDelaunay, SurfaceClassOfADelaunayInputIsItsOwn) {
   for (Index e = 0; e < s.mesh.edge_count(); ++e) lambda[e] = 2 * std::log(l[e]);
   HalfedgeMesh t = s.mesh;
   EdgeData<double> flipped = lambda;
-  make_delaunay(t, flipped, Eigen::VectorXd::Zero(s.mesh.vertex_count()));  // ties (cyclic quads) aside
+  make_delaunay(t, flipped, Eigen::VectorXd::Zero(s.mesh.vertex_count()));  // ties (cyclic quadrilaterals) aside
   const DelaunayClass c = delaunay_class_log_lengths(t, flipped);
   ASSERT_TRUE(c.valid);
   EXPECT_EQ(c.geodesic_flips, 0);

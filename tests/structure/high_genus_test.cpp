@@ -1,5 +1,5 @@
 // The Fuchsian group of built-in genus 4 and 5 surfaces, whose fundamental domains reach 8-17
-// from their centre: the layout then develops in quadruple precision (quad_precision.hpp), and
+// from their centre: the layout then develops in quadruple precision (core/quad.hpp), and
 // long double alone left side mismatches of 1e-4 (genus 4, 3k faces) to 1.7 (genus 5).
 #include "erlangen/structure/atlas.hpp"
 

@@ -14,7 +14,7 @@
 // K_v itself.
 #pragma once
 
-#include "erlangen/layout/quad_precision.hpp"
+#include "erlangen/core/quad.hpp"
 #include "erlangen/mesh/mesh_data.hpp"
 
 #include <vector>

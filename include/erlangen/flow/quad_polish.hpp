@@ -16,7 +16,7 @@
 
 #include "erlangen/core/status.hpp"
 
-#include "erlangen/layout/quad_precision.hpp"
+#include "erlangen/core/quad.hpp"
 #include "erlangen/mesh/halfedge_mesh.hpp"
 #include "erlangen/mesh/mesh_data.hpp"
 

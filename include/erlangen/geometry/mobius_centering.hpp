@@ -9,7 +9,7 @@
 // once whatever the Möbius map, so its area-weighted centroid is zero up to discretization.
 #pragma once
 
-#include "erlangen/layout/quad_precision.hpp"
+#include "erlangen/core/quad.hpp"
 #include "erlangen/mesh/polygon_soup.hpp"
 
 #include <Eigen/Core>
@@ -35,7 +35,7 @@ QuadPoint apply_mobius_boost(const MobiusBoost& map, const QuadPoint& x);
 struct MobiusCentering {
   std::vector<Vec3> points;  // the centred points, on the unit sphere (quad_points rounded)
   // The same in quadruple precision: a conformal image can squeeze parts of a surface to 1e-11
-  // of the sphere, where double coordinates keep only ~1e-5 of the edges (quad_precision.hpp).
+  // of the sphere, where double coordinates keep only ~1e-5 of the edges (core/quad.hpp).
   std::vector<QuadPoint> quad_points;
   MobiusBoost map = MobiusBoost::Identity();  // the points' map: quad_points = map (input)
   Vec3 centroid = Vec3::Zero();  // weighted centroid of `points` (|centroid| <= tolerance when converged)

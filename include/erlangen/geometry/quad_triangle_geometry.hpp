@@ -1,4 +1,4 @@
-// Hyperbolic triangles from their side lengths in quadruple precision (Quad, quad_precision.hpp;
+// Hyperbolic triangles from their side lengths in quadruple precision (Quad, core/quad.hpp;
 // the transcendental functions from GCC's libquadmath), for the metric polish and the layouts of
 // domains that reach far from their centre: there an angle error delta moves a vertex by about
 // delta sinh(reach), so the double angles of triangle_geometry.hpp (delta ~ 1e-16) are off by
@@ -6,7 +6,7 @@
 // differences as there.
 #pragma once
 
-#include "erlangen/layout/quad_precision.hpp"
+#include "erlangen/core/quad.hpp"
 
 #include <array>
 

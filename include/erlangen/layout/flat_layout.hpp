@@ -8,7 +8,7 @@
 // that the vertices' centre of mass is the origin.
 #pragma once
 
-#include "erlangen/layout/quad_precision.hpp"
+#include "erlangen/core/quad.hpp"
 #include "erlangen/mesh/halfedge_mesh.hpp"
 
 #include <Eigen/Core>
@@ -32,7 +32,7 @@ struct FlatLayout {
 FlatLayout layout_flat_disk(const HalfedgeMesh& disk, const std::function<double(Index)>& length);
 
 // The development by positions only (no frames), in the working precision Real (double, long
-// double or Quad from quad_precision.hpp), for metrics whose edges span many orders of
+// double or Quad from core/quad.hpp), for metrics whose edges span many orders of
 // magnitude: a conformal map to the sphere squeezes thin parts of a scan (cow.off's legs and
 // tail) to edges 1e-11 of the layout's size, which double coordinates of order 1 keep only to
 // ~1e-5 relative (max_relative_edge_error was 2.4e-2 on cow.off), and a flat torus's metric

@@ -10,7 +10,7 @@
 // mass is the origin. Poincaré coordinates are z = (x + i y) / (1 + t); Klein ones (x, y) / t.
 #pragma once
 
-#include "erlangen/layout/quad_precision.hpp"
+#include "erlangen/core/quad.hpp"
 #include "erlangen/mesh/halfedge_mesh.hpp"
 
 #include <Eigen/Core>
@@ -35,7 +35,7 @@ struct HyperbolicLayout {
   // Per interior halfedge h: the frame with tail(h) at the origin and head(h) on the positive x
   // axis, face(h) on the left (upper half plane). Kept in quadruple precision: side maps are
   // quotients of two frames whose entries grow like e^d with the distance d from the centre
-  // (quad_precision.hpp). On SO+(2,1) to their rounding, eps e^(2d) (lorentz_projected after a
+  // (core/quad.hpp). On SO+(2,1) to their rounding, eps e^(2d) (lorentz_projected after a
   // long double development), so that lorentz_inverse inverts them.
   std::vector<QuadFrame> halfedge_frame;
   // max over edges of |distance of the placed endpoints - edge length| / edge length

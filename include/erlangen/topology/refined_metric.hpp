@@ -7,7 +7,7 @@
 // refined double would not be.
 #pragma once
 
-#include "erlangen/layout/quad_precision.hpp"
+#include "erlangen/core/quad.hpp"
 #include "erlangen/mesh/halfedge_mesh.hpp"
 #include "erlangen/mesh/mesh_data.hpp"
 #include "erlangen/topology/canonical_basis.hpp"

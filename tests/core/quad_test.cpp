@@ -1,4 +1,4 @@
-#include "erlangen/layout/quad_precision.hpp"
+#include "erlangen/core/quad.hpp"
 
 #include <Eigen/LU>
 

@@ -1,11 +1,13 @@
-// Quadruple precision for the hyperbolic layout's frames and the Fuchsian group's side maps.
-// A frame at hyperbolic distance d from the centre has entries ~e^d, and a side map is a
-// quotient of two of them, so it keeps about eps e^(2d) of relative accuracy: x87 long double
-// (eps 5e-20) runs out at d ~ 18 (genus 5 built-in surfaces, side mismatch 0.25) and d ~ 26 at
-// genus 6 (mismatch 74). GCC's __float128 (113-bit significand, eps 1.9e-34; the arithmetic is
-// libgcc's software floating point, no extra library) keeps 1e-11 at d = 26. Only products,
-// sums and quotients are done in it: the O(1) local matrices (cosh, sin, ...) are evaluated in
-// long double, whose 1e-19 relative error is a perturbation of the metric far below the flow's.
+// Quad is GCC's __float128 (IEEE binary128: 113-bit significand, eps 1.9e-34): + - * / are libgcc's
+// software floating point, sqrtq, sinhq, atanq, ... come from libquadmath (linked with the library).
+//
+// Where it is needed: a frame of the hyperbolic layout at distance d from the centre has entries ~e^d,
+// and a side map is a quotient of two of them, so it keeps about eps e^(2d) of relative accuracy.
+// x87 long double (eps 5e-20) is spent by the reach of genus 5-6 domains (d ~ 18-26); Quad keeps
+// ~1e-11 at d = 26. Only products, sums and quotients are done in it: the O(1) local matrices
+// (cosh, sin, ...) are evaluated in long double, whose 1e-19 relative error perturbs the metric far
+// less than the flow's tolerance. ("Quad" and "quad" in this code always mean this number type; the
+// four vertices around a flipped edge are called a quadrilateral.)
 #pragma once
 
 #include <Eigen/Core>
