@@ -2,6 +2,7 @@
 // per iteration, total time, and one CHOLMOD factorization of the same Hessian as the yardstick
 // (the target is a total flow time of at most 8 factorizations); and gradient descent against
 // Newton to 1e-8 at 10k faces. Peak resident memory of the process is reported as peak_MB.
+#include "erlangen/core/stopwatch.hpp"
 #include "erlangen/flow/ricci_flow.hpp"
 #include "erlangen/generate/builtin_surface.hpp"
 #include "erlangen/geometry/edge_length_geometry.hpp"
@@ -11,7 +12,6 @@
 #include <benchmark/benchmark.h>
 #include <sys/resource.h>
 
-#include <chrono>
 #include <map>
 
 namespace {
@@ -58,9 +58,9 @@ void BM_NewtonFlow(benchmark::State& state) {
   const Eigen::SparseMatrix<double> lower = Eigen::SparseMatrix<double>(problem.hessian(u).triangularView<Eigen::Lower>());
   SparseCholesky cholesky;
   cholesky.analyze(lower);
-  const auto start = std::chrono::steady_clock::now();
+  const Stopwatch clock;
   cholesky.factorize(lower);
-  const double factorization = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double factorization = clock.seconds();
   state.counters["faces"] = c.surface.mesh.face_count();
   state.counters["newton_steps"] = result.iterations;
   state.counters["s_per_step"] = result.seconds / std::max(1, result.iterations);

@@ -1,10 +1,11 @@
 #include "erlangen/flow/common_refinement.hpp"
 
+#include "erlangen/core/stopwatch.hpp"
+
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -12,9 +13,6 @@
 namespace erlangen {
 
 namespace {
-
-using Clock = std::chrono::steady_clock;
-double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
 // ---- Tracking -------------------------------------------------------------------------------
 
@@ -272,10 +270,10 @@ CommonRefinement common_refinement(const HalfedgeMesh& input, const HalfedgeMesh
                                    const VertexData<double>& u, double curvature_tolerance) {
   CommonRefinement result;
   const HalfedgeMesh& m = triangulation;
-  Clock::time_point clock = Clock::now();
+  Stopwatch clock;
   const std::vector<EdgeRoute> routes = track_edge_routes(input, flips);
-  result.tracking_seconds = since(clock);
-  clock = Clock::now();
+  result.tracking_seconds = clock.seconds();
+  clock.restart();
   auto fail = [&result](std::string reason) -> CommonRefinement& {
     result.valid = false;
     result.reason = std::move(reason);
@@ -597,7 +595,7 @@ CommonRefinement common_refinement(const HalfedgeMesh& input, const HalfedgeMesh
   }
   for (Index v = 0; v < result.mesh.vertex_count(); ++v)
     if (!result.mesh.is_boundary_vertex(v)) result.max_curvature_error = std::max(result.max_curvature_error, std::abs(2 * std::numbers::pi - angle_sum[v]));
-  result.geometry_seconds = since(clock);
+  result.geometry_seconds = clock.seconds();
   if (!(result.max_curvature_error <= curvature_tolerance * 2 * std::numbers::pi))
     return fail("the common refinement has an angle-sum defect of " + std::to_string(result.max_curvature_error) + " rad");
   result.valid = true;

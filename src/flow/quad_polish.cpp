@@ -1,5 +1,6 @@
 #include "erlangen/flow/quad_polish.hpp"
 
+#include "erlangen/core/stopwatch.hpp"
 #include "erlangen/flow/vertex_scaling.hpp"
 #include "erlangen/geometry/quad_triangle_geometry.hpp"
 #include "erlangen/linalg/sparse_cholesky.hpp"
@@ -7,7 +8,6 @@
 #include <quadmath.h>
 
 #include <algorithm>
-#include <chrono>
 
 namespace erlangen {
 
@@ -51,7 +51,7 @@ VertexData<Quad> hyperbolic_curvature(const HalfedgeMesh& mesh, const EdgeData<Q
 
 QuadPolishedMetric polish_hyperbolic_metric(const HalfedgeMesh& mesh, const EdgeData<double>& lengths,
                                             const QuadPolishOptions& options) {
-  const auto start = std::chrono::steady_clock::now();
+  const Stopwatch clock;
   QuadPolishedMetric result;
   const Index V = mesh.vertex_count();
   EdgeData<Quad> base(mesh, Quad(0));
@@ -67,7 +67,7 @@ QuadPolishedMetric polish_hyperbolic_metric(const HalfedgeMesh& mesh, const Edge
     for (Index e = 0; e < mesh.edge_count(); ++e)
       result.max_relative_change =
           std::max(result.max_relative_change, double(fabsq(result.lengths[e] - base[e]) / base[e]));
-    result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    result.seconds = clock.seconds();
     return result;
   };
   if (result.max_curvature_before <= options.tolerance) return finish();

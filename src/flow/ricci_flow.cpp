@@ -1,12 +1,12 @@
 #include "erlangen/flow/ricci_flow.hpp"
 
+#include "erlangen/core/stopwatch.hpp"
 #include "erlangen/geometry/triangle_geometry.hpp"
 #include "erlangen/linalg/preconditioned_cg.hpp"
 #include "erlangen/linalg/sparse_cholesky.hpp"
 
 #include <algorithm>
 #include <array>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -157,9 +157,7 @@ double max_abs(const Eigen::VectorXd& k) { return k.size() ? k.cwiseAbs().maxCoe
 FlowResult ricci_flow(ConformalMetricProblem& problem, const Eigen::VectorXd& initial_u, const FlowOptions& options) {
   const HalfedgeMesh& mesh = problem.mesh();
   const Background background = problem.background();
-  using clock = std::chrono::steady_clock;
-  const auto start = clock::now();
-  auto elapsed = [&] { return std::chrono::duration<double>(clock::now() - start).count(); };
+  const Stopwatch clock;
 
   FlowResult result;
   result.background = background;
@@ -306,7 +304,7 @@ FlowResult ricci_flow(ConformalMetricProblem& problem, const Eigen::VectorXd& in
   int blocked_steps = 0;  // consecutive Newton steps cut below 1e-4 of the full step
   for (;; ++iteration) {
     const double error = max_abs(k);
-    result.history.push_back({iteration, error, energy, step, elapsed()});
+    result.history.push_back({iteration, error, energy, step, clock.seconds()});
     if (options.on_iteration) options.on_iteration(result.history.back());
     if (options.on_state) {
       adapt(u);
@@ -369,7 +367,7 @@ FlowResult ricci_flow(ConformalMetricProblem& problem, const Eigen::VectorXd& in
         break;
       }
     }
-    if (options.max_seconds > 0 && elapsed() > options.max_seconds) {
+    if (options.max_seconds > 0 && clock.seconds() > options.max_seconds) {
       result.status = FlowStatus::TimeLimit;
       result.reason = "stopped after " + std::to_string(options.max_seconds) + " s with max |K| = " + std::to_string(error);
       break;
@@ -479,7 +477,7 @@ FlowResult ricci_flow(ConformalMetricProblem& problem, const Eigen::VectorXd& in
         result.reason = "Newton's steps are blocked (8 steps below 1e-4 of the full step, max |K| = " + std::to_string(max_abs(k)) +
                         "): triangles are about to degenerate on this fixed triangulation";
         ++iteration;
-        result.history.push_back({iteration, max_abs(k), energy, step, elapsed()});
+        result.history.push_back({iteration, max_abs(k), energy, step, clock.seconds()});
         break;
       }
     }
@@ -502,7 +500,7 @@ FlowResult ricci_flow(ConformalMetricProblem& problem, const Eigen::VectorXd& in
   result.curvature = VertexData<double>(std::vector<double>(all_curvature.data(), all_curvature.data() + all_curvature.size()));
   result.max_curvature_error = max_abs(k);
   result.total_area = problem.total_area(u);
-  result.seconds = elapsed();
+  result.seconds = clock.seconds();
   return result;
 }
 

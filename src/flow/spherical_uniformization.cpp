@@ -2,6 +2,7 @@
 
 #include "erlangen/core/error.hpp"
 #include "erlangen/core/parallel.hpp"
+#include "erlangen/core/stopwatch.hpp"
 #include "erlangen/flow/quad_flat_metric.hpp"
 #include "erlangen/flow/vertex_scaling.hpp"
 #include "erlangen/geometry/edge_length_geometry.hpp"
@@ -11,7 +12,6 @@
 #include <Eigen/Geometry>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -307,7 +307,7 @@ SphereRefinement refine_on_sphere(const HalfedgeMesh& mesh, const PuncturedDisk&
                                   const FlowResult& flow, const EdgeData<double>& disk_lengths, Index p,
                                   const std::vector<QuadPoint>& vertex_image, const ToSphere& to_sphere,
                                   const QuadFlatLayout& layout) {
-  const auto start = std::chrono::steady_clock::now();
+  const Stopwatch clock;
   SphereRefinement result;
   result.disk = common_refinement(disk.mesh, final_disk, flow.lengths, Background::Euclidean, flow.flip_log, disk_lengths, flow.u);
   if (!result.disk.valid) return result;
@@ -382,7 +382,7 @@ SphereRefinement refine_on_sphere(const HalfedgeMesh& mesh, const PuncturedDisk&
     result.positions[v] = Vec3(double(x[v].x()), double(x[v].y()), double(x[v].z()));
   for (const Triangle& t : triangles)
     if (!faces_outward(x[std::size_t(t[0])], x[std::size_t(t[1])], x[std::size_t(t[2])])) ++result.inverted_pieces;
-  result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  result.seconds = clock.seconds();
   return result;
 }
 
@@ -452,7 +452,7 @@ SphericalUniformization map_punctured_at(const HalfedgeMesh& mesh, const EdgeDat
   // there. Positions are rounded to double for the output only; the chord lengths, the
   // orientation test and the distortion use the quad positions.
   const HalfedgeMesh& final_disk = result.flow.triangulation ? *result.flow.triangulation : disk.mesh;
-  const auto quad_start = std::chrono::steady_clock::now();
+  const Stopwatch quad_clock;
   QuadFlatLayout layout;
   {
     const EdgeData<double>& flat = result.flow.lengths;
@@ -573,7 +573,7 @@ SphericalUniformization map_punctured_at(const HalfedgeMesh& mesh, const EdgeDat
     const Index g = HalfedgeMesh::edge_halfedge(e);
     result.image_lengths[e] = std::sqrt(double((x[mesh.tail(g)] - x[mesh.head(g)]).squaredNorm()));  // as exact as quad's root rounded
   }
-  result.quad_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - quad_start).count();
+  result.quad_seconds = quad_clock.seconds();
   result.angle_distortion = corner_angle_distortion(mesh, lengths, result.image_lengths);
   // Cross ratios where both triangles of an input edge survive in T' (the faces at p always do).
   std::vector<char> face_kept(mesh.face_count(), 1);

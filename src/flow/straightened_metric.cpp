@@ -1,27 +1,23 @@
 #include "erlangen/flow/straightened_metric.hpp"
 
+#include "erlangen/core/stopwatch.hpp"
+
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <numbers>
 
 namespace erlangen {
-
-namespace {
-using Clock = std::chrono::steady_clock;
-double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
-}  // namespace
 
 StraightenedMetric straighten_input_edges(const HalfedgeMesh& input, const HalfedgeMesh& triangulation,
                                           const EdgeData<double>& lengths, Background background,
                                           const std::vector<EdgeFlip>& flips, double curvature_tolerance) {
   StraightenedMetric result;
   result.flips = Index(flips.size());
-  Clock::time_point t = Clock::now();
+  Stopwatch clock;
   const EdgePaths paths = track_edge_paths(input.edge_count(), flips);
-  result.tracking_seconds = since(t);
+  result.tracking_seconds = clock.seconds();
 
-  t = Clock::now();
+  clock.restart();
   result.lengths = EdgeData<double>(input);
   const Index edges = input.edge_count();
 #pragma omp parallel for schedule(dynamic, 256)
@@ -84,7 +80,7 @@ StraightenedMetric straighten_input_edges(const HalfedgeMesh& input, const Halfe
     const double full = input.is_boundary_vertex(v) ? std::numbers::pi : 2 * std::numbers::pi;
     result.max_curvature_error = std::max(result.max_curvature_error, std::abs(full - angle_sum[v]));
   }
-  result.straightening_seconds = since(t);
+  result.straightening_seconds = clock.seconds();
 
   if (!result.invalid_faces.empty()) {
     result.reason = std::to_string(result.invalid_faces.size()) + " input faces (the first " +

@@ -1,6 +1,7 @@
 #include "erlangen/structure/universal_cover.hpp"
 
-#include <chrono>
+#include "erlangen/core/stopwatch.hpp"
+
 #include <cmath>
 #include <cstdint>
 #include <stdexcept>
@@ -112,7 +113,7 @@ class TileIndex {
 
 UniversalCover universal_cover(const FundamentalDomain& domain, const HyperbolicLayout& layout, const FuchsianGroup& group,
                                const WordPlacement* placement, const CoverOptions& options) {
-  const auto start = std::chrono::steady_clock::now();
+  const Stopwatch clock;
   UniversalCover cover;
   cover.placement = placement ? "words" : "layout";
   const HalfedgeMesh& disk = domain.disk;
@@ -221,7 +222,7 @@ UniversalCover universal_cover(const FundamentalDomain& domain, const Hyperbolic
       }
     begin = end;
   }
-  cover.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  cover.seconds = clock.seconds();
   return cover;
 }
 

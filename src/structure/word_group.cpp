@@ -1,5 +1,6 @@
 #include "erlangen/structure/word_group.hpp"
 
+#include "erlangen/core/stopwatch.hpp"
 #include "erlangen/mesh/surgery.hpp"
 #include "erlangen/topology/canonical_basis.hpp"
 #include "erlangen/topology/homotopy_basis.hpp"
@@ -7,7 +8,6 @@
 #include <quadmath.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -87,7 +87,7 @@ double displacement(const QuadSu11& x) {
 
 WordGroup word_group(const HalfedgeMesh& surface, const EdgeData<Quad>& lengths, const FundamentalDomain& domain,
                      const WordGroupOptions& options) {
-  const auto start = std::chrono::steady_clock::now();
+  const Stopwatch clock;
   WordGroup out;
   const int genus = int(domain.sides.size()) / 4;
 
@@ -373,7 +373,7 @@ WordGroup word_group(const HalfedgeMesh& surface, const EdgeData<Quad>& lengths,
     placed.max_relative_edge_error = layout.max_relative_edge_error;
   }
   out.ok = true;
-  out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  out.seconds = clock.seconds();
   return out;
 }
 

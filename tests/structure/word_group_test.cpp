@@ -1,5 +1,6 @@
 #include "erlangen/structure/word_group.hpp"
 
+#include "erlangen/core/stopwatch.hpp"
 #include "erlangen/flow/quad_polish.hpp"
 #include "erlangen/structure/geodesic_domain.hpp"
 #include "erlangen/topology/refined_metric.hpp"
@@ -8,7 +9,6 @@
 
 #include <gtest/gtest.h>
 
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
@@ -110,7 +110,7 @@ TEST(WordGroup, AgreesWithTheDirectLayoutsGroupAtGenusThree) {
 // boot.obj (genus 12), whose canonical domain reaches 32: refused by the direct layout (sides 1e-5).
 TEST(WordGroup, SharedBootMeetsTheTargets) {
   if (test::shared_mesh_dir().empty()) GTEST_SKIP() << "../shared/data/meshes is absent";
-  const auto start = std::chrono::steady_clock::now();
+  const Stopwatch clock;
   // The stages before the word group, without the direct layout: the flow, the basis, the
   // loops shortened.
   const Surface surface = build_surface(read_mesh((test::shared_mesh_dir() / "boot.obj").string()));
@@ -121,7 +121,7 @@ TEST(WordGroup, SharedBootMeetsTheTargets) {
   ASSERT_EQ(metric.mesh_lengths.size(), surface.mesh.edge_count());
   basis.loops = shorten_loops(basis, refined_hyperbolic_lengths(basis.refined, surface.mesh, metric.mesh_lengths)).loops;
   const FundamentalDomain domain = fundamental_domain(basis);
-  const double before = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double before = clock.seconds();
   const WordPipeline w = word_pipeline(surface.mesh, metric, basis, domain);
   ASSERT_TRUE(w.words.ok);
   std::printf("boot: pipeline %.1f s; compact reach %.2f (%d runs, crossing mismatch %.3g), canonical reach %.2f, words "
