@@ -103,6 +103,9 @@ add_library(erlangen STATIC
   src/render/structure_outputs.cpp
   src/topology/basis_check.cpp
   src/topology/canonical_basis.cpp
+  src/topology/canonical_basis_refiner.cpp
+  src/topology/canonical_basis_routes.cpp
+  src/topology/canonical_basis_schema.cpp
   src/topology/fundamental_domain.cpp
   src/topology/loop_shortening.cpp
   src/topology/homotopy_basis.cpp
