@@ -84,6 +84,7 @@ add_library(erlangen STATIC
   src/structure/affine_atlas.cpp
   src/structure/flat_lattice.cpp
   src/structure/fuchsian_group.cpp
+  src/structure/group_word.cpp
   src/structure/word_group.cpp
   src/structure/holomorphic_form.cpp
   src/structure/projective_cube_atlas.cpp

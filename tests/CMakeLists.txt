@@ -50,6 +50,7 @@ add_executable(erlangen_tests
   structure/projective_cube_atlas_test.cpp
   structure/atlas_test.cpp
   structure/geodesic_domain_test.cpp
+  structure/group_word_test.cpp
   structure/group_invariance_test.cpp
   structure/high_genus_test.cpp
   structure/universal_cover_test.cpp

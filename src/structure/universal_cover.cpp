@@ -138,24 +138,24 @@ UniversalCover universal_cover(const FundamentalDomain& domain, const Hyperbolic
   const std::size_t cycle = frames.size();
   if (cycle == 0 || cycle >= (std::size_t(1) << 22)) throw std::invalid_argument("universal_cover: domain boundary of " + std::to_string(cycle) + " vertices");
 
-  // Letters: generator g (even) and its inverse (odd). eta(a_i) = T_{a_i^-1} and eta(b_i) = T_{b_i}
-  // (fuchsian_group.hpp), and the tile t . T_X is t's neighbour across t's side X.
+  // Letters l = 2g (eta(names[g])) and 2g + 1 (its inverse), the GroupWord letters g + 1 and
+  // -(g + 1). The tile of word w times T_X is its neighbour across its side X, and T_X is the
+  // one-letter word side_map_word(X) (group_word.hpp).
   const std::size_t G = group.generators.size();
   std::vector<QuadSu11> letter(2 * G);
   std::vector<int> letter_side(2 * G, -1);
-  auto side_labelled = [&](const std::string& label) -> int {
-    for (std::size_t s = 0; s < domain.sides.size(); ++s)
-      if (domain.sides[s].label == label) return int(s);
-    throw std::invalid_argument("universal_cover: the domain has no side " + label);
-  };
+  auto word_letter = [](std::size_t l) { return l % 2 ? -int(l / 2 + 1) : int(l / 2 + 1); };
   for (std::size_t g = 0; g < G; ++g) {
     letter[2 * g] = su11_from_lorentz(group.quad_generators[g]);
     letter[2 * g + 1] = inverse(letter[2 * g]);
-    const std::string& name = group.names[g];
-    const bool is_a = !name.empty() && name[0] == 'a';
-    letter_side[2 * g] = side_labelled(is_a ? name + "^-1" : name);
-    letter_side[2 * g + 1] = side_labelled(is_a ? name : name + "^-1");
   }
+  for (std::size_t s = 0; s < domain.sides.size(); ++s) {
+    const int x = side_map_word(domain, group, int(s)).front();
+    letter_side[2 * std::size_t(std::abs(x) - 1) + (x < 0 ? 1 : 0)] = int(s);
+  }
+  for (std::size_t l = 0; l < 2 * G; ++l)
+    if (letter_side[l] < 0)
+      throw std::invalid_argument("universal_cover: the domain has no side for " + word_string(group, {word_letter(l)}));
 
   auto shared_side_mismatch = [&](const CoverTile& t, const CoverTile& u, int s) -> double {
     const DomainSide& side = domain.sides[std::size_t(s)];
@@ -167,7 +167,6 @@ UniversalCover universal_cover(const FundamentalDomain& domain, const Hyperbolic
     return worst;
   };
 
-  std::vector<int> last_letter = {-1};
   {
     CoverTile domain_tile;
     domain_tile.map = Eigen::Matrix3d::Identity();
@@ -197,7 +196,9 @@ UniversalCover universal_cover(const FundamentalDomain& domain, const Hyperbolic
     const std::size_t end = cover.tiles.size();
     for (std::size_t t = begin; t < end; ++t)
       for (std::size_t l = 0; l < 2 * G; ++l) {
-        if (last_letter[t] >= 0 && (std::size_t(last_letter[t]) ^ 1) == l) continue;  // freely reduced
+        const int x = word_letter(l);
+        const GroupWord& parent = cover.tiles[t].word;
+        if (!parent.empty() && parent.front() == -x) continue;  // freely reduced
         const QuadSu11 element = cover.tiles[t].element * letter[l];
         std::vector<Complex> points = tile_sample(element, frames, sample);
         ++cover.candidates;
@@ -207,14 +208,13 @@ UniversalCover universal_cover(const FundamentalDomain& domain, const Hyperbolic
           CoverTile tile;
           tile.element = element;
           tile.map = lorentz_from_su11(element).cast<double>();
-          const std::string& name = group.names[l / 2];
-          tile.word = cover.tiles[t].word + (cover.tiles[t].word.empty() ? "" : " ") + name + (l % 2 ? "^-1" : "");
+          tile.word = {x};  // element = E(parent) M(x) = word_matrix(x parent)
+          tile.word.insert(tile.word.end(), parent.begin(), parent.end());
           tile.layer = layer;
           tile.boundary = tile_boundary(element, frames);
           u = int(cover.tiles.size());
           index.add(points, u);
           cover.tiles.push_back(std::move(tile));
-          last_letter.push_back(int(l));
         }
         ++cover.shared_sides;
         cover.max_shared_side_mismatch =

@@ -323,7 +323,7 @@ WordGroup word_group(const HalfedgeMesh& surface, const EdgeData<Quad>& lengths,
     corner_word.push_back(out.face_element[std::size_t(canonical.face(x))]);
     corner_frame.push_back(compact_frame(x));
   }
-  std::vector<Factored> word;  // eta(g1 ... gn) = eta(gn) ... eta(g1): g1 acts first
+  std::vector<Factored> word;  // eta(g1 ... gn) = eta(gn) ... eta(g1): g1 acts first (group_word.hpp)
   for (int i = 0; i < genus; ++i) {
     const Factored &A = generators[std::size_t(2 * i)], &B = generators[std::size_t(2 * i + 1)];
     for (const Factored& m : {A, B, Factored{A.right, A.left}, Factored{B.right, B.left}}) word.push_back(m);

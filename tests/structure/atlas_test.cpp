@@ -24,40 +24,6 @@ const HyperbolicAtlas& genus_two_atlas() {
   return a;
 }
 
-TEST(GroupWord, ReducesInvertsAndRoundTrips) {
-  const test::StructureRun& p = genus_two();
-  EXPECT_EQ(reduced({1, 2, -2, -1, 3}), GroupWord({3}));
-  EXPECT_EQ(inverse(GroupWord{1, -2, 3}), GroupWord({-3, 2, -1}));
-  EXPECT_EQ(word_string(p.group(), {1, -4}), "a1 b2^-1");
-  EXPECT_EQ(parse_word(p.group(), "a1 b2^-1"), GroupWord({1, -4}));
-  EXPECT_EQ(word_string(p.group(), {}), "1");
-  EXPECT_THROW(parse_word(p.group(), "c1"), std::invalid_argument);
-  // The paper's convention: in "a1 b1" a1 acts first.
-  const Eigen::Matrix3d ab = word_matrix(p.group(), {1, 2});
-  EXPECT_LT((ab - p.group().generators[1] * p.group().generators[0]).cwiseAbs().maxCoeff(), 1e-9 * ab.cwiseAbs().maxCoeff());
-  // The canonical relation as a word is the identity.
-  const Eigen::Matrix3d relator = word_matrix(p.group(), {1, 2, -1, -2, 3, 4, -3, -4});
-  EXPECT_LT(hyperbolic_distance(relator * HyperboloidPoint(0, 0, 1), HyperboloidPoint(0, 0, 1)), 1e-8);
-}
-
-TEST(HyperbolicAtlas, SideWordsAgreeWithTheLayout) {
-  const test::StructureRun& p = genus_two();
-  const std::size_t n = p.domain().sides.size();
-  for (std::size_t k = 0; k < n; ++k) {
-    // The word's matrix moves the partner side's vertices onto this side's like the side map does.
-    const Eigen::Matrix3d t = word_matrix(p.group(), side_map_word(p.domain(), p.group(), int(k)));
-    const DomainSide& side = p.domain().sides[k];
-    const DomainSide& partner = p.domain().sides[std::size_t(side.partner)];
-    double worst = 0;
-    for (std::size_t i = 0; i < side.halfedges.size(); ++i) {
-      const Index v = p.domain().disk.tail(side.halfedges[i]);
-      const Index w = p.domain().disk.head(partner.halfedges[partner.halfedges.size() - 1 - i]);
-      worst = std::max(worst, hyperbolic_distance(t * p.layout().hyperboloid[std::size_t(w)], p.layout().hyperboloid[std::size_t(v)]));
-    }
-    EXPECT_LT(worst, 1e-9) << side.label;
-  }
-}
-
 TEST(HyperbolicAtlas, ChartsCoverTheSurfaceInjectively) {
   const test::StructureRun& p = genus_two();
   const HyperbolicAtlas& atlas = genus_two_atlas();

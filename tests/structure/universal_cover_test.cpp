@@ -14,6 +14,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <string>
 
@@ -43,6 +44,25 @@ TEST(UniversalCover, GenusTwoCountsEveryReducedWordOnceAndNeighboursShareSides) 
   EXPECT_EQ(cover.placement, "layout");
   EXPECT_EQ(tiles_per_layer(cover, 4), (std::vector<int>{1, 8, 56, 392, 8 * 7 * 7 * 7 - 8}));
   EXPECT_GT(cover.shared_sides, 3000);
+  // Each tile's word is its element in group_word.hpp's convention (the first letter acts first);
+  // read the other way round most words of two or more letters are another element.
+  auto relative_difference = [](const QuadFrame& a, const QuadFrame& b) {
+    double difference = 0, size = 0;
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j)
+        difference = std::max(difference, std::abs(double(a(i, j) - b(i, j)))), size = std::max(size, std::abs(double(b(i, j))));
+    return difference / size;
+  };
+  double word_mismatch = 0;
+  int other_way_round = 0;
+  for (const CoverTile& t : cover.tiles) {
+    const QuadFrame element = lorentz_from_su11(t.element);
+    word_mismatch = std::max(word_mismatch, relative_difference(quad_word_matrix(p.group(), t.word), element));
+    const GroupWord backwards(t.word.rbegin(), t.word.rend());
+    if (relative_difference(quad_word_matrix(p.group(), backwards), element) > 1e-6) ++other_way_round;
+  }
+  EXPECT_LT(word_mismatch, 1e-13);
+  EXPECT_GT(other_way_round, int(cover.tiles.size()) / 2);
   EXPECT_LE(cover.max_shared_side_mismatch, shared_side_bound(p.group()));
   // Every corner of every tile is a lift of the base point: the 4g corners of a tile meet the
   // neighbours' corners, so the cover's corner positions are where its boundary's side starts are.
@@ -74,14 +94,14 @@ TEST(UniversalCover, FarGenusFiveDomainsNeighboursShareSides) {
   EXPECT_LE(cover.max_shared_side_mismatch, shared_side_bound(p.group()));
   // The pruned cover keeps exactly the neighbours whose boundary's bounding box reaches 0.01.
   const UniversalCover drawn = universal_cover(p.domain(), p.layout(), p.group(), nullptr, {1, 0.01});
-  std::vector<std::string> large;
+  std::vector<GroupWord> large;
   for (const CoverTile& t : cover.tiles) {
     double x0 = 2, x1 = -2, y0 = 2, y1 = -2;
     for (const std::complex<double>& z : t.boundary)
       x0 = std::min(x0, z.real()), x1 = std::max(x1, z.real()), y0 = std::min(y0, z.imag()), y1 = std::max(y1, z.imag());
     if (t.layer == 0 || std::max(x1 - x0, y1 - y0) >= 0.01) large.push_back(t.word);
   }
-  std::vector<std::string> kept;
+  std::vector<GroupWord> kept;
   for (const CoverTile& t : drawn.tiles) kept.push_back(t.word);
   EXPECT_EQ(kept, large);
   EXPECT_GT(kept.size(), 1u);

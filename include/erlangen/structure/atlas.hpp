@@ -23,6 +23,7 @@
 
 #include "erlangen/layout/hyperbolic_layout.hpp"
 #include "erlangen/structure/fuchsian_group.hpp"
+#include "erlangen/structure/group_word.hpp"
 #include "erlangen/topology/fundamental_domain.hpp"
 
 #include <Eigen/Core>
@@ -33,25 +34,6 @@
 
 namespace erlangen {
 
-// A word in the generators, letter +(g+1) for eta(names[g]) and -(g+1) for its inverse, read
-// with the paper's convention eta(l1 l2 ... ln) = eta(ln) o ... o eta(l1): l1 acts first.
-using GroupWord = std::vector<int>;
-
-// Free reduction (cancels adjacent x x^-1).
-GroupWord reduced(GroupWord word);
-GroupWord inverse(const GroupWord& word);
-// eta(word) as a Lorentz matrix.
-Eigen::Matrix3d word_matrix(const FuchsianGroup& group, const GroupWord& word);
-// The same from the group's quadruple-precision generators.
-QuadFrame quad_word_matrix(const FuchsianGroup& group, const GroupWord& word);
-// Letters joined by spaces ("a1 b2^-1"); "1" for the empty word.
-std::string word_string(const FuchsianGroup& group, const GroupWord& word);
-// The inverse of word_string. \throw std::invalid_argument for an unknown letter.
-GroupWord parse_word(const FuchsianGroup& group, const std::string& text);
-
-// The side map T_X of domain side `side` (it carries the partner side onto it) as a word:
-// T_{a_i^-1} = eta(a_i), T_{a_i} = eta(a_i)^-1, T_{b_i} = eta(b_i), T_{b_i^-1} = eta(b_i)^-1.
-GroupWord side_map_word(const FundamentalDomain& domain, const FuchsianGroup& group, int side);
 struct AtlasChart {
   std::string name;
   std::vector<Index> faces;        // faces of the refined surface (= faces of the domain's disk)

@@ -12,6 +12,7 @@
 
 #include "erlangen/layout/hyperbolic_layout.hpp"
 #include "erlangen/structure/fuchsian_group.hpp"
+#include "erlangen/structure/group_word.hpp"
 #include "erlangen/structure/word_group.hpp"
 #include "erlangen/topology/fundamental_domain.hpp"
 
@@ -29,9 +30,10 @@ struct CoverTile {
   // The same as a Lorentz matrix rounded to double: right for points near the centre only
   // (its entries reach e^d for an element moving the centre by d).
   Eigen::Matrix3d map;
-  // The generator letters, e.g. "a1 b2^-1": element = eta(first) * eta(second) * ... as matrices
-  // (the left-to-right product, not the paper's word convention).
-  std::string word;
+  // The freely reduced word of the element in group_word.hpp's convention: element = eta(word),
+  // the first letter acting first, so the letter that led from a tile of the previous layer to
+  // this one comes first (word_string() prints it).
+  GroupWord word;
   int layer = 0;        // word length
   // The tile's boundary, boundary_cycle(domain)'s vertices carried by the element, in the
   // Poincaré disk (accurate to ~1e-12 in the disk wherever they are drawn).
