@@ -1,4 +1,4 @@
-// erlangen basis MESH -o OUT: the canonical fundamental-group basis (issue 4, paper §2.4 and
+// erlangen basis MESH -o OUT: the canonical fundamental-group basis (paper §2.4 and
 // §4.1 step 1) alone. Writes OUT/basis.json, OUT/loops.ply (the refined surface with the loops
 // coloured) and OUT/fundamental_domain.obj (the surface cut along the loops, a disk).
 #include "cli_support.hpp"

@@ -15,14 +15,13 @@
 
 int main(int argc, char** argv) {
   // Large meshes allocate a few hundred MB of arrays that are touched once; on virtual machines
-  // the first-touch page faults cost as much as the work (measured: 2.05 s -> 1.33 s for
-  // `check` on a 1M-face PLY). glibc's malloc backs its large chunks with transparent huge pages
-  // when GLIBC_TUNABLES asks for it, and a tunable is read at start-up only: re-execute once with
-  // it set, unless the user set GLIBC_TUNABLES (or the re-execution fails: then run as is).
-  // The same re-execution gives OpenBLAS (read at load time too) one thread unless the user
-  // chose: its idle threads spin beside the OpenMP loops, and CHOLMOD's supernodes on mesh
-  // Laplacians are small. Measured at 1M faces (flow): 13.0-15.0 s against 14.9-17.0 s on a quiet
-  // machine; at 100k with another job on the cores: 1.7 s against 11.5 s.
+  // the first-touch page faults can cost as much as the work. glibc's malloc backs its large
+  // chunks with transparent huge pages when GLIBC_TUNABLES asks for it, and a tunable is read at
+  // start-up only: re-execute once with it set, unless the user set GLIBC_TUNABLES (or the
+  // re-execution fails: then run as is). The same re-execution gives OpenBLAS (read at load time
+  // too) one thread unless the user chose: its idle threads spin beside the OpenMP loops, and
+  // CHOLMOD's supernodes on mesh Laplacians are small, so its threads gain little on a quiet
+  // machine and lose much on a busy one.
   if (!std::getenv("GLIBC_TUNABLES") && !std::getenv("ERLANGEN_NO_REEXEC")) {
     ::setenv("GLIBC_TUNABLES", "glibc.malloc.hugetlb=1", 1);
     const bool set_blas_threads = !std::getenv("OPENBLAS_NUM_THREADS");

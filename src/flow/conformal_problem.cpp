@@ -43,8 +43,8 @@ Eigen::VectorXd ConformalMetricProblem::curvature(const Eigen::VectorXd& u) cons
   }
   // The low parts of pi and 2 pi, added once the angle sum is off (then exactly): double(2 pi)
   // is 2.4e-16 short of 2 pi, so a flow driving this K to zero left a true K of +2.4e-16 at every
-  // vertex, a bias that the layout sums over the domain (genus 2 at 1M faces: sum K 1.3e-10 and
-  // paired sides mismatching by 1e-9 at reach 5.6, against 2.5e-12 with the bias removed).
+  // vertex, a bias that the layout sums over the domain (n vertices: n 2.4e-16 of total
+  // curvature, felt in the paired sides' mismatch at large n).
   constexpr double kPiLow = 1.2246467991473532e-16;  // pi - double(pi)
   for (Index v = 0; v < m.vertex_count(); ++v) k[v] += m.is_boundary_vertex(v) ? kPiLow : 2 * kPiLow;
   return k;

@@ -222,14 +222,14 @@ FlowResult ricci_flow(ConformalMetricProblem& problem, const Eigen::VectorXd& in
   // Inexact Newton: the Newton system at u solved by conjugate gradients preconditioned with the
   // last factorization, of a Hessian at an earlier iterate. Once the iterates move little the
   // preconditioned matrix is close to the identity and a few solves (each far cheaper than a
-  // factorization: at 1M faces about 0.2 s against 3 s) reach the forcing tolerance. The linear
+  // factorization) reach the forcing tolerance. The linear
   // residual is bounded in the 2-norm by `forcing` times max |K|, so the curvature of the linear
   // model drops below forcing * max |K| at every vertex. Returns an empty vector when it did not
   // get there, or when the last solve needed more than half the iterations allowed (the factor is
   // stale: u moved too far since): the caller then factorizes afresh. The polish step tries the
   // factor anyway (`polish`): it starts from the converged u, one step from where the last solve
   // was made, so the factor is no staler than it was for that solve, and a factorization there
-  // was a third of the whole flow's time on the built-in genus 2 at 100k faces.
+  // would be a large share of the whole flow's time.
   auto reused_factor_step = [&](const Eigen::SparseMatrix<double>& H, const Eigen::VectorXd& minus_k, double error,
                                 double forcing, bool polish) -> Eigen::VectorXd {
     const int allowed = options.reuse_cg_iterations;
@@ -287,16 +287,15 @@ FlowResult ricci_flow(ConformalMetricProblem& problem, const Eigen::VectorXd& in
   // bounded by a trust radius on max |du|: 1 at first (the cap's step), 4 times the step after a
   // first trial was accepted, twice the accepted step (at least 1) after a cut. Where u must move
   // far it reaches full steps within a few iterations, and no trial runs far beyond where Newton's
-  // model holds: each costs a Delaunay flip sequence, and a hyperbolic genus-2 surface with a
-  // conformal bump of height 12 made 1.5M flips in 12 halvings from an unbounded first trial.
+  // model holds: each costs a Delaunay flip sequence, and from an unbounded first trial a large
+  // conformal factor takes many halvings, each with its flips.
   const bool convex_everywhere = problem.convex_everywhere();
   // An angle sum of 2 pi carries a few ulps per corner: max |K| <= 16 eps 2 pi is rounding.
   constexpr double rounding_level = 16 * std::numeric_limits<double>::epsilon() * 2 * std::numbers::pi;
   // Where the last Newton step's linear solve aims. With a polish to come, at half the rounding
   // level itself: a step from ~1e-9 then lands there directly (its quadratic term is ~1e-16), and
-  // the polish is skipped, where aiming 1e-3 below the tolerance (~6e-13) landed at 2-8e-14 on
-  // most vertex-scaling runs and paid one more iteration (Hessian, solve, curvature, Delaunay
-  // scan) for it: the built-in genus 2 at 5k faces 6 -> 5 Newton steps, 12 -> 11 CG iterations.
+  // the polish is skipped, where aiming 1e-3 below the tolerance lands just above rounding level
+  // and pays one more iteration (Hessian, solve, curvature, Delaunay scan) for it.
   const double landing = options.polish_steps > 0 ? 0.5 * rounding_level : 1e-3 * threshold;
   double trust_radius = 1;
   int iteration = 0;
@@ -317,15 +316,12 @@ FlowResult ricci_flow(ConformalMetricProblem& problem, const Eigen::VectorXd& in
       result.reason = text;
       // (Nothing to polish when a step already landed at rounding level: an angle sum of 2 pi
       // carries a few ulps per corner, so 16 eps 2 pi = 2.2e-14 is rounding. A step from there
-      // solves against rounding noise: on the 1M round sphere, whose start is exact (max |K|
-      // 1.02e-14 once the 2 pi low part is counted, just over the 1e-14 used before), it cost a
-      // factorization (the map 3.4 -> 8.2 s) and doubled the layout's edge error, 1.1e-11 ->
-      // 2.1e-11, for max |K| 1.024e-14 -> 1.019e-14.)
+      // solves against rounding noise: it costs a factorization and can add to the layout's edge
+      // error without lowering max |K|.)
       if (polish_left-- <= 0 || error <= rounding_level) break;
       // One more full Newton step, kept only if it lowers the error: from an error at the
       // tolerance (~1e-9), a linear solve to 1e-5 of it leaves rounding level; from nearer, a
-      // solve to `landing`: below it CG only chases rounding (on the built-in torus at 20k
-      // faces, from 8.3e-14, where both reach the same max |K|, one CG iteration instead of two).
+      // solve to `landing`: below it CG only chases rounding.
       // Plain Newton (no reuse) takes a chord step with the last step's factor instead, as good
       // from there.
       const double polish_forcing = std::max(1e-5, landing / error);

@@ -173,16 +173,16 @@ int certain_sign(double det, double permanent) {
 
 // Orientation w.r.t. the outward normal: for a chord triangle abc of the unit sphere,
 // ((b - a) x (c - a)) . a = det(a, b, c), the same dotted with b or c. The form with the
-// differences keeps a small face's digits; det(a, b, c) itself cancels them (on cow.off's double
-// positions it calls 78 faces inverted where 6 are).
+// differences keeps a small face's digits; det(a, b, c) itself cancels them, and on double
+// positions calls faces inverted that are not.
 //
 // The sign is first taken from the differences rounded to double, where it is certain: rounding
 // the inputs (relative u = 2^-53 each) and the double products and sums moves the determinant by
 // at most ~8.1 u times its permanent sum_i |a_i| (|ab_j ac_k| + |ab_k ac_j|); above 16 u times
 // that, the double sign is the sign of the exact determinant of the quad values, and so the one
 // quad computes (whose own error is ~1e-34 of the permanent). Only faces nearer to degenerate
-// than that (none on the 1M round sphere) are decided in quad: the same answers, at a fifth of
-// the software-quad operations.
+// than that are decided in quad: the same answers, for a fraction of the software-quad
+// operations.
 bool faces_outward(const QuadPoint& a, const QuadPoint& b, const QuadPoint& c) {
   const QuadPoint ab = b - a, ac = c - a;
   const Vec3 a_d = a.cast<double>(), ab_d = ab.cast<double>(), ac_d = ac.cast<double>();
@@ -195,8 +195,8 @@ bool faces_outward(const QuadPoint& a, const QuadPoint& b, const QuadPoint& c) {
 }
 
 // Near the pole (the puncture's image) a piece's curved image, bounded by arcs of circles through
-// the pole, can have corners whose chord triangle faces the centre: on cow.off a sliver piece
-// (176 degrees) 2e-5 from the pole, inside its circumcircle (radius 1.9e-4 on the sphere). Such
+// the pole, can have corners whose chord triangle faces the centre (a sliver piece close to the
+// pole, inside its own circumcircle). Such
 // pieces are split in the plane at their edges' midpoints, red-green (a face with two or three
 // split edges is split into four, with one into two; the puncture's star only across its link
 // edge), which keeps every new vertex on its edge's true curve and the pieces similar to
@@ -222,8 +222,8 @@ Index split_pieces_facing_the_centre(std::vector<Triangle>& tri, std::vector<Ind
     for (Index f = 0; f < Index(tri.size()); ++f) {
       const Triangle& t = tri[std::size_t(f)];
       // A face of the puncture's star is the input's own chord triangle (its edges are exact); a
-      // split across its link edge would not turn it (observed: a cigar's star face, inverted
-      // after 12 splits), so only pieces start a split.
+      // split across its link edge would not turn it (its corners stay the input's), so only
+      // pieces start a split.
       if (t[0] == p || t[1] == p || t[2] == p) continue;
       if (faces_outward(x[std::size_t(t[0])], x[std::size_t(t[1])], x[std::size_t(t[2])])) continue;
       any = true;
@@ -430,8 +430,8 @@ SphericalUniformization map_punctured_at(const HalfedgeMesh& mesh, const EdgeDat
   if (!result.flow.converged() && options.flips == SphereFlipPolicy::WhenBlocked) {
     result.fixed_flow_failure = std::string(flow_status_name(result.flow.status)) + ": " + result.flow.reason;
     const FlowResult fixed = std::move(result.flow);
-    // From where the fixed flow stopped: a valid metric of lower energy (cow.off: 11 Newton steps
-    // instead of 39 from u0, cheburashka.off 9 instead of 15).
+    // From where the fixed flow stopped: a valid metric of lower energy, nearer the solution
+    // than u0.
     Eigen::VectorXd start = u0;
     if (fixed.u.size() == disk.mesh.vertex_count())
       for (Index v = 0; v < disk.mesh.vertex_count(); ++v) start[v] = fixed.u[v];
@@ -498,7 +498,7 @@ SphericalUniformization map_punctured_at(const HalfedgeMesh& mesh, const EdgeDat
   // Without flips every input face is a face of the laid-out metric, so a fold means the flat
   // metric is not an embedding: a failure. With flips the input's faces are only drawn straight
   // between exact vertex positions, which folds where the map is far from conformal at the
-  // input's resolution (thin tubes, a few edges round, squeezed by factors of 1e-6 on cow.off); the
+  // input's resolution (thin tubes a few edges round, squeezed by orders of magnitude); the
   // input is then drawn as its common refinement with T' (refine_on_sphere), which does not fold.
   if (result.flipped_layout_faces > 0 && !result.delaunay_flips) {
     result.reason = std::to_string(result.flipped_layout_faces) + " faces of the planar layout are folded over";
@@ -614,7 +614,7 @@ SphericalUniformization uniformize_sphere(const HalfedgeMesh& mesh, const EdgeDa
     return map_punctured_at(mesh, lengths, options, p);
   }
   // The link edges are the disk's boundary and cannot flip, so a triangle whose longest side is a
-  // link edge can still degenerate with flips (venus.off at its first choice). The next punctures
+  // link edge can still degenerate with flips. The next punctures
   // by margin are tried then, with flips from the start (the fixed flow failed already).
   for (Index v : options.puncture_candidates)
     if (v < 0 || v >= mesh.vertex_count()) throw std::invalid_argument("puncture candidate " + std::to_string(v) + " out of range");

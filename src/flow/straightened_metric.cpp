@@ -34,7 +34,7 @@ StraightenedMetric straighten_input_edges(const HalfedgeMesh& input, const Halfe
   // Klein model for a hyperbolic metric (it keeps straight lines and orientation).
   // An input face whose three edges never moved and follow each other in the triangulation too is
   // one of its faces, a triangle of the metric, positively oriented: nothing to develop (most
-  // faces: 95% on the built-in genus 2 at 100k faces, where developing them all took 0.4 s).
+  // faces: flips are few next to them).
   std::vector<char> folded(std::size_t(input.face_count()), 0);
   auto unmoved = [&](Index h) {
     const std::vector<Index>& path = paths.halfedges[std::size_t(HalfedgeMesh::edge(h))];

@@ -92,10 +92,9 @@ EdgeData<double> hyperbolic_lengths_in_conformal_class(const HalfedgeMesh& mesh,
   }
   // Equal lambda means sinh(l_h / 2) = s l: small triangles get l_h ~ 2 s l, hence ~4 s^2 times
   // their Euclidean area, so s = sqrt(target / 4 A) gives hyperbolic area target_area up to the
-  // relative O(face area) of hyperbolic trigonometry. (Scaling to Euclidean area target_area, as
-  // before, started at 4x the area: the flow's u then had to fall by ln 2 everywhere, and since
-  // the area goes as e^{2u}, Newton's steps approach a lower u only part way each: the built-in
-  // genus 2 at 20k faces took 6 steps, 5 now.)
+  // relative O(face area) of hyperbolic trigonometry. (Scaling to Euclidean area target_area
+  // would start at 4x the area: the flow's u then has to fall by ln 2 everywhere, and since the
+  // area goes as e^{2u}, Newton's steps approach a lower u only part way each.)
   const double s = 0.5 * std::sqrt(target_area / area);
   EdgeData<double> hyperbolic(mesh);
   for (Index e = 0; e < mesh.edge_count(); ++e) hyperbolic[e] = 2 * std::asinh(s * euclidean[e]);

@@ -44,7 +44,7 @@ PoincarePoint geodesic_point(const PoincarePoint& p, const PoincarePoint& q, dou
   const double r = std::abs(w);
   if (r == 0) return p;
   // distance() rather than 2 atanh|w|: two points near the circle far apart round |w| to 1 (a
-  // domain reaching 35, casting.off on the word path), where atanh made the figure non-finite.
+  // domain reaching ~35), where atanh would make the figure non-finite.
   const double d = distance(p, q);
   return PoincarePoint(from_origin(p.z, std::tanh(t * d / 2) * (w / r)));
 }

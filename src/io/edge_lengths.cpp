@@ -76,7 +76,7 @@ EdgeData<double> read_edge_lengths(const std::string& path, const Surface& surfa
     const std::string_view ti = next_token(line, pos);
     if (ti.empty()) continue;
     const std::string_view tj = next_token(line, pos), tl = next_token(line, pos), extra = next_token(line, pos);
-    // Built only for a message: one string per line was most of the reading time.
+    // Built only for a message: a string per line would be most of the reading time.
     const auto where = [&] { return location_prefix(path, line_number); };
     Index i = 0, j = 0;
     double length = 0;

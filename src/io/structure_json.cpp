@@ -385,8 +385,9 @@ nlohmann::json structure_json(const SurfaceStructure& s, const std::vector<std::
 }
 
 // Per chart: its faces, its vertices and their coordinates in both disks, in the document
-// nlohmann's dump() gives (keys in order, no spaces), written as text directly: at 1M faces it
-// holds ~5M numbers in ~1M two- and three-element arrays, whose DOM took ~0.5 s to build, dump and free.
+// nlohmann's dump() gives (keys in order, no spaces), written as text directly: it holds a few
+// numbers per face in small arrays, whose DOM would cost more to build, dump and free than the
+// writing itself.
 void write_atlas_json(const std::string& path, const HyperbolicAtlas& atlas) {
   PiecewiseFile file(path);
   file.text += "{\"charts\":[";

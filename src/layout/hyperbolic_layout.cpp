@@ -58,12 +58,12 @@ Eigen::Matrix3d lorentz_rotation(double theta) {
 namespace {
 
 // The developing map multiplies a frame by a translation and a rotation per face crossed, with
-// frames of norm up to cosh^2 of the distance from the root face: in double precision the
-// rounding of these products, not the metric, limited the layout (relative edge errors ~4e-11
-// and relation residuals ~1e-9 on a 20k-face genus-2 domain), and in long double it still did
-// at genus >= 4 (domains reaching 13-26 from their centre). The frames are developed in x87
-// long double first and again in quadruple precision (core/quad.hpp, ~10x slower) when the
-// domain reaches beyond kLongDoubleReach, where long double keeps less than ~1e-14.
+// frames of norm up to cosh^2 of the distance from the root face: the rounding of these
+// products, eps e^(2 reach), not the metric, limits the layout in double precision already at
+// genus 2, and in long double from genus 4 on, whose domains reach far from their centre. The
+// frames are developed in x87 long double first and again in quadruple precision (core/quad.hpp,
+// an order of magnitude slower) when the domain reaches beyond kLongDoubleReach, where long
+// double keeps less than ~1e-14.
 constexpr long double kLongDoubleReach = 6;
 
 long double root(long double x) { return std::sqrt(x); }
@@ -112,9 +112,9 @@ struct QuadLengthSteps {
 
 // One array holds the development and the result: frames computed in `Real` are kept in the
 // storage of the quadruple-precision frames returned (a long double takes 16 bytes as a Quad
-// does), and recentred() turns each into its quad value in place. At 1M faces a second array was
-// 440 MB of fresh pages, which the kernel zeroes (~2 s of CPU in the profile), and storing quad
-// values during the development instead cost two software conversions per entry (~1.3 s).
+// does), and recentred() turns each into its quad value in place. A second array would be as
+// many fresh pages, which the kernel zeroes, and storing quad values during the development
+// instead costs two software conversions per entry.
 template <typename Real>
 Eigen::Matrix<Real, 3, 3> load_frame(const QuadFrame& slot) {
   static_assert(sizeof(Real) == sizeof(Quad));
@@ -197,14 +197,14 @@ std::vector<QuadFrame> recentred(const HalfedgeMesh& disk, std::vector<QuadFrame
     const Frame developed = load_frame<Real>(f);
     if (developed(2, 2) == 0) continue;  // a boundary halfedge's zero frame
     const Frame moved = boosted ? Frame(boost * developed) : developed;
-    // Developed ~1000 faces deep in long double, the frames leave SO+(2,1) by |F^T J F - J| ~
-    // 7e-16 e^(2d) (2.2e-12 at 1M faces), and every consumer inverts them as J F^T J
-    // (lorentz_inverse), exact only on the group; projected here they keep eps e^(2d) (1.7e-16),
-    // their vertices (column 2) keeping their rays to 1e-19. Quad developments are left as they
-    // are: their eps is 1e15 times smaller.
+    // Developed many faces deep in long double, the frames leave SO+(2,1) by |F^T J F - J| ~
+    // eps e^(2d) times the depth, and every consumer inverts them as J F^T J (lorentz_inverse),
+    // exact only on the group; projected here they keep eps e^(2d), their vertices (column 2)
+    // keeping their rays to rounding. Quad developments are left as they are: their eps is 1e15
+    // times smaller.
     // Beyond long double's reach, in the first pass of a domain then developed again in quad, a
-    // frame can be too far off the group to project (9handles.off: |F^T J F - J| ~ 1e25, a column
-    // no longer time- or spacelike, whose root would be NaN); it only places the centre, as before.
+    // frame can be too far off the group to project (a column no longer time- or spacelike, whose
+    // root would be NaN); it only places the centre.
     if constexpr (std::is_same_v<Real, long double>) {
       const Real norm = moved(2, 2) * moved(2, 2) - moved(0, 2) * moved(0, 2) - moved(1, 2) * moved(1, 2);  // 1 on the group
       if (std::abs(norm - 1) < Real(1e-6)) {
@@ -248,9 +248,8 @@ void finish_layout(const HalfedgeMesh& disk, const std::function<double(Index)>&
 
 // The face closest to the origin of a recentred layout (smallest sum of its corners' t): the root
 // for developing again. Precision goes with the reach from the root, eps e^(2 reach), and
-// central_face() (combinatorial) sat 7.45 off the centre of mass on casting.off's domain (reach
-// 20.9): frames developed to 28 from their root kept ~1e-9 in quadruple precision, and the sides
-// mismatched by 1e-6 even on a metric polished to max |K| 7e-29.
+// central_face() (combinatorial) can sit far off the centre of mass of a far-reaching domain,
+// where developing from it costs digits even in quadruple precision.
 Index face_nearest_origin(const HalfedgeMesh& disk, const std::vector<HyperboloidPoint>& position) {
   Index best = 0;
   double best_t = std::numeric_limits<double>::infinity();
@@ -270,7 +269,7 @@ HyperbolicLayout layout_hyperbolic_disk(const HalfedgeMesh& disk, const std::fun
   const DoubleLengthSteps<long double> long_double_steps{disk, length};
   layout.halfedge_frame = recentred<long double>(disk, develop<long double>(disk, long_double_steps, root_face), layout.hyperboloid);
   // The reach that matters is the one from the centre of mass (the root face can sit off-centre,
-  // and software quad arithmetic costs ~50x: 14 s instead of 0.3 s for the layout at 1M faces).
+  // and software quad arithmetic costs well over an order of magnitude more).
   double far = 1;  // the largest t: cosh of the reach from the centre
   for (const HyperboloidPoint& p : layout.hyperboloid) far = std::max(far, p.z());
   if (std::acosh(far) > double(kLongDoubleReach)) {

@@ -74,7 +74,7 @@ Scene geodesic_domain_figure(const UniversalCover& cover, const GeodesicDomain& 
     const std::complex<double> mid = side.size() == 2 ? (side[0] + side[1]) / 2.0 : side[side.size() / 2];
     const Vec2 at = Vec2(mid.real(), mid.imag()) * 0.88;
     // As universal_cover_figure: a label that would overprint one already placed is left out
-    // (boot.obj's corners crowd into its arms).
+    // (a far-reaching domain's corners crowd into its arms).
     if (std::any_of(placed.begin(), placed.end(), [&](const Vec2& l) { return (l - at).norm() < 0.06; })) continue;
     placed.push_back(at);
     Text label;

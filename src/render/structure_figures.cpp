@@ -96,7 +96,8 @@ Scene sphere_scene(const HalfedgeMesh& mesh, const std::vector<Vec3>& x, const P
   };
   // Above as many front faces as the surface figure draws one by one (its options' default
   // max_vector_faces), each colour region is drawn as one polygon instead of one polygon per
-  // face: at 1M faces the faces are ~2 pixels wide and 500k polygons made a 59 MB SVG.
+  // face: on a large mesh the faces are a pixel or two wide, and one polygon each would make
+  // an SVG of tens of MB showing nothing more.
   if (visible.size() > std::size_t(SurfaceFigureOptions{}.max_vector_faces)) {
     std::vector<int> face_class(std::size_t(mesh.face_count()), -1);
     for (const auto& [depth, f] : visible) face_class[std::size_t(f)] = colour_class(f);

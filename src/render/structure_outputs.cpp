@@ -43,8 +43,9 @@ std::vector<std::string> write_structure_outputs(const SurfaceStructure& s, cons
   std::map<std::string, double> seconds = s.seconds;
   for (const auto& [stage, t] : options.seconds) seconds[stage] += t;
   std::vector<std::string> files;
-  // The figures are drawn on a second thread beside the meshes and atlas.json (55 MB at 1M
-  // faces); the future is waited for before anything it reads goes, even when this thread throws.
+  // The figures are drawn on a second thread beside the meshes and atlas.json (tens of MB on a
+  // large mesh); the future is waited for before anything it reads goes, even when this thread
+  // throws.
   std::future<std::pair<std::vector<std::string>, double>> figures;
   if (options.figures)
     figures = std::async(std::launch::async, [&] {

@@ -43,7 +43,7 @@ Scene universal_cover_figure(const std::vector<CoverTile>& tiles, const Fundamen
   }
   // Label the central domain's sides by their generator letters, leaving out a label that would
   // overprint one already placed: a far-reaching domain's sides crowd into its thin arms near the
-  // circle (boot.obj: up to 8 sides in one arm).
+  // circle, several sides to an arm.
   std::vector<Vec2> placed;
   for (const DomainSide& side : domain.sides) {
     const Index mid = domain.disk.tail(side.halfedges[side.halfedges.size() / 2]);

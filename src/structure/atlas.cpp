@@ -18,9 +18,8 @@ Eigen::Vector3d klein_homogeneous(const HyperboloidPoint& p) { return Eigen::Vec
 namespace {
 
 // Chart coordinates and transitions are computed in quadruple precision from the layout's frames
-// and the group's quadruple-precision generators, and rounded once: at genus >= 4 a generator's
-// entries reach 1e6-1e11, and a double word matrix applied to a double point far out keeps no
-// digits (transition residuals 0.2 at genus 4 before).
+// and the group's quadruple-precision generators, and rounded once: a generator's entries grow
+// like e^(2 reach), and a double word matrix applied to a double point far out keeps no digits.
 QuadPoint on_hyperboloid(QuadPoint p) { return p / quad_sqrt(p.z() * p.z() - p.x() * p.x() - p.y() * p.y()); }
 
 // Hyperbolic distance from the Minkowski chord, <a - b, a - b> = 4 sinh^2(d / 2), formed in
@@ -66,20 +65,17 @@ QuadFrame cofactor_inverse(const QuadFrame& m) {
   return adjugate / (m.row(0) * adjugate.col(0))(0, 0);
 }
 
-// A^-1 X for a frame A of the layout (or one built from them) and X near it. Developed in long
-// double, the layout's frames lay in O(2,1) only to |F^T J F - J| ~ 7e-16 e^(2d) (~1000 faces
-// deep at 1M faces: 2e-12 at d = 4-5 on the 1M-face genus 2) until the layout projected them onto
-// the group (lorentz_projected: 1.7e-16 there), so J A^T J X was off by that much,
-// and a chart's walk multiplies hundreds of such quotients along a seam: its faces drifted from
-// the layout by ~1e-12 per face (seam mismatch 1.25e-9 and a transition 3.8e-9 on that surface,
-// where the sides matched to 1.2e-11). The exact A^-1 = (J A^T J A)^-1 J A^T J makes the walk's
+// A^-1 X for a frame A of the layout (or one built from them) and X near it. A frame developed in
+// long double lies in O(2,1) only to |F^T J F - J| ~ eps e^(2d) unless it is projected onto the
+// group (lorentz_projected), J A^T J X is then off by that much, and a chart's walk multiplies
+// hundreds of such quotients along a seam: its faces drift from the layout face by face, far
+// beyond the sides' own mismatch. The exact A^-1 = (J A^T J A)^-1 J A^T J makes the walk's
 // quotients telescope (F_a^-1 F_b F_b^-1 F_c = F_a^-1 F_c), so a walked face lands where the layout
 // (times a side map) puts it. Formed this way, not by A's cofactors: J A^T J A is I + O(|A^T J A - J|)
 // and inverts to eps, where A's 2x2 minors cancel from e^(2d) to e^d and would cost ~eps e^(3d)
-// instead of the quotient's eps e^(2d) (at d = 26, genus 6, that is O(1) even in quad). On the
-// projected frames a plain lorentz_inverse gives the 1M atlas the same 1.545e-11; this stays for
-// frames that reach the atlas off the group all the same (FramesSlightlyOffTheLorentzGroupKeepTheCharts:
-// 1.0e-8 with the plain inverse, 2.3e-12 with this).
+// instead of the quotient's eps e^(2d) (at d = 26, genus 6, that is O(1) even in quad). On
+// projected frames a plain lorentz_inverse does as well; this stays for frames that reach the
+// atlas off the group all the same (FramesSlightlyOffTheLorentzGroupKeepTheCharts).
 struct LeftQuotient {
   QuadFrame lorentz, correction;  // A^-1 X = correction (lorentz X)
   explicit LeftQuotient(const QuadFrame& A) : lorentz(lorentz_inverse(A)), correction(cofactor_inverse(lorentz * A)) {}
@@ -141,14 +137,13 @@ QuadFrame chart_frame(const ChartPlacement& chart, const std::vector<QuadFrame>&
 // factored side map across a seam), not from eta(word) applied to the layout: the word's matrix
 // is a product of generators with entries ~e^(2 reach), and a 4-5-letter word carrying a far
 // corner onto a near one cancels from ~e^(10 reach) to O(e^reach), more than even quadruple
-// precision holds (this was the 1e-6 transition residual at genus 5). The walk's matrices are
+// precision holds. The walk's matrices are
 // quotients of two frames, which keep ~eps e^(2 reach) (core/quad.hpp).
 // Which faces of the core a chart's walk takes: every one (restarting at faces it did not reach,
 // placed by the empty word like the root), or only those reached from the root. A patch takes
-// its root's piece only: the pieces of its core lie where the domain puts them, which on the word
-// path of 9handles.off (reach 34.7) set one 23-face patch 38 from its origin, beyond what its Klein
-// coordinates resolve even in quad (a face's signed area came out -2e-52); the faces it leaves
-// start patches of their own.
+// its root's piece only: the pieces of its core lie where the domain puts them, which on a
+// far-reaching domain can be farther from the patch's origin than its Klein coordinates resolve
+// even in quad; the faces it leaves start patches of their own.
 enum class ChartWalk { EveryCoreFace, RootPiece };
 
 AtlasChart build_chart(const std::string& name, const std::vector<char>& core, const FundamentalDomain& domain,
@@ -272,7 +267,7 @@ AtlasChart build_chart(const std::string& name, const std::vector<char>& core, c
     const Triangle t = disk.face_vertices(f);
     // In quadruple precision: a face at distance d from the chart's origin spans ~e^(-2d) in the
     // Klein disk, below double's resolution of its coordinates beyond d ~ 17 (patch charts that
-    // restart their walk far from their origin; the area came out -1e-25 at genus 5).
+    // restart their walk far from their origin).
     Eigen::Matrix<Quad, 2, 1> k[3];
     for (int c = 0; c < 3; ++c) {
       const QuadPoint& x = at[std::size_t(domain.surface_vertex[std::size_t(t[c])])];
@@ -376,8 +371,8 @@ HyperbolicAtlas hyperbolic_atlas(const FundamentalDomain& domain, const Hyperbol
     const auto first = std::find(covered.begin(), covered.end(), 0);
     if (first == covered.end()) break;
     // Only the uncovered faces near the first one: all of them in one patch spread it over the
-    // whole domain (on 9handles.off a patch of 195 faces reached 26.8 from its origin, and its
-    // transitions missed by 1.7e-6); the rest start patches of their own.
+    // whole domain, far from its origin, where its transitions lose their digits; the rest start
+    // patches of their own.
     constexpr int kPatchHops = 16;
     const Index root = Index(first - covered.begin());
     std::vector<Index> root_vertices;
@@ -431,10 +426,9 @@ HyperbolicAtlas hyperbolic_atlas(const FundamentalDomain& domain, const Hyperbol
         // Two computations of origin_j^-1 eta(word) origin_i: from the two charts' frames of one
         // shared face, Q_j Q_i^-1 (one product of two frames), and multiplied out of the
         // generators. The first keeps ~eps e^(2 reach) where the second cancels from ~e^(2 reach)
-        // per letter (genus >= 5, see build_chart). (On genus 2 at 1M faces the second once fit
-        // better, 4.2e-10 against 8.5e-10: the charts were off the layout by J F^T J inverses of
-        // frames not quite in O(2,1), see LeftQuotient.) Each is checked on every shared vertex
-        // and the better one kept.
+        // per letter (genus >= 5, see build_chart). The second can still be the better one when
+        // the charts' frames are slightly off O(2,1) (see LeftQuotient). Each is checked on every
+        // shared vertex and the better one kept.
         const std::size_t s0 = faces.front();
         const Index f0 = ci.faces[s0];
         const QuadFrame Qi0 = chart_frame(pi, F, disk, f0, ci.face_words[s0]);
@@ -442,12 +436,13 @@ HyperbolicAtlas hyperbolic_atlas(const FundamentalDomain& domain, const Hyperbol
         const QuadFrame candidates[2] = {Qj0 * LeftQuotient(Qi0).inverse(), lorentz_inverse(cj.origin) * quad_word_matrix(group, word) * ci.origin};
         // Each shared vertex is checked as dist(M z_i, z_j) in chart j's coordinates. M has
         // entries up to e^(2 reach), and its product with a point far from the chart's origin
-        // rounds to eps e^(3 reach) (casting.off's atlas read 8.9e-7 that way where the frames
-        // agree to 1e-14), so a residual above kDirectResidual is measured again in the frames
+        // rounds to eps e^(3 reach), far above what the frames agree to, so a residual above
+        // kDirectResidual is measured again in the frames
         // of a shared face at the vertex, Q_i and Q_j: dist((Q_j^-1 M Q_i)(Q_i^-1 z_i), Q_j^-1 z_j),
         // the same distance; for the first candidate Q_j^-1 M Q_i = (Q_j^-1 Q_j0)(Q_i0^-1 Q_i),
         // quotients of frames of one chart. The Klein residual stays in chart j's coordinates,
-        // the point mapped as Q_j(...). The direct check alone keeps genus 2 at 1M faces fast.
+        // the point mapped as Q_j(...). The direct check alone keeps near domains fast, however
+        // many faces they have.
         constexpr double kDirectResidual = 1e-11;
         auto direct_residuals = [&](const QuadFrame& M) -> std::pair<double, double> {
           double residual = 0, klein_residual = 0;
@@ -503,8 +498,8 @@ HyperbolicAtlas hyperbolic_atlas(const FundamentalDomain& domain, const Hyperbol
               const QuadPoint& zj = coordinate(cj, pj, v);
               // Mapped back into chart j's coordinates by Q_j (entries ~e^(chart extent), not
               // e^(2 reach)) and compared with z_j there: compared in Q_j's frame instead, a
-              // transition and a frame that are wrong together (9handles.off, words of 13-21
-              // letters) read 0 while their Klein residual was 1.9.
+              // transition and a frame that are wrong together (long words) would read 0 however
+              // wrong they are.
               const QuadPoint mapped_local = local * from_Qi(zi);
               const QuadPoint k = Qj * mapped_local;
               const double d = chord_distance(on_hyperboloid(k), on_hyperboloid(zj));
@@ -518,11 +513,11 @@ HyperbolicAtlas hyperbolic_atlas(const FundamentalDomain& domain, const Hyperbol
         // Factored charts keep the frames' candidate only: the word's product cancels far out.
         for (int c = 0; c < (wp ? 1 : 2); ++c) {
           // Factored charts are measured locally only: M z_i far out rounds to eps e^(2 reach)
-          // of noise (boot.obj: 5.7e-12 that way, under kDirectResidual).
+          // of noise, which can pass kDirectResidual without meaning anything.
           auto [residual, klein_residual] = wp ? std::pair<double, double>{1, 1} : direct_residuals(candidates[c]);
           if (!(std::max(residual, klein_residual) <= kDirectResidual)) std::tie(residual, klein_residual) = local_residuals(c);
-          // The better candidate by both residuals (a hyperbolic residual alone once picked a
-          // garbage word product).
+          // The better candidate by both residuals (a word product that lost its digits can
+          // still have a small hyperbolic residual).
           if (c == 0 || std::max(residual, klein_residual) < std::max(tr.residual, tr.klein_residual)) {
             tr.quad_map = candidates[c];
             tr.residual = residual;

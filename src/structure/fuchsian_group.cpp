@@ -179,9 +179,9 @@ FuchsianGroup side_pairing_group(const FundamentalDomain& domain, const Hyperbol
     // round (base at its head, pointing back, its face on the right), is carried onto the frame
     // of the side halfedge glued to it. Two halfedges are tried and the better kept: the side's
     // middle, which halves the distance the map is extrapolated along the side (an error at the
-    // reference grows like e^r at distance r: best for a double metric, genus 5 built-in 2e-10
-    // against 1.3e-7), and the one nearest the domain's centre, where frames are most accurate
-    // (best far out: casting.off's middle of a5 lies 9 further out, 4e-10 against 1.6e-8).
+    // reference grows like e^r at distance r: best for a double metric), and the one nearest the
+    // domain's centre, where frames are most accurate (best for a far-reaching domain, whose
+    // sides' middles can lie much farther out than their nearest point).
     const std::size_t n = side.halfedges.size();
     if (partner.halfedges.size() != n) throw std::logic_error("paired sides of different lengths");
     std::size_t nearest = 0;
@@ -190,9 +190,9 @@ FuchsianGroup side_pairing_group(const FundamentalDomain& domain, const Hyperbol
     const Point origin(0, 0, 1);
     // The side map from reference halfedge `ref`, and its largest mismatch. Each glued pair is
     // compared in the frame of the side's copy, from the factored map: the product T x of a side
-    // map (entries up to e^(2 reach)) and a far point rounds to eps e^(3 reach), which on
-    // casting.off (reach 20.9) read 3e-7 where the frames agree to 4e-16; (F_k^-1 F_hs)
-    // (turned^-1 F_p) e3 multiplies two quotients of nearby frames instead.
+    // map (entries up to e^(2 reach)) and a far point rounds to eps e^(3 reach), far above what
+    // the frames agree to; (F_k^-1 F_hs) (turned^-1 F_p) e3 multiplies two quotients of nearby
+    // frames instead.
     auto side_map = [&](std::size_t ref) -> std::pair<FactoredMap, double> {
       const Index hs = side.halfedges[ref], hp = partner.halfedges[n - 1 - ref];
       const Frame turned = F[hp] * edge_translation(edge_length(hp)) * half_turn;

@@ -73,7 +73,7 @@ double origin_distance(const QuadFrame& m) {
 // frames with entries ~e^reach that cancels to O(1) keeping ~eps_quad e^(2 reach). The side maps
 // are used factored, T = to from^-1, as (C_k^-1 to)(from^-1 C_j) (fuchsian_group.hpp), so a
 // mismatch is measured as the group's own side mismatch is. The layout's double corners keep
-// ~eps e^(2 reach) of hyperbolic accuracy instead: 1.8e-7 on genus3.off, 19.4 on 9handles.off.
+// ~eps e^(2 reach) of hyperbolic accuracy instead, nothing at all beyond reach ~18.
 GeodesicDomain framed_geodesic_domain(const FundamentalDomain& domain, const HyperbolicLayout& layout,
                                       const FuchsianGroup& group) {
   GeodesicDomain g;

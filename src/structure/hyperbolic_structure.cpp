@@ -84,8 +84,8 @@ class HyperbolicPipeline {
   const HalfedgeMesh& closed_;
   const EdgeData<double>& lengths_;         // the input metric on closed_
   const EdgeData<double>& metric_lengths_;  // the hyperbolic metric on closed_
-  // The metric polished in quadruple precision, computed once when first needed (genus 2 at 100k
-  // and 1M faces reaches less and pays nothing).
+  // The metric polished in quadruple precision, computed once when first needed (a domain that
+  // reaches less never needs it and pays nothing).
   std::optional<QuadPolishedMetric> polished_;
 };
 

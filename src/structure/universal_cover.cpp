@@ -24,9 +24,9 @@ struct VertexFrame {
 
 // (g V)(0) = B / conj(A) with A = g.a V.a + g.b conj(V.b), B = g.a V.b + g.b conj(V.a).
 // In double when the entries' product stays below 1e3: the result then keeps ~eps 1e3, 2e-13,
-// in the disk (1e4 let a built-in genus 3's shared sides part by 1.1e-12), which covers most of
-// the built-in surfaces' tiles at 30x less than libgcc's software quad. Beyond it the product
-// cancels from |g| |V| (up to e^32 on boot.obj) and is formed in quad.
+// in the disk, below the side maps' own mismatch, which covers the tiles of near domains at a
+// fraction of libgcc's software quad. Beyond it the product cancels from |g| |V| (up to
+// e^reach) and is formed in quad.
 Complex image_of_vertex(const QuadSu11& g, const Complex& ga, const Complex& gb, const VertexFrame& v) {
   if (std::abs(ga) * std::abs(v.a) < 1e3) {
     const Complex A = ga * v.a + gb * std::conj(v.b), B = ga * v.b + gb * std::conj(v.a);
@@ -174,8 +174,8 @@ UniversalCover universal_cover(const FundamentalDomain& domain, const Hyperbolic
     cover.tiles.push_back(std::move(domain_tile));
   }
   // Candidates are told apart and sized on a sample, the corners and every 32nd vertex: most are
-  // copies or too small (2310 of boot.obj's 2445 at the defaults), and each full boundary costs
-  // a quad product per vertex there (73 s for the cover before, on a loaded machine). The sample
+  // copies or too small, and each full boundary costs a quad product per vertex on a far-reaching
+  // domain. The sample
   // misses at most 31 consecutive vertices of a tile, a stretch far below the size threshold for
   // tiles near it.
   std::vector<std::size_t> sample;

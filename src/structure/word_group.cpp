@@ -240,7 +240,7 @@ WordGroup word_group(const HalfedgeMesh& surface, const EdgeData<Quad>& lengths,
     walk(root);
     out.placement.centre_face = root;
     // And placed with that centre at the origin (the compact layout's origin is the root's copy's
-    // centre, not the canonical domain's): boot.obj's reach 34.0 became 32.3.
+    // centre, not the canonical domain's), which shortens the reach everything is measured at.
     centre = QuadPoint::Zero();
     for (Index f = 0; f < face_count; ++f) centre += place(f);
     centre /= quad_sqrt(centre.z() * centre.z() - centre.x() * centre.x() - centre.y() * centre.y());
@@ -258,7 +258,7 @@ WordGroup word_group(const HalfedgeMesh& surface, const EdgeData<Quad>& lengths,
   // 4. Side maps T_X = w(face of X) . crossing . w(face of X^-1)^-1, kept as the pair
   // (w(face of X) . crossing, w(face of X^-1)). Products are formed so that each one multiplies
   // two words from the root and cancels at most e^reach (SU(1,1) entries ~e^(d/2)): a triple such
-  // as C^-1 T C would cancel from e^(2 reach) (the relation read 83 on boot.obj that way).
+  // as C^-1 T C would cancel from e^(2 reach), more than quad holds on the domains this is for.
   struct Factored {
     QuadSu11 left, right;  // the map is left . right^-1
   };

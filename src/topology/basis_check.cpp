@@ -71,8 +71,8 @@ int algebraic_intersection(const HalfedgeMesh& mesh, const SurfaceLoop& a, const
 }
 
 std::string loop_system_defect(const HalfedgeMesh& mesh, const std::vector<SurfaceLoop>& loops, Index base) {
-  // The loop owning each vertex and edge, -1 for none (arrays: at genus 146 the loops have
-  // about a million vertices).
+  // The loop owning each vertex and edge, -1 for none (arrays, not maps: at high genus the
+  // loops hold a large share of the mesh).
   std::vector<int> vertex_owner(mesh.vertex_count(), -1), edge_owner(mesh.edge_count(), -1);
   for (int i = 0; i < int(loops.size()); ++i) {
     const SurfaceLoop& loop = loops[i];

@@ -265,7 +265,7 @@ CanonicalBasis canonical_basis(const HalfedgeMesh& mesh, const EdgeData<double>&
       // step: pick the linked pair x ... y ... x^-1 ... y^-1 that needs the fewest pastes, then
       // the one with the fewest sides under the first diagonal.
       // Positions in the word rotated to `start` come from one table of the letters' places
-      // (O(n^2) per step instead of O(n^3): at genus 146, n = 584).
+      // (O(n^2) per step instead of O(n^3), n = 4g).
       std::unordered_map<int, int> place;
       for (int k = 0; k < n; ++k) place[s.word[k]] = k;
       int p = -1, sy = -1, best_score = std::numeric_limits<int>::max();
@@ -326,13 +326,13 @@ CanonicalBasis canonical_basis(const HalfedgeMesh& mesh, const EdgeData<double>&
     }
 
     // 7b. Shorten. Cut-and-paste lengthens loops (each diagonal runs along the sides it
-    // replaces), and long generators have translation lengths over 15 at genus 5, out of reach
-    // of double precision in the Fuchsian group. The other 2g - 1 loops cut the surface into an
-    // annulus that this loop crosses from a corner on one boundary to a corner on the other; any
-    // simple path between the same two corners gives the same schema, so the shortest one may
-    // replace it. It differs from the old loop by twists about the annulus' core (for b_i that is
-    // a_i, and vice versa), so alternating over the two loops of a handle acts like Euclid's
-    // algorithm on the pair. A path is kept only when shorter.
+    // replaces), and long loops make generators of long translation length, whose matrices
+    // (entries ~e^length) are out of reach of double precision in the Fuchsian group. The other
+    // 2g - 1 loops cut the surface into an annulus that this loop crosses from a corner on one
+    // boundary to a corner on the other; any simple path between the same two corners gives the
+    // same schema, so the shortest one may replace it. It differs from the old loop by twists
+    // about the annulus' core (for b_i that is a_i, and vice versa), so alternating over the two
+    // loops of a handle acts like Euclid's algorithm on the pair. A path is kept only when shorter.
     auto loop_length = [&](const std::vector<Index>& path) {
       double l = 0;
       for (Index h : path) l += R.r.lengths[HalfedgeMesh::edge(h)];

@@ -120,7 +120,7 @@ class Refiner {
   // them; weighting each step by 1 + kRepulsion / hops^2, hops the ring distance to the walls
   // capped at kHopCap, keeps it a few rings away. The hop field is computed on the first call
   // and then kept up to date by raise() and lower() around the loops they change (a pass over
-  // the whole mesh per call cost 0.2 s at genus 146, 2.6M vertices, for ~900 calls), until
+  // the whole mesh per call would make the hundreds of calls of a high genus quadratic), until
   // forget_hops().
   // With `band_width` > 0 the search keeps to the free vertices within that many rings of
   // `band_around` (see mark_band).
@@ -157,7 +157,7 @@ class Refiner {
 
   // Per-vertex arrays of a Dijkstra search, kept between searches: every entry is at its rest
   // value (infinity, kInvalidIndex) except those in `touched`, which reset() restores. A search
-  // then costs the vertices it reaches, not the mesh (at genus 146 there are hundreds of them).
+  // then costs the vertices it reaches, not the mesh (a high genus makes hundreds of searches).
   struct SearchArrays {
     std::vector<double> dist;
     std::vector<Index> parent;
@@ -196,7 +196,7 @@ class Refiner {
   // whose blocked flag changed, and new ones) through free or changed vertices. Other vertices
   // keep their value: a nearest blocked vertex is reached through free vertices only, so a
   // change elsewhere can neither lower their capped distance nor have been their nearest wall.
-  // (Not walking through the base matters: at genus 146 it has thousands of edges.)
+  // (Not walking through the base matters: every loop ends there, 4g edges of it at least.)
   void update_hops(const std::vector<Index>& changed);
 
   // The hop field on `region` (in_region_ set on it, or the whole mesh) from its blocked

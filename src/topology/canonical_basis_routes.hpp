@@ -23,8 +23,7 @@ namespace erlangen::basis_detail {
 // the two labels costs kOffFrontier times its length. The frontier joins the two points where
 // the arcs meet as far from both arcs as the region allows, which keeps successive loops apart
 // as a Tutte chord does, for two Dijkstra runs instead of a cut and a sparse factorization of
-// the whole disk (at 1M faces 0.3 s against 3-5 s, measured on the shared machine). Empty when
-// no free path joins the ends.
+// the whole disk. Empty when no free path joins the ends.
 std::vector<Index> frontier_path(Refiner& R, const std::vector<std::pair<Index, char>>& seeds,
                                  const std::vector<Index>& sources, const std::vector<Index>& targets);
 
@@ -33,7 +32,7 @@ std::vector<Index> frontier_path(Refiner& R, const std::vector<std::pair<Index, 
 std::vector<Index> wedge_after(const Refiner& R, Index first);
 
 // The diagonal's path through a band of the disk along its near arc only. The disk a high-genus
-// system leaves is thin (at genus 146 most of its vertices are within two rings of a side), so a
+// system leaves is thin (most of its vertices are within a few rings of a side), so a
 // labelling from both arcs at once, even one that stops when the near arc's part is complete,
 // reaches most of the disk: the far arc is most of the boundary. Here the region is the band of
 // free vertices within `width` rings of the near arc (`near_seeds`, halfedges from its vertices

@@ -86,7 +86,7 @@ inline QuadFrame lorentz_translation_x(Quad d) {
 // The same for a long double length, in `Real` (long double or Quad): sinh in long double and
 // cosh from it in `Real`, so that c^2 - s^2 = 1 holds to `Real` (a long double pair rounded each
 // on its own misses it by 1e-19, and frames that leave SO+(2,1) by that much per face drift off
-// the group by ~1e-19 e^(2d): points left the hyperboloid by 1e-10 at genus 3).
+// the group by ~1e-19 e^(2d), their points off the hyperboloid).
 template <typename Real>
 Eigen::Matrix<Real, 3, 3> lorentz_translation_x(long double d) {
   static_assert(std::is_same_v<Real, long double> || std::is_same_v<Real, Quad>);

@@ -1,5 +1,5 @@
 // The common refinement of the input triangulation T and the final triangulation T' of a
-// flipping vertex-scaling flow (issue 7), with the final metric on it: what the input's faces
+// flipping vertex-scaling flow, with the final metric on it: what the input's faces
 // are in the uniformization metric when straightening its edges folds some of them.
 //
 // Why nothing folds (Gillespie, Springborn and Crane 2021, "Discrete conformal equivalence of

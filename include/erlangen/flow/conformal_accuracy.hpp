@@ -8,8 +8,8 @@
 // keeps them to rounding on the edges whose two triangles survive the flips (with flips, those of
 // the surface's class: the input's own cross ratios differ next to its non-Delaunay edges,
 // intrinsic_delaunay.hpp). Edges in flipped
-// regions have no counterpart in the final triangulation and are not compared (their error is
-// the subject of the correspondence, issue 7 item 2).
+// regions have no counterpart in the final triangulation and are not compared (the common
+// refinement, common_refinement.hpp, relates them to the input instead).
 #pragma once
 
 #include "erlangen/geometry/triangle_geometry.hpp"

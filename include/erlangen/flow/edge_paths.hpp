@@ -1,5 +1,5 @@
-// The input's edges followed through the intrinsic Delaunay flips of the vertex-scaling flow
-// (issue 7): flips never move vertices, so what an input edge becomes in the final triangulation
+// The input's edges followed through the intrinsic Delaunay flips of the vertex-scaling flow:
+// flips never move vertices, so what an input edge becomes in the final triangulation
 // T' is a homotopy class of paths rel its endpoints, represented by an edge path of T'.
 //
 // Initially each edge is its own path. A flip of edge f = (a, b) in the quadrilateral a d b c

@@ -4,7 +4,7 @@
 // Why: the developing map of a flat metric closes up around a vertex only to its curvature K_v,
 // and the mismatch this leaves is K_v times the distance from v, not relative to the edges it
 // lands on. A conformal map to the sphere squeezes thin parts of a scan to edges 1e-11 of the
-// layout's size (cow.off), where the flow's double-precision residual (angle sums of 2 pi carry
+// layout's size, where the flow's double-precision residual (angle sums of 2 pi carry
 // ~1e-15 each) is already ~1e-4 of the edges nearby. Evaluated in quad and polished there, the
 // curvature drops to ~1e-30.
 //

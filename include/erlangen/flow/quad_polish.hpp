@@ -1,8 +1,8 @@
 // A hyperbolic metric polished to quadruple precision. A domain laid out to reach d from its
 // centre turns a curvature residual K into a displacement of about K sinh(d): with double lengths
-// the flow's metric keeps max |K| ~ 5e-15 (and the refined mesh's ~3e-14), which at d = 21 is
-// the 1e-6 side mismatch casting.off showed, whatever the layout's arithmetic (measured: lengths
-// perturbed by 1e-16 relative moved that mismatch from 7.6e-7 to 1.7e-6). So the lengths are
+// the flow's metric keeps max |K| ~ 5e-15 (and the refined mesh's ~3e-14), which at d = 21 is a
+// side mismatch of ~1e-6 whatever the layout's arithmetic: the metric itself, not its
+// development, is then what the sides miss by. So the lengths are
 // corrected in quadruple precision by Newton steps whose residual, the curvature, is evaluated
 // in it (quad_triangle_geometry.hpp) and whose linear system is solved in double: the correction
 // is ~1e-14 relative and needs only a few correct digits (iterative refinement).

@@ -60,8 +60,7 @@ const char* sphere_flip_policy_name(SphereFlipPolicy policy);  // "never", "when
 enum class SphereQuadPrecision {
   // When the double layout of T' misses an edge length by more than max_double_layout_error
   // (relative; a tenth of the atlas target): scans whose thin parts the map squeezes to 1e-11 of
-  // the sphere (cow.off: 2.4e-2 in double, cheburashka.off 1.8e-10). The round sphere meets it in
-  // double (1.1e-11 at 1M faces), where the quad path would take 8 of its 15 s.
+  // the sphere. A round sphere meets it in double, and is spared the quad path's cost.
   WhenNeeded,
   Always,
 };
@@ -94,8 +93,8 @@ struct SphericalUniformizationOptions {
   // shapes nearly. Where it still turns a near-degenerate face inside out, the interior is pulled
   // towards the input metric (SphericalUniformization::start_blend); when no blend is valid the
   // flow reports the invalid start.
-  // (Edge-path distances, used before, jitter by up to an edge length between neighbours; on the
-  // built-in sphere at 2000 faces they gave a start that violates the triangle inequality.)
+  // (Edge-path distances jitter by up to an edge length between neighbours, enough for a start
+  // that violates the triangle inequality.)
   std::vector<Vec3> positions;
 };
 

@@ -30,7 +30,7 @@ std::array<QuadCorner, 3> hyperbolic_corners(Quad a, Quad b, Quad c);
 // The cos and sin of the corner opposite side a of a triangle with double sides, for the long
 // double layouts' turns: the same half-angle formula on double sinh values (relative error
 // ~1e-16, as the double angle of triangle_geometry.hpp had) with the quotient in long double. No
-// atan2 and no cos and sin of the angle: those were most of the layout's cost at 1M faces.
+// atan2 and no cos and sin of the angle: those would be most of the layout's cost.
 struct ExtendedCorner {
   long double cos = 1;
   long double sin = 0;

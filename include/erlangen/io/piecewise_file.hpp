@@ -1,7 +1,7 @@
 // A file written in pieces: text is appended to `text` and handed to the file whenever it holds
 // 1 MB, so that a large document is written without holding it whole in memory (the OBJ meshes,
-// 86 MB at 1M faces, two of them written by `structure` beside its atlas, and atlas.json, 55 MB,
-// written while the figures' thread draws: their whole text raised the run's peak).
+// two of them written by `structure` beside its atlas, and atlas.json, written while the
+// figures' thread draws: their whole text would raise the run's peak memory).
 #pragma once
 
 #include <cstddef>

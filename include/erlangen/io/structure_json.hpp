@@ -20,8 +20,8 @@ nlohmann::json structure_json(const SurfaceStructure& s, const std::vector<std::
                               const std::map<std::string, double>& seconds);
 
 // atlas.json (genus >= 2): per chart its faces, vertices and their Poincaré and Klein coordinates,
-// written piecewise (55 MB at 1M faces is never held in memory at once). \throw Error when the
-// file cannot be written.
+// written piecewise (it grows with the mesh and is never held in memory at once). \throw Error
+// when the file cannot be written.
 void write_atlas_json(const std::string& path, const HyperbolicAtlas& atlas);
 
 // common_refinement.obj (the refinement's vertices at `positions`) and

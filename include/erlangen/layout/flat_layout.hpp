@@ -33,10 +33,10 @@ FlatLayout layout_flat_disk(const HalfedgeMesh& disk, const std::function<double
 
 // The development by positions only (no frames), in the working precision Real (double, long
 // double or Quad from core/quad.hpp), for metrics whose edges span many orders of
-// magnitude: a conformal map to the sphere squeezes thin parts of a scan (cow.off's legs and
-// tail) to edges 1e-11 of the layout's size, which double coordinates of order 1 keep only to
-// ~1e-5 relative (max_relative_edge_error was 2.4e-2 on cow.off), and a flat torus's metric
-// (dancer.off, conformal factors to e^-38) does the same. Every face's third vertex is placed from
+// magnitude: a conformal map to the sphere squeezes thin parts of a scan (legs, tails) to edges
+// 1e-11 of the layout's size, which double coordinates of order 1 keep only to ~1e-5 relative,
+// and the flat metric of a torus with thin parts (conformal factors down to e^-38) does the
+// same. Every face's third vertex is placed from
 // the two already placed across its edge by the law of cosines and Heron's area, with no angles:
 // software quad has no trig, and placing from the placed edge keeps the rounding at ~eps of the
 // coordinates per face. Not re-centred; the root face's first vertex is at the origin and its

@@ -54,8 +54,8 @@ HyperbolicLayout layout_hyperbolic_disk(const HalfedgeMesh& disk, const std::vec
 // Each vertex of `disk` at the origin of one frame of a halfedge leaving it: for a boundary vertex
 // the one along the boundary (the side the Fuchsian group's side maps are checked on), so that
 // copies of one surface vertex on paired sides match to the side mismatch. Frames of different
-// halfedges at one vertex disagree by the development's error (max_relative_edge_error; 1e-8 at
-// genus 4, which made atlas seams mismatch by 1e-6 when any frame was taken).
+// halfedges at one vertex disagree by the development's error (max_relative_edge_error), far
+// more than paired sides do far out, and taking any of them would open the atlas's seams.
 std::vector<QuadPoint> vertex_positions(const HalfedgeMesh& disk, const std::vector<QuadFrame>& halfedge_frame);
 
 // Lorentz translation by d along the x axis and rotation by theta about the origin.

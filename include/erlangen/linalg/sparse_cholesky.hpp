@@ -14,8 +14,8 @@ namespace erlangen {
 
 // The fill-reducing ordering of the symbolic analysis. CHOLMOD's default tries AMD and, when its
 // fill is large, METIS too, keeping the better: right for Newton's many factorizations of one
-// pattern. A matrix factorized once is cheaper with AMD alone: on the cotangent Laplacian of a
-// 500k-vertex torus, analysis 0.3 s + factorization 4.0 s against 2.6 s + 3.0 s with METIS.
+// pattern. A matrix factorized once is cheaper with AMD alone: METIS's analysis costs more than
+// its smaller fill saves in one factorization.
 enum class FillOrdering { Best, Amd };
 
 class SparseCholesky {

@@ -104,8 +104,8 @@ struct WordPlacement;  // word_group.hpp
 // factored per-face elements and compact frames (each step across an edge or seam an O(1)
 // product, w_f^-1 w_g or (w_f^-1 T.left)(T.right^-1 w_g), in SU(1,1)), "interior" re-centred
 // on the placement's centre face too, and the transitions are checked in the same local
-// factors: the layout's own frames keep only ~eps e^(2 reach) in their quotients (boot.obj,
-// reach 32: an interior chart that folded).
+// factors: the layout's own frames keep only ~eps e^(2 reach) in their quotients, too little
+// for a domain that needs the word path (its interior chart can fold).
 HyperbolicAtlas hyperbolic_atlas(const FundamentalDomain& domain, const HyperbolicLayout& layout,
                                  const FuchsianGroup& group, const WordPlacement* placement = nullptr);
 

@@ -30,13 +30,12 @@ struct WordPlacement;  // word_group.hpp
 // Precondition: `group` was computed from `domain` and `layout` (fuchsian_group(), one factored
 // side map per side, or word_group() with its `placement`). Both ways measure on quadruple-
 // precision frames, never on the layout's double corners, which keep only ~eps e^(2 reach) of
-// hyperbolic accuracy (side mismatch 1.8e-7 on genus3.off at reach 8, 19.4 on 9handles.off; 32.3
-// on boot.obj, area off by 2.5e-4):
+// hyperbolic accuracy (nothing beyond reach ~18):
 //   - without `placement`, corner j is seen from corner k as C_k^-1 C_j in the layout's frames and
 //     the side maps are applied factored; this keeps ~eps_quad e^(2 reach), like the group's own
 //     side mismatch;
 //   - with `placement` (the word path's, word_group.hpp), the corners' factored SU(1,1) frames,
-//     corner k seen from corner j as (w_j k_j)^-1 (w_k k_k), for reaches beyond that (boot.obj, 32).
+//     corner k seen from corner j as (w_j k_j)^-1 (w_k k_k), for reaches beyond that.
 // `corners` stay the layout's (double) points, for figures.
 GeodesicDomain geodesic_domain(const FundamentalDomain& domain, const HyperbolicLayout& layout, const FuchsianGroup& group,
                                const WordPlacement* placement = nullptr);

@@ -2,12 +2,12 @@
 // right, Fig. 1b): images of the fundamental domain under elements of its Fuchsian group,
 // enumerated by word length in the generators and pruned where they shrink below a drawn size.
 //
-// A far-reaching domain (boot.obj: reach 32 from its centre, generators moving the centre by
-// 5.4-50.6) is long and thin and reaches to within e^-32 of the circle; its neighbours' centres
-// lie past any drawn radius although their sides run through the middle of the picture. So a
-// tile is kept by its drawn size, not by where it sends the domain's centre, and its vertices
-// are placed as (element . the vertex's frame) multiplied in quadruple-precision SU(1,1): a
-// double Lorentz product with the domain's far vertices (entries ~e^32) would keep nothing.
+// A far-reaching domain (reach d from its centre, generators moving the centre by up to ~2d) is
+// long and thin and reaches to within e^-d of the circle; its neighbours' centres lie past any
+// drawn radius although their sides run through the middle of the picture. So a tile is kept by
+// its drawn size, not by where it sends the domain's centre, and its vertices are placed as
+// (element . the vertex's frame) multiplied in quadruple-precision SU(1,1): a double Lorentz
+// product with the domain's far vertices (entries ~e^d) would keep nothing.
 #pragma once
 
 #include "erlangen/layout/hyperbolic_layout.hpp"

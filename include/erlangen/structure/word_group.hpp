@@ -1,8 +1,8 @@
-// The Fuchsian group of a far-reaching canonical domain without developing it (issue 5, boot.obj).
+// The Fuchsian group of a far-reaching canonical domain without developing it.
 //
-// A canonical domain of high genus is long and thin (reach 32 at genus 12), and developing it
-// face by face costs ~eps e^(2 reach) even in quadruple precision (1e-5 on boot.obj). The group
-// needs no such development. The surface cut along a short loop system (the greedy homotopy
+// A canonical domain of high genus is long and thin (reach ~30 at genus 12), and developing it
+// face by face costs ~eps e^(2 reach) even in quadruple precision, above the 1e-9 side target.
+// The group needs no such development. The surface cut along a short loop system (the greedy homotopy
 // basis through a central vertex, homotopy_basis.hpp) is a compact disk reaching about the
 // surface's diameter; it is laid out in quadruple precision, and crossing its cut is one of a few
 // precise SU(1,1) maps. Every face of the canonical domain is then (a word in those maps) ·

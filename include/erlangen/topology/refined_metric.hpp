@@ -19,7 +19,8 @@ namespace erlangen {
 // input face (which a valid refinement rules out).
 EdgeData<double> refined_flat_lengths(const RefinedMesh& refined, const HalfedgeMesh& input, const EdgeData<double>& lengths);
 // The same in quadruple precision, for a flat metric polished in it (quad_flat_metric.hpp): a
-// refined edge inside a face of size e^-38 (dancer.off's flat metric) keeps its digits.
+// refined edge inside a face of size e^-38 (the flat metric of a torus with thin parts) keeps its
+// digits.
 EdgeData<Quad> refined_flat_lengths(const RefinedMesh& refined, const HalfedgeMesh& input, const EdgeData<Quad>& lengths);
 
 // Hyperbolic lengths of refined.mesh's edges from hyperbolic `lengths` on `input`: each input
@@ -31,7 +32,7 @@ EdgeData<Quad> refined_flat_lengths(const RefinedMesh& refined, const HalfedgeMe
 EdgeData<double> refined_hyperbolic_lengths(const RefinedMesh& refined, const HalfedgeMesh& input, const EdgeData<double>& lengths);
 // The same in quadruple precision, for a metric polished in it (quad_polish.hpp): the double
 // version rounds a refined edge of length l to ~1e-16 / l relative (a chord of two points of
-// norm ~1), which left max |K| ~ 3e-14 at casting.off's refined vertices.
+// norm ~1), which leaves the refined vertices a curvature far above the polished metric's.
 EdgeData<Quad> refined_hyperbolic_lengths(const RefinedMesh& refined, const HalfedgeMesh& input, const EdgeData<Quad>& lengths);
 
 }  // namespace erlangen
