@@ -86,6 +86,7 @@ add_library(erlangen STATIC
   src/structure/affine_atlas.cpp
   src/structure/flat_lattice.cpp
   src/structure/fuchsian_group.cpp
+  src/structure/group_word.cpp
   src/structure/word_group.cpp
   src/structure/holomorphic_form.cpp
   src/structure/projective_cube_atlas.cpp
@@ -105,6 +106,9 @@ add_library(erlangen STATIC
   src/render/structure_outputs.cpp
   src/topology/basis_check.cpp
   src/topology/canonical_basis.cpp
+  src/topology/canonical_basis_refiner.cpp
+  src/topology/canonical_basis_routes.cpp
+  src/topology/canonical_basis_schema.cpp
   src/topology/fundamental_domain.cpp
   src/topology/loop_shortening.cpp
   src/topology/homotopy_basis.cpp

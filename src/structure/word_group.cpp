@@ -1,5 +1,6 @@
 #include "erlangen/structure/word_group.hpp"
 
+#include "erlangen/core/stopwatch.hpp"
 #include "erlangen/mesh/surgery.hpp"
 #include "erlangen/topology/canonical_basis.hpp"
 #include "erlangen/topology/homotopy_basis.hpp"
@@ -7,7 +8,6 @@
 #include <quadmath.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -87,7 +87,7 @@ double displacement(const QuadSu11& x) {
 
 WordGroup word_group(const HalfedgeMesh& surface, const EdgeData<Quad>& lengths, const FundamentalDomain& domain,
                      const WordGroupOptions& options) {
-  const auto start = std::chrono::steady_clock::now();
+  const Stopwatch clock;
   WordGroup out;
   const int genus = int(domain.sides.size()) / 4;
 
@@ -240,7 +240,7 @@ WordGroup word_group(const HalfedgeMesh& surface, const EdgeData<Quad>& lengths,
     walk(root);
     out.placement.centre_face = root;
     // And placed with that centre at the origin (the compact layout's origin is the root's copy's
-    // centre, not the canonical domain's): boot.obj's reach 34.0 became 32.3.
+    // centre, not the canonical domain's), which shortens the reach everything is measured at.
     centre = QuadPoint::Zero();
     for (Index f = 0; f < face_count; ++f) centre += place(f);
     centre /= quad_sqrt(centre.z() * centre.z() - centre.x() * centre.x() - centre.y() * centre.y());
@@ -258,7 +258,7 @@ WordGroup word_group(const HalfedgeMesh& surface, const EdgeData<Quad>& lengths,
   // 4. Side maps T_X = w(face of X) . crossing . w(face of X^-1)^-1, kept as the pair
   // (w(face of X) . crossing, w(face of X^-1)). Products are formed so that each one multiplies
   // two words from the root and cancels at most e^reach (SU(1,1) entries ~e^(d/2)): a triple such
-  // as C^-1 T C would cancel from e^(2 reach) (the relation read 83 on boot.obj that way).
+  // as C^-1 T C would cancel from e^(2 reach), more than quad holds on the domains this is for.
   struct Factored {
     QuadSu11 left, right;  // the map is left . right^-1
   };
@@ -323,7 +323,7 @@ WordGroup word_group(const HalfedgeMesh& surface, const EdgeData<Quad>& lengths,
     corner_word.push_back(out.face_element[std::size_t(canonical.face(x))]);
     corner_frame.push_back(compact_frame(x));
   }
-  std::vector<Factored> word;  // eta(g1 ... gn) = eta(gn) ... eta(g1): g1 acts first
+  std::vector<Factored> word;  // eta(g1 ... gn) = eta(gn) ... eta(g1): g1 acts first (group_word.hpp)
   for (int i = 0; i < genus; ++i) {
     const Factored &A = generators[std::size_t(2 * i)], &B = generators[std::size_t(2 * i + 1)];
     for (const Factored& m : {A, B, Factored{A.right, A.left}, Factored{B.right, B.left}}) word.push_back(m);
@@ -373,7 +373,7 @@ WordGroup word_group(const HalfedgeMesh& surface, const EdgeData<Quad>& lengths,
     placed.max_relative_edge_error = layout.max_relative_edge_error;
   }
   out.ok = true;
-  out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  out.seconds = clock.seconds();
   return out;
 }
 

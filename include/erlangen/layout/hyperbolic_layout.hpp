@@ -10,7 +10,7 @@
 // mass is the origin. Poincaré coordinates are z = (x + i y) / (1 + t); Klein ones (x, y) / t.
 #pragma once
 
-#include "erlangen/layout/quad_precision.hpp"
+#include "erlangen/core/quad.hpp"
 #include "erlangen/mesh/halfedge_mesh.hpp"
 
 #include <Eigen/Core>
@@ -35,7 +35,7 @@ struct HyperbolicLayout {
   // Per interior halfedge h: the frame with tail(h) at the origin and head(h) on the positive x
   // axis, face(h) on the left (upper half plane). Kept in quadruple precision: side maps are
   // quotients of two frames whose entries grow like e^d with the distance d from the centre
-  // (quad_precision.hpp). On SO+(2,1) to their rounding, eps e^(2d) (lorentz_projected after a
+  // (core/quad.hpp). On SO+(2,1) to their rounding, eps e^(2d) (lorentz_projected after a
   // long double development), so that lorentz_inverse inverts them.
   std::vector<QuadFrame> halfedge_frame;
   // max over edges of |distance of the placed endpoints - edge length| / edge length
@@ -54,8 +54,8 @@ HyperbolicLayout layout_hyperbolic_disk(const HalfedgeMesh& disk, const std::vec
 // Each vertex of `disk` at the origin of one frame of a halfedge leaving it: for a boundary vertex
 // the one along the boundary (the side the Fuchsian group's side maps are checked on), so that
 // copies of one surface vertex on paired sides match to the side mismatch. Frames of different
-// halfedges at one vertex disagree by the development's error (max_relative_edge_error; 1e-8 at
-// genus 4, which made atlas seams mismatch by 1e-6 when any frame was taken).
+// halfedges at one vertex disagree by the development's error (max_relative_edge_error), far
+// more than paired sides do far out, and taking any of them would open the atlas's seams.
 std::vector<QuadPoint> vertex_positions(const HalfedgeMesh& disk, const std::vector<QuadFrame>& halfedge_frame);
 
 // Lorentz translation by d along the x axis and rotation by theta about the origin.

@@ -2,16 +2,17 @@
 // right, Fig. 1b): images of the fundamental domain under elements of its Fuchsian group,
 // enumerated by word length in the generators and pruned where they shrink below a drawn size.
 //
-// A far-reaching domain (boot.obj: reach 32 from its centre, generators moving the centre by
-// 5.4-50.6) is long and thin and reaches to within e^-32 of the circle; its neighbours' centres
-// lie past any drawn radius although their sides run through the middle of the picture. So a
-// tile is kept by its drawn size, not by where it sends the domain's centre, and its vertices
-// are placed as (element . the vertex's frame) multiplied in quadruple-precision SU(1,1): a
-// double Lorentz product with the domain's far vertices (entries ~e^32) would keep nothing.
+// A far-reaching domain (reach d from its centre, generators moving the centre by up to ~2d) is
+// long and thin and reaches to within e^-d of the circle; its neighbours' centres lie past any
+// drawn radius although their sides run through the middle of the picture. So a tile is kept by
+// its drawn size, not by where it sends the domain's centre, and its vertices are placed as
+// (element . the vertex's frame) multiplied in quadruple-precision SU(1,1): a double Lorentz
+// product with the domain's far vertices (entries ~e^d) would keep nothing.
 #pragma once
 
 #include "erlangen/layout/hyperbolic_layout.hpp"
 #include "erlangen/structure/fuchsian_group.hpp"
+#include "erlangen/structure/group_word.hpp"
 #include "erlangen/structure/word_group.hpp"
 #include "erlangen/topology/fundamental_domain.hpp"
 
@@ -29,9 +30,10 @@ struct CoverTile {
   // The same as a Lorentz matrix rounded to double: right for points near the centre only
   // (its entries reach e^d for an element moving the centre by d).
   Eigen::Matrix3d map;
-  // The generator letters, e.g. "a1 b2^-1": element = eta(first) * eta(second) * ... as matrices
-  // (the left-to-right product, not the paper's word convention).
-  std::string word;
+  // The freely reduced word of the element in group_word.hpp's convention: element = eta(word),
+  // the first letter acting first, so the letter that led from a tile of the previous layer to
+  // this one comes first (word_string() prints it).
+  GroupWord word;
   int layer = 0;        // word length
   // The tile's boundary, boundary_cycle(domain)'s vertices carried by the element, in the
   // Poincaré disk (accurate to ~1e-12 in the disk wherever they are drawn).

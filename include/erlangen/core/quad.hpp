@@ -1,11 +1,13 @@
-// Quadruple precision for the hyperbolic layout's frames and the Fuchsian group's side maps.
-// A frame at hyperbolic distance d from the centre has entries ~e^d, and a side map is a
-// quotient of two of them, so it keeps about eps e^(2d) of relative accuracy: x87 long double
-// (eps 5e-20) runs out at d ~ 18 (genus 5 built-in surfaces, side mismatch 0.25) and d ~ 26 at
-// genus 6 (mismatch 74). GCC's __float128 (113-bit significand, eps 1.9e-34; the arithmetic is
-// libgcc's software floating point, no extra library) keeps 1e-11 at d = 26. Only products,
-// sums and quotients are done in it: the O(1) local matrices (cosh, sin, ...) are evaluated in
-// long double, whose 1e-19 relative error is a perturbation of the metric far below the flow's.
+// Quad is GCC's __float128 (IEEE binary128: 113-bit significand, eps 1.9e-34): + - * / are libgcc's
+// software floating point, sqrtq, sinhq, atanq, ... come from libquadmath (linked with the library).
+//
+// Where it is needed: a frame of the hyperbolic layout at distance d from the centre has entries ~e^d,
+// and a side map is a quotient of two of them, so it keeps about eps e^(2d) of relative accuracy.
+// x87 long double (eps 5e-20) is spent by the reach of genus 5-6 domains (d ~ 18-26); Quad keeps
+// ~1e-11 at d = 26. Only products, sums and quotients are done in it: the O(1) local matrices
+// (cosh, sin, ...) are evaluated in long double, whose 1e-19 relative error perturbs the metric far
+// less than the flow's tolerance. ("Quad" and "quad" in this code always mean this number type; the
+// four vertices around a flipped edge are called a quadrilateral.)
 #pragma once
 
 #include <Eigen/Core>
@@ -84,7 +86,7 @@ inline QuadFrame lorentz_translation_x(Quad d) {
 // The same for a long double length, in `Real` (long double or Quad): sinh in long double and
 // cosh from it in `Real`, so that c^2 - s^2 = 1 holds to `Real` (a long double pair rounded each
 // on its own misses it by 1e-19, and frames that leave SO+(2,1) by that much per face drift off
-// the group by ~1e-19 e^(2d): points left the hyperboloid by 1e-10 at genus 3).
+// the group by ~1e-19 e^(2d), their points off the hyperboloid).
 template <typename Real>
 Eigen::Matrix<Real, 3, 3> lorentz_translation_x(long double d) {
   static_assert(std::is_same_v<Real, long double> || std::is_same_v<Real, Quad>);
