@@ -45,7 +45,7 @@ Complex read_pair(const nlohmann::json& j, const std::string& file, const std::s
 std::vector<Generator> read_generators(const std::string& file, std::vector<std::string>& warnings) {
   const FileContents contents = read_regular_file(file);
   // A generator takes ~100 bytes of JSON and ~50 times that as a parsed document: a bound on the
-  // file keeps memory and time bounded (1,000,000 generators took 5 GB).
+  // file keeps memory and time bounded.
   constexpr std::size_t kMaxBytes = std::size_t(8) << 20;
   if (contents.size > kMaxBytes)
     throw InputError(location_prefix(file) + "the file holds " + std::to_string(contents.size >> 20) +

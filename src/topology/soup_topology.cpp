@@ -40,7 +40,7 @@ SoupEdges build_soup_edges(const std::vector<Triangle>& triangles, Index vertex_
   for (Index v = 0; v < vertex_count; ++v) {
     auto first = order.begin() + start[v], last = order.begin() + start[v + 1];
     // Buckets hold a vertex's few edges: insertion sort by (high, corner); a vertex of huge degree
-    // (hostile files: 100,000 faces at one vertex) a full sort, so that no input is quadratic.
+    // (hostile files: one edge shared by a great many faces) a full sort, so no input is quadratic.
     const auto by_high_then_corner = [&](Index a, Index b) { return high[a] != high[b] ? high[a] < high[b] : a < b; };
     if (last - first > 32) std::sort(first, last, by_high_then_corner);
     for (auto it = first + (first != last); it < last && last - first <= 32; ++it) {
@@ -211,8 +211,8 @@ std::vector<BoundaryLoop> boundary_loops(const SoupEdges& edges, Index vertex_co
 
 std::vector<std::array<Index, 2>> duplicate_faces(const std::vector<Triangle>& triangles, const SoupEdges&) {
   // Faces with the same vertex set, found by sorting their sorted triples: O(n log n), where
-  // comparing the faces around each edge pairwise was quadratic in an edge's faces (one triangle
-  // listed 30,000 times took 41 s and 4 GB). Faces repeating a vertex are reported elsewhere.
+  // comparing the faces around each edge pairwise would be quadratic in an edge's faces (one
+  // triangle listed many times). Faces repeating a vertex are reported elsewhere.
   std::vector<std::pair<Triangle, Index>> keyed;
   keyed.reserve(triangles.size());
   for (Index t = 0; t < Index(triangles.size()); ++t) {
