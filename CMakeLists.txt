@@ -4,15 +4,20 @@ project(erlangen VERSION 0.1.0 LANGUAGES CXX)
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
-set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
-if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
-  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+if(PROJECT_IS_TOP_LEVEL)
+  set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+  if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+    set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+  endif()
 endif()
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
 
 option(ERLANGEN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
-option(ERLANGEN_BUILD_TESTS "Build the GoogleTest suite" ON)
-option(ERLANGEN_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+# Tests and benchmarks are only for a build of Erlangen itself, not when it is a subproject.
+option(ERLANGEN_BUILD_TESTS "Build the GoogleTest suite" ${PROJECT_IS_TOP_LEVEL})
+option(ERLANGEN_BUILD_BENCHMARKS "Build the Google Benchmark programs" ${PROJECT_IS_TOP_LEVEL})
 
 if(ERLANGEN_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
@@ -30,6 +35,10 @@ pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 
 set(ERLANGEN_WARNINGS -Wall -Wextra -Wpedantic -Wswitch -Wshadow=local)
 
+# Three static libraries a downstream project picks from (installed as erlangen::erlangen,
+# erlangen::generate, erlangen::render; erlangenConfig.cmake.in): the core, which needs neither of
+# the others, the built-in surfaces (CGAL) and the figures (cairo), which both need the core.
+# Position-independent so that a shared module (a Python extension) can link them.
 add_library(erlangen STATIC
   src/core/error.cpp
   src/flow/circle_packing.cpp
@@ -45,13 +54,6 @@ add_library(erlangen STATIC
   src/flow/straightened_metric.cpp
   src/flow/uniformization.cpp
   src/flow/vertex_scaling.cpp
-  src/generate/builtin_surface.cpp
-  src/generate/genus_surface.cpp
-  src/generate/pants.cpp
-  src/generate/planar.cpp
-  src/generate/sphere.cpp
-  src/generate/subdivide.cpp
-  src/generate/torus.cpp
   src/geometry/conformal_distortion.cpp
   src/geometry/edge_length_geometry.cpp
   src/geometry/geodesic_distance.cpp
@@ -77,7 +79,6 @@ add_library(erlangen STATIC
   src/mesh/polygon_soup.cpp
   src/mesh/surface_builder.cpp
   src/mesh/surgery.cpp
-  src/render/canvas.cpp
   src/structure/affine_atlas.cpp
   src/structure/flat_lattice.cpp
   src/structure/fuchsian_group.cpp
@@ -87,11 +88,6 @@ add_library(erlangen STATIC
   src/structure/atlas.cpp
   src/structure/geodesic_domain.cpp
   src/structure/universal_cover.cpp
-  src/render/convergence_plot.cpp
-  src/render/line_plot.cpp
-  src/render/geodesic_domain_figure.cpp
-  src/render/surface_figure.cpp
-  src/render/universal_cover_figure.cpp
   src/topology/basis_check.cpp
   src/topology/canonical_basis.cpp
   src/topology/fundamental_domain.cpp
@@ -102,20 +98,59 @@ add_library(erlangen STATIC
   src/topology/soup_topology.cpp
   src/topology/tutte_chord.cpp
 )
-target_include_directories(erlangen PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+add_library(erlangen::erlangen ALIAS erlangen)
+target_include_directories(erlangen PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_compile_features(erlangen PUBLIC cxx_std_20)
 # libquadmath (ships with GCC): __float128 transcendental functions for the quadruple-precision
-# metric polish and layouts (quad_polish.hpp).
-target_link_libraries(erlangen PUBLIC Eigen3::Eigen quadmath PRIVATE CHOLMOD::CHOLMOD OpenMP::OpenMP_CXX)
+# metric polish and layouts (quad_precision.hpp includes quadmath.h). nlohmann_json: the core
+# writes the JSON documents. CHOLMOD and OpenMP stay out of the headers; being a static library,
+# the export still lists them (as $<LINK_ONLY:...>) for the final link.
+target_link_libraries(erlangen PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json quadmath
+                               PRIVATE CHOLMOD::CHOLMOD OpenMP::OpenMP_CXX)
 set_source_files_properties(src/linalg/sparse_cholesky.cpp PROPERTIES COMPILE_DEFINITIONS ERLANGEN_HAVE_CHOLMOD)
 target_compile_options(erlangen PRIVATE ${ERLANGEN_WARNINGS})
 
-# CGAL's headers are heavy: only the one translation unit that meshes implicit surfaces sees them.
+# CGAL's headers are heavy and need their own flags (-frounding-math): only the one translation
+# unit that meshes implicit surfaces sees them; the library takes its object file and passes CGAL's
+# libraries (GMP, MPFR) on to the final link only, without CGAL's compile options.
 add_library(erlangen_cgal OBJECT src/generate/implicit_surface_mesher.cpp)
 target_include_directories(erlangen_cgal PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(erlangen_cgal PRIVATE CGAL::CGAL Eigen3::Eigen)
-target_link_libraries(erlangen PRIVATE erlangen_cgal CGAL::CGAL)
-# cairo rasterizes PNG figures; only src/render/*.cpp include it.
-target_link_libraries(erlangen PRIVATE PkgConfig::CAIRO)
+add_library(erlangen_generate STATIC
+  src/generate/builtin_surface.cpp
+  src/generate/genus_surface.cpp
+  src/generate/pants.cpp
+  src/generate/planar.cpp
+  src/generate/sphere.cpp
+  src/generate/subdivide.cpp
+  src/generate/torus.cpp
+  $<TARGET_OBJECTS:erlangen_cgal>
+)
+add_library(erlangen::generate ALIAS erlangen_generate)
+target_link_libraries(erlangen_generate PUBLIC erlangen INTERFACE $<LINK_ONLY:CGAL::CGAL>)
+target_compile_options(erlangen_generate PRIVATE ${ERLANGEN_WARNINGS})
+
+# cairo rasterizes PNG figures; only src/render/canvas.cpp includes it.
+add_library(erlangen_render STATIC
+  src/render/canvas.cpp
+  src/render/convergence_plot.cpp
+  src/render/geodesic_domain_figure.cpp
+  src/render/line_plot.cpp
+  src/render/surface_figure.cpp
+  src/render/universal_cover_figure.cpp
+)
+add_library(erlangen::render ALIAS erlangen_render)
+target_link_libraries(erlangen_render PUBLIC erlangen PRIVATE PkgConfig::CAIRO)
+target_compile_options(erlangen_render PRIVATE ${ERLANGEN_WARNINGS})
+
+set_target_properties(erlangen erlangen_cgal erlangen_generate erlangen_render PROPERTIES POSITION_INDEPENDENT_CODE ON)
+set_target_properties(erlangen_generate PROPERTIES EXPORT_NAME generate)
+set_target_properties(erlangen_render PROPERTIES EXPORT_NAME render)
+if(ERLANGEN_SANITIZE)
+  # An installed sanitized build needs the sanitizer runtimes in whatever links it.
+  target_link_options(erlangen INTERFACE -fsanitize=address,undefined)
+endif()
 
 add_executable(erlangen_cli
   app/basis_command.cpp
@@ -130,9 +165,24 @@ add_executable(erlangen_cli
   app/structure_command.cpp
   app/structure_flat.cpp
 )
-set_target_properties(erlangen_cli PROPERTIES OUTPUT_NAME erlangen RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
-target_link_libraries(erlangen_cli PRIVATE erlangen CLI11::CLI11 nlohmann_json::nlohmann_json)
+set_target_properties(erlangen_cli PROPERTIES OUTPUT_NAME erlangen RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+target_link_libraries(erlangen_cli PRIVATE erlangen erlangen_generate erlangen_render CLI11::CLI11)
 target_compile_options(erlangen_cli PRIVATE ${ERLANGEN_WARNINGS})
+
+# The package: `find_package(erlangen)` then link erlangen::erlangen (and erlangen::generate,
+# erlangen::render); README "Use as a library".
+set(ERLANGEN_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/erlangen)
+install(TARGETS erlangen erlangen_generate erlangen_render EXPORT erlangenTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS erlangen_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT erlangenTargets NAMESPACE erlangen:: DESTINATION ${ERLANGEN_CMAKE_DIR})
+configure_package_config_file(cmake/erlangenConfig.cmake.in ${PROJECT_BINARY_DIR}/erlangenConfig.cmake
+                              INSTALL_DESTINATION ${ERLANGEN_CMAKE_DIR})
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/erlangenConfigVersion.cmake COMPATIBILITY SameMajorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/erlangenConfig.cmake ${PROJECT_BINARY_DIR}/erlangenConfigVersion.cmake
+              cmake/FindCHOLMOD.cmake
+        DESTINATION ${ERLANGEN_CMAKE_DIR})
 
 if(ERLANGEN_BUILD_TESTS)
   enable_testing()

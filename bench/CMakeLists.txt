@@ -1,17 +1,17 @@
 find_package(benchmark REQUIRED)
 
 add_executable(bench_io bench_io.cpp)
-target_link_libraries(bench_io PRIVATE erlangen benchmark::benchmark)
+target_link_libraries(bench_io PRIVATE erlangen erlangen_generate benchmark::benchmark)
 target_compile_options(bench_io PRIVATE ${ERLANGEN_WARNINGS})
 target_compile_definitions(bench_io PRIVATE
-  ERLANGEN_BENCH_DEFAULT_MESH="${CMAKE_SOURCE_DIR}/../shared/data/meshes/feline_900k.ply")
+  ERLANGEN_BENCH_DEFAULT_MESH="${PROJECT_SOURCE_DIR}/../shared/data/meshes/feline_900k.ply")
 
 add_executable(bench_flow bench_flow.cpp)
-target_link_libraries(bench_flow PRIVATE erlangen benchmark::benchmark)
+target_link_libraries(bench_flow PRIVATE erlangen erlangen_generate benchmark::benchmark)
 target_compile_options(bench_flow PRIVATE ${ERLANGEN_WARNINGS})
 
 add_executable(bench_basis bench_basis.cpp)
-target_link_libraries(bench_basis PRIVATE erlangen benchmark::benchmark)
+target_link_libraries(bench_basis PRIVATE erlangen erlangen_generate benchmark::benchmark)
 target_compile_options(bench_basis PRIVATE ${ERLANGEN_WARNINGS})
 target_compile_definitions(bench_basis PRIVATE
-  ERLANGEN_BENCH_SHARED_MESHES="${CMAKE_SOURCE_DIR}/../shared/data/meshes")
+  ERLANGEN_BENCH_SHARED_MESHES="${PROJECT_SOURCE_DIR}/../shared/data/meshes")

@@ -62,10 +62,11 @@ add_executable(erlangen_tests
   topology/tutte_chord_test.cpp
 )
 target_include_directories(erlangen_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(erlangen_tests PRIVATE erlangen GTest::gtest_main nlohmann_json::nlohmann_json PkgConfig::CAIRO)  # cairo: the pixel tests read PNGs back
+target_link_libraries(erlangen_tests PRIVATE erlangen erlangen_generate erlangen_render GTest::gtest_main
+                                             PkgConfig::CAIRO)  # cairo: the pixel tests read PNGs back
 target_compile_definitions(erlangen_tests PRIVATE
   ERLANGEN_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
-  ERLANGEN_SHARED_MESH_DIR="${CMAKE_SOURCE_DIR}/../shared/data/meshes"
+  ERLANGEN_SHARED_MESH_DIR="${PROJECT_SOURCE_DIR}/../shared/data/meshes"
   ERLANGEN_CLI="$<TARGET_FILE:erlangen_cli>")
 # ctest runs two tests at a time on the two cores: OpenBLAS's own threads would only contend
 # with them (its idle threads spin), which made flows several times slower under load. For the
