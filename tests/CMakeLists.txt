@@ -76,3 +76,13 @@ gtest_discover_tests(erlangen_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600
                      ENVIRONMENT "OPENBLAS_NUM_THREADS=1"
                      ENVIRONMENT_MODIFICATION "OMP_WAIT_POLICY=set:passive")
 add_dependencies(erlangen_tests erlangen_cli)  # the CLI tests run it
+
+# The installed package: `cmake --install` into a prefix in the build tree, then a downstream
+# project (tests/downstream) configured with find_package(erlangen), built and run.
+add_test(NAME DownstreamPackage.FindPackageBuildAndRun
+         COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/downstream
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/downstream -DGENERATOR=${CMAKE_GENERATOR}
+                 -DCXX_COMPILER=${CMAKE_CXX_COMPILER} -DBUILD_TYPE=${CMAKE_BUILD_TYPE}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/downstream/run.cmake)
+set_tests_properties(DownstreamPackage.FindPackageBuildAndRun PROPERTIES LABELS cli TIMEOUT 300
+                     ENVIRONMENT "OPENBLAS_NUM_THREADS=1")
