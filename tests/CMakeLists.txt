@@ -72,9 +72,59 @@ target_compile_definitions(erlangen_tests PRIVATE
 # with them (its idle threads spin), which made flows several times slower under load. For the
 # same reason OpenMP's idle threads sleep instead of spinning between parallel loops: a spinning
 # team takes the core the other test runs on (venus.off's structure: 22.9 s user -> 11.3 s).
-gtest_discover_tests(erlangen_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600
-                     ENVIRONMENT "OPENBLAS_NUM_THREADS=1"
-                     ENVIRONMENT_MODIFICATION "OMP_WAIT_POLICY=set:passive")
+set(test_properties TIMEOUT 600 ENVIRONMENT "OPENBLAS_NUM_THREADS=1" ENVIRONMENT_MODIFICATION "OMP_WAIT_POLICY=set:passive")
+
+# Labels: every test has exactly one of (`ctest -L unit`, BENCHMARKS.md "CI time")
+#   shared-meshes  reads ../shared/data/meshes (the real-mesh runs; skipped when it is absent)
+#   cli            tests/app/: runs the erlangen executable as a subprocess, on generated meshes
+#   unit           everything else: in process, built-in or tiny meshes, seconds
+# The gtest filters below decide: shared-meshes first, cli is the app/ suites without those, unit
+# is the rest, so each test is discovered once. A new test that reads the shared meshes must
+# be added to shared_mesh_tests.
+set(shared_mesh_tests
+  SharedMeshes.* SharedMeshesFlow.* ReadMesh.SharedMeshes
+  */StructureOnSharedMeshes.* */StructureOnSharedGenusZeroAndOne.*
+  */SharedLargeClosedMeshes.* */DoublesOfLargeSharedMeshes.* CanonicalBasis.Shared* CanonicalBasis.DoublesOfShared*
+  SphericalUniformization.Shared* FlatStructure.Shared* WordGroup.Shared*
+  SphericalStructure.Shared* StructureFlat.Shared* StructureFlat.SkinnyTorusByDefault*
+  StructureFlat.TorusKnotModulusConvergesUnderSubdivision
+  StructureCommand.TriesTheWordsBeforeOtherBasePoints StructureCommand.RetriesOtherBasePointsWhenTheDirectPathMisses)
+set(cli_tests CliBadInput.* CliBasis.* CliGenerate.* CliUsage.* FlowCommand.* GroupCommand.* SphericalStructure.*
+              StructureCommand.* StructureFlat.*)
+# The shared-mesh tests the sanitizer build runs too (label sanitize-subset, scripts/run.sh), among
+# the cheapest under ASan (BENCHMARKS.md "CI time"): the readers on every shared file; genus 0
+# (spot in process, cow through the CLI with flips and quad, the disk face.obj through its
+# double); genus 1 (torus, torus_knot); genus >= 2 (genus2, eight); the basis of a double
+# (mask.off); the flipping flow where circle packing fails (rocker_arm.off).
+set(sanitize_subset_tests
+  ReadMesh.SharedMeshes
+  SphericalUniformization.SharedSpotMesh
+  */StructureOnSharedGenusZeroAndOne.MeetTheTargets/cow
+  */StructureOnSharedGenusZeroAndOne.MeetTheTargets/face
+  */StructureOnSharedGenusZeroAndOne.MeetTheTargets/torus
+  FlatStructure.SharedTorusKnotMethodsAgree
+  */StructureOnSharedMeshes.MeetTheTargets/genus2
+  */StructureOnSharedMeshes.MeetTheTargets/eight
+  */DoublesOfLargeSharedMeshes.PassTheIndependentChecks/Mask
+  SharedMeshesFlow.VertexScalingWithFlipsConvergesWhereCirclePackingFails)
+list(JOIN shared_mesh_tests ":" shared_filter)
+list(JOIN cli_tests ":" cli_filter)
+list(JOIN sanitize_subset_tests ":" subset_filter)
+gtest_discover_tests(erlangen_tests DISCOVERY_TIMEOUT 60 TEST_FILTER "${subset_filter}"
+                     TEST_LIST erlangen_sanitize_subset PROPERTIES LABELS shared-meshes ${test_properties})
+gtest_discover_tests(erlangen_tests DISCOVERY_TIMEOUT 60 TEST_FILTER "${shared_filter}-${subset_filter}"
+                     PROPERTIES LABELS shared-meshes ${test_properties})
+gtest_discover_tests(erlangen_tests DISCOVERY_TIMEOUT 60 TEST_FILTER "${cli_filter}-${shared_filter}"
+                     PROPERTIES LABELS cli ${test_properties})
+gtest_discover_tests(erlangen_tests DISCOVERY_TIMEOUT 60 TEST_FILTER "*-${shared_filter}:${cli_filter}"
+                     PROPERTIES LABELS unit ${test_properties})
+# A second label for the subset (a list cannot pass through gtest_discover_tests' PROPERTIES);
+# ctest reads this after the discovered tests.
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/sanitize_subset_labels.cmake
+     "foreach(t IN LISTS erlangen_sanitize_subset)\n"
+     "  set_tests_properties(\"\${t}\" PROPERTIES LABELS \"shared-meshes;sanitize-subset\")\n"
+     "endforeach()\n")
+set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_BINARY_DIR}/sanitize_subset_labels.cmake)
 add_dependencies(erlangen_tests erlangen_cli)  # the CLI tests run it
 
 # The installed package: `cmake --install` into a prefix in the build tree, then a downstream
