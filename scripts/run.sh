@@ -58,9 +58,11 @@ case "$job" in
       -DERLANGEN_BUILD_BENCHMARKS=OFF > build-sanitize.configure.log 2>&1 ||
       { cat build-sanitize.configure.log; exit 1; }
     cmake --build build-sanitize -j "$jobs"
+    # Under the sanitizers: the unit and CLI tests, and of the real-mesh runs (each of which the
+    # release build above ran) the representative subset labelled sanitize-subset (tests/CMakeLists.txt).
     (cd build-sanitize && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
       LSAN_OPTIONS="suppressions=$PWD/../tests/lsan.supp" UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-      ctest --output-on-failure -j "$jobs")
+      ctest --output-on-failure -j "$jobs" -L 'unit|cli|sanitize-subset')
     ;;
   *)
     echo "usage: bash scripts/run.sh demo|test" >&2
