@@ -2,6 +2,8 @@
 
 #include "erlangen/core/error.hpp"
 
+#include "soup_builder.hpp"
+
 #include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -90,6 +92,26 @@ PolygonSoup read_mesh(const std::string& path) {
     case MeshFormat::Stl: return read_stl(bytes, path);
   }
   throw InputError(location_prefix(path) + "unknown mesh format");
+}
+
+PolygonSoup soup_from_arrays(const std::string& source, std::vector<Vec3> positions,
+                             std::span<const std::array<long long, 3>> triangles) {
+  io_detail::SoupBuilder builder(source);
+  for (std::size_t v = 0; v < positions.size(); ++v) io_detail::check_finite(positions[v], source, 0, "vertex", (long long)v);
+  const long long vertex_count = (long long)positions.size();
+  builder.soup().positions = std::move(positions);
+  builder.reserve(0, triangles.size());
+  for (std::size_t t = 0; t < triangles.size(); ++t) {
+    Index corners[3];
+    for (int k = 0; k < 3; ++k) {
+      const long long v = triangles[t][std::size_t(k)];
+      if (v < 0 || v >= vertex_count)
+        io_detail::fail(source, 0, io_detail::index_out_of_range((long long)t, v, vertex_count));
+      corners[k] = Index(v);
+    }
+    builder.add_polygon(corners, 3, 0);
+  }
+  return builder.finish(0);
 }
 
 }  // namespace erlangen

@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstring>
 #include <fstream>
+#include <limits>
 #include <map>
 
 namespace erlangen {
@@ -519,6 +520,25 @@ TEST(ReadMesh, SharedMeshes) {
   }
   EXPECT_GE(read, 50u);
   EXPECT_EQ(checked, known.size());
+}
+
+// ------------------------------------------------------------------------------ in memory
+
+TEST(SoupFromArrays, ChecksAsTheReadersDo) {
+  const std::vector<std::array<long long, 3>> triangles = {{0, 1, 2}, {0, 2, 3}};
+  std::vector<Vec3> positions = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}};
+  const PolygonSoup soup = soup_from_arrays("quad", positions, triangles);
+  EXPECT_EQ(soup.source, "quad");
+  EXPECT_EQ(soup.triangles.size(), 2u);
+  EXPECT_EQ(soup.polygon_count, 2);
+  EXPECT_EQ(soup.describe_triangle(1), "face 1");
+  EXPECT_TRUE(soup.warnings.empty());
+  expect_input_error([&] { soup_from_arrays("quad", positions, {{{0, 1, 4}}}); },
+                     {"quad: face 0 uses vertex index 4, but only 4 vertices are defined"});
+  expect_input_error([&] { soup_from_arrays("quad", positions, {{{0, -1, 2}}}); },
+                     {"quad: face 0 uses vertex index -1, but only 4 vertices are defined"});
+  positions[2].y() = std::numeric_limits<double>::quiet_NaN();
+  expect_input_error([&] { soup_from_arrays("quad", positions, triangles); }, {"quad: vertex 2 has a non-finite coordinate (nan)"});
 }
 
 }  // namespace

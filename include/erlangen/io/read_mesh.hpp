@@ -8,8 +8,11 @@
 
 #include "erlangen/mesh/polygon_soup.hpp"
 
+#include <array>
+#include <span>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace erlangen {
 
@@ -32,5 +35,11 @@ PolygonSoup read_obj(std::string_view text, const std::string& source);
 PolygonSoup read_off(std::string_view text, const std::string& source);
 PolygonSoup read_ply(std::string_view bytes, const std::string& source);
 PolygonSoup read_stl(std::string_view bytes, const std::string& source);
+
+// A mesh already in memory (the Python module's V and F): the readers' checks, each message
+// naming `source`: "SOURCE: vertex 3 has a non-finite coordinate (nan)", "SOURCE: face 4 uses
+// vertex index 99, but only 12 vertices are defined". Triangles are numbered as given.
+PolygonSoup soup_from_arrays(const std::string& source, std::vector<Vec3> positions,
+                             std::span<const std::array<long long, 3>> triangles);
 
 }  // namespace erlangen
