@@ -6,6 +6,7 @@
 #include "erlangen/mesh/mesh_data.hpp"
 #include "erlangen/mesh/surface_builder.hpp"
 
+#include <span>
 #include <string>
 
 namespace erlangen {
@@ -15,6 +16,17 @@ namespace erlangen {
 //        given twice, a length that is not positive and finite; for edges with no length; and
 //        GeometryError naming the face whose lengths violate the triangle inequality.
 EdgeData<double> read_edge_lengths(const std::string& path, const Surface& surface);
+
+// One "i j length" entry: file vertex indices (0-based, either order) and the edge's length.
+struct EdgeLengthRow {
+  long long i = 0, j = 0;
+  double length = 0;
+};
+
+// The same from rows already in memory (an E x 3 array, as the Python module takes them), with
+// the same checks and messages, each naming its row from 0 ("lengths row 4: edge (0, 1) is given
+// twice (first at row 1)") or, for the missing edges and the triangle inequality, "lengths: ...".
+EdgeData<double> edge_lengths_from_rows(const Surface& surface, std::span<const EdgeLengthRow> rows);
 
 // Writes every edge as "i j length" (file vertex indices, i < j) with round-trip precision.
 void write_edge_lengths(const std::string& path, const Surface& surface, const EdgeData<double>& lengths);
