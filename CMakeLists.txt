@@ -63,6 +63,7 @@ add_library(erlangen STATIC
   src/hyperbolic/mobius.cpp
   src/hyperbolic/poincare.cpp
   src/io/edge_lengths.cpp
+  src/io/mesh_report_json.cpp
   src/io/metric_json.cpp
   src/io/structure_json.cpp
   src/io/piecewise_file.cpp
