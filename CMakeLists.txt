@@ -92,6 +92,7 @@ add_library(erlangen STATIC
   src/structure/geodesic_domain.cpp
   src/structure/universal_cover.cpp
   src/structure/surface_structure.cpp
+  src/structure/structure_maps.cpp
   src/structure/flat_structure.cpp
   src/structure/hyperbolic_structure.cpp
   src/structure/spherical_structure.cpp

@@ -46,6 +46,7 @@ add_executable(erlangen_tests
   render/surface_figure_test.cpp
   render/universal_cover_figure_test.cpp
   structure/flat_structure_test.cpp
+  structure/structure_maps_test.cpp
   structure/fuchsian_group_test.cpp
   structure/word_group_test.cpp
   structure/projective_cube_atlas_test.cpp
