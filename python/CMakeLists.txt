@@ -45,7 +45,7 @@ target_compile_options(_erlangen PRIVATE ${ERLANGEN_WARNINGS})
 set_target_properties(_erlangen PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${ERLANGEN_PYTHON_PACKAGE})
 
 # The package's Python files, copied beside the extension whenever they change.
-set(erlangen_python_sources erlangen/__init__.py)
+set(erlangen_python_sources erlangen/__init__.py erlangen/batch.py)
 set(erlangen_python_copies)
 foreach(source ${erlangen_python_sources})
   add_custom_command(OUTPUT ${CMAKE_BINARY_DIR}/python/${source}
