@@ -12,7 +12,8 @@ jobs=$(nproc 2>/dev/null || echo 2)
 # Debian packages the build needs; the README's dependency section says why each is here.
 packages=(cmake g++ make pkg-config libeigen3-dev libsuitesparse-dev libopenblas-dev libcli11-dev
           nlohmann-json3-dev libcgal-dev libgmp-dev libmpfr-dev libcairo2-dev fonts-dejavu-core
-          libgtest-dev libbenchmark-dev)
+          libgtest-dev libbenchmark-dev pybind11-dev python3-dev python3-numpy python3-pytest
+          python3-distributed)
 
 install_missing() {
   local missing=()
@@ -61,6 +62,9 @@ case "$job" in
     (cd build-sanitize && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
       LSAN_OPTIONS="suppressions=$PWD/../tests/lsan.supp" UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
       ctest --output-on-failure -j "$jobs")
+    # The Python module's suite (python/tests) on the module in build/python; the system
+    # interpreter, whose NumPy, pytest and Dask are Debian's. pytest fails when it collects nothing.
+    PYTHONPATH=build/python PYTHONDONTWRITEBYTECODE=1 /usr/bin/python3 -m pytest -p no:cacheprovider -q python/tests
     ;;
   *)
     echo "usage: bash scripts/run.sh demo|test" >&2
