@@ -105,16 +105,12 @@ LoadedInput load_input(const py::object& V, const py::object& F, const py::objec
     refuse(location_prefix(source) + "without V (positions) the metric must be given as lengths= ('i j length' rows or a file)");
   SurfaceBuildOptions options;
   if (!component.is_none()) {
-    if (py::isinstance<py::str>(component)) {
-      try {
-        options = component_choice_from_string(component.cast<std::string>());
-      } catch (const std::invalid_argument& e) {
-        refuse(e.what());
-      }
-    } else {
-      const long long c = component.cast<long long>();
-      if (c < 0) refuse("component must be 'largest' or a component number (0 is the largest), not " + std::to_string(c));
-      options.component = Index(c);
+    const std::string text = py::str(component).cast<std::string>();
+    try {
+      options = component_choice_from_string(text);
+    } catch (const std::invalid_argument&) {
+      refuse(location_prefix(source) + "component must be 'largest' or a component number (0 is the largest), not " +
+             py::repr(component).cast<std::string>());
     }
   }
   // With lengths given the positions only place figures: flat faces in them are no error.

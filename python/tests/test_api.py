@@ -421,3 +421,18 @@ def test_warnings_of_the_input_are_reported(builtin):
     assert s.warnings == ["mesh: dropped 1 unreferenced vertices"]
     assert repr(s) == "<erlangen.Structure genus 0, spherical, ok>"
     assert np.isnan(s.points[-1]).all() and not np.isnan(s.points[:-1]).any()
+
+
+def test_one_component_of_several(builtin):
+    Vs, Fs = erlangen.read_mesh(builtin("sphere", 2000))
+    Vt, Ft = erlangen.read_mesh(builtin("torus", 1000))
+    V, F = np.vstack([Vt, Vs + 5]), np.vstack([Ft, Fs + len(Vt)])
+    with pytest.raises(erlangen.TopologyError, match="the mesh has 2 connected components"):
+        erlangen.structure(V, F)
+    sphere = erlangen.structure(V, F, component="largest")
+    assert sphere.genus == 0 and np.isnan(sphere.points[:len(Vt)]).all() and not np.isnan(sphere.points[len(Vt):]).any()
+    assert sphere.sphere.input_face.min() == len(Ft)
+    torus = erlangen.structure(V, F, component=1)
+    assert torus.genus == 1 and np.array_equal(torus.metric.edges, erlangen.uniformize(Vt, Ft).edges)
+    with pytest.raises(erlangen.InputError, match="component must be 'largest' or a component number"):
+        erlangen.structure(V, F, component="big")
