@@ -65,6 +65,7 @@ add_library(erlangen STATIC
   src/hyperbolic/mobius.cpp
   src/hyperbolic/poincare.cpp
   src/io/edge_lengths.cpp
+  src/io/mesh_report_json.cpp
   src/io/metric_json.cpp
   src/io/structure_json.cpp
   src/io/piecewise_file.cpp
@@ -94,6 +95,7 @@ add_library(erlangen STATIC
   src/structure/geodesic_domain.cpp
   src/structure/universal_cover.cpp
   src/structure/surface_structure.cpp
+  src/structure/structure_maps.cpp
   src/structure/flat_structure.cpp
   src/structure/hyperbolic_structure.cpp
   src/structure/spherical_structure.cpp
@@ -204,3 +206,4 @@ endif()
 if(ERLANGEN_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()
+add_subdirectory(python)  # the Python module, when pybind11, Python 3 and NumPy are found (python/CMakeLists.txt)

@@ -32,6 +32,7 @@ add_executable(erlangen_tests
   hyperbolic/klein_test.cpp
   hyperbolic/mobius_test.cpp
   io/bad_input_test.cpp
+  io/edge_lengths_test.cpp
   io/piecewise_file_test.cpp
   io/read_mesh_test.cpp
   io/write_mesh_test.cpp
@@ -47,6 +48,7 @@ add_executable(erlangen_tests
   render/surface_figure_test.cpp
   render/universal_cover_figure_test.cpp
   structure/flat_structure_test.cpp
+  structure/structure_maps_test.cpp
   structure/fuchsian_group_test.cpp
   structure/word_group_test.cpp
   structure/projective_cube_atlas_test.cpp
