@@ -348,7 +348,7 @@ py::object structure_cover(const StructureResult& r) {
     for (int i = 0; i < 3; ++i)
       for (int j = 0; j < 3; ++j) klein.mutable_data()[9 * k + 3 * i + j] = t.map(i, j);
     layers.mutable_data()[k] = t.layer;
-    words.append(t.word);
+    words.append(word_string(h->group, t.word));  // group_word.hpp's convention, "1" for the domain
     auto boundary = complex_array({py::ssize_t(t.boundary.size())});
     std::copy(t.boundary.begin(), t.boundary.end(), boundary.mutable_data());
     boundaries.append(boundary);

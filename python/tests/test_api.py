@@ -99,7 +99,7 @@ def test_hyperbolic_arrays_are_the_clis_numbers(builtin, tmp_path):
     for t, entry in zip(s.atlas.transitions, cli["atlas"]["transitions"]):
         assert np.array_equal(t.klein, np.array(entry["klein"]))
     assert len(s.cover.words) == cli["universal_cover"]["tiles"] and s.cover.su11.shape[1:] == (2, 2)
-    assert s.cover.words[0] == ""  # the domain itself
+    assert s.cover.words[0] == "1"  # the domain itself, the identity
     assert s.lattice is None and s.sphere is None and s.points is None
 
 
