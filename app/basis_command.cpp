@@ -88,11 +88,9 @@ Action add_basis_command(CLI::App& app, const GlobalOptions& global) {
     j["double_cover"] = doubled;
     j["genus"] = basis.genus;
     j["base_vertex"] = file_vertex(basis.base_vertex);
-    j["fundamental_group"] = {{"generators", generator_names(basis.genus)},
-                              {"relation", relation_string(basis.genus)}};
-    j["refined_mesh"] = {{"vertices", r.mesh.vertex_count()},
-                         {"faces", r.mesh.face_count()},
-                         {"input_faces", closed.face_count()}};
+    j["fundamental_group"] = {{"generators", generator_names(basis.genus)}, {"relation", relation_string(basis.genus)}};
+    j["refined_mesh"] = {
+        {"vertices", r.mesh.vertex_count()}, {"faces", r.mesh.face_count()}, {"input_faces", closed.face_count()}};
     j["cut_and_paste_steps"] = basis.cut_and_paste_steps;
     j["loops"] = nlohmann::json::array();
     for (std::size_t i = 0; i < basis.loops.size(); ++i) {

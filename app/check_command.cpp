@@ -15,9 +15,9 @@ Action add_check_command(CLI::App& app, const GlobalOptions& global) {
     const int b = m.boundary_loop_count();
     const int genus = (2 - m.euler_characteristic() - b) / 2;
     if (!global.quiet)
-      std::printf("%s: ok: orientable manifold surface of genus %d with %d boundary loop%s (%d vertices, %d edges, %d faces)\n",
-                  input->mesh_path.c_str(), genus, b, b == 1 ? "" : "s", m.vertex_count(), m.edge_count(),
-                  m.face_count());
+      std::printf(
+          "%s: ok: orientable manifold surface of genus %d with %d boundary loop%s (%d vertices, %d edges, %d faces)\n",
+          input->mesh_path.c_str(), genus, b, b == 1 ? "" : "s", m.vertex_count(), m.edge_count(), m.face_count());
     return 0;
   };
 }

@@ -43,9 +43,10 @@ Surface load_surface(const SurfaceInput& input, const GlobalOptions& global, boo
 }
 
 void add_flow_flags(CLI::App& command, FlowFlags& flags) {
-  command.add_option("--scheme", flags.scheme,
-                     "vertex-scaling (exactly discretely conformal, with intrinsic Delaunay flips), circle-packing "
-                     "(the paper's) or vertex-scaling-fixed (vertex scaling on the input triangulation, no flips)")
+  command
+      .add_option("--scheme", flags.scheme,
+                  "vertex-scaling (exactly discretely conformal, with intrinsic Delaunay flips), circle-packing "
+                  "(the paper's) or vertex-scaling-fixed (vertex scaling on the input triangulation, no flips)")
       ->check(CLI::IsMember({"circle-packing", "vertex-scaling", "vertex-scaling-fixed"}))
       ->each([&flags](const std::string&) { flags.scheme_given = true; })
       ->capture_default_str();
@@ -57,8 +58,9 @@ void add_flow_flags(CLI::App& command, FlowFlags& flags) {
       ->capture_default_str();
   command.add_option("--max-iterations", flags.max_iterations, "0: 100 for Newton, 200000 for gradient descent")
       ->check(CLI::NonNegativeNumber);
-  command.add_option("--lengths", flags.lengths_path,
-                     "Edge lengths 'i j length' per line (0-based vertex indices): the metric instead of the positions");
+  command.add_option(
+      "--lengths", flags.lengths_path,
+      "Edge lengths 'i j length' per line (0-based vertex indices): the metric instead of the positions");
 }
 
 namespace {

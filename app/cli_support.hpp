@@ -25,8 +25,7 @@ void add_surface_input_flags(CLI::App& command, SurfaceInput& input);
 
 // Reads and validates the surface (warnings printed); throws erlangen::Error with a located
 // message when the file is not a usable surface.
-Surface load_surface(const SurfaceInput& input, const GlobalOptions& global,
-                     bool reject_degenerate_faces = true);
+Surface load_surface(const SurfaceInput& input, const GlobalOptions& global, bool reject_degenerate_faces = true);
 
 // Flags of every command that runs the Ricci flow.
 struct FlowFlags {

@@ -60,7 +60,8 @@ Action add_flow_command(CLI::App& app, const GlobalOptions& global) {
       if (runs[0].method != FlowMethod::Newton) std::swap(runs[0], runs[1]);
       j["comparison"] = {{flow_method_name(runs[0].method), flow_summary_json(runs[0])},
                          {flow_method_name(runs[1].method), flow_summary_json(runs[1])}};
-      const render::Scene figure = render::convergence_plot(runs, "Ricci flow on " + std::filesystem::path(o->input.mesh_path).filename().string());
+      const render::Scene figure = render::convergence_plot(
+          runs, "Ricci flow on " + std::filesystem::path(o->input.mesh_path).filename().string());
       render::write_svg(figure, (out / "convergence.svg").string());
       render::write_png(figure, (out / "convergence.png").string());
       j["files"].push_back("convergence.svg");
@@ -72,8 +73,7 @@ Action add_flow_command(CLI::App& app, const GlobalOptions& global) {
     }
     j["files"].push_back("metric.json");
     write_text_file((out / "metric.json").string(), j.dump(2) + "\n");
-    if (!u.flow.converged())
-      throw SolverError(u.flow.outcome().reason + "; see " + (out / "metric.json").string());
+    if (!u.flow.converged()) throw SolverError(u.flow.outcome().reason + "; see " + (out / "metric.json").string());
     if (!global.quiet)
       std::printf("%s: %s metric, %d iterations, max |K| %.3g, area %.12g, %.2f s\n", o->output.c_str(),
                   background_name(u.background), u.flow.iterations, u.flow.max_curvature_error, u.flow.total_area,

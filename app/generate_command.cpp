@@ -24,7 +24,8 @@ Action add_generate_command(CLI::App& app, const GlobalOptions& global) {
   app.add_option("--genus", o->surface.genus, "Genus of the 'genus' surface (2..8)")->capture_default_str();
   app.add_option("--major-radius", o->surface.major_radius, "Torus: radius of the core circle")->capture_default_str();
   app.add_option("--minor-radius", o->surface.minor_radius, "Torus: radius of the tube")->capture_default_str();
-  app.add_option("--inner-radius", o->surface.inner_radius, "Annulus: inner radius (outer is 1)")->capture_default_str();
+  app.add_option("--inner-radius", o->surface.inner_radius, "Annulus: inner radius (outer is 1)")
+      ->capture_default_str();
   return [o, &global]() {
     PolygonSoup soup;
     try {

@@ -59,7 +59,8 @@ std::vector<Generator> read_generators(const std::string& file, std::vector<std:
   std::string root = "fuchsian_group";
   const nlohmann::json* list = &doc;
   if (doc.is_object()) {
-    if (!doc.contains("fuchsian_group")) fail(file, "(top level)", "expected a list or an object with \"fuchsian_group\"");
+    if (!doc.contains("fuchsian_group"))
+      fail(file, "(top level)", "expected a list or an object with \"fuchsian_group\"");
     list = &doc["fuchsian_group"];
   } else {
     root = "";
@@ -87,11 +88,13 @@ std::vector<Generator> read_generators(const std::string& file, std::vector<std:
       fail(file, at + ".poincare.z0", "|z0| = " + std::to_string(std::abs(gen.z0)) + ", must be < 1 (inside the disk)");
     const double r = std::abs(gen.rotation);
     if (!(r > 1e-3))
-      fail(file, at + ".poincare.rotation", "|rotation| = " + std::to_string(r) + ", must be e^{i theta} (unit length)");
+      fail(file, at + ".poincare.rotation",
+           "|rotation| = " + std::to_string(r) + ", must be e^{i theta} (unit length)");
     if (std::abs(r - 1) > 1e-6) {
       char buf[64];
       std::snprintf(buf, sizeof buf, "%.9g", r);
-      warnings.push_back(location_prefix(file) + at + ".poincare.rotation: |rotation| = " + buf + ", renormalized to 1");
+      warnings.push_back(location_prefix(file) + at + ".poincare.rotation: |rotation| = " + buf +
+                         ", renormalized to 1");
     }
     gen.rotation /= r;
     result.push_back(gen);
@@ -116,7 +119,8 @@ std::string canonical_names_problem(const std::vector<Generator>& gens) {
 
 Action add_group_command(CLI::App& app, const GlobalOptions& global) {
   auto file = std::make_shared<std::string>();
-  app.add_option("file", *file, "JSON: {\"fuchsian_group\": [{\"name\", \"poincare\": {\"rotation\", \"z0\"}}, ...]} or the bare list")
+  app.add_option("file", *file,
+                 "JSON: {\"fuchsian_group\": [{\"name\", \"poincare\": {\"rotation\", \"z0\"}}, ...]} or the bare list")
       ->required();
   return [file, &global]() {
     std::vector<std::string> warnings;
@@ -158,9 +162,10 @@ Action add_group_command(CLI::App& app, const GlobalOptions& global) {
     if (problem.empty() && (!representable || !std::isfinite(residual))) {
       out["relation"] = relation;
       out["relation_residual"] = nullptr;
-      out["relation_note"] = "the product of the " + std::to_string(gens.size()) +
-                             " maps in the relation cannot be evaluated in double precision (its SU(1,1) entries grow until "
-                             "|a|^2 - |b|^2 = 1 is lost to rounding or overflow)";
+      out["relation_note"] =
+          "the product of the " + std::to_string(gens.size()) +
+          " maps in the relation cannot be evaluated in double precision (its SU(1,1) entries grow until "
+          "|a|^2 - |b|^2 = 1 is lost to rounding or overflow)";
     } else if (problem.empty()) {
       out["relation"] = relation;
       out["relation_residual"] = residual;

@@ -31,7 +31,8 @@ void print_text(const MeshReport& r, const std::string& source) {
     for (std::size_t i = 0; i < r.component_genus.size() && i < 12; ++i) std::printf(" %d", r.component_genus[i]);
     std::printf("%s\n", r.component_genus.size() > 12 ? " ..." : "");
   } else std::printf("  genus                  n/a (not an orientable manifold)\n");
-  std::printf("  orientable             %s (consistently oriented: %s)\n", yes(r.orientable), yes(r.consistently_oriented));
+  std::printf("  orientable             %s (consistently oriented: %s)\n", yes(r.orientable),
+              yes(r.consistently_oriented));
   std::printf("  manifold               %s (non-manifold edges %d, vertices %d)\n", yes(r.manifold),
               r.non_manifold_edges, r.non_manifold_vertices);
   std::printf("  duplicate faces        %d\n", r.duplicate_faces);

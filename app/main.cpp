@@ -50,11 +50,11 @@ int main(int argc, char** argv) {
       cli::add_flow_command);
   add("basis", "Compute a canonical fundamental-group basis (basis.json, loops.ply, fundamental_domain.obj)",
       cli::add_basis_command);
-  add("group", "Complete a Fuchsian group given as (e^{i theta}, z0): SU(1,1), Klein matrices, relation", cli::add_group_command);
+  add("group", "Complete a Fuchsian group given as (e^{i theta}, z0): SU(1,1), Klein matrices, relation",
+      cli::add_group_command);
   add("structure", "The whole pipeline for any genus: metric, basis, domain, group or lattice, cover, atlas, figures",
       cli::add_structure_command);
-  add("generate", "Write a built-in surface (sphere, torus, genus, disk, annulus, pants)",
-      cli::add_generate_command);
+  add("generate", "Write a built-in surface (sphere, torus, genus, disk, annulus, pants)", cli::add_generate_command);
 
   try {
     app.parse(argc, argv);

@@ -21,21 +21,26 @@ namespace {
 // The line printed on success.
 void print_summary(const std::string& out, const SurfaceStructure& s, double seconds) {
   if (const HyperbolicStructure* h = s.hyperbolic()) {
-    std::printf("%s: genus %d, relation residual %.2g, side mismatch %.2g, %zu charts (transition residual %.2g), %zu tiles, %.2f s\n",
-                out.c_str(), s.genus, h->group.relation_residual, h->group.max_side_mismatch, h->atlas.charts.size(),
-                h->atlas.max_transition_residual, h->cover.tiles.size(), seconds);
+    std::printf(
+        "%s: genus %d, relation residual %.2g, side mismatch %.2g, %zu charts (transition residual %.2g), %zu tiles, "
+        "%.2f s\n",
+        out.c_str(), s.genus, h->group.relation_residual, h->group.max_side_mismatch, h->atlas.charts.size(),
+        h->atlas.max_transition_residual, h->cover.tiles.size(), seconds);
   } else if (const FlatStructure* f = s.flat()) {
-    std::printf("%s: genus 1 (flat), tau = %.9f + %.9f i, holomorphic form %.9f + %.9f i, side mismatch %.2g, %.2f s\n", out.c_str(),
-                f->lattice.reduced.tau.real(), f->lattice.reduced.tau.imag(), f->holomorphic.reduced.tau.real(),
-                f->holomorphic.reduced.tau.imag(), f->lattice.max_side_mismatch, seconds);
+    std::printf("%s: genus 1 (flat), tau = %.9f + %.9f i, holomorphic form %.9f + %.9f i, side mismatch %.2g, %.2f s\n",
+                out.c_str(), f->lattice.reduced.tau.real(), f->lattice.reduced.tau.imag(),
+                f->holomorphic.reduced.tau.real(), f->holomorphic.reduced.tau.imag(), f->lattice.max_side_mismatch,
+                seconds);
   } else if (const SphericalStructure* sp = s.spherical()) {
     const SphericalUniformization& map = sp->map;
-    std::printf("%s: genus 0%s, spherical, %lld flips, %lld inverted faces%s, angle error mean %.3g max %.3g rad, cross-ratio error "
-                "%.2g, atlas residual %.2g, %.2f s\n",
-                out.c_str(), s.doubled ? " (double)" : "", static_cast<long long>(map.flow.flips),
-                static_cast<long long>(map.inverted_faces), map.refinement_used ? " (common refinement)" : "",
-                map.angle_distortion.mean, map.angle_distortion.max, map.max_log_cross_ratio_error,
-                sp->atlas.max_transition_residual, seconds);
+    std::printf(
+        "%s: genus 0%s, spherical, %lld flips, %lld inverted faces%s, angle error mean %.3g max %.3g rad, cross-ratio "
+        "error "
+        "%.2g, atlas residual %.2g, %.2f s\n",
+        out.c_str(), s.doubled ? " (double)" : "", static_cast<long long>(map.flow.flips),
+        static_cast<long long>(map.inverted_faces), map.refinement_used ? " (common refinement)" : "",
+        map.angle_distortion.mean, map.angle_distortion.max, map.max_log_cross_ratio_error,
+        sp->atlas.max_transition_residual, seconds);
   }
 }
 
@@ -62,10 +67,11 @@ Action add_structure_command(CLI::App& app, const GlobalOptions& global) {
                  "Genus 0: the vertex sent to the pole (a vertex index of the file; default: the best of "
                  "three by Delaunay margin, retried in turn when the flow fails)")
       ->check(CLI::NonNegativeNumber);
-  app.add_option("--quad-precision", o->quad_precision,
-                 "Polish the metric and lay it out in quadruple precision: when-needed (genus >= 2: a "
-                 "domain reaching beyond 10; genus 0: a double layout missing 1e-10; genus 1: a double atlas or lattice "
-                 "missing its targets) or always")
+  app.add_option(
+         "--quad-precision", o->quad_precision,
+         "Polish the metric and lay it out in quadruple precision: when-needed (genus >= 2: a "
+         "domain reaching beyond 10; genus 0: a double layout missing 1e-10; genus 1: a double atlas or lattice "
+         "missing its targets) or always")
       ->check(CLI::IsMember({"when-needed", "always"}))
       ->capture_default_str();
   app.add_option("--group-path", o->group_path,
@@ -79,7 +85,8 @@ Action add_structure_command(CLI::App& app, const GlobalOptions& global) {
       ->check(CLI::Range(0, 6))
       ->capture_default_str();
   app.add_option("--min-tile-size", o->min_tile_size,
-                 "Universal cover: neither draw nor extend tiles whose drawn size in the Poincaré disk (radius 1) is below this")
+                 "Universal cover: neither draw nor extend tiles whose drawn size in the Poincaré disk (radius 1) is "
+                 "below this")
       ->check(CLI::Range(1e-6, 1.0))
       ->capture_default_str();
   app.add_option("-o,--output", o->output, "Output folder")->capture_default_str();
@@ -99,8 +106,9 @@ Action add_structure_command(CLI::App& app, const GlobalOptions& global) {
       const auto& file_vertex = surface.input_vertex;
       const auto found = std::find(file_vertex.begin(), file_vertex.end(), Index(*o->puncture_vertex));
       if (found == file_vertex.end())
-        throw InputError(location_prefix(o->input.mesh_path) + "--puncture-vertex " + std::to_string(*o->puncture_vertex) +
-                         " is not a vertex of the surface (it has " + std::to_string(surface.mesh.vertex_count()) + " vertices)");
+        throw InputError(location_prefix(o->input.mesh_path) + "--puncture-vertex " +
+                         std::to_string(*o->puncture_vertex) + " is not a vertex of the surface (it has " +
+                         std::to_string(surface.mesh.vertex_count()) + " vertices)");
       options.puncture_vertex = Index(found - file_vertex.begin());
     }
     options.quad_precision = quad_precision_from_name(o->quad_precision);

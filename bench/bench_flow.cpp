@@ -55,7 +55,8 @@ void BM_NewtonFlow(benchmark::State& state) {
   const CirclePackingProblem problem(c.surface.mesh, c.packing.phi, Background::Hyperbolic);
   Eigen::VectorXd u(c.surface.mesh.vertex_count());
   for (Index v = 0; v < u.size(); ++v) u[v] = result.u[v];
-  const Eigen::SparseMatrix<double> lower = Eigen::SparseMatrix<double>(problem.hessian(u).triangularView<Eigen::Lower>());
+  const Eigen::SparseMatrix<double> lower =
+      Eigen::SparseMatrix<double>(problem.hessian(u).triangularView<Eigen::Lower>());
   SparseCholesky cholesky;
   cholesky.analyze(lower);
   const Stopwatch clock;

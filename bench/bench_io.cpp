@@ -79,7 +79,8 @@ void BM_ReadEdgeLengths(benchmark::State& state) {
   const std::string& mesh_path = bench_mesh(".ply");
   const erlangen::Surface surface = erlangen::build_surface(erlangen::read_mesh(mesh_path));
   const auto path = std::filesystem::temp_directory_path() / "erlangen_bench_io_lengths.txt";
-  erlangen::write_edge_lengths(path.string(), surface, erlangen::edge_lengths_from_positions(surface.mesh, surface.positions));
+  erlangen::write_edge_lengths(path.string(), surface,
+                               erlangen::edge_lengths_from_positions(surface.mesh, surface.positions));
   for (auto _ : state) {
     erlangen::EdgeData<double> lengths = erlangen::read_edge_lengths(path.string(), surface);
     benchmark::DoNotOptimize(lengths[0]);

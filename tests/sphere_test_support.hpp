@@ -46,7 +46,8 @@ struct OrthogonalFit {
 };
 
 // The orthogonal map minimizing sum |Q x_i - y_i|^2; a rotation unless `allow_reflection`.
-inline OrthogonalFit fit_orthogonal_map(const std::vector<Vec3>& x, const std::vector<Vec3>& y, bool allow_reflection = false) {
+inline OrthogonalFit fit_orthogonal_map(const std::vector<Vec3>& x, const std::vector<Vec3>& y,
+                                        bool allow_reflection = false) {
   Eigen::Matrix3d h = Eigen::Matrix3d::Zero();
   for (std::size_t i = 0; i < x.size(); ++i) h += x[i] * y[i].transpose();
   Eigen::JacobiSVD<Eigen::Matrix3d> svd(h, Eigen::ComputeFullU | Eigen::ComputeFullV);
@@ -54,7 +55,8 @@ inline OrthogonalFit fit_orthogonal_map(const std::vector<Vec3>& x, const std::v
   if (!allow_reflection && (svd.matrixV() * svd.matrixU().transpose()).determinant() < 0) d(2, 2) = -1;
   OrthogonalFit fit;
   fit.map = svd.matrixV() * d * svd.matrixU().transpose();
-  for (std::size_t i = 0; i < x.size(); ++i) fit.max_residual = std::max(fit.max_residual, (fit.map * x[i] - y[i]).norm());
+  for (std::size_t i = 0; i < x.size(); ++i)
+    fit.max_residual = std::max(fit.max_residual, (fit.map * x[i] - y[i]).norm());
   return fit;
 }
 

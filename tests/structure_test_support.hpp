@@ -46,8 +46,8 @@ struct StructureRun {
 inline StructureRun structure_run(const PolygonSoup& soup, const StructureOptions& options = {}) {
   StructureRun r;
   r.surface = build_surface(soup);
-  r.structure = surface_structure(r.surface.mesh, edge_lengths_from_positions(r.surface.mesh, r.surface.positions), options,
-                                  r.surface.positions);
+  r.structure = surface_structure(r.surface.mesh, edge_lengths_from_positions(r.surface.mesh, r.surface.positions),
+                                  options, r.surface.positions);
   EXPECT_TRUE(r.structure.ok()) << status_name(r.structure.status) << ": " << r.structure.reason;
   return r;
 }

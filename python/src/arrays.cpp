@@ -24,8 +24,8 @@ std::string dtype_text(const py::array& a) { return py::str(a.dtype()).cast<std:
 
 // A k x 3 array: its shape checked, then converted to a C-ordered array of T.
 template <typename T>
-py::array_t<T, py::array::c_style | py::array::forcecast> rows_of_3(const py::array& a, const char* name, const char* rows,
-                                                                 const char* what) {
+py::array_t<T, py::array::c_style | py::array::forcecast> rows_of_3(const py::array& a, const char* name,
+                                                                    const char* rows, const char* what) {
   if (a.ndim() != 2 || a.shape(1) != 3)
     refuse(std::string(name) + " must be an " + rows + " x 3 array of " + what + ", got shape " + shape_text(a));
   return py::array_t<T, py::array::c_style | py::array::forcecast>::ensure(a);
@@ -91,7 +91,9 @@ std::vector<EdgeLengthRow> length_rows_from(const py::handle& lengths) {
 
 py::array_t<double> real_array(std::vector<py::ssize_t> shape) { return py::array_t<double>(shape); }
 py::array_t<std::int64_t> index_array(std::vector<py::ssize_t> shape) { return py::array_t<std::int64_t>(shape); }
-py::array_t<std::complex<double>> complex_array(std::vector<py::ssize_t> shape) { return py::array_t<std::complex<double>>(shape); }
+py::array_t<std::complex<double>> complex_array(std::vector<py::ssize_t> shape) {
+  return py::array_t<std::complex<double>>(shape);
+}
 py::array_t<bool> bool_array(std::vector<py::ssize_t> shape) { return py::array_t<bool>(shape); }
 
 py::array_t<std::int64_t> index_values(const std::vector<Index>& values) {

@@ -40,8 +40,8 @@ py::array_t<bool> bool_array(std::vector<py::ssize_t> shape);
 
 py::array_t<std::int64_t> index_values(const std::vector<Index>& values);
 py::array_t<double> real_values(const std::vector<double>& values);
-py::array_t<double> matrix_array(const Eigen::Matrix3d& m);           // 3 x 3
-py::array_t<double> points_array(const std::vector<Vec3>& points);    // n x 3
+py::array_t<double> matrix_array(const Eigen::Matrix3d& m);                    // 3 x 3
+py::array_t<double> points_array(const std::vector<Vec3>& points);             // n x 3
 py::array_t<double> points_array(const std::vector<Eigen::Vector2d>& points);  // n x 2
 
 // types.SimpleNamespace(**fields): the module's small records (group, domain, atlas, ...).

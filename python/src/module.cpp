@@ -35,9 +35,7 @@ PyObject* geometry_error_type = nullptr;
 PyObject* solver_error_type = nullptr;
 PyObject* warning_type = nullptr;
 
-bool is_path(const py::handle& x) {
-  return py::isinstance<py::str>(x) || py::hasattr(x, "__fspath__");
-}
+bool is_path(const py::handle& x) { return py::isinstance<py::str>(x) || py::hasattr(x, "__fspath__"); }
 
 std::string fspath(const py::handle& x) { return py::module_::import("os").attr("fspath")(x).cast<std::string>(); }
 
@@ -74,7 +72,8 @@ PolygonSoup input_soup(const py::object& V, const py::object& F, const std::stri
     long long count = 0;
     for (const auto& t : triangles)
       for (long long v : t) count = std::max(count, v + 1);
-    if (count > std::numeric_limits<Index>::max()) refuse(location_prefix(source) + "F holds a vertex index beyond any mesh");
+    if (count > std::numeric_limits<Index>::max())
+      refuse(location_prefix(source) + "F holds a vertex index beyond any mesh");
     positions.assign(std::size_t(count), Vec3::Zero());
   } else {
     positions = positions_from(V);
@@ -102,7 +101,8 @@ LoadedInput load_input(const py::object& V, const py::object& F, const py::objec
   input->input_vertices = Index(soup.positions.size());
   input->input_faces = Index(soup.triangles.size());
   if (!has_positions && lengths.is_none())
-    refuse(location_prefix(source) + "without V (positions) the metric must be given as lengths= ('i j length' rows or a file)");
+    refuse(location_prefix(source) +
+           "without V (positions) the metric must be given as lengths= ('i j length' rows or a file)");
   SurfaceBuildOptions options;
   if (!component.is_none()) {
     const std::string text = py::str(component).cast<std::string>();
@@ -151,8 +151,8 @@ FlowMethod flow_method_from(const std::string& name) {
 }
 
 // The flow options every call shares, checked as the CLI's flags are.
-FlowOptions flow_options(const std::string& method, double tolerance, int max_iterations, const py::object& on_iteration,
-                         const py::object*& callback) {
+FlowOptions flow_options(const std::string& method, double tolerance, int max_iterations,
+                         const py::object& on_iteration, const py::object*& callback) {
   FlowOptions options;
   options.method = flow_method_from(method);
   if (!(tolerance > 0) || !std::isfinite(tolerance)) refuse("tolerance must be positive and finite");
@@ -165,8 +165,8 @@ FlowOptions flow_options(const std::string& method, double tolerance, int max_it
     // copy of the Python object (the library copies its options without the GIL).
     options.on_iteration = [callback](const FlowIterate& it) {
       py::gil_scoped_acquire acquire;
-      (*callback)(py::dict("iteration"_a = it.iteration, "max_curvature_error"_a = it.max_curvature_error, "energy"_a = it.energy,
-                           "step"_a = it.step, "seconds"_a = it.seconds));
+      (*callback)(py::dict("iteration"_a = it.iteration, "max_curvature_error"_a = it.max_curvature_error,
+                           "energy"_a = it.energy, "step"_a = it.step, "seconds"_a = it.seconds));
     };
   }
   return options;
@@ -179,8 +179,9 @@ Index surface_vertex_option(const InputMesh& input, long long vertex, const char
                          ? file_vertex.end()
                          : std::find(file_vertex.begin(), file_vertex.end(), Index(vertex));
   if (found == file_vertex.end())
-    refuse(location_prefix(input.source) + name + "=" + std::to_string(vertex) + " is not a vertex of the surface (it has " +
-           std::to_string(input.surface.mesh.vertex_count()) + " vertices)");
+    refuse(location_prefix(input.source) + name + "=" + std::to_string(vertex) +
+           " is not a vertex of the surface (it has " + std::to_string(input.surface.mesh.vertex_count()) +
+           " vertices)");
   return Index(found - file_vertex.begin());
 }
 
@@ -216,7 +217,8 @@ py::object info(const py::object& V, const py::object& F, const std::string& sou
   return from_json_text(text);
 }
 
-py::tuple generate(const std::string& kind, long faces, int genus, double major_radius, double minor_radius, double inner_radius) {
+py::tuple generate(const std::string& kind, long faces, int genus, double major_radius, double minor_radius,
+                   double inner_radius) {
   SurfaceOptions options;
   PolygonSoup soup;
   try {
@@ -237,9 +239,10 @@ py::tuple generate(const std::string& kind, long faces, int genus, double major_
   return py::make_tuple(points_array(soup.positions), F);
 }
 
-py::object uniformize_call(const py::object& V, const py::object& F, const py::object& lengths, const std::string& scheme,
-                           const std::string& method, double tolerance, int max_iterations, const py::object& component,
-                           const py::object& on_iteration, bool check, const std::string& source) {
+py::object uniformize_call(const py::object& V, const py::object& F, const py::object& lengths,
+                           const std::string& scheme, const std::string& method, double tolerance, int max_iterations,
+                           const py::object& component, const py::object& on_iteration, bool check,
+                           const std::string& source) {
   UniformizationOptions options;
   options.scheme = conformal_scheme_from_name(scheme);
   const py::object* callback = nullptr;
@@ -250,7 +253,8 @@ py::object uniformize_call(const py::object& V, const py::object& F, const py::o
   const int chi = mesh.euler_characteristic();
   const int genus = mesh.boundary_loop_count() > 0 ? 1 - chi : (2 - chi) / 2;
   if (genus <= 0)
-    refuse(location_prefix(input.source) + "uniformize() computes flat and hyperbolic metrics; this surface has genus 0" +
+    refuse(location_prefix(input.source) +
+           "uniformize() computes flat and hyperbolic metrics; this surface has genus 0" +
            (mesh.boundary_loop_count() > 0 ? " (a disk: its double is a sphere)" : "") +
            ": structure() maps it to the sphere");
   auto u = std::make_shared<Uniformization>();
@@ -267,14 +271,16 @@ py::object uniformize_call(const py::object& V, const py::object& F, const py::o
   m->outcome = u->usable_metric(/*accepts_refinement=*/false);
   for (const std::string& w : loaded.warnings) warn(w);
   py::object result = metric_object(m);
-  if (check && !m->outcome.ok()) raise_solver_error(location_prefix(input.source) + m->outcome.reason, m->outcome, result);
+  if (check && !m->outcome.ok())
+    raise_solver_error(location_prefix(input.source) + m->outcome.reason, m->outcome, result);
   return result;
 }
 
 py::object structure_call(const py::object& V, const py::object& F, const py::object& lengths, const py::object& scheme,
-                          const std::string& method, double tolerance, int max_iterations, const py::object& base_vertex,
-                          const py::object& puncture_vertex, const std::string& quad_precision, const std::string& group_path,
-                          int layers, double min_tile_size, const py::object& progress, const py::object& on_iteration,
+                          const std::string& method, double tolerance, int max_iterations,
+                          const py::object& base_vertex, const py::object& puncture_vertex,
+                          const std::string& quad_precision, const std::string& group_path, int layers,
+                          double min_tile_size, const py::object& progress, const py::object& on_iteration,
                           const py::object& component, bool check, const std::string& source) {
   const Stopwatch started;
   StructureOptions options;
@@ -298,7 +304,8 @@ py::object structure_call(const py::object& V, const py::object& F, const py::ob
   result->input = loaded.input;
   result->started = started;
   const InputMesh& input = *loaded.input;
-  if (!base_vertex.is_none()) options.base_vertex = surface_vertex_option(input, base_vertex.cast<long long>(), "base_vertex");
+  if (!base_vertex.is_none())
+    options.base_vertex = surface_vertex_option(input, base_vertex.cast<long long>(), "base_vertex");
   if (!puncture_vertex.is_none())
     options.puncture_vertex = surface_vertex_option(input, puncture_vertex.cast<long long>(), "puncture_vertex");
   options.metric_source = lengths.is_none() ? MetricSource::Positions : MetricSource::Lengths;
@@ -395,39 +402,51 @@ PYBIND11_MODULE(_erlangen, m) {
   m.def("read_mesh", &read_mesh_arrays, "path"_a,
         "Read a mesh file (.obj, .off, .ply, .stl) as (V, F): V (n, 3) float64 positions, F (m, 3) int64 triangles "
         "(polygons fan-triangulated, with a warning).");
-  m.def("info", &info, "V"_a, "F"_a = py::none(), py::kw_only(), "source"_a = "mesh",
-        "Counts, topology and quality of a mesh as `erlangen info --json` reports them (docs/info.md); V may be a file.");
+  m.def(
+      "info", &info, "V"_a, "F"_a = py::none(), py::kw_only(), "source"_a = "mesh",
+      "Counts, topology and quality of a mesh as `erlangen info --json` reports them (docs/info.md); V may be a file.");
   m.def("generate", &generate, "kind"_a, py::kw_only(), "faces"_a = 10000, "genus"_a = 2, "major_radius"_a = 1.0,
         "minor_radius"_a = 0.4, "inner_radius"_a = 0.4,
         "A built-in surface (sphere, torus, genus, disk, annulus, pants) as (V, F), as `erlangen generate` writes it.");
   m.def("uniformize", &uniformize_call, "V"_a, "F"_a = py::none(), py::kw_only(), "lengths"_a = py::none(),
         "scheme"_a = "vertex-scaling", "method"_a = "newton", "tolerance"_a = 1e-10, "max_iterations"_a = 0,
         "component"_a = py::none(), "on_iteration"_a = py::none(), "check"_a = true, "source"_a = "mesh",
-        "The uniformization metric (flat for genus 1, hyperbolic for genus >= 2; a surface with boundary through its double).");
-  m.def("structure", &structure_call, "V"_a, "F"_a = py::none(), py::kw_only(), "lengths"_a = py::none(), "scheme"_a = py::none(),
-        "method"_a = "newton", "tolerance"_a = 1e-10, "max_iterations"_a = 0, "base_vertex"_a = py::none(),
-        "puncture_vertex"_a = py::none(), "quad_precision"_a = "when-needed", "group_path"_a = "when-needed", "layers"_a = 3,
-        "min_tile_size"_a = 0.01, "progress"_a = py::none(), "on_iteration"_a = py::none(), "component"_a = py::none(),
-        "check"_a = true, "source"_a = "mesh",
+        "The uniformization metric (flat for genus 1, hyperbolic for genus >= 2; a surface with boundary through its "
+        "double).");
+  m.def("structure", &structure_call, "V"_a, "F"_a = py::none(), py::kw_only(), "lengths"_a = py::none(),
+        "scheme"_a = py::none(), "method"_a = "newton", "tolerance"_a = 1e-10, "max_iterations"_a = 0,
+        "base_vertex"_a = py::none(), "puncture_vertex"_a = py::none(), "quad_precision"_a = "when-needed",
+        "group_path"_a = "when-needed", "layers"_a = 3, "min_tile_size"_a = 0.01, "progress"_a = py::none(),
+        "on_iteration"_a = py::none(), "component"_a = py::none(), "check"_a = true, "source"_a = "mesh",
         "The geometric structure of the surface, every genus: what `erlangen structure` computes (docs/python.md).");
 
-  py::class_<MetricResult, std::shared_ptr<MetricResult>>(m, "Uniformization", "The result of uniformize() (docs/python.md)")
+  py::class_<MetricResult, std::shared_ptr<MetricResult>>(m, "Uniformization",
+                                                          "The result of uniformize() (docs/python.md)")
       .def_property_readonly("edges", &metric_edges, "(E, 2) int64: each edge's input vertices, i < j")
-      .def_property_readonly("lengths", &metric_lengths, "(E,) float64: the uniformization metric on `edges` (None when not usable)")
-      .def_property_readonly("u", &metric_u, "(n,) float64 per input vertex: the flow's log scale factor (NaN: dropped vertex)")
-      .def_property_readonly("curvature", [](const MetricResult& r) {
-        const VertexData<double>& k = r.u->flow.curvature;
-        std::vector<double> per_vertex(std::size_t(r.input->input_vertices), std::numeric_limits<double>::quiet_NaN());
-        for (Index v = 0; v < std::min(k.size(), r.input->surface.mesh.vertex_count()); ++v)
-          per_vertex[std::size_t(input_vertex(*r.input, v))] = k[v];
-        return real_values(per_vertex);
-      }, "(n,) float64 per input vertex: the final curvature K (NaN: dropped vertex)")
-      .def_property_readonly("geometry", [](const MetricResult& r) { return std::string(background_name(r.u->background)); })
-      .def_property_readonly("scheme", [](const MetricResult& r) { return std::string(conformal_scheme_name(r.u->scheme)); })
+      .def_property_readonly("lengths", &metric_lengths,
+                             "(E,) float64: the uniformization metric on `edges` (None when not usable)")
+      .def_property_readonly("u", &metric_u,
+                             "(n,) float64 per input vertex: the flow's log scale factor (NaN: dropped vertex)")
+      .def_property_readonly(
+          "curvature",
+          [](const MetricResult& r) {
+            const VertexData<double>& k = r.u->flow.curvature;
+            std::vector<double> per_vertex(std::size_t(r.input->input_vertices),
+                                           std::numeric_limits<double>::quiet_NaN());
+            for (Index v = 0; v < std::min(k.size(), r.input->surface.mesh.vertex_count()); ++v)
+              per_vertex[std::size_t(input_vertex(*r.input, v))] = k[v];
+            return real_values(per_vertex);
+          },
+          "(n,) float64 per input vertex: the final curvature K (NaN: dropped vertex)")
+      .def_property_readonly("geometry",
+                             [](const MetricResult& r) { return std::string(background_name(r.u->background)); })
+      .def_property_readonly("scheme",
+                             [](const MetricResult& r) { return std::string(conformal_scheme_name(r.u->scheme)); })
       .def_property_readonly("genus", [](const MetricResult& r) { return r.u->genus; })
       .def_property_readonly("doubled", [](const MetricResult& r) { return bool(r.u->double_cover); })
       .def_property_readonly("converged", [](const MetricResult& r) { return r.u->flow.converged(); })
-      .def_property_readonly("flow_status", [](const MetricResult& r) { return std::string(flow_status_name(r.u->flow.status)); })
+      .def_property_readonly("flow_status",
+                             [](const MetricResult& r) { return std::string(flow_status_name(r.u->flow.status)); })
       .def_property_readonly("max_curvature_error", [](const MetricResult& r) { return r.u->flow.max_curvature_error; })
       .def_property_readonly("iterations", [](const MetricResult& r) { return r.u->flow.iterations; })
       .def_property_readonly("flips", [](const MetricResult& r) { return r.u->flow.flips; })
@@ -435,85 +454,102 @@ PYBIND11_MODULE(_erlangen, m) {
       .def_property_readonly("history", &metric_history)
       .def_property_readonly("status", [](const MetricResult& r) { return std::string(status_name(r.outcome.status)); })
       .def_property_readonly("reason", [](const MetricResult& r) { return r.outcome.reason; })
-      .def("to_dict", [](const MetricResult& r) {
-        return from_json_text(uniformization_json(*r.u, r.tolerance, r.source).dump());
-      }, "metric.json's document (docs/metric.md)")
-      .def("write_lengths", [](const MetricResult& r, const py::object& path) {
-        if (r.u->lengths_on_input.size() != r.input->surface.mesh.edge_count())
-          raise_solver_error(location_prefix(r.input->source) + "no uniformization metric on the input's edges: " + r.outcome.reason,
-                             r.outcome, py::none());
-        const std::string file = fspath(path);
-        py::gil_scoped_release release;
-        write_edge_lengths(file, r.input->surface, r.u->lengths_on_input);
-      }, "path"_a, "Write the metric as `erlangen flow` writes lengths.txt ('i j length' rows)")
+      .def(
+          "to_dict",
+          [](const MetricResult& r) { return from_json_text(uniformization_json(*r.u, r.tolerance, r.source).dump()); },
+          "metric.json's document (docs/metric.md)")
+      .def(
+          "write_lengths",
+          [](const MetricResult& r, const py::object& path) {
+            if (r.u->lengths_on_input.size() != r.input->surface.mesh.edge_count())
+              raise_solver_error(location_prefix(r.input->source) +
+                                     "no uniformization metric on the input's edges: " + r.outcome.reason,
+                                 r.outcome, py::none());
+            const std::string file = fspath(path);
+            py::gil_scoped_release release;
+            write_edge_lengths(file, r.input->surface, r.u->lengths_on_input);
+          },
+          "path"_a, "Write the metric as `erlangen flow` writes lengths.txt ('i j length' rows)")
       .def("__repr__", [](const MetricResult& r) {
-        return "<erlangen.Uniformization " + std::string(background_name(r.u->background)) + ", " + status_name(r.outcome.status) +
-               ", " + std::to_string(r.u->flow.iterations) + " iterations>";
+        return "<erlangen.Uniformization " + std::string(background_name(r.u->background)) + ", " +
+               status_name(r.outcome.status) + ", " + std::to_string(r.u->flow.iterations) + " iterations>";
       });
 
-  py::class_<StructureResult, std::shared_ptr<StructureResult>>(m, "Structure", "The result of structure() (docs/python.md)")
+  py::class_<StructureResult, std::shared_ptr<StructureResult>>(m, "Structure",
+                                                                "The result of structure() (docs/python.md)")
       .def_property_readonly("genus", [](const StructureResult& r) { return r.s.genus; })
       .def_property_readonly("status", [](const StructureResult& r) { return std::string(status_name(r.s.status)); })
       .def_property_readonly("reason", [](const StructureResult& r) { return r.s.reason; })
       .def_property_readonly("ok", [](const StructureResult& r) { return r.s.ok(); })
       .def_property_readonly("warnings", [](const StructureResult& r) { return r.s.warnings; })
-      .def_property_readonly("seconds", [](const StructureResult& r) {
-        std::map<std::string, double> seconds = r.s.seconds;
-        seconds["load"] += r.load_seconds;
-        return seconds;
-      })
+      .def_property_readonly("seconds",
+                             [](const StructureResult& r) {
+                               std::map<std::string, double> seconds = r.s.seconds;
+                               seconds["load"] += r.load_seconds;
+                               return seconds;
+                             })
       .def_property_readonly("geometry", [](const StructureResult& r) { return geometry_name(r.s); })
       .def_property_readonly("doubled", [](const StructureResult& r) { return r.s.doubled; })
       .def_property_readonly("vertices", [](const StructureResult& r) { return r.s.vertices; })
       .def_property_readonly("faces", [](const StructureResult& r) { return r.s.faces; })
-      .def_property_readonly("metric", [](const std::shared_ptr<StructureResult>& r) -> py::object {
-        if (!r->s.metric) return py::none();
-        auto metric = std::make_shared<MetricResult>();
-        metric->input = r->input;
-        metric->owner = r;
-        metric->u = &*r->s.metric;
-        metric->tolerance = r->s.tolerance;
-        metric->source = r->s.metric_source;
-        metric->outcome = r->s.metric->usable_metric(/*accepts_refinement=*/false);
-        return metric_object(metric);
-      })
-      .def_property_readonly("relation", [](const StructureResult& r) -> py::object {
-        if (!r.s.hyperbolic() || !r.s.ok()) return py::none();
-        return py::str(relation_string(r.s.genus));
-      })
-      .def_property_readonly("relation_residual", [](const StructureResult& r) -> py::object {
-        if (!r.s.hyperbolic() || !r.s.ok()) return py::none();
-        return py::float_(r.s.hyperbolic()->group.relation_residual);
-      })
+      .def_property_readonly("metric",
+                             [](const std::shared_ptr<StructureResult>& r) -> py::object {
+                               if (!r->s.metric) return py::none();
+                               auto metric = std::make_shared<MetricResult>();
+                               metric->input = r->input;
+                               metric->owner = r;
+                               metric->u = &*r->s.metric;
+                               metric->tolerance = r->s.tolerance;
+                               metric->source = r->s.metric_source;
+                               metric->outcome = r->s.metric->usable_metric(/*accepts_refinement=*/false);
+                               return metric_object(metric);
+                             })
+      .def_property_readonly("relation",
+                             [](const StructureResult& r) -> py::object {
+                               if (!r.s.hyperbolic() || !r.s.ok()) return py::none();
+                               return py::str(relation_string(r.s.genus));
+                             })
+      .def_property_readonly("relation_residual",
+                             [](const StructureResult& r) -> py::object {
+                               if (!r.s.hyperbolic() || !r.s.ok()) return py::none();
+                               return py::float_(r.s.hyperbolic()->group.relation_residual);
+                             })
       .def_property_readonly("group", [](StructureResult& r) { return cached(r, "group", structure_group); })
       .def_property_readonly("basis", [](StructureResult& r) { return cached(r, "basis", structure_basis); })
       .def_property_readonly("domain", [](StructureResult& r) { return cached(r, "domain", structure_domain); })
       .def_property_readonly("atlas", [](StructureResult& r) { return cached(r, "atlas", structure_atlas); })
       .def_property_readonly("cover", [](StructureResult& r) { return cached(r, "cover", structure_cover); })
-      .def_property_readonly("geodesic_domain", [](StructureResult& r) { return cached(r, "geodesic_domain", structure_geodesic_domain); })
+      .def_property_readonly("geodesic_domain",
+                             [](StructureResult& r) { return cached(r, "geodesic_domain", structure_geodesic_domain); })
       .def_property_readonly("lattice", [](StructureResult& r) { return cached(r, "lattice", structure_lattice); })
       .def_property_readonly("sphere", [](StructureResult& r) { return cached(r, "sphere", structure_sphere); })
       .def_property_readonly("points", [](StructureResult& r) { return cached(r, "points", structure_points); })
-      .def_property_readonly("distortion", [](StructureResult& r) { return cached(r, "distortion", structure_distortion); })
-      .def("to_dict", [](const StructureResult& r) { return from_json_text(structure_document(r)); },
-           "structure.json's document (docs/structure.md)")
-      .def("write", [](StructureResult& r, const py::object& folder, bool figures) {
-        if (!r.s.ok()) raise_solver_error(location_prefix(r.input->source) + r.s.reason, r.s.outcome(), py::none());
-        const std::string path = fspath(folder);
-        render::StructureOutputOptions options;
-        options.figures = figures;
-        options.seconds["load"] = r.load_seconds;
-        options.started = r.started;
-        std::vector<std::string> files;
-        {
-          py::gil_scoped_release release;
-          files = render::write_structure_outputs(r.s, path, options);
-        }
-        r.files = files;
-        return files;
-      }, "folder"_a, py::kw_only(), "figures"_a = true,
-           "Write every output `erlangen structure -o FOLDER` writes (structure.json last); returns the files' names")
+      .def_property_readonly("distortion",
+                             [](StructureResult& r) { return cached(r, "distortion", structure_distortion); })
+      .def(
+          "to_dict", [](const StructureResult& r) { return from_json_text(structure_document(r)); },
+          "structure.json's document (docs/structure.md)")
+      .def(
+          "write",
+          [](StructureResult& r, const py::object& folder, bool figures) {
+            if (!r.s.ok()) raise_solver_error(location_prefix(r.input->source) + r.s.reason, r.s.outcome(), py::none());
+            const std::string path = fspath(folder);
+            render::StructureOutputOptions options;
+            options.figures = figures;
+            options.seconds["load"] = r.load_seconds;
+            options.started = r.started;
+            std::vector<std::string> files;
+            {
+              py::gil_scoped_release release;
+              files = render::write_structure_outputs(r.s, path, options);
+            }
+            r.files = files;
+            return files;
+          },
+          "folder"_a, py::kw_only(), "figures"_a = true,
+          "Write every output `erlangen structure -o FOLDER` writes (structure.json last); returns the files' names")
       .def("__repr__", [](const StructureResult& r) {
-        return "<erlangen.Structure genus " + std::to_string(r.s.genus) + ", " + geometry_name(r.s) + ", " + status_name(r.s.status) + ">";
+        return "<erlangen.Structure genus " + std::to_string(r.s.genus) + ", " + geometry_name(r.s) + ", " +
+               status_name(r.s.status) + ">";
       });
 }

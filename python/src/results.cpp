@@ -74,7 +74,8 @@ py::array_t<double> vertices_array(Index count, const Point& point) {
 }
 
 // Per face of `faces` (of `mesh`): its corners' positions in the ascending vertex list `vertices`.
-py::array_t<std::int64_t> chart_corners(const HalfedgeMesh& mesh, const std::vector<Index>& faces, const std::vector<Index>& vertices) {
+py::array_t<std::int64_t> chart_corners(const HalfedgeMesh& mesh, const std::vector<Index>& faces,
+                                        const std::vector<Index>& vertices) {
   auto a = index_array({py::ssize_t(faces.size()), 3});
   for (std::size_t k = 0; k < faces.size(); ++k) {
     const Triangle t = mesh.face_vertices(faces[k]);
@@ -92,7 +93,8 @@ py::array_t<std::int64_t> chart_corners(const HalfedgeMesh& mesh, const std::vec
 // mirror copies) are taken.
 template <typename Value>
 py::array_t<double> per_input_vertex(const InputMesh& input, Index count, int width, const Value& value) {
-  auto a = width == 1 ? real_array({py::ssize_t(input.input_vertices)}) : real_array({py::ssize_t(input.input_vertices), width});
+  auto a = width == 1 ? real_array({py::ssize_t(input.input_vertices)})
+                      : real_array({py::ssize_t(input.input_vertices), width});
   std::fill(a.mutable_data(), a.mutable_data() + a.size(), kNaN);
   const Index n = std::min<Index>(count, input.surface.mesh.vertex_count());
   for (Index v = 0; v < n; ++v) value(v, a.mutable_data() + std::size_t(width) * std::size_t(input_vertex(input, v)));
@@ -114,10 +116,11 @@ py::object basis_record(const StructureResult& r, const CanonicalBasis& basis) {
       for (Index v : loop.vertices) p.push_back(positions[std::size_t(v)]);
       points = points_array(p);
     }
-    loops.append(record(py::dict("name"_a = basis.names[i], "vertices"_a = vertices, "points"_a = points, "length"_a = loop.length,
-                                 "refined_vertices"_a = index_values(loop.vertices))));
+    loops.append(record(py::dict("name"_a = basis.names[i], "vertices"_a = vertices, "points"_a = points,
+                                 "length"_a = loop.length, "refined_vertices"_a = index_values(loop.vertices))));
   }
-  return record(py::dict("names"_a = basis.names, "base_vertex"_a = input_vertex(*r.input, map.vertex[std::size_t(basis.base_vertex)]),
+  return record(py::dict("names"_a = basis.names,
+                         "base_vertex"_a = input_vertex(*r.input, map.vertex[std::size_t(basis.base_vertex)]),
                          "loops"_a = loops));
 }
 
@@ -145,7 +148,8 @@ py::dict domain_fields(const StructureResult& r, const FundamentalDomain& domain
     std::vector<Index> vertices;
     for (Index h : side.halfedges) vertices.push_back(domain.disk.tail(h));
     if (!side.halfedges.empty()) vertices.push_back(domain.disk.head(side.halfedges.back()));
-    sides.append(record(py::dict("label"_a = side.label, "partner"_a = side.partner, "vertices"_a = index_values(vertices))));
+    sides.append(
+        record(py::dict("label"_a = side.label, "partner"_a = side.partner, "vertices"_a = index_values(vertices))));
   }
   fields["sides"] = sides;
   return fields;
@@ -190,8 +194,8 @@ py::object metric_u(const MetricResult& m) {
 py::object metric_history(const MetricResult& m) {
   py::list history;
   for (const FlowIterate& it : m.u->flow.history)
-    history.append(py::dict("iteration"_a = it.iteration, "max_curvature_error"_a = it.max_curvature_error, "energy"_a = it.energy,
-                            "step"_a = it.step, "seconds"_a = it.seconds));
+    history.append(py::dict("iteration"_a = it.iteration, "max_curvature_error"_a = it.max_curvature_error,
+                            "energy"_a = it.energy, "step"_a = it.step, "seconds"_a = it.seconds));
   return history;
 }
 
@@ -220,7 +224,8 @@ py::object structure_group(const StructureResult& r) {
   }
   return record(py::dict("names"_a = group.names, "su11"_a = su11, "klein"_a = klein, "traces"_a = traces,
                          "translation_lengths"_a = lengths, "rotation"_a = rotation, "z0"_a = z0,
-                         "relation_residual"_a = group.relation_residual, "max_side_mismatch"_a = group.max_side_mismatch));
+                         "relation_residual"_a = group.relation_residual,
+                         "max_side_mismatch"_a = group.max_side_mismatch));
 }
 
 py::object structure_basis(const StructureResult& r) {
@@ -234,7 +239,9 @@ py::object structure_domain(const StructureResult& r) {
   if (const HyperbolicStructure* h = r.s.hyperbolic()) {
     const HyperbolicLayout& layout = h->layout;
     py::dict fields = domain_fields(r, h->domain);
-    const auto poincare = [&](Index v) { return Eigen::Vector2d(layout.poincare[std::size_t(v)].real(), layout.poincare[std::size_t(v)].imag()); };
+    const auto poincare = [&](Index v) {
+      return Eigen::Vector2d(layout.poincare[std::size_t(v)].real(), layout.poincare[std::size_t(v)].imag());
+    };
     const auto klein = [&](Index v) {
       const HyperboloidPoint& p = layout.hyperboloid[std::size_t(v)];
       return Eigen::Vector2d(p.x() / p.z(), p.y() / p.z());
@@ -270,8 +277,9 @@ py::object structure_atlas(const StructureResult& r) {
         const Eigen::Vector3d x = klein_homogeneous(c.coordinates[k]);
         for (int i = 0; i < 3; ++i) klein.mutable_data()[3 * k + std::size_t(i)] = x[i];
       }
-      charts.append(record(py::dict("name"_a = c.name, "faces"_a = index_values(c.faces), "vertices"_a = index_values(c.vertices),
-                                    "poincare"_a = poincare, "klein"_a = klein, "corners"_a = chart_corners(refined, c.faces, c.vertices),
+      charts.append(record(py::dict("name"_a = c.name, "faces"_a = index_values(c.faces),
+                                    "vertices"_a = index_values(c.vertices), "poincare"_a = poincare, "klein"_a = klein,
+                                    "corners"_a = chart_corners(refined, c.faces, c.vertices),
                                     "origin"_a = matrix_array(c.origin.cast<double>()), "injective"_a = c.injective,
                                     "seam_mismatch"_a = c.seam_mismatch)));
     }
@@ -279,10 +287,10 @@ py::object structure_atlas(const StructureResult& r) {
       const Su11Lift lift = su11_lift(t.quad_map);
       auto su11 = complex_array({2, 2});
       write_su11(su11.mutable_data(), lift.a, lift.b);
-      transitions.append(record(py::dict("source"_a = t.from, "target"_a = t.to, "word"_a = word_string(h->group, t.word),
-                                         "klein"_a = matrix_array(t.map), "su11"_a = su11, "shared_faces"_a = t.shared_faces,
-                                         "shared_vertices"_a = t.shared_vertices, "residual"_a = t.residual,
-                                         "klein_residual"_a = t.klein_residual)));
+      transitions.append(record(py::dict(
+          "source"_a = t.from, "target"_a = t.to, "word"_a = word_string(h->group, t.word),
+          "klein"_a = matrix_array(t.map), "su11"_a = su11, "shared_faces"_a = t.shared_faces,
+          "shared_vertices"_a = t.shared_vertices, "residual"_a = t.residual, "klein_residual"_a = t.klein_residual)));
     }
     return record(py::dict("kind"_a = "hyperbolic", "charts"_a = charts, "transitions"_a = transitions,
                            "covers_every_face"_a = atlas.covers_every_face, "all_injective"_a = atlas.all_injective,
@@ -296,19 +304,22 @@ py::object structure_atlas(const StructureResult& r) {
       // The chart's vertices in ascending order for the corner table (they are listed as placed).
       std::vector<std::size_t> order(c.vertices.size());
       for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
-      std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return c.vertices[a] < c.vertices[b]; });
+      std::sort(order.begin(), order.end(),
+                [&](std::size_t a, std::size_t b) { return c.vertices[a] < c.vertices[b]; });
       std::vector<Index> vertices;
       std::vector<Eigen::Vector2d> coordinates;
       for (std::size_t k : order) vertices.push_back(c.vertices[k]), coordinates.push_back(c.coordinates[k]);
-      charts.append(record(py::dict("name"_a = c.name, "faces"_a = index_values(c.faces), "vertices"_a = index_values(vertices),
-                                    "flat"_a = points_array(coordinates), "corners"_a = chart_corners(refined, c.faces, vertices),
-                                    "folded_faces"_a = index_values(c.folded_faces))));
+      charts.append(
+          record(py::dict("name"_a = c.name, "faces"_a = index_values(c.faces), "vertices"_a = index_values(vertices),
+                          "flat"_a = points_array(coordinates), "corners"_a = chart_corners(refined, c.faces, vertices),
+                          "folded_faces"_a = index_values(c.folded_faces))));
     }
     for (const AffineTransition& t : f->atlas.transitions) {
       auto lattice = index_array({2});
       lattice.mutable_data()[0] = t.lattice[0], lattice.mutable_data()[1] = t.lattice[1];
-      transitions.append(record(py::dict("source"_a = t.from, "target"_a = t.to, "lattice"_a = lattice, "matrix"_a = matrix_array(t.matrix),
-                                         "shared_vertices"_a = t.shared_vertices, "residual"_a = t.max_residual)));
+      transitions.append(record(py::dict("source"_a = t.from, "target"_a = t.to, "lattice"_a = lattice,
+                                         "matrix"_a = matrix_array(t.matrix), "shared_vertices"_a = t.shared_vertices,
+                                         "residual"_a = t.max_residual)));
     }
     return record(py::dict("kind"_a = "affine", "charts"_a = charts, "transitions"_a = transitions,
                            "max_transition_residual"_a = f->atlas.max_transition_residual,
@@ -328,7 +339,8 @@ py::object structure_atlas(const StructureResult& r) {
                                          "shared_vertices"_a = t.shared_vertices, "residual"_a = t.max_residual)));
     std::vector<Index> face_chart(atlas.face_chart.values.begin(), atlas.face_chart.values.end());
     return record(py::dict("kind"_a = "projective_cube", "charts"_a = charts, "transitions"_a = transitions,
-                           "face_chart"_a = index_values(face_chart), "max_transition_residual"_a = atlas.max_transition_residual));
+                           "face_chart"_a = index_values(face_chart),
+                           "max_transition_residual"_a = atlas.max_transition_residual));
   }
   return py::none();
 }
@@ -353,7 +365,8 @@ py::object structure_cover(const StructureResult& r) {
     std::copy(t.boundary.begin(), t.boundary.end(), boundary.mutable_data());
     boundaries.append(boundary);
   }
-  return record(py::dict("words"_a = words, "su11"_a = su11, "klein"_a = klein, "layers"_a = layers, "boundaries"_a = boundaries,
+  return record(py::dict("words"_a = words, "su11"_a = su11, "klein"_a = klein, "layers"_a = layers,
+                         "boundaries"_a = boundaries,
                          "max_shared_side_mismatch"_a = h->cover.max_shared_side_mismatch));
 }
 
@@ -363,8 +376,9 @@ py::object structure_geodesic_domain(const StructureResult& r) {
   const GeodesicDomain& g = h->geodesic;
   auto corners = complex_array({py::ssize_t(g.corners.size())});
   for (std::size_t k = 0; k < g.corners.size(); ++k) corners.mutable_data()[k] = hyperboloid_to_poincare(g.corners[k]);
-  return record(py::dict("corners"_a = corners, "labels"_a = g.labels, "interior_angles"_a = real_values(g.interior_angles),
-                         "area"_a = g.area, "max_side_mismatch"_a = g.max_side_mismatch));
+  return record(py::dict("corners"_a = corners, "labels"_a = g.labels,
+                         "interior_angles"_a = real_values(g.interior_angles), "area"_a = g.area,
+                         "max_side_mismatch"_a = g.max_side_mismatch));
 }
 
 // ---- genus 1 ----
@@ -416,8 +430,9 @@ py::object structure_distortion(const StructureResult& r) {
   const SphericalStructure* sp = r.s.spherical();
   if (!sp || !r.s.ok()) return py::none();
   const SphericalUniformization& map = sp->map;
-  return record(py::dict("angle_error_mean"_a = map.angle_distortion.mean, "angle_error_max"_a = map.angle_distortion.max,
-                         "angle_error_rms"_a = map.angle_distortion.rms, "max_log_cross_ratio_error"_a = map.max_log_cross_ratio_error,
+  return record(py::dict("angle_error_mean"_a = map.angle_distortion.mean,
+                         "angle_error_max"_a = map.angle_distortion.max, "angle_error_rms"_a = map.angle_distortion.rms,
+                         "max_log_cross_ratio_error"_a = map.max_log_cross_ratio_error,
                          "inverted_faces"_a = map.inverted_faces, "centroid_norm"_a = map.centroid.norm()));
 }
 

@@ -22,7 +22,7 @@ struct InputMesh {
   Index input_vertices = 0;  // rows of V (or the file's vertices), the numbering of every output
   Index input_faces = 0;     // rows of F (or the file's triangles)
   bool has_positions = true;
-  std::string source;        // names the mesh in messages
+  std::string source;  // names the mesh in messages
 };
 
 // uniformize()'s result, or the metric inside a structure (then `owner` keeps it alive).
@@ -39,9 +39,9 @@ struct MetricResult {
 struct StructureResult {
   std::shared_ptr<const InputMesh> input;
   SurfaceStructure s;
-  double load_seconds = 0;   // reading and validating the input, as the CLI's "load"
-  Stopwatch started;         // when structure() was called: write()'s totals count from here
-  std::vector<std::string> files;  // what the last write() wrote, for to_dict()
+  double load_seconds = 0;                  // reading and validating the input, as the CLI's "load"
+  Stopwatch started;                        // when structure() was called: write()'s totals count from here
+  std::vector<std::string> files;           // what the last write() wrote, for to_dict()
   std::map<std::string, py::object> cache;  // records made once, on first access
 };
 

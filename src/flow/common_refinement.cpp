@@ -59,7 +59,9 @@ void rewrite_route(const HalfedgeMesh& m, const FlipQuadrilateral& q, EdgeRoute&
   if (route.coincident != kInvalidIndex) return;
   const std::vector<Index>& c = route.crossed;
   const std::size_t n = c.size();
-  auto face_at = [&](std::size_t k) -> Index { return k == 0 ? m.face(route.start) : m.face(HalfedgeMesh::twin(c[k - 1])); };
+  auto face_at = [&](std::size_t k) -> Index {
+    return k == 0 ? m.face(route.start) : m.face(HalfedgeMesh::twin(c[k - 1]));
+  };
   std::vector<Index> out;
   out.reserve(n + 2);
   EdgeRoute next = route;
@@ -117,7 +119,9 @@ void rewrite_route(const HalfedgeMesh& m, const FlipQuadrilateral& q, EdgeRoute&
 
 // ---- Geometry -------------------------------------------------------------------------------
 
-double minkowski(const Eigen::Vector3d& a, const Eigen::Vector3d& b) { return a.x() * b.x() + a.y() * b.y() - a.z() * b.z(); }
+double minkowski(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+  return a.x() * b.x() + a.y() * b.y() - a.z() * b.z();
+}
 
 // Penner coordinate of a final length: l = e^{lambda/2} is the side of the chord triangle.
 double log_length(double l, Background background) {
@@ -334,16 +338,19 @@ CommonRefinement common_refinement(const HalfedgeMesh& input, const HalfedgeMesh
   }
   for (Index e = 0; e < edges; ++e)
     if (bad[std::size_t(e)])
-      return fail("input edge " + std::to_string(e) +
-                  " does not join its ends or cross its T' edges inside them when developed (tracking or rounding failed)");
+      return fail(
+          "input edge " + std::to_string(e) +
+          " does not join its ends or cross its T' edges inside them when developed (tracking or rounding failed)");
 
   // Order the crossings along each T' edge (halfedge 2e).
   std::vector<std::vector<Index>> along(static_cast<std::size_t>(m.edge_count()));
-  for (Index x = 0; x < Index(result.crossings.size()); ++x) along[std::size_t(result.crossings[x].final_edge)].push_back(x);
+  for (Index x = 0; x < Index(result.crossings.size()); ++x)
+    along[std::size_t(result.crossings[x].final_edge)].push_back(x);
   std::vector<Index> position(result.crossings.size(), 0);
   for (Index e = 0; e < m.edge_count(); ++e) {
     auto& list = along[std::size_t(e)];
-    std::sort(list.begin(), list.end(), [&](Index x, Index y) { return result.crossings[x].t < result.crossings[y].t; });
+    std::sort(list.begin(), list.end(),
+              [&](Index x, Index y) { return result.crossings[x].t < result.crossings[y].t; });
     for (std::size_t k = 0; k < list.size(); ++k) {
       position[std::size_t(list[k])] = Index(k);
       if (k > 0 && !(result.crossings[list[k]].t > result.crossings[list[k - 1]].t))
@@ -409,8 +416,8 @@ CommonRefinement common_refinement(const HalfedgeMesh& input, const HalfedgeMesh
   // on the left: arriving at v from u, leave to the neighbour with the largest counter-clockwise
   // offset below u's. Each piece is fanned from its first point.
   std::vector<Triangle> triangles;
-  std::vector<Index> corner_edge;       // per corner: its refinement edge id
-  std::vector<double> corner_length;    // per corner: the length of its edge
+  std::vector<Index> corner_edge;     // per corner: its refinement edge id
+  std::vector<double> corner_length;  // per corner: the length of its edge
   const Index n_vertices = input.vertex_count();
   for (Index f = 0; f < faces; ++f) {
     const Index size = base[std::size_t(f)][3];
@@ -498,12 +505,14 @@ CommonRefinement common_refinement(const HalfedgeMesh& input, const HalfedgeMesh
         const std::size_t len = cycle.size();
         for (std::size_t k = 1; k + 1 < len; ++k) {
           const Index corners[3] = {cycle[0], cycle[k], cycle[k + 1]};
-          triangles.push_back({vertex[std::size_t(corners[0])], vertex[std::size_t(corners[1])], vertex[std::size_t(corners[2])]});
+          triangles.push_back(
+              {vertex[std::size_t(corners[0])], vertex[std::size_t(corners[1])], vertex[std::size_t(corners[2])]});
           const Index inner_prev = k == 1 ? step_id[0] : next_id - 1;
           const Index inner_next = k + 2 == len ? step_id[len - 1] : next_id++;
           corner_edge.push_back(inner_prev), corner_edge.push_back(step_id[k]), corner_edge.push_back(inner_next);
           for (int c = 0; c < 3; ++c)
-            corner_length.push_back(frame.distance(point[std::size_t(corners[c])], point[std::size_t(corners[(c + 1) % 3])]));
+            corner_length.push_back(
+                frame.distance(point[std::size_t(corners[c])], point[std::size_t(corners[(c + 1) % 3])]));
           result.input_face.push_back(label);
           result.final_face.push_back(f);
         }
@@ -577,7 +586,8 @@ CommonRefinement common_refinement(const HalfedgeMesh& input, const HalfedgeMesh
             found = j, p[k] = (1 - tau) * q[j] + tau * q[(j + 1) % 3];
           }
       }
-      if (found < 0) return fail("refinement vertex " + std::to_string(v) + " is not on its input face " + std::to_string(face));
+      if (found < 0)
+        return fail("refinement vertex " + std::to_string(v) + " is not on its input face " + std::to_string(face));
     }
     for (int k = 0; k < 3; ++k) input_corner_length[std::size_t(3 * f + k)] = (p[(k + 1) % 3] - p[k]).norm();
   }
@@ -594,10 +604,12 @@ CommonRefinement common_refinement(const HalfedgeMesh& input, const HalfedgeMesh
     result.area += triangle_area_from_lengths(a, b, c, background);
   }
   for (Index v = 0; v < result.mesh.vertex_count(); ++v)
-    if (!result.mesh.is_boundary_vertex(v)) result.max_curvature_error = std::max(result.max_curvature_error, std::abs(2 * std::numbers::pi - angle_sum[v]));
+    if (!result.mesh.is_boundary_vertex(v))
+      result.max_curvature_error = std::max(result.max_curvature_error, std::abs(2 * std::numbers::pi - angle_sum[v]));
   result.geometry_seconds = clock.seconds();
   if (!(result.max_curvature_error <= curvature_tolerance * 2 * std::numbers::pi))
-    return fail("the common refinement has an angle-sum defect of " + std::to_string(result.max_curvature_error) + " rad");
+    return fail("the common refinement has an angle-sum defect of " + std::to_string(result.max_curvature_error) +
+                " rad");
   result.valid = true;
   return result;
 }

@@ -19,7 +19,9 @@ bool ConformalMetricProblem::triangles_valid(const EdgeData<double>& l) const {
   return true;
 }
 
-bool ConformalMetricProblem::valid(const Eigen::VectorXd& u) const { return u.allFinite() && triangles_valid(lengths(u)); }
+bool ConformalMetricProblem::valid(const Eigen::VectorXd& u) const {
+  return u.allFinite() && triangles_valid(lengths(u));
+}
 
 Eigen::VectorXd ConformalMetricProblem::curvature(const Eigen::VectorXd& u) const {
   const HalfedgeMesh& m = *mesh_;
@@ -30,8 +32,8 @@ Eigen::VectorXd ConformalMetricProblem::curvature(const Eigen::VectorXd& u) cons
   for (Index f = 0; f < m.face_count(); ++f) {
     const Index h0 = m.face_halfedge(f), h1 = m.next(h0), h2 = m.next(h1);
     // Side k is opposite vertex k = tail(h_k): it is edge(h_{k+1}).
-    angles[f] = corner_angles_from_lengths(l[HalfedgeMesh::edge(h1)], l[HalfedgeMesh::edge(h2)], l[HalfedgeMesh::edge(h0)],
-                                           background_);
+    angles[f] = corner_angles_from_lengths(l[HalfedgeMesh::edge(h1)], l[HalfedgeMesh::edge(h2)],
+                                           l[HalfedgeMesh::edge(h0)], background_);
   }
   Eigen::VectorXd k(m.vertex_count());
   for (Index v = 0; v < m.vertex_count(); ++v) k[v] = m.is_boundary_vertex(v) ? std::numbers::pi : 2 * std::numbers::pi;
@@ -74,7 +76,9 @@ void ConformalMetricProblem::for_each_face_block(const Eigen::VectorXd& u, const
     double b[3][3];
   };
   std::vector<Block> blocks(m.face_count());
-  auto F = [bg](double x) { return bg == Background::Hyperbolic ? std::sinh(x) : bg == Background::Spherical ? std::sin(x) : x; };
+  auto F = [bg](double x) {
+    return bg == Background::Hyperbolic ? std::sinh(x) : bg == Background::Spherical ? std::sin(x) : x;
+  };
 #pragma omp parallel for schedule(static) if (m.face_count() >= kMinParallelItems)
   for (Index f = 0; f < m.face_count(); ++f) {
     const Index h[3] = {m.face_halfedge(f), m.next(m.face_halfedge(f)), m.prev(m.face_halfedge(f))};
@@ -114,7 +118,7 @@ void ConformalMetricProblem::for_each_face_block(const Eigen::VectorXd& u, const
 Eigen::SparseMatrix<double> ConformalMetricProblem::hessian(const Eigen::VectorXd& u) const {
   std::vector<Eigen::Triplet<double>> triplets;
   triplets.reserve(9 * mesh_->face_count());
-  for_each_face_block(u, [&](Index, const std::array<Index, 3>& v, const double (&b)[3][3]) {
+  for_each_face_block(u, [&](Index, const std::array<Index, 3>& v, const double(&b)[3][3]) {
     for (int i = 0; i < 3; ++i)
       for (int j = 0; j < 3; ++j) triplets.emplace_back(v[i], v[j], b[i][j]);
   });

@@ -68,8 +68,8 @@ double turning_angle(const HalfedgeMesh& m, const EdgeData<double>& l, Index fro
 
 }  // namespace
 
-std::vector<Eigen::Vector3d> developed_path(const HalfedgeMesh& m, const EdgeData<double>& l, const std::vector<Index>& path,
-                                            Background background) {
+std::vector<Eigen::Vector3d> developed_path(const HalfedgeMesh& m, const EdgeData<double>& l,
+                                            const std::vector<Index>& path, Background background) {
   // Each halfedge's frame (tail at the origin, head on the positive x axis, face on the left)
   // follows from the previous one's by a translation along it and a rotation by pi plus the
   // turning angle, both computed at the origin, as hyperbolic_layout.hpp builds its frames.

@@ -24,8 +24,8 @@ double corner_term(double x, double y) { return x / y + y / x - 1 / (x * y); }
 
 // The two corner terms of edge e's criterion; each is 2 cos of the opposite angle for a valid
 // Euclidean (chord) triangle. Ratios e^{(lambda_x - lambda_e)/2} keep it free of overflow.
-std::array<double, 2> criterion_terms(const HalfedgeMesh& mesh, const EdgeData<double>& lambda, const Eigen::VectorXd& u,
-                                      Index e) {
+std::array<double, 2> criterion_terms(const HalfedgeMesh& mesh, const EdgeData<double>& lambda,
+                                      const Eigen::VectorXd& u, Index e) {
   const Index h = 2 * e, t = 2 * e + 1;
   const double le = scaled_log_length(mesh, lambda, u, h);
   auto ratio = [&](Index g) { return std::exp(0.5 * (scaled_log_length(mesh, lambda, u, g) - le)); };

@@ -81,7 +81,8 @@ VertexData<double> quad_curvature(const HalfedgeMesh& mesh, const EdgeData<Quad>
 }
 
 QuadFlatMetric polish_flat_metric_in_quad(const HalfedgeMesh& mesh, const EdgeData<double>& lengths,
-                                          const std::vector<Index>& fixed_vertices, const QuadFlatMetricOptions& options) {
+                                          const std::vector<Index>& fixed_vertices,
+                                          const QuadFlatMetricOptions& options) {
   QuadFlatMetric result;
   result.length = EdgeData<Quad>(mesh);
   for (Index e = 0; e < mesh.edge_count(); ++e) result.length[e] = lengths[e];
@@ -101,11 +102,12 @@ QuadFlatMetric polish_flat_metric_in_quad(const HalfedgeMesh& mesh, const EdgeDa
   std::vector<Eigen::Triplet<double>> lower;
   lower.reserve(6 * std::size_t(mesh.face_count()));
   problem.for_each_face_block(Eigen::VectorXd::Zero(mesh.vertex_count()),
-                              [&](Index, const std::array<Index, 3>& v, const double (&b)[3][3]) {
+                              [&](Index, const std::array<Index, 3>& v, const double(&b)[3][3]) {
                                 for (int r = 0; r < 3; ++r)
                                   for (int c = 0; c < 3; ++c) {
                                     const Index i = free_index[v[r]], j = free_index[v[c]];
-                                    if (i != kInvalidIndex && j != kInvalidIndex && i >= j) lower.emplace_back(i, j, b[r][c]);
+                                    if (i != kInvalidIndex && j != kInvalidIndex && i >= j)
+                                      lower.emplace_back(i, j, b[r][c]);
                                   }
                               });
   Eigen::SparseMatrix<double> H(free_count, free_count);

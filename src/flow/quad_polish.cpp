@@ -40,8 +40,8 @@ VertexData<Quad> hyperbolic_curvature(const HalfedgeMesh& mesh, const EdgeData<Q
   for (Index f = 0; f < mesh.face_count(); ++f) {
     const Index h0 = mesh.face_halfedge(f), h1 = mesh.next(h0), h2 = mesh.next(h1);
     // Corner k is opposite side k: side h0 is opposite tail(h2), h1 opposite tail(h0), h2 opposite tail(h1).
-    const std::array<QuadCorner, 3> corner = hyperbolic_corners(lengths[HalfedgeMesh::edge(h0)], lengths[HalfedgeMesh::edge(h1)],
-                                                                 lengths[HalfedgeMesh::edge(h2)]);
+    const std::array<QuadCorner, 3> corner = hyperbolic_corners(
+        lengths[HalfedgeMesh::edge(h0)], lengths[HalfedgeMesh::edge(h1)], lengths[HalfedgeMesh::edge(h2)]);
     k[mesh.tail(h2)] -= corner[0].angle;
     k[mesh.tail(h0)] -= corner[1].angle;
     k[mesh.tail(h1)] -= corner[2].angle;
@@ -62,8 +62,8 @@ QuadPolishedMetric polish_hyperbolic_metric(const HalfedgeMesh& mesh, const Edge
   auto finish = [&]() -> QuadPolishedMetric {
     result.converged = result.max_curvature_after <= options.tolerance;
     if (!result.converged && result.reason.empty())
-      result.reason = "max |K| " + std::to_string(result.max_curvature_after) + " after " + std::to_string(result.steps) +
-                      " quadruple-precision Newton steps";
+      result.reason = "max |K| " + std::to_string(result.max_curvature_after) + " after " +
+                      std::to_string(result.steps) + " quadruple-precision Newton steps";
     for (Index e = 0; e < mesh.edge_count(); ++e)
       result.max_relative_change =
           std::max(result.max_relative_change, double(fabsq(result.lengths[e] - base[e]) / base[e]));
@@ -97,7 +97,8 @@ QuadPolishedMetric polish_hyperbolic_metric(const HalfedgeMesh& mesh, const Edge
 }
 
 Outcome QuadPolishedMetric::outcome() const {
-  return converged ? Outcome::success() : Outcome::failure(Status::NotConverged, "quadruple-precision polish: " + reason);
+  return converged ? Outcome::success()
+                   : Outcome::failure(Status::NotConverged, "quadruple-precision polish: " + reason);
 }
 
 }  // namespace erlangen

@@ -72,7 +72,7 @@ class FlowSolver {
     if (slots_.empty()) build_pattern();
     std::fill(lower_.valuePtr(), lower_.valuePtr() + lower_.nonZeros(), 0.0);
     double* values = lower_.valuePtr();
-    problem_.for_each_face_block(u, [&](Index f, const std::array<Index, 3>&, const double (&b)[3][3]) {
+    problem_.for_each_face_block(u, [&](Index f, const std::array<Index, 3>&, const double(&b)[3][3]) {
       const Index* slot = &slots_[6 * f];
       for (int i = 0; i < 3; ++i)
         if (slot[i] >= 0) values[slot[i]] += b[i][i];
@@ -131,7 +131,8 @@ class FlowSolver {
     std::vector<Eigen::Triplet<double>> triplets;
     triplets.reserve(lower_.nonZeros() + missing.size());
     for (int k = 0; k < lower_.outerSize(); ++k)
-      for (Eigen::SparseMatrix<double>::InnerIterator it(lower_, k); it; ++it) triplets.emplace_back(it.row(), it.col(), 0.0);
+      for (Eigen::SparseMatrix<double>::InnerIterator it(lower_, k); it; ++it)
+        triplets.emplace_back(it.row(), it.col(), 0.0);
     for (const auto& e : missing) triplets.emplace_back(e[0], e[1], 0.0);
     lower_ = Eigen::SparseMatrix<double>(free_count_, free_count_);
     lower_.setFromTriplets(triplets.begin(), triplets.end());
@@ -172,7 +173,8 @@ FlowResult ricci_flow(ConformalMetricProblem& problem, const Eigen::VectorXd& in
       (background == Background::Hyperbolic && chi >= 0) || (background == Background::Euclidean && chi != 0);
   if ((!dirichlet && gauss_bonnet_fails) || background == Background::Spherical) {
     result.status = FlowStatus::NoSolution;
-    result.reason = std::string("no ") + background_name(background) + " metric with zero curvature exists on a surface with Euler characteristic " +
+    result.reason = std::string("no ") + background_name(background) +
+                    " metric with zero curvature exists on a surface with Euler characteristic " +
                     std::to_string(int(chi));
     return result;
   }
@@ -325,9 +327,10 @@ FlowResult ricci_flow(ConformalMetricProblem& problem, const Eigen::VectorXd& in
       // Plain Newton (no reuse) takes a chord step with the last step's factor instead, as good
       // from there.
       const double polish_forcing = std::max(1e-5, landing / error);
-      const Eigen::VectorXd polish = options.reuse_cg_iterations <= 0 && cholesky.factorized()
-                                         ? Eigen::VectorXd(cholesky.solve(-restrict(k)))
-                                         : newton_step(hessian(u), -restrict(k), error, polish_forcing, /*polish=*/true);
+      const Eigen::VectorXd polish =
+          options.reuse_cg_iterations <= 0 && cholesky.factorized()
+              ? Eigen::VectorXd(cholesky.solve(-restrict(k)))
+              : newton_step(hessian(u), -restrict(k), error, polish_forcing, /*polish=*/true);
       if (polish.size() == 0) break;
       const Eigen::VectorXd candidate = u + extend(polish);
       if (!valid(candidate)) break;
@@ -340,12 +343,14 @@ FlowResult ricci_flow(ConformalMetricProblem& problem, const Eigen::VectorXd& in
     }
     if (iteration >= max_iterations) {
       result.status = FlowStatus::MaxIterations;
-      result.reason = "stopped after " + std::to_string(max_iterations) + " iterations with max |K| = " + std::to_string(error);
+      result.reason =
+          "stopped after " + std::to_string(max_iterations) + " iterations with max |K| = " + std::to_string(error);
       break;
     }
     if (options.max_seconds > 0 && clock.seconds() > options.max_seconds) {
       result.status = FlowStatus::TimeLimit;
-      result.reason = "stopped after " + std::to_string(options.max_seconds) + " s with max |K| = " + std::to_string(error);
+      result.reason =
+          "stopped after " + std::to_string(options.max_seconds) + " s with max |K| = " + std::to_string(error);
       break;
     }
 
@@ -431,7 +436,8 @@ FlowResult ricci_flow(ConformalMetricProblem& problem, const Eigen::VectorXd& in
       const Eigen::VectorXd k_candidate = curvature(candidate);
       const double delta = t / 6 * (slope + 4 * mid_slope + k_candidate.dot(direction));
       const bool armijo = delta <= 1e-4 * t * slope;
-      const bool below_rounding = std::abs(t * slope) < 1e-20 * (1 + std::abs(energy)) || max_abs(k_candidate) <= 0.5 * error;
+      const bool below_rounding =
+          std::abs(t * slope) < 1e-20 * (1 + std::abs(energy)) || max_abs(k_candidate) <= 0.5 * error;
       if (armijo || (options.method == FlowMethod::Newton && below_rounding)) {
         u = candidate;
         k = k_candidate;
@@ -450,8 +456,9 @@ FlowResult ricci_flow(ConformalMetricProblem& problem, const Eigen::VectorXd& in
       blocked_steps = step < 1e-4 ? blocked_steps + 1 : 0;
       if (blocked_steps >= 8) {
         result.status = FlowStatus::LineSearchFailed;
-        result.reason = "Newton's steps are blocked (8 steps below 1e-4 of the full step, max |K| = " + std::to_string(max_abs(k)) +
-                        "): triangles are about to degenerate on this fixed triangulation";
+        result.reason =
+            "Newton's steps are blocked (8 steps below 1e-4 of the full step, max |K| = " + std::to_string(max_abs(k)) +
+            "): triangles are about to degenerate on this fixed triangulation";
         ++iteration;
         result.history.push_back({iteration, max_abs(k), energy, step, clock.seconds()});
         break;
@@ -459,8 +466,8 @@ FlowResult ricci_flow(ConformalMetricProblem& problem, const Eigen::VectorXd& in
     }
     if (!accepted) {
       result.status = FlowStatus::LineSearchFailed;
-      result.reason = "iteration " + std::to_string(iteration) + ": no step decreased the energy (max |K| = " +
-                      std::to_string(error) + ")";
+      result.reason = "iteration " + std::to_string(iteration) +
+                      ": no step decreased the energy (max |K| = " + std::to_string(error) + ")";
       break;
     }
   }
@@ -473,8 +480,8 @@ FlowResult ricci_flow(ConformalMetricProblem& problem, const Eigen::VectorXd& in
   // still converges towards one is never stopped for its span. Vertex scaling with intrinsic
   // Delaunay flips has a solution for every closed surface and background (Gu, Luo, Sun, Wu 2018;
   // Springborn 2020): it is never judged so.
-  if ((result.status == FlowStatus::MaxIterations || result.status == FlowStatus::LineSearchFailed) && !convex_everywhere &&
-      u.size() > 0) {
+  if ((result.status == FlowStatus::MaxIterations || result.status == FlowStatus::LineSearchFailed) &&
+      !convex_everywhere && u.size() > 0) {
     Eigen::VectorXd sorted = u;
     std::nth_element(sorted.data(), sorted.data() + sorted.size() / 2, sorted.data() + sorted.size());
     Index smallest = 0;
@@ -498,7 +505,8 @@ FlowResult ricci_flow(ConformalMetricProblem& problem, const Eigen::VectorXd& in
   result.lengths = problem.lengths(u);
   result.radius = VertexData<double>(std::vector<double>(u.size(), 0.0));
   const Eigen::VectorXd all_curvature = dirichlet ? problem.curvature(u) : k;
-  result.curvature = VertexData<double>(std::vector<double>(all_curvature.data(), all_curvature.data() + all_curvature.size()));
+  result.curvature =
+      VertexData<double>(std::vector<double>(all_curvature.data(), all_curvature.data() + all_curvature.size()));
   result.max_curvature_error = max_abs(k);
   result.total_area = problem.total_area(u);
   result.seconds = clock.seconds();
@@ -518,8 +526,8 @@ FlowResult circle_packing_flow(const HalfedgeMesh& mesh, const CirclePacking& pa
   return result;
 }
 
-FlowResult vertex_scaling_flow(const HalfedgeMesh& mesh, const EdgeData<double>& euclidean_lengths, Background background,
-                               const FlowOptions& options, bool delaunay_flips) {
+FlowResult vertex_scaling_flow(const HalfedgeMesh& mesh, const EdgeData<double>& euclidean_lengths,
+                               Background background, const FlowOptions& options, bool delaunay_flips) {
   const double target_area = -2 * std::numbers::pi * mesh.euler_characteristic();
   const EdgeData<double> start = background == Background::Hyperbolic && target_area > 0
                                      ? hyperbolic_lengths_in_conformal_class(mesh, euclidean_lengths, target_area)

@@ -203,9 +203,10 @@ bool faces_outward(const QuadPoint& a, const QuadPoint& b, const QuadPoint& c) {
 // themselves, until no piece faces the centre or after max_rounds (a piece still inverted then
 // is reported; 6 rounds make at most 4^6 faces of one). Returns the faces split.
 template <class ToSphere>
-Index split_pieces_facing_the_centre(std::vector<Triangle>& tri, std::vector<Index>& twin, std::vector<Index>& input_face,
-                                     std::vector<Index>& final_face, std::vector<QuadPoint2>& plane, std::vector<QuadPoint>& x,
-                                     Index p, const ToSphere& to_sphere, int& rounds, int max_rounds = 6) {
+Index split_pieces_facing_the_centre(std::vector<Triangle>& tri, std::vector<Index>& twin,
+                                     std::vector<Index>& input_face, std::vector<Index>& final_face,
+                                     std::vector<QuadPoint2>& plane, std::vector<QuadPoint>& x, Index p,
+                                     const ToSphere& to_sphere, int& rounds, int max_rounds = 6) {
   Index split = 0;
   for (rounds = 0; rounds < max_rounds; ++rounds) {
     const Index corners = 3 * Index(tri.size());
@@ -275,7 +276,8 @@ Index split_pieces_facing_the_centre(std::vector<Triangle>& tri, std::vector<Ind
         ++split;
       } else {
         const Index m0 = mid[std::size_t(c0)], m1 = mid[std::size_t(c0 + 1)], m2 = mid[std::size_t(c0 + 2)];
-        const Index n0 = add(f, v[0], m0, m2), n1 = add(f, m0, v[1], m1), n2 = add(f, m2, m1, v[2]), n3 = add(f, m0, m1, m2);
+        const Index n0 = add(f, v[0], m0, m2), n1 = add(f, m0, v[1], m1), n2 = add(f, m2, m1, v[2]),
+                    n3 = add(f, m0, m1, m2);
         first[std::size_t(c0)] = n0, second[std::size_t(c0)] = n1;
         first[std::size_t(c0 + 1)] = n1 + 1, second[std::size_t(c0 + 1)] = n2 + 1;
         first[std::size_t(c0 + 2)] = n2 + 2, second[std::size_t(c0 + 2)] = n0 + 2;
@@ -292,7 +294,8 @@ Index split_pieces_facing_the_centre(std::vector<Triangle>& tri, std::vector<Ind
         glue(whole[std::size_t(c)], whole[std::size_t(t)]);
       }
     }
-    tri = std::move(new_tri), twin = std::move(new_twin), input_face = std::move(new_input), final_face = std::move(new_final);
+    tri = std::move(new_tri), twin = std::move(new_twin), input_face = std::move(new_input),
+    final_face = std::move(new_final);
   }
   return split;
 }
@@ -309,7 +312,8 @@ SphereRefinement refine_on_sphere(const HalfedgeMesh& mesh, const PuncturedDisk&
                                   const QuadFlatLayout& layout) {
   const Stopwatch clock;
   SphereRefinement result;
-  result.disk = common_refinement(disk.mesh, final_disk, flow.lengths, Background::Euclidean, flow.flip_log, disk_lengths, flow.u);
+  result.disk = common_refinement(disk.mesh, final_disk, flow.lengths, Background::Euclidean, flow.flip_log,
+                                  disk_lengths, flow.u);
   if (!result.disk.valid) return result;
   const CommonRefinement& r = result.disk;
   const Index V = mesh.vertex_count();
@@ -323,7 +327,8 @@ SphereRefinement refine_on_sphere(const HalfedgeMesh& mesh, const PuncturedDisk&
   for (std::size_t k = 0; k < r.crossings.size(); ++k) {
     const Index g = HalfedgeMesh::edge_halfedge(r.crossings[k].final_edge);
     const Quad t = r.crossings[k].t;
-    const QuadPoint2 w = (Quad(1) - t) * layout.position[std::size_t(final_disk.tail(g))] + t * layout.position[std::size_t(final_disk.head(g))];
+    const QuadPoint2 w = (Quad(1) - t) * layout.position[std::size_t(final_disk.tail(g))] +
+                         t * layout.position[std::size_t(final_disk.head(g))];
     plane[std::size_t(V) + k] = w;
     x[std::size_t(V) + k] = to_sphere(w);
   }
@@ -335,7 +340,8 @@ SphereRefinement refine_on_sphere(const HalfedgeMesh& mesh, const PuncturedDisk&
   for (Index f = 0; f < r.mesh.face_count(); ++f) {
     Index h = r.mesh.face_halfedge(f);
     Triangle t;
-    for (int k = 0; k < 3; ++k, h = r.mesh.next(h)) corner_of[std::size_t(h)] = 3 * f + k, t[k] = to_input(r.mesh.tail(h));
+    for (int k = 0; k < 3; ++k, h = r.mesh.next(h))
+      corner_of[std::size_t(h)] = 3 * f + k, t[k] = to_input(r.mesh.tail(h));
     triangles.push_back(t);
     result.input_face.push_back(disk.source_face[std::size_t(r.input_face[std::size_t(f)])]);
     result.final_face.push_back(r.final_face[std::size_t(f)]);
@@ -347,8 +353,7 @@ SphereRefinement refine_on_sphere(const HalfedgeMesh& mesh, const PuncturedDisk&
     const Index t = HalfedgeMesh::twin(h);
     if (r.mesh.is_boundary_halfedge(t))
       open[{to_input(r.mesh.tail(h)), to_input(r.mesh.head(h))}] = corner_of[std::size_t(h)];
-    else
-      twin[std::size_t(corner_of[std::size_t(h)])] = corner_of[std::size_t(t)];
+    else twin[std::size_t(corner_of[std::size_t(h)])] = corner_of[std::size_t(t)];
   }
   for (Index f = 0; f < mesh.face_count(); ++f) {
     if (disk.disk_face[std::size_t(f)] != kInvalidIndex) continue;
@@ -371,11 +376,12 @@ SphereRefinement refine_on_sphere(const HalfedgeMesh& mesh, const PuncturedDisk&
   }
   if (!open.empty()) {
     result.disk.valid = false;
-    result.disk.reason = "the puncture's star does not close the disk's refinement (" + std::to_string(open.size()) + " open edges)";
+    result.disk.reason =
+        "the puncture's star does not close the disk's refinement (" + std::to_string(open.size()) + " open edges)";
     return result;
   }
-  result.subdivided_pieces = split_pieces_facing_the_centre(triangles, twin, result.input_face, result.final_face, plane, x, p,
-                                                            to_sphere, result.subdivision_rounds);
+  result.subdivided_pieces = split_pieces_facing_the_centre(triangles, twin, result.input_face, result.final_face,
+                                                            plane, x, p, to_sphere, result.subdivision_rounds);
   result.mesh = HalfedgeMesh::from_glued_corners(triangles, Index(x.size()), twin);
   result.positions.resize(x.size());
   for (std::size_t v = 0; v < x.size(); ++v)
@@ -539,8 +545,8 @@ SphericalUniformization map_punctured_at(const HalfedgeMesh& mesh, const EdgeDat
   result.centering_iterations = centred.iterations;
   result.centered = centred.converged;
   if (!centred.converged) {
-    result.reason = "Möbius centering did not converge (|centroid| = " + std::to_string(centred.centroid.norm()) + " after " +
-                    std::to_string(centred.iterations) + " iterations)";
+    result.reason = "Möbius centering did not converge (|centroid| = " + std::to_string(centred.centroid.norm()) +
+                    " after " + std::to_string(centred.iterations) + " iterations)";
     return result;
   }
   const std::vector<QuadPoint>& x = centred.quad_points;
@@ -559,7 +565,8 @@ SphericalUniformization map_punctured_at(const HalfedgeMesh& mesh, const EdgeDat
         [&](const QuadPoint2& w) -> QuadPoint {
           const QuadPoint q = project(w);  // normalized first, as mobius_center does
           return apply_mobius_boost(centred.map, q / quad_sqrt(q.squaredNorm()));
-        }, layout);
+        },
+        layout);
     result.refinement_used = result.refinement->disk.valid;
     if (result.refinement_used) result.inverted_faces = result.refinement->inverted_pieces;
   }
@@ -571,7 +578,8 @@ SphericalUniformization map_punctured_at(const HalfedgeMesh& mesh, const EdgeDat
 #pragma omp parallel for schedule(static) if (mesh.edge_count() >= kMinParallelItems)
   for (Index e = 0; e < mesh.edge_count(); ++e) {
     const Index g = HalfedgeMesh::edge_halfedge(e);
-    result.image_lengths[e] = std::sqrt(double((x[mesh.tail(g)] - x[mesh.head(g)]).squaredNorm()));  // as exact as quad's root rounded
+    result.image_lengths[e] =
+        std::sqrt(double((x[mesh.tail(g)] - x[mesh.head(g)]).squaredNorm()));  // as exact as quad's root rounded
   }
   result.quad_seconds = quad_clock.seconds();
   result.angle_distortion = corner_angle_distortion(mesh, lengths, result.image_lengths);
@@ -605,19 +613,22 @@ SphericalUniformization map_punctured_at(const HalfedgeMesh& mesh, const EdgeDat
 SphericalUniformization uniformize_sphere(const HalfedgeMesh& mesh, const EdgeData<double>& lengths,
                                           const SphericalUniformizationOptions& options) {
   if (mesh.boundary_loop_count() != 0 || mesh.euler_characteristic() != 2)
-    throw TopologyError("the map to the sphere needs a closed surface of genus 0 (Euler characteristic 2), this one has " +
-                        std::to_string(mesh.boundary_loop_count()) + " boundary loops and Euler characteristic " +
-                        std::to_string(mesh.euler_characteristic()));
+    throw TopologyError(
+        "the map to the sphere needs a closed surface of genus 0 (Euler characteristic 2), this one has " +
+        std::to_string(mesh.boundary_loop_count()) + " boundary loops and Euler characteristic " +
+        std::to_string(mesh.euler_characteristic()));
   if (options.puncture_vertex) {
     const Index p = *options.puncture_vertex;
-    if (p < 0 || p >= mesh.vertex_count()) throw std::invalid_argument("puncture vertex " + std::to_string(p) + " out of range");
+    if (p < 0 || p >= mesh.vertex_count())
+      throw std::invalid_argument("puncture vertex " + std::to_string(p) + " out of range");
     return map_punctured_at(mesh, lengths, options, p);
   }
   // The link edges are the disk's boundary and cannot flip, so a triangle whose longest side is a
   // link edge can still degenerate with flips. The next punctures
   // by margin are tried then, with flips from the start (the fixed flow failed already).
   for (Index v : options.puncture_candidates)
-    if (v < 0 || v >= mesh.vertex_count()) throw std::invalid_argument("puncture candidate " + std::to_string(v) + " out of range");
+    if (v < 0 || v >= mesh.vertex_count())
+      throw std::invalid_argument("puncture candidate " + std::to_string(v) + " out of range");
   const std::vector<Index> candidates =
       options.puncture_candidates.empty() ? ranked_punctures(mesh, lengths, 3) : options.puncture_candidates;
   // A converged map can still draw faces facing the centre: pieces near the pole that the
@@ -633,10 +644,12 @@ SphericalUniformization uniformize_sphere(const HalfedgeMesh& mesh, const EdgeDa
     SphericalUniformization next = map_punctured_at(mesh, lengths, attempt, candidates[i]);
     next.puncture_attempts = int(i + 1);
     // Keep the earlier inverted map when this one is no better (a failure, or as many inverted faces).
-    const bool keep_earlier = i > 0 && inverted(result) && (!next.converged() || next.inverted_faces >= result.inverted_faces);
+    const bool keep_earlier =
+        i > 0 && inverted(result) && (!next.converged() || next.inverted_faces >= result.inverted_faces);
     const std::string why = !next.flow.converged() ? next.reason
-                            : inverted(next) ? std::to_string(next.inverted_faces) + " faces of the drawn sphere face its centre"
-                                             : std::string();
+                            : inverted(next)
+                                ? std::to_string(next.inverted_faces) + " faces of the drawn sphere face its centre"
+                                : std::string();
     if (keep_earlier) {
       result.puncture_attempts = next.puncture_attempts;
     } else {

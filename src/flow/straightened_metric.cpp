@@ -44,7 +44,8 @@ StraightenedMetric straighten_input_edges(const HalfedgeMesh& input, const Halfe
   for (Index f = 0; f < input.face_count(); ++f) {
     const Index h0 = input.face_halfedge(f), h1 = input.next(h0);
     const Index h2 = input.next(h1);
-    if (unmoved(h0) && unmoved(h1) && unmoved(h2) && triangulation.next(h0) == h1 && triangulation.next(h1) == h2) continue;
+    if (unmoved(h0) && unmoved(h1) && unmoved(h2) && triangulation.next(h0) == h1 && triangulation.next(h1) == h2)
+      continue;
     auto path_of = [&](Index h) -> std::vector<Index> {
       std::vector<Index> p = paths.halfedges[std::size_t(HalfedgeMesh::edge(h))];
       if (h % 2 == 1) {  // the path runs along 2e: reverse it
@@ -73,7 +74,8 @@ StraightenedMetric straighten_input_edges(const HalfedgeMesh& input, const Halfe
       continue;
     }
     const auto angles = corner_angles_from_lengths(a, b, c, background);  // at tail(h0), tail(h1), tail(h2)
-    angle_sum[input.tail(h0)] += angles[0], angle_sum[input.tail(h1)] += angles[1], angle_sum[input.tail(h2)] += angles[2];
+    angle_sum[input.tail(h0)] += angles[0], angle_sum[input.tail(h1)] += angles[1],
+        angle_sum[input.tail(h2)] += angles[2];
     result.area += triangle_area_from_lengths(a, b, c, background);
   }
   for (Index v = 0; v < input.vertex_count(); ++v) {

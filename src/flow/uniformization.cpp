@@ -20,7 +20,8 @@ const char* conformal_scheme_name(ConformalScheme scheme) {
 }
 
 ConformalScheme conformal_scheme_from_name(const std::string& name) {
-  for (ConformalScheme s : {ConformalScheme::CirclePacking, ConformalScheme::VertexScaling, ConformalScheme::VertexScalingFixed})
+  for (ConformalScheme s :
+       {ConformalScheme::CirclePacking, ConformalScheme::VertexScaling, ConformalScheme::VertexScalingFixed})
     if (name == conformal_scheme_name(s)) return s;
   throw InputError("unknown conformal scheme '" + name + "' (circle-packing, vertex-scaling, vertex-scaling-fixed)");
 }
@@ -31,7 +32,8 @@ Background uniformization_background(int euler_characteristic) {
   return Background::Spherical;
 }
 
-Uniformization uniformize(const HalfedgeMesh& mesh, const EdgeData<double>& lengths, const UniformizationOptions& options) {
+Uniformization uniformize(const HalfedgeMesh& mesh, const EdgeData<double>& lengths,
+                          const UniformizationOptions& options) {
   Uniformization result;
   if (mesh.boundary_loop_count() > 0) {
     result.double_cover = double_cover(mesh);
@@ -61,24 +63,24 @@ Uniformization uniformize(const HalfedgeMesh& mesh, const EdgeData<double>& leng
     // The flow itself has no spherical metrics: a genus-0 surface's constant-curvature metrics
     // form the Möbius group's orbit, so no length is canonical without a normalization, which
     // the map to the sphere makes (spherical_uniformization.hpp, Möbius-centred).
-    result.flow.reason = "genus 0: the flow has no spherical metric; run `erlangen structure`, which maps the surface "
-                         "conformally onto the unit sphere (sphere.obj, structure.json)";
+    result.flow.reason =
+        "genus 0: the flow has no spherical metric; run `erlangen structure`, which maps the surface "
+        "conformally onto the unit sphere (sphere.obj, structure.json)";
   if (result.flow.lengths.size() == result.mesh.edge_count())
-    result.accuracy = conformal_accuracy(result.mesh,
-                                         result.flow.triangulation ? delaunay_class_lengths(result.mesh, result.input_lengths)
-                                                                   : result.input_lengths,
-                                         result.flow.triangulation ? *result.flow.triangulation : result.mesh,
-                                         result.flow.lengths, result.background);
+    result.accuracy = conformal_accuracy(
+        result.mesh,
+        result.flow.triangulation ? delaunay_class_lengths(result.mesh, result.input_lengths) : result.input_lengths,
+        result.flow.triangulation ? *result.flow.triangulation : result.mesh, result.flow.lengths, result.background);
   if (!result.flow.triangulation) {
     result.mesh_lengths = result.flow.lengths;
   } else if (result.flow.converged() && result.background != Background::Spherical) {
     result.straightened = straighten_input_edges(result.mesh, *result.flow.triangulation, result.flow.lengths,
                                                  result.background, result.flow.flip_log);
-    if (result.straightened->valid)
-      result.mesh_lengths = result.straightened->lengths;
+    if (result.straightened->valid) result.mesh_lengths = result.straightened->lengths;
     else
-      result.refinement = common_refinement(result.mesh, *result.flow.triangulation, result.flow.lengths,
-                                            result.background, result.flow.flip_log, result.input_lengths, result.flow.u);
+      result.refinement =
+          common_refinement(result.mesh, *result.flow.triangulation, result.flow.lengths, result.background,
+                            result.flow.flip_log, result.input_lengths, result.flow.u);
   }
   if (result.mesh_lengths.size() == 0) return result;
 
@@ -102,8 +104,8 @@ Uniformization uniformize(const HalfedgeMesh& mesh, const EdgeData<double>& leng
     }
   }
   for (Index o = 0; o < mesh.edge_count(); ++o)
-    report.mirror_symmetry_error = std::max(report.mirror_symmetry_error,
-                                            std::abs(mirror[o] - result.lengths_on_input[o]) / result.lengths_on_input[o]);
+    report.mirror_symmetry_error = std::max(
+        report.mirror_symmetry_error, std::abs(mirror[o] - result.lengths_on_input[o]) / result.lengths_on_input[o]);
   if (result.background != Background::Spherical) {
     // Angles in the background's geometry on the original half.
     VertexData<double> sums(mesh, 0.0);
@@ -116,7 +118,8 @@ Uniformization uniformize(const HalfedgeMesh& mesh, const EdgeData<double>& leng
     }
     for (Index v = 0; v < mesh.vertex_count(); ++v)
       if (mesh.is_boundary_vertex(v))
-        report.boundary_geodesic_curvature = std::max(report.boundary_geodesic_curvature, std::abs(std::numbers::pi - sums[v]));
+        report.boundary_geodesic_curvature =
+            std::max(report.boundary_geodesic_curvature, std::abs(std::numbers::pi - sums[v]));
   }
   result.double_report = report;
   return result;
@@ -133,11 +136,12 @@ Outcome Uniformization::usable_metric(bool accepts_refinement) const {
   if (accepts_refinement && uses_common_refinement()) return Outcome::success();
   if (mesh_lengths.size() == mesh.edge_count()) return Outcome::success();
   return Outcome::failure(
-      Status::Failed, "the vertex-scaling flow flipped " + std::to_string(flow.flips) + " edges and " +
-                          (straightened ? straightened->reason : std::string("the input's edges were not straightened")) +
-                          (refinement && !refinement->valid ? "; the common refinement failed too: " + refinement->reason
-                                                            : std::string()) +
-                          "; use --scheme vertex-scaling-fixed or circle-packing");
+      Status::Failed,
+      "the vertex-scaling flow flipped " + std::to_string(flow.flips) + " edges and " +
+          (straightened ? straightened->reason : std::string("the input's edges were not straightened")) +
+          (refinement && !refinement->valid ? "; the common refinement failed too: " + refinement->reason
+                                            : std::string()) +
+          "; use --scheme vertex-scaling-fixed or circle-packing");
 }
 
 }  // namespace erlangen

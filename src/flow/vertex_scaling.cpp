@@ -29,8 +29,8 @@ double length_from_log(double lambda, Background bg) {
 
 }  // namespace
 
-VertexScalingProblem::VertexScalingProblem(const HalfedgeMesh& mesh, const EdgeData<double>& lengths, Background background,
-                                           bool delaunay_flips)
+VertexScalingProblem::VertexScalingProblem(const HalfedgeMesh& mesh, const EdgeData<double>& lengths,
+                                           Background background, bool delaunay_flips)
     : ConformalMetricProblem(triangulation_, background),
       triangulation_(mesh),
       lambda_(mesh),

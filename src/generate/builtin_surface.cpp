@@ -44,8 +44,7 @@ void validate(const SurfaceOptions& o) {
       if (!(o.inner_radius > 0 && o.inner_radius < 1))
         throw std::invalid_argument("inner_radius must be in (0, 1), got " + std::to_string(o.inner_radius));
       break;
-    default:
-      break;
+    default: break;
   }
 }
 

@@ -45,8 +45,8 @@ class TimeStamped : public Base {
 
 using Kernel = CGAL::Robust_circumcenter_traits_3<CGAL::Exact_predicates_inexact_constructions_kernel>;
 using VertexBase = TimeStamped<CGAL::Surface_mesh_vertex_base_3<Kernel>>;
-using CellBase = TimeStamped<CGAL::Delaunay_triangulation_cell_base_with_circumcenter_3<
-    Kernel, CGAL::Surface_mesh_cell_base_3<Kernel>>>;
+using CellBase = TimeStamped<
+    CGAL::Delaunay_triangulation_cell_base_with_circumcenter_3<Kernel, CGAL::Surface_mesh_cell_base_3<Kernel>>>;
 using Tr = CGAL::Delaunay_triangulation_3<Kernel, CGAL::Triangulation_data_structure_3<VertexBase, CellBase>>;
 using C2t3 = CGAL::Complex_2_in_triangulation_3<Tr>;
 using Gt = Tr::Geom_traits;

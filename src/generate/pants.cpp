@@ -61,7 +61,8 @@ Adjacency vertex_adjacency(const TriangleMesh& m) {
 }
 
 // Graph distance from `source`, for vertices within `radius` (others stay -1).
-std::vector<std::vector<Index>> rings_around(const Adjacency& adj, Index source, int radius, std::vector<int>& distance) {
+std::vector<std::vector<Index>> rings_around(const Adjacency& adj, Index source, int radius,
+                                             std::vector<int>& distance) {
   std::vector<std::vector<Index>> rings{{source}};
   distance[source] = 0;
   for (int j = 1; j <= radius; ++j) {

@@ -9,7 +9,8 @@
 namespace erlangen {
 
 PolygonSoup with_protrusion(const PolygonSoup& surface, Index vertex, double length_over_radius) {
-  if (vertex < 0 || std::size_t(vertex) >= surface.positions.size()) throw std::invalid_argument("with_protrusion: vertex out of range");
+  if (vertex < 0 || std::size_t(vertex) >= surface.positions.size())
+    throw std::invalid_argument("with_protrusion: vertex out of range");
   if (!(length_over_radius > 0)) throw std::invalid_argument("with_protrusion: length_over_radius must be positive");
   // The star of `vertex`: its faces (v, a, b) give the link edges a -> b.
   std::unordered_map<Index, Index> next;
@@ -26,7 +27,8 @@ PolygonSoup with_protrusion(const PolygonSoup& surface, Index vertex, double len
     }
     const Index a = t[(at + 1) % 3], b = t[(at + 2) % 3];
     if (!next.emplace(a, b).second) throw std::invalid_argument("with_protrusion: the vertex's star is not a fan");
-    normal += (surface.positions[a] - surface.positions[vertex]).cross(surface.positions[b] - surface.positions[vertex]);
+    normal +=
+        (surface.positions[a] - surface.positions[vertex]).cross(surface.positions[b] - surface.positions[vertex]);
   }
   if (next.size() < 3) throw std::invalid_argument("with_protrusion: the vertex has fewer than three faces");
   std::vector<Index> link = {next.begin()->first};

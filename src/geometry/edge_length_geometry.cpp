@@ -40,8 +40,7 @@ HalfedgeData<double> corner_angles(const HalfedgeMesh& mesh, const EdgeData<doub
   for (Index h = 0; h < mesh.halfedge_count(); ++h) {
     if (mesh.is_boundary_halfedge(h)) continue;
     // The side opposite tail(h) is next(h); the adjacent sides are h and prev(h).
-    angles[h] = corner_angle_from_lengths(lengths[HalfedgeMesh::edge(mesh.next(h))],
-                                          lengths[HalfedgeMesh::edge(h)],
+    angles[h] = corner_angle_from_lengths(lengths[HalfedgeMesh::edge(mesh.next(h))], lengths[HalfedgeMesh::edge(h)],
                                           lengths[HalfedgeMesh::edge(mesh.prev(h))]);
   }
   return angles;
@@ -58,8 +57,7 @@ FaceData<double> face_areas(const HalfedgeMesh& mesh, const EdgeData<double>& le
   FaceData<double> areas(mesh);
   for (Index f = 0; f < mesh.face_count(); ++f) {
     const Index h = mesh.face_halfedge(f);
-    areas[f] = triangle_area_from_lengths(lengths[HalfedgeMesh::edge(h)],
-                                          lengths[HalfedgeMesh::edge(mesh.next(h))],
+    areas[f] = triangle_area_from_lengths(lengths[HalfedgeMesh::edge(h)], lengths[HalfedgeMesh::edge(mesh.next(h))],
                                           lengths[HalfedgeMesh::edge(mesh.prev(h))]);
   }
   return areas;

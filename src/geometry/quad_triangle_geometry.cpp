@@ -46,7 +46,9 @@ std::array<QuadCorner, 3> corners_of(Quad a, Quad b, Quad c, const std::array<bo
 
 }  // namespace
 
-std::array<QuadCorner, 3> hyperbolic_corners(Quad a, Quad b, Quad c) { return corners_of(a, b, c, {true, true, true}, true); }
+std::array<QuadCorner, 3> hyperbolic_corners(Quad a, Quad b, Quad c) {
+  return corners_of(a, b, c, {true, true, true}, true);
+}
 
 QuadCorner hyperbolic_corner(Quad a, Quad b, Quad c, bool with_angle) {
   return corners_of(a, b, c, {true, false, false}, with_angle)[0];

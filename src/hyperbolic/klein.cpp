@@ -11,9 +11,8 @@ Eigen::Matrix3d klein_matrix(const Mobius& phi) {
   const Complex a = phi.a(), b = phi.b();
   const Complex a2 = a * a, b2 = b * b, ab = a * b, abc = a * std::conj(b);
   Eigen::Matrix3d m;
-  m << (a2 + b2).real(), (b2 - a2).imag(), 2 * ab.real(),
-       (a2 + b2).imag(), (a2 - b2).real(), 2 * ab.imag(),
-       2 * abc.real(), -2 * abc.imag(), std::norm(a) + std::norm(b);
+  m << (a2 + b2).real(), (b2 - a2).imag(), 2 * ab.real(), (a2 + b2).imag(), (a2 - b2).real(), 2 * ab.imag(),
+      2 * abc.real(), -2 * abc.imag(), std::norm(a) + std::norm(b);
   return m;
 }
 
@@ -49,9 +48,7 @@ Eigen::Matrix3d rotation_matrix(Complex rotation) {
 Eigen::Matrix3d paper_t(Complex z0) {
   const double x = z0.real(), y = z0.imag();
   Eigen::Matrix3d t;
-  t << 1 + x * x - y * y, 2 * x * y, -2 * x,
-       2 * x * y, 1 - x * x + y * y, -2 * y,
-       2 * x, 2 * y, -1 - x * x - y * y;
+  t << 1 + x * x - y * y, 2 * x * y, -2 * x, 2 * x * y, 1 - x * x + y * y, -2 * y, 2 * x, 2 * y, -1 - x * x - y * y;
   return t;
 }
 

@@ -49,9 +49,7 @@ double Mobius::mapping_mismatch(const PoincarePoint& p, const PoincarePoint& q, 
   return std::abs(distance(p, q) - distance(p2, q2));
 }
 
-std::array<std::array<Complex, 2>, 2> Mobius::matrix() const {
-  return {{{a_, b_}, {std::conj(b_), std::conj(a_)}}};
-}
+std::array<std::array<Complex, 2>, 2> Mobius::matrix() const { return {{{a_, b_}, {std::conj(b_), std::conj(a_)}}}; }
 
 Complex Mobius::apply(Complex z) const { return (a_ * z + b_) / (std::conj(b_) * z + std::conj(a_)); }
 

@@ -24,9 +24,7 @@ bool inside_disk(const KleinPoint& p) { return std::abs(p.k) < 1; }
 
 KleinPoint to_klein(const PoincarePoint& p) { return KleinPoint(2.0 * p.z / (1.0 + std::norm(p.z))); }
 
-PoincarePoint to_poincare(const KleinPoint& p) {
-  return PoincarePoint(p.k / (1.0 + std::sqrt(one_minus_norm(p.k))));
-}
+PoincarePoint to_poincare(const KleinPoint& p) { return PoincarePoint(p.k / (1.0 + std::sqrt(one_minus_norm(p.k)))); }
 
 double distance(const PoincarePoint& p, const PoincarePoint& q) {
   const double num = std::abs(p.z - q.z);

@@ -43,7 +43,8 @@ bool parse(std::string_view token, T& value) {
 // or "row").
 class LengthCollector {
  public:
-  LengthCollector(const Surface& surface, const char* unit) : surface_(surface), unit_(unit), lengths_(surface.mesh, -1.0) {
+  LengthCollector(const Surface& surface, const char* unit)
+      : surface_(surface), unit_(unit), lengths_(surface.mesh, -1.0) {
     const HalfedgeMesh& mesh = surface.mesh;
     edge_of_.reserve(2 * mesh.edge_count());
     for (Index e = 0; e < mesh.edge_count(); ++e) {
@@ -66,8 +67,9 @@ class LengthCollector {
       throw InputError(where() + "the length of edge (" + std::to_string(i) + ", " + std::to_string(j) +
                        ") must be positive and finite, not " + length_text());
     if (given_at_[std::size_t(it->second)] >= 0)
-      throw InputError(where() + "edge (" + std::to_string(i) + ", " + std::to_string(j) + ") is given twice (first at " +
-                       unit_ + " " + std::to_string(given_at_[std::size_t(it->second)]) + ")");
+      throw InputError(where() + "edge (" + std::to_string(i) + ", " + std::to_string(j) +
+                       ") is given twice (first at " + unit_ + " " +
+                       std::to_string(given_at_[std::size_t(it->second)]) + ")");
     given_at_[std::size_t(it->second)] = at;
     lengths_[it->second] = length;
   }
@@ -89,7 +91,8 @@ class LengthCollector {
     }
     for (Index f = 0; f < mesh.face_count(); ++f) {
       const Index h0 = mesh.face_halfedge(f), h1 = mesh.next(h0), h2 = mesh.next(h1);
-      const double a = lengths_[HalfedgeMesh::edge(h0)], b = lengths_[HalfedgeMesh::edge(h1)], c = lengths_[HalfedgeMesh::edge(h2)];
+      const double a = lengths_[HalfedgeMesh::edge(h0)], b = lengths_[HalfedgeMesh::edge(h1)],
+                   c = lengths_[HalfedgeMesh::edge(h2)];
       if (!satisfies_triangle_inequality(a, b, c)) {
         char message[160];
         std::snprintf(message, sizeof message, "lengths %.17g, %.17g, %.17g violate the triangle inequality", a, b, c);
@@ -146,10 +149,12 @@ EdgeData<double> edge_lengths_from_rows(const Surface& surface, std::span<const 
   LengthCollector collector(surface, "row");
   for (std::size_t k = 0; k < rows.size(); ++k) {
     const EdgeLengthRow& row = rows[k];
-    collector.add(row.i, row.j, row.length, long(k), [k] { return "lengths row " + std::to_string(k) + ": "; }, [&row] {
-      char text[40];
-      return std::string(text, std::to_chars(text, text + sizeof text, row.length).ptr);
-    });
+    collector.add(
+        row.i, row.j, row.length, long(k), [k] { return "lengths row " + std::to_string(k) + ": "; },
+        [&row] {
+          char text[40];
+          return std::string(text, std::to_chars(text, text + sizeof text, row.length).ptr);
+        });
   }
   return collector.finish("lengths: ");
 }
@@ -157,7 +162,8 @@ EdgeData<double> edge_lengths_from_rows(const Surface& surface, std::span<const 
 void write_edge_lengths(const std::string& path, const Surface& surface, const EdgeData<double>& lengths) {
   std::FILE* out = std::fopen(path.c_str(), "w");
   if (!out) throw InputError(location_prefix(path) + "cannot open for writing");
-  std::fprintf(out, "# i j length: uniformization edge lengths, 0-based vertex indices of %s\n", surface.source.c_str());
+  std::fprintf(out, "# i j length: uniformization edge lengths, 0-based vertex indices of %s\n",
+               surface.source.c_str());
   const HalfedgeMesh& mesh = surface.mesh;
   for (Index e = 0; e < mesh.edge_count(); ++e) {
     const Index h = HalfedgeMesh::edge_halfedge(e);

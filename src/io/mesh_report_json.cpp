@@ -16,7 +16,8 @@ nlohmann::json mesh_report_json(const MeshReport& r, const std::string& source) 
   j["boundary_loop_lengths"] = r.boundary_loop_lengths;
   j["boundary_loop_edges"] = r.boundary_loop_edges;
   j["euler_characteristic"] = r.euler_characteristic;
-  if (auto g = r.genus()) j["genus"] = *g; else j["genus"] = nullptr;
+  if (auto g = r.genus()) j["genus"] = *g;
+  else j["genus"] = nullptr;
   j["component_genus"] = r.component_genus;
   j["orientable"] = r.orientable;
   j["consistently_oriented"] = r.consistently_oriented;

@@ -71,8 +71,7 @@ nlohmann::json uniformization_json(const Uniformization& u, double tolerance, Me
                 {"mean_relative_length_error", u.packing.mean_relative_length_error},
                 {"clamped_edges", u.packing.clamped_edges},
                 {"reduced_vertices", u.packing.reduced_vertices}};
-  else
-    j["fit"] = nullptr;  // vertex scaling starts from the input metric itself
+  else j["fit"] = nullptr;  // vertex scaling starts from the input metric itself
   if (u.straightened) {
     const StraightenedMetric& s = *u.straightened;
     j["straightening"] = {{"valid", s.valid},

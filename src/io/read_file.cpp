@@ -39,7 +39,8 @@ FileContents read_regular_file(const std::string& path) {
   } closer{fd};
   struct stat st {};
   if (::fstat(fd, &st) != 0) fail_errno(path, "cannot open", errno);
-  if (!S_ISREG(st.st_mode)) throw InputError(location_prefix(path) + "not a regular file (" + kind_of(st.st_mode) + ")");
+  if (!S_ISREG(st.st_mode))
+    throw InputError(location_prefix(path) + "not a regular file (" + kind_of(st.st_mode) + ")");
   // What the file holds now bounds what is read: one spare byte tells a file that grew.
   const std::size_t size = static_cast<std::size_t>(std::max<off_t>(st.st_size, 0));
   FileContents contents;

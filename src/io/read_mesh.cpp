@@ -45,7 +45,8 @@ PolygonSoup read_mesh(const std::string& path) {
 PolygonSoup soup_from_arrays(const std::string& source, std::vector<Vec3> positions,
                              std::span<const std::array<long long, 3>> triangles) {
   io_detail::SoupBuilder builder(source);
-  for (std::size_t v = 0; v < positions.size(); ++v) io_detail::check_finite(positions[v], source, 0, "vertex", (long long)v);
+  for (std::size_t v = 0; v < positions.size(); ++v)
+    io_detail::check_finite(positions[v], source, 0, "vertex", (long long)v);
   const long long vertex_count = (long long)positions.size();
   builder.soup().positions = std::move(positions);
   builder.reserve(0, triangles.size());

@@ -45,9 +45,9 @@ struct AttributeRefs {
   void use(long long index, long long polygon, const std::string& source, long line) {
     if (index < 0) {
       if (count + index < 0)
-        fail(source, line, "face " + std::to_string(polygon) + " uses " + name + " index " +
-                               std::to_string(index) + ", but only " + std::to_string(count) +
-                               " are defined before it");
+        fail(source, line,
+             "face " + std::to_string(polygon) + " uses " + name + " index " + std::to_string(index) + ", but only " +
+                 std::to_string(count) + " are defined before it");
     } else if (index > max_index) {
       max_index = index;
       max_line = line;
@@ -57,9 +57,9 @@ struct AttributeRefs {
 
   void check(const std::string& source) const {
     if (max_index > count)
-      fail(source, max_line, "face " + std::to_string(max_polygon) + " uses " + name + " index " +
-                                 std::to_string(max_index) + ", but only " + std::to_string(count) +
-                                 " are defined");
+      fail(source, max_line,
+           "face " + std::to_string(max_polygon) + " uses " + name + " index " + std::to_string(max_index) +
+               ", but only " + std::to_string(count) + " are defined");
   }
 };
 
@@ -77,9 +77,9 @@ int count_numbers(io_detail::Tokens& tokens, const std::string& source, long lin
     if (!io_detail::parse_double(tok, value))
       fail(source, line, "bad number " + quote(tok) + " in " + kind + " " + std::to_string(index));
   if (n < min || n > max)
-    fail(source, line, std::string(kind) + " " + std::to_string(index) + " has " + std::to_string(n) +
-                           " values (expected " + std::to_string(min) + (min == max ? "" : " to " + std::to_string(max)) +
-                           ")");
+    fail(source, line,
+         std::string(kind) + " " + std::to_string(index) + " has " + std::to_string(n) + " values (expected " +
+             std::to_string(min) + (min == max ? "" : " to " + std::to_string(max)) + ")");
   return n;
 }
 
@@ -119,7 +119,8 @@ PolygonSoup read_obj(std::string_view text, const std::string& source) {
       }
       if (n != 3 && n != 4 && n != 6 && n != 7)
         fail(source, ln, what() + " has " + std::to_string(n) + " values (expected x y z [w] [r g b])");
-      if (soup.positions.size() == std::size_t(std::numeric_limits<Index>::max())) fail(source, ln, "too many vertices");
+      if (soup.positions.size() == std::size_t(std::numeric_limits<Index>::max()))
+        fail(source, ln, "too many vertices");
       const Vec3 p(values[0], values[1], values[2]);
       io_detail::check_finite(p, source, ln, "vertex", vertex);
       soup.positions.push_back(p);
@@ -136,13 +137,13 @@ PolygonSoup read_obj(std::string_view text, const std::string& source) {
           fail(source, ln, "face " + std::to_string(polygon) + ": vertex index 0 is invalid (OBJ indices start at 1)");
         if (v < 0) {
           if (nv + v < 0)
-            fail(source, ln, "face " + std::to_string(polygon) + " uses vertex index " + std::to_string(v) +
-                                 ", but only " + std::to_string(nv) + " vertices are defined before it");
+            fail(source, ln,
+                 "face " + std::to_string(polygon) + " uses vertex index " + std::to_string(v) + ", but only " +
+                     std::to_string(nv) + " vertices are defined before it");
           v = nv + v;
         } else {
           // Checked against the final vertex count by finish(); only the narrowing is checked here.
-          if (v > std::numeric_limits<Index>::max())
-            fail(source, ln, io_detail::index_out_of_range(polygon, v, nv));
+          if (v > std::numeric_limits<Index>::max()) fail(source, ln, io_detail::index_out_of_range(polygon, v, nv));
           v = v - 1;
         }
         if (c.t != 0) texcoords.use(c.t, polygon, source, ln);
@@ -150,8 +151,9 @@ PolygonSoup read_obj(std::string_view text, const std::string& source) {
         corners.push_back(static_cast<Index>(v));
       }
       if (corners.size() < 3)
-        fail(source, ln, "face " + std::to_string(polygon) + " has " + std::to_string(corners.size()) +
-                             (corners.size() == 1 ? " vertex" : " vertices") + " (at least 3 needed)");
+        fail(source, ln,
+             "face " + std::to_string(polygon) + " has " + std::to_string(corners.size()) +
+                 (corners.size() == 1 ? " vertex" : " vertices") + " (at least 3 needed)");
       builder.add_polygon(corners.data(), corners.size(), ln);
     } else if (keyword == "vt") {
       count_numbers(tokens, source, ln, "texture coordinate", texcoords.count++, 1, 3);

@@ -64,8 +64,7 @@ PolygonSoup read_off(std::string_view text, const std::string& source) {
     bool ok = true;
     for (std::string_view tok = tokens.next(); !tok.empty(); tok = tokens.next(), ++n)
       if (n >= 3 || !io_detail::parse_integer(tok, counts[n]) || counts[n] < 0) ok = false;
-    if (!ok || n < 2 || counts[0] > std::numeric_limits<Index>::max() ||
-        counts[1] > std::numeric_limits<Index>::max())
+    if (!ok || n < 2 || counts[0] > std::numeric_limits<Index>::max() || counts[1] > std::numeric_limits<Index>::max())
       fail(source, counts_line, "bad element counts " + quote(counts_text) + " (expected 'vertices faces edges')");
   }
   const long long nv = counts[0], nf = counts[1];
@@ -107,15 +106,19 @@ PolygonSoup read_off(std::string_view text, const std::string& source) {
     if (!io_detail::parse_integer(size_token, size))
       fail(source, ln, "bad vertex count " + quote(size_token) + " in face " + std::to_string(f));
     if (size < 3)
-      fail(source, ln, "face " + std::to_string(f) + " has " + std::to_string(size) + (size == 1 ? " vertex" : " vertices") +
-                           " (at least 3 needed)");
+      fail(source, ln,
+           "face " + std::to_string(f) + " has " + std::to_string(size) + (size == 1 ? " vertex" : " vertices") +
+               " (at least 3 needed)");
     corners.clear();
     for (long long k = 0; k < size; ++k) {
       const std::string_view tok = tokens.next();
       if (tok.empty())
-        fail(source, ln, "face " + std::to_string(f) + " lists " + std::to_string(k) + " of its " + std::to_string(size) + " vertices");
+        fail(source, ln,
+             "face " + std::to_string(f) + " lists " + std::to_string(k) + " of its " + std::to_string(size) +
+                 " vertices");
       long long v;
-      if (!io_detail::parse_integer(tok, v)) fail(source, ln, "bad vertex index " + quote(tok) + " in face " + std::to_string(f));
+      if (!io_detail::parse_integer(tok, v))
+        fail(source, ln, "bad vertex index " + quote(tok) + " in face " + std::to_string(f));
       if (v < 0 || v >= nv) fail(source, ln, io_detail::index_out_of_range(f, v, nv));
       corners.push_back(static_cast<Index>(v));
     }
@@ -124,8 +127,9 @@ PolygonSoup read_off(std::string_view text, const std::string& source) {
     for (std::string_view tok = tokens.next(); !tok.empty(); tok = tokens.next(), ++extra) {
       double value;
       if (extra == 4 || !io_detail::parse_double(tok, value))
-        fail(source, ln, "face " + std::to_string(f) + " has unexpected values after its " + std::to_string(size) +
-                             " vertex indices, starting at " + quote(tok));
+        fail(source, ln,
+             "face " + std::to_string(f) + " has unexpected values after its " + std::to_string(size) +
+                 " vertex indices, starting at " + quote(tok));
     }
     builder.add_polygon(corners.data(), corners.size(), ln);
   }
@@ -134,8 +138,9 @@ PolygonSoup read_off(std::string_view text, const std::string& source) {
     const long first = lines.line_number();
     long extra = 1;
     while (next_content_line(lines, line)) ++extra;
-    fail(source, first, std::to_string(extra) + (extra == 1 ? " more line" : " more lines") +
-                            (nf > 0 ? " after the last face" : " after the last vertex"));
+    fail(source, first,
+         std::to_string(extra) + (extra == 1 ? " more line" : " more lines") +
+             (nf > 0 ? " after the last face" : " after the last vertex"));
   }
   return builder.finish(0);
 }

@@ -26,12 +26,10 @@ bool parse_type(std::string_view name, Type& type) {
     Type type;
   };
   static constexpr Entry kTypes[] = {
-      {"char", Type::Int8},     {"int8", Type::Int8},       {"uchar", Type::UInt8},
-      {"uint8", Type::UInt8},   {"short", Type::Int16},     {"int16", Type::Int16},
-      {"ushort", Type::UInt16}, {"uint16", Type::UInt16},   {"int", Type::Int32},
-      {"int32", Type::Int32},   {"uint", Type::UInt32},     {"uint32", Type::UInt32},
-      {"float", Type::Float32}, {"float32", Type::Float32}, {"double", Type::Float64},
-      {"float64", Type::Float64}};
+      {"char", Type::Int8},     {"int8", Type::Int8},       {"uchar", Type::UInt8},    {"uint8", Type::UInt8},
+      {"short", Type::Int16},   {"int16", Type::Int16},     {"ushort", Type::UInt16},  {"uint16", Type::UInt16},
+      {"int", Type::Int32},     {"int32", Type::Int32},     {"uint", Type::UInt32},    {"uint32", Type::UInt32},
+      {"float", Type::Float32}, {"float32", Type::Float32}, {"double", Type::Float64}, {"float64", Type::Float64}};
   for (const Entry& e : kTypes)
     if (e.name == name) {
       type = e.type;
@@ -42,9 +40,13 @@ bool parse_type(std::string_view name, Type& type) {
 
 std::size_t type_size(Type t) {
   switch (t) {
-    case Type::Int8: case Type::UInt8: return 1;
-    case Type::Int16: case Type::UInt16: return 2;
-    case Type::Int32: case Type::UInt32: case Type::Float32: return 4;
+    case Type::Int8:
+    case Type::UInt8: return 1;
+    case Type::Int16:
+    case Type::UInt16: return 2;
+    case Type::Int32:
+    case Type::UInt32:
+    case Type::Float32: return 4;
     case Type::Float64: return 8;
   }
   return 0;
@@ -158,9 +160,12 @@ Header parse_header(std::string_view bytes, const std::string& source) {
       if (name == "ascii") h.encoding = Encoding::Ascii;
       else if (name == "binary_little_endian") h.encoding = Encoding::BinaryLittleEndian;
       else if (name == "binary_big_endian") h.encoding = Encoding::BinaryBigEndian;
-      else fail(source, ln, "unknown PLY format " + quote(name) + " (expected ascii, binary_little_endian or binary_big_endian)");
+      else
+        fail(source, ln,
+             "unknown PLY format " + quote(name) + " (expected ascii, binary_little_endian or binary_big_endian)");
       const std::string_view version = tokens.next();
-      if (version != "1.0" && version != "1") fail(source, ln, "unsupported PLY version " + quote(version) + " (expected 1.0)");
+      if (version != "1.0" && version != "1")
+        fail(source, ln, "unsupported PLY version " + quote(version) + " (expected 1.0)");
       have_format = true;
       continue;
     }
@@ -181,7 +186,8 @@ Header parse_header(std::string_view bytes, const std::string& source) {
         p.is_list = true;
         const std::string_view count_type = tokens.next();
         if (!parse_type(count_type, p.count_type)) fail(source, ln, "unsupported property type " + quote(count_type));
-        if (!is_integer(p.count_type)) fail(source, ln, "list count type " + quote(count_type) + " is not an integer type");
+        if (!is_integer(p.count_type))
+          fail(source, ln, "list count type " + quote(count_type) + " is not an integer type");
         type = tokens.next();
       }
       if (!parse_type(type, p.type)) fail(source, ln, "unsupported property type " + quote(type));
@@ -227,7 +233,8 @@ Layout find_layout(const Header& h, const std::string& source) {
     const Element& f = h.elements[l.face_element];
     if (f.count > std::numeric_limits<Index>::max()) fail(source, f.line, "too many faces");
     for (std::size_t p = 0; p < f.properties.size(); ++p)
-      if (f.properties[p].is_list && (f.properties[p].name == "vertex_indices" || f.properties[p].name == "vertex_index"))
+      if (f.properties[p].is_list &&
+          (f.properties[p].name == "vertex_indices" || f.properties[p].name == "vertex_index"))
         l.indices = int(p);
     if (l.indices < 0) fail(source, f.line, "face element has no 'vertex_indices' or 'vertex_index' list");
     if (!is_integer(f.properties[l.indices].type))
@@ -251,8 +258,9 @@ class Sink {
   // Checks the corner count and each index as it is read, so messages name the face.
   void face_size(long long f, long long n, long line) {
     if (n < 3)
-      fail(source_, line, "face " + std::to_string(f) + " has " + std::to_string(n) +
-                              (n == 1 ? " vertex" : " vertices") + " (at least 3 needed)");
+      fail(source_, line,
+           "face " + std::to_string(f) + " has " + std::to_string(n) + (n == 1 ? " vertex" : " vertices") +
+               " (at least 3 needed)");
     corners_.clear();
   }
   void corner(long long f, long long v, long line) {
@@ -311,8 +319,9 @@ void read_binary_body(std::string_view body, const Header& h, const Layout& l, S
     }
   }
   if (in.remaining() > 0)
-    fail(source, 0, std::to_string(in.remaining()) + " bytes of data after the last " +
-                        (h.elements.empty() ? std::string("header line") : h.elements.back().name));
+    fail(source, 0,
+         std::to_string(in.remaining()) + " bytes of data after the last " +
+             (h.elements.empty() ? std::string("header line") : h.elements.back().name));
 }
 
 void read_ascii_body(std::string_view body, const Header& h, const Layout& l, Sink& sink, const std::string& source) {
@@ -329,8 +338,9 @@ void read_ascii_body(std::string_view body, const Header& h, const Layout& l, Si
     const bool is_vertex = int(ei) == l.vertex_element, is_face = int(ei) == l.face_element;
     for (long long i = 0; i < e.count; ++i) {
       if (!next_line())
-        fail(source, 0, "file ends after " + std::to_string(i) + " of " + std::to_string(e.count) + " " +
-                            io_detail::plural(e.name) + " (truncated?)");
+        fail(source, 0,
+             "file ends after " + std::to_string(i) + " of " + std::to_string(e.count) + " " +
+                 io_detail::plural(e.name) + " (truncated?)");
       const long ln = lines.line_number();
       io_detail::Tokens tokens(line);
       auto value = [&](Type t, const Property& p) {
@@ -344,7 +354,8 @@ void read_ascii_body(std::string_view body, const Header& h, const Layout& l, Si
             fail(source, ln, "bad integer " + quote(tok) + " in " + element_name(e, i));
           return double(n);
         }
-        if (!io_detail::parse_double(tok, x)) fail(source, ln, "bad number " + quote(tok) + " in " + element_name(e, i));
+        if (!io_detail::parse_double(tok, x))
+          fail(source, ln, "bad number " + quote(tok) + " in " + element_name(e, i));
         return x;
       };
       double xyz[3] = {0, 0, 0};
@@ -364,7 +375,8 @@ void read_ascii_body(std::string_view body, const Header& h, const Layout& l, Si
           long long n;
           if (tok.empty())
             fail(source, ln, element_name(e, i) + " has too few values (property '" + prop.name + "' is missing)");
-          if (!io_detail::parse_integer(tok, n)) fail(source, ln, "bad integer " + quote(tok) + " in " + element_name(e, i));
+          if (!io_detail::parse_integer(tok, n))
+            fail(source, ln, "bad integer " + quote(tok) + " in " + element_name(e, i));
           return n;
         };
         const long long count = integer(p.count_type, p);
@@ -378,7 +390,8 @@ void read_ascii_body(std::string_view body, const Header& h, const Layout& l, Si
         if (keep) sink.face_end(ln);
       }
       if (!tokens.at_end())
-        fail(source, ln, element_name(e, i) + " has more values than its properties, starting at " + quote(tokens.rest()));
+        fail(source, ln,
+             element_name(e, i) + " has more values than its properties, starting at " + quote(tokens.rest()));
       if (is_vertex) sink.vertex(i, xyz, ln);
     }
   }
@@ -386,8 +399,9 @@ void read_ascii_body(std::string_view body, const Header& h, const Layout& l, Si
     const long first = lines.line_number();
     long extra = 1;
     while (next_line()) ++extra;
-    fail(source, first, std::to_string(extra) + (extra == 1 ? " more line" : " more lines") + " after the last " +
-                            (h.elements.empty() ? std::string("header line") : h.elements.back().name));
+    fail(source, first,
+         std::to_string(extra) + (extra == 1 ? " more line" : " more lines") + " after the last " +
+             (h.elements.empty() ? std::string("header line") : h.elements.back().name));
   }
 }
 

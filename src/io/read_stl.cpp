@@ -55,9 +55,8 @@ class Welder {
 };
 
 bool iequals(std::string_view a, std::string_view b) {
-  return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin(), [](char x, char y) {
-           return (x | 0x20) == (y | 0x20);
-         });
+  return a.size() == b.size() &&
+         std::equal(a.begin(), a.end(), b.begin(), [](char x, char y) { return (x | 0x20) == (y | 0x20); });
 }
 
 bool starts_with_solid(std::string_view bytes) {
@@ -80,11 +79,12 @@ PolygonSoup read_binary(std::string_view bytes, const std::string& source) {
   const std::uint64_t n = load_u32_le(bytes.data() + 80);
   const std::uint64_t expected = 84 + 50 * n;
   if (bytes.size() < expected)
-    fail(source, 0, "file ends in facet " + std::to_string((bytes.size() - 84) / 50) + " of " + std::to_string(n) +
-                        " (truncated?)");
+    fail(source, 0,
+         "file ends in facet " + std::to_string((bytes.size() - 84) / 50) + " of " + std::to_string(n) +
+             " (truncated?)");
   if (bytes.size() > expected)
-    fail(source, 0, std::to_string(bytes.size() - expected) + " bytes of data after the last of " +
-                        std::to_string(n) + " facets");
+    fail(source, 0,
+         std::to_string(bytes.size() - expected) + " bytes of data after the last of " + std::to_string(n) + " facets");
   io_detail::SoupBuilder builder(source);
   builder.reserve(n / 2 + 3, n);
   Welder welder(builder.soup(), n / 2 + 3);
@@ -136,7 +136,8 @@ PolygonSoup read_ascii(std::string_view text, const std::string& source) {
   auto expect = [&](std::string_view want, const std::string& context) {
     const std::string_view w = words.next();
     if (w.empty()) fail(source, 0, "file ends " + context + " (truncated?)");
-    if (!iequals(w, want)) fail(source, words.line(), "expected '" + std::string(want) + "' " + context + ", found " + quote(w));
+    if (!iequals(w, want))
+      fail(source, words.line(), "expected '" + std::string(want) + "' " + context + ", found " + quote(w));
   };
   auto number = [&](const std::string& context) {
     const std::string_view w = words.next();
@@ -180,7 +181,8 @@ PolygonSoup read_ascii(std::string_view text, const std::string& source) {
       const std::string_view v = words.next();
       if (v.empty()) fail(source, 0, "file ends " + in_facet + " (truncated?)");
       if (iequals(v, "endloop")) break;
-      if (!iequals(v, "vertex")) fail(source, words.line(), "expected 'vertex' or 'endloop' " + in_facet + ", found " + quote(v));
+      if (!iequals(v, "vertex"))
+        fail(source, words.line(), "expected 'vertex' or 'endloop' " + in_facet + ", found " + quote(v));
       const long vertex_line = words.line();
       Vec3 p;
       for (int k = 0; k < 3; ++k) p[k] = number(in_facet);
@@ -188,8 +190,9 @@ PolygonSoup read_ascii(std::string_view text, const std::string& source) {
       corners.push_back(welder.vertex(p));
     }
     if (corners.size() < 3)
-      fail(source, facet_line, "facet " + std::to_string(facet) + " has " + std::to_string(corners.size()) +
-                                   (corners.size() == 1 ? " vertex" : " vertices") + " (at least 3 needed)");
+      fail(source, facet_line,
+           "facet " + std::to_string(facet) + " has " + std::to_string(corners.size()) +
+               (corners.size() == 1 ? " vertex" : " vertices") + " (at least 3 needed)");
     expect("endfacet", in_facet);
     builder.add_polygon(corners.data(), corners.size(), facet_line);
     ++facet;
@@ -203,13 +206,15 @@ PolygonSoup read_stl(std::string_view bytes, const std::string& source) {
   if (bytes.empty()) fail(source, 0, "file is empty");
   // Binary files may begin with "solid" too, so the exact binary size decides first; a file that
   // starts with "solid" but has NUL bytes early on is a damaged binary file, not text.
-  const bool size_matches = bytes.size() >= 84 && bytes.size() == 84 + 50 * std::uint64_t(load_u32_le(bytes.data() + 80));
+  const bool size_matches =
+      bytes.size() >= 84 && bytes.size() == 84 + 50 * std::uint64_t(load_u32_le(bytes.data() + 80));
   if (size_matches) return read_binary(bytes, source);
   const bool has_nul = bytes.substr(0, 512).find('\0') != std::string_view::npos;
   if (starts_with_solid(bytes) && !(has_nul && bytes.size() >= 84)) return read_ascii(bytes, source);
   if (bytes.size() < 84)
-    fail(source, 0, "not an STL file: " + std::to_string(bytes.size()) +
-                        " bytes are too few for a binary STL header (84) and it does not start with 'solid'");
+    fail(source, 0,
+         "not an STL file: " + std::to_string(bytes.size()) +
+             " bytes are too few for a binary STL header (84) and it does not start with 'solid'");
   return read_binary(bytes, source);
 }
 

@@ -22,15 +22,15 @@ inline std::string nonfinite_name(double x) {
 inline void check_finite(const Vec3& p, const std::string& source, long line, const char* kind, long long index) {
   for (int k = 0; k < 3; ++k)
     if (!std::isfinite(p[k]))
-      fail(source, line, std::string(kind) + " " + std::to_string(index) + " has a non-finite coordinate (" +
-                             nonfinite_name(p[k]) + ")");
+      fail(source, line,
+           std::string(kind) + " " + std::to_string(index) + " has a non-finite coordinate (" + nonfinite_name(p[k]) +
+               ")");
 }
 
 // "face 4 uses vertex index 99, but only 12 vertices are defined"; `index` as written in the file.
 inline std::string index_out_of_range(long long polygon, long long index, long long vertex_count) {
-  return "face " + std::to_string(polygon) + " uses vertex index " + std::to_string(index) +
-         ", but only " + std::to_string(vertex_count) +
-         (vertex_count == 1 ? " vertex is" : " vertices are") + " defined";
+  return "face " + std::to_string(polygon) + " uses vertex index " + std::to_string(index) + ", but only " +
+         std::to_string(vertex_count) + (vertex_count == 1 ? " vertex is" : " vertices are") + " defined";
 }
 
 // "vertices", "faces", else "'name' elements": for "file ends after 3 of 8 vertices".
@@ -56,8 +56,7 @@ class SoupBuilder {
   // Adds one polygon of n >= 3 corners (0-based indices, not yet range-checked), fanned around
   // its first corner; `line` is 0 for binary files.
   void add_polygon(const Index* corners, std::size_t n, long line) {
-    if (soup_.polygon_count == std::numeric_limits<Index>::max())
-      fail(soup_.source, line, "too many faces");
+    if (soup_.polygon_count == std::numeric_limits<Index>::max()) fail(soup_.source, line, "too many faces");
     const Index polygon = soup_.polygon_count++;
     if (n > 3) ++fanned_;
     for (std::size_t k = 1; k + 1 < n; ++k) {
@@ -79,10 +78,10 @@ class SoupBuilder {
       }
     }
     if (fanned_ > 0)
-      soup_.warnings.push_back(location_prefix(soup_.source) + std::to_string(fanned_) +
-                               (fanned_ == 1 ? " polygon with more than 3 sides was"
-                                             : " polygons with more than 3 sides were") +
-                               " fan-triangulated");
+      soup_.warnings.push_back(
+          location_prefix(soup_.source) + std::to_string(fanned_) +
+          (fanned_ == 1 ? " polygon with more than 3 sides was" : " polygons with more than 3 sides were") +
+          " fan-triangulated");
     return std::move(soup_);
   }
 

@@ -53,8 +53,11 @@ nlohmann::json metric_flow_json(const SurfaceStructure& s) {
 nlohmann::json atlas_summary_json(const HyperbolicAtlas& atlas, const FuchsianGroup& group, bool klein) {
   nlohmann::json charts = nlohmann::json::array();
   for (const AtlasChart& c : atlas.charts)
-    charts.push_back({{"name", c.name}, {"faces", c.faces.size()}, {"vertices", c.vertices.size()},
-                      {"injective", c.injective}, {"seam_mismatch", c.seam_mismatch}});
+    charts.push_back({{"name", c.name},
+                      {"faces", c.faces.size()},
+                      {"vertices", c.vertices.size()},
+                      {"injective", c.injective},
+                      {"seam_mismatch", c.seam_mismatch}});
   nlohmann::json transitions = nlohmann::json::array();
   for (const AtlasTransition& t : atlas.transitions) {
     nlohmann::json entry = {{"from", t.from}, {"to", t.to}, {"word", word_string(group, t.word)}};
@@ -95,22 +98,28 @@ void hyperbolic_json(nlohmann::json& j, const SurfaceStructure& s, const Hyperbo
   j["flow"] = flow;
   nlohmann::json attempts = nlohmann::json::array();
   for (const BaseVertexAttempt& a : h.attempts) {
-    nlohmann::json entry = {{"base_vertex", a.base_vertex}, {"reach", a.reach}, {"max_side_mismatch", a.max_side_mismatch},
-                            {"quad_lengths", a.quad_lengths}, {"group_path", a.words ? "words" : "direct"}};
+    nlohmann::json entry = {{"base_vertex", a.base_vertex},
+                            {"reach", a.reach},
+                            {"max_side_mismatch", a.max_side_mismatch},
+                            {"quad_lengths", a.quad_lengths},
+                            {"group_path", a.words ? "words" : "direct"}};
     if (a.atlas_built)
-      entry["atlas"] = {{"all_injective", a.atlas_all_injective}, {"covers_every_face", a.atlas_covers_every_face},
+      entry["atlas"] = {{"all_injective", a.atlas_all_injective},
+                        {"covers_every_face", a.atlas_covers_every_face},
                         {"max_transition_residual", a.atlas_max_residual}};
     attempts.push_back(entry);
   }
   const LoopShortening& shortening = h.shortening;
-  j["fundamental_group"] = {{"generators", h.basis.names}, {"relation", relation_string(s.genus)},
+  j["fundamental_group"] = {{"generators", h.basis.names},
+                            {"relation", relation_string(s.genus)},
                             {"base_vertex", h.basis.base_vertex},
                             {"base_vertex_attempts", attempts},
-                            {"hyperbolic_shortening", {{"replaced", shortening.replaced},
-                                                       {"passes", shortening.passes},
-                                                       {"verified", shortening.verified},
-                                                       {"total_length_before", shortening.total_length_before},
-                                                       {"total_length_after", shortening.total_length_after}}}};
+                            {"hyperbolic_shortening",
+                             {{"replaced", shortening.replaced},
+                              {"passes", shortening.passes},
+                              {"verified", shortening.verified},
+                              {"total_length_before", shortening.total_length_before},
+                              {"total_length_after", shortening.total_length_after}}}};
   const FuchsianGroup& group = h.group;
   nlohmann::json generators = nlohmann::json::array();
   for (std::size_t g = 0; g < group.generators.size(); ++g) {
@@ -132,11 +141,16 @@ void hyperbolic_json(nlohmann::json& j, const SurfaceStructure& s, const Hyperbo
   nlohmann::json word_group = nullptr;
   if (h.word_group) {
     const WordGroupReport& w = *h.word_group;
-    word_group = {{"ok", w.outcome.ok()}, {"reason", w.outcome.ok() ? std::string() : w.outcome.reason},
-                  {"compact_base_vertex", w.compact_base_vertex}, {"compact_reach", w.compact_reach},
-                  {"crossing_runs", w.crossing_runs}, {"max_crossing_mismatch", w.max_crossing_mismatch},
-                  {"max_word_length", w.max_word_length}, {"max_side_mismatch", w.max_side_mismatch},
-                  {"relation_residual", w.relation_residual}, {"seconds", w.seconds}};
+    word_group = {{"ok", w.outcome.ok()},
+                  {"reason", w.outcome.ok() ? std::string() : w.outcome.reason},
+                  {"compact_base_vertex", w.compact_base_vertex},
+                  {"compact_reach", w.compact_reach},
+                  {"crossing_runs", w.crossing_runs},
+                  {"max_crossing_mismatch", w.max_crossing_mismatch},
+                  {"max_word_length", w.max_word_length},
+                  {"max_side_mismatch", w.max_side_mismatch},
+                  {"relation_residual", w.relation_residual},
+                  {"seconds", w.seconds}};
     if (!w.used) word_group["used"] = false;
   }
   const std::vector<CoverTile>& tiles = h.cover.tiles;
@@ -148,10 +162,14 @@ void hyperbolic_json(nlohmann::json& j, const SurfaceStructure& s, const Hyperbo
                  {"group_path", h.word_group && h.word_group->used ? "words" : "direct"},
                  {"word_group", word_group},
                  {"tiles", tiles.size()}};
-  j["universal_cover"] = {{"tiles", tiles.size()}, {"layers", h.cover_options.layers}, {"min_tile_size", h.cover_options.min_tile_size},
-                          {"candidates", h.cover.candidates}, {"shared_sides", h.cover.shared_sides},
+  j["universal_cover"] = {{"tiles", tiles.size()},
+                          {"layers", h.cover_options.layers},
+                          {"min_tile_size", h.cover_options.min_tile_size},
+                          {"candidates", h.cover.candidates},
+                          {"shared_sides", h.cover.shared_sides},
                           {"max_shared_side_mismatch", h.cover.max_shared_side_mismatch},
-                          {"placement", h.cover.placement}, {"seconds", h.cover.seconds}};
+                          {"placement", h.cover.placement},
+                          {"seconds", h.cover.seconds}};
   j["geodesic_domain"] = {{"area", h.geodesic.area},
                           {"interior_angles", h.geodesic.interior_angles},
                           {"max_side_mismatch", h.geodesic.max_side_mismatch},
@@ -167,7 +185,8 @@ void flat_json(nlohmann::json& j, const SurfaceStructure& s, const FlatStructure
   j["topology"] = topology_json(s, &f.basis);
   j["geometry"] = background_name(metric.background);
   nlohmann::json flow = metric_flow_json(s);
-  j["fundamental_group"] = {{"generators", f.basis.names}, {"relation", relation_string(f.basis.genus)},
+  j["fundamental_group"] = {{"generators", f.basis.names},
+                            {"relation", relation_string(f.basis.genus)},
                             {"base_vertex", f.basis.base_vertex}};
   const FlatLattice& lattice = f.lattice;
   const HolomorphicFormModulus& holomorphic = f.holomorphic;
@@ -175,34 +194,40 @@ void flat_json(nlohmann::json& j, const SurfaceStructure& s, const FlatStructure
   const auto& M = lattice.reduced.matrix;
   const std::complex<double> reduced_w1 = double(M[1][0]) * w2 + double(M[1][1]) * w1;
   const std::complex<double> reduced_w2 = double(M[0][0]) * w2 + double(M[0][1]) * w1;
-  j["lattice"] = {
-      {"periods", {complex_json(w1), complex_json(w2)}},
-      {"w2_negated", lattice.w2_negated},
-      {"tau_unreduced", complex_json(lattice.tau)},
-      {"tau", complex_json(lattice.reduced.tau)},
-      {"sl2z", matrix_json(lattice.reduced.matrix)},
-      {"reduced_periods", {complex_json(reduced_w1), complex_json(reduced_w2)}},
-      {"tau_holomorphic_form", complex_json(holomorphic.reduced.tau)},
-      {"tau_holomorphic_form_unreduced", complex_json(holomorphic.tau)},
-      {"sl2z_holomorphic_form", matrix_json(holomorphic.reduced.matrix)},
-      {"tau_difference", std::abs(lattice.reduced.tau - holomorphic.reduced.tau)},
-      {"max_side_mismatch", lattice.max_side_mismatch},
-      {"max_rotation_error", lattice.max_rotation_error},
-      {"holomorphic_form", {{"periods", matrix_json(holomorphic.periods)},
-                            {"dirichlet", matrix_json(holomorphic.dirichlet)},
-                            {"wedge", matrix_json(holomorphic.wedge)},
-                            {"harmonic_residual", holomorphic.harmonic_residual}}}};
+  j["lattice"] = {{"periods", {complex_json(w1), complex_json(w2)}},
+                  {"w2_negated", lattice.w2_negated},
+                  {"tau_unreduced", complex_json(lattice.tau)},
+                  {"tau", complex_json(lattice.reduced.tau)},
+                  {"sl2z", matrix_json(lattice.reduced.matrix)},
+                  {"reduced_periods", {complex_json(reduced_w1), complex_json(reduced_w2)}},
+                  {"tau_holomorphic_form", complex_json(holomorphic.reduced.tau)},
+                  {"tau_holomorphic_form_unreduced", complex_json(holomorphic.tau)},
+                  {"sl2z_holomorphic_form", matrix_json(holomorphic.reduced.matrix)},
+                  {"tau_difference", std::abs(lattice.reduced.tau - holomorphic.reduced.tau)},
+                  {"max_side_mismatch", lattice.max_side_mismatch},
+                  {"max_rotation_error", lattice.max_rotation_error},
+                  {"holomorphic_form",
+                   {{"periods", matrix_json(holomorphic.periods)},
+                    {"dirichlet", matrix_json(holomorphic.dirichlet)},
+                    {"wedge", matrix_json(holomorphic.wedge)},
+                    {"harmonic_residual", holomorphic.harmonic_residual}}}};
   if (f.quad_polish)
-    flow["quad_polish"] = {{"used", true},
-                           {"double_shortfall", f.double_shortfall.empty() ? nlohmann::json(nullptr) : nlohmann::json(f.double_shortfall)},
-                           {"double_layout_edge_error", f.double_layout_edge_error},
-                           {"initial_max_curvature", f.quad_polish->initial_max_curvature},
-                           {"max_curvature", f.quad_polish->max_curvature},
-                           {"max_correction", f.quad_polish->max_correction},
-                           {"steps", f.quad_polish->steps}};
+    flow["quad_polish"] = {
+        {"used", true},
+        {"double_shortfall", f.double_shortfall.empty() ? nlohmann::json(nullptr) : nlohmann::json(f.double_shortfall)},
+        {"double_layout_edge_error", f.double_layout_edge_error},
+        {"initial_max_curvature", f.quad_polish->initial_max_curvature},
+        {"max_curvature", f.quad_polish->max_curvature},
+        {"max_correction", f.quad_polish->max_correction},
+        {"steps", f.quad_polish->steps}};
   else
-    flow["quad_polish"] = {{"used", false}, {"double_shortfall", nullptr}, {"double_layout_edge_error", f.double_layout_edge_error},
-                           {"initial_max_curvature", 0}, {"max_curvature", 0}, {"max_correction", 0}, {"steps", 0}};
+    flow["quad_polish"] = {{"used", false},
+                           {"double_shortfall", nullptr},
+                           {"double_layout_edge_error", f.double_layout_edge_error},
+                           {"initial_max_curvature", 0},
+                           {"max_curvature", 0},
+                           {"max_correction", 0},
+                           {"steps", 0}};
   j["flow"] = flow;
   j["layout"] = {{"max_relative_edge_error", f.layout_edge_error},
                  {"lengths_precision", f.quad_precision ? "quad" : "double"},
@@ -255,9 +280,11 @@ void spherical_json(nlohmann::json& j, const SurfaceStructure& s, const Spherica
   j["geometry"] = "spherical";
   nlohmann::json flow = flow_summary_json(map.flow);
   flow.erase("history");
-  flow["scheme"] = conformal_scheme_name(map.delaunay_flips ? ConformalScheme::VertexScaling : ConformalScheme::VertexScalingFixed);
+  flow["scheme"] =
+      conformal_scheme_name(map.delaunay_flips ? ConformalScheme::VertexScaling : ConformalScheme::VertexScalingFixed);
   flow["flip_policy"] = sphere_flip_policy_name(sp.flip_policy);
-  flow["fixed_flow_failure"] = map.fixed_flow_failure.empty() ? nlohmann::json(nullptr) : nlohmann::json(map.fixed_flow_failure);
+  flow["fixed_flow_failure"] =
+      map.fixed_flow_failure.empty() ? nlohmann::json(nullptr) : nlohmann::json(map.fixed_flow_failure);
   flow["tolerance"] = s.tolerance;
   flow["metric_source"] = metric_source_name(s.metric_source);
   flow["length_scale"] = s.length_scale;
@@ -288,19 +315,19 @@ void spherical_json(nlohmann::json& j, const SurfaceStructure& s, const Spherica
     flow["common_refinement"] = nullptr;  // not needed: no flips, or the straight drawing folds nowhere
   }
   j["flow"] = flow;
-  j["conformal_map"] = {{"angle_error", {{"mean", map.angle_distortion.mean},
-                                         {"max", map.angle_distortion.max},
-                                         {"rms", map.angle_distortion.rms}}},
-                        {"max_log_cross_ratio_error", map.max_log_cross_ratio_error},
-                        {"cross_ratio_edges", map.cross_ratio_edges},
-                        {"interior_edges", sp.closed.edge_count()},
-                        {"inverted_faces", map.inverted_faces},
-                        {"straight_inverted_faces", map.straight_inverted_faces},
-                        {"drawn_on", refined ? "common_refinement" : "input"},
-                        {"centroid", vec_json(map.centroid)},
-                        {"centroid_norm", map.centroid.norm()},
-                        {"centering_iterations", map.centering_iterations},
-                        {"max_layout_edge_error", map.max_layout_edge_error}};
+  j["conformal_map"] = {
+      {"angle_error",
+       {{"mean", map.angle_distortion.mean}, {"max", map.angle_distortion.max}, {"rms", map.angle_distortion.rms}}},
+      {"max_log_cross_ratio_error", map.max_log_cross_ratio_error},
+      {"cross_ratio_edges", map.cross_ratio_edges},
+      {"interior_edges", sp.closed.edge_count()},
+      {"inverted_faces", map.inverted_faces},
+      {"straight_inverted_faces", map.straight_inverted_faces},
+      {"drawn_on", refined ? "common_refinement" : "input"},
+      {"centroid", vec_json(map.centroid)},
+      {"centroid_norm", map.centroid.norm()},
+      {"centering_iterations", map.centering_iterations},
+      {"max_layout_edge_error", map.max_layout_edge_error}};
   nlohmann::json charts = nlohmann::json::array();
   for (const CubeChart& chart : sp.atlas.charts)
     charts.push_back({{"name", chart.name},
@@ -426,10 +453,12 @@ std::vector<std::string> write_common_refinement(const std::filesystem::path& fo
                                                  const std::vector<Vec3>& positions) {
   write_obj((folder / "common_refinement.obj").string(), positions, r.mesh.triangles());
   PiecewiseFile faces((folder / "common_refinement_faces.txt").string());
-  faces.text += "# per face of common_refinement.obj: the input face (of the closed mesh the flow ran on) and the final "
-                "triangulation's face it lies in\n";
+  faces.text +=
+      "# per face of common_refinement.obj: the input face (of the closed mesh the flow ran on) and the final "
+      "triangulation's face it lies in\n";
   for (Index f = 0; f < r.mesh.face_count(); ++f) {
-    faces.text += std::to_string(r.input_face[std::size_t(f)]) + ' ' + std::to_string(r.final_face[std::size_t(f)]) + '\n';
+    faces.text +=
+        std::to_string(r.input_face[std::size_t(f)]) + ' ' + std::to_string(r.final_face[std::size_t(f)]) + '\n';
     faces.flush_when_full();
   }
   faces.close();

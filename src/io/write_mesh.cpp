@@ -86,7 +86,8 @@ void write_obj(const std::string& path, const std::vector<Vec3>& positions, cons
   const auto& tct = attributes.texcoord_triangles;
   check_size(path, "texture coordinate triangles", tct.size(), triangles.size(), "triangles");
   if (!tc.empty() && tct.empty()) check_size(path, "texture coordinates", tc.size(), positions.size(), "vertices");
-  if (!tct.empty() && tc.empty()) fail(path, "cannot write: texture coordinate triangles given without texture coordinates");
+  if (!tct.empty() && tc.empty())
+    fail(path, "cannot write: texture coordinate triangles given without texture coordinates");
   for (std::size_t t = 0; t < tct.size(); ++t)
     for (Index i : tct[t])
       if (i < 0 || std::size_t(i) >= tc.size())

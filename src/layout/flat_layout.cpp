@@ -32,7 +32,6 @@ Eigen::Matrix3d rigid_inverse(const Eigen::Matrix3d& m) {
   return inverse;
 }
 
-
 FlatLayout layout_flat_disk(const HalfedgeMesh& disk, const std::function<double(Index)>& length) {
   FlatLayout layout;
   const Index V = disk.vertex_count();
@@ -49,7 +48,8 @@ FlatLayout layout_flat_disk(const HalfedgeMesh& disk, const std::function<double
     const double at_c = corner_angle_from_lengths(la, lb, lc);
     layout.halfedge_frame[h] = frame_h;
     layout.halfedge_frame[hn] = frame_h * affine_translation({la, 0}) * affine_rotation(std::numbers::pi - at_b);
-    layout.halfedge_frame[hp] = layout.halfedge_frame[hn] * affine_translation({lb, 0}) * affine_rotation(std::numbers::pi - at_c);
+    layout.halfedge_frame[hp] =
+        layout.halfedge_frame[hn] * affine_translation({lb, 0}) * affine_rotation(std::numbers::pi - at_c);
     for (Index g : {h, hn, hp}) {
       const Index v = disk.tail(g);
       if (placed[v]) continue;
@@ -60,7 +60,8 @@ FlatLayout layout_flat_disk(const HalfedgeMesh& disk, const std::function<double
   const Index root = central_face(disk);
   set_face_frames(disk.face_halfedge(root), Eigen::Matrix3d::Identity());
   for_each_face_breadth_first(disk, root, [&](Index h, Index t) {
-    set_face_frames(t, layout.halfedge_frame[h] * affine_translation({length(h), 0}) * affine_rotation(std::numbers::pi));
+    set_face_frames(t,
+                    layout.halfedge_frame[h] * affine_translation({length(h), 0}) * affine_rotation(std::numbers::pi));
   });
 
   Eigen::Vector2d centre = Eigen::Vector2d::Zero();
@@ -86,7 +87,9 @@ Quad inverse_root(Quad x) { return quad_inverse_sqrt(x); }
 long double inverse_root(long double x) { return 1 / std::sqrt(x); }
 double inverse_root(double x) { return 1 / std::sqrt(x); }
 template <typename Real>
-Real absolute(Real x) { return x < 0 ? -x : x; }
+Real absolute(Real x) {
+  return x < 0 ? -x : x;
+}
 
 // Twice the area of a triangle with sides a, b, c, by Kahan's ordering of Heron's formula
 // (accurate for needles too).
@@ -102,7 +105,8 @@ Real twice_area(Real a, Real b, Real c) {
 }  // namespace
 
 template <typename Real>
-FlatDevelopment<Real> develop_flat_disk(const HalfedgeMesh& disk, const std::function<Real(Index)>& length, Index root_face) {
+FlatDevelopment<Real> develop_flat_disk(const HalfedgeMesh& disk, const std::function<Real(Index)>& length,
+                                        Index root_face) {
   using Point = PlanarPoint<Real>;
   FlatDevelopment<Real> layout;
   const Index V = disk.vertex_count();
@@ -139,13 +143,15 @@ FlatDevelopment<Real> develop_flat_disk(const HalfedgeMesh& disk, const std::fun
     // |d - l| / l = |d^2 - l^2| / (l (d + l)), to first order |d^2 - l^2| / 2 l^2 (no root).
     const Real l = length(disk.is_boundary_halfedge(h) ? HalfedgeMesh::twin(h) : h), l2 = l * l;
     const Real d2 = (layout.position[disk.tail(h)] - layout.position[disk.head(h)]).squaredNorm();
-    layout.max_relative_edge_error = std::max(layout.max_relative_edge_error, double(absolute(Real(d2 - l2)) / (2 * l2)));
+    layout.max_relative_edge_error =
+        std::max(layout.max_relative_edge_error, double(absolute(Real(d2 - l2)) / (2 * l2)));
   }
   return layout;
 }
 
 template FlatDevelopment<double> develop_flat_disk(const HalfedgeMesh&, const std::function<double(Index)>&, Index);
-template FlatDevelopment<long double> develop_flat_disk(const HalfedgeMesh&, const std::function<long double(Index)>&, Index);
+template FlatDevelopment<long double> develop_flat_disk(const HalfedgeMesh&, const std::function<long double(Index)>&,
+                                                        Index);
 template FlatDevelopment<Quad> develop_flat_disk(const HalfedgeMesh&, const std::function<Quad(Index)>&, Index);
 
 QuadFlatLayout layout_flat_disk_quad(const HalfedgeMesh& disk, const std::function<Quad(Index)>& length) {

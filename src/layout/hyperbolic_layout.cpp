@@ -19,7 +19,9 @@
 
 namespace erlangen {
 
-double minkowski_dot(const HyperboloidPoint& a, const HyperboloidPoint& b) { return a.x() * b.x() + a.y() * b.y() - a.z() * b.z(); }
+double minkowski_dot(const HyperboloidPoint& a, const HyperboloidPoint& b) {
+  return a.x() * b.x() + a.y() * b.y() - a.z() * b.z();
+}
 
 std::complex<double> hyperboloid_to_poincare(const HyperboloidPoint& p) {
   return {p.x() / (1 + p.z()), p.y() / (1 + p.z())};
@@ -35,7 +37,6 @@ double hyperbolic_distance(const HyperboloidPoint& a, const HyperboloidPoint& b)
   return hyperbolic::distance(hyperbolic::PoincarePoint(hyperboloid_to_poincare(a)),
                               hyperbolic::PoincarePoint(hyperboloid_to_poincare(b)));
 }
-
 
 Eigen::Matrix3d lorentz_inverse(const Eigen::Matrix3d& f) {
   const Eigen::Matrix3d J = Eigen::Vector3d(1, 1, -1).asDiagonal();
@@ -53,7 +54,6 @@ Eigen::Matrix3d lorentz_rotation(double theta) {
   m << std::cos(theta), -std::sin(theta), 0, std::sin(theta), std::cos(theta), 0, 0, 0, 1;
   return m;
 }
-
 
 namespace {
 
@@ -105,8 +105,8 @@ struct QuadLengthSteps {
   const std::vector<Quad>& length;
   QuadFrame translation(Index h) const { return lorentz_translation_x(length[std::size_t(h)]); }
   QuadFrame turn(Index h) const {
-    return erlangen::turn(
-        hyperbolic_corner(length[std::size_t(disk.prev(h))], length[std::size_t(h)], length[std::size_t(disk.next(h))], false));
+    return erlangen::turn(hyperbolic_corner(length[std::size_t(disk.prev(h))], length[std::size_t(h)],
+                                            length[std::size_t(disk.next(h))], false));
   }
 };
 
@@ -170,7 +170,8 @@ std::vector<QuadFrame> recentred(const HalfedgeMesh& disk, std::vector<QuadFrame
   // For the centre of mass, any frame of a halfedge leaving the vertex will do.
   std::vector<Point> position(std::size_t(disk.vertex_count()), Point::Zero());
   for (Index h = 0; h < disk.halfedge_count(); ++h)
-    if (!disk.is_boundary_halfedge(h)) position[std::size_t(disk.tail(h))] = load_frame<Real>(frame[std::size_t(h)]).col(2);
+    if (!disk.is_boundary_halfedge(h))
+      position[std::size_t(disk.tail(h))] = load_frame<Real>(frame[std::size_t(h)]).col(2);
   Point centre = Point::Zero();
   for (const Point& p : position) centre += p;
   centre /= root(centre.z() * centre.z() - centre.x() * centre.x() - centre.y() * centre.y());
@@ -206,7 +207,8 @@ std::vector<QuadFrame> recentred(const HalfedgeMesh& disk, std::vector<QuadFrame
     // frame can be too far off the group to project (a column no longer time- or spacelike, whose
     // root would be NaN); it only places the centre.
     if constexpr (std::is_same_v<Real, long double>) {
-      const Real norm = moved(2, 2) * moved(2, 2) - moved(0, 2) * moved(0, 2) - moved(1, 2) * moved(1, 2);  // 1 on the group
+      const Real norm =
+          moved(2, 2) * moved(2, 2) - moved(0, 2) * moved(0, 2) - moved(1, 2) * moved(1, 2);  // 1 on the group
       if (std::abs(norm - 1) < Real(1e-6)) {
         f = lorentz_projected(moved).template cast<Quad>();
         continue;
@@ -255,7 +257,8 @@ Index face_nearest_origin(const HalfedgeMesh& disk, const std::vector<Hyperboloi
   double best_t = std::numeric_limits<double>::infinity();
   for (Index f = 0; f < disk.face_count(); ++f) {
     const Triangle t = disk.face_vertices(f);
-    const double sum = position[std::size_t(t[0])].z() + position[std::size_t(t[1])].z() + position[std::size_t(t[2])].z();
+    const double sum =
+        position[std::size_t(t[0])].z() + position[std::size_t(t[1])].z() + position[std::size_t(t[2])].z();
     if (sum < best_t) best_t = sum, best = f;
   }
   return best;
@@ -267,7 +270,8 @@ HyperbolicLayout layout_hyperbolic_disk(const HalfedgeMesh& disk, const std::fun
   HyperbolicLayout layout;
   const Index root_face = central_face(disk);
   const DoubleLengthSteps<long double> long_double_steps{disk, length};
-  layout.halfedge_frame = recentred<long double>(disk, develop<long double>(disk, long_double_steps, root_face), layout.hyperboloid);
+  layout.halfedge_frame =
+      recentred<long double>(disk, develop<long double>(disk, long_double_steps, root_face), layout.hyperboloid);
   // The reach that matters is the one from the centre of mass (the root face can sit off-centre,
   // and software quad arithmetic costs well over an order of magnitude more).
   double far = 1;  // the largest t: cosh of the reach from the centre
@@ -275,8 +279,8 @@ HyperbolicLayout layout_hyperbolic_disk(const HalfedgeMesh& disk, const std::fun
   if (std::acosh(far) > double(kLongDoubleReach)) {
     const DoubleLengthSteps<Quad> quad_steps{disk, length};
     layout.halfedge_frame = std::vector<QuadFrame>();  // freed before the second development
-    layout.halfedge_frame =
-        recentred<Quad>(disk, develop<Quad>(disk, quad_steps, face_nearest_origin(disk, layout.hyperboloid)), layout.hyperboloid);
+    layout.halfedge_frame = recentred<Quad>(
+        disk, develop<Quad>(disk, quad_steps, face_nearest_origin(disk, layout.hyperboloid)), layout.hyperboloid);
   }
   finish_layout(disk, length, layout);
   return layout;
@@ -289,8 +293,8 @@ HyperbolicLayout layout_hyperbolic_disk(const HalfedgeMesh& disk, const std::vec
   const DoubleLengthSteps<long double> long_double_steps{disk, rounded};
   recentred<long double>(disk, develop<long double>(disk, long_double_steps, central_face(disk)), layout.hyperboloid);
   const QuadLengthSteps steps{disk, halfedge_length};
-  layout.halfedge_frame =
-      recentred<Quad>(disk, develop<Quad>(disk, steps, face_nearest_origin(disk, layout.hyperboloid)), layout.hyperboloid);
+  layout.halfedge_frame = recentred<Quad>(
+      disk, develop<Quad>(disk, steps, face_nearest_origin(disk, layout.hyperboloid)), layout.hyperboloid);
   finish_layout(disk, rounded, layout);
   return layout;
 }

@@ -10,9 +10,7 @@ namespace erlangen {
 
 namespace {
 
-std::string edge_name(Index a, Index b) {
-  return "(" + std::to_string(a) + ", " + std::to_string(b) + ")";
-}
+std::string edge_name(Index a, Index b) { return "(" + std::to_string(a) + ", " + std::to_string(b) + ")"; }
 
 }  // namespace
 
@@ -22,8 +20,8 @@ HalfedgeMesh HalfedgeMesh::from_triangles(const std::vector<Triangle>& triangles
     const Triangle& t = triangles[f];
     for (int k = 0; k < 3; ++k) {
       if (t[k] < 0 || t[k] >= vertex_count)
-        throw TopologyError("face " + std::to_string(f) + " uses vertex " + std::to_string(t[k]) +
-                            " out of range 0.." + std::to_string(vertex_count - 1));
+        throw TopologyError("face " + std::to_string(f) + " uses vertex " + std::to_string(t[k]) + " out of range 0.." +
+                            std::to_string(vertex_count - 1));
     }
     if (t[0] == t[1] || t[1] == t[2] || t[2] == t[0])
       throw TopologyError("face " + std::to_string(f) + " repeats a vertex");
@@ -34,14 +32,12 @@ HalfedgeMesh HalfedgeMesh::from_triangles(const std::vector<Triangle>& triangles
   auto corner_tail = [&](Index c) { return triangles[c / 3][c % 3]; };
   auto corner_head = [&](Index c) { return triangles[c / 3][(c % 3 + 1) % 3]; };
   std::vector<Index> bucket_start(vertex_count + 1, 0);
-  for (Index c = 0; c < corner_count; ++c)
-    ++bucket_start[std::min(corner_tail(c), corner_head(c)) + 1];
+  for (Index c = 0; c < corner_count; ++c) ++bucket_start[std::min(corner_tail(c), corner_head(c)) + 1];
   for (Index v = 0; v < vertex_count; ++v) bucket_start[v + 1] += bucket_start[v];
   std::vector<Index> order(corner_count);
   {
     std::vector<Index> fill(bucket_start.begin(), bucket_start.end() - 1);
-    for (Index c = 0; c < corner_count; ++c)
-      order[fill[std::min(corner_tail(c), corner_head(c))]++] = c;
+    for (Index c = 0; c < corner_count; ++c) order[fill[std::min(corner_tail(c), corner_head(c))]++] = c;
   }
 
   std::vector<Index> corner_twin(corner_count, kInvalidIndex);
@@ -54,12 +50,11 @@ HalfedgeMesh HalfedgeMesh::from_triangles(const std::vector<Triangle>& triangles
     for (auto it = first; it != last;) {
       const Index other = std::max(corner_tail(*it), corner_head(*it));
       auto group_end = it;
-      while (group_end != last && std::max(corner_tail(*group_end), corner_head(*group_end)) == other)
-        ++group_end;
+      while (group_end != last && std::max(corner_tail(*group_end), corner_head(*group_end)) == other) ++group_end;
       const auto size = group_end - it;
       if (size > 2)
-        throw TopologyError("non-manifold edge " + edge_name(v, other) + ": " +
-                            std::to_string(size) + " faces share it");
+        throw TopologyError("non-manifold edge " + edge_name(v, other) + ": " + std::to_string(size) +
+                            " faces share it");
       if (size == 2) {
         const Index c0 = *it, c1 = *(it + 1);
         if (corner_tail(c1) == corner_tail(c0))
@@ -84,8 +79,8 @@ HalfedgeMesh HalfedgeMesh::from_glued_corners(const std::vector<Triangle>& trian
   for (Index c = 0; c < corner_count; ++c) {
     const Index t = corner_twin[c];
     if (t != kInvalidIndex && t < c) continue;  // created with its twin
-    if (t != kInvalidIndex &&
-        (t >= corner_count || corner_twin[t] != c || corner_tail(t) != corner_head(c) || corner_head(t) != corner_tail(c)))
+    if (t != kInvalidIndex && (t >= corner_count || corner_twin[t] != c || corner_tail(t) != corner_head(c) ||
+                               corner_head(t) != corner_tail(c)))
       throw TopologyError("corner gluing of faces " + std::to_string(c / 3) + " and " + std::to_string(t / 3) +
                           " is not an orientation-reversing pairing of the same edge");
     const Index e = Index(mesh.halfedge_vertex_.size() / 2);
@@ -131,11 +126,9 @@ HalfedgeMesh HalfedgeMesh::from_glued_corners(const std::vector<Triangle>& trian
   for (Index v = 0; v < vertex_count; ++v) {
     if (mesh.vertex_halfedge_[v] == kInvalidIndex)
       throw TopologyError("vertex " + std::to_string(v) + " is not used by any face");
-    if (boundary_out[v] != kInvalidIndex)
-      mesh.vertex_halfedge_[v] = mesh.next_outgoing(boundary_out[v]);
+    if (boundary_out[v] != kInvalidIndex) mesh.vertex_halfedge_[v] = mesh.next_outgoing(boundary_out[v]);
     if (mesh.degree(v) != outgoing_count[v])
-      throw TopologyError("non-manifold vertex " + std::to_string(v) +
-                          ": its faces form more than one fan");
+      throw TopologyError("non-manifold vertex " + std::to_string(v) + ": its faces form more than one fan");
   }
   mesh.rebuild_boundary_loops();
   return mesh;
@@ -229,7 +222,7 @@ Index HalfedgeMesh::split_edge(Index e) {
   const Index m = vertex_count();
   vertex_halfedge_.push_back(kInvalidIndex);
   const Index e_mb = new_edge(), e_mc = new_edge();
-  const Index h1 = 2 * e_mb, t1 = 2 * e_mb + 1;  // m -> b, b -> m
+  const Index h1 = 2 * e_mb, t1 = 2 * e_mb + 1;   // m -> b, b -> m
   const Index n1 = 2 * e_mc, n1t = 2 * e_mc + 1;  // m -> c, c -> m
   halfedge_vertex_[h1] = m, halfedge_vertex_[t1] = b;
   halfedge_vertex_[n1] = m, halfedge_vertex_[n1t] = c;

@@ -51,8 +51,8 @@ SurfaceBuildOptions component_choice_from_string(const std::string& text) {
   Index value = -1;
   const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
   if (ec != std::errc() || end != text.data() + text.size() || value < 0)
-    throw std::invalid_argument("--component takes a component number (0 is the largest) or 'largest', not '" +
-                                text + "'");
+    throw std::invalid_argument("--component takes a component number (0 is the largest) or 'largest', not '" + text +
+                                "'");
   options.component = value;
   return options;
 }
@@ -75,9 +75,8 @@ Surface build_surface(const PolygonSoup& soup, const SurfaceBuildOptions& option
   }
   const SoupEdges all_edges = build_soup_edges(soup.triangles, vertex_count);
   if (const auto duplicates = duplicate_faces(soup.triangles, all_edges); !duplicates.empty())
-    throw TopologyError(at_face(soup, duplicates[0][1]) + " duplicates " +
-                        soup.describe_triangle(duplicates[0][0]) + " (" +
-                        std::to_string(duplicates.size()) + " duplicate faces in all)");
+    throw TopologyError(at_face(soup, duplicates[0][1]) + " duplicates " + soup.describe_triangle(duplicates[0][0]) +
+                        " (" + std::to_string(duplicates.size()) + " duplicate faces in all)");
 
   for (Index e = 0; e < all_edges.edge_count(); ++e)
     if (all_edges.face_count(e) > 2)
@@ -96,15 +95,14 @@ Surface build_surface(const PolygonSoup& soup, const SurfaceBuildOptions& option
       for (Index c = 0; c < component_count && c < 10; ++c)
         sizes += (c ? ", " : "") + std::to_string(components.face_counts[c]);
       if (component_count > 10) sizes += ", ...";
-      throw TopologyError(file + "the mesh has " + std::to_string(component_count) +
-                          " connected components (faces: " + sizes +
-                          "); choose one with --component N (0 is the largest) or --component largest");
+      throw TopologyError(file + "the mesh has " + std::to_string(component_count) + " connected components (faces: " +
+                          sizes + "); choose one with --component N (0 is the largest) or --component largest");
     }
     keep = options.component.value_or(0);
     if (keep >= component_count)
       throw TopologyError(file + "component " + std::to_string(keep) + " does not exist: the mesh has " +
-                          std::to_string(component_count) + " components (0.." +
-                          std::to_string(component_count - 1) + ")");
+                          std::to_string(component_count) + " components (0.." + std::to_string(component_count - 1) +
+                          ")");
     surface.warnings.push_back(file + "kept component " + std::to_string(keep) + " (" +
                                std::to_string(components.face_counts[keep]) + " faces) of " +
                                std::to_string(component_count));

@@ -203,5 +203,4 @@ Index central_face(const HalfedgeMesh& disk) {
   return last;
 }
 
-
 }  // namespace erlangen

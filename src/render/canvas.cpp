@@ -36,8 +36,8 @@ struct PixelMap {
 PixelMap pixel_map(const Scene& scene) {
   const ViewBox& v = scene.view;
   if (scene.width <= 0 || scene.height <= 0 || scene.width > kMaxPixels || scene.height > kMaxPixels)
-    throw std::invalid_argument("scene size " + std::to_string(scene.width) + "x" +
-                                std::to_string(scene.height) + " is not in 1..32767 pixels");
+    throw std::invalid_argument("scene size " + std::to_string(scene.width) + "x" + std::to_string(scene.height) +
+                                " is not in 1..32767 pixels");
   const double w = v.x_max - v.x_min, h = v.y_max - v.y_min;
   if (!std::isfinite(w) || !std::isfinite(h) || w <= 0 || h <= 0)
     throw std::invalid_argument("scene view box is empty or not finite");
@@ -67,7 +67,9 @@ bool valid(const Image& i) {
          i.height > 0 && i.width <= kMaxPixels && i.height <= kMaxPixels &&
          i.pixels.size() == std::size_t(i.width) * std::size_t(i.height);
 }
-bool valid(const Text& t) { return t.position.allFinite() && std::isfinite(t.size) && t.size > 0 && std::isfinite(t.rotation); }
+bool valid(const Text& t) {
+  return t.position.allFinite() && std::isfinite(t.size) && t.size > 0 && std::isfinite(t.rotation);
+}
 
 // The pixel map of a scene whose items are all drawable.
 PixelMap checked_pixel_map(const Scene& scene) {
@@ -218,9 +220,7 @@ void svg_item(std::string& out, const Circle& c, const PixelMap& map) {
 void svg_item(std::string& out, const Arc& a, const PixelMap& map) {
   const double sweep = arc_sweep(a);
   const int pieces = std::max(1, int(std::ceil(std::abs(sweep) / (0.5 * std::numbers::pi) - 1e-9)));
-  auto at = [&](double angle) {
-    return map(a.center + a.radius * Vec2(std::cos(angle), std::sin(angle)));
-  };
+  auto at = [&](double angle) { return map(a.center + a.radius * Vec2(std::cos(angle), std::sin(angle))); };
   const Vec2 p0 = at(a.start_angle);
   const std::string r = num(map.scale * a.radius);
   // Counterclockwise in the world (y up) is counterclockwise on the page, which in SVG's
@@ -241,8 +241,9 @@ std::string png_base64(const Image& image);  // below, with the cairo back-end
 
 void svg_item(std::string& out, const Image& i, const PixelMap& map) {
   const Vec2 top_left = map(Vec2(i.min.x(), i.max.y())), bottom_right = map(Vec2(i.max.x(), i.min.y()));
-  put(out, "<image x=\"", num(top_left.x()), "\" y=\"", num(top_left.y()), "\" width=\"", num(bottom_right.x() - top_left.x()),
-      "\" height=\"", num(bottom_right.y() - top_left.y()), "\" preserveAspectRatio=\"none\" style=\"image-rendering:pixelated\" href=\"data:image/png;base64,",
+  put(out, "<image x=\"", num(top_left.x()), "\" y=\"", num(top_left.y()), "\" width=\"",
+      num(bottom_right.x() - top_left.x()), "\" height=\"", num(bottom_right.y() - top_left.y()),
+      "\" preserveAspectRatio=\"none\" style=\"image-rendering:pixelated\" href=\"data:image/png;base64,",
       png_base64(i), "\"/>\n");
 }
 
@@ -329,10 +330,8 @@ void cairo_item(cairo_t* cr, const Arc& a, const PixelMap& map) {
   cairo_new_path(cr);
   // World angle t is pixel angle -t (y flips); cairo's positive direction is the page's
   // clockwise one.
-  if (sweep > 0)
-    cairo_arc_negative(cr, c.x(), c.y(), r, -a.start_angle, -a.start_angle - sweep);
-  else if (sweep < 0)
-    cairo_arc(cr, c.x(), c.y(), r, -a.start_angle, -a.start_angle - sweep);
+  if (sweep > 0) cairo_arc_negative(cr, c.x(), c.y(), r, -a.start_angle, -a.start_angle - sweep);
+  else if (sweep < 0) cairo_arc(cr, c.x(), c.y(), r, -a.start_angle, -a.start_angle - sweep);
   paint_path(cr, a.style);
 }
 
@@ -423,8 +422,8 @@ std::string to_svg(const Scene& scene) {
   const PixelMap map = checked_pixel_map(scene);
   const std::string w = std::to_string(scene.width), h = std::to_string(scene.height);
   std::string out;
-  put(out, "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"", w, "\" height=\"", h, "\" viewBox=\"0 0 ", w,
-      " ", h, "\">\n");
+  put(out, "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"", w, "\" height=\"", h, "\" viewBox=\"0 0 ", w, " ", h,
+      "\">\n");
   put(out, "<rect width=\"", w, "\" height=\"", h, "\" fill=\"", hex(scene.background), "\"/>\n");
   put(out, "<g stroke-linejoin=\"round\">\n");
   for (const Item& item : scene.items) std::visit([&](const auto& x) { svg_item(out, x, map); }, item);
@@ -443,8 +442,7 @@ void write_svg(const Scene& scene, const std::string& path) {
 
 void write_png(const Scene& scene, const std::string& path) {
   const PixelMap map = checked_pixel_map(scene);
-  SurfacePtr surface(cairo_image_surface_create(CAIRO_FORMAT_ARGB32, scene.width, scene.height),
-                     cairo_surface_destroy);
+  SurfacePtr surface(cairo_image_surface_create(CAIRO_FORMAT_ARGB32, scene.width, scene.height), cairo_surface_destroy);
   check(cairo_surface_status(surface.get()), "creating the image");
   ContextPtr context(cairo_create(surface.get()), cairo_destroy);
   cairo_t* cr = context.get();
@@ -461,9 +459,8 @@ void write_png(const Scene& scene, const std::string& path) {
 }
 
 Rgb categorical_color(int i) {
-  static constexpr Rgb palette[] = {{31, 119, 180}, {255, 127, 14}, {44, 160, 44},  {214, 39, 40},
-                                    {148, 103, 189}, {140, 86, 75}, {227, 119, 194}, {127, 127, 127},
-                                    {188, 189, 34},  {23, 190, 207}};
+  static constexpr Rgb palette[] = {{31, 119, 180}, {255, 127, 14},  {44, 160, 44},   {214, 39, 40},  {148, 103, 189},
+                                    {140, 86, 75},  {227, 119, 194}, {127, 127, 127}, {188, 189, 34}, {23, 190, 207}};
   constexpr int n = int(std::size(palette));
   return palette[((i % n) + n) % n];
 }

@@ -27,7 +27,8 @@ Scene geodesic_domain_figure(const UniversalCover& cover, const GeodesicDomain& 
   };
   // Samples uniform in hyperbolic length near the centre; towards the circle (where that
   // crowds them at the ends and its Möbius maps divide by 1 - |z|^2) uniform along the circle arc.
-  auto arc_points = [](const hyperbolic::PoincarePoint& p, const hyperbolic::PoincarePoint& q) -> std::vector<std::complex<double>> {
+  auto arc_points = [](const hyperbolic::PoincarePoint& p,
+                       const hyperbolic::PoincarePoint& q) -> std::vector<std::complex<double>> {
     // Corners within 1e-6 (a two-thousandth of a pixel) are joined by their chord: the circle
     // through two nearby points at the rim (radius ~ their distance) is not defined in double,
     // sqrt(|c|^2 - 1) cancels to noise or below 0.
@@ -49,7 +50,8 @@ Scene geodesic_domain_figure(const UniversalCover& cover, const GeodesicDomain& 
       for (std::size_t i = 0; i + 1 < arc.size(); ++i) {
         // As universal_cover_figure: points within a quarter pixel of the last one kept add no ink.
         const Vec2 point(arc[i].real(), arc[i].imag());
-        if (tile.points.empty() || (point - tile.points.back()).cwiseAbs().maxCoeff() >= pixel / 4) tile.points.push_back(point);
+        if (tile.points.empty() || (point - tile.points.back()).cwiseAbs().maxCoeff() >= pixel / 4)
+          tile.points.push_back(point);
       }
     }
     tile.style = tile_style(t);

@@ -11,9 +11,9 @@ namespace erlangen::render {
 namespace {
 
 constexpr double kTitleSize = 16, kLabelSize = 14, kTickSize = 12, kLegendSize = 12;
-constexpr double kPad = 12;         // outer margin
-constexpr double kTickLength = 5;   // outward
-constexpr double kTickGap = 4;      // between tick and its label
+constexpr double kPad = 12;          // outer margin
+constexpr double kTickLength = 5;    // outward
+constexpr double kTickGap = 4;       // between tick and its label
 constexpr double kLegendInset = 10;  // legend box from the plot frame
 constexpr double kLegendRow = 20, kLegendSample = 28;
 constexpr double kMarkerRadius = 3;
@@ -131,11 +131,15 @@ struct Placement {
   Vec2 operator()(const Vec2& p) const { return {dx + scale * p.x(), dy + scale * p.y()}; }
 };
 
-void place(Polyline& p, const Placement& m) { for (Vec2& v : p.points) v = m(v); }
-void place(Polygon& p, const Placement& m) { for (Vec2& v : p.points) v = m(v); }
+void place(Polyline& p, const Placement& m) {
+  for (Vec2& v : p.points) v = m(v);
+}
+void place(Polygon& p, const Placement& m) {
+  for (Vec2& v : p.points) v = m(v);
+}
 void place(Circle& c, const Placement& m) { c.center = m(c.center), c.radius *= m.scale; }
 void place(Arc& a, const Placement& m) { a.center = m(a.center), a.radius *= m.scale; }
-void place(Text& t, const Placement& m) { t.position = m(t.position); }  // size is in pixels
+void place(Text& t, const Placement& m) { t.position = m(t.position); }           // size is in pixels
 void place(Image& i, const Placement& m) { i.min = m(i.min), i.max = m(i.max); }  // a uniform scale keeps min < max
 
 }  // namespace
@@ -232,12 +236,12 @@ Scene line_plot(const std::vector<Series>& series, const PlotOptions& o) {
   double y_label_width = 0;
   for (const std::string& l : ay.labels) y_label_width = std::max(y_label_width, text_width(l, kTickSize));
   const double last_x_label = ax.labels.empty() ? 0 : text_width(ax.labels.back(), kTickSize);
-  const double left = std::round(kPad + (o.y_label.empty() ? 0 : kLabelSize + 8) + y_label_width + kTickGap +
-                                 kTickLength) + 0.5;
+  const double left =
+      std::round(kPad + (o.y_label.empty() ? 0 : kLabelSize + 8) + y_label_width + kTickGap + kTickLength) + 0.5;
   const double right = std::round(W - std::max(kPad + 8, 0.5 * last_x_label + kPad)) + 0.5;
   const double top = std::round(o.title.empty() ? kPad + 8 : kPad + kTitleSize + 14) + 0.5;
-  const double bottom = std::round(H - (kPad + kTickLength + kTickGap + kTickSize +
-                                        (o.x_label.empty() ? 0 : kLabelSize + 10))) + 0.5;
+  const double bottom =
+      std::round(H - (kPad + kTickLength + kTickGap + kTickSize + (o.x_label.empty() ? 0 : kLabelSize + 10))) + 0.5;
 
   // Pixel (y down) -> world (y up), and plotted units -> pixel.
   auto world = [&](double px, double py) { return Vec2(px, H - py); };
@@ -252,8 +256,10 @@ Scene line_plot(const std::vector<Series>& series, const PlotOptions& o) {
 
   if (o.grid) {
     Style g = line_style(kGrid, 1);
-    for (double u : ax.major) scene.items.push_back(Polyline{{world(snap(px_of(u)), top), world(snap(px_of(u)), bottom)}, g});
-    for (double v : ay.major) scene.items.push_back(Polyline{{world(left, snap(py_of(v))), world(right, snap(py_of(v)))}, g});
+    for (double u : ax.major)
+      scene.items.push_back(Polyline{{world(snap(px_of(u)), top), world(snap(px_of(u)), bottom)}, g});
+    for (double v : ay.major)
+      scene.items.push_back(Polyline{{world(left, snap(py_of(v))), world(right, snap(py_of(v)))}, g});
   }
 
   std::vector<std::vector<Vec2>> pixel_runs;  // for legend placement
@@ -273,30 +279,32 @@ Scene line_plot(const std::vector<Series>& series, const PlotOptions& o) {
   }
 
   // Frame, ticks, tick labels.
-  scene.items.push_back(Polygon{{world(left, top), world(right, top), world(right, bottom), world(left, bottom)},
-                                line_style(kBlack, 1)});
+  scene.items.push_back(
+      Polygon{{world(left, top), world(right, top), world(right, bottom), world(left, bottom)}, line_style(kBlack, 1)});
   const Style tick = line_style(kBlack, 1), minor_tick = line_style(kBlack, 0.75);
   for (std::size_t k = 0; k < ax.major.size(); ++k) {
     const double x = snap(px_of(ax.major[k]));
     scene.items.push_back(Polyline{{world(x, bottom), world(x, bottom + kTickLength)}, tick});
-    scene.items.push_back(Text{world(x, bottom + kTickLength + kTickGap), ax.labels[k], kTickSize,
-                               TextAnchor::Middle, TextBaseline::Top});
+    scene.items.push_back(Text{world(x, bottom + kTickLength + kTickGap), ax.labels[k], kTickSize, TextAnchor::Middle,
+                               TextBaseline::Top});
   }
   for (double u : ax.minor)
-    scene.items.push_back(Polyline{{world(snap(px_of(u)), bottom), world(snap(px_of(u)), bottom + 0.6 * kTickLength)}, minor_tick});
+    scene.items.push_back(
+        Polyline{{world(snap(px_of(u)), bottom), world(snap(px_of(u)), bottom + 0.6 * kTickLength)}, minor_tick});
   for (std::size_t k = 0; k < ay.major.size(); ++k) {
     const double y = snap(py_of(ay.major[k]));
     scene.items.push_back(Polyline{{world(left - kTickLength, y), world(left, y)}, tick});
-    scene.items.push_back(Text{world(left - kTickLength - kTickGap, y), ay.labels[k], kTickSize, TextAnchor::End,
-                               TextBaseline::Middle});
+    scene.items.push_back(
+        Text{world(left - kTickLength - kTickGap, y), ay.labels[k], kTickSize, TextAnchor::End, TextBaseline::Middle});
   }
   for (double v : ay.minor)
-    scene.items.push_back(Polyline{{world(left - 0.6 * kTickLength, snap(py_of(v))), world(left, snap(py_of(v)))}, minor_tick});
+    scene.items.push_back(
+        Polyline{{world(left - 0.6 * kTickLength, snap(py_of(v))), world(left, snap(py_of(v)))}, minor_tick});
 
   // Axis labels and title, centred on the frame.
   if (!o.x_label.empty())
-    scene.items.push_back(Text{world(0.5 * (left + right), H - kPad), o.x_label, kLabelSize, TextAnchor::Middle,
-                               TextBaseline::Bottom});
+    scene.items.push_back(
+        Text{world(0.5 * (left + right), H - kPad), o.x_label, kLabelSize, TextAnchor::Middle, TextBaseline::Bottom});
   if (!o.y_label.empty())
     scene.items.push_back(Text{world(kPad, 0.5 * (top + bottom)), o.y_label, kLabelSize, TextAnchor::Middle,
                                TextBaseline::Top, kBlack, 90.0});
@@ -334,7 +342,8 @@ Scene line_plot(const std::vector<Series>& series, const PlotOptions& o) {
     const Series& s = series[entries[row]];
     const double y = box.top + 6 + kLegendRow * (row + 0.5);
     const double x0 = box.left + 10, x1 = x0 + kLegendSample;
-    if (s.line_width > 0) scene.items.push_back(Polyline{{world(x0, y), world(x1, y)}, line_style(s.color, s.line_width)});
+    if (s.line_width > 0)
+      scene.items.push_back(Polyline{{world(x0, y), world(x1, y)}, line_style(s.color, s.line_width)});
     if (s.markers) scene.items.push_back(Circle{world(0.5 * (x0 + x1), y), kMarkerRadius, dot_style(s.color)});
     scene.items.push_back(Text{world(x1 + 8, y), s.label, kLegendSize, TextAnchor::Start, TextBaseline::Middle});
   }

@@ -30,7 +30,7 @@ Rgb lighter(Rgb c) {
 // visible disk and a region inside another's hole has the smaller outline: painting the outer
 // outlines largest first gives every pixel the colour of the face over it.
 std::vector<std::pair<int, Polygon>> region_outlines(const HalfedgeMesh& mesh, const std::vector<int>& colour_class,
-                                                             const std::function<Vec2(Index)>& screen) {
+                                                     const std::function<Vec2(Index)>& screen) {
   auto on_boundary = [&](Index h) {
     const int c = colour_class[std::size_t(mesh.face(h))];
     return c >= 0 && colour_class[std::size_t(mesh.face(HalfedgeMesh::twin(h)))] != c;
@@ -66,7 +66,7 @@ std::vector<std::pair<int, Polygon>> region_outlines(const HalfedgeMesh& mesh, c
 // (`mirror_face`, empty when not doubled) is drawn lighter and its boundary curves black. Large
 // meshes are drawn as the outlines of their colour regions (region_outlines).
 Scene sphere_scene(const HalfedgeMesh& mesh, const std::vector<Vec3>& x, const ProjectiveCubeAtlas& atlas,
-                            const std::vector<char>& mirror_face, const std::vector<std::vector<Index>>& curves) {
+                   const std::vector<char>& mirror_face, const std::vector<std::vector<Index>>& curves) {
   const Vec3 d = Vec3(1.0, 0.8, 0.6).normalized();
   const Vec3 right = Vec3::UnitZ().cross(d).normalized();
   const Vec3 up = d.cross(right);
@@ -83,7 +83,9 @@ Scene sphere_scene(const HalfedgeMesh& mesh, const std::vector<Vec3>& x, const P
     visible.emplace_back(d.dot(x[t[0]] + x[t[1]] + x[t[2]]), f);
   }
   // A face's colour class: its chart, and whether it is on the mirror half (drawn lighter).
-  auto colour_class = [&](Index f) { return 2 * atlas.face_chart[f] + (!mirror_face.empty() && mirror_face[f] ? 1 : 0); };
+  auto colour_class = [&](Index f) {
+    return 2 * atlas.face_chart[f] + (!mirror_face.empty() && mirror_face[f] ? 1 : 0);
+  };
   auto colour_of = [](int c) {
     const Rgb colour = categorical_color(c / 2);
     return c % 2 ? lighter(colour) : colour;
@@ -152,10 +154,10 @@ Scene sphere_scene(const HalfedgeMesh& mesh, const std::vector<Vec3>& x, const P
   return scene;
 }
 
-
 // The domain as a planar mesh, textured with a figure whose view box is the texture square.
-void write_textured_domain(const std::string& path, const HalfedgeMesh& disk, const std::vector<Eigen::Vector2d>& planar_points,
-                           const ViewBox& texture, const std::string& image) {
+void write_textured_domain(const std::string& path, const HalfedgeMesh& disk,
+                           const std::vector<Eigen::Vector2d>& planar_points, const ViewBox& texture,
+                           const std::string& image) {
   std::vector<Vec3> planar;
   MeshAttributes attributes;
   planar.reserve(planar_points.size());
@@ -192,7 +194,8 @@ std::vector<std::string> write_hyperbolic_figures(const SurfaceStructure& s, con
                                     p.bary[1] * s.closed_positions[std::size_t(tri[1])] +
                                     p.bary[2] * s.closed_positions[std::size_t(tri[2])]);
       }
-      const Scene figure = surface_figure(basis.refined.mesh, refined_positions, basis.loops, basis.names, basis.base_vertex);
+      const Scene figure =
+          surface_figure(basis.refined.mesh, refined_positions, basis.loops, basis.names, basis.base_vertex);
       write_png(figure, (folder / "surface.png").string());
       // Small: one polygon per visible face, or for large meshes one embedded image.
       write_svg(figure, (folder / "surface.svg").string());
@@ -207,8 +210,8 @@ std::vector<std::string> write_hyperbolic_figures(const SurfaceStructure& s, con
         planar.push_back(klein ? Eigen::Vector2d(p.x() / p.z(), p.y() / p.z())
                                : Eigen::Vector2d(layout.poincare[v].real(), layout.poincare[v].imag()));
       }
-      write_textured_domain((folder / (klein ? "domain_klein.obj" : "domain_poincare.obj")).string(), domain.disk, planar,
-                            {-1.05, -1.05, 1.05, 1.05}, klein ? "klein.png" : "poincare.png");
+      write_textured_domain((folder / (klein ? "domain_klein.obj" : "domain_poincare.obj")).string(), domain.disk,
+                            planar, {-1.05, -1.05, 1.05, 1.05}, klein ? "klein.png" : "poincare.png");
     }
   });
   std::vector<std::string> files;
@@ -221,7 +224,8 @@ std::vector<std::string> write_hyperbolic_figures(const SurfaceStructure& s, con
     files.push_back("poincare_geodesic.png");
   }
   for (bool klein : {false, true}) {
-    const Scene figure = universal_cover_figure(h.cover.tiles, domain, layout, klein ? DiskModel::Klein : DiskModel::Poincare, group);
+    const Scene figure =
+        universal_cover_figure(h.cover.tiles, domain, layout, klein ? DiskModel::Klein : DiskModel::Poincare, group);
     const std::string stem = klein ? "klein" : "poincare";
     write_svg(figure, (folder / (stem + ".svg")).string());
     write_png(figure, (folder / (stem + ".png")).string());
@@ -240,8 +244,9 @@ Scene sphere_figure(const SphericalStructure& sphere) {
   const HalfedgeMesh& drawn = sphere.drawn_mesh();
   if (sphere.double_cover)
     for (Index f = 0; f < drawn.face_count(); ++f)
-      mirror_face.push_back(sphere.unsubdivided_face(sphere.map.refinement_used ? sphere.map.refinement->input_face[std::size_t(f)] : f) >=
-                            sphere.double_cover->original_face_count);
+      mirror_face.push_back(sphere.unsubdivided_face(sphere.map.refinement_used
+                                                         ? sphere.map.refinement->input_face[std::size_t(f)]
+                                                         : f) >= sphere.double_cover->original_face_count);
   std::vector<std::vector<Index>> curves;
   for (const SphereBoundaryCurve& c : sphere.boundary_curves) curves.push_back(c.vertices);
   return sphere_scene(drawn, sphere.drawn_positions(), sphere.atlas, mirror_face, curves);
@@ -330,7 +335,8 @@ std::vector<std::string> write_structure_figures(const SurfaceStructure& s, cons
     const Scene scene = flat_cover_figure(*flat, s.doubled);
     write_svg(scene, (folder / "flat_cover.svg").string());
     write_png(scene, (folder / "flat_cover.png").string());
-    write_textured_domain((folder / "domain_flat.obj").string(), flat->domain.disk, flat->position, scene.view, "flat_cover.png");
+    write_textured_domain((folder / "domain_flat.obj").string(), flat->domain.disk, flat->position, scene.view,
+                          "flat_cover.png");
     return {"flat_cover.svg", "flat_cover.png", "domain_flat.obj"};
   }
   if (const SphericalStructure* sphere = s.spherical()) {

@@ -21,10 +21,12 @@ std::vector<std::string> write_sphere_meshes(const SphericalStructure& sphere, c
   const SphereRefinement& refinement = *sphere.map.refinement;
   write_obj((folder / "common_refinement.obj").string(), refinement.positions, refinement.mesh.triangles());
   PiecewiseFile faces((folder / "common_refinement_faces.txt").string());
-  faces.text += "# per face of common_refinement.obj: the input face (of the closed mesh the flow ran on) and the final "
-                "triangulation's face of the punctured disk it lies in (-1: the puncture's star)\n";
+  faces.text +=
+      "# per face of common_refinement.obj: the input face (of the closed mesh the flow ran on) and the final "
+      "triangulation's face of the punctured disk it lies in (-1: the puncture's star)\n";
   for (Index f = 0; f < refinement.mesh.face_count(); ++f) {
-    const Index final_face = refinement.final_face[std::size_t(f)] == kInvalidIndex ? -1 : refinement.final_face[std::size_t(f)];
+    const Index final_face =
+        refinement.final_face[std::size_t(f)] == kInvalidIndex ? -1 : refinement.final_face[std::size_t(f)];
     faces.text += std::to_string(refinement.input_face[std::size_t(f)]) + ' ' + std::to_string(final_face) + '\n';
     faces.flush_when_full();
   }

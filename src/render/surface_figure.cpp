@@ -102,7 +102,9 @@ void draw_raster(Scene& scene, const HalfedgeMesh& mesh, const std::vector<Vec3>
   const double unit = 1.0 / pixels_per_unit(scene);
   // World coordinates of the image corners (to_pixel is a uniform scale plus a shift).
   const Vec2 origin = to_pixel(scene, Vec2(scene.view.x_min, scene.view.y_min));
-  auto world = [&](double px, double py) { return Vec2(scene.view.x_min + (px - origin.x()) * unit, scene.view.y_min - (py - origin.y()) * unit); };
+  auto world = [&](double px, double py) {
+    return Vec2(scene.view.x_min + (px - origin.x()) * unit, scene.view.y_min - (py - origin.y()) * unit);
+  };
   std::vector<double> depth(std::size_t(W) * std::size_t(H), -std::numeric_limits<double>::infinity());
   Image image{world(0, H), world(W, 0), W, H, std::vector<Rgb>(std::size_t(W) * std::size_t(H), scene.background)};
   for (Index f = 0; f < mesh.face_count(); ++f) {
@@ -163,9 +165,11 @@ void draw_raster(Scene& scene, const HalfedgeMesh& mesh, const std::vector<Vec3>
 
 }  // namespace
 
-Scene surface_figure(const HalfedgeMesh& mesh, const std::vector<Vec3>& positions, const std::vector<SurfaceLoop>& loops,
-                     const std::vector<std::string>& names, Index base_vertex, const SurfaceFigureOptions& options) {
-  if (Index(positions.size()) != mesh.vertex_count()) throw std::invalid_argument("surface_figure: positions do not fit the mesh");
+Scene surface_figure(const HalfedgeMesh& mesh, const std::vector<Vec3>& positions,
+                     const std::vector<SurfaceLoop>& loops, const std::vector<std::string>& names, Index base_vertex,
+                     const SurfaceFigureOptions& options) {
+  if (Index(positions.size()) != mesh.vertex_count())
+    throw std::invalid_argument("surface_figure: positions do not fit the mesh");
   if (names.size() != loops.size()) throw std::invalid_argument("surface_figure: one name per loop is needed");
   Vec3 view = options.view_direction.normalized();
   Vec3 light = options.light_direction.normalized();
@@ -199,7 +203,8 @@ Scene surface_figure(const HalfedgeMesh& mesh, const std::vector<Vec3>& position
   const double margin = 0.06 * std::max(x_max - x_min, y_max - y_min);
   scene.view = {x_min - margin, y_min - 2 * margin, x_max + margin, y_max + margin};  // room for the legend below
 
-  const Index front_faces = Index(std::count_if(normals.begin(), normals.end(), [&](const Vec3& n) { return n.dot(view) > 0; }));
+  const Index front_faces =
+      Index(std::count_if(normals.begin(), normals.end(), [&](const Vec3& n) { return n.dot(view) > 0; }));
   if (front_faces > options.max_vector_faces) {
     draw_raster(scene, mesh, positions, normals, loops, {view, light, right, up});
   } else {
@@ -214,7 +219,8 @@ Scene surface_figure(const HalfedgeMesh& mesh, const std::vector<Vec3>& position
     if (loop.vertices.size() < 3) continue;
     Index best = loop.vertices[loop.vertices.size() / 2];
     for (std::size_t k = 1; k + 1 < loop.vertices.size(); ++k)
-      if (positions[std::size_t(loop.vertices[k])].dot(view) > positions[std::size_t(best)].dot(view)) best = loop.vertices[k];
+      if (positions[std::size_t(loop.vertices[k])].dot(view) > positions[std::size_t(best)].dot(view))
+        best = loop.vertices[k];
     Text label;
     label.position = screen(positions[std::size_t(best)]);
     label.text = names[i];

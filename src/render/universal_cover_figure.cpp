@@ -49,7 +49,8 @@ Scene universal_cover_figure(const std::vector<CoverTile>& tiles, const Fundamen
     const Index mid = domain.disk.tail(side.halfedges[side.halfedges.size() / 2]);
     Text label;
     label.position = disk_point(layout.hyperboloid[mid], model) * 0.9;
-    if (std::any_of(placed.begin(), placed.end(), [&](const Vec2& p) { return (p - label.position).norm() < 0.06; })) continue;
+    if (std::any_of(placed.begin(), placed.end(), [&](const Vec2& p) { return (p - label.position).norm() < 0.06; }))
+      continue;
     placed.push_back(label.position);
     label.text = side.label;
     label.size = 16;

@@ -12,7 +12,8 @@ namespace {
 // A chart from disk faces, each moved by a translation: vertex copies that disagree (by more
 // than a thousandth of |w1|, far above layout error and far below any lattice vector) are dropped.
 template <typename Real>
-AffineChart make_chart(const std::string& name, const FundamentalDomain& domain, const std::vector<PlanarPoint<Real>>& position,
+AffineChart make_chart(const std::string& name, const FundamentalDomain& domain,
+                       const std::vector<PlanarPoint<Real>>& position,
                        const std::vector<std::pair<Index, PlanarPoint<Real>>>& placed_faces, double scale) {
   using Point = PlanarPoint<Real>;
   const HalfedgeMesh& disk = domain.disk;
@@ -77,7 +78,9 @@ AffineAtlas atlas_from_positions(const FundamentalDomain& domain, const std::vec
                                  const FlatLattice& lattice) {
   using Point = PlanarPoint<Real>;
   // The deck translation m w1 + n w2 in the positions' precision.
-  const auto deck = [&](const std::array<long long, 2>& mn) -> Point { return exact_lattice_vector(lattice, mn).template cast<Real>(); };
+  const auto deck = [&](const std::array<long long, 2>& mn) -> Point {
+    return exact_lattice_vector(lattice, mn).template cast<Real>();
+  };
   const auto rounded = [](const Point& p) -> Eigen::Vector2d { return {double(p.x()), double(p.y())}; };
   const HalfedgeMesh& disk = domain.disk;
   const double scale = std::abs(lattice.w1);
@@ -97,7 +100,8 @@ AffineAtlas atlas_from_positions(const FundamentalDomain& domain, const std::vec
     if (side.reversed) continue;
     const DomainSide& partner = domain.sides[side.partner];
     // Snap to the lattice vector it is (to rounding), so every chart uses exact deck translations.
-    const Point side_deck = deck(nearest_lattice_vector(lattice, rounded(lattice.side_translation[s].template cast<Real>())));
+    const Point side_deck =
+        deck(nearest_lattice_vector(lattice, rounded(lattice.side_translation[s].template cast<Real>())));
     std::vector<std::pair<Index, Point>> placed;
     for (Index f : faces_touching(disk, side_vertex_mask(side))) placed.emplace_back(f, Point::Zero());
     for (Index f : faces_touching(disk, side_vertex_mask(partner))) placed.emplace_back(f, side_deck);
@@ -121,7 +125,8 @@ AffineAtlas atlas_from_positions(const FundamentalDomain& domain, const std::vec
   for (const AffineChart& chart : atlas.charts) {
     for (Index f : chart.faces) covered[f] = 1;
     atlas.folded_faces += Index(chart.folded_faces.size());
-    if (!chart.folded_faces.empty() && atlas.first_folded_face == kInvalidIndex) atlas.first_folded_face = chart.folded_faces.front();
+    if (!chart.folded_faces.empty() && atlas.first_folded_face == kInvalidIndex)
+      atlas.first_folded_face = chart.folded_faces.front();
   }
   atlas.uncovered_faces = Index(std::count(covered.begin(), covered.end(), 0));
   const auto first_uncovered = std::find(covered.begin(), covered.end(), 0);
@@ -153,18 +158,21 @@ AffineAtlas atlas_from_positions(const FundamentalDomain& domain, const std::vec
 
 }  // namespace
 
-AffineAtlas affine_atlas(const FundamentalDomain& domain, const std::vector<Eigen::Vector2d>& position, const FlatLattice& lattice) {
+AffineAtlas affine_atlas(const FundamentalDomain& domain, const std::vector<Eigen::Vector2d>& position,
+                         const FlatLattice& lattice) {
   return atlas_from_positions<double>(domain, position, lattice);
 }
 
-AffineAtlas affine_atlas(const FundamentalDomain& domain, const std::vector<QuadPoint2>& position, const FlatLattice& lattice) {
+AffineAtlas affine_atlas(const FundamentalDomain& domain, const std::vector<QuadPoint2>& position,
+                         const FlatLattice& lattice) {
   return atlas_from_positions<Quad>(domain, position, lattice);
 }
 
 Outcome AffineAtlas::outcome() const {
   if (uncovered_faces == 0 && folded_faces == 0) return Outcome::success();
   return Outcome::failure(Status::PrecisionLost, "the flat atlas lost precision: " + std::to_string(uncovered_faces) +
-                                                     " faces in no chart and " + std::to_string(folded_faces) + " folded in a chart");
+                                                     " faces in no chart and " + std::to_string(folded_faces) +
+                                                     " folded in a chart");
 }
 
 }  // namespace erlangen

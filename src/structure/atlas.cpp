@@ -13,7 +13,9 @@
 
 namespace erlangen {
 
-Eigen::Vector3d klein_homogeneous(const HyperboloidPoint& p) { return Eigen::Vector3d(p.x() / p.z(), p.y() / p.z(), 1.0); }
+Eigen::Vector3d klein_homogeneous(const HyperboloidPoint& p) {
+  return Eigen::Vector3d(p.x() / p.z(), p.y() / p.z(), 1.0);
+}
 
 namespace {
 
@@ -29,7 +31,6 @@ double chord_distance(const QuadPoint& a, const QuadPoint& b) {
   const long double chord2 = static_cast<long double>(c.x() * c.x() + c.y() * c.y() - c.z() * c.z());
   return double(2 * std::asinh(std::sqrt(std::max(chord2, 0.0L)) / 2));
 }
-
 
 constexpr int kNoChart = -1;
 // Two positions of one vertex in a chart are the same lift when closer than this (hyperbolic
@@ -102,17 +103,22 @@ struct ChartPlacement {
   std::vector<Index> source_halfedge;
 };
 
-QuadSu11 compact_element(const WordPlacement& wp, Index h) { return su11_from_lorentz(wp.compact_frame[std::size_t(h)]); }
+QuadSu11 compact_element(const WordPlacement& wp, Index h) {
+  return su11_from_lorentz(wp.compact_frame[std::size_t(h)]);
+}
 
 // The corner at the tail of h in the frame of its face's first halfedge (compact frames: O(1)).
 QuadPoint corner_in_face(const WordPlacement& wp, const HalfedgeMesh& disk, Index h) {
-  return lorentz_inverse(wp.compact_frame[std::size_t(disk.face_halfedge(disk.face(h)))]) * wp.compact_frame[std::size_t(h)].col(2);
+  return lorentz_inverse(wp.compact_frame[std::size_t(disk.face_halfedge(disk.face(h)))]) *
+         wp.compact_frame[std::size_t(h)].col(2);
 }
 
 // Q_a^-1 Q_b for two faces of one factored chart: k_a^-1 (g_a^-1 g_b) k_b.
-QuadFrame frame_quotient(const ChartPlacement& chart, const WordPlacement& wp, const HalfedgeMesh& disk, Index a, Index b) {
+QuadFrame frame_quotient(const ChartPlacement& chart, const WordPlacement& wp, const HalfedgeMesh& disk, Index a,
+                         Index b) {
   const QuadSu11 g = inverse(chart.element.at(a)) * chart.element.at(b);
-  return lorentz_from_su11(inverse(compact_element(wp, disk.face_halfedge(a))) * g * compact_element(wp, disk.face_halfedge(b)));
+  return lorentz_from_su11(inverse(compact_element(wp, disk.face_halfedge(a))) * g *
+                           compact_element(wp, disk.face_halfedge(b)));
 }
 
 // The chart's frame of f's first halfedge.
@@ -147,10 +153,10 @@ QuadFrame chart_frame(const ChartPlacement& chart, const std::vector<QuadFrame>&
 enum class ChartWalk { EveryCoreFace, RootPiece };
 
 AtlasChart build_chart(const std::string& name, const std::vector<char>& core, const FundamentalDomain& domain,
-                       const std::vector<QuadPoint>& layout, const std::vector<QuadFrame>& F, const FuchsianGroup& group,
-                       const std::vector<Index>& glued, const std::vector<int>& glued_side, std::size_t surface_vertices,
-                       Index first_root, bool recentre, const WordPlacement* wp, ChartPlacement& placement,
-                       ChartWalk walk = ChartWalk::EveryCoreFace) {
+                       const std::vector<QuadPoint>& layout, const std::vector<QuadFrame>& F,
+                       const FuchsianGroup& group, const std::vector<Index>& glued, const std::vector<int>& glued_side,
+                       std::size_t surface_vertices, Index first_root, bool recentre, const WordPlacement* wp,
+                       ChartPlacement& placement, ChartWalk walk = ChartWalk::EveryCoreFace) {
   const HalfedgeMesh& disk = domain.disk;
   const std::vector<FactoredSideMap>& side_maps = group.factored_side_maps;
   AtlasChart chart;
@@ -158,7 +164,8 @@ AtlasChart build_chart(const std::string& name, const std::vector<char>& core, c
   chart.origin = recentre ? F[std::size_t(disk.face_halfedge(first_root))] : QuadFrame::Identity();
   std::vector<char> member(std::size_t(disk.face_count()), 0), placed(std::size_t(disk.face_count()), 0);
   for (Index f = 0; f < disk.face_count(); ++f)
-    for (Index v : disk.face_vertices(f)) member[std::size_t(f)] |= core[std::size_t(domain.surface_vertex[std::size_t(v)])];
+    for (Index v : disk.face_vertices(f))
+      member[std::size_t(f)] |= core[std::size_t(domain.surface_vertex[std::size_t(v)])];
   std::vector<QuadPoint> at(surface_vertices);
   std::vector<char> known(surface_vertices, 0);
   placement.frame.clear();
@@ -177,28 +184,24 @@ AtlasChart build_chart(const std::string& name, const std::vector<char>& core, c
   // Returns whether f was placed (not when that would move one of its vertices).
   auto place = [&](Index f, const GroupWord& word, const QuadFrame& frame, const QuadSu11& element) -> bool {
     Index t[3], corner_halfedge[3];
-    for (Index h = disk.face_halfedge(f), c = 0; c < 3; ++c, h = disk.next(h)) t[c] = disk.tail(h), corner_halfedge[c] = h;
+    for (Index h = disk.face_halfedge(f), c = 0; c < 3; ++c, h = disk.next(h))
+      t[c] = disk.tail(h), corner_halfedge[c] = h;
     QuadPoint p[3];
     std::optional<LeftQuotient> in_face_frame;  // f's first frame's inverse, for faces it places
     if (!wp && !word.empty()) in_face_frame.emplace(F[std::size_t(disk.face_halfedge(f))]);
     for (int c = 0; c < 3; ++c) {
       const QuadPoint& x = layout[std::size_t(t[c])];
-      if (wp)
-        p[c] = on_hyperboloid(frame * corner_in_face(*wp, disk, corner_halfedge[c]));
-      else if (!word.empty())
-        p[c] = on_hyperboloid(frame * (*in_face_frame)(x));
-      else
-        p[c] = recentre ? QuadPoint(placement.origin_inverse * x) : x;
+      if (wp) p[c] = on_hyperboloid(frame * corner_in_face(*wp, disk, corner_halfedge[c]));
+      else if (!word.empty()) p[c] = on_hyperboloid(frame * (*in_face_frame)(x));
+      else p[c] = recentre ? QuadPoint(placement.origin_inverse * x) : x;
       const std::size_t s = std::size_t(domain.surface_vertex[std::size_t(t[c])]);
       // (The same layout point by the same placement gives the same bits: most faces.)
       if (known[s] && at[s] != p[c] && chord_distance(at[s], p[c]) > kSeamTolerance) return false;
     }
     for (int c = 0; c < 3; ++c) {
       const std::size_t s = std::size_t(domain.surface_vertex[std::size_t(t[c])]);
-      if (known[s] && at[s] != p[c])
-        chart.seam_mismatch = std::max(chart.seam_mismatch, chord_distance(at[s], p[c]));
-      else
-        at[s] = p[c], known[s] = 1, source[s] = corner_halfedge[c];
+      if (known[s] && at[s] != p[c]) chart.seam_mismatch = std::max(chart.seam_mismatch, chord_distance(at[s], p[c]));
+      else at[s] = p[c], known[s] = 1, source[s] = corner_halfedge[c];
     }
     placed[std::size_t(f)] = 1;
     chart.faces.push_back(f);
@@ -293,7 +296,8 @@ HyperbolicAtlas hyperbolic_atlas(const FundamentalDomain& domain, const Hyperbol
   // The surface's vertex adjacency, from the disk's edges.
   std::vector<std::vector<Index>> neighbours(nv);
   for (Index h = 0; h < disk.halfedge_count(); ++h)
-    neighbours[std::size_t(domain.surface_vertex[std::size_t(disk.tail(h))])].push_back(domain.surface_vertex[std::size_t(disk.head(h))]);
+    neighbours[std::size_t(domain.surface_vertex[std::size_t(disk.tail(h))])].push_back(
+        domain.surface_vertex[std::size_t(disk.head(h))]);
   // Seams: side k's halfedge i is glued to the partner's halfedge n - 1 - i (the partner runs
   // the other way round the disk).
   std::vector<Index> glued(std::size_t(disk.halfedge_count()), kInvalidIndex);
@@ -334,9 +338,8 @@ HyperbolicAtlas hyperbolic_atlas(const FundamentalDomain& domain, const Hyperbol
   std::vector<char> core(nv, 0);
   for (std::size_t v = 0; v < nv; ++v) core[v] = from_cut[v] >= 2;
   std::vector<ChartPlacement> placements(1);
-  const AtlasChart interior =
-      build_chart("interior", core, domain, layout, F, group, glued, glued_side, nv,
-                                                   wp ? wp->centre_face : 0, wp != nullptr, wp, placements[0]);
+  const AtlasChart interior = build_chart("interior", core, domain, layout, F, group, glued, glued_side, nv,
+                                          wp ? wp->centre_face : 0, wp != nullptr, wp, placements[0]);
   const ChartPlacement interior_placement = placements[0];
   HyperbolicAtlas atlas;
   std::vector<char> covered;
@@ -350,8 +353,8 @@ HyperbolicAtlas hyperbolic_atlas(const FundamentalDomain& domain, const Hyperbol
       for (std::size_t v = 0; v < nv; ++v) core[v] = from_base[v] > base_radius && from_seam[k][v] <= 1;
       const std::vector<Index>& hs = domain.sides[k].halfedges;
       placements.emplace_back();
-      atlas.charts.push_back(build_chart("side " + domain.sides[k].label, core, domain, layout, F, group, glued, glued_side,
-                                         nv, disk.face(hs[hs.size() / 2]), true, wp, placements.back()));
+      atlas.charts.push_back(build_chart("side " + domain.sides[k].label, core, domain, layout, F, group, glued,
+                                         glued_side, nv, disk.face(hs[hs.size() / 2]), true, wp, placements.back()));
     }
     for (std::size_t v = 0; v < nv; ++v) core[v] = from_base[v] <= base_radius;
     placements.emplace_back();
@@ -409,7 +412,8 @@ HyperbolicAtlas hyperbolic_atlas(const FundamentalDomain& domain, const Hyperbol
       }
       const ChartPlacement &pi = placements[i], &pj = placements[j];
       auto coordinate = [&](const AtlasChart& c, const ChartPlacement& pc, Index v) -> const QuadPoint& {
-        return pc.coordinates[std::size_t(std::lower_bound(c.vertices.begin(), c.vertices.end(), v) - c.vertices.begin())];
+        return pc
+            .coordinates[std::size_t(std::lower_bound(c.vertices.begin(), c.vertices.end(), v) - c.vertices.begin())];
       };
       for (const auto& [word, faces] : pieces) {
         AtlasTransition tr;
@@ -433,7 +437,8 @@ HyperbolicAtlas hyperbolic_atlas(const FundamentalDomain& domain, const Hyperbol
         const Index f0 = ci.faces[s0];
         const QuadFrame Qi0 = chart_frame(pi, F, disk, f0, ci.face_words[s0]);
         const QuadFrame Qj0 = chart_frame(pj, F, disk, f0, cj.face_words[std::size_t(in_j[std::size_t(f0)])]);
-        const QuadFrame candidates[2] = {Qj0 * LeftQuotient(Qi0).inverse(), lorentz_inverse(cj.origin) * quad_word_matrix(group, word) * ci.origin};
+        const QuadFrame candidates[2] = {Qj0 * LeftQuotient(Qi0).inverse(),
+                                         lorentz_inverse(cj.origin) * quad_word_matrix(group, word) * ci.origin};
         // Each shared vertex is checked as dist(M z_i, z_j) in chart j's coordinates. M has
         // entries up to e^(2 reach), and its product with a point far from the chart's origin
         // rounds to eps e^(3 reach), far above what the frames agree to, so a residual above
@@ -472,14 +477,17 @@ HyperbolicAtlas hyperbolic_atlas(const FundamentalDomain& domain, const Hyperbol
               Index h = disk.face_halfedge(f);
               for (int k = 0; k < 3; ++k, h = disk.next(h)) {
                 const Index v = domain.surface_vertex[std::size_t(disk.tail(h))];
-                const std::size_t at_i = std::size_t(std::lower_bound(ci.vertices.begin(), ci.vertices.end(), v) - ci.vertices.begin());
+                const std::size_t at_i =
+                    std::size_t(std::lower_bound(ci.vertices.begin(), ci.vertices.end(), v) - ci.vertices.begin());
                 const Index src = pi.source_halfedge[at_i];
-                const QuadPoint zi_local = frame_quotient(pi, *wp, disk, f, disk.face(src)) * corner_in_face(*wp, disk, src);
+                const QuadPoint zi_local =
+                    frame_quotient(pi, *wp, disk, f, disk.face(src)) * corner_in_face(*wp, disk, src);
                 const QuadPoint& zj = coordinate(cj, pj, v);
                 const QuadPoint kj = Qj * (local * zi_local);
                 const double d = chord_distance(on_hyperboloid(kj), on_hyperboloid(zj));
                 residual = std::isfinite(d) ? std::max(residual, d) : std::numeric_limits<double>::infinity();
-                const Eigen::Vector2d dk(double(kj.x() / kj.z() - zj.x() / zj.z()), double(kj.y() / kj.z() - zj.y() / zj.z()));
+                const Eigen::Vector2d dk(double(kj.x() / kj.z() - zj.x() / zj.z()),
+                                         double(kj.y() / kj.z() - zj.y() / zj.z()));
                 klein_residual = std::max(klein_residual, dk.norm());
               }
             }
@@ -504,7 +512,8 @@ HyperbolicAtlas hyperbolic_atlas(const FundamentalDomain& domain, const Hyperbol
               const QuadPoint k = Qj * mapped_local;
               const double d = chord_distance(on_hyperboloid(k), on_hyperboloid(zj));
               residual = std::isfinite(d) ? std::max(residual, d) : std::numeric_limits<double>::infinity();
-              const Eigen::Vector2d dk(double(k.x() / k.z() - zj.x() / zj.z()), double(k.y() / k.z() - zj.y() / zj.z()));
+              const Eigen::Vector2d dk(double(k.x() / k.z() - zj.x() / zj.z()),
+                                       double(k.y() / k.z() - zj.y() / zj.z()));
               klein_residual = std::max(klein_residual, dk.norm());
             }
           }
@@ -515,7 +524,8 @@ HyperbolicAtlas hyperbolic_atlas(const FundamentalDomain& domain, const Hyperbol
           // Factored charts are measured locally only: M z_i far out rounds to eps e^(2 reach)
           // of noise, which can pass kDirectResidual without meaning anything.
           auto [residual, klein_residual] = wp ? std::pair<double, double>{1, 1} : direct_residuals(candidates[c]);
-          if (!(std::max(residual, klein_residual) <= kDirectResidual)) std::tie(residual, klein_residual) = local_residuals(c);
+          if (!(std::max(residual, klein_residual) <= kDirectResidual))
+            std::tie(residual, klein_residual) = local_residuals(c);
           // The better candidate by both residuals (a word product that lost its digits can
           // still have a small hyperbolic residual).
           if (c == 0 || std::max(residual, klein_residual) < std::max(tr.residual, tr.klein_residual)) {
@@ -536,10 +546,11 @@ HyperbolicAtlas hyperbolic_atlas(const FundamentalDomain& domain, const Hyperbol
 Outcome HyperbolicAtlas::outcome(double max_residual_allowed) const {
   const double residual = max_residual();
   if (all_injective && covers_every_face && residual <= max_residual_allowed) return Outcome::success();
-  return Outcome::failure(Status::PrecisionLost,
-                          "the atlas lost precision: " + std::string(!covers_every_face ? "its charts miss faces"
-                                                                     : !all_injective   ? "a chart folds over itself"
-                                                                                        : "transitions miss by " + std::to_string(residual)));
+  return Outcome::failure(
+      Status::PrecisionLost,
+      "the atlas lost precision: " + std::string(!covers_every_face ? "its charts miss faces"
+                                                 : !all_injective   ? "a chart folds over itself"
+                                                                  : "transitions miss by " + std::to_string(residual)));
 }
 
 }  // namespace erlangen

@@ -14,8 +14,8 @@ namespace erlangen {
 
 ModularReduction reduce_modulus(std::complex<double> tau) {
   if (!(tau.imag() > 0) || !std::isfinite(tau.real()) || !std::isfinite(tau.imag()))
-    throw std::invalid_argument("reduce_modulus: tau must lie in the upper half plane, got " + std::to_string(tau.real()) +
-                                " + " + std::to_string(tau.imag()) + "i");
+    throw std::invalid_argument("reduce_modulus: tau must lie in the upper half plane, got " +
+                                std::to_string(tau.real()) + " + " + std::to_string(tau.imag()) + "i");
   using M = std::array<std::array<long long, 2>, 2>;
   auto times = [](const M& x, const M& y) {
     M z{};
@@ -56,8 +56,8 @@ template <typename Real>
 FlatLattice lattice_from_positions(const FundamentalDomain& domain, const std::vector<PlanarPoint<Real>>& P) {
   using Point = PlanarPoint<Real>;
   if (domain.sides.size() != 4)
-    throw std::invalid_argument("flat_lattice: needs a genus-1 domain (4 sides), got " + std::to_string(domain.sides.size()) +
-                                " sides");
+    throw std::invalid_argument("flat_lattice: needs a genus-1 domain (4 sides), got " +
+                                std::to_string(domain.sides.size()) + " sides");
   FlatLattice lattice;
   const HalfedgeMesh& disk = domain.disk;
   std::vector<Real> mismatch(domain.sides.size(), Real(0));
@@ -107,7 +107,8 @@ FlatLattice lattice_from_positions(const FundamentalDomain& domain, const std::v
   }
   lattice.tau = lattice.w2 / lattice.w1;
   lattice.reduced = reduce_modulus(lattice.tau);
-  for (Real m : mismatch) lattice.max_side_mismatch = std::max(lattice.max_side_mismatch, std::sqrt(double(m)) / std::abs(lattice.w1));
+  for (Real m : mismatch)
+    lattice.max_side_mismatch = std::max(lattice.max_side_mismatch, std::sqrt(double(m)) / std::abs(lattice.w1));
   return lattice;
 }
 

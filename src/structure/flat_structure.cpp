@@ -20,7 +20,8 @@ namespace {
 
 // The original half's boundary curves on the refined double: halfedges with an original face on
 // their left and a mirror face on their right, chained head to tail.
-std::vector<FlatBoundaryCurve> original_boundary_curves(const HalfedgeMesh& mesh, const std::vector<char>& original_face) {
+std::vector<FlatBoundaryCurve> original_boundary_curves(const HalfedgeMesh& mesh,
+                                                        const std::vector<char>& original_face) {
   std::vector<Index> outgoing(std::size_t(mesh.vertex_count()), kInvalidIndex);
   for (Index h = 0; h < mesh.halfedge_count(); ++h) {
     const Index f = mesh.face(h), g = mesh.face(HalfedgeMesh::twin(h));
@@ -136,7 +137,8 @@ void flat_structure(SurfaceStructure& result, const StructureOptions& options) {
     const EdgeData<Quad> flat_quad = refined_flat_lengths(basis.refined, closed, s.quad_polish->length);
     s.quad_polish->length = {};
     QuadFlatLayout in_quad = develop_flat_disk<Quad>(
-        domain.disk, [&](Index h) -> Quad { return flat_quad[HalfedgeMesh::edge(domain.surface_halfedge[h])]; }, root_face);
+        domain.disk, [&](Index h) -> Quad { return flat_quad[HalfedgeMesh::edge(domain.surface_halfedge[h])]; },
+        root_face);
     s.layout_edge_error = in_quad.max_relative_edge_error;
     centre(in_quad.position);
     for (Index v = 0; v < domain.disk.vertex_count(); ++v)
@@ -150,17 +152,19 @@ void flat_structure(SurfaceStructure& result, const StructureOptions& options) {
   if (!s.atlas.outcome().ok()) {
     const Index face = s.atlas.uncovered_faces > 0 ? s.atlas.first_uncovered_face : s.atlas.first_folded_face;
     char message[400];
-    std::snprintf(message, sizeof message,
-                  "the flat atlas lost precision: %lld faces in no chart and %lld folded in a chart (first: refined face %lld, "
-                  "input face %lld), with the domain laid out in %s (double layout edge error %.2g)",
-                  static_cast<long long>(s.atlas.uncovered_faces), static_cast<long long>(s.atlas.folded_faces),
-                  static_cast<long long>(face), static_cast<long long>(basis.refined.input_face[std::size_t(face)]),
-                  s.quad_precision ? "quad" : "double", s.double_layout_edge_error);
+    std::snprintf(
+        message, sizeof message,
+        "the flat atlas lost precision: %lld faces in no chart and %lld folded in a chart (first: refined face %lld, "
+        "input face %lld), with the domain laid out in %s (double layout edge error %.2g)",
+        static_cast<long long>(s.atlas.uncovered_faces), static_cast<long long>(s.atlas.folded_faces),
+        static_cast<long long>(face), static_cast<long long>(basis.refined.input_face[std::size_t(face)]),
+        s.quad_precision ? "quad" : "double", s.double_layout_edge_error);
     holomorphic_task.wait();
     fail(Status::PrecisionLost, message);
   }
-  for (const auto& [what, value] : {std::pair<const char*, double>{"paired sides mismatch", s.lattice.max_side_mismatch},
-                                    std::pair<const char*, double>{"the atlas's transitions miss", s.atlas.max_transition_residual}}) {
+  for (const auto& [what, value] :
+       {std::pair<const char*, double>{"paired sides mismatch", s.lattice.max_side_mismatch},
+        std::pair<const char*, double>{"the atlas's transitions miss", s.atlas.max_transition_residual}}) {
     if (!(value > options.side_target)) continue;
     char warning[200];
     std::snprintf(warning, sizeof warning, "%s by %.2g (relative to |w1|), above the %s target", what, value,
@@ -175,23 +179,26 @@ void flat_structure(SurfaceStructure& result, const StructureOptions& options) {
     s.original_face.assign(std::size_t(rm.face_count()), 1);
     for (Index f = 0; f < rm.face_count(); ++f) {
       const Index closed_face = basis.refined.input_face[std::size_t(f)];
-      s.original_face[std::size_t(f)] =
-          !metric.double_cover->face_is_mirror[std::size_t(refinement ? refinement->input_face[std::size_t(closed_face)] : closed_face)];
+      s.original_face[std::size_t(f)] = !metric.double_cover->face_is_mirror[std::size_t(
+          refinement ? refinement->input_face[std::size_t(closed_face)] : closed_face)];
     }
     s.boundary_curves = original_boundary_curves(rm, s.original_face);
     VertexData<double> angle_sum(rm, 0.0);
     for (Index f = 0; f < rm.face_count(); ++f) {
       if (!s.original_face[std::size_t(f)]) continue;
       const Index h0 = rm.face_halfedge(f), h1 = rm.next(h0), h2 = rm.next(h1);
-      const auto a = corner_angles_from_lengths(flat[HalfedgeMesh::edge(h1)], flat[HalfedgeMesh::edge(h2)], flat[HalfedgeMesh::edge(h0)]);
+      const auto a = corner_angles_from_lengths(flat[HalfedgeMesh::edge(h1)], flat[HalfedgeMesh::edge(h2)],
+                                                flat[HalfedgeMesh::edge(h0)]);
       angle_sum[rm.tail(h0)] += a[0], angle_sum[rm.tail(h1)] += a[1], angle_sum[rm.tail(h2)] += a[2];
     }
     for (FlatBoundaryCurve& curve : s.boundary_curves) {
       for (Index h : curve.halfedges) {
         curve.length += flat[HalfedgeMesh::edge(h)];
         const Index v = rm.tail(h);
-        curve.max_geodesic_curvature = std::max(curve.max_geodesic_curvature, std::abs(std::numbers::pi - angle_sum[v]));
-        if (v < metric.mesh.vertex_count()) curve.vertices.push_back(metric.double_cover->original_vertex[std::size_t(v)]);
+        curve.max_geodesic_curvature =
+            std::max(curve.max_geodesic_curvature, std::abs(std::numbers::pi - angle_sum[v]));
+        if (v < metric.mesh.vertex_count())
+          curve.vertices.push_back(metric.double_cover->original_vertex[std::size_t(v)]);
       }
       curve.closed = rm.head(curve.halfedges.back()) == rm.tail(curve.halfedges.front());
     }
@@ -210,12 +217,13 @@ void flat_structure(SurfaceStructure& result, const StructureOptions& options) {
     // coarse for its conformal distortion); advice to switch schemes would send the user in a circle.
     const bool fitted = metric.scheme == ConformalScheme::CirclePacking;
     char warning[400];
-    std::snprintf(warning, sizeof warning,
-                  "the modulus of the flat metric (%s scheme) and of the holomorphic 1-form differ by %.2g relative; %s",
-                  conformal_scheme_name(metric.scheme), s.tau_gap,
-                  fitted ? "the fitted metric is not conformal to the input here, try --scheme vertex-scaling"
-                         : "the metric is discretely conformal to the input, so the two discretizations of its conformal class "
-                           "disagree (slivers, or a mesh coarse for its conformal distortion)");
+    std::snprintf(
+        warning, sizeof warning,
+        "the modulus of the flat metric (%s scheme) and of the holomorphic 1-form differ by %.2g relative; %s",
+        conformal_scheme_name(metric.scheme), s.tau_gap,
+        fitted ? "the fitted metric is not conformal to the input here, try --scheme vertex-scaling"
+               : "the metric is discretely conformal to the input, so the two discretizations of its conformal class "
+                 "disagree (slivers, or a mesh coarse for its conformal distortion)");
     log.warn(warning);
   }
 }

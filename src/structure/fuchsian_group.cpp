@@ -33,7 +33,9 @@ Frame edge_translation(Length d) {
 long double distance(const Point& a_in, const Point& b_in) {
   // Both points are put back on the hyperboloid first: a displacement off it (a product that
   // left SO+(2,1) by rounding) is timelike and would cancel the chord.
-  auto normalized = [](const Point& p) -> Point { return p / quad_sqrt(p.z() * p.z() - p.x() * p.x() - p.y() * p.y()); };
+  auto normalized = [](const Point& p) -> Point {
+    return p / quad_sqrt(p.z() * p.z() - p.x() * p.x() - p.y() * p.y());
+  };
   const Point c = normalized(a_in) - normalized(b_in);
   const long double chord2 = static_cast<long double>(c.x() * c.x() + c.y() * c.y() - c.z() * c.z());
   return 2 * std::asinh(std::sqrt(std::max(chord2, 0.0L)) / 2);
@@ -165,7 +167,8 @@ namespace {
 
 // `edge_length(h)` returns a double or a Quad; edge_translation follows its precision.
 template <typename EdgeLength>
-FuchsianGroup side_pairing_group(const FundamentalDomain& domain, const HyperbolicLayout& layout, const EdgeLength& edge_length) {
+FuchsianGroup side_pairing_group(const FundamentalDomain& domain, const HyperbolicLayout& layout,
+                                 const EdgeLength& edge_length) {
   FuchsianGroup group;
   const auto& F = layout.halfedge_frame;
   Frame half_turn;  // rotation by pi about the origin

@@ -80,7 +80,8 @@ GeodesicDomain framed_geodesic_domain(const FundamentalDomain& domain, const Hyp
   const std::size_t n = domain.sides.size();
   if (group.factored_side_maps.size() != n)
     throw std::invalid_argument("geodesic_domain: the group has " + std::to_string(group.factored_side_maps.size()) +
-                                " factored side maps for " + std::to_string(n) + " sides (not fuchsian_group() of this domain)");
+                                " factored side maps for " + std::to_string(n) +
+                                " sides (not fuchsian_group() of this domain)");
   std::vector<QuadFrame> corner, corner_inverse;
   for (const DomainSide& side : domain.sides) {
     const Index x = side.halfedges.front();
@@ -118,8 +119,8 @@ GeodesicDomain framed_geodesic_domain(const FundamentalDomain& domain, const Hyp
 
 }  // namespace
 
-GeodesicDomain geodesic_domain(const FundamentalDomain& domain, const HyperbolicLayout& layout, const FuchsianGroup& group,
-                               const WordPlacement* placement) {
+GeodesicDomain geodesic_domain(const FundamentalDomain& domain, const HyperbolicLayout& layout,
+                               const FuchsianGroup& group, const WordPlacement* placement) {
   if (placement) return factored_geodesic_domain(domain, layout, *placement);
   return framed_geodesic_domain(domain, layout, group);
 }

@@ -10,10 +10,8 @@ namespace erlangen {
 GroupWord reduced(GroupWord word) {
   GroupWord out;
   for (int letter : word) {
-    if (!out.empty() && out.back() == -letter)
-      out.pop_back();
-    else
-      out.push_back(letter);
+    if (!out.empty() && out.back() == -letter) out.pop_back();
+    else out.push_back(letter);
   }
   return out;
 }
@@ -79,7 +77,7 @@ GroupWord side_map_word(const FundamentalDomain& domain, const FuchsianGroup& gr
   // eta(a_i) = T_{a_i^-1} and eta(b_i) = T_{b_i} (fuchsian_group.hpp).
   const int g = generator_index(group, name);
   if (name.front() == 'a') return {s.reversed ? g + 1 : -(g + 1)};  // T_{a_i^-1} = eta(a_i), T_{a_i} = eta(a_i)^-1
-  return {s.reversed ? -(g + 1) : g + 1};                             // T_{b_i} = eta(b_i), T_{b_i^-1} = eta(b_i)^-1
+  return {s.reversed ? -(g + 1) : g + 1};                           // T_{b_i} = eta(b_i), T_{b_i^-1} = eta(b_i)^-1
 }
 
 QuadFrame quad_word_matrix(const FuchsianGroup& group, const GroupWord& word) {

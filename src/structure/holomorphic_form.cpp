@@ -23,7 +23,8 @@ EdgeData<double> cotangent_weights(const HalfedgeMesh& mesh, const EdgeData<doub
   for (Index f = 0; f < mesh.face_count(); ++f) {
     const Index h0 = mesh.face_halfedge(f), h1 = mesh.next(h0), h2 = mesh.next(h1);
     const Index hs[3] = {h0, h1, h2};
-    const double l[3] = {lengths[HalfedgeMesh::edge(h0)], lengths[HalfedgeMesh::edge(h1)], lengths[HalfedgeMesh::edge(h2)]};
+    const double l[3] = {lengths[HalfedgeMesh::edge(h0)], lengths[HalfedgeMesh::edge(h1)],
+                         lengths[HalfedgeMesh::edge(h2)]};
     const double area = triangle_area_from_lengths(l[0], l[1], l[2]);
     for (int k = 0; k < 3; ++k) {
       const double a = l[k], b = l[(k + 1) % 3], c = l[(k + 2) % 3];
@@ -109,7 +110,8 @@ Eigen::SparseMatrix<double> pinned_laplacian_lower(const HalfedgeMesh& mesh, con
 
 HolomorphicFormModulus holomorphic_form_modulus(const CanonicalBasis& basis, const FundamentalDomain& domain) {
   if (basis.genus != 1 || domain.sides.size() != 4)
-    throw std::invalid_argument("holomorphic_form_modulus: needs a genus-1 basis, got genus " + std::to_string(basis.genus));
+    throw std::invalid_argument("holomorphic_form_modulus: needs a genus-1 basis, got genus " +
+                                std::to_string(basis.genus));
   const HalfedgeMesh& mesh = basis.refined.mesh;
   const HalfedgeMesh& disk = domain.disk;
   const Index V = mesh.vertex_count(), E = mesh.edge_count();
@@ -130,8 +132,10 @@ HolomorphicFormModulus holomorphic_form_modulus(const CanonicalBasis& basis, con
     for (std::size_t k = 0; k <= side.halfedges.size(); ++k) {
       const Index v = k < side.halfedges.size() ? disk.tail(side.halfedges[k]) : disk.head(side.halfedges.back());
       const double t = double(k) / n;
-      psi[v] = s == 0 ? Eigen::Vector2d(t, 0) : s == 1 ? Eigen::Vector2d(1, t) : s == 2 ? Eigen::Vector2d(1 - t, 1)
-                                                                                          : Eigen::Vector2d(0, 1 - t);
+      psi[v] = s == 0   ? Eigen::Vector2d(t, 0)
+               : s == 1 ? Eigen::Vector2d(1, t)
+               : s == 2 ? Eigen::Vector2d(1 - t, 1)
+                        : Eigen::Vector2d(0, 1 - t);
     }
   }
   std::array<EdgeData<double>, 2> form = {EdgeData<double>(mesh, 0.0), EdgeData<double>(mesh, 0.0)};
@@ -160,7 +164,8 @@ HolomorphicFormModulus holomorphic_form_modulus(const CanonicalBasis& basis, con
   }
   SparseCholesky cholesky(FillOrdering::Amd);  // factorized once
   cholesky.analyze(laplacian);
-  if (!cholesky.factorize(laplacian)) throw SolverError("holomorphic 1-form: the cotangent Laplacian: " + cholesky.failure());
+  if (!cholesky.factorize(laplacian))
+    throw SolverError("holomorphic 1-form: the cotangent Laplacian: " + cholesky.failure());
   const Eigen::MatrixXd potential = cholesky.solve_columns(rhs);
   HolomorphicFormModulus result;
   for (int c = 0; c < 2; ++c) {
@@ -207,7 +212,8 @@ HolomorphicFormModulus holomorphic_form_modulus(const CanonicalBasis& basis, con
 #pragma omp parallel for schedule(static) reduction(+ : wedge)
   for (Index f = 0; f < mesh.face_count(); ++f) {
     const Index h0 = mesh.face_halfedge(f), h1 = mesh.next(h0);
-    wedge += 0.5 * (on_halfedge(form[0], h0) * on_halfedge(form[1], h1) - on_halfedge(form[0], h1) * on_halfedge(form[1], h0));
+    wedge += 0.5 * (on_halfedge(form[0], h0) * on_halfedge(form[1], h1) -
+                    on_halfedge(form[0], h1) * on_halfedge(form[1], h0));
   }
   result.wedge = {{{0.0, wedge}, {-wedge, 0.0}}};
   // integral(w_j ^ *w1) = <w_j, w1> = alpha W_j1 + beta W_j2, with W = [[0, s], [-s, 0]]:
@@ -215,8 +221,10 @@ HolomorphicFormModulus holomorphic_form_modulus(const CanonicalBasis& basis, con
   result.alpha = -result.dirichlet[1][0] / wedge;
   result.beta = result.dirichlet[0][0] / wedge;
   const std::complex<double> i(0, 1);
-  result.period_a = result.periods[0][0] + i * (result.alpha * result.periods[0][0] + result.beta * result.periods[1][0]);
-  result.period_b = result.periods[0][1] + i * (result.alpha * result.periods[0][1] + result.beta * result.periods[1][1]);
+  result.period_a =
+      result.periods[0][0] + i * (result.alpha * result.periods[0][0] + result.beta * result.periods[1][0]);
+  result.period_b =
+      result.periods[0][1] + i * (result.alpha * result.periods[0][1] + result.beta * result.periods[1][1]);
   result.tau = result.period_b / result.period_a;
   if (result.tau.imag() < 0) result.tau = -result.tau;
   result.reduced = reduce_modulus(result.tau);

@@ -57,7 +57,8 @@ CoverAndDomain cover_and_domain(const HyperbolicStructure& h, const CoverOptions
   const WordPlacement* placement = h.placement ? &*h.placement : nullptr;
   // On the words' placement or the layout's quad frames (geodesic_domain.hpp), so it misses only
   // where the group itself does.
-  return {universal_cover(h.domain, h.layout, h.group, placement, options), geodesic_domain(h.domain, h.layout, h.group, placement)};
+  return {universal_cover(h.domain, h.layout, h.group, placement, options),
+          geodesic_domain(h.domain, h.layout, h.group, placement)};
 }
 
 class HyperbolicPipeline {
@@ -100,7 +101,8 @@ void HyperbolicPipeline::group_from_words(Attempt& a, const EdgeData<Quad>& refi
   log_.add_seconds("word_group", clock.seconds());
   char line[200];
   std::snprintf(line, sizeof line, "word group: sides %.2g, relation %.2g (compact domain reach %.1f, words up to %g)",
-                words.group.max_side_mismatch, words.group.relation_residual, words.compact_reach, words.max_word_length);
+                words.group.max_side_mismatch, words.group.relation_residual, words.compact_reach,
+                words.max_word_length);
   log_.stage(line);
   WordGroupReport report;
   report.outcome = {words.ok ? Status::Ok : Status::Failed, words.reason};
@@ -236,8 +238,9 @@ void HyperbolicPipeline::run() {
     const std::vector<Index> candidates = base_vertex_candidates(closed_, lengths_, options_.base_vertex_candidates);
     for (std::size_t c = 1; c < candidates.size() && !usable(*chosen); ++c) {
       char line[200];
-      std::snprintf(line, sizeof line, "side mismatch %.2g%s (reach %.1f); trying base vertex %d", chosen->h.group.max_side_mismatch,
-                    meets_sides(*chosen) ? ", the atlas is none" : "", chosen->h.reach, int(candidates[c]));
+      std::snprintf(line, sizeof line, "side mismatch %.2g%s (reach %.1f); trying base vertex %d",
+                    chosen->h.group.max_side_mismatch, meets_sides(*chosen) ? ", the atlas is none" : "",
+                    chosen->h.reach, int(candidates[c]));
       log_.stage(line);
       std::unique_ptr<Attempt> next = attempt_at(candidates[c]);
       const bool next_usable = usable(*next);
@@ -261,16 +264,19 @@ void HyperbolicPipeline::run() {
     const double mismatch = group.max_side_mismatch, reach = chosen->h.reach;
     const std::size_t tried = attempts.size();
     keep_chosen();
-    fail(Status::PrecisionLost, "the layout lost precision: paired sides of the fundamental domain mismatch by " + std::to_string(mismatch) +
-                                    " (hyperbolic distance; the domain reaches " + std::to_string(reach) + " from its centre" +
-                                    (tried > 1 ? ", the best of " + std::to_string(tried) + " base points" : std::string()) +
-                                    "); try a finer mesh or another base vertex");
+    fail(Status::PrecisionLost,
+         "the layout lost precision: paired sides of the fundamental domain mismatch by " + std::to_string(mismatch) +
+             " (hyperbolic distance; the domain reaches " + std::to_string(reach) + " from its centre" +
+             (tried > 1 ? ", the best of " + std::to_string(tried) + " base points" : std::string()) +
+             "); try a finer mesh or another base vertex");
   }
   char warning[300];
-  for (const auto& [what, value] : {std::pair<const char*, double>{"paired sides mismatch", group.max_side_mismatch},
-                                    std::pair<const char*, double>{"the relation's residual is", group.relation_residual}}) {
+  for (const auto& [what, value] :
+       {std::pair<const char*, double>{"paired sides mismatch", group.max_side_mismatch},
+        std::pair<const char*, double>{"the relation's residual is", group.relation_residual}}) {
     if (!(value > options_.side_target)) continue;
-    std::snprintf(warning, sizeof warning, "%s %.2g, above the %s target", what, value, target_text(options_.side_target).c_str());
+    std::snprintf(warning, sizeof warning, "%s %.2g, above the %s target", what, value,
+                  target_text(options_.side_target).c_str());
     log_.warn(warning);
   }
   if (!chosen->atlas_built) {
@@ -301,24 +307,28 @@ void HyperbolicPipeline::run() {
     if (u.size() > 0) span = *std::max_element(u.begin(), u.end()) - *std::min_element(u.begin(), u.end());
     char why[300];
     if (span > 30)
-      std::snprintf(why, sizeof why,
-                    " (the metric's scale factors span e^%.0f, a long protrusion: its smallest faces are below what double "
-                    "coordinates resolve at the domain's scale)",
-                    span);
+      std::snprintf(
+          why, sizeof why,
+          " (the metric's scale factors span e^%.0f, a long protrusion: its smallest faces are below what double "
+          "coordinates resolve at the domain's scale)",
+          span);
     else
-      std::snprintf(why, sizeof why, " (the domain reaches %.2f from its centre); try a finer mesh or another base vertex", h.reach);
+      std::snprintf(why, sizeof why,
+                    " (the domain reaches %.2f from its centre); try a finer mesh or another base vertex", h.reach);
     fail(atlas.status, atlas.reason + why);
   }
   if (h.atlas.max_residual() > options_.side_target) {
-    std::snprintf(warning, sizeof warning, "the atlas's transitions miss by %.2g, above the %s target", h.atlas.max_residual(),
-                  target_text(options_.side_target).c_str());
+    std::snprintf(warning, sizeof warning, "the atlas's transitions miss by %.2g, above the %s target",
+                  h.atlas.max_residual(), target_text(options_.side_target).c_str());
     log_.warn(warning);
   }
   if (!(h.geodesic.max_side_mismatch <= options_.side_target)) {
-    std::snprintf(warning, sizeof warning,
-                  "the geodesic domain's paired sides mismatch by %.2g, above the %s target (placed from the %s at reach %.1f); "
-                  "poincare_geodesic.svg is unreliable",
-                  h.geodesic.max_side_mismatch, target_text(options_.side_target).c_str(), h.placement ? "words" : "layout's frames", h.reach);
+    std::snprintf(
+        warning, sizeof warning,
+        "the geodesic domain's paired sides mismatch by %.2g, above the %s target (placed from the %s at reach %.1f); "
+        "poincare_geodesic.svg is unreliable",
+        h.geodesic.max_side_mismatch, target_text(options_.side_target).c_str(),
+        h.placement ? "words" : "layout's frames", h.reach);
     log_.warn(warning);
   }
 }

@@ -52,8 +52,9 @@ ProjectiveCubeAtlas projective_cube_atlas(const HalfedgeMesh& mesh, const std::v
       if (depth > best_depth) best = k, best_depth = depth;
     }
     if (best < 0)
-      throw GeometryError("face " + std::to_string(f) +
-                          " of the spherical image lies in no open hemisphere of the six cube charts (too large a face)");
+      throw GeometryError(
+          "face " + std::to_string(f) +
+          " of the spherical image lies in no open hemisphere of the six cube charts (too large a face)");
     CubeChart& chart = atlas.charts[best];
     atlas.face_chart[f] = best;
     chart.faces.push_back(f);

@@ -8,15 +8,14 @@
 
 #include <Eigen/Dense>
 
-
 namespace erlangen::detail {
 
 namespace {
 
 // The boundary curves of a doubled surface (as double vertices), the great circle each lies on,
 // and how well the map keeps the double's mirror symmetry across it.
-std::vector<SphereBoundaryCurve> sphere_boundary_curves(const HalfedgeMesh& surface, const HalfedgeMesh& closed, const DoubleCover& dc,
-                                                        const std::vector<Vec3>& x) {
+std::vector<SphereBoundaryCurve> sphere_boundary_curves(const HalfedgeMesh& surface, const HalfedgeMesh& closed,
+                                                        const DoubleCover& dc, const std::vector<Vec3>& x) {
   std::vector<SphereBoundaryCurve> curves;
   for (Index b = 0; b < surface.boundary_loop_count(); ++b) {
     SphereBoundaryCurve c;
@@ -36,16 +35,20 @@ std::vector<SphereBoundaryCurve> sphere_boundary_curves(const HalfedgeMesh& surf
       for (Index v : closed.face_vertices(f)) side += normal.dot(x[std::size_t(v)]);
     if (side < 0) normal = -normal;
     c.plane_normal = normal;
-    for (Index v : c.vertices) c.max_distance_from_great_circle = std::max(c.max_distance_from_great_circle, std::abs(normal.dot(x[std::size_t(v)])));
+    for (Index v : c.vertices)
+      c.max_distance_from_great_circle =
+          std::max(c.max_distance_from_great_circle, std::abs(normal.dot(x[std::size_t(v)])));
     for (Index f = 0; f < dc.original_face_count; ++f) {
       const Triangle tri = closed.face_vertices(f);
-      c.original_faces_on_normal_side += normal.dot(x[std::size_t(tri[0])] + x[std::size_t(tri[1])] + x[std::size_t(tri[2])]) > 0;
+      c.original_faces_on_normal_side +=
+          normal.dot(x[std::size_t(tri[0])] + x[std::size_t(tri[1])] + x[std::size_t(tri[2])]) > 0;
     }
     // Mirror symmetry: the reflection in that plane should swap each vertex with its copy.
     const Eigen::Matrix3d reflection = Eigen::Matrix3d::Identity() - 2 * normal * normal.transpose();
     for (Index w = surface.vertex_count(); w < closed.vertex_count(); ++w)
-      c.max_mirror_symmetry_error = std::max(
-          c.max_mirror_symmetry_error, (reflection * x[std::size_t(dc.original_vertex[std::size_t(w)])] - x[std::size_t(w)]).norm());
+      c.max_mirror_symmetry_error =
+          std::max(c.max_mirror_symmetry_error,
+                   (reflection * x[std::size_t(dc.original_vertex[std::size_t(w)])] - x[std::size_t(w)]).norm());
     curves.push_back(std::move(c));
   }
   return curves;
@@ -58,14 +61,15 @@ constexpr Index kMinVertices = 12;
 struct Subdivided {
   HalfedgeMesh mesh;
   EdgeData<double> lengths;
-  std::vector<Vec3> positions;    // empty without positions
+  std::vector<Vec3> positions;     // empty without positions
   std::vector<Index> face_origin;  // per face: the face it lies in
 };
 
 // The 1-to-4 midpoint subdivision with its metric: every triangle into four, the new vertices at
 // the edges' midpoints (after the mesh's own, whose indices stay). The midpoint triangle of a flat
 // triangle has half its sides, so the piecewise flat surface, and the lengths, are exact.
-Subdivided subdivide_at_midpoints(const HalfedgeMesh& mesh, const EdgeData<double>& lengths, const std::vector<Vec3>& positions) {
+Subdivided subdivide_at_midpoints(const HalfedgeMesh& mesh, const EdgeData<double>& lengths,
+                                  const std::vector<Vec3>& positions) {
   const Index n = mesh.vertex_count();
   Subdivided out;
   if (!positions.empty()) {
@@ -89,10 +93,12 @@ Subdivided subdivide_at_midpoints(const HalfedgeMesh& mesh, const EdgeData<doubl
   const auto first_half = [](Index f, int k) { return 3 * (4 * f + k); };
   const auto second_half = [](Index f, int k) { return 3 * (4 * f + (k + 1) % 3) + 2; };
   for (Index f = 0; f < mesh.face_count(); ++f) {
-    const Index h[3] = {mesh.face_halfedge(f), mesh.next(mesh.face_halfedge(f)), mesh.next(mesh.next(mesh.face_halfedge(f)))};
+    const Index h[3] = {mesh.face_halfedge(f), mesh.next(mesh.face_halfedge(f)),
+                        mesh.next(mesh.next(mesh.face_halfedge(f)))};
     Index v[3], m[3];
     double l[3];
-    for (int k = 0; k < 3; ++k) v[k] = mesh.tail(h[k]), m[k] = n + HalfedgeMesh::edge(h[k]), l[k] = lengths[HalfedgeMesh::edge(h[k])];
+    for (int k = 0; k < 3; ++k)
+      v[k] = mesh.tail(h[k]), m[k] = n + HalfedgeMesh::edge(h[k]), l[k] = lengths[HalfedgeMesh::edge(h[k])];
     for (int k = 0; k < 3; ++k) {
       triangles.push_back({v[k], m[k], m[(k + 2) % 3]});
       // v_k -> m_k (half of side k), m_k -> m_{k-1} (the midline, half of side k+1), m_{k-1} -> v_k
@@ -119,7 +125,9 @@ Subdivided subdivide_at_midpoints(const HalfedgeMesh& mesh, const EdgeData<doubl
   for (Index t = 0; t < out.mesh.face_count(); ++t) {
     Index e = out.mesh.face_halfedge(t);
     for (int i = 0; i < 3; ++i, e = out.mesh.next(e)) {
-      const int k = out.mesh.tail(e) == triangles[std::size_t(t)][0] ? 0 : out.mesh.tail(e) == triangles[std::size_t(t)][1] ? 1 : 2;
+      const int k = out.mesh.tail(e) == triangles[std::size_t(t)][0]   ? 0
+                    : out.mesh.tail(e) == triangles[std::size_t(t)][1] ? 1
+                                                                       : 2;
       out.lengths[HalfedgeMesh::edge(e)] = corner_length[std::size_t(3 * t + k)];
     }
   }
@@ -137,13 +145,16 @@ void spherical_structure(SurfaceStructure& result, const HalfedgeMesh& surface, 
   if (options.quad_precision == QuadPrecision::Always) sphere.quad_precision = SphereQuadPrecision::Always;
   sphere.flow = options.flow;
   // A chosen scheme chooses the flip policy; without one the fixed triangulation is tried first.
-  if (options.scheme) sphere.flips = *options.scheme == ConformalScheme::VertexScaling ? SphereFlipPolicy::Always : SphereFlipPolicy::Never;
+  if (options.scheme)
+    sphere.flips =
+        *options.scheme == ConformalScheme::VertexScaling ? SphereFlipPolicy::Always : SphereFlipPolicy::Never;
   s.flip_policy = sphere.flips;
   if (result.doubled) {
     s.double_cover = double_cover(surface);
     s.closed = s.double_cover->mesh;
     lengths = EdgeData<double>(s.closed);
-    for (Index e = 0; e < s.closed.edge_count(); ++e) lengths[e] = input_lengths[s.double_cover->original_edge[std::size_t(e)]];
+    for (Index e = 0; e < s.closed.edge_count(); ++e)
+      lengths[e] = input_lengths[s.double_cover->original_edge[std::size_t(e)]];
     // A boundary vertex as the puncture keeps the double's mirror symmetry exact (double vertex
     // v is input vertex v, surgery.hpp).
     std::vector<Index> boundary;
@@ -158,7 +169,8 @@ void spherical_structure(SurfaceStructure& result, const HalfedgeMesh& surface, 
   if (!positions.empty() && result.metric_source == MetricSource::Positions) {
     sphere.positions.resize(std::size_t(s.closed.vertex_count()));
     for (Index v = 0; v < s.closed.vertex_count(); ++v)
-      sphere.positions[std::size_t(v)] = positions[std::size_t(result.doubled ? s.double_cover->original_vertex[std::size_t(v)] : v)];
+      sphere.positions[std::size_t(v)] =
+          positions[std::size_t(result.doubled ? s.double_cover->original_vertex[std::size_t(v)] : v)];
   }
   // A coarse mesh (a tetrahedron, a single triangle's double) is subdivided until it is not; its
   // own vertices keep their indices, so the puncture, the boundary curves and the outputs' first
@@ -177,9 +189,10 @@ void spherical_structure(SurfaceStructure& result, const HalfedgeMesh& surface, 
     ++s.subdivisions;
   }
   if (s.closed.vertex_count() < kMinVertices)
-    fail(Status::InvalidInput, "the surface's double has " + std::to_string(s.closed.vertex_count()) +
-                                   " vertices, too few for the map to the sphere (it needs vertices off the puncture's star, " +
-                                   std::to_string(kMinVertices) + " in all); subdivide the mesh");
+    fail(Status::InvalidInput,
+         "the surface's double has " + std::to_string(s.closed.vertex_count()) +
+             " vertices, too few for the map to the sphere (it needs vertices off the puncture's star, " +
+             std::to_string(kMinVertices) + " in all); subdivide the mesh");
   log.stage("conformal map to the sphere");
   const Stopwatch clock;
   try {
@@ -191,11 +204,12 @@ void spherical_structure(SurfaceStructure& result, const HalfedgeMesh& surface, 
     for (Index h = 0; h < surface.halfedge_count(); h += 2)
       if (!surface.is_boundary_edge(HalfedgeMesh::edge(h)) && surface.is_boundary_vertex(surface.tail(h)) &&
           surface.is_boundary_vertex(surface.head(h)))
-        fail(Status::InvalidInput, std::string("the map to the sphere cannot run on this surface's double (") + e.what() +
-                                       "): the input's interior edge (" + std::to_string(surface.tail(h)) + ", " +
-                                       std::to_string(surface.head(h)) +
-                                       ") joins two boundary vertices, so the double has two edges between them; split such "
-                                       "edges (subdivide the mesh)");
+        fail(Status::InvalidInput,
+             std::string("the map to the sphere cannot run on this surface's double (") + e.what() +
+                 "): the input's interior edge (" + std::to_string(surface.tail(h)) + ", " +
+                 std::to_string(surface.head(h)) +
+                 ") joins two boundary vertices, so the double has two edges between them; split such "
+                 "edges (subdivide the mesh)");
     throw;
   }
   log.add_seconds("spherical_map", clock.seconds());
@@ -203,7 +217,8 @@ void spherical_structure(SurfaceStructure& result, const HalfedgeMesh& surface, 
   require(s.map.outcome());
   if (s.map.refinement && !s.map.refinement_used) {
     char warning[400];
-    std::snprintf(warning, sizeof warning, "the common refinement failed (%s); the input's faces are drawn straight, %lld of them inverted",
+    std::snprintf(warning, sizeof warning,
+                  "the common refinement failed (%s); the input's faces are drawn straight, %lld of them inverted",
                   s.map.refinement->disk.reason.c_str(), static_cast<long long>(s.map.straight_inverted_faces));
     log.warn(warning);
   }
@@ -216,7 +231,8 @@ void spherical_structure(SurfaceStructure& result, const HalfedgeMesh& surface, 
   s.atlas = projective_cube_atlas(s.drawn_mesh(), s.drawn_positions());
   log.add_seconds("atlas", atlas_clock.seconds());
   if (result.doubled)
-    s.boundary_curves = sphere_boundary_curves(surface, s.subdivisions ? unsubdivided : s.closed, *s.double_cover, s.map.positions);
+    s.boundary_curves =
+        sphere_boundary_curves(surface, s.subdivisions ? unsubdivided : s.closed, *s.double_cover, s.map.positions);
 }
 
 }  // namespace erlangen::detail

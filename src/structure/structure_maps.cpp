@@ -11,8 +11,10 @@ StructureMeshMap input_or_double_map(const HalfedgeMesh& mesh, const std::option
   StructureMeshMap map;
   map.vertex.resize(std::size_t(mesh.vertex_count()));
   map.face.resize(std::size_t(mesh.face_count()));
-  for (Index v = 0; v < mesh.vertex_count(); ++v) map.vertex[std::size_t(v)] = cover ? cover->original_vertex[std::size_t(v)] : v;
-  for (Index f = 0; f < mesh.face_count(); ++f) map.face[std::size_t(f)] = cover ? cover->original_face[std::size_t(f)] : f;
+  for (Index v = 0; v < mesh.vertex_count(); ++v)
+    map.vertex[std::size_t(v)] = cover ? cover->original_vertex[std::size_t(v)] : v;
+  for (Index f = 0; f < mesh.face_count(); ++f)
+    map.face[std::size_t(f)] = cover ? cover->original_face[std::size_t(f)] : f;
   if (cover) map.mirror = cover->face_is_mirror;
   return map;
 }
@@ -23,7 +25,8 @@ StructureMeshMap refinement_map(const StructureMeshMap& parent, const HalfedgeMe
                                 const std::vector<Index>& parent_face) {
   StructureMeshMap map;
   map.vertex.assign(std::size_t(refined.vertex_count()), kInvalidIndex);
-  for (Index v = 0; v < kept_vertices && v < refined.vertex_count(); ++v) map.vertex[std::size_t(v)] = parent.vertex[std::size_t(v)];
+  for (Index v = 0; v < kept_vertices && v < refined.vertex_count(); ++v)
+    map.vertex[std::size_t(v)] = parent.vertex[std::size_t(v)];
   map.face.resize(std::size_t(refined.face_count()));
   if (!parent.mirror.empty()) map.mirror.resize(std::size_t(refined.face_count()));
   for (Index f = 0; f < refined.face_count(); ++f) {
@@ -60,7 +63,8 @@ const FundamentalDomain* structure_domain(const SurfaceStructure& s) {
 StructureMeshMap refined_mesh_map(const SurfaceStructure& s) {
   const CanonicalBasis* basis = structure_basis(s);
   if (!basis) throw std::logic_error("refined_mesh_map: genus >= 1 only");
-  return refinement_map(closed_mesh_map(s), basis->refined.mesh, s.closed_mesh().vertex_count(), basis->refined.input_face);
+  return refinement_map(closed_mesh_map(s), basis->refined.mesh, s.closed_mesh().vertex_count(),
+                        basis->refined.input_face);
 }
 
 StructureMeshMap sphere_mesh_map(const SurfaceStructure& s) {
@@ -81,7 +85,8 @@ std::vector<Vec3> refined_positions(const SurfaceStructure& s) {
   positions.reserve(basis->refined.input_point.size());
   for (const SurfacePoint& p : basis->refined.input_point) {
     const Triangle t = closed.face_vertices(p.face);
-    positions.push_back(p.bary[0] * s.closed_positions[std::size_t(t[0])] + p.bary[1] * s.closed_positions[std::size_t(t[1])] +
+    positions.push_back(p.bary[0] * s.closed_positions[std::size_t(t[0])] +
+                        p.bary[1] * s.closed_positions[std::size_t(t[1])] +
                         p.bary[2] * s.closed_positions[std::size_t(t[2])]);
   }
   return positions;

@@ -70,7 +70,8 @@ void uniformize_for_structure(SurfaceStructure& result, const HalfedgeMesh& mesh
   std::vector<Vec3> closed_positions;
   closed_positions.reserve(std::size_t(metric.mesh.vertex_count()));
   for (Index v = 0; v < metric.mesh.vertex_count(); ++v)
-    closed_positions.push_back(positions[std::size_t(metric.double_cover ? metric.double_cover->original_vertex[v] : v)]);
+    closed_positions.push_back(
+        positions[std::size_t(metric.double_cover ? metric.double_cover->original_vertex[v] : v)]);
   // Where straightening the input's edges folds faces, the rest runs on the common refinement of
   // the input and the flipped triangulation, which carries the final metric exactly.
   if (metric.uses_common_refinement())
@@ -80,8 +81,8 @@ void uniformize_for_structure(SurfaceStructure& result, const HalfedgeMesh& mesh
 
 }  // namespace detail
 
-SurfaceStructure surface_structure(const HalfedgeMesh& mesh, const EdgeData<double>& lengths, const StructureOptions& options,
-                                   std::span<const Vec3> positions) {
+SurfaceStructure surface_structure(const HalfedgeMesh& mesh, const EdgeData<double>& lengths,
+                                   const StructureOptions& options, std::span<const Vec3> positions) {
   if (mesh.face_count() == 0) throw InputError("the surface has no faces");
   if (lengths.size() != mesh.edge_count())
     throw InputError("the lengths are given for " + std::to_string(lengths.size()) + " edges, the surface has " +
@@ -89,10 +90,11 @@ SurfaceStructure surface_structure(const HalfedgeMesh& mesh, const EdgeData<doub
   if (!positions.empty() && positions.size() != std::size_t(mesh.vertex_count()))
     throw InputError("the positions are given for " + std::to_string(positions.size()) + " vertices, the surface has " +
                      std::to_string(mesh.vertex_count()));
-  for (const auto& [what, vertex] : {std::pair{"base vertex", options.base_vertex}, std::pair{"puncture vertex", options.puncture_vertex}})
+  for (const auto& [what, vertex] :
+       {std::pair{"base vertex", options.base_vertex}, std::pair{"puncture vertex", options.puncture_vertex}})
     if (vertex && (*vertex < 0 || *vertex >= mesh.vertex_count()))
-      throw InputError("the " + std::string(what) + " " + std::to_string(*vertex) + " is not a vertex of the surface (it has " +
-                       std::to_string(mesh.vertex_count()) + " vertices)");
+      throw InputError("the " + std::string(what) + " " + std::to_string(*vertex) +
+                       " is not a vertex of the surface (it has " + std::to_string(mesh.vertex_count()) + " vertices)");
 
   SurfaceStructure result;
   // The structure does not depend on the scale; far from 1 the lengths and positions are divided
@@ -119,21 +121,22 @@ SurfaceStructure surface_structure(const HalfedgeMesh& mesh, const EdgeData<doub
   const int chi = mesh.euler_characteristic();
   result.genus = result.doubled ? 1 - chi : (2 - chi) / 2;
   if (options.puncture_vertex && result.genus != 0)
-    throw InputError("the puncture vertex applies to genus 0 only, this surface has genus " + std::to_string(result.genus));
+    throw InputError("the puncture vertex applies to genus 0 only, this surface has genus " +
+                     std::to_string(result.genus));
   if (result.genus == 0 && options.scheme == ConformalScheme::CirclePacking)
-    throw InputError("the circle-packing scheme: genus 0 is mapped to the sphere by vertex scaling only; use vertex-scaling "
-                     "(flips) or vertex-scaling-fixed, or leave the scheme out");
-  if (result.genus < 0) throw InputError("the surface has Euler characteristic " + std::to_string(chi) + ", no orientable genus");
+    throw InputError(
+        "the circle-packing scheme: genus 0 is mapped to the sphere by vertex scaling only; use vertex-scaling "
+        "(flips) or vertex-scaling-fixed, or leave the scheme out");
+  if (result.genus < 0)
+    throw InputError("the surface has Euler characteristic " + std::to_string(chi) + ", no orientable genus");
 
   try {
     if (result.genus == 0) {
       detail::spherical_structure(result, mesh, metric, placed, options);
     } else {
       detail::uniformize_for_structure(result, mesh, metric, placed, options);
-      if (result.genus == 1)
-        detail::flat_structure(result, options);
-      else
-        detail::hyperbolic_structure(result, options);
+      if (result.genus == 1) detail::flat_structure(result, options);
+      else detail::hyperbolic_structure(result, options);
     }
     result.status = Status::Ok;
   } catch (const detail::StageFailure& failure) {

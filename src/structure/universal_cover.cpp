@@ -47,7 +47,8 @@ std::vector<Complex> tile_boundary(const QuadSu11& g, const std::vector<VertexFr
 }
 
 // The same at the sampled vertices only.
-std::vector<Complex> tile_sample(const QuadSu11& g, const std::vector<VertexFrame>& frames, const std::vector<std::size_t>& sample) {
+std::vector<Complex> tile_sample(const QuadSu11& g, const std::vector<VertexFrame>& frames,
+                                 const std::vector<std::size_t>& sample) {
   const Complex ga = to_double(g.a), gb = to_double(g.b);
   std::vector<Complex> out;
   out.reserve(sample.size());
@@ -111,8 +112,9 @@ class TileIndex {
 
 }  // namespace
 
-UniversalCover universal_cover(const FundamentalDomain& domain, const HyperbolicLayout& layout, const FuchsianGroup& group,
-                               const WordPlacement* placement, const CoverOptions& options) {
+UniversalCover universal_cover(const FundamentalDomain& domain, const HyperbolicLayout& layout,
+                               const FuchsianGroup& group, const WordPlacement* placement,
+                               const CoverOptions& options) {
   const Stopwatch clock;
   UniversalCover cover;
   cover.placement = placement ? "words" : "layout";
@@ -127,16 +129,17 @@ UniversalCover universal_cover(const FundamentalDomain& domain, const Hyperbolic
     for (Index h : side.halfedges) {
       VertexFrame v;
       if (placement)
-        v.quad = placement->face_element[std::size_t(disk.face(h))] * su11_from_lorentz(placement->compact_frame[std::size_t(h)]);
-      else
-        v.quad = su11_from_lorentz(layout.halfedge_frame[std::size_t(h)]);
+        v.quad = placement->face_element[std::size_t(disk.face(h))] *
+                 su11_from_lorentz(placement->compact_frame[std::size_t(h)]);
+      else v.quad = su11_from_lorentz(layout.halfedge_frame[std::size_t(h)]);
       v.a = to_double(v.quad.a), v.b = to_double(v.quad.b);
       frames.push_back(v);
     }
   }
   cover.corners = side_offset;
   const std::size_t cycle = frames.size();
-  if (cycle == 0 || cycle >= (std::size_t(1) << 22)) throw std::invalid_argument("universal_cover: domain boundary of " + std::to_string(cycle) + " vertices");
+  if (cycle == 0 || cycle >= (std::size_t(1) << 22))
+    throw std::invalid_argument("universal_cover: domain boundary of " + std::to_string(cycle) + " vertices");
 
   // Letters l = 2g (eta(names[g])) and 2g + 1 (its inverse), the GroupWord letters g + 1 and
   // -(g + 1). The tile of word w times T_X is its neighbour across its side X, and T_X is the
@@ -155,11 +158,13 @@ UniversalCover universal_cover(const FundamentalDomain& domain, const Hyperbolic
   }
   for (std::size_t l = 0; l < 2 * G; ++l)
     if (letter_side[l] < 0)
-      throw std::invalid_argument("universal_cover: the domain has no side for " + word_string(group, {word_letter(l)}));
+      throw std::invalid_argument("universal_cover: the domain has no side for " +
+                                  word_string(group, {word_letter(l)}));
 
   auto shared_side_mismatch = [&](const CoverTile& t, const CoverTile& u, int s) -> double {
     const DomainSide& side = domain.sides[std::size_t(s)];
-    const std::size_t n = side.halfedges.size(), os = side_offset[std::size_t(s)], op = side_offset[std::size_t(side.partner)];
+    const std::size_t n = side.halfedges.size(), os = side_offset[std::size_t(s)],
+                      op = side_offset[std::size_t(side.partner)];
     double worst = 0;
     // Side vertex k is glued to the partner's vertex n - k (fuchsian_group.cpp).
     for (std::size_t k = 0; k <= n; ++k)
@@ -218,7 +223,8 @@ UniversalCover universal_cover(const FundamentalDomain& domain, const Hyperbolic
         }
         ++cover.shared_sides;
         cover.max_shared_side_mismatch =
-            std::max(cover.max_shared_side_mismatch, shared_side_mismatch(cover.tiles[t], cover.tiles[std::size_t(u)], letter_side[l]));
+            std::max(cover.max_shared_side_mismatch,
+                     shared_side_mismatch(cover.tiles[t], cover.tiles[std::size_t(u)], letter_side[l]));
       }
     begin = end;
   }

@@ -115,7 +115,8 @@ WordGroup word_group(const HalfedgeMesh& surface, const EdgeData<Quad>& lengths,
   for (Index h = 0; h < disk.halfedge_count(); ++h)
     halfedge_length[std::size_t(h)] = lengths[HalfedgeMesh::edge(compact.original_halfedge[std::size_t(h)])];
   const HyperbolicLayout layout = layout_hyperbolic_disk(disk, halfedge_length);
-  for (const HyperboloidPoint& p : layout.hyperboloid) out.compact_reach = std::max(out.compact_reach, std::acosh(std::max(1.0, p.z())));
+  for (const HyperboloidPoint& p : layout.hyperboloid)
+    out.compact_reach = std::max(out.compact_reach, std::acosh(std::max(1.0, p.z())));
   out.compact_faces = int(disk.face_count());
   const std::vector<QuadFrame>& frame = layout.halfedge_frame;
 
@@ -176,7 +177,8 @@ WordGroup word_group(const HalfedgeMesh& surface, const EdgeData<Quad>& lengths,
     crossing_set[r] = crossing_set[partner] = 1;
     for (std::size_t k : runs[r]) {
       // In SU(1,1): the Lorentz product cancels from e^(2 reach) to O(1) (2e-16 at reach 11).
-      const QuadSu11 local = inverse(su11_from_lorentz(adjacent_frame(k))) * crossing[r] * su11_from_lorentz(frame[std::size_t(ring[glued[k]])]);
+      const QuadSu11 local = inverse(su11_from_lorentz(adjacent_frame(k))) * crossing[r] *
+                             su11_from_lorentz(frame[std::size_t(ring[glued[k]])]);
       out.max_crossing_mismatch = std::max(out.max_crossing_mismatch, displacement(local));
     }
   }
@@ -186,7 +188,8 @@ WordGroup word_group(const HalfedgeMesh& surface, const EdgeData<Quad>& lengths,
     return run_of[std::size_t(ring_index[std::size_t(copy_of[std::size_t(s)])])];
   };
   auto compact_frame = [&](Index canonical_halfedge) -> QuadSu11 {
-    return su11_from_lorentz(frame[std::size_t(copy_of[std::size_t(domain.surface_halfedge[std::size_t(canonical_halfedge)])])]);
+    return su11_from_lorentz(
+        frame[std::size_t(copy_of[std::size_t(domain.surface_halfedge[std::size_t(canonical_halfedge)])])]);
   };
 
   // 3. Each canonical face's word, breadth first within the canonical domain from `root`.
@@ -207,7 +210,8 @@ WordGroup word_group(const HalfedgeMesh& surface, const EdgeData<Quad>& lengths,
         const Index g = canonical.face(HalfedgeMesh::twin(h));
         if (g == kInvalidIndex || depth[std::size_t(g)] >= 0) continue;
         const int r = run_across(domain.surface_halfedge[std::size_t(h)]);
-        out.face_element[std::size_t(g)] = r < 0 ? out.face_element[std::size_t(f)] : out.face_element[std::size_t(f)] * crossing[std::size_t(r)];
+        out.face_element[std::size_t(g)] =
+            r < 0 ? out.face_element[std::size_t(f)] : out.face_element[std::size_t(f)] * crossing[std::size_t(r)];
         depth[std::size_t(g)] = depth[std::size_t(f)] + (r < 0 ? 0 : 1);
         queue.push(g);
       }
@@ -246,7 +250,8 @@ WordGroup word_group(const HalfedgeMesh& surface, const EdgeData<Quad>& lengths,
     centre /= quad_sqrt(centre.z() * centre.z() - centre.x() * centre.x() - centre.y() * centre.y());
     const Quad planar = quad_sqrt(centre.x() * centre.x() + centre.y() * centre.y());
     if (planar > 0) {
-      const QuadSu11 to_centre = inverse(translation_from_origin(acoshq(centre.z()), centre.x() / planar, centre.y() / planar));
+      const QuadSu11 to_centre =
+          inverse(translation_from_origin(acoshq(centre.z()), centre.x() / planar, centre.y() / planar));
       for (QuadSu11& w : out.face_element) w = to_centre * w;
     }
     for (Index f = 0; f < face_count; ++f) {
@@ -300,7 +305,8 @@ WordGroup word_group(const HalfedgeMesh& surface, const EdgeData<Quad>& lengths,
   group.names = generator_names(genus);
   std::vector<Factored> generators;
   for (int i = 1; i <= genus; ++i)
-    for (const std::string& label : {"a" + std::to_string(i) + "^-1", "b" + std::to_string(i)}) generators.push_back(by_label.at(label));
+    for (const std::string& label : {"a" + std::to_string(i) + "^-1", "b" + std::to_string(i)})
+      generators.push_back(by_label.at(label));
   for (const Factored& g : generators) {
     group.quad_generators.push_back(lorentz_from_su11(g.left * inverse(g.right)));
     group.generators.push_back(group.quad_generators.back().cast<double>());
@@ -351,7 +357,8 @@ WordGroup word_group(const HalfedgeMesh& surface, const EdgeData<Quad>& lengths,
       product = local * product;
       at = to;
     }
-    if (walked && at == first_corner) group.relation_residual = std::min(group.relation_residual, displacement(product));
+    if (walked && at == first_corner)
+      group.relation_residual = std::min(group.relation_residual, displacement(product));
   }
   if (options.layout) {
     // Every canonical face where its word puts its compact copy: no development beyond the
@@ -360,12 +367,14 @@ WordGroup word_group(const HalfedgeMesh& surface, const EdgeData<Quad>& lengths,
     placed.halfedge_frame.assign(std::size_t(canonical.halfedge_count()), QuadFrame::Zero());
     for (Index x = 0; x < canonical.halfedge_count(); ++x)
       if (!canonical.is_boundary_halfedge(x))
-        placed.halfedge_frame[std::size_t(x)] = lorentz_from_su11(out.face_element[std::size_t(canonical.face(x))] * compact_frame(x));
+        placed.halfedge_frame[std::size_t(x)] =
+            lorentz_from_su11(out.face_element[std::size_t(canonical.face(x))] * compact_frame(x));
     out.placement.face_element = out.face_element;
     out.placement.compact_frame.assign(std::size_t(canonical.halfedge_count()), QuadFrame::Zero());
     for (Index x = 0; x < canonical.halfedge_count(); ++x)
       if (!canonical.is_boundary_halfedge(x))
-        out.placement.compact_frame[std::size_t(x)] = frame[std::size_t(copy_of[std::size_t(domain.surface_halfedge[std::size_t(x)])])];
+        out.placement.compact_frame[std::size_t(x)] =
+            frame[std::size_t(copy_of[std::size_t(domain.surface_halfedge[std::size_t(x)])])];
     for (const QuadPoint& p : vertex_positions(canonical, placed.halfedge_frame)) {
       placed.hyperboloid.push_back(p.cast<double>());
       placed.poincare.push_back(hyperboloid_to_poincare(placed.hyperboloid.back()));

@@ -20,7 +20,8 @@ struct Passage {
 
 }  // namespace
 
-std::vector<std::vector<int>> algebraic_intersection_matrix(const HalfedgeMesh& mesh, const std::vector<SurfaceLoop>& loops) {
+std::vector<std::vector<int>> algebraic_intersection_matrix(const HalfedgeMesh& mesh,
+                                                            const std::vector<SurfaceLoop>& loops) {
   const int count = int(loops.size());
   std::vector<std::vector<int>> matrix(count, std::vector<int>(count, 0));
   // Every passage, grouped by vertex: crossings happen only where loops share a vertex.
@@ -36,12 +37,14 @@ std::vector<std::vector<int>> algebraic_intersection_matrix(const HalfedgeMesh& 
     for (std::size_t k = 0; k < n; ++k)
       visits.push_back({loop.vertices[k], i, {HalfedgeMesh::twin(loop.halfedges[(k + n - 1) % n]), loop.halfedges[k]}});
   }
-  std::sort(visits.begin(), visits.end(),
-            [](const Visit& x, const Visit& y) { return x.vertex != y.vertex ? x.vertex < y.vertex : x.loop < y.loop; });
+  std::sort(visits.begin(), visits.end(), [](const Visit& x, const Visit& y) {
+    return x.vertex != y.vertex ? x.vertex < y.vertex : x.loop < y.loop;
+  });
   std::unordered_map<Index, Index> position;  // outgoing halfedge -> its place counter-clockwise
   for (std::size_t first = 0, last; first < visits.size(); first = last) {
     const Index v = visits[first].vertex;
-    for (last = first + 1; last < visits.size() && visits[last].vertex == v; ++last) {}
+    for (last = first + 1; last < visits.size() && visits[last].vertex == v; ++last) {
+    }
     if (visits[last - 1].loop == visits[first].loop) continue;  // one loop only
     position.clear();
     Index degree = 0;
@@ -79,13 +82,16 @@ std::string loop_system_defect(const HalfedgeMesh& mesh, const std::vector<Surfa
     const std::string name = "loop " + std::to_string(i);
     if (loop.halfedges.empty() || loop.vertices.size() != loop.halfedges.size() + 1)
       return name + " is empty or malformed";
-    if (loop.vertices.front() != base || loop.vertices.back() != base) return name + " does not start and end at the base";
+    if (loop.vertices.front() != base || loop.vertices.back() != base)
+      return name + " does not start and end at the base";
     for (std::size_t k = 0; k < loop.halfedges.size(); ++k) {
       const Index h = loop.halfedges[k];
-      if (h < 0 || h >= mesh.halfedge_count() || mesh.tail(h) != loop.vertices[k] || mesh.head(h) != loop.vertices[k + 1])
+      if (h < 0 || h >= mesh.halfedge_count() || mesh.tail(h) != loop.vertices[k] ||
+          mesh.head(h) != loop.vertices[k + 1])
         return name + " is not an edge path at step " + std::to_string(k);
       int& owner = edge_owner[HalfedgeMesh::edge(h)];
-      if (owner >= 0) return name + " reuses edge " + std::to_string(HalfedgeMesh::edge(h)) + " of loop " + std::to_string(owner);
+      if (owner >= 0)
+        return name + " reuses edge " + std::to_string(HalfedgeMesh::edge(h)) + " of loop " + std::to_string(owner);
       owner = i;
     }
     for (std::size_t k = 1; k + 1 < loop.vertices.size(); ++k) {
@@ -135,10 +141,8 @@ CutReading read_cut_along_loops(const HalfedgeMesh& mesh, const std::vector<Surf
   for (std::size_t k = 0; k < ccw.size(); ++k) {
     const Index g = ccw[(first + k) % ccw.size()];
     const int letter = along[cm.original_halfedge[g]];
-    if (cm.original_vertex[cm.mesh.tail(g)] == base)
-      letters.push_back(letter);
-    else if (letters.back() != letter)
-      letters.back() = 0;  // a side that changes loops midway: not a polygon of loops
+    if (cm.original_vertex[cm.mesh.tail(g)] == base) letters.push_back(letter);
+    else if (letters.back() != letter) letters.back() = 0;  // a side that changes loops midway: not a polygon of loops
   }
   std::vector<std::string> word;
   for (int letter : letters) word.push_back(token(letter));

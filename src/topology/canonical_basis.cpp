@@ -55,8 +55,9 @@ std::string canonical_basis_status_message(CanonicalBasisStatus status) {
 
 Outcome CanonicalBasis::outcome() const {
   if (status == CanonicalBasisStatus::Ok) return Outcome::success();
-  return Outcome::failure(status == CanonicalBasisStatus::Failed ? Status::Failed : Status::InvalidInput,
-                          "canonical basis: " + canonical_basis_status_message(status) + (reason.empty() ? "" : ": " + reason));
+  return Outcome::failure(
+      status == CanonicalBasisStatus::Failed ? Status::Failed : Status::InvalidInput,
+      "canonical basis: " + canonical_basis_status_message(status) + (reason.empty() ? "" : ": " + reason));
 }
 
 CanonicalBasis canonical_basis(const HalfedgeMesh& mesh, const EdgeData<double>& lengths,
@@ -247,7 +248,8 @@ CanonicalBasis canonical_basis(const HalfedgeMesh& mesh, const EdgeData<double>&
         return schema();
       };
       ++result.cut_and_paste_steps;
-      if (std::vector<Index> path = options.tutte_routes ? std::vector<Index>{} : medial_diagonal(R, base, loops, s, i, j);
+      if (std::vector<Index> path =
+              options.tutte_routes ? std::vector<Index>{} : medial_diagonal(R, base, loops, s, i, j);
           !path.empty()) {
         Schema after = replace(std::move(path));
         if (cyclically_equal(after.word, predicted)) return after;
@@ -340,8 +342,10 @@ CanonicalBasis canonical_basis(const HalfedgeMesh& mesh, const EdgeData<double>&
     };
     auto wedge = [&](Index out) {  // the halfedges leaving the base between the walls around `out`
       std::vector<Index> w{out};
-      for (Index h = m.next_outgoing(out); h != out && !R.wall[HalfedgeMesh::edge(h)]; h = m.next_outgoing(h)) w.push_back(h);
-      for (Index h = m.prev_outgoing(out); h != out && !R.wall[HalfedgeMesh::edge(h)]; h = m.prev_outgoing(h)) w.push_back(h);
+      for (Index h = m.next_outgoing(out); h != out && !R.wall[HalfedgeMesh::edge(h)]; h = m.next_outgoing(h))
+        w.push_back(h);
+      for (Index h = m.prev_outgoing(out); h != out && !R.wall[HalfedgeMesh::edge(h)]; h = m.prev_outgoing(h))
+        w.push_back(h);
       return w;
     };
     {
@@ -366,7 +370,8 @@ CanonicalBasis canonical_basis(const HalfedgeMesh& mesh, const EdgeData<double>&
           std::vector<Index> targets;
           for (Index h : wedge(HalfedgeMesh::twin(old.back()))) targets.push_back(HalfedgeMesh::twin(h));
           std::vector<Index> around;
-          if (banded) for (Index h : old) around.push_back(m.head(h));
+          if (banded)
+            for (Index h : old) around.push_back(m.head(h));
           std::vector<Index> path = R.route(sources, targets, around, banded ? kShorteningBand : 0);
           if (!path.empty() && loop_length(path) < (1 - 1e-9) * loop_length(old)) {
             loops[slot] = std::move(path);
@@ -381,7 +386,8 @@ CanonicalBasis canonical_basis(const HalfedgeMesh& mesh, const EdgeData<double>&
       R.forget_hops();
       const Schema after = schema();
       if (!cyclically_equal(after.word, word_before))
-        throw Failure("shortening the loops changed the schema " + word_text(word_before) + " into " + word_text(after.word));
+        throw Failure("shortening the loops changed the schema " + word_text(word_before) + " into " +
+                      word_text(after.word));
     }
 
     // 8. Name the loops in the order their blocks appear on the boundary.

@@ -9,8 +9,8 @@
 
 namespace erlangen::basis_detail {
 
-std::vector<Index> path_from_parents(const HalfedgeMesh& m, const std::vector<Index>& parent, const std::vector<char>& blocked,
-                                     Index end, Index last) {
+std::vector<Index> path_from_parents(const HalfedgeMesh& m, const std::vector<Index>& parent,
+                                     const std::vector<char>& blocked, Index end, Index last) {
   std::vector<Index> path{last};
   for (Index v = end;;) {
     const Index h = parent[v];
@@ -119,8 +119,8 @@ std::vector<Index> Refiner::straight_ray(Index from, Index to_corner) {
     for (Index h : outgoing_of(v)) {
       if (m.is_boundary_halfedge(h)) continue;
       const Point pf = corner[h], d = dir.normalized();
-      const double score = std::min(cross2((corner[m.next(h)] - pf).normalized(), d),
-                                    cross2(d, (corner[m.prev(h)] - pf).normalized()));
+      const double score =
+          std::min(cross2((corner[m.next(h)] - pf).normalized(), d), cross2(d, (corner[m.prev(h)] - pf).normalized()));
       if (score > best) best = score, first = h;
     }
     return first;
@@ -162,10 +162,10 @@ std::vector<Index> Refiner::straight_ray(Index from, Index to_corner) {
     if (da * db > 0 || da == db) throw Failure("a ray lost its way (degenerate embedding)");
     const double t = da / (da - db);
     const Index near = t < kSnap ? m.tail(g) : t > 1 - kSnap ? m.head(g) : kInvalidIndex;
-    const Index previous_edge = events.empty() || events.back().s < 0 ? kInvalidIndex
-                                                                       : HalfedgeMesh::edge(events.back().halfedge);
-    const bool near_previous = previous_edge != kInvalidIndex &&
-                               (m.tail(2 * previous_edge) == near || m.head(2 * previous_edge) == near);
+    const Index previous_edge =
+        events.empty() || events.back().s < 0 ? kInvalidIndex : HalfedgeMesh::edge(events.back().halfedge);
+    const bool near_previous =
+        previous_edge != kInvalidIndex && (m.tail(2 * previous_edge) == near || m.head(2 * previous_edge) == near);
     if (near != kInvalidIndex && near != to && !near_previous && try_snap(near)) {
       fan = fan_face(near);
       events.push_back({fan, -1});
@@ -243,9 +243,9 @@ std::vector<Index> Refiner::chord(const std::vector<Index>& from_corners, Index 
     if (!cm.mesh.is_boundary_halfedge(k)) cut_of[cm.original_halfedge[k]] = k;
   std::vector<Index> from;
   for (Index h : from_corners) from.push_back(cm.mesh.tail(cut_of[h]));
-  const detail::ChordPath path =
-      detail::tutte_chord_path(cm.mesh, from, cm.mesh.tail(cut_of[to_corner]),
-                               [&](Index k) { return r.lengths[HalfedgeMesh::edge(cm.original_halfedge[k])]; });
+  const detail::ChordPath path = detail::tutte_chord_path(cm.mesh, from, cm.mesh.tail(cut_of[to_corner]), [&](Index k) {
+    return r.lengths[HalfedgeMesh::edge(cm.original_halfedge[k])];
+  });
   if (path.halfedges.empty()) throw Failure("routing a loop: " + path.failure);
   std::vector<Index> out;
   for (Index k : path.halfedges) out.push_back(cm.original_halfedge[k]);
@@ -282,7 +282,8 @@ std::vector<Index> Refiner::mark_band(const std::vector<Index>& from, int width)
     if (!blocked[w] && !band_[w]) band_[w] = 1, band.push_back(w), ring.push_back(w);
   for (int level = 1; level < width && !ring.empty(); ++level) {
     next.clear();
-    for (Index v : ring) for_each_outgoing(v, [&](Index h) {
+    for (Index v : ring)
+      for_each_outgoing(v, [&](Index h) {
         const Index w = m.head(h);
         if (!blocked[w] && !band_[w]) band_[w] = 1, band.push_back(w), next.push_back(w);
       });
@@ -357,7 +358,8 @@ void Refiner::settle_hops(const std::vector<Index>& region, bool whole) {
     if (!whole && !blocked[v])
       for_each_outgoing(v, [&](Index h) {
         const Index w = m.head(h);
-        if (!in_region_[w]) hops_[v] = std::min<std::uint8_t>(hops_[v], std::uint8_t(std::min<int>(kHopCap, hops_[w] + 1)));
+        if (!in_region_[w])
+          hops_[v] = std::min<std::uint8_t>(hops_[v], std::uint8_t(std::min<int>(kHopCap, hops_[w] + 1)));
       });
     if (hops_[v] < kHopCap) bucket[hops_[v]].push_back(v);
   }

@@ -32,8 +32,8 @@ inline double cross2(const Point& a, const Point& b) { return a.x() * b.y() - a.
 
 // The halfedge path of a Dijkstra search through free vertices: back along `parent` from the
 // free vertex `end` to the blocked start, then the final halfedge `last` into the blocked end.
-std::vector<Index> path_from_parents(const HalfedgeMesh& m, const std::vector<Index>& parent, const std::vector<char>& blocked,
-                                     Index end, Index last);
+std::vector<Index> path_from_parents(const HalfedgeMesh& m, const std::vector<Index>& parent,
+                                     const std::vector<char>& blocked, Index end, Index last);
 
 // The input mesh under edge splits, with the maps back to the input and the wall/blocked flags
 // of the current loop system: loop edges are walls, loop vertices (and the base) are blocked.
@@ -74,7 +74,8 @@ class Refiner {
   // cleared whole), so a route across a small region costs that region. When a free vertex has
   // several target halfedges the cheapest one is its end. Empty when no free path joins them.
   template <class Cost>
-  std::vector<Index> cheapest_path(const Cost& cost, const std::vector<Index>& sources, const std::vector<Index>& targets) {
+  std::vector<Index> cheapest_path(const Cost& cost, const std::vector<Index>& sources,
+                                   const std::vector<Index>& targets) {
     const HalfedgeMesh& m = r.mesh;
     const double inf = std::numeric_limits<double>::infinity();
     SearchArrays& a = search_;
@@ -109,7 +110,8 @@ class Refiner {
       } while (h != start);
     }
     std::vector<Index> path;
-    if (best_vertex != kInvalidIndex) path = path_from_parents(m, a.parent, blocked, best_vertex, target_of.at(best_vertex));
+    if (best_vertex != kInvalidIndex)
+      path = path_from_parents(m, a.parent, blocked, best_vertex, target_of.at(best_vertex));
     a.reset();
     return path;
   }
@@ -174,7 +176,8 @@ class Refiner {
       return top;
     }
     void fit(Index n) {
-      if (Index(dist.size()) < n) dist.resize(n, std::numeric_limits<double>::infinity()), parent.resize(n, kInvalidIndex);
+      if (Index(dist.size()) < n)
+        dist.resize(n, std::numeric_limits<double>::infinity()), parent.resize(n, kInvalidIndex);
     }
     void reset() {
       for (Index v : touched) dist[v] = std::numeric_limits<double>::infinity(), parent[v] = kInvalidIndex;

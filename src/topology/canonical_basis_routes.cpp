@@ -198,7 +198,8 @@ std::vector<Index> medial_diagonal(Refiner& R, Index base, const std::vector<std
   return frontier_path(R, seeds, sources, targets);
 }
 
-std::vector<std::vector<Index>> medial_rays(Refiner& R, Index base, int count, const std::function<Index(int)>& corner) {
+std::vector<std::vector<Index>> medial_rays(Refiner& R, Index base, int count,
+                                            const std::function<Index(int)>& corner) {
   const HalfedgeMesh& m = R.r.mesh;
   auto wall = [&](Index h) { return R.wall[HalfedgeMesh::edge(h)] != 0; };
   std::vector<std::vector<Index>> rays(count);

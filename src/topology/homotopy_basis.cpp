@@ -127,10 +127,8 @@ HomotopyBasis homotopy_basis(const HalfedgeMesh& mesh, const EdgeData<double>& l
   DisjointSets faces(mesh.face_count());
   for (Index e : candidates) {
     const Index h = HalfedgeMesh::edge_halfedge(e);
-    if (faces.unite(mesh.face(h), mesh.face(HalfedgeMesh::twin(h))))
-      result.cotree_edge[e] = 1;
-    else
-      result.generator_edges.push_back(e);
+    if (faces.unite(mesh.face(h), mesh.face(HalfedgeMesh::twin(h)))) result.cotree_edge[e] = 1;
+    else result.generator_edges.push_back(e);
   }
   result.genus = int(result.generator_edges.size()) / 2;
 

@@ -19,12 +19,17 @@ constexpr double kInfinity = std::numeric_limits<double>::infinity();
 class AnnulusRouter {
  public:
   AnnulusRouter(const HalfedgeMesh& mesh, const EdgeData<double>& lengths, Index base)
-      : mesh_(mesh), lengths_(lengths), base_(base), distance_(std::size_t(mesh.vertex_count()), kInfinity),
-        parent_(std::size_t(mesh.vertex_count()), kInvalidIndex), arrival_(std::size_t(mesh.vertex_count()), kInvalidIndex) {}
+      : mesh_(mesh),
+        lengths_(lengths),
+        base_(base),
+        distance_(std::size_t(mesh.vertex_count()), kInfinity),
+        parent_(std::size_t(mesh.vertex_count()), kInvalidIndex),
+        arrival_(std::size_t(mesh.vertex_count()), kInvalidIndex) {}
 
   // The shortest path leaving the base by a halfedge of `out` and returning by one of `in`
   // (halfedges into the base), avoiding `blocked` vertices; empty when there is none.
-  std::vector<Index> route(const std::vector<Index>& out, const std::vector<Index>& in, const std::vector<char>& blocked) {
+  std::vector<Index> route(const std::vector<Index>& out, const std::vector<Index>& in,
+                           const std::vector<char>& blocked) {
     for (Index h : in) arrival_[std::size_t(mesh_.tail(h))] = h;
     using Entry = std::pair<double, Index>;
     std::priority_queue<Entry, std::vector<Entry>, std::greater<>> queue;
@@ -42,7 +47,8 @@ class AnnulusRouter {
       if (d >= best) break;
       if (const Index h = arrival_[std::size_t(v)]; h != kInvalidIndex) {
         // Returning along the edge it left by would not be a loop.
-        const bool same_edge = mesh_.tail(parent_[std::size_t(v)]) == base_ && HalfedgeMesh::edge(parent_[std::size_t(v)]) == HalfedgeMesh::edge(h);
+        const bool same_edge = mesh_.tail(parent_[std::size_t(v)]) == base_ &&
+                               HalfedgeMesh::edge(parent_[std::size_t(v)]) == HalfedgeMesh::edge(h);
         if (!same_edge && d + length(h) < best) best = d + length(h), best_last = h;
       }
       const Index start = mesh_.vertex_halfedge(v);
@@ -113,7 +119,8 @@ double total_length(const std::vector<SurfaceLoop>& loops, const EdgeData<double
 
 LoopShortening shorten_loops(const CanonicalBasis& basis, const EdgeData<double>& lengths,
                              const LoopShorteningOptions& options) {
-  if (basis.status != CanonicalBasisStatus::Ok) throw std::invalid_argument("shorten_loops: the basis was not computed");
+  if (basis.status != CanonicalBasisStatus::Ok)
+    throw std::invalid_argument("shorten_loops: the basis was not computed");
   const HalfedgeMesh& mesh = basis.refined.mesh;
   if (!lengths.fits(mesh)) throw std::invalid_argument("shorten_loops: the lengths do not fit the refined mesh");
   const Index base = basis.base_vertex;
@@ -134,8 +141,10 @@ LoopShortening shorten_loops(const CanonicalBasis& basis, const EdgeData<double>
   // The halfedges leaving the base between the two walls around `out`.
   auto wedge = [&](Index out) {
     std::vector<Index> w{out};
-    for (Index h = mesh.next_outgoing(out); h != out && !wall[HalfedgeMesh::edge(h)]; h = mesh.next_outgoing(h)) w.push_back(h);
-    for (Index h = mesh.prev_outgoing(out); h != out && !wall[HalfedgeMesh::edge(h)]; h = mesh.prev_outgoing(h)) w.push_back(h);
+    for (Index h = mesh.next_outgoing(out); h != out && !wall[HalfedgeMesh::edge(h)]; h = mesh.next_outgoing(h))
+      w.push_back(h);
+    for (Index h = mesh.prev_outgoing(out); h != out && !wall[HalfedgeMesh::edge(h)]; h = mesh.prev_outgoing(h))
+      w.push_back(h);
     return w;
   };
   AnnulusRouter router(mesh, lengths, base);
@@ -144,7 +153,7 @@ LoopShortening shorten_loops(const CanonicalBasis& basis, const EdgeData<double>
   // wedges, which hold its own ends whatever they are), so when none of them changed since it was
   // last routed it would find the same path again: it is skipped. Each route searches about
   // the whole surface (a loop's length exceeds the radius of a disk of the surface's area).
-  std::vector<int> routed_at(result.loops.size(), -1);  // the replacement count when last routed
+  std::vector<int> routed_at(result.loops.size(), -1);   // the replacement count when last routed
   std::vector<int> changed_at(result.loops.size(), -1);  // the replacement count when last replaced
   int replacements = 0;
   for (; result.passes < options.max_passes;) {

@@ -13,7 +13,7 @@
 namespace erlangen::detail {
 
 struct ShortestPathTree {
-  std::vector<double> distance;      // per vertex; infinity when unreachable
+  std::vector<double> distance;        // per vertex; infinity when unreachable
   std::vector<Index> parent_halfedge;  // per vertex: the tree halfedge ending at it (kInvalidIndex at the root)
 };
 

@@ -63,7 +63,8 @@ EdgeData<Real> refined_lengths(const RefinedMesh& refined, const HalfedgeMesh& i
     // The input face: corner 0 at the origin, corner 1 on the x axis, corner 2 above it.
     const Index F = refined.input_face[f];
     const Index h0 = input.face_halfedge(F), h1 = input.next(h0), h2 = input.next(h1);
-    const Real a = lengths[HalfedgeMesh::edge(h0)], b = lengths[HalfedgeMesh::edge(h1)], c = lengths[HalfedgeMesh::edge(h2)];
+    const Real a = lengths[HalfedgeMesh::edge(h0)], b = lengths[HalfedgeMesh::edge(h1)],
+               c = lengths[HalfedgeMesh::edge(h2)];
     std::array<Point, 3> corner;
     if (hyperbolic) {
       corner = input_face_corners<Point>(a, b, c);
@@ -99,19 +100,23 @@ EdgeData<Real> refined_lengths(const RefinedMesh& refined, const HalfedgeMesh& i
 
 }  // namespace
 
-EdgeData<double> refined_flat_lengths(const RefinedMesh& refined, const HalfedgeMesh& input, const EdgeData<double>& lengths) {
+EdgeData<double> refined_flat_lengths(const RefinedMesh& refined, const HalfedgeMesh& input,
+                                      const EdgeData<double>& lengths) {
   return refined_lengths(refined, input, lengths, Background::Euclidean);
 }
 
-EdgeData<Quad> refined_flat_lengths(const RefinedMesh& refined, const HalfedgeMesh& input, const EdgeData<Quad>& lengths) {
+EdgeData<Quad> refined_flat_lengths(const RefinedMesh& refined, const HalfedgeMesh& input,
+                                    const EdgeData<Quad>& lengths) {
   return refined_lengths(refined, input, lengths, Background::Euclidean);
 }
 
-EdgeData<double> refined_hyperbolic_lengths(const RefinedMesh& refined, const HalfedgeMesh& input, const EdgeData<double>& lengths) {
+EdgeData<double> refined_hyperbolic_lengths(const RefinedMesh& refined, const HalfedgeMesh& input,
+                                            const EdgeData<double>& lengths) {
   return refined_lengths(refined, input, lengths, Background::Hyperbolic);
 }
 
-EdgeData<Quad> refined_hyperbolic_lengths(const RefinedMesh& refined, const HalfedgeMesh& input, const EdgeData<Quad>& lengths) {
+EdgeData<Quad> refined_hyperbolic_lengths(const RefinedMesh& refined, const HalfedgeMesh& input,
+                                          const EdgeData<Quad>& lengths) {
   return refined_lengths(refined, input, lengths, Background::Hyperbolic);
 }
 

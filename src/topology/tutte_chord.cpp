@@ -17,7 +17,6 @@ using Point = Eigen::Vector2d;
 
 double cross(const Point& a, const Point& b) { return a.x() * b.y() - a.y() * b.x(); }
 
-
 // The component of `disk` holding `seed`'s faces; empty failure string when it is a disk.
 std::string collect_component(const HalfedgeMesh& disk, Index seed, std::vector<Index>& vertices, DiskEmbedding& c,
                               std::vector<Index>& boundary_loop) {
@@ -145,8 +144,8 @@ ChordPath tutte_chord_path(const HalfedgeMesh& disk, const std::vector<Index>& f
   // Walk the chord: the sequence of faces it passes and of edges it crosses.
   const Point p0 = pos[start], d = pos[to] - pos[start];
   auto side = [&](Index v) { return cross(d, pos[v] - p0); };
-  std::vector<Index> steps_face;      // face of each step
-  std::vector<Index> crossed;         // halfedge crossed after steps_face[k], inside that face
+  std::vector<Index> steps_face;  // face of each step
+  std::vector<Index> crossed;     // halfedge crossed after steps_face[k], inside that face
   {
     Index best = kInvalidIndex;
     double best_score = -1e300;

@@ -25,7 +25,8 @@ struct DiskEmbedding {
   Index faces = 0;                        // of the component
   std::string failure;
 };
-DiskEmbedding tutte_embedding(const HalfedgeMesh& disk, Index seed, const std::function<double(Index halfedge)>& length);
+DiskEmbedding tutte_embedding(const HalfedgeMesh& disk, Index seed,
+                              const std::function<double(Index halfedge)>& length);
 
 struct ChordPath {
   std::vector<Index> halfedges;  // of the disk, from `from` to `to`; empty on failure

@@ -37,7 +37,8 @@ std::map<std::pair<int, int>, double> read_lengths(const fs::path& p) {
   return result;
 }
 
-fs::path generate(const fs::path& dir, const std::string& kind, const std::string& faces, const std::string& genus = "") {
+fs::path generate(const fs::path& dir, const std::string& kind, const std::string& faces,
+                  const std::string& genus = "") {
   const fs::path path = dir / (kind + genus + ".obj");
   std::vector<std::string> args = {"generate", kind, "--faces", faces, "-o", path.string(), "-q"};
   if (!genus.empty()) args.insert(args.end(), {"--genus", genus});
@@ -64,7 +65,8 @@ TEST(FlowCommand, HyperbolicMetricOfAGenusTwoSurface) {
     EXPECT_TRUE(j["history"][0].contains(key)) << key;
   EXPECT_TRUE(j["comparison"].contains("newton"));
   EXPECT_TRUE(j["comparison"].contains("gradient"));
-  for (const char* file : {"lengths.txt", "convergence.svg", "convergence.png"}) EXPECT_TRUE(fs::exists(dir / "out" / file)) << file;
+  for (const char* file : {"lengths.txt", "convergence.svg", "convergence.png"})
+    EXPECT_TRUE(fs::exists(dir / "out" / file)) << file;
   EXPECT_GT(read_lengths(dir / "out" / "lengths.txt").size(), 1700u);
 }
 
@@ -139,8 +141,8 @@ TEST(FlowCommand, LengthsInputGivesTheSameMetricAsPositions) {
     out.precision(17);
     for (const auto& [e, l] : lengths) out << e.first << " " << e.second << " " << l << "\n";
   }
-  const auto r = test::run_cli({"flow", mesh.string(), "--lengths", (dir / "input_lengths.txt").string(), "-o",
-                                (dir / "b").string(), "-q"});
+  const auto r = test::run_cli(
+      {"flow", mesh.string(), "--lengths", (dir / "input_lengths.txt").string(), "-o", (dir / "b").string(), "-q"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(read_json(dir / "b" / "metric.json")["metric_source"], "lengths");
   const auto a = read_lengths(dir / "a" / "lengths.txt"), b = read_lengths(dir / "b" / "lengths.txt");
@@ -165,7 +167,8 @@ TEST(FlowCommand, BadLengthsFilesAreRefusedWithTheirLine) {
   };
   for (const Case& c : cases) {
     std::ofstream(dir / "lengths.txt") << c.text;
-    const auto r = test::run_cli({"flow", mesh.string(), "--lengths", (dir / "lengths.txt").string(), "-o", (dir / "o").string()});
+    const auto r =
+        test::run_cli({"flow", mesh.string(), "--lengths", (dir / "lengths.txt").string(), "-o", (dir / "o").string()});
     EXPECT_EQ(r.exit_code, 1) << c.text;
     EXPECT_NE(r.err.find(c.message), std::string::npos) << r.err;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
@@ -192,7 +195,8 @@ TEST(FlowCommand, AnOutputThatCannotBeWrittenIsAnError) {
   fs::create_directories(dir / "o" / "metric.json");
   const auto r = test::run_cli({"flow", mesh.string(), "-o", (dir / "o").string(), "-q"});
   EXPECT_NE(r.exit_code, 0);
-  EXPECT_NE(r.err.find((dir / "o" / "metric.json").string() + ": cannot write (Is a directory)"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find((dir / "o" / "metric.json").string() + ": cannot write (Is a directory)"), std::string::npos)
+      << r.err;
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
 }
 
@@ -214,7 +218,8 @@ TEST(FlowCommand, SurfacesWithBoundaryFlowThroughTheirDouble) {
     // The double is mirror-symmetric and the original boundary is geodesic.
     EXPECT_LT(j["double_cover"]["mirror_symmetry_error"].get<double>(), 1e-9);
     EXPECT_LT(j["double_cover"]["boundary_geodesic_curvature"].get<double>(), 1e-8);
-    if (c.geometry == "hyperbolic") EXPECT_NEAR(j["total_area"].get<double>(), 4 * std::numbers::pi * (c.genus - 1), 1e-7);
+    if (c.geometry == "hyperbolic")
+      EXPECT_NEAR(j["total_area"].get<double>(), 4 * std::numbers::pi * (c.genus - 1), 1e-7);
   }
 }
 

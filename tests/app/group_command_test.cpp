@@ -100,15 +100,19 @@ TEST(GroupCommand, HostileGroupsGetTrueMessages) {
   const fs::path dir = test::temp_dir("group_hostile");
   const auto generator = [](const std::string& name, double x, double y = 0) {
     char text[200];
-    std::snprintf(text, sizeof text, R"({"name": "%s", "poincare": {"rotation": [1, 0], "z0": [%.17g, %.17g]}})", name.c_str(), x, y);
+    std::snprintf(text, sizeof text, R"({"name": "%s", "poincare": {"rotation": [1, 0], "z0": [%.17g, %.17g]}})",
+                  name.c_str(), x, y);
     return std::string(text);
   };
   // |z0| = 1 - 1e-16: inside the disk, so a valid map; its trace is 2 / sqrt(1 - |z0|^2).
   auto r = test::run_cli({"group", write(dir, "edge.json", "[" + generator("a1", 1 - 1e-16) + "]").string()});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const double z0 = 1 - 1e-16;
-  EXPECT_NEAR(nlohmann::json::parse(r.out)["fuchsian_group"][0]["trace"].get<double>(), 2 / std::sqrt((1 - z0) * (1 + z0)), 1e-6 * 1e8);
-  r = test::run_cli({"group", write(dir, "big.json", R"([{"name": "a1", "poincare": {"rotation": [1, 0], "z0": [1e400, 0]}}])").string()});
+  EXPECT_NEAR(nlohmann::json::parse(r.out)["fuchsian_group"][0]["trace"].get<double>(),
+              2 / std::sqrt((1 - z0) * (1 + z0)), 1e-6 * 1e8);
+  r = test::run_cli(
+      {"group",
+       write(dir, "big.json", R"([{"name": "a1", "poincare": {"rotation": [1, 0], "z0": [1e400, 0]}}])").string()});
   EXPECT_EQ(r.exit_code, 1) << r.err;
   EXPECT_NE(r.err.find("big.json: not valid JSON: "), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("1e400"), std::string::npos) << r.err;
@@ -116,7 +120,8 @@ TEST(GroupCommand, HostileGroupsGetTrueMessages) {
   // not a failure.
   std::string many = "[";
   for (int i = 0; i < 1000; ++i)
-    many += (i ? "," : "") + generator((i % 2 ? "b" : "a") + std::to_string(i / 2 + 1), 0.999 * std::cos(0.7 * i), 0.999 * std::sin(0.7 * i));
+    many += (i ? "," : "") + generator((i % 2 ? "b" : "a") + std::to_string(i / 2 + 1), 0.999 * std::cos(0.7 * i),
+                                       0.999 * std::sin(0.7 * i));
   r = test::run_cli({"group", write(dir, "many.json", many + "]").string()});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);

@@ -46,7 +46,8 @@ SvgPolygons svg_polygons(const fs::path& svg) {
   std::ifstream in(svg);
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   SvgPolygons result;
-  for (std::size_t at = text.find("<polygon points=\""); at != std::string::npos; at = text.find("<polygon points=\"", at + 1)) {
+  for (std::size_t at = text.find("<polygon points=\""); at != std::string::npos;
+       at = text.find("<polygon points=\"", at + 1)) {
     const std::size_t begin = at + 17, end = text.find('"', begin);
     std::istringstream points(text.substr(begin, end - begin));
     std::vector<std::pair<double, double>> p;
@@ -139,14 +140,17 @@ TEST(SphericalStructure, PunctureVertexFlag) {
   const auto bad = test::run_cli({"structure", (dir / "input.obj").string(), "-o", (dir / "bad").string(), "-q",
                                   "--puncture-vertex", std::to_string(vertices)});
   EXPECT_NE(bad.exit_code, 0);
-  EXPECT_NE(bad.err.find("--puncture-vertex " + std::to_string(vertices) + " is not a vertex"), std::string::npos) << bad.err;
+  EXPECT_NE(bad.err.find("--puncture-vertex " + std::to_string(vertices) + " is not a vertex"), std::string::npos)
+      << bad.err;
   EXPECT_EQ(bad.err.find('\n'), bad.err.size() - 1) << bad.err;  // one line
   // Other genera have no puncture: refused before the flow.
-  ASSERT_EQ(test::run_cli({"generate", "torus", "--faces", "500", "-o", (dir / "torus.obj").string(), "-q"}).exit_code, 0);
-  const auto torus = test::run_cli({"structure", (dir / "torus.obj").string(), "-o", (dir / "torus").string(), "-q",
-                                    "--puncture-vertex", "0"});
+  ASSERT_EQ(test::run_cli({"generate", "torus", "--faces", "500", "-o", (dir / "torus.obj").string(), "-q"}).exit_code,
+            0);
+  const auto torus = test::run_cli(
+      {"structure", (dir / "torus.obj").string(), "-o", (dir / "torus").string(), "-q", "--puncture-vertex", "0"});
   EXPECT_NE(torus.exit_code, 0);
-  EXPECT_NE(torus.err.find("puncture vertex applies to genus 0 only, this surface has genus 1"), std::string::npos) << torus.err;
+  EXPECT_NE(torus.err.find("puncture vertex applies to genus 0 only, this surface has genus 1"), std::string::npos)
+      << torus.err;
 }
 
 TEST(SphericalStructure, DiskThroughItsDouble) {
@@ -238,11 +242,13 @@ SphereCover sphere_cover(const fs::path& obj) {
 // covering 5.7e-6; mean angle errors 0.125 and 0.051 rad. The bounds are those observations with
 // a margin of about 2; the image is still a degree-1 cover (signed area 4 pi). The common
 // refinement (common_refinement.obj) folds none, and the atlas and figure run on it.
-void expect_shared_scan_maps_with_flips(const std::string& name, double max_mean_angle_error, double max_inverted_share) {
+void expect_shared_scan_maps_with_flips(const std::string& name, double max_mean_angle_error,
+                                        double max_inverted_share) {
   const auto dir = test::shared_mesh_dir();
   if (dir.empty() || !fs::exists(dir / name)) GTEST_SKIP() << "shared meshes absent";
   const fs::path out = test::temp_dir("structure_" + name);
-  const auto r = test::run_cli({"structure", (dir / name).string(), "-o", out.string(), "-q", "--scheme", "vertex-scaling"});
+  const auto r =
+      test::run_cli({"structure", (dir / name).string(), "-o", out.string(), "-q", "--scheme", "vertex-scaling"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   std::ifstream in(out / "structure.json");
   const auto j = nlohmann::json::parse(in);

@@ -25,7 +25,8 @@ namespace fs = std::filesystem;
 TEST(StructureCommand, GenusTwoPipeline) {
   const fs::path dir = test::temp_dir("structure");
   const fs::path mesh = dir / "genus2.obj";
-  ASSERT_EQ(test::run_cli({"generate", "genus", "--genus", "2", "--faces", "20000", "-o", mesh.string(), "-q"}).exit_code, 0);
+  ASSERT_EQ(
+      test::run_cli({"generate", "genus", "--genus", "2", "--faces", "20000", "-o", mesh.string(), "-q"}).exit_code, 0);
   const auto r = test::run_cli({"structure", mesh.string(), "-o", (dir / "out").string(), "-q"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   std::ifstream in(dir / "out" / "structure.json");
@@ -91,10 +92,13 @@ TEST(StructureCommand, FlippedVertexScalingMetricIsStraightenedOntoTheInput) {
   // through the flips and straightened to geodesics, and the structure runs on the input's faces.
   const fs::path dir = test::temp_dir("structure_vertex_scaling");
   const fs::path mesh = dir / "genus2.obj";
-  ASSERT_EQ(test::run_cli({"generate", "genus", "--genus", "2", "--faces", "2000", "-o", mesh.string(), "-q"}).exit_code, 0);
-  const auto flipped = test::run_cli({"structure", mesh.string(), "-o", (dir / "a").string(), "--scheme", "vertex-scaling", "-q"});
+  ASSERT_EQ(
+      test::run_cli({"generate", "genus", "--genus", "2", "--faces", "2000", "-o", mesh.string(), "-q"}).exit_code, 0);
+  const auto flipped =
+      test::run_cli({"structure", mesh.string(), "-o", (dir / "a").string(), "--scheme", "vertex-scaling", "-q"});
   ASSERT_EQ(flipped.exit_code, 0) << flipped.err;
-  const auto fixed = test::run_cli({"structure", mesh.string(), "-o", (dir / "b").string(), "--scheme", "vertex-scaling-fixed", "-q"});
+  const auto fixed =
+      test::run_cli({"structure", mesh.string(), "-o", (dir / "b").string(), "--scheme", "vertex-scaling-fixed", "-q"});
   ASSERT_EQ(fixed.exit_code, 0) << fixed.err;
   std::ifstream in_a(dir / "a" / "structure.json"), in_b(dir / "b" / "structure.json");
   const nlohmann::json a = nlohmann::json::parse(in_a), b = nlohmann::json::parse(in_b);
@@ -110,7 +114,8 @@ TEST(StructureCommand, FlippedVertexScalingMetricIsStraightenedOntoTheInput) {
   EXPECT_TRUE(b["flow"]["straightening"].is_null());
   std::printf("flips %lld, moved edges %lld, longest path %lld, max |K| %.3g; relation residual %.3g (fixed %.3g)\n",
               st["flips"].get<long long>(), st["moved_edges"].get<long long>(), st["longest_path"].get<long long>(),
-              st["max_curvature_error"].get<double>(), a["relation_residual"].get<double>(), b["relation_residual"].get<double>());
+              st["max_curvature_error"].get<double>(), a["relation_residual"].get<double>(),
+              b["relation_residual"].get<double>());
 }
 
 TEST(StructureCommand, SchemesGroupsConvergeToEachOtherUnderRefinement) {
@@ -125,12 +130,14 @@ TEST(StructureCommand, SchemesGroupsConvergeToEachOtherUnderRefinement) {
   for (const char* faces : {"2000", "8000", "32000"}) {
     SCOPED_TRACE(std::string("faces ") + faces);
     const fs::path mesh = dir / (std::string("genus2_") + faces + ".obj");
-    ASSERT_EQ(test::run_cli({"generate", "genus", "--genus", "2", "--faces", faces, "-o", mesh.string(), "-q"}).exit_code, 0);
+    ASSERT_EQ(
+        test::run_cli({"generate", "genus", "--genus", "2", "--faces", faces, "-o", mesh.string(), "-q"}).exit_code, 0);
     std::map<std::string, double> length[2];
     for (int k = 0; k < 2; ++k) {
       const char* scheme = k ? "vertex-scaling" : "circle-packing";
       const fs::path out = dir / (std::string(scheme) + faces);
-      const auto r = test::run_cli({"structure", mesh.string(), "-o", out.string(), "--scheme", scheme, "--layers", "1", "-q"});
+      const auto r =
+          test::run_cli({"structure", mesh.string(), "-o", out.string(), "--scheme", scheme, "--layers", "1", "-q"});
       ASSERT_EQ(r.exit_code, 0) << r.err;
       std::ifstream in(out / "structure.json");
       const nlohmann::json j = nlohmann::json::parse(in);
@@ -167,7 +174,8 @@ std::optional<FoldedRun> structure_on_folded_slivers(const std::string& name, co
     const fs::path mesh = dir / "slivers.obj";
     write_obj(mesh.string(), soup.positions, soup.triangles);
     const fs::path out = dir / "out";
-    std::vector<std::string> args = {"structure", mesh.string(), "-o", out.string(), "--scheme", "vertex-scaling", "--layers", "1", "-q"};
+    std::vector<std::string> args = {"structure",      mesh.string(), "-o", out.string(), "--scheme",
+                                     "vertex-scaling", "--layers",    "1",  "-q"};
     args.insert(args.end(), flags.begin(), flags.end());
     const auto r = test::run_cli(args);
     EXPECT_EQ(r.exit_code, 0) << r.err;
@@ -208,18 +216,20 @@ TEST(StructureCommand, FoldedStraighteningRunsOnTheCommonRefinement) {
   long long rows = 0;
   while (std::getline(faces, line)) rows += !line.empty() && line[0] != '#';
   EXPECT_EQ(rows, cr["faces"].get<long long>());
-  std::printf("slivers at %g: %lld folded faces; refinement %lld faces, %lld crossings; relation residual %.3g, "
-              "side mismatch %.3g, atlas %.3g\n",
-              run->pull, st["invalid_faces"].get<long long>(), cr["faces"].get<long long>(), cr["crossings"].get<long long>(),
-              j["relation_residual"].get<double>(), j["layout"]["max_side_mismatch"].get<double>(),
-              j["atlas"]["max_transition_residual"].get<double>());
+  std::printf(
+      "slivers at %g: %lld folded faces; refinement %lld faces, %lld crossings; relation residual %.3g, "
+      "side mismatch %.3g, atlas %.3g\n",
+      run->pull, st["invalid_faces"].get<long long>(), cr["faces"].get<long long>(), cr["crossings"].get<long long>(),
+      j["relation_residual"].get<double>(), j["layout"]["max_side_mismatch"].get<double>(),
+      j["atlas"]["max_transition_residual"].get<double>());
 }
 
 // `--quad-precision always` on the common refinement: the polish must run on the refinement's own
 // final lengths (it once took the input's, which the refinement does not have, and crashed), drive
 // their residual to quad rounding, and lay out from them.
 TEST(StructureCommand, QuadPrecisionOnTheCommonRefinement) {
-  const std::optional<FoldedRun> run = structure_on_folded_slivers("structure_quad_refinement", {"--quad-precision", "always"});
+  const std::optional<FoldedRun> run =
+      structure_on_folded_slivers("structure_quad_refinement", {"--quad-precision", "always"});
   ASSERT_TRUE(run);
   const nlohmann::json& j = run->j;
   ASSERT_TRUE(j["flow"]["common_refinement"]["used"].get<bool>());
@@ -292,8 +302,8 @@ TEST_P(StructureOnSharedMeshes, MeetTheTargets) {
   if (test::shared_mesh_dir().empty()) GTEST_SKIP() << "../shared/data/meshes is absent";
   const SharedClosedMesh m = GetParam();
   const fs::path dir = test::temp_dir(std::string("structure_shared_") + m.file);
-  std::vector<std::string> args = {"structure", (test::shared_mesh_dir() / m.file).string(), "-o", (dir / "out").string(),
-                                   "--layers", "1", "-q"};
+  std::vector<std::string> args = {
+      "structure", (test::shared_mesh_dir() / m.file).string(), "-o", (dir / "out").string(), "--layers", "1", "-q"};
   if (m.base_vertex >= 0) args.insert(args.end(), {"--base-vertex", std::to_string(m.base_vertex)});
   if (m.scheme) args.insert(args.end(), {"--scheme", m.scheme});
   const auto r = test::run_cli(args);
@@ -312,11 +322,11 @@ INSTANTIATE_TEST_SUITE_P(ClosedGenusTwoAndMore, StructureOnSharedMeshes,
                          ::testing::Values(SharedClosedMesh{"3holes.off", 3}, SharedClosedMesh{"amphora.off", 2},
                                            SharedClosedMesh{"cup.off", 2}, SharedClosedMesh{"eight.off", 2},
                                            SharedClosedMesh{"eight_11k.off", 2}, SharedClosedMesh{"fertility.off", 4},
-                                           SharedClosedMesh{"fertility_46k.off", 4}, SharedClosedMesh{"9handles.off", 9, 5718},
-                                           SharedClosedMesh{"genus2.off", 2}, SharedClosedMesh{"genus3.off", 3},
-                                           SharedClosedMesh{"joint.off", 2}, SharedClosedMesh{"triple_torus.off", 3},
-                                           SharedClosedMesh{"vase.off", 2}, SharedClosedMesh{"double_torus.obj", 2},
-                                           SharedClosedMesh{"boot.obj", 12},
+                                           SharedClosedMesh{"fertility_46k.off", 4},
+                                           SharedClosedMesh{"9handles.off", 9, 5718}, SharedClosedMesh{"genus2.off", 2},
+                                           SharedClosedMesh{"genus3.off", 3}, SharedClosedMesh{"joint.off", 2},
+                                           SharedClosedMesh{"triple_torus.off", 3}, SharedClosedMesh{"vase.off", 2},
+                                           SharedClosedMesh{"double_torus.obj", 2}, SharedClosedMesh{"boot.obj", 12},
                                            SharedClosedMesh{"feline.off", 2, -1, "vertex-scaling"},
                                            SharedClosedMesh{"seahorse.off", 8, -1, "vertex-scaling"}),
                          [](const ::testing::TestParamInfo<SharedClosedMesh>& info) {
@@ -334,8 +344,8 @@ INSTANTIATE_TEST_SUITE_P(ClosedGenusTwoAndMore, StructureOnSharedMeshes,
 TEST(StructureCommand, TriesTheWordsBeforeOtherBasePoints) {
   if (test::shared_mesh_dir().empty()) GTEST_SKIP() << "../shared/data/meshes is absent";
   const fs::path dir = test::temp_dir("structure_words_first");
-  const auto r = test::run_cli({"structure", (test::shared_mesh_dir() / "casting.off").string(), "-o",
-                                (dir / "out").string(), "--layers", "0"});
+  const auto r = test::run_cli(
+      {"structure", (test::shared_mesh_dir() / "casting.off").string(), "-o", (dir / "out").string(), "--layers", "0"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   std::ifstream in(dir / "out" / "structure.json");
   const auto j = nlohmann::json::parse(in);
@@ -367,7 +377,9 @@ TEST(StructureCommand, RetriesOtherBasePointsWhenTheDirectPathMisses) {
   EXPECT_NE(r.err.find("trying base vertex"), std::string::npos) << r.err;
   const double chosen = j["layout"]["max_side_mismatch"].get<double>();
   bool found = false;
-  for (const auto& a : attempts) found = found || (a["base_vertex"] == j["fundamental_group"]["base_vertex"] && a["max_side_mismatch"].get<double>() == chosen);
+  for (const auto& a : attempts)
+    found = found || (a["base_vertex"] == j["fundamental_group"]["base_vertex"] &&
+                      a["max_side_mismatch"].get<double>() == chosen);
   EXPECT_TRUE(found) << "the chosen base point is one of the attempts";
   expect_hyperbolic_targets(j, 9);
   EXPECT_EQ(j["layout"]["group_path"], "direct");

@@ -46,7 +46,8 @@ TEST(StructureFlat, TorusOfRevolution) {
   EXPECT_EQ(j["fundamental_group"]["relation"], "a1 b1 a1^-1 b1^-1");
   // R = 1, r = 0.4: tau = i r / sqrt(R^2 - r^2), reduced by S to i sqrt(R^2 - r^2) / r.
   const std::complex<double> exact(0, std::sqrt(0.84) / 0.4);
-  const std::complex<double> tau = as_complex(j["lattice"]["tau"]), form = as_complex(j["lattice"]["tau_holomorphic_form"]);
+  const std::complex<double> tau = as_complex(j["lattice"]["tau"]),
+                             form = as_complex(j["lattice"]["tau_holomorphic_form"]);
   // Observed relative errors at 2000 faces: 3.6e-3 (layout), 1.6e-3 (holomorphic form).
   EXPECT_LT(std::abs(tau - exact) / std::abs(exact), 1e-2) << tau;
   EXPECT_LT(std::abs(form - exact) / std::abs(exact), 1e-2) << form;
@@ -110,12 +111,13 @@ TEST(StructureFlat, QuadPrecisionAlwaysAgreesWithTheDoublePath) {
   EXPECT_LT(polished["max_correction"].get<double>(), 1e-12);  // the polish moves the flow's metric by its rounding
   const std::complex<double> tau = as_complex(j[0]["lattice"]["tau"]), quad_tau = as_complex(j[1]["lattice"]["tau"]);
   EXPECT_LT(std::abs(quad_tau - tau) / std::abs(tau), 1e-13) << tau << " " << quad_tau;  // observed 3.2e-15
-  std::printf("torus 1000 faces: double layout edge error %.3g; quad: max |K| %.3g -> %.3g in %d steps, layout %.3g, "
-              "tau %.15f%+.15fi vs double %.15f%+.15fi (%.3g relative)\n",
-              plain["double_layout_edge_error"].get<double>(), polished["initial_max_curvature"].get<double>(),
-              polished["max_curvature"].get<double>(), polished["steps"].get<int>(),
-              j[1]["layout"]["max_relative_edge_error"].get<double>(), quad_tau.real(), quad_tau.imag(), tau.real(), tau.imag(),
-              std::abs(quad_tau - tau) / std::abs(tau));
+  std::printf(
+      "torus 1000 faces: double layout edge error %.3g; quad: max |K| %.3g -> %.3g in %d steps, layout %.3g, "
+      "tau %.15f%+.15fi vs double %.15f%+.15fi (%.3g relative)\n",
+      plain["double_layout_edge_error"].get<double>(), polished["initial_max_curvature"].get<double>(),
+      polished["max_curvature"].get<double>(), polished["steps"].get<int>(),
+      j[1]["layout"]["max_relative_edge_error"].get<double>(), quad_tau.real(), quad_tau.imag(), tau.real(), tau.imag(),
+      std::abs(quad_tau - tau) / std::abs(tau));
 }
 
 TEST(StructureFlat, AnnulusThroughItsDouble) {
@@ -126,7 +128,8 @@ TEST(StructureFlat, AnnulusThroughItsDouble) {
   EXPECT_EQ(j["topology"]["doubled"], true);
   EXPECT_EQ(j["topology"]["genus"], 1);
   const std::complex<double> exact(0, std::numbers::pi / std::log(2.5));
-  const std::complex<double> tau = as_complex(j["lattice"]["tau"]), form = as_complex(j["lattice"]["tau_holomorphic_form"]);
+  const std::complex<double> tau = as_complex(j["lattice"]["tau"]),
+                             form = as_complex(j["lattice"]["tau_holomorphic_form"]);
   // Observed relative errors at 2000 faces: 2.8e-4 (layout), 1.1e-3 (holomorphic form).
   EXPECT_LT(std::abs(tau - exact) / std::abs(exact), 5e-3) << tau;
   EXPECT_LT(std::abs(form - exact) / std::abs(exact), 5e-3) << form;
@@ -158,7 +161,8 @@ TEST(StructureFlat, SliverTorusThroughFlipsAndStraightening) {
   const fs::path mesh = dir / "sliver_torus.obj";
   const PolygonSoup soup = test::with_slivers(test::grid_torus(40, 25), 50, 0.02);
   write_obj(mesh.string(), soup.positions, soup.triangles);
-  const auto r = test::run_cli({"structure", mesh.string(), "-o", (dir / "out").string(), "--scheme", "vertex-scaling", "-q"});
+  const auto r =
+      test::run_cli({"structure", mesh.string(), "-o", (dir / "out").string(), "--scheme", "vertex-scaling", "-q"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   std::ifstream in(dir / "out" / "structure.json");
   const nlohmann::json j = nlohmann::json::parse(in);
@@ -172,8 +176,8 @@ TEST(StructureFlat, SliverTorusThroughFlipsAndStraightening) {
   EXPECT_LT(std::abs(tau - exact) / std::abs(exact), 1e-2) << tau;
   EXPECT_LT(j["lattice"]["max_side_mismatch"].get<double>(), 1e-9);
   std::printf("sliver torus: %lld flips, max |K| %.3g, tau %.6f%+.6fi (exact %.6fi, relative error %.3g)\n",
-              st["flips"].get<long long>(), st["max_curvature_error"].get<double>(), tau.real(), tau.imag(), exact.imag(),
-              std::abs(tau - exact) / std::abs(exact));
+              st["flips"].get<long long>(), st["max_curvature_error"].get<double>(), tau.real(), tau.imag(),
+              exact.imag(), std::abs(tau - exact) / std::abs(exact));
 }
 
 TEST(StructureFlat, SharedDancerRunsOnTheCommonRefinement) {
@@ -183,7 +187,8 @@ TEST(StructureFlat, SharedDancerRunsOnTheCommonRefinement) {
   // refinement.
   if (test::shared_mesh_dir().empty()) GTEST_SKIP() << "../shared/data/meshes is absent";
   const fs::path dir = test::temp_dir("structure_flat_dancer");
-  const auto r = test::run_cli({"structure", (test::shared_mesh_dir() / "dancer.off").string(), "-o", (dir / "out").string(), "-q"});
+  const auto r = test::run_cli(
+      {"structure", (test::shared_mesh_dir() / "dancer.off").string(), "-o", (dir / "out").string(), "-q"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   std::ifstream in(dir / "out" / "structure.json");
   const nlohmann::json j = nlohmann::json::parse(in);
@@ -202,7 +207,8 @@ TEST(StructureFlat, SharedDancerRunsOnTheCommonRefinement) {
   EXPECT_NEAR(cr["area"].get<double>(), area, 1e-11 * area);
   EXPECT_NEAR(j["layout"]["lattice_area"].get<double>(), area, 1e-9 * area);
   EXPECT_LT(j["lattice"]["max_side_mismatch"].get<double>(), 1e-20);  // observed 9.1e-31 (4.3e-13 in double)
-  EXPECT_LT(j["atlas"]["max_transition_residual"].get<double>(), 1e-9);  // 1.6e-16: of the coordinates rounded to double
+  EXPECT_LT(j["atlas"]["max_transition_residual"].get<double>(),
+            1e-9);  // 1.6e-16: of the coordinates rounded to double
   // dancer's flat metric has conformal factors down to e^-38 (the flipped triangulation's own
   // edges span 9.4e-18 to 2.7, the refinement's 1.4e-18 to 2.4), below what double-precision
   // positions resolve in a domain ~100 across: the double development misses edges (2.4e-2
@@ -212,27 +218,33 @@ TEST(StructureFlat, SharedDancerRunsOnTheCommonRefinement) {
   EXPECT_TRUE(polish["used"].get<bool>());
   // Why: the double atlas misses faces (1632 observed, each folded in its chart).
   ASSERT_TRUE(polish["double_shortfall"].is_string());
-  EXPECT_NE(polish["double_shortfall"].get<std::string>().find("faces in no chart"), std::string::npos) << polish["double_shortfall"];
+  EXPECT_NE(polish["double_shortfall"].get<std::string>().find("faces in no chart"), std::string::npos)
+      << polish["double_shortfall"];
   EXPECT_GT(polish["double_layout_edge_error"].get<double>(), 1e-3);  // observed 2.4e-2
-  EXPECT_LT(polish["max_curvature"].get<double>(), 1e-28);  // observed 1.3e-32, from 9.3e-14
+  EXPECT_LT(polish["max_curvature"].get<double>(), 1e-28);            // observed 1.3e-32, from 9.3e-14
   EXPECT_EQ(j["layout"]["lengths_precision"], "quad");
-  EXPECT_LT(j["layout"]["max_relative_edge_error"].get<double>(), 1e-15);  // observed 8.9e-20 (refinement slivers' heights)
+  EXPECT_LT(j["layout"]["max_relative_edge_error"].get<double>(),
+            1e-15);  // observed 8.9e-20 (refinement slivers' heights)
   EXPECT_EQ(j["atlas"]["uncovered_faces"], 0);
   EXPECT_EQ(j["atlas"]["folded_faces"], 0);
   for (const auto& chart : j["atlas"]["charts"]) EXPECT_EQ(chart["folded_faces"], 0) << chart["name"];
   // The modulus of vertex scaling's discrete conformal class against the holomorphic form of
   // the input (a cotangent discretization): observed 2.0e-2 apart on this mesh, which neither
   // fixed-triangulation scheme can map; a wrong gluing of the refinement would break the sides.
-  const std::complex<double> tau = as_complex(j["lattice"]["tau"]), form = as_complex(j["lattice"]["tau_holomorphic_form"]);
+  const std::complex<double> tau = as_complex(j["lattice"]["tau"]),
+                             form = as_complex(j["lattice"]["tau_holomorphic_form"]);
   EXPECT_LT(std::abs(tau - form) / std::abs(form), 5e-2);
-  std::printf("dancer: %lld flips, %lld folded faces; refinement %lld faces (%lld crossings), max |K| %.3g; quad polish %.3g -> "
-              "%.3g, layout %.3g; %lld uncovered faces; side mismatch %.3g, atlas %.3g, tau %.6f%+.6fi (holomorphic form %.6f%+.6fi)\n",
-              st["flips"].get<long long>(), st["invalid_faces"].get<long long>(), cr["faces"].get<long long>(),
-              cr["crossings"].get<long long>(), cr["max_curvature_error"].get<double>(), polish["initial_max_curvature"].get<double>(),
-              polish["max_curvature"].get<double>(), j["layout"]["max_relative_edge_error"].get<double>(),
-              j["atlas"]["uncovered_faces"].get<long long>(),
-              j["lattice"]["max_side_mismatch"].get<double>(), j["atlas"]["max_transition_residual"].get<double>(), tau.real(),
-              tau.imag(), form.real(), form.imag());
+  std::printf(
+      "dancer: %lld flips, %lld folded faces; refinement %lld faces (%lld crossings), max |K| %.3g; quad polish %.3g "
+      "-> "
+      "%.3g, layout %.3g; %lld uncovered faces; side mismatch %.3g, atlas %.3g, tau %.6f%+.6fi (holomorphic form "
+      "%.6f%+.6fi)\n",
+      st["flips"].get<long long>(), st["invalid_faces"].get<long long>(), cr["faces"].get<long long>(),
+      cr["crossings"].get<long long>(), cr["max_curvature_error"].get<double>(),
+      polish["initial_max_curvature"].get<double>(), polish["max_curvature"].get<double>(),
+      j["layout"]["max_relative_edge_error"].get<double>(), j["atlas"]["uncovered_faces"].get<long long>(),
+      j["lattice"]["max_side_mismatch"].get<double>(), j["atlas"]["max_transition_residual"].get<double>(), tau.real(),
+      tau.imag(), form.real(), form.imag());
 }
 
 TEST(StructureFlat, LengthsGiveTheStructureOfThePositions) {
@@ -283,8 +295,8 @@ TEST(StructureFlat, SkinnyTorusByDefaultIsVertexScalingNotThePoorlyFittedCircleP
   const double error = std::abs(as_complex(by_default["lattice"]["tau"]) - exact) / std::abs(exact);
   EXPECT_LT(error, 1e-3);
   EXPECT_LT(by_default["lattice"]["tau_difference"].get<double>() / std::abs(exact), 1e-3);
-  std::printf("torus.obj: vertex scaling tau %.6f%+.6fi, relative error %.3g\n", as_complex(by_default["lattice"]["tau"]).real(),
-              as_complex(by_default["lattice"]["tau"]).imag(), error);
+  std::printf("torus.obj: vertex scaling tau %.6f%+.6fi, relative error %.3g\n",
+              as_complex(by_default["lattice"]["tau"]).real(), as_complex(by_default["lattice"]["tau"]).imag(), error);
 
   const auto [asked, asked_err] = run("circle_packing", {"--scheme", "circle-packing"});
   EXPECT_EQ(asked["flow"]["scheme"], "circle-packing");

@@ -35,7 +35,8 @@ struct SharedSurface {
 
 nlohmann::json run_structure(const SharedSurface& m, fs::path& out) {
   out = test::temp_dir(std::string("structure_shared01_") + m.file) / "out";
-  const auto r = test::run_cli({"structure", (test::shared_mesh_dir() / m.file).string(), "-o", out.string(), "--layers", "1", "-q"});
+  const auto r = test::run_cli(
+      {"structure", (test::shared_mesh_dir() / m.file).string(), "-o", out.string(), "--layers", "1", "-q"});
   EXPECT_EQ(r.exit_code, 0) << r.err;
   std::ifstream in(out / "structure.json");
   return nlohmann::json::parse(in);
@@ -107,10 +108,12 @@ void expect_flat_targets(const nlohmann::json& j, const SharedSurface& m) {
   // The periods: the reduced pair gives tau, the given pair its unreduced value, and their
   // covolume is the flat metric's area.
   const std::complex<double> w1 = as_complex(lattice["periods"][0]), w2 = as_complex(lattice["periods"][1]);
-  const std::complex<double> r1 = as_complex(lattice["reduced_periods"][0]), r2 = as_complex(lattice["reduced_periods"][1]);
+  const std::complex<double> r1 = as_complex(lattice["reduced_periods"][0]),
+                             r2 = as_complex(lattice["reduced_periods"][1]);
   EXPECT_LT(std::abs(r2 / r1 - tau) / std::abs(tau), 1e-12);
   EXPECT_LT(std::abs(w2 / w1 - as_complex(lattice["tau_unreduced"])) / std::abs(w2 / w1), 1e-12);
-  const double covolume = std::abs((std::conj(w1) * w2).imag()), reduced_covolume = std::abs((std::conj(r1) * r2).imag());
+  const double covolume = std::abs((std::conj(w1) * w2).imag()),
+               reduced_covolume = std::abs((std::conj(r1) * r2).imag());
   EXPECT_NEAR(reduced_covolume / covolume, 1, 1e-12);  // an SL(2, Z) change of basis
   EXPECT_NEAR(covolume / j["layout"]["domain_area"].get<double>(), 1, 1e-9);
   EXPECT_LT(lattice["max_side_mismatch"].get<double>(), 1e-9);
@@ -129,10 +132,8 @@ TEST_P(StructureOnSharedGenusZeroAndOne, MeetTheTargets) {
   const SharedSurface m = GetParam();
   fs::path out;
   const nlohmann::json j = run_structure(m, out);
-  if (m.genus == 0)
-    expect_spherical_targets(j, out);
-  else
-    expect_flat_targets(j, m);
+  if (m.genus == 0) expect_spherical_targets(j, out);
+  else expect_flat_targets(j, m);
 }
 
 // Every shared closed mesh of genus 0 and 1, and every disk (its double is a sphere); measured
@@ -141,26 +142,24 @@ TEST_P(StructureOnSharedGenusZeroAndOne, MeetTheTargets) {
 // faces, 21.7 s user loaded, the slowest here). dancer.off has no solution on its fixed
 // triangulation (the default) and is run with flips by
 // StructureFlat.SharedDancerRunsOnTheCommonRefinement.
-INSTANTIATE_TEST_SUITE_P(GenusZeroAndOne, StructureOnSharedGenusZeroAndOne,
-                         ::testing::Values(SharedSurface{"cow.off", 0}, SharedSurface{"cheburashka.off", 0},
-                                           SharedSurface{"spot.obj", 0}, SharedSurface{"max_planck.off", 0},
-                                           SharedSurface{"bunny_closed.obj", 0}, SharedSurface{"gargoyle.obj", 0},
-                                           SharedSurface{"falcon_statue.obj", 0}, SharedSurface{"armadillo.obj", 0},
-                                           SharedSurface{"lion_head.off", 0}, SharedSurface{"camel_head.off", 0},
-                                           SharedSurface{"cow_head.obj", 0}, SharedSurface{"demosthenes.obj", 0},
-                                           SharedSurface{"face.obj", 0}, SharedSurface{"mask.off", 0},
-                                           SharedSurface{"igea.off", 0}, SharedSurface{"nefertiti.obj", 0},
-                                           SharedSurface{"horse.ply", 0}, SharedSurface{"venus.off", 0},
-                                           SharedSurface{"torus.obj", 1}, SharedSurface{"torus_knot.obj", 1},
-                                           SharedSurface{"bob.obj", 1}, SharedSurface{"kitten_20k.off", 1},
-                                           SharedSurface{"rocker_arm.off", 1}, SharedSurface{"hand.off", 1},
-                                           SharedSurface{"kitten.obj", 1}),
-                         [](const ::testing::TestParamInfo<SharedSurface>& info) {
-                           std::string name = info.param.file;
-                           name = name.substr(0, name.find('.'));
-                           name.erase(std::remove(name.begin(), name.end(), '_'), name.end());
-                           return name;
-                         });
+INSTANTIATE_TEST_SUITE_P(
+    GenusZeroAndOne, StructureOnSharedGenusZeroAndOne,
+    ::testing::Values(SharedSurface{"cow.off", 0}, SharedSurface{"cheburashka.off", 0}, SharedSurface{"spot.obj", 0},
+                      SharedSurface{"max_planck.off", 0}, SharedSurface{"bunny_closed.obj", 0},
+                      SharedSurface{"gargoyle.obj", 0}, SharedSurface{"falcon_statue.obj", 0},
+                      SharedSurface{"armadillo.obj", 0}, SharedSurface{"lion_head.off", 0},
+                      SharedSurface{"camel_head.off", 0}, SharedSurface{"cow_head.obj", 0},
+                      SharedSurface{"demosthenes.obj", 0}, SharedSurface{"face.obj", 0}, SharedSurface{"mask.off", 0},
+                      SharedSurface{"igea.off", 0}, SharedSurface{"nefertiti.obj", 0}, SharedSurface{"horse.ply", 0},
+                      SharedSurface{"venus.off", 0}, SharedSurface{"torus.obj", 1}, SharedSurface{"torus_knot.obj", 1},
+                      SharedSurface{"bob.obj", 1}, SharedSurface{"kitten_20k.off", 1},
+                      SharedSurface{"rocker_arm.off", 1}, SharedSurface{"hand.off", 1}, SharedSurface{"kitten.obj", 1}),
+    [](const ::testing::TestParamInfo<SharedSurface>& info) {
+      std::string name = info.param.file;
+      name = name.substr(0, name.find('.'));
+      name.erase(std::remove(name.begin(), name.end(), '_'), name.end());
+      return name;
+    });
 
 }  // namespace
 }  // namespace erlangen

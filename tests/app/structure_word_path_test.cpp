@@ -28,8 +28,10 @@ nlohmann::json read_json(const fs::path& file) {
 TEST(StructureCommand, TheWordPathMeetsTheTargets) {
   const fs::path dir = test::temp_dir("structure_word_path");
   const fs::path mesh = dir / "genus3.obj";
-  ASSERT_EQ(test::run_cli({"generate", "genus", "--genus", "3", "--faces", "3000", "-o", mesh.string(), "-q"}).exit_code, 0);
-  const test::CliResult words = test::run_cli({"structure", mesh.string(), "-o", (dir / "words").string(), "--group-path", "words", "-q"});
+  ASSERT_EQ(
+      test::run_cli({"generate", "genus", "--genus", "3", "--faces", "3000", "-o", mesh.string(), "-q"}).exit_code, 0);
+  const test::CliResult words =
+      test::run_cli({"structure", mesh.string(), "-o", (dir / "words").string(), "--group-path", "words", "-q"});
   ASSERT_EQ(words.exit_code, 0) << words.err;
   const nlohmann::json w = read_json(dir / "words" / "structure.json");
   EXPECT_EQ(w["layout"]["group_path"], "words");
@@ -58,7 +60,8 @@ TEST(StructureCommand, TheWordPathMeetsTheTargets) {
   for (const auto& g : w["fuchsian_group"]) EXPECT_GT(std::abs(g["trace"].get<double>()), 2.0) << g["name"];
   std::printf("words: relation %.3g, sides %.3g, geodesic sides %.3g, area - 8 pi %.3g, atlas %.3g / %.3g\n",
               w["relation_residual"].get<double>(), w["layout"]["max_side_mismatch"].get<double>(),
-              w["geodesic_domain"]["max_side_mismatch"].get<double>(), w["geodesic_domain"]["area"].get<double>() - 8 * std::numbers::pi,
+              w["geodesic_domain"]["max_side_mismatch"].get<double>(),
+              w["geodesic_domain"]["area"].get<double>() - 8 * std::numbers::pi,
               w["atlas"]["max_transition_residual"].get<double>(),
               w["hyperbolic_atlas"]["max_transition_residual"].get<double>());
 }
@@ -71,13 +74,14 @@ TEST(StructureCommand, TheWordPathMeetsTheTargets) {
 TEST(StructureCommand, AFarReachingGeodesicDomainPairsItsSidesOnEitherPath) {
   const fs::path dir = test::temp_dir("structure_far_geodesic");
   const fs::path mesh = dir / "genus4.obj";
-  ASSERT_EQ(test::run_cli({"generate", "genus", "--genus", "4", "--faces", "2000", "-o", mesh.string(), "-q"}).exit_code, 0);
+  ASSERT_EQ(
+      test::run_cli({"generate", "genus", "--genus", "4", "--faces", "2000", "-o", mesh.string(), "-q"}).exit_code, 0);
   nlohmann::json runs[2];
   const char* paths[2] = {"when-needed", "words"};
   for (int k = 0; k < 2; ++k) {
     const fs::path out = dir / paths[k];
-    const test::CliResult r =
-        test::run_cli({"structure", mesh.string(), "-o", out.string(), "--layers", "0", "--group-path", paths[k], "-q"});
+    const test::CliResult r = test::run_cli(
+        {"structure", mesh.string(), "-o", out.string(), "--layers", "0", "--group-path", paths[k], "-q"});
     ASSERT_EQ(r.exit_code, 0) << r.err;
     EXPECT_EQ(r.err.find("geodesic domain"), std::string::npos) << r.err;  // no warning
     runs[k] = read_json(out / "structure.json");
@@ -99,14 +103,17 @@ TEST(StructureCommand, AFarReachingGeodesicDomainPairsItsSidesOnEitherPath) {
   ASSERT_EQ(a.size(), 16u);
   ASSERT_EQ(b.size(), 16u);
   double angles = 0, traces = 0;
-  for (std::size_t k = 0; k < a.size(); ++k) angles = std::max(angles, std::abs(a[k].get<double>() - b[k].get<double>()));
+  for (std::size_t k = 0; k < a.size(); ++k)
+    angles = std::max(angles, std::abs(a[k].get<double>() - b[k].get<double>()));
   for (std::size_t g = 0; g < 8; ++g) {
-    const double t = direct["fuchsian_group"][g]["trace"].get<double>(), u = words["fuchsian_group"][g]["trace"].get<double>();
+    const double t = direct["fuchsian_group"][g]["trace"].get<double>(),
+                 u = words["fuchsian_group"][g]["trace"].get<double>();
     traces = std::max(traces, std::abs(t - u) / std::abs(t));
   }
-  std::printf("genus 4, reach %.2f: geodesic sides %.3g (layout frames) / %.3g (words); angles agree to %.3g, traces to %.3g\n",
-              direct["layout"]["reach"].get<double>(), direct["geodesic_domain"]["max_side_mismatch"].get<double>(),
-              words["geodesic_domain"]["max_side_mismatch"].get<double>(), angles, traces);
+  std::printf(
+      "genus 4, reach %.2f: geodesic sides %.3g (layout frames) / %.3g (words); angles agree to %.3g, traces to %.3g\n",
+      direct["layout"]["reach"].get<double>(), direct["geodesic_domain"]["max_side_mismatch"].get<double>(),
+      words["geodesic_domain"]["max_side_mismatch"].get<double>(), angles, traces);
   EXPECT_LT(angles, 1e-13);
   EXPECT_LT(traces, 1e-13);
 }

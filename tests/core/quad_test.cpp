@@ -20,10 +20,8 @@ using Frame = Eigen::Matrix<Real, 3, 3>;
 template <typename Real>
 Frame<Real> rotation(Real theta) {
   Real c, s;
-  if constexpr (std::is_same_v<Real, Quad>)
-    c = cosq(theta), s = sinq(theta);
-  else
-    c = std::cos(theta), s = std::sin(theta);
+  if constexpr (std::is_same_v<Real, Quad>) c = cosq(theta), s = sinq(theta);
+  else c = std::cos(theta), s = std::sin(theta);
   Frame<Real> m;
   m << c, -s, 0, s, c, 0, 0, 0, 1;
   return m;
@@ -95,7 +93,8 @@ TEST(LorentzProjection, PutsALongDoubleFrameBackOnTheGroupKeepingItsVertex) {
   EXPECT_LT(klein_distance<long double>(p, f), 4 * LDBL_EPSILON);
   // A frame on the group to its rounding moves by no more than that times its size.
   const Frame<long double> on = frame_far_out<long double>(5);
-  EXPECT_LT(max_abs<long double>(lorentz_projected(on) - on), 2 * off_group<long double>(on) * on(2, 2) + 16 * LDBL_EPSILON * on(2, 2));
+  EXPECT_LT(max_abs<long double>(lorentz_projected(on) - on),
+            2 * off_group<long double>(on) * on(2, 2) + 16 * LDBL_EPSILON * on(2, 2));
 }
 
 }  // namespace

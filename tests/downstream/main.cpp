@@ -10,9 +10,10 @@
 
 int main(int argc, char** argv) {
   using namespace erlangen;
-  const Surface surface = build_surface(generate_surface({.kind = SurfaceKind::Genus, .target_faces = 2000, .genus = 2}));
-  const SurfaceStructure s =
-      surface_structure(surface.mesh, edge_lengths_from_positions(surface.mesh, surface.positions), {}, surface.positions);
+  const Surface surface =
+      build_surface(generate_surface({.kind = SurfaceKind::Genus, .target_faces = 2000, .genus = 2}));
+  const SurfaceStructure s = surface_structure(
+      surface.mesh, edge_lengths_from_positions(surface.mesh, surface.positions), {}, surface.positions);
   if (!s.ok()) return std::cerr << status_name(s.status) << ": " << s.reason << "\n", 1;
   const double residual = s.hyperbolic()->group.relation_residual;
   std::cout << "genus " << s.genus << ", relation residual " << residual << "\n";

@@ -54,8 +54,7 @@ Tiling check_tiling(const Surface& s, const Uniformization& u, const CommonRefin
   for (Index f = 0; f < in.face_count(); ++f) {
     const Triangle t = in.face_vertices(f);
     const Eigen::Vector3d& p0 = s.positions[std::size_t(t[0])];
-    const double area =
-        0.5 * (s.positions[std::size_t(t[1])] - p0).cross(s.positions[std::size_t(t[2])] - p0).norm();
+    const double area = 0.5 * (s.positions[std::size_t(t[1])] - p0).cross(s.positions[std::size_t(t[2])] - p0).norm();
     tiling.empty_input_faces += input_area[std::size_t(f)] == 0;
     tiling.input_area_error = std::max(tiling.input_area_error, std::abs(input_area[std::size_t(f)] - area) / area);
   }
@@ -89,19 +88,22 @@ void expect_refinement(const Surface& s, const Uniformization& u, const CommonRe
   EXPECT_LT(r.max_length_mismatch, 1e-12);
   EXPECT_LT(r.max_input_length_mismatch, 1e-12);
   // Gauss-Bonnet on the refinement: the flow's total area (flat) or -2 pi chi (hyperbolic).
-  const double area = u.background == Background::Euclidean ? u.flow.total_area : -2 * std::numbers::pi * u.mesh.euler_characteristic();
+  const double area =
+      u.background == Background::Euclidean ? u.flow.total_area : -2 * std::numbers::pi * u.mesh.euler_characteristic();
   EXPECT_NEAR(r.area, area, 1e-11 * area);
   const Tiling tiling = check_tiling(s, u, r);
   EXPECT_EQ(tiling.empty_input_faces, 0);
   EXPECT_EQ(tiling.empty_final_faces, 0);
   EXPECT_LT(tiling.input_area_error, 1e-11);  // observed 4.4e-13 (3D areas of slivers)
   EXPECT_LT(tiling.final_area_error, 1e-12);  // observed 1.1e-15
-  std::printf("%s: %lld flips, %zu crossings (longest route %lld), %lld pieces, %lld triangles, %lld of %lld input edges "
-              "kept; max |K| %.3g, area error %.3g, side mismatch %.3g / %.3g; tiling errors: input %.3g, final %.3g; %.3f s + %.3f s\n",
-              name, (long long)u.flow.flips, r.crossings.size(), (long long)r.longest_route, (long long)r.pieces,
-              (long long)r.mesh.face_count(), (long long)r.coincident_edges, (long long)u.mesh.edge_count(),
-              r.max_curvature_error, r.area / area - 1, r.max_length_mismatch, r.max_input_length_mismatch, tiling.input_area_error, tiling.final_area_error,
-              r.tracking_seconds, r.geometry_seconds);
+  std::printf(
+      "%s: %lld flips, %zu crossings (longest route %lld), %lld pieces, %lld triangles, %lld of %lld input edges "
+      "kept; max |K| %.3g, area error %.3g, side mismatch %.3g / %.3g; tiling errors: input %.3g, final %.3g; %.3f s + "
+      "%.3f s\n",
+      name, (long long)u.flow.flips, r.crossings.size(), (long long)r.longest_route, (long long)r.pieces,
+      (long long)r.mesh.face_count(), (long long)r.coincident_edges, (long long)u.mesh.edge_count(),
+      r.max_curvature_error, r.area / area - 1, r.max_length_mismatch, r.max_input_length_mismatch,
+      tiling.input_area_error, tiling.final_area_error, r.tracking_seconds, r.geometry_seconds);
 }
 
 Uniformization flip_and_flow(const Surface& s) {

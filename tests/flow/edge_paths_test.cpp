@@ -94,8 +94,8 @@ TEST(EdgePaths, FlatTorusPathsDevelopToTheOriginalEdges) {
   EdgeData<double> l = original;
   const std::vector<EdgeFlip> log = flip_around(flipped, l, Background::Euclidean, 4000);
   const Checked c = check_paths(input, original, flipped, l, log, Background::Euclidean);
-  std::printf("flat torus: %zu flips, %lld of %lld edges moved, longest path %zu, max relative error %.3g\n", log.size(),
-              (long long)c.moved, (long long)input.edge_count(), c.longest, c.worst);
+  std::printf("flat torus: %zu flips, %lld of %lld edges moved, longest path %zu, max relative error %.3g\n",
+              log.size(), (long long)c.moved, (long long)input.edge_count(), c.longest, c.worst);
   EXPECT_GT(log.size(), 500u);
   EXPECT_GT(c.longest, 3u);
   EXPECT_LT(c.worst, 1e-12);

@@ -67,7 +67,8 @@ TEST(IntrinsicDelaunay, PtolemyCommutesWithVertexScaling) {
     Eigen::VectorXd u(4);
     for (int v = 0; v < 4; ++v) u[v] = uniform(rng);
     EdgeData<double> scaled(q.mesh);
-    for (Index e = 0; e < q.mesh.edge_count(); ++e) scaled[e] = lambda[e] + u[q.mesh.tail(2 * e)] + u[q.mesh.head(2 * e)];
+    for (Index e = 0; e < q.mesh.edge_count(); ++e)
+      scaled[e] = lambda[e] + u[q.mesh.tail(2 * e)] + u[q.mesh.head(2 * e)];
     const double flipped = ptolemy_flipped_log_length(q.mesh, lambda, q.diagonal);
     const double flipped_scaled = ptolemy_flipped_log_length(q.mesh, scaled, q.diagonal);
     const Index h = 2 * q.diagonal;
@@ -129,7 +130,8 @@ TEST(IntrinsicDelaunay, HyperbolicCriterionAgreesWithTheEmptyCircleAngleCriterio
   for (int trial = 0; trial < 2000; ++trial) {
     std::array<Hyperboloid, 4> p;
     p[i] = from_klein(-0.6, 0.0), p[j] = from_klein(0.6, 0.0);
-    const double xk = coord(rng), yk = 0.05 + 0.85 * std::abs(coord(rng)), xl = coord(rng), yl = -0.05 - 0.85 * std::abs(coord(rng));
+    const double xk = coord(rng), yk = 0.05 + 0.85 * std::abs(coord(rng)), xl = coord(rng),
+                 yl = -0.05 - 0.85 * std::abs(coord(rng));
     if (xk * xk + yk * yk > 0.95 || xl * xl + yl * yl > 0.95) continue;
     p[k] = from_klein(xk, yk), p[l] = from_klein(xl, yl);
     auto d = [&](Index a, Index b) { return hyperbolic_distance(p[a], p[b]); };
@@ -169,7 +171,8 @@ TEST(IntrinsicDelaunay, FlipsASliverTorusToDelaunay) {
   std::printf("%lld flips, %lld degree-1 vertices\n", (long long)done.flips, (long long)self_folded);
   // The Delaunay triangles are valid and their opposite angles sum to at most pi.
   EdgeData<double> l(mesh);
-  for (Index e = 0; e < mesh.edge_count(); ++e) l[e] = std::exp(0.5 * (lambda[e] + u[mesh.tail(2 * e)] + u[mesh.head(2 * e)]));
+  for (Index e = 0; e < mesh.edge_count(); ++e)
+    l[e] = std::exp(0.5 * (lambda[e] + u[mesh.tail(2 * e)] + u[mesh.head(2 * e)]));
   auto opposite_angle = [&](Index h) {
     const auto a = corner_angles_from_lengths(l[HalfedgeMesh::edge(mesh.next(h))], l[HalfedgeMesh::edge(mesh.prev(h))],
                                               l[HalfedgeMesh::edge(h)], Background::Euclidean);
@@ -178,8 +181,8 @@ TEST(IntrinsicDelaunay, FlipsASliverTorusToDelaunay) {
   double worst = -std::numbers::pi;
   for (Index e = 0; e < mesh.edge_count(); ++e) {
     const Index h = 2 * e;
-    ASSERT_TRUE(satisfies_triangle_inequality(l[e], l[HalfedgeMesh::edge(mesh.next(h))], l[HalfedgeMesh::edge(mesh.prev(h))],
-                                              Background::Euclidean));
+    ASSERT_TRUE(satisfies_triangle_inequality(l[e], l[HalfedgeMesh::edge(mesh.next(h))],
+                                              l[HalfedgeMesh::edge(mesh.prev(h))], Background::Euclidean));
     worst = std::max(worst, opposite_angle(h) + opposite_angle(h + 1) - std::numbers::pi);
   }
   EXPECT_LE(worst, 1e-10);
@@ -192,15 +195,20 @@ TEST(IntrinsicDelaunay, GeodesicFlipIsTheOtherDiagonalWherePtolemyIsNot) {
   // length 2; Ptolemy's is (1.25 + 1.25) / 1 = 2.5, the diagonal of another surface.
   const Quad q = two_triangles();
   const Vec3 p[4] = {Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0.5, 1, 0), Vec3(0.5, -1, 0)};
-  const EdgeData<double> lambda = log_lengths(q.mesh, [&](Index a, Index b) { return (p[a] - p[b]).norm(); }, false);
+  const EdgeData<double> lambda = log_lengths(
+      q.mesh, [&](Index a, Index b) { return (p[a] - p[b]).norm(); }, false);
   EXPECT_NEAR(geodesic_flipped_log_length(q.mesh, lambda, q.diagonal), 2 * std::log(2.0), 1e-14);
   EXPECT_NEAR(ptolemy_flipped_log_length(q.mesh, lambda, q.diagonal), 2 * std::log(2.5), 1e-14);
   // On a circle both are the chord.
   const double phi[4] = {0.3, 2.9, 1.4, 4.6};  // i, j on the circle, k on one arc, l on the other
   const EdgeData<double> cyclic = log_lengths(
-      q.mesh, [&](Index a, Index b) { return std::hypot(std::cos(phi[a]) - std::cos(phi[b]), std::sin(phi[a]) - std::sin(phi[b])); },
+      q.mesh,
+      [&](Index a, Index b) {
+        return std::hypot(std::cos(phi[a]) - std::cos(phi[b]), std::sin(phi[a]) - std::sin(phi[b]));
+      },
       false);
-  const double chord = 2 * std::log(std::hypot(std::cos(phi[2]) - std::cos(phi[3]), std::sin(phi[2]) - std::sin(phi[3])));
+  const double chord =
+      2 * std::log(std::hypot(std::cos(phi[2]) - std::cos(phi[3]), std::sin(phi[2]) - std::sin(phi[3])));
   EXPECT_NEAR(geodesic_flipped_log_length(q.mesh, cyclic, q.diagonal), chord, 1e-13);
   EXPECT_NEAR(ptolemy_flipped_log_length(q.mesh, cyclic, q.diagonal), chord, 1e-13);
 }

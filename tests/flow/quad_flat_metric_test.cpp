@@ -28,7 +28,8 @@ TEST(QuadCurvature, PlanarGridIsFlatToQuadRounding) {
   EdgeData<Quad> l(s.mesh);
   for (Index e = 0; e < s.mesh.edge_count(); ++e) {
     const Index h = HalfedgeMesh::edge_halfedge(e);
-    l[e] = quad_sqrt((s.positions[s.mesh.tail(h)].cast<Quad>() - s.positions[s.mesh.head(h)].cast<Quad>()).squaredNorm());
+    l[e] =
+        quad_sqrt((s.positions[s.mesh.tail(h)].cast<Quad>() - s.positions[s.mesh.head(h)].cast<Quad>()).squaredNorm());
   }
   const VertexData<double> k = quad_curvature(s.mesh, l);
   double interior = 0;

@@ -49,7 +49,8 @@ TEST_P(QuadPolish, BringsTheCurvatureFarBelowDoubleAndKeepsTheLengths) {
   EXPECT_LT(polished.max_relative_change, 1e-12);
   double worst_relative = 0;
   for (Index e = 0; e < s.mesh.edge_count(); ++e)
-    worst_relative = std::max(worst_relative, std::abs(double(polished.lengths[e]) - metric.mesh_lengths[e]) / metric.mesh_lengths[e]);
+    worst_relative = std::max(worst_relative,
+                              std::abs(double(polished.lengths[e]) - metric.mesh_lengths[e]) / metric.mesh_lengths[e]);
   EXPECT_LT(worst_relative, 1e-12);
   std::printf("genus %d: max |K| %.3g -> %.3g in %d steps, lengths moved by %.3g relative, %.3f s\n", genus,
               polished.max_curvature_before, polished.max_curvature_after, polished.steps, polished.max_relative_change,
@@ -65,7 +66,8 @@ TEST(QuadPolish, ReportsWhenItCannotConverge) {
   options.kind = SurfaceKind::Torus;
   options.target_faces = 400;
   const Surface s = build_surface(generate_surface(options));
-  const QuadPolishedMetric polished = polish_hyperbolic_metric(s.mesh, edge_lengths_from_positions(s.mesh, s.positions));
+  const QuadPolishedMetric polished =
+      polish_hyperbolic_metric(s.mesh, edge_lengths_from_positions(s.mesh, s.positions));
   EXPECT_FALSE(polished.converged);
   EXPECT_FALSE(polished.reason.empty());
   EXPECT_GT(polished.max_curvature_after, 1e-8);

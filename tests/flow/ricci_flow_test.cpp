@@ -183,7 +183,8 @@ TEST(CirclePackingFlow, ReusedFactorizationsReachTheSameMetricAsPlainNewton) {
   EXPECT_GT(b.cg_iterations, 0);
   EXPECT_LT(b.factorizations, a.factorizations);
   EXPECT_LE(b.max_curvature_error, 1e-10 * 2 * std::numbers::pi);
-  for (Index e = 0; e < in.surface.mesh.edge_count(); ++e) EXPECT_NEAR(b.lengths[e], a.lengths[e], 1e-10 * a.lengths[e]);
+  for (Index e = 0; e < in.surface.mesh.edge_count(); ++e)
+    EXPECT_NEAR(b.lengths[e], a.lengths[e], 1e-10 * a.lengths[e]);
   expect_quadratic_tail(b.history);
   std::printf("plain Newton: %d steps, %d factorizations; reusing: %d steps, %d factorizations, %d CG iterations\n",
               a.iterations, a.factorizations, b.iterations, b.factorizations, b.cg_iterations);
@@ -199,7 +200,8 @@ TEST(CirclePackingFlow, BuiltinGenusTwoToSixConverge) {
     // Gauss-Bonnet for the discrete metric: area = 4 pi (g - 1) + sum of K, so the excess is
     // bounded by V max |K| (the flow's stopping point) plus the area sum's own rounding.
     const double area = 4 * std::numbers::pi * (genus - 1);
-    const double bound = in.surface.mesh.vertex_count() * r.max_curvature_error + 64 * std::numeric_limits<double>::epsilon() * area;
+    const double bound =
+        in.surface.mesh.vertex_count() * r.max_curvature_error + 64 * std::numeric_limits<double>::epsilon() * area;
     EXPECT_NEAR(r.total_area, area, bound);
     std::printf("genus %d: area excess %.3g, bound %.3g\n", genus, r.total_area - area, bound);
   }
@@ -237,14 +239,15 @@ TEST(CirclePackingFlow, HyperbolicMetricCarriesNoAngleSumBias) {
     }
     const double bias = mesh.vertex_count() * kTwoPiLow;
     EXPECT_LT(std::abs(double(rounding)), 0.25 * bias);  // measured 0.014 and 0.074; the bias gave 1.0
-    EXPECT_GT(double(rounding_abs), 0.25 * bias);  // not vacuous: the rounding is there, unbiased
+    EXPECT_GT(double(rounding_abs), 0.25 * bias);        // not vacuous: the rounding is there, unbiased
     const double area_excess = r.total_area - 4 * std::numbers::pi * (genus - 1);
     EXPECT_LT(std::abs(double(sum)), 0.5 * bias);
     EXPECT_LT(std::abs(area_excess), 0.5 * bias);
-    std::printf("genus %d, %d vertices, V (2 pi - double(2 pi)) %.3g: double K - quad K summed %.3g (|.| %.3g); "
-                "sum K %.3g (|.| %.3g), area - 4 pi (g - 1) %.3g\n",
-                genus, int(mesh.vertex_count()), bias, double(rounding), double(rounding_abs), double(sum), double(sum_abs),
-                area_excess);
+    std::printf(
+        "genus %d, %d vertices, V (2 pi - double(2 pi)) %.3g: double K - quad K summed %.3g (|.| %.3g); "
+        "sum K %.3g (|.| %.3g), area - 4 pi (g - 1) %.3g\n",
+        genus, int(mesh.vertex_count()), bias, double(rounding), double(rounding_abs), double(sum), double(sum_abs),
+        area_excess);
   }
 }
 

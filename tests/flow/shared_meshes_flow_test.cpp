@@ -29,10 +29,10 @@ TEST(SharedMeshesFlow, ConvergeWhereACirclePatternExists) {
   // Closed meshes of genus >= 1 and meshes with boundary whose double has genus >= 1, up to
   // ~50k faces for test time (kitten.obj, 106k faces, converges too: see BENCHMARKS.md).
   for (const std::string file :
-       {"kitten_20k.off", "bob.obj", "torus.obj", "torus_knot.obj", "eight.off", "eight_11k.off",
-        "double_torus.obj", "genus2.off", "amphora.off", "vase.off", "joint.off", "cup.off", "3holes.off", "genus3.off",
-        "triple_torus.off", "fertility.off", "fertility_46k.off", "9handles.off", "casting.off",
-        "boot.obj", "punctured_torus.obj", "eight_hole.off"}) {
+       {"kitten_20k.off",   "bob.obj",    "torus.obj",           "torus_knot.obj", "eight.off",         "eight_11k.off",
+        "double_torus.obj", "genus2.off", "amphora.off",         "vase.off",       "joint.off",         "cup.off",
+        "3holes.off",       "genus3.off", "triple_torus.off",    "fertility.off",  "fertility_46k.off", "9handles.off",
+        "casting.off",      "boot.obj",   "punctured_torus.obj", "eight_hole.off"}) {
     SCOPED_TRACE(file);
     const Uniformization u = circle_packing_flow_file(file);
     ASSERT_TRUE(u.flow.converged()) << u.flow.reason;

@@ -78,7 +78,9 @@ TEST(SphericalUniformization, EggStaysInItsDiscreteConformalClass) {
   for (const Vec3& x : map.positions) EXPECT_NEAR(x.norm(), 1.0, 1e-14);
   EXPECT_LT(map.max_log_cross_ratio_error, 1e-9);
   // u_i from one face at each vertex, then lambda~_ij - lambda_ij = u_i + u_j on every edge.
-  auto d = [&](Index h) { return 2 * std::log(map.image_lengths[HalfedgeMesh::edge(h)] / in.lengths[HalfedgeMesh::edge(h)]); };
+  auto d = [&](Index h) {
+    return 2 * std::log(map.image_lengths[HalfedgeMesh::edge(h)] / in.lengths[HalfedgeMesh::edge(h)]);
+  };
   std::vector<double> u(mesh.vertex_count());
   for (Index v = 0; v < mesh.vertex_count(); ++v) {
     const Index h = mesh.vertex_halfedge(v);  // v -> j in face v j k
@@ -361,7 +363,9 @@ TEST(SphericalUniformization, RetriesAtTheNextPunctureWhenTheDrawingIsInverted) 
     if (!map.converged()) continue;
     if (map.inverted_faces > 0 && bad == kInvalidIndex) {
       bad = v, bad_inverted = map.inverted_faces;
-      bad_drawing = !map.refinement ? "straight" : map.refinement_used ? "refined" : "straight, refinement failed: " + map.refinement->disk.reason;
+      bad_drawing = !map.refinement       ? "straight"
+                    : map.refinement_used ? "refined"
+                                          : "straight, refinement failed: " + map.refinement->disk.reason;
     }
     if (map.inverted_faces == 0 && good == kInvalidIndex) good = v;
   }
@@ -375,7 +379,7 @@ TEST(SphericalUniformization, RetriesAtTheNextPunctureWhenTheDrawingIsInverted) 
   EXPECT_EQ(map.puncture_vertex, good);
   EXPECT_EQ(map.inverted_faces, 0);
   EXPECT_NE(map.earlier_punctures_failure.find("puncture " + std::to_string(bad) + ": " + std::to_string(bad_inverted) +
-                                                " faces of the drawn sphere face its centre"),
+                                               " faces of the drawn sphere face its centre"),
             std::string::npos)
       << map.earlier_punctures_failure;
   EXPECT_LE(map.centroid.norm(), 1e-12);
@@ -385,8 +389,8 @@ TEST(SphericalUniformization, RetriesAtTheNextPunctureWhenTheDrawingIsInverted) 
   EXPECT_EQ(twice.puncture_attempts, 2);
   EXPECT_EQ(twice.puncture_vertex, bad);
   EXPECT_EQ(twice.inverted_faces, bad_inverted);
-  std::printf("sliver cigar: puncture %d draws %d inverted faces (%s), retried at %d: %lld\n", int(bad), int(bad_inverted),
-              bad_drawing.c_str(), int(good), static_cast<long long>(map.inverted_faces));
+  std::printf("sliver cigar: puncture %d draws %d inverted faces (%s), retried at %d: %lld\n", int(bad),
+              int(bad_inverted), bad_drawing.c_str(), int(good), static_cast<long long>(map.inverted_faces));
 }
 
 TEST(SphericalUniformization, RefusesOtherTopologies) {

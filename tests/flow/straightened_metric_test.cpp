@@ -48,9 +48,10 @@ TEST(StraightenedMetric, AdversarialGenusTwoLivesOnTheCommonRefinement) {
     // Gauss-Bonnet: the hyperbolic area is -2 pi chi = 4 pi.
     EXPECT_NEAR(u.refinement->area, 4 * std::numbers::pi, 1e-9 * 4 * std::numbers::pi);
   }
-  std::printf("genus 2 with slivers: %lld flips (%lld geodesic at the input), %lld of %lld edges moved, %zu folded faces\n",
-              (long long)st.flips, (long long)u.flow.input_delaunay_flips, (long long)st.moved_edges,
-              (long long)s.mesh.edge_count(), st.invalid_faces.size());
+  std::printf(
+      "genus 2 with slivers: %lld flips (%lld geodesic at the input), %lld of %lld edges moved, %zu folded faces\n",
+      (long long)st.flips, (long long)u.flow.input_delaunay_flips, (long long)st.moved_edges,
+      (long long)s.mesh.edge_count(), st.invalid_faces.size());
 }
 
 TEST(StraightenedMetric, FoldedInputFacesAreReportedNotPassedOn) {
@@ -117,10 +118,11 @@ TEST(StraightenedMetric, AdversarialTorusIsFlatOnTheCommonRefinement) {
   EXPECT_LT(r.max_curvature_error, 1e-9);
   // Flat: the refinement's pieces tile the final metric's area.
   EXPECT_NEAR(r.area, u.flow.total_area, 1e-10 * u.flow.total_area);
-  std::printf("torus with slivers: %lld flips (%lld geodesic at the input), %zu folded input faces; refinement %lld faces, "
-              "max |K| %.3g, area ratio - 1 %.3g\n",
-              (long long)u.flow.flips, (long long)u.flow.input_delaunay_flips, st.invalid_faces.size(),
-              (long long)r.mesh.face_count(), r.max_curvature_error, r.area / u.flow.total_area - 1);
+  std::printf(
+      "torus with slivers: %lld flips (%lld geodesic at the input), %zu folded input faces; refinement %lld faces, "
+      "max |K| %.3g, area ratio - 1 %.3g\n",
+      (long long)u.flow.flips, (long long)u.flow.input_delaunay_flips, st.invalid_faces.size(),
+      (long long)r.mesh.face_count(), r.max_curvature_error, r.area / u.flow.total_area - 1);
 }
 
 }  // namespace

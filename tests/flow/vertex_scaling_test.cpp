@@ -42,7 +42,10 @@ Input genus_surface(int genus, long faces) { return make(genus_soup(genus, faces
 // Length cross ratio of interior edge e: (l_jk l_il) / (l_ki l_lj) over the two faces, with
 // F(l) = l (Euclidean) or sinh(l/2) (hyperbolic): the invariant of discrete conformal equivalence.
 double cross_ratio(const HalfedgeMesh& m, const EdgeData<double>& l, Index e, bool hyperbolic) {
-  auto F = [&](Index h) { const double x = l[HalfedgeMesh::edge(h)]; return hyperbolic ? std::sinh(0.5 * x) : x; };
+  auto F = [&](Index h) {
+    const double x = l[HalfedgeMesh::edge(h)];
+    return hyperbolic ? std::sinh(0.5 * x) : x;
+  };
   const Index h = HalfedgeMesh::edge_halfedge(e), t = HalfedgeMesh::twin(h);
   return (F(m.next(h)) * F(m.next(t))) / (F(m.prev(h)) * F(m.prev(t)));
 }
@@ -68,10 +71,8 @@ TEST(VertexScaling, HessianIsTheJacobianOfTheCurvature) {
     }
     EXPECT_LT(worst, 1e-6) << background_name(bg);
     const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(H);
-    if (bg == Background::Hyperbolic)
-      EXPECT_GT(eig.eigenvalues().minCoeff(), 0.0);
-    else
-      EXPECT_GT(eig.eigenvalues()[1], 0.0);  // one zero eigenvalue: the global scale
+    if (bg == Background::Hyperbolic) EXPECT_GT(eig.eigenvalues().minCoeff(), 0.0);
+    else EXPECT_GT(eig.eigenvalues()[1], 0.0);  // one zero eigenvalue: the global scale
   }
 }
 
@@ -177,7 +178,8 @@ TEST(VertexScalingFlips, EveryTriangulationOfTheSurfaceReachesTheSameMetric) {
   // triangulation's class instead, a different metric, which the test measures as well.
   for (Background bg : {Background::Euclidean, Background::Hyperbolic}) {
     SCOPED_TRACE(background_name(bg));
-    const Input in = bg == Background::Hyperbolic ? genus_surface(2, 1200) : make(test::with_slivers(test::grid_torus(14, 8), 5, 0.05));
+    const Input in = bg == Background::Hyperbolic ? genus_surface(2, 1200)
+                                                  : make(test::with_slivers(test::grid_torus(14, 8), 5, 0.05));
     const HalfedgeMesh& mesh = in.surface.mesh;
     EdgeData<double> lambda(mesh);
     const EdgeData<double> start = bg == Background::Hyperbolic
@@ -211,8 +213,9 @@ TEST(VertexScalingFlips, EveryTriangulationOfTheSurfaceReachesTheSameMetric) {
     double apart = 0;
     for (Index v = 0; v < mesh.vertex_count(); ++v) apart = std::max(apart, std::abs(ra.u[v] - rc.u[v]));
     EXPECT_GT(apart, 1e3 * worst + 1e-6);
-    std::printf("%s: %lld geodesic flips, flow flips %lld / %lld, max |du| %.3g (the triangulation's own class: %.3g)\n",
-                background_name(bg), (long long)other.flips, (long long)ra.flips, (long long)rb.flips, worst, apart);
+    std::printf(
+        "%s: %lld geodesic flips, flow flips %lld / %lld, max |du| %.3g (the triangulation's own class: %.3g)\n",
+        background_name(bg), (long long)other.flips, (long long)ra.flips, (long long)rb.flips, worst, apart);
   }
 }
 
@@ -290,10 +293,11 @@ TEST(VertexScalingFlips, DelaunayAfterEveryStepAndFailsWithoutFlips) {
           conformal_accuracy(mesh, delaunay_class_lengths(mesh, in.lengths), *r.triangulation, r.lengths, bg);
       EXPECT_GT(accuracy.compared_edges, 0);
       EXPECT_LT(accuracy.max_log_cross_ratio_error, 1e-10);
-      std::printf("%s flips (reuse %d): %d iterations, %lld flips, %d analyses, %d factorizations, %lld/%lld edges compared, max error %.3g\n",
-                  background_name(bg), reuse, r.iterations, (long long)r.flips, r.symbolic_analyses, r.factorizations,
-                  (long long)accuracy.compared_edges, (long long)accuracy.interior_edges,
-                  accuracy.max_log_cross_ratio_error);
+      std::printf(
+          "%s flips (reuse %d): %d iterations, %lld flips, %d analyses, %d factorizations, %lld/%lld edges compared, "
+          "max error %.3g\n",
+          background_name(bg), reuse, r.iterations, (long long)r.flips, r.symbolic_analyses, r.factorizations,
+          (long long)accuracy.compared_edges, (long long)accuracy.interior_edges, accuracy.max_log_cross_ratio_error);
     }
   }
 }
@@ -350,10 +354,11 @@ TEST(VertexScalingFlips, BuiltinGenusTwoTakesNoMoreNewtonStepsThanCirclePacking)
   EXPECT_LE(vs.iterations, cp.iterations);
   EXPECT_LT(vs.max_curvature_error, 2.2e-14);
   for (std::size_t i = 1; i < vs.history.size(); ++i) EXPECT_EQ(vs.history[i].step, 1.0) << "step " << i;
-  std::printf("genus 2, %lld faces: vertex scaling %d steps (%d factorizations, %d CG, %lld flips, max |K| %.3g), "
-              "circle packing %d\n",
-              (long long)mesh.face_count(), vs.iterations, vs.factorizations, vs.cg_iterations, (long long)vs.flips,
-              vs.max_curvature_error, cp.iterations);
+  std::printf(
+      "genus 2, %lld faces: vertex scaling %d steps (%d factorizations, %d CG, %lld flips, max |K| %.3g), "
+      "circle packing %d\n",
+      (long long)mesh.face_count(), vs.iterations, vs.factorizations, vs.cg_iterations, (long long)vs.flips,
+      vs.max_curvature_error, cp.iterations);
 }
 
 TEST(VertexScalingFlips, ReusedFactorsOnTheUnionPatternMatchPlainNewton) {
@@ -368,11 +373,14 @@ TEST(VertexScalingFlips, ReusedFactorsOnTheUnionPatternMatchPlainNewton) {
   EdgeData<double> bumped(mesh);
   for (Index e = 0; e < mesh.edge_count(); ++e) {
     const Index h = HalfedgeMesh::edge_halfedge(e);
-    auto w = [&](Index v) { return 4 * std::exp(-(in.surface.positions[std::size_t(v)] - centre).squaredNorm() / 0.5); };
+    auto w = [&](Index v) {
+      return 4 * std::exp(-(in.surface.positions[std::size_t(v)] - centre).squaredNorm() / 0.5);
+    };
     bumped[e] = 2 * std::log(std::sinh(0.5 * start[e])) + w(mesh.tail(h)) + w(mesh.head(h));
   }
   const EdgeData<double> lengths = lengths_from_log(bumped, Background::Hyperbolic);
-  VertexScalingProblem reusing(mesh, lengths, Background::Hyperbolic, true), plain(mesh, lengths, Background::Hyperbolic, true);
+  VertexScalingProblem reusing(mesh, lengths, Background::Hyperbolic, true),
+      plain(mesh, lengths, Background::Hyperbolic, true);
   FlowOptions plain_newton;
   plain_newton.reuse_cg_iterations = 0;
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(mesh.vertex_count());
@@ -386,10 +394,12 @@ TEST(VertexScalingFlips, ReusedFactorsOnTheUnionPatternMatchPlainNewton) {
   // Both polished to rounding level: the CG polish on an older factor as well as the chord step.
   EXPECT_LT(ra.max_curvature_error, 1e-13);
   EXPECT_LT(rb.max_curvature_error, 1e-13);
-  std::printf("reusing: %d iterations, %lld flips, %d analyses, %d factorizations, %d cg, max |K| %.3g; plain: %d, %d, %d, %.3g; "
-              "max |du| %.3g\n",
-              ra.iterations, (long long)ra.flips, ra.symbolic_analyses, ra.factorizations, ra.cg_iterations,
-              ra.max_curvature_error, rb.iterations, rb.symbolic_analyses, rb.factorizations, rb.max_curvature_error, worst);
+  std::printf(
+      "reusing: %d iterations, %lld flips, %d analyses, %d factorizations, %d cg, max |K| %.3g; plain: %d, %d, %d, "
+      "%.3g; "
+      "max |du| %.3g\n",
+      ra.iterations, (long long)ra.flips, ra.symbolic_analyses, ra.factorizations, ra.cg_iterations,
+      ra.max_curvature_error, rb.iterations, rb.symbolic_analyses, rb.factorizations, rb.max_curvature_error, worst);
 }
 
 }  // namespace

@@ -181,7 +181,8 @@ TEST(BuiltinSurface, SphereIsUnitAndClosed) {
 
 TEST(BuiltinSurface, SphereFaceCountsAtSmallTargets) {
   // Where icosahedral counts 20 n^2 are far apart (980, 1280, 1620, 2000).
-  for (long target : {1000L, 1130L, 1450L, 1800L, 2200L}) expect_good_surface(options(SurfaceKind::Sphere, target), 2, 0);
+  for (long target : {1000L, 1130L, 1450L, 1800L, 2200L})
+    expect_good_surface(options(SurfaceKind::Sphere, target), 2, 0);
 }
 
 TEST(BuiltinSurface, TorusAreaAndTopology) {
@@ -214,13 +215,11 @@ TEST(BuiltinSurface, GenusSurfacesFromOneThousandFaces) {
   }
 }
 
-TEST(BuiltinSurface, GenusTwoRefinedTo200kFaces) {
-  expect_good_surface(options(SurfaceKind::Genus, 200000), -2, 0);
-}
+TEST(BuiltinSurface, GenusTwoRefinedTo200kFaces) { expect_good_surface(options(SurfaceKind::Genus, 200000), -2, 0); }
 
 TEST(BuiltinSurface, LatticeKindsAreDeterministic) {
-  for (SurfaceKind kind : {SurfaceKind::Sphere, SurfaceKind::Torus, SurfaceKind::Disk, SurfaceKind::Annulus,
-                           SurfaceKind::Pants}) {
+  for (SurfaceKind kind :
+       {SurfaceKind::Sphere, SurfaceKind::Torus, SurfaceKind::Disk, SurfaceKind::Annulus, SurfaceKind::Pants}) {
     const PolygonSoup a = generate_surface(options(kind, 5000));
     const PolygonSoup b = generate_surface(options(kind, 5000));
     EXPECT_EQ(a.triangles, b.triangles) << a.source;
@@ -290,8 +289,8 @@ TEST(BuiltinSurface, PantsHaveThreeBoundaryLoops) {
 }
 
 TEST(BuiltinSurface, AllKindsAtTheSmallestUsualTarget) {
-  for (SurfaceKind kind : {SurfaceKind::Sphere, SurfaceKind::Torus, SurfaceKind::Disk, SurfaceKind::Annulus,
-                           SurfaceKind::Pants}) {
+  for (SurfaceKind kind :
+       {SurfaceKind::Sphere, SurfaceKind::Torus, SurfaceKind::Disk, SurfaceKind::Annulus, SurfaceKind::Pants}) {
     const PolygonSoup soup = generate_surface(options(kind, 1000));
     EXPECT_NEAR(double(soup.triangles.size()), 1000.0, 100.0) << soup.source;
   }

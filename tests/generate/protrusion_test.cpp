@@ -54,7 +54,8 @@ TEST(Protrusion, TheDefaultFlowConvergesOnLongTubes) {
       const Uniformization u = uniformize(s.mesh, lengths);
       EXPECT_TRUE(u.flow.converged()) << ratio << ": " << u.flow.reason;
       double u_min = 0, u_max = 0;
-      for (Index v = 0; v < s.mesh.vertex_count(); ++v) u_min = std::min(u_min, u.flow.u[v]), u_max = std::max(u_max, u.flow.u[v]);
+      for (Index v = 0; v < s.mesh.vertex_count(); ++v)
+        u_min = std::min(u_min, u.flow.u[v]), u_max = std::max(u_max, u.flow.u[v]);
       std::printf("genus 2 + tube %g: %d iterations, max |K| %.3g, u in [%.1f, %.1f]\n", ratio, u.flow.iterations,
                   u.flow.max_curvature_error, u_min, u_max);
       EXPECT_NEAR(u.flow.total_area, 4 * std::numbers::pi, 1e-8);

@@ -28,7 +28,8 @@ TEST(FastMarchingDistance, PlanarGridIsNearlyEuclidean) {
     }
     worst = std::max(worst, std::abs(d[v] - exact) / exact);
     // The edge graph's distance is |dx| + |dy| - (sqrt 2 - 1) min(|dx|, |dy|) on this grid.
-    const double dx = std::abs(s.positions[v].x() - s.positions[centre].x()), dy = std::abs(s.positions[v].y() - s.positions[centre].y());
+    const double dx = std::abs(s.positions[v].x() - s.positions[centre].x()),
+                 dy = std::abs(s.positions[v].y() - s.positions[centre].y());
     worst_edge_path = std::max(worst_edge_path, (dx + dy - (std::sqrt(2.0) - 1) * std::min(dx, dy)) / exact - 1);
   }
   // Flat and convex, every vertex seen from the centre: exact (observed 7e-16), where the edge

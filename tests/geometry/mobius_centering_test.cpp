@@ -14,7 +14,7 @@ TEST(MobiusSphereMap, KeepsTheSphereAndSendsAToTheOrigin) {
     EXPECT_NEAR(mobius_sphere_map(a, x).norm(), 1.0, 1e-15);
   // A Möbius map of the sphere preserves cross ratios of chord lengths.
   const Vec3 p[4] = {Vec3(1, 0, 0), Vec3(0, 1, 0), Vec3(0, 0, 1), Vec3(0, -0.6, -0.8)};
-  auto cross_ratio = [](const Vec3 (&q)[4]) {
+  auto cross_ratio = [](const Vec3(&q)[4]) {
     return (q[0] - q[1]).norm() * (q[2] - q[3]).norm() / ((q[0] - q[2]).norm() * (q[1] - q[3]).norm());
   };
   Vec3 mapped[4];
@@ -31,7 +31,8 @@ TEST(MobiusSphereBoost, IsTheSphereMapOnTheLightCone) {
   for (const Vec3& x : {Vec3(1, 0, 0), Vec3(0, 0.6, -0.8), Vec3(-0.48, 0.6, 0.64)}) {
     const QuadPoint q = x.cast<Quad>();
     EXPECT_LT((apply_mobius_boost(ba, q).cast<double>() - mobius_sphere_map(a, x)).norm(), 1e-15);
-    EXPECT_LT((apply_mobius_boost(bb * ba, q).cast<double>() - mobius_sphere_map(b, mobius_sphere_map(a, x))).norm(), 1e-15);
+    EXPECT_LT((apply_mobius_boost(bb * ba, q).cast<double>() - mobius_sphere_map(b, mobius_sphere_map(a, x))).norm(),
+              1e-15);
     EXPECT_NEAR(double(apply_mobius_boost(bb * ba, q).squaredNorm()), 1.0, 1e-30);
   }
 }

@@ -31,7 +31,8 @@ TEST(HyperbolicCornerCosSin, AgreesWithTheQuadCornerToDoubleRounding) {
   int checked = 0;
   for (int i = 0; i < 20000; ++i) {
     const double b = std::pow(10.0, exponent(rng)), c = std::pow(10.0, exponent(rng));
-    const double a = std::abs(b - c) + std::uniform_real_distribution<double>(0.0, 1.0)(rng) * (b + c - std::abs(b - c));
+    const double a =
+        std::abs(b - c) + std::uniform_real_distribution<double>(0.0, 1.0)(rng) * (b + c - std::abs(b - c));
     if (!(a > std::abs(b - c) && a < b + c)) continue;
     const QuadCorner q = hyperbolic_corner(a, b, c, false);
     const ExtendedCorner e = hyperbolic_corner_cos_sin(a, b, c);

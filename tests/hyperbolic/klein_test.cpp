@@ -107,10 +107,10 @@ TEST(Klein, PaperEightModelTableIsThePrintedClosedForm) {
     // propagated rounding of the Poincaré table (entries of size ~30 amplify 5e-7 by ~100).
     const double rel_printed = (printed - table).cwiseAbs().maxCoeff() / table.cwiseAbs().maxCoeff();
     const double rel_half_turn = (half_turn * k - table).cwiseAbs().maxCoeff() / table.cwiseAbs().maxCoeff();
-    const double rel_ours = std::min((k - table).cwiseAbs().maxCoeff(), (k + table).cwiseAbs().maxCoeff()) /
-                            table.cwiseAbs().maxCoeff();
-    std::printf("%s: table vs printed closed form %.2e, vs diag(-1,-1,1)*K %.2e, vs +-K %.2e\n", g.name,
-                rel_printed, rel_half_turn, rel_ours);
+    const double rel_ours =
+        std::min((k - table).cwiseAbs().maxCoeff(), (k + table).cwiseAbs().maxCoeff()) / table.cwiseAbs().maxCoeff();
+    std::printf("%s: table vs printed closed form %.2e, vs diag(-1,-1,1)*K %.2e, vs +-K %.2e\n", g.name, rel_printed,
+                rel_half_turn, rel_ours);
     EXPECT_LT(rel_printed, 1e-5);
     EXPECT_LT(rel_half_turn, 1e-5);
     EXPECT_GT(rel_ours, 0.5);

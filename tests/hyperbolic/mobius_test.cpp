@@ -46,8 +46,7 @@ TEST(Poincare, DistanceFormulas) {
     const PoincarePoint p = random_point(rng), q = random_point(rng);
     const double d = distance(p, q);
     const double atanh_form = 2 * std::atanh(std::abs(p.z - q.z) / std::abs(1.0 - std::conj(q.z) * p.z));
-    const double acosh_form =
-        std::acosh(1 + 2 * std::norm(p.z - q.z) / ((1 - std::norm(p.z)) * (1 - std::norm(q.z))));
+    const double acosh_form = std::acosh(1 + 2 * std::norm(p.z - q.z) / ((1 - std::norm(p.z)) * (1 - std::norm(q.z))));
     EXPECT_NEAR(d, atanh_form, 1e-12 * (1 + d));
     EXPECT_NEAR(d, acosh_form, 1e-9 * (1 + d));
     EXPECT_NEAR(d, distance(q, p), 1e-12 * (1 + d));
@@ -66,9 +65,9 @@ TEST(Poincare, DistanceFormulas) {
   }
   // Near the ideal boundary the naive atanh form loses all digits; the stable one does not.
   const PoincarePoint far1 = point_at_distance(30, 0), far2 = point_at_distance(30, 1e-3);
-  const double exact = std::acosh(1 + 2 * std::norm(far1.z - far2.z) /
-                                          ((1 - std::abs(far1.z)) * (1 + std::abs(far1.z)) *
-                                           (1 - std::abs(far2.z)) * (1 + std::abs(far2.z))));
+  const double exact = std::acosh(
+      1 + 2 * std::norm(far1.z - far2.z) /
+              ((1 - std::abs(far1.z)) * (1 + std::abs(far1.z)) * (1 - std::abs(far2.z)) * (1 + std::abs(far2.z))));
   EXPECT_NEAR(distance(far1, far2), exact, 1e-9 * exact);
 }
 
@@ -96,7 +95,8 @@ TEST(Poincare, GeodesicIsOrthogonalCircleThroughBothPoints) {
     // Along the polyline the distances add up: it is the geodesic.
     const auto line = arc.polyline(8);
     double length = 0;
-    for (std::size_t k = 1; k < line.size(); ++k) length += distance(PoincarePoint(line[k - 1]), PoincarePoint(line[k]));
+    for (std::size_t k = 1; k < line.size(); ++k)
+      length += distance(PoincarePoint(line[k - 1]), PoincarePoint(line[k]));
     EXPECT_NEAR(length, distance(p, q), 1e-9);
   }
   // Two points 35 from the origin on opposite sides (corners of casting.off's domain on the word
@@ -134,7 +134,9 @@ TEST(Mobius, IsSU11AndPreservesDistances) {
   // Normalization divides by √det.
   const Mobius scaled(Complex(3, 1), Complex(1, -2));
   EXPECT_NEAR(scaled.det(), 1, 1e-15);
-  EXPECT_NEAR(std::abs(scaled.apply(0.3) - (Complex(3, 1) * 0.3 + Complex(1, -2)) / (Complex(1, 2) * 0.3 + Complex(3, -1))), 0, 1e-15);
+  EXPECT_NEAR(
+      std::abs(scaled.apply(0.3) - (Complex(3, 1) * 0.3 + Complex(1, -2)) / (Complex(1, 2) * 0.3 + Complex(3, -1))), 0,
+      1e-15);
 }
 
 TEST(Mobius, CompositionAndInverseActOnPoints) {
@@ -252,7 +254,8 @@ TEST(Mobius, PaperEightModelRelation) {
   std::printf("eight model: relation residual (paper convention) %.3e\n", residual);
   EXPECT_LT(residual, 2e-3);
   std::vector<Mobius> word;
-  for (std::size_t i = 0; i < g.size(); i += 2) word.insert(word.end(), {g[i], g[i + 1], g[i].inverse(), g[i + 1].inverse()});
+  for (std::size_t i = 0; i < g.size(); i += 2)
+    word.insert(word.end(), {g[i], g[i + 1], g[i].inverse(), g[i + 1].inverse()});
   const std::vector<Mobius> reversed(word.rbegin(), word.rend());
   const double other = word_product(reversed).distance_to_identity();
   std::printf("eight model: relation residual (left-to-right composition) %.3e\n", other);

@@ -20,9 +20,7 @@ Surface tetrahedron() {
   return build_surface(soup_from_arrays("tet", positions, triangles));
 }
 
-std::vector<EdgeLengthRow> unit_rows() {
-  return {{0, 1, 1}, {0, 3, 1}, {0, 4, 1}, {1, 3, 1}, {1, 4, 1}, {3, 4, 1}};
-}
+std::vector<EdgeLengthRow> unit_rows() { return {{0, 1, 1}, {0, 3, 1}, {0, 4, 1}, {1, 3, 1}, {1, 4, 1}, {3, 4, 1}}; }
 
 template <typename Error, typename F>
 std::string message_of(F call) {

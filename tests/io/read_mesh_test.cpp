@@ -96,7 +96,8 @@ TEST(ReadObj, CornerFormsAndNegativeIndices) {
 }
 
 TEST(ReadObj, VertexWeightAndColorsCrlfAndNoFinalNewline) {
-  const PolygonSoup s = read_obj("v 0 0 0 1\r\nv 1 0 0 0.5 0.5 0.5\r\nv 0 1 0 1 1 1 1\r\nv +1e-3 -.5 2.\r\nf 1 2 3", "m.obj");
+  const PolygonSoup s =
+      read_obj("v 0 0 0 1\r\nv 1 0 0 0.5 0.5 0.5\r\nv 0 1 0 1 1 1 1\r\nv +1e-3 -.5 2.\r\nf 1 2 3", "m.obj");
   ASSERT_EQ(s.positions.size(), 4u);
   EXPECT_EQ(s.positions[3], Vec3(1e-3, -0.5, 2.0));
   EXPECT_EQ(s.triangles, (std::vector<Tri>{{0, 1, 2}}));
@@ -179,8 +180,10 @@ TEST(ReadOff, Errors) {
   EXPECT_OFF_ERROR("OFF\n3 -1 0\n", "bad.off:2: bad element counts '3 -1 0'");
   EXPECT_OFF_ERROR("OFF\n8 6 0\n0 0 0\n1 0 0\n1 1 0\n", "bad.off: file ends after 3 of 8 vertices (truncated?)");
   EXPECT_OFF_ERROR("OFF\n3 2 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n", "bad.off: file ends after 1 of 2 faces (truncated?)");
-  EXPECT_OFF_ERROR("OFF\n3 1 0\n0 0 0\n1 0 0\nnan 1 0\n3 0 1 2\n", "bad.off:5: vertex 2 has a non-finite coordinate (nan)");
-  EXPECT_OFF_ERROR("OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 inf\n3 0 1 2\n", "bad.off:5: vertex 2 has a non-finite coordinate (inf)");
+  EXPECT_OFF_ERROR("OFF\n3 1 0\n0 0 0\n1 0 0\nnan 1 0\n3 0 1 2\n",
+                   "bad.off:5: vertex 2 has a non-finite coordinate (nan)");
+  EXPECT_OFF_ERROR("OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 inf\n3 0 1 2\n",
+                   "bad.off:5: vertex 2 has a non-finite coordinate (inf)");
   EXPECT_OFF_ERROR("OFF\n3 1 0\n0 0 0\n1 0 0\n0 1\n3 0 1 2\n", "bad.off:5: vertex 2 has 2 values (expected 3)");
   EXPECT_OFF_ERROR("OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0 7\n3 0 1 2\n", "bad.off:5: vertex 2 has 4 values (expected 3)");
   EXPECT_OFF_ERROR("OFF\n3 1 0\n0 0 0\n1 0 0\n0 a 0\n3 0 1 2\n", "bad.off:5: bad number 'a' in vertex 2");
@@ -277,7 +280,12 @@ std::string binary_ply(bool big_endian, double first_x = 0.0) {
   b.put(std::uint32_t(2)).put(std::int32_t(5)).put(std::int32_t(6)).put(0.5f);
   b.put(std::uint8_t(1)).put(std::uint8_t(3)).put(std::uint32_t(0)).put(std::uint32_t(1)).put(std::uint32_t(2));
   b.put(std::int16_t(1)).put(1.0);
-  b.put(std::uint8_t(0)).put(std::uint8_t(4)).put(std::uint32_t(0)).put(std::uint32_t(1)).put(std::uint32_t(2)).put(std::uint32_t(3));
+  b.put(std::uint8_t(0))
+      .put(std::uint8_t(4))
+      .put(std::uint32_t(0))
+      .put(std::uint32_t(1))
+      .put(std::uint32_t(2))
+      .put(std::uint32_t(3));
   b.put(std::int16_t(0));
   return header + b.str();
 }
@@ -308,9 +316,11 @@ TEST(ReadPly, HeaderErrors) {
   EXPECT_PLY_ERROR("", "bad.ply: file is empty");
   EXPECT_PLY_ERROR("plx\n", "bad.ply:1: not a PLY file");
   EXPECT_PLY_ERROR("ply\nelement vertex 3\nend_header\n", "bad.ply:2: missing format line before 'element vertex 3'");
-  EXPECT_PLY_ERROR("ply\nformat binary_middle_endian 1.0\nend_header\n", "bad.ply:2: unknown PLY format 'binary_middle_endian'");
+  EXPECT_PLY_ERROR("ply\nformat binary_middle_endian 1.0\nend_header\n",
+                   "bad.ply:2: unknown PLY format 'binary_middle_endian'");
   EXPECT_PLY_ERROR("ply\nformat ascii 2.0\nend_header\n", "bad.ply:2: unsupported PLY version '2.0'");
-  EXPECT_PLY_ERROR(ply_header("ascii", "element vertex 3\nproperty int64 x\n"), "bad.ply:4: unsupported property type 'int64'");
+  EXPECT_PLY_ERROR(ply_header("ascii", "element vertex 3\nproperty int64 x\n"),
+                   "bad.ply:4: unsupported property type 'int64'");
   EXPECT_PLY_ERROR(ply_header("ascii", "element vertex 3\nproperty list uchar long x\n"),
                    "bad.ply:4: unsupported property type 'long'");
   EXPECT_PLY_ERROR(ply_header("ascii", "element vertex 3\nproperty list float int x\n"),
@@ -323,11 +333,13 @@ TEST(ReadPly, HeaderErrors) {
                    "bad.ply: no 'vertex' element");
   EXPECT_PLY_ERROR(ply_header("ascii", "element vertex 0\nproperty float x\nproperty float y\n"),
                    "bad.ply:3: vertex element has no 'z' property");
-  EXPECT_PLY_ERROR(ply_header("ascii", "element vertex 0\nproperty float x\nproperty float y\nproperty float z\n"
-                                       "element face 0\nproperty list uchar int corners\n"),
+  EXPECT_PLY_ERROR(ply_header("ascii",
+                              "element vertex 0\nproperty float x\nproperty float y\nproperty float z\n"
+                              "element face 0\nproperty list uchar int corners\n"),
                    "bad.ply:7: face element has no 'vertex_indices' or 'vertex_index' list");
-  EXPECT_PLY_ERROR(ply_header("ascii", "element vertex 0\nproperty float x\nproperty float y\nproperty float z\n"
-                                       "element face 0\nproperty list uchar float vertex_indices\n"),
+  EXPECT_PLY_ERROR(ply_header("ascii",
+                              "element vertex 0\nproperty float x\nproperty float y\nproperty float z\n"
+                              "element face 0\nproperty list uchar float vertex_indices\n"),
                    "bad.ply:7: face list 'vertex_indices' does not have an integer item type");
 }
 
@@ -403,7 +415,8 @@ TEST(ReadStl, AsciiWeldsBitwiseEqualCorners) {
   EXPECT_TRUE(s.warnings.empty());
 }
 
-std::string binary_stl(const std::string& header80, const std::vector<std::array<float, 9>>& facets, std::uint32_t count) {
+std::string binary_stl(const std::string& header80, const std::vector<std::array<float, 9>>& facets,
+                       std::uint32_t count) {
   std::string s = header80;
   s.resize(80, ' ');
   Bytes b(false);
@@ -428,14 +441,16 @@ TEST(ReadStl, BinaryEvenWhenTheHeaderStartsWithSolid) {
     EXPECT_EQ(s.positions[2], Vec3(1, 1, 0));
   }
   // -0.0 and 0.0 differ bitwise, so they are not welded.
-  const PolygonSoup s = read_stl(binary_stl("", {{0, 0, 0, 1, 0, 0, 0, 1, 0}, {-0.f, 0, 0, 1, 0, 0, 0, 1, 0}}, 2), "m.stl");
+  const PolygonSoup s =
+      read_stl(binary_stl("", {{0, 0, 0, 1, 0, 0, 0, 1, 0}, {-0.f, 0, 0, 1, 0, 0, 0, 1, 0}}, 2), "m.stl");
   EXPECT_EQ(s.positions.size(), 4u);
 }
 
 TEST(ReadStl, Errors) {
   EXPECT_STL_ERROR("", "bad.stl: file is empty");
   EXPECT_STL_ERROR(binary_stl("x", kSquare, 3), "bad.stl: file ends in facet 2 of 3 (truncated?)");
-  EXPECT_STL_ERROR(binary_stl("x", kSquare, 2).substr(0, 84 + 50 + 20), "bad.stl: file ends in facet 1 of 2 (truncated?)");
+  EXPECT_STL_ERROR(binary_stl("x", kSquare, 2).substr(0, 84 + 50 + 20),
+                   "bad.stl: file ends in facet 1 of 2 (truncated?)");
   EXPECT_STL_ERROR(binary_stl("solid x", kSquare, 5), "bad.stl: file ends in facet 2 of 5 (truncated?)");
   EXPECT_STL_ERROR(binary_stl("x", kSquare, 1), "bad.stl: 50 bytes of data after the last of 1 facets");
   EXPECT_STL_ERROR(binary_stl("x", {{0, 0, 0, 1, 0, 0, 1, std::nanf(""), 0}}, 1),
@@ -449,7 +464,8 @@ TEST(ReadStl, Errors) {
                    "bad.stl:6: facet 0 has a non-finite coordinate (inf)");
   EXPECT_STL_ERROR("solid x\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nendloop\nendfacet\nendsolid\n",
                    "bad.stl:2: facet 0 has 2 vertices (at least 3 needed)");
-  EXPECT_STL_ERROR("solid x\nfacet normal 0 0 1\nouter loops\n", "bad.stl:3: expected 'loop' in facet 0, found 'loops'");
+  EXPECT_STL_ERROR("solid x\nfacet normal 0 0 1\nouter loops\n",
+                   "bad.stl:3: expected 'loop' in facet 0, found 'loops'");
   EXPECT_STL_ERROR("solid x\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 1 1 0\nendloop\n",
                    "bad.stl: file ends in facet 0 (truncated?)");
   EXPECT_STL_ERROR("solid x\n", "bad.stl: file ends before 'endsolid' (truncated?)");
@@ -494,12 +510,15 @@ TEST(ReadMesh, ReadsAFileAndNamesIt) {
 TEST(ReadMesh, SharedMeshes) {
   const auto dir = test::shared_mesh_dir();
   if (dir.empty()) GTEST_SKIP() << "../shared/data/meshes is absent";
-  const std::map<std::string, std::pair<std::size_t, Index>> known = {
-      {"horse.ply", {48485, 96966}},        {"cow.off", {2762, 5520}},
-      {"bunny_open.obj", {35947, 69451}},   {"rocker_arm.off", {10044, 20088}},
-      {"feline_900k.ply", {448792, 897588}}, {"spot.obj", {2930, 5856}},
-      {"camel_head.off", {11381, 22704}},   {"max_planck.off", {12556, 25108}},
-      {"bob.obj", {5344, 10688}}};
+  const std::map<std::string, std::pair<std::size_t, Index>> known = {{"horse.ply", {48485, 96966}},
+                                                                      {"cow.off", {2762, 5520}},
+                                                                      {"bunny_open.obj", {35947, 69451}},
+                                                                      {"rocker_arm.off", {10044, 20088}},
+                                                                      {"feline_900k.ply", {448792, 897588}},
+                                                                      {"spot.obj", {2930, 5856}},
+                                                                      {"camel_head.off", {11381, 22704}},
+                                                                      {"max_planck.off", {12556, 25108}},
+                                                                      {"bob.obj", {5344, 10688}}};
   std::size_t read = 0, checked = 0;
   for (const auto& entry : std::filesystem::directory_iterator(dir)) {
     const std::string ext = entry.path().extension().string();
@@ -533,12 +552,19 @@ TEST(SoupFromArrays, ChecksAsTheReadersDo) {
   EXPECT_EQ(soup.polygon_count, 2);
   EXPECT_EQ(soup.describe_triangle(1), "face 1");
   EXPECT_TRUE(soup.warnings.empty());
-  expect_input_error([&] { soup_from_arrays("quad", positions, {{{0, 1, 4}}}); },
-                     {"quad: face 0 uses vertex index 4, but only 4 vertices are defined"});
-  expect_input_error([&] { soup_from_arrays("quad", positions, {{{0, -1, 2}}}); },
-                     {"quad: face 0 uses vertex index -1, but only 4 vertices are defined"});
+  expect_input_error(
+      [&] {
+        soup_from_arrays("quad", positions, {{{0, 1, 4}}});
+      },
+      {"quad: face 0 uses vertex index 4, but only 4 vertices are defined"});
+  expect_input_error(
+      [&] {
+        soup_from_arrays("quad", positions, {{{0, -1, 2}}});
+      },
+      {"quad: face 0 uses vertex index -1, but only 4 vertices are defined"});
   positions[2].y() = std::numeric_limits<double>::quiet_NaN();
-  expect_input_error([&] { soup_from_arrays("quad", positions, triangles); }, {"quad: vertex 2 has a non-finite coordinate (nan)"});
+  expect_input_error([&] { soup_from_arrays("quad", positions, triangles); },
+                     {"quad: vertex 2 has a non-finite coordinate (nan)"});
 }
 
 }  // namespace

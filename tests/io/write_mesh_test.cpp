@@ -28,11 +28,10 @@ void expect_input_error(F write, std::initializer_list<std::string> parts) {
 
 // Coordinates chosen to break any writer that does not print the shortest round-trip form.
 struct Mesh {
-  std::vector<Vec3> positions = {
-      {0.1, 1.0 / 3.0, -2.0 / 7.0},
-      {1e-300, -1.7976931348623157e308, 5e-324},
-      {-0.0, 123456789.123456789, std::nextafter(1.0, 2.0)},
-      {3.141592653589793, -2.718281828459045, 1e22}};
+  std::vector<Vec3> positions = {{0.1, 1.0 / 3.0, -2.0 / 7.0},
+                                 {1e-300, -1.7976931348623157e308, 5e-324},
+                                 {-0.0, 123456789.123456789, std::nextafter(1.0, 2.0)},
+                                 {3.141592653589793, -2.718281828459045, 1e22}};
   std::vector<Triangle> triangles = {{0, 1, 2}, {0, 2, 3}, {1, 3, 2}};
 };
 
@@ -154,9 +153,9 @@ TEST(WriteMesh, PlyColorsHeaderSizeAndValues) {
                         "property uchar red\nproperty uchar green\nproperty uchar blue\nend_header\n"),
             std::string::npos);
   EXPECT_EQ(bytes.size(), body + 4 * (24 + 3) + 3 * (1 + 12 + 3));
-  EXPECT_EQ(std::uint8_t(bytes[body + 27 * 3 + 24 + 2]), 3);           // blue of vertex 3
-  EXPECT_EQ(std::uint8_t(bytes[body + 27 * 4 + 16 + 13 + 1]), 50);     // green of face 1
-  const PolygonSoup s = read_mesh(binary.string());  // colours are skipped as extra properties
+  EXPECT_EQ(std::uint8_t(bytes[body + 27 * 3 + 24 + 2]), 3);        // blue of vertex 3
+  EXPECT_EQ(std::uint8_t(bytes[body + 27 * 4 + 16 + 13 + 1]), 50);  // green of face 1
+  const PolygonSoup s = read_mesh(binary.string());                 // colours are skipped as extra properties
   expect_bitwise_equal(m.positions, s.positions);
   EXPECT_EQ(s.triangles, m.triangles);
 

@@ -48,7 +48,8 @@ EdgeData<Quad> quad_lengths(const Surface& s) {
   EdgeData<Quad> l(s.mesh);
   for (Index e = 0; e < s.mesh.edge_count(); ++e) {
     const Index h = HalfedgeMesh::edge_halfedge(e);
-    const Eigen::Matrix<Quad, 3, 1> d = (s.positions[s.mesh.tail(h)].cast<Quad>() - s.positions[s.mesh.head(h)].cast<Quad>());
+    const Eigen::Matrix<Quad, 3, 1> d =
+        (s.positions[s.mesh.tail(h)].cast<Quad>() - s.positions[s.mesh.head(h)].cast<Quad>());
     l[e] = quad_sqrt(d.squaredNorm());
   }
   return l;
@@ -111,21 +112,24 @@ TEST(FlatDevelopment, PositionsOnlyMatchTheFramedLayout) {
       s.mesh, [&](Index h) { return static_cast<long double>(lengths[HalfedgeMesh::edge(h)]); }, central_face(s.mesh));
   Eigen::Vector2d centre = Eigen::Vector2d::Zero();
   PlanarPoint<long double> extended_centre = PlanarPoint<long double>::Zero();
-  for (Index v = 0; v < s.mesh.vertex_count(); ++v) centre += plain.position[v], extended_centre += extended.position[v];
+  for (Index v = 0; v < s.mesh.vertex_count(); ++v)
+    centre += plain.position[v], extended_centre += extended.position[v];
   centre /= double(s.mesh.vertex_count());
   extended_centre /= static_cast<long double>(s.mesh.vertex_count());
   double worst = 0, worst_extended = 0;
   for (Index v = 0; v < s.mesh.vertex_count(); ++v) {
     worst = std::max(worst, (plain.position[v] - centre - framed.position[v]).norm());
     const PlanarPoint<long double> q = extended.position[v] - extended_centre;
-    worst_extended = std::max(worst_extended, (Eigen::Vector2d(double(q.x()), double(q.y())) - framed.position[v]).norm());
+    worst_extended =
+        std::max(worst_extended, (Eigen::Vector2d(double(q.x()), double(q.y())) - framed.position[v]).norm());
   }
   EXPECT_LT(worst, 3e-14);  // observed 7.8e-15 and 7.7e-15: the framed layout's own rounding
   EXPECT_LT(worst_extended, 3e-14);
-  EXPECT_LT(plain.max_relative_edge_error, 1e-13);      // observed 1.4e-14
+  EXPECT_LT(plain.max_relative_edge_error, 1e-13);     // observed 1.4e-14
   EXPECT_LT(extended.max_relative_edge_error, 1e-16);  // observed 8.3e-18
-  std::printf("positions-only development: %.3g (double), %.3g (long double) from the framed layout; edge errors %.3g, %.3g\n",
-              worst, worst_extended, plain.max_relative_edge_error, extended.max_relative_edge_error);
+  std::printf(
+      "positions-only development: %.3g (double), %.3g (long double) from the framed layout; edge errors %.3g, %.3g\n",
+      worst, worst_extended, plain.max_relative_edge_error, extended.max_relative_edge_error);
 }
 
 }  // namespace

@@ -47,7 +47,8 @@ TEST(HostileMesh, OneEdgeSharedByManyFaces) {
   const MeshReport report = analyze_mesh(soup);
   EXPECT_EQ(report.non_manifold_edges, 1);
   const std::string message = refusal(soup);
-  EXPECT_NE(message.find("non-manifold edge (0, 1) is shared by 100000 faces: 0, 1, 2, 3 and 99996 more"), std::string::npos)
+  EXPECT_NE(message.find("non-manifold edge (0, 1) is shared by 100000 faces: 0, 1, 2, 3 and 99996 more"),
+            std::string::npos)
       << message.substr(0, 300);
   EXPECT_LT(message.size(), 200u);
 }
@@ -58,7 +59,8 @@ TEST(HostileMesh, APolygonWithManyCorners) {
   {
     std::ofstream out(file);
     const int n = 30000;
-    for (int i = 0; i < n; ++i) out << "v " << std::cos(2 * std::numbers::pi * i / n) << ' ' << std::sin(2 * std::numbers::pi * i / n) << " 0\n";
+    for (int i = 0; i < n; ++i)
+      out << "v " << std::cos(2 * std::numbers::pi * i / n) << ' ' << std::sin(2 * std::numbers::pi * i / n) << " 0\n";
     out << 'f';
     for (int i = 1; i <= n; ++i) out << ' ' << i;
     out << '\n';
@@ -75,14 +77,16 @@ TEST(HostileFiles, HugePlyIndicesAreQuotedExactly) {
   const std::filesystem::path dir = test::temp_dir("hostile_ply");
   for (const std::string index : {"9223372036854775807", "9007199254740993"}) {
     const std::filesystem::path file = dir / "big.ply";
-    std::ofstream(file) << "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
-                           "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 "
-                        << index << "\n";
+    std::ofstream(file)
+        << "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+           "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 "
+        << index << "\n";
     try {
       read_mesh(file.string());
       ADD_FAILURE() << index << " was accepted";
     } catch (const InputError& e) {
-      EXPECT_NE(std::string(e.what()).find("big.ply:13: face 0 uses vertex index " + index + ", but only 3 vertices"), std::string::npos)
+      EXPECT_NE(std::string(e.what()).find("big.ply:13: face 0 uses vertex index " + index + ", but only 3 vertices"),
+                std::string::npos)
           << e.what();
     }
   }

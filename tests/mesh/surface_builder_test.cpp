@@ -99,7 +99,8 @@ TEST(BuildSurface, SeveralComponentsNeedAChoice) {
   soup.triangle_line.pop_back();
   soup.triangle_polygon.pop_back();
   const std::string e = error_of(soup);
-  EXPECT_NE(e.find("the mesh has 2 connected components (faces: 8, 7); choose one with --component"), std::string::npos) << e;
+  EXPECT_NE(e.find("the mesh has 2 connected components (faces: 8, 7); choose one with --component"), std::string::npos)
+      << e;
   SurfaceBuildOptions largest;
   largest.largest_component = true;
   const Surface s = build_surface(soup, largest);

@@ -21,8 +21,8 @@ EdgeData<char> torus_cut(const HalfedgeMesh& mesh, int m, bool longitude) {
     const Index h = HalfedgeMesh::edge_halfedge(e);
     const Index a = mesh.tail(h), b = mesh.head(h);
     const int ia = a / m, ib = b / m, ja = a % m, jb = b % m;
-    if (ia == 0 && ib == 0) cut[e] = 1;                  // along v at u = 0
-    if (longitude && ja == 0 && jb == 0) cut[e] = 1;     // along u at v = 0
+    if (ia == 0 && ib == 0) cut[e] = 1;               // along v at u = 0
+    if (longitude && ja == 0 && jb == 0) cut[e] = 1;  // along u at v = 0
   }
   return cut;
 }
@@ -85,14 +85,16 @@ TEST(DoubleCover, SquareDoublesToASphere) {
   EXPECT_EQ(doubled.original_face_count, square.face_count());
   for (Index f = 0; f < doubled.mesh.face_count(); ++f) {
     const Triangle t = doubled.mesh.face_vertices(f), o = square.face_vertices(doubled.original_face[f]);
-    for (int k = 0; k < 3; ++k) EXPECT_EQ(doubled.original_vertex[t[k]], o[doubled.face_is_mirror[f] ? (3 - k) % 3 : k]);
+    for (int k = 0; k < 3; ++k)
+      EXPECT_EQ(doubled.original_vertex[t[k]], o[doubled.face_is_mirror[f] ? (3 - k) % 3 : k]);
   }
   // Every edge maps to the input edge with the same (original) endpoints; each interior input
   // edge has two copies, each boundary edge one.
   std::vector<int> copies(square.edge_count(), 0);
   for (Index e = 0; e < doubled.mesh.edge_count(); ++e) {
     const Index h = HalfedgeMesh::edge_halfedge(e), o = HalfedgeMesh::edge_halfedge(doubled.original_edge[e]);
-    const std::set<Index> a = {doubled.original_vertex[doubled.mesh.tail(h)], doubled.original_vertex[doubled.mesh.head(h)]};
+    const std::set<Index> a = {doubled.original_vertex[doubled.mesh.tail(h)],
+                               doubled.original_vertex[doubled.mesh.head(h)]};
     const std::set<Index> b = {square.tail(o), square.head(o)};
     EXPECT_EQ(a, b);
     ++copies[doubled.original_edge[e]];
@@ -115,9 +117,7 @@ TEST(DoubleCover, AnnulusDoublesToATorus) {
   EXPECT_EQ(doubled.mesh.boundary_loop_count(), 0);
 }
 
-TEST(DoubleCover, RefusesAClosedSurface) {
-  EXPECT_THROW(double_cover(make(test::octahedron())), TopologyError);
-}
+TEST(DoubleCover, RefusesAClosedSurface) { EXPECT_THROW(double_cover(make(test::octahedron())), TopologyError); }
 
 TEST(ConnectedComponents, CountsSeparatePieces) {
   PolygonSoup two = test::octahedron();

@@ -99,9 +99,9 @@ TEST(RenderCanvas, ArcsRunCounterclockwiseWhenEndExceedsStart) {
   Scene scene;
   scene.view = {-1, -1, 1, 1};
   scene.width = scene.height = 200;
-  scene.items.push_back(Arc{{0, 0}, 1.0, 0.0, kPi / 2, Style{}});   // (1,0) -> (0,1), through 45 deg
-  scene.items.push_back(Arc{{0, 0}, 1.0, kPi / 2, 0.0, Style{}});   // back, clockwise
-  scene.items.push_back(Arc{{0, 0}, 0.5, 0.0, 2 * kPi, Style{}});   // full turn
+  scene.items.push_back(Arc{{0, 0}, 1.0, 0.0, kPi / 2, Style{}});  // (1,0) -> (0,1), through 45 deg
+  scene.items.push_back(Arc{{0, 0}, 1.0, kPi / 2, 0.0, Style{}});  // back, clockwise
+  scene.items.push_back(Arc{{0, 0}, 0.5, 0.0, 2 * kPi, Style{}});  // full turn
   const std::string svg = to_svg(scene);
   EXPECT_NE(svg.find("d=\"M200,100 A100,100 0 0 0 100,0\""), std::string::npos) << svg;
   EXPECT_NE(svg.find("d=\"M100,0 A100,100 0 0 1 200,100\""), std::string::npos) << svg;
@@ -134,7 +134,8 @@ TEST(RenderCanvas, InvalidScenesAreRejected) {
 }
 
 TEST(RenderCanvas, UnwritablePathsThrowInputErrorNamingThePath) {
-  const std::string svg_path = "/nonexistent-erlangen-dir/figure.svg", png_path = "/nonexistent-erlangen-dir/figure.png";
+  const std::string svg_path = "/nonexistent-erlangen-dir/figure.svg",
+                    png_path = "/nonexistent-erlangen-dir/figure.png";
   try {
     write_svg(one_of_each(), svg_path);
     FAIL() << "no exception";
@@ -223,7 +224,7 @@ TEST(RenderCanvas, PngPixelsShowTheFilledSquare) {
   ASSERT_EQ(cairo_image_surface_get_height(image.surface.get()), 100);
   for (int y : {1, 50, 98}) {
     EXPECT_EQ(image.at(2, y), 0xffff0000u);
-    EXPECT_EQ(image.at(98, y), 0xffff0000u);   // the square's edge is at pixel 100
+    EXPECT_EQ(image.at(98, y), 0xffff0000u);  // the square's edge is at pixel 100
     EXPECT_EQ(image.at(101, y), 0xffffffffu);
     EXPECT_EQ(image.at(197, y), 0xffffffffu);
   }

@@ -19,7 +19,9 @@ std::vector<std::string> texts(const Scene& scene) {
   return out;
 }
 
-bool has(const std::vector<std::string>& v, const std::string& s) { return std::find(v.begin(), v.end(), s) != v.end(); }
+bool has(const std::vector<std::string>& v, const std::string& s) {
+  return std::find(v.begin(), v.end(), s) != v.end();
+}
 
 // The polylines drawn in `color` (series lines; grid and axes are grey and black).
 std::vector<Polyline> lines_in(const Scene& scene, const Rgb& color) {
@@ -37,7 +39,8 @@ struct Box {
 
 Box bounds(const Polygon& p) {
   Box b{1e300, 1e300, -1e300, -1e300};
-  for (const Vec2& v : p.points) b = {std::min(b.x0, v.x()), std::min(b.y0, v.y()), std::max(b.x1, v.x()), std::max(b.y1, v.y())};
+  for (const Vec2& v : p.points)
+    b = {std::min(b.x0, v.x()), std::min(b.y0, v.y()), std::max(b.x1, v.x()), std::max(b.y1, v.y())};
   return b;
 }
 
@@ -234,8 +237,8 @@ TEST(LinePlot, TickLabelsDoNotOverlap) {
     ASSERT_GE(side.size(), 3u);
     for (std::size_t i = 1; i < bottom.size(); ++i) {
       const double gap = bottom[i]->position.x() - bottom[i - 1]->position.x();
-      const double half_widths = 0.5 * (text_width(bottom[i]->text, bottom[i]->size) +
-                                        text_width(bottom[i - 1]->text, bottom[i - 1]->size));
+      const double half_widths =
+          0.5 * (text_width(bottom[i]->text, bottom[i]->size) + text_width(bottom[i - 1]->text, bottom[i - 1]->size));
       EXPECT_GT(gap, half_widths + 4) << bottom[i - 1]->text << " | " << bottom[i]->text;
     }
     for (std::size_t i = 1; i < side.size(); ++i)
@@ -308,8 +311,8 @@ TEST(LinePlot, ConvergenceFigureExample) {
   Series newton_t = newton, descent_t = descent;
   newton_t.x = newton_time;
   descent_t.x = descent_time;
-  const Scene figure = side_by_side({line_plot({newton, descent}, by_iteration),
-                                     line_plot({newton_t, descent_t}, by_time)});
+  const Scene figure =
+      side_by_side({line_plot({newton, descent}, by_iteration), line_plot({newton_t, descent_t}, by_time)});
   const std::string png = "/tmp/erlangen_line_plot_example.png", svg = "/tmp/erlangen_line_plot_example.svg";
   write_png(figure, png);
   write_svg(figure, svg);

@@ -96,8 +96,8 @@ inline PngHeader png_header(const std::filesystem::path& path) {
   PngHeader h;
   static const unsigned char signature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
   if (bytes.size() < 24) return h;
-  h.signature_ok = bytes.compare(0, 8, reinterpret_cast<const char*>(signature), 8) == 0 &&
-                   bytes.compare(12, 4, "IHDR") == 0;
+  h.signature_ok =
+      bytes.compare(0, 8, reinterpret_cast<const char*>(signature), 8) == 0 && bytes.compare(12, 4, "IHDR") == 0;
   auto be32 = [&](std::size_t at) {
     std::uint32_t v = 0;
     for (int k = 0; k < 4; ++k) v = (v << 8) | static_cast<unsigned char>(bytes[at + k]);

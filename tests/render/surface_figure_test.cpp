@@ -43,7 +43,9 @@ TEST(SurfaceFigure, CullsBackFacesAndDrawsTheLoopInItsColour) {
   std::size_t faces = 0, loop_segments = 0, labels = 0;
   for (const render::Item& item : scene.items) {
     if (std::holds_alternative<render::Polygon>(item)) ++faces;
-    if (const auto* line = std::get_if<render::Polyline>(&item); line && line->style.stroke == render::categorical_color(0)) ++loop_segments;
+    if (const auto* line = std::get_if<render::Polyline>(&item);
+        line && line->style.stroke == render::categorical_color(0))
+      ++loop_segments;
     if (const auto* text = std::get_if<render::Text>(&item); text && text->text == "a1") ++labels;
   }
   EXPECT_GT(faces, std::size_t(s.mesh.face_count()) / 4);
@@ -52,7 +54,7 @@ TEST(SurfaceFigure, CullsBackFacesAndDrawsTheLoopInItsColour) {
   // viewer and the far half does not (its faces are culled, so it is not drawn).
   EXPECT_GT(loop_segments, std::size_t(n) / 3 + 1);  // + 1: the legend's swatch
   EXPECT_LT(loop_segments, std::size_t(n) * 3 / 4);
-  EXPECT_EQ(labels, 2u);                           // on the loop and in the legend
+  EXPECT_EQ(labels, 2u);  // on the loop and in the legend
   EXPECT_THROW(render::surface_figure(s.mesh, {}, {equator}, {"a1"}, 0), std::invalid_argument);
   EXPECT_NO_THROW(render::to_svg(scene));
 }
@@ -67,16 +69,20 @@ TEST(SurfaceFigure, RasterMatchesThePaintersVersion) {
   SurfaceLoop equator;
   for (int i = 0; i <= n; ++i) equator.vertices.push_back(vertex_of[std::size_t((i % n) * m)]);
   for (int i = 0; i < n; ++i)
-    equator.halfedges.push_back(halfedge_between(s.mesh, equator.vertices[std::size_t(i)], equator.vertices[std::size_t(i + 1)]));
+    equator.halfedges.push_back(
+        halfedge_between(s.mesh, equator.vertices[std::size_t(i)], equator.vertices[std::size_t(i + 1)]));
   render::SurfaceFigureOptions vector_options, raster_options;
   raster_options.max_vector_faces = 10;
-  const render::Scene vector = render::surface_figure(s.mesh, s.positions, {equator}, {"a1"}, equator.vertices[0], vector_options);
-  const render::Scene raster = render::surface_figure(s.mesh, s.positions, {equator}, {"a1"}, equator.vertices[0], raster_options);
+  const render::Scene vector =
+      render::surface_figure(s.mesh, s.positions, {equator}, {"a1"}, equator.vertices[0], vector_options);
+  const render::Scene raster =
+      render::surface_figure(s.mesh, s.positions, {equator}, {"a1"}, equator.vertices[0], raster_options);
   std::size_t images = 0, polygons = 0, loop_edges = 0;
   for (const render::Item& item : raster.items) {
     images += std::holds_alternative<render::Image>(item);
     polygons += std::holds_alternative<render::Polygon>(item);
-    if (const auto* line = std::get_if<render::Polyline>(&item); line && line->style.stroke == render::categorical_color(0))
+    if (const auto* line = std::get_if<render::Polyline>(&item);
+        line && line->style.stroke == render::categorical_color(0))
       loop_edges += line->points.size() - 1;
   }
   EXPECT_EQ(images, 1u);
@@ -99,11 +105,14 @@ TEST(SurfaceFigure, RasterMatchesThePaintersVersion) {
   long covered = 0, different = 0;
   for (int y = 0; y < height; ++y)
     for (int x = 0; x < width; ++x) {
-      const auto pa = reinterpret_cast<const std::uint32_t*>(cairo_image_surface_get_data(a.get()) + y * cairo_image_surface_get_stride(a.get()))[x];
-      const auto pb = reinterpret_cast<const std::uint32_t*>(cairo_image_surface_get_data(b.get()) + y * cairo_image_surface_get_stride(b.get()))[x];
+      const auto pa = reinterpret_cast<const std::uint32_t*>(cairo_image_surface_get_data(a.get()) +
+                                                             y * cairo_image_surface_get_stride(a.get()))[x];
+      const auto pb = reinterpret_cast<const std::uint32_t*>(cairo_image_surface_get_data(b.get()) +
+                                                             y * cairo_image_surface_get_stride(b.get()))[x];
       covered += (pa & 0xffffffu) != 0xffffffu;
       int worst = 0;
-      for (int shift : {0, 8, 16}) worst = std::max(worst, std::abs(int((pa >> shift) & 255u) - int((pb >> shift) & 255u)));
+      for (int shift : {0, 8, 16})
+        worst = std::max(worst, std::abs(int((pa >> shift) & 255u) - int((pb >> shift) & 255u)));
       different += worst > 24;
     }
   EXPECT_GT(covered, long(width) * height / 10);

@@ -20,10 +20,12 @@ UniversalCover cover_with_a_tile_at_the_circle() {
   CoverTile centre, far;
   for (int k = 0; k < 8; ++k) {
     // The central tile with an arm: its corners 4-7 at the circle 1e-9 apart (boot.obj's arms).
-    centre.boundary.push_back(k < 4 ? std::polar(0.6, k * std::numbers::pi / 4) : std::polar(1 - 1e-15, 2.0 + 1e-9 * k));
+    centre.boundary.push_back(k < 4 ? std::polar(0.6, k * std::numbers::pi / 4)
+                                    : std::polar(1 - 1e-15, 2.0 + 1e-9 * k));
     // A tile at the circle: its corners 1e-9 apart along it, at 1 - 1e-17 (rounding to 1) and
     // 1 - 1e-13; one side spanning a right angle (an arc across the picture).
-    far.boundary.push_back(std::polar(k % 2 ? 1 - 1e-17 : 1 - 1e-13, k < 7 ? 0.3 + 1e-9 * k : 0.3 + std::numbers::pi / 2));
+    far.boundary.push_back(
+        std::polar(k % 2 ? 1 - 1e-17 : 1 - 1e-13, k < 7 ? 0.3 + 1e-9 * k : 0.3 + std::numbers::pi / 2));
   }
   cover.tiles = {centre, far};
   return cover;

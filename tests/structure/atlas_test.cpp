@@ -69,9 +69,11 @@ TEST(HyperbolicAtlas, TransitionsHoldOnEverySharedVertex) {
     // origins, it gives the same matrix.
     const QuadFrame Jq = QuadPoint(1, 1, -1).asDiagonal();
     const QuadFrame& to = atlas.charts[std::size_t(t.to)].origin;
-    const Eigen::Matrix3d again = QuadFrame(Jq * to.transpose() * Jq * quad_word_matrix(p.group(), parse_word(p.group(), word_string(p.group(), t.word))) *
-                                            atlas.charts[std::size_t(t.from)].origin)
-                                      .cast<double>();
+    const Eigen::Matrix3d again =
+        QuadFrame(Jq * to.transpose() * Jq *
+                  quad_word_matrix(p.group(), parse_word(p.group(), word_string(p.group(), t.word))) *
+                  atlas.charts[std::size_t(t.from)].origin)
+            .cast<double>();
     EXPECT_LT((again - t.map).cwiseAbs().maxCoeff(), 1e-12 * t.map.cwiseAbs().maxCoeff());
     // In SO+(2,1): a real projective map of the Klein disk onto itself.
     EXPECT_LT((t.map.transpose() * J * t.map - J).cwiseAbs().maxCoeff(), 1e-9 * t.map.squaredNorm());

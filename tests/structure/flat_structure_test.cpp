@@ -95,7 +95,8 @@ EdgeData<double> flat_grid_lengths(const Surface& s, int n, int m, double shear)
   auto grid_index = [&](const Vec3& p) {
     const double u = std::atan2(p.y(), p.x());
     const double v = std::atan2(p.z(), std::hypot(p.x(), p.y()) - 1.0);
-    return std::array<long, 2>{std::lround(u * n / (2 * std::numbers::pi)), std::lround(v * m / (2 * std::numbers::pi))};
+    return std::array<long, 2>{std::lround(u * n / (2 * std::numbers::pi)),
+                               std::lround(v * m / (2 * std::numbers::pi))};
   };
   EdgeData<double> l(s.mesh, 0.0);
   for (Index e = 0; e < s.mesh.edge_count(); ++e) {
@@ -232,7 +233,8 @@ TEST(FlatStructure, AFoldedLayoutIsReportedAsFoldedAndUncovered) {
 // the holomorphic form exposes (structure warns about it).
 FlatPipeline shared_pipeline(const std::string& file) {
   const Surface s = build_surface(read_mesh((test::shared_mesh_dir() / file).string()));
-  return run_pipeline(s.mesh, edge_lengths_from_positions(s.mesh, s.positions), true, ConformalScheme::VertexScalingFixed);
+  return run_pipeline(s.mesh, edge_lengths_from_positions(s.mesh, s.positions), true,
+                      ConformalScheme::VertexScalingFixed);
 }
 
 TEST(FlatStructure, SharedTorusOfRevolution) {

@@ -28,7 +28,10 @@ TEST(HyperbolicLayout, EmbedsTheDomainIsometrically) {
   const HalfedgeMesh& d = p.domain().disk;
   for (Index f = 0; f < d.face_count(); ++f) {
     const Triangle t = d.face_vertices(f);
-    auto klein = [&](Index v) -> Eigen::Vector2d { return Eigen::Vector2d(p.layout().hyperboloid[v].x(), p.layout().hyperboloid[v].y()) / p.layout().hyperboloid[v].z(); };
+    auto klein = [&](Index v) -> Eigen::Vector2d {
+      return Eigen::Vector2d(p.layout().hyperboloid[v].x(), p.layout().hyperboloid[v].y()) /
+             p.layout().hyperboloid[v].z();
+    };
     const Eigen::Vector2d a = klein(t[0]), b = klein(t[1]), c = klein(t[2]);
     EXPECT_GT((b - a).x() * (c - a).y() - (b - a).y() * (c - a).x(), 0.0) << "face " << f;
   }
@@ -40,7 +43,8 @@ TEST(HyperbolicLayout, EmbedsTheDomainIsometrically) {
 TEST(FuchsianGroup, AtGenusThreeEachGeneratorPairsTheSidesOfItsName) {
   const StructureRun p = run(3, 10000);
   std::map<std::string, Eigen::Matrix3d> by_label;
-  for (std::size_t k = 0; k < p.domain().sides.size(); ++k) by_label[p.domain().sides[k].label] = p.group().side_maps[k];
+  for (std::size_t k = 0; k < p.domain().sides.size(); ++k)
+    by_label[p.domain().sides[k].label] = p.group().side_maps[k];
   FuchsianGroup other = p.group();
   other.generators.clear();
   for (int i = 1; i <= 3; ++i) {
@@ -72,8 +76,8 @@ TEST(FuchsianGroup, SidesPairAndTheCanonicalRelationHolds) {
     for (const Eigen::Matrix3d& g : p.group().generators) {
       EXPECT_LT((g.transpose() * J * g - J).cwiseAbs().maxCoeff() / g.squaredNorm(), 1e-12);  // in O(2,1)
       EXPECT_NEAR(g.determinant(), 1.0, 1e-9);
-      EXPECT_GT(g(2, 2), 0.0);                                               // preserves t > 0
-      EXPECT_GT(su11_trace_of_lorentz(g), 2.0);                              // hyperbolic
+      EXPECT_GT(g(2, 2), 0.0);                   // preserves t > 0
+      EXPECT_GT(su11_trace_of_lorentz(g), 2.0);  // hyperbolic
     }
   }
 }
@@ -97,7 +101,8 @@ std::pair<long double, long double> frames_off_the_group(const HyperbolicLayout&
 TEST(HyperbolicLayout, FramesLieOnTheLorentzGroupToRounding) {
   const StructureRun p = run(2, 3000);
   const auto [off, t2] = frames_off_the_group(p.layout());
-  std::cout << "layout frames off the group by " << double(off) << " = " << double(off / (LDBL_EPSILON * t2)) << " eps_ld t^2\n";
+  std::cout << "layout frames off the group by " << double(off) << " = " << double(off / (LDBL_EPSILON * t2))
+            << " eps_ld t^2\n";
   EXPECT_LT(off, 4 * LDBL_EPSILON * t2);
 }
 
@@ -118,9 +123,9 @@ TEST(FuchsianGroup, FramesProjectedBackOntoTheGroupPairTheSidesAsBefore) {
   }
   const FuchsianGroup spoiled = fuchsian_group(p.domain(), off, length);
   const FuchsianGroup restored = fuchsian_group(p.domain(), projected, length);
-  std::cout << "sides " << p.group().max_side_mismatch << " off " << spoiled.max_side_mismatch << " projected " << restored.max_side_mismatch
-            << "; relation " << p.group().relation_residual << " off " << spoiled.relation_residual << " projected "
-            << restored.relation_residual << "\n";
+  std::cout << "sides " << p.group().max_side_mismatch << " off " << spoiled.max_side_mismatch << " projected "
+            << restored.max_side_mismatch << "; relation " << p.group().relation_residual << " off "
+            << spoiled.relation_residual << " projected " << restored.relation_residual << "\n";
   EXPECT_GT(spoiled.max_side_mismatch, 100 * p.group().max_side_mismatch);
   EXPECT_GT(spoiled.relation_residual, 100 * p.group().relation_residual);
   EXPECT_LT(restored.max_side_mismatch, 1.01 * p.group().max_side_mismatch);

@@ -56,8 +56,8 @@ TEST(GroupInvariance, RescaledInputGivesTheSameGroup) {
 // order (which follows the numbering) changes the triangulation of the refined mesh but not the
 // hyperbolic surface. The group then depends only on the loops' homotopy classes: where the basis
 // gives the same classes, the generators' traces agree to the flow's accuracy (observed: 1e-14
-// to 3e-14 relative, the flow polishing both to rounding), and where it does not (a tie in a shortest path broken by index), they would differ at
-// the percent level, far above kRenumbered.
+// to 3e-14 relative, the flow polishing both to rounding), and where it does not (a tie in a shortest path broken by
+// index), they would differ at the percent level, far above kRenumbered.
 constexpr double kRenumbered = 1e-9;
 
 TEST(GroupInvariance, RenumberedInputGivesTheSameGroup) {
@@ -80,7 +80,8 @@ TEST(GroupInvariance, RenumberedInputGivesTheSameGroup) {
   // The base vertex: built mesh -> soup -> renumbered soup -> renumbered built mesh.
   const Surface built = build_surface(renumbered);
   const Index soup_base = to_new[std::size_t(original.surface.input_vertex[std::size_t(original.basis().base_vertex)])];
-  const Index base = Index(std::find(built.input_vertex.begin(), built.input_vertex.end(), soup_base) - built.input_vertex.begin());
+  const Index base =
+      Index(std::find(built.input_vertex.begin(), built.input_vertex.end(), soup_base) - built.input_vertex.begin());
   ASSERT_LT(base, built.mesh.vertex_count());
   const test::StructureRun moved = test::structure_run(renumbered, base);
   EXPECT_LT(moved.group().relation_residual, 1e-9);

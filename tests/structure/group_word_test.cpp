@@ -30,7 +30,8 @@ TEST(GroupWord, ReducesInvertsAndRoundTrips) {
   EXPECT_THROW(parse_word(p.group(), "c1"), std::invalid_argument);
   // The paper's convention: in "a1 b1" a1 acts first.
   const Eigen::Matrix3d ab = word_matrix(p.group(), {1, 2});
-  EXPECT_LT((ab - p.group().generators[1] * p.group().generators[0]).cwiseAbs().maxCoeff(), 1e-9 * ab.cwiseAbs().maxCoeff());
+  EXPECT_LT((ab - p.group().generators[1] * p.group().generators[0]).cwiseAbs().maxCoeff(),
+            1e-9 * ab.cwiseAbs().maxCoeff());
   // The canonical relation as a word is the identity.
   const Eigen::Matrix3d relator = word_matrix(p.group(), {1, 2, -1, -2, 3, 4, -3, -4});
   EXPECT_LT(hyperbolic_distance(relator * HyperboloidPoint(0, 0, 1), HyperboloidPoint(0, 0, 1)), 1e-8);
@@ -48,7 +49,8 @@ TEST(GroupWord, SideMapWordsAgreeWithTheLayout) {
     for (std::size_t i = 0; i < side.halfedges.size(); ++i) {
       const Index v = p.domain().disk.tail(side.halfedges[i]);
       const Index w = p.domain().disk.head(partner.halfedges[partner.halfedges.size() - 1 - i]);
-      worst = std::max(worst, hyperbolic_distance(t * p.layout().hyperboloid[std::size_t(w)], p.layout().hyperboloid[std::size_t(v)]));
+      worst = std::max(worst, hyperbolic_distance(t * p.layout().hyperboloid[std::size_t(w)],
+                                                  p.layout().hyperboloid[std::size_t(v)]));
     }
     EXPECT_LT(worst, 1e-9) << side.label;
   }

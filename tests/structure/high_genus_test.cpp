@@ -43,7 +43,8 @@ void expect_group_to_target(const test::StructureRun& p, int genus) {
     EXPECT_GT(std::abs(lift.trace), 2.0) << p.group().names[g];  // hyperbolic
     EXPECT_LT(lorentz_defect(p.group().quad_generators[g]), 1e-24) << p.group().names[g];
     // |a|^2 - |b|^2 = 1, relative to |a|^2 (the rounding of a and b to double).
-    EXPECT_NEAR((std::norm(lift.a) - std::norm(lift.b)) / std::norm(lift.a), 1 / std::norm(lift.a), 1e-14) << p.group().names[g];
+    EXPECT_NEAR((std::norm(lift.a) - std::norm(lift.b)) / std::norm(lift.a), 1 / std::norm(lift.a), 1e-14)
+        << p.group().names[g];
   }
 }
 
@@ -72,7 +73,8 @@ void expect_atlas_to_target(const test::StructureRun& p) {
   for (const AtlasChart& c : atlas.charts) {
     EXPECT_LT(c.seam_mismatch, 1e-9) << c.name;
     if (c.name == "base point")
-      for (const HyperboloidPoint& x : c.coordinates) base_chart_extent = std::max(base_chart_extent, std::acosh(std::max(1.0, x.z())));
+      for (const HyperboloidPoint& x : c.coordinates)
+        base_chart_extent = std::max(base_chart_extent, std::acosh(std::max(1.0, x.z())));
   }
   // The base-point chart is centred on its own corner: its coordinates stay near the origin
   // (observed 3.8 at genus 5), not at the corner's ~19 from the layout's centre.
@@ -98,4 +100,3 @@ TEST(HighGenusGroup, GenusSixAtlasToTheTarget) {
 
 }  // namespace
 }  // namespace erlangen
-

@@ -72,7 +72,8 @@ TEST(ScaleInvariance, TheStructureOfEveryGenusIsTheSameAtEveryScale) {
     EXPECT_LT(a.max_side_mismatch, 1e-9);
     ASSERT_EQ(a.generators.size(), b.generators.size());
     for (std::size_t k = 0; k < a.generators.size(); ++k)
-      EXPECT_NEAR(su11_lift(a.quad_generators[k]).translation_length, su11_lift(b.quad_generators[k]).translation_length,
+      EXPECT_NEAR(su11_lift(a.quad_generators[k]).translation_length,
+                  su11_lift(b.quad_generators[k]).translation_length,
                   1e-9 * su11_lift(b.quad_generators[k]).translation_length);
   }
 }
@@ -99,9 +100,11 @@ TEST(ScaleInvariance, EveryCommandAcceptsTheScaledSurfaces) {
     const PolygonSoup t = scaled(torus, factor);
     const std::string file = (dir / "t.obj").string();
     write_obj(file, t.positions, t.triangles);
-    for (const std::vector<std::string>& args :
-         {std::vector<std::string>{"info", file, "--json"}, {"check", file}, {"flow", file, "-o", (dir / "flow").string(), "-q"},
-          {"basis", file, "-o", (dir / "basis").string(), "-q"}, {"structure", file, "-o", (dir / "s").string(), "-q"}}) {
+    for (const std::vector<std::string>& args : {std::vector<std::string>{"info", file, "--json"},
+                                                 {"check", file},
+                                                 {"flow", file, "-o", (dir / "flow").string(), "-q"},
+                                                 {"basis", file, "-o", (dir / "basis").string(), "-q"},
+                                                 {"structure", file, "-o", (dir / "s").string(), "-q"}}) {
       const test::CliResult r = test::run_cli(args);
       EXPECT_EQ(r.exit_code, 0) << args[0] << ": " << r.err;
     }

@@ -23,7 +23,8 @@ Computed structure_of(SurfaceKind kind, long faces) {
   options.kind = kind;
   options.target_faces = faces;
   Computed c{build_surface(generate_surface(options)), {}};
-  c.s = surface_structure(c.surface.mesh, edge_lengths_from_positions(c.surface.mesh, c.surface.positions), {}, c.surface.positions);
+  c.s = surface_structure(c.surface.mesh, edge_lengths_from_positions(c.surface.mesh, c.surface.positions), {},
+                          c.surface.positions);
   return c;
 }
 
@@ -57,7 +58,8 @@ TEST(StructureMaps, ClosedAndRefinedMeshesOfAClosedSurface) {
   EXPECT_GT(std::count(refined.vertex.begin(), refined.vertex.end(), kInvalidIndex), 0);
   const std::vector<Vec3> positions = refined_positions(c.s);
   ASSERT_EQ(positions.size(), std::size_t(mesh.vertex_count()));
-  for (Index v = 0; v < c.surface.mesh.vertex_count(); ++v) EXPECT_EQ(positions[std::size_t(v)], c.surface.positions[std::size_t(v)]);
+  for (Index v = 0; v < c.surface.mesh.vertex_count(); ++v)
+    EXPECT_EQ(positions[std::size_t(v)], c.surface.positions[std::size_t(v)]);
   EXPECT_EQ(structure_domain(c.s)->disk.face_count(), mesh.face_count());
 }
 

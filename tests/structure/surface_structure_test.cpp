@@ -132,7 +132,8 @@ TEST(SurfaceStructure, OptionsThatDoNotFitTheSurfaceAreInputErrors) {
     surface_structure(sphere.mesh, edge_lengths_from_positions(sphere.mesh, sphere.positions), packing);
     ADD_FAILURE() << "circle packing at genus 0 was accepted";
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("genus 0 is mapped to the sphere by vertex scaling only"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("genus 0 is mapped to the sphere by vertex scaling only"), std::string::npos)
+        << e.what();
   }
 }
 
@@ -142,7 +143,9 @@ TEST(SurfaceStructure, ProgressNamesTheStagesInOrder) {
   options.progress = [&](std::string_view stage, double) { stages.emplace_back(stage); };
   const StructureCase r = run(test::genus_soup(2, 2000), options);
   ASSERT_TRUE(r.s.ok()) << r.s.reason;
-  const auto at = [&](const std::string& name) { return std::find(stages.begin(), stages.end(), name) - stages.begin(); };
+  const auto at = [&](const std::string& name) {
+    return std::find(stages.begin(), stages.end(), name) - stages.begin();
+  };
   ASSERT_LT(at("Ricci flow"), std::ptrdiff_t(stages.size()));
   EXPECT_LT(at("Ricci flow"), at("canonical basis"));
   EXPECT_LT(at("canonical basis"), at("layout and Fuchsian group"));
@@ -207,7 +210,8 @@ TEST(SurfaceStructure, ASingleTriangleIsRefusedWithTheReason) {
   triangle.triangles = {{0, 1, 2}};
   const StructureCase r = run(triangle);
   EXPECT_EQ(r.s.status, Status::InvalidInput);
-  EXPECT_NE(r.s.reason.find("the surface's double has 3 vertices, too few for the map to the sphere"), std::string::npos)
+  EXPECT_NE(r.s.reason.find("the surface's double has 3 vertices, too few for the map to the sphere"),
+            std::string::npos)
       << r.s.reason;
 }
 
@@ -241,7 +245,8 @@ void expect_same_document(const nlohmann::json& a, const nlohmann::json& b, cons
       if (!a.contains(key)) differ("only in the library's: " + key);
   } else if (a.is_array()) {
     if (!b.is_array() || a.size() != b.size()) return differ("array size");
-    for (std::size_t i = 0; i < a.size(); ++i) expect_same_document(a[i], b[i], path + "[" + std::to_string(i) + "]", differences);
+    for (std::size_t i = 0; i < a.size(); ++i)
+      expect_same_document(a[i], b[i], path + "[" + std::to_string(i) + "]", differences);
   } else if (a != b) {
     differ("value");
   }
@@ -257,8 +262,8 @@ TEST(SharedMeshesStructure, TheCliWritesWhatTheLibraryComputes) {
     nlohmann::json from_cli = nlohmann::json::parse(test::slurp(out / "structure.json"));
 
     const Surface surface = build_surface(read_mesh(mesh.string()));
-    const SurfaceStructure s =
-        surface_structure(surface.mesh, edge_lengths_from_positions(surface.mesh, surface.positions), {}, surface.positions);
+    const SurfaceStructure s = surface_structure(
+        surface.mesh, edge_lengths_from_positions(surface.mesh, surface.positions), {}, surface.positions);
     ASSERT_TRUE(s.ok()) << name << ": " << s.reason;
     const nlohmann::json from_library = structure_json(s, from_cli["files"].get<std::vector<std::string>>(), {});
     int differences = 0;

@@ -50,7 +50,8 @@ TEST(UniversalCover, GenusTwoCountsEveryReducedWordOnceAndNeighboursShareSides) 
     double difference = 0, size = 0;
     for (int i = 0; i < 3; ++i)
       for (int j = 0; j < 3; ++j)
-        difference = std::max(difference, std::abs(double(a(i, j) - b(i, j)))), size = std::max(size, std::abs(double(b(i, j))));
+        difference = std::max(difference, std::abs(double(a(i, j) - b(i, j)))),
+        size = std::max(size, std::abs(double(b(i, j))));
     return difference / size;
   };
   double word_mismatch = 0;
@@ -73,10 +74,11 @@ TEST(UniversalCover, GenusTwoCountsEveryReducedWordOnceAndNeighboursShareSides) 
   const std::vector<int> per_layer = tiles_per_layer(drawn, 3);
   EXPECT_EQ(per_layer[1], 8);
   EXPECT_LE(drawn.max_shared_side_mismatch, shared_side_bound(p.group()));
-  std::printf("genus 2: %zu tiles at layers 4 (min size 0), shared sides %.3g (group sides %.3g), %.3f s; "
-              "default: %zu tiles (%d, %d, %d, %d), %.3f s\n",
-              cover.tiles.size(), cover.max_shared_side_mismatch, p.group().max_side_mismatch, cover.seconds, drawn.tiles.size(),
-              per_layer[0], per_layer[1], per_layer[2], per_layer[3], drawn.seconds);
+  std::printf(
+      "genus 2: %zu tiles at layers 4 (min size 0), shared sides %.3g (group sides %.3g), %.3f s; "
+      "default: %zu tiles (%d, %d, %d, %d), %.3f s\n",
+      cover.tiles.size(), cover.max_shared_side_mismatch, p.group().max_side_mismatch, cover.seconds,
+      drawn.tiles.size(), per_layer[0], per_layer[1], per_layer[2], per_layer[3], drawn.seconds);
 }
 
 // Genus 5 at 2000 faces: the domain reaches ~19 from its centre and the generators move it by
@@ -98,7 +100,8 @@ TEST(UniversalCover, FarGenusFiveDomainsNeighboursShareSides) {
   for (const CoverTile& t : cover.tiles) {
     double x0 = 2, x1 = -2, y0 = 2, y1 = -2;
     for (const std::complex<double>& z : t.boundary)
-      x0 = std::min(x0, z.real()), x1 = std::max(x1, z.real()), y0 = std::min(y0, z.imag()), y1 = std::max(y1, z.imag());
+      x0 = std::min(x0, z.real()), x1 = std::max(x1, z.real()), y0 = std::min(y0, z.imag()),
+      y1 = std::max(y1, z.imag());
     if (t.layer == 0 || std::max(x1 - x0, y1 - y0) >= 0.01) large.push_back(t.word);
   }
   std::vector<GroupWord> kept;
@@ -110,11 +113,14 @@ TEST(UniversalCover, FarGenusFiveDomainsNeighboursShareSides) {
   double double_offset = 0;
   for (const CoverTile& t : cover.tiles)
     for (std::size_t i = 0; i < cycle.size(); ++i)
-      double_offset = std::max(double_offset, std::abs(hyperboloid_to_poincare(t.map * p.layout().hyperboloid[std::size_t(cycle[i])]) - t.boundary[i]));
-  std::printf("genus 5: reach %.1f, %zu neighbours (%zu drawn at 0.01), shared sides %.3g (group sides %.3g), "
-              "double matrices' tiles off by %.3g, %.3f s\n",
-              reach, cover.tiles.size() - 1, drawn.tiles.size() - 1, cover.max_shared_side_mismatch, p.group().max_side_mismatch,
-              double_offset, cover.seconds);
+      double_offset = std::max(
+          double_offset,
+          std::abs(hyperboloid_to_poincare(t.map * p.layout().hyperboloid[std::size_t(cycle[i])]) - t.boundary[i]));
+  std::printf(
+      "genus 5: reach %.1f, %zu neighbours (%zu drawn at 0.01), shared sides %.3g (group sides %.3g), "
+      "double matrices' tiles off by %.3g, %.3f s\n",
+      reach, cover.tiles.size() - 1, drawn.tiles.size() - 1, cover.max_shared_side_mismatch,
+      p.group().max_side_mismatch, double_offset, cover.seconds);
 }
 
 // Through the word group (forced on a genus 3 whose direct layout also works): the tiles placed
@@ -126,7 +132,8 @@ TEST(UniversalCover, WordPlacementsTilesShareSides) {
   const EdgeData<Quad> refined = refined_hyperbolic_lengths(p.basis().refined, p.surface.mesh, polished.lengths);
   const WordGroup words = word_group(p.basis().refined.mesh, refined, p.domain());
   ASSERT_TRUE(words.ok) << words.reason;
-  const UniversalCover cover = universal_cover(p.domain(), words.canonical_layout, words.group, &words.placement, {2, 0.0});
+  const UniversalCover cover =
+      universal_cover(p.domain(), words.canonical_layout, words.group, &words.placement, {2, 0.0});
   EXPECT_EQ(cover.placement, "words");
   EXPECT_EQ(tiles_per_layer(cover, 2), (std::vector<int>{1, 12, 12 * 11}));
   EXPECT_LE(cover.max_shared_side_mismatch, shared_side_bound(words.group));
@@ -134,10 +141,12 @@ TEST(UniversalCover, WordPlacementsTilesShareSides) {
   const std::vector<Index> cycle = boundary_cycle(p.domain());
   ASSERT_EQ(cycle.size(), cover.tiles[0].boundary.size());
   for (std::size_t i = 0; i < cycle.size(); ++i)
-    domain_offset = std::max(domain_offset, std::abs(cover.tiles[0].boundary[i] - words.canonical_layout.poincare[std::size_t(cycle[i])]));
+    domain_offset = std::max(
+        domain_offset, std::abs(cover.tiles[0].boundary[i] - words.canonical_layout.poincare[std::size_t(cycle[i])]));
   EXPECT_LT(domain_offset, 1e-12);
-  std::printf("words genus 3: %zu tiles at layers 2, shared sides %.3g (group sides %.3g), domain vs layout %.3g, %.3f s\n",
-              cover.tiles.size(), cover.max_shared_side_mismatch, words.group.max_side_mismatch, domain_offset, cover.seconds);
+  std::printf(
+      "words genus 3: %zu tiles at layers 2, shared sides %.3g (group sides %.3g), domain vs layout %.3g, %.3f s\n",
+      cover.tiles.size(), cover.max_shared_side_mismatch, words.group.max_side_mismatch, domain_offset, cover.seconds);
 }
 
 }  // namespace

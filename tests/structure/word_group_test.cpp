@@ -67,24 +67,28 @@ TEST(WordGroup, AgreesWithTheDirectLayoutsGroupAtGenusThree) {
   const FuchsianGroup direct = fuchsian_group(p.domain(), direct_layout, halfedge_length);
   // The conjugation: the two frames of one halfedge of the root face.
   const Index x = p.domain().disk.face_halfedge(0);
-  const QuadFrame Q = direct_layout.halfedge_frame[std::size_t(x)] * inverse_of(w.words.canonical_layout.halfedge_frame[std::size_t(x)]);
+  const QuadFrame Q = direct_layout.halfedge_frame[std::size_t(x)] *
+                      inverse_of(w.words.canonical_layout.halfedge_frame[std::size_t(x)]);
   double worst = 0;
   for (std::size_t i = 0; i < direct.quad_generators.size(); ++i) {
     const QuadFrame conjugated = Q * w.words.group.quad_generators[i] * inverse_of(Q);
-    worst = std::max(worst, (conjugated - direct.quad_generators[i]).cast<double>().norm() / direct.quad_generators[i].cast<double>().norm());
+    worst = std::max(worst, (conjugated - direct.quad_generators[i]).cast<double>().norm() /
+                                direct.quad_generators[i].cast<double>().norm());
   }
   // Every frame of the placed domain against the direct one, in its own frame.
   double frames = 0;
   for (Index h = 0; h < p.domain().disk.halfedge_count(); ++h) {
     if (p.domain().disk.is_boundary_halfedge(h)) continue;
-    const QuadFrame local = inverse_of(direct_layout.halfedge_frame[std::size_t(h)]) * Q * w.words.canonical_layout.halfedge_frame[std::size_t(h)];
+    const QuadFrame local = inverse_of(direct_layout.halfedge_frame[std::size_t(h)]) * Q *
+                            w.words.canonical_layout.halfedge_frame[std::size_t(h)];
     frames = std::max(frames, (local - QuadFrame::Identity()).cast<double>().cwiseAbs().maxCoeff());
   }
-  std::printf("genus 3: compact reach %.2f (%d runs, crossing mismatch %.3g), canonical reach %.2f, words up to %g; "
-              "generators agree to %.3g, frames to %.3g; sides %.3g (direct %.3g), relation %.3g (direct %.3g), %.2f s\n",
-              w.words.compact_reach, w.words.crossing_runs, w.words.max_crossing_mismatch, w.words.canonical_reach,
-              w.words.max_word_length, worst, frames, w.words.group.max_side_mismatch, direct.max_side_mismatch,
-              w.words.group.relation_residual, direct.relation_residual, w.words.seconds);
+  std::printf(
+      "genus 3: compact reach %.2f (%d runs, crossing mismatch %.3g), canonical reach %.2f, words up to %g; "
+      "generators agree to %.3g, frames to %.3g; sides %.3g (direct %.3g), relation %.3g (direct %.3g), %.2f s\n",
+      w.words.compact_reach, w.words.crossing_runs, w.words.max_crossing_mismatch, w.words.canonical_reach,
+      w.words.max_word_length, worst, frames, w.words.group.max_side_mismatch, direct.max_side_mismatch,
+      w.words.group.relation_residual, direct.relation_residual, w.words.seconds);
   EXPECT_LT(worst, 1e-20);
   EXPECT_LT(frames, 1e-18);
   EXPECT_LT(w.words.group.max_side_mismatch, 1e-20);
@@ -94,13 +98,14 @@ TEST(WordGroup, AgreesWithTheDirectLayoutsGroupAtGenusThree) {
   // The geodesic polygon on the direct layout's quad frames and on the words' placement: one
   // polygon up to the conjugation, so the same angles, and both sides paired to quad precision.
   const GeodesicDomain framed = geodesic_domain(p.domain(), direct_layout, direct);
-  const GeodesicDomain placed = geodesic_domain(p.domain(), w.words.canonical_layout, w.words.group, &w.words.placement);
+  const GeodesicDomain placed =
+      geodesic_domain(p.domain(), w.words.canonical_layout, w.words.group, &w.words.placement);
   ASSERT_EQ(framed.interior_angles.size(), placed.interior_angles.size());
   double angles = 0;
   for (std::size_t k = 0; k < framed.interior_angles.size(); ++k)
     angles = std::max(angles, std::abs(framed.interior_angles[k] - placed.interior_angles[k]));
-  std::printf("geodesic domain: sides %.3g (layout frames) / %.3g (words), angles agree to %.3g\n", framed.max_side_mismatch,
-              placed.max_side_mismatch, angles);
+  std::printf("geodesic domain: sides %.3g (layout frames) / %.3g (words), angles agree to %.3g\n",
+              framed.max_side_mismatch, placed.max_side_mismatch, angles);
   EXPECT_LT(framed.max_side_mismatch, 1e-20);
   EXPECT_LT(placed.max_side_mismatch, 1e-20);
   EXPECT_LT(angles, 1e-14);
@@ -119,15 +124,17 @@ TEST(WordGroup, SharedBootMeetsTheTargets) {
   ASSERT_EQ(basis.status, CanonicalBasisStatus::Ok) << basis.reason;
   const Uniformization metric = uniformize(surface.mesh, input_lengths, UniformizationOptions{});
   ASSERT_EQ(metric.mesh_lengths.size(), surface.mesh.edge_count());
-  basis.loops = shorten_loops(basis, refined_hyperbolic_lengths(basis.refined, surface.mesh, metric.mesh_lengths)).loops;
+  basis.loops =
+      shorten_loops(basis, refined_hyperbolic_lengths(basis.refined, surface.mesh, metric.mesh_lengths)).loops;
   const FundamentalDomain domain = fundamental_domain(basis);
   const double before = clock.seconds();
   const WordPipeline w = word_pipeline(surface.mesh, metric, basis, domain);
   ASSERT_TRUE(w.words.ok);
-  std::printf("boot: pipeline %.1f s; compact reach %.2f (%d runs, crossing mismatch %.3g), canonical reach %.2f, words "
-              "up to %g; sides %.3g, relation %.3g, word group %.2f s\n",
-              before, w.words.compact_reach, w.words.crossing_runs, w.words.max_crossing_mismatch, w.words.canonical_reach,
-              w.words.max_word_length, w.words.group.max_side_mismatch, w.words.group.relation_residual, w.words.seconds);
+  std::printf(
+      "boot: pipeline %.1f s; compact reach %.2f (%d runs, crossing mismatch %.3g), canonical reach %.2f, words "
+      "up to %g; sides %.3g, relation %.3g, word group %.2f s\n",
+      before, w.words.compact_reach, w.words.crossing_runs, w.words.max_crossing_mismatch, w.words.canonical_reach,
+      w.words.max_word_length, w.words.group.max_side_mismatch, w.words.group.relation_residual, w.words.seconds);
   EXPECT_LT(w.words.group.max_side_mismatch, 1e-9);
   EXPECT_LT(w.words.group.relation_residual, 1e-9);
 }

@@ -118,8 +118,8 @@ void expect_canonical(const Input& in, const CanonicalBasis& basis) {
       if (err > 1e-6 && worst <= 1e-6) {
         const SurfacePoint& a = r.input_point[m.tail(h)];
         const SurfacePoint& b = r.input_point[m.head(h)];
-        ADD_FAILURE() << "edge " << e << " length " << r.lengths[e] << " vs " << l << "; tail face " << a.face
-                      << " v " << a.input_vertex << " he " << a.input_halfedge << " head face " << b.face << " v "
+        ADD_FAILURE() << "edge " << e << " length " << r.lengths[e] << " vs " << l << "; tail face " << a.face << " v "
+                      << a.input_vertex << " he " << a.input_halfedge << " head face " << b.face << " v "
                       << b.input_vertex << " he " << b.input_halfedge;
       }
       worst = std::max(worst, err);
@@ -276,7 +276,7 @@ TEST(BasisCheck, IntersectionOfGridTorusCircles) {
     return loop;
   };
   const SurfaceLoop u = circle({0, 4, 8, 12, 16, 20, 0});  // id(i, 0) = 4 i
-  const SurfaceLoop v = circle({0, 1, 2, 3, 0});            // id(0, j) = j
+  const SurfaceLoop v = circle({0, 1, 2, 3, 0});           // id(0, j) = j
   EXPECT_EQ(loop_system_defect(m, {u, v}, 0), "");
   const int uv = algebraic_intersection(m, u, v);
   EXPECT_EQ(std::abs(uv), 1);
@@ -290,25 +290,22 @@ TEST(BasisCheck, IntersectionOfGridTorusCircles) {
   EXPECT_EQ(reading.euler_characteristic, 1);
   EXPECT_EQ(reading.boundary_loop_count, 1);
   // The word reads a1 b1 a1^-1 b1^-1 exactly when <a1, b1> = +1.
-  if (uv == 1)
-    EXPECT_EQ(reading.word_string, "a1 b1 a1^-1 b1^-1");
-  else
-    EXPECT_EQ(reading.word_string, "a1 b1^-1 a1^-1 b1");
+  if (uv == 1) EXPECT_EQ(reading.word_string, "a1 b1 a1^-1 b1^-1");
+  else EXPECT_EQ(reading.word_string, "a1 b1^-1 a1^-1 b1");
 }
 
 // ---- Real meshes -------------------------------------------------------------------------
-
 
 TEST(CanonicalBasis, SharedClosedMeshesOfPositiveGenus) {
   const auto dir = test::shared_mesh_dir();
   if (dir.empty()) GTEST_SKIP() << "../shared/data/meshes is absent";
   // Every closed mesh of genus >= 1 listed in the folder's README, up to ~60k faces; the larger
   // ones are SharedLargeClosedMeshes' cases.
-  const std::vector<std::string> files = {
-      "kitten_20k.off", "rocker_arm.off", "bob.obj", "torus.obj", "torus_knot.obj", "dancer.off",
-      "eight.off", "eight_11k.off", "double_torus.obj", "genus2.off", "amphora.off", "vase.off",
-      "joint.off", "cup.off", "3holes.off", "genus3.off", "triple_torus.off", "fertility.off",
-      "fertility_46k.off"};
+  const std::vector<std::string> files = {"kitten_20k.off",   "rocker_arm.off", "bob.obj",          "torus.obj",
+                                          "torus_knot.obj",   "dancer.off",     "eight.off",        "eight_11k.off",
+                                          "double_torus.obj", "genus2.off",     "amphora.off",      "vase.off",
+                                          "joint.off",        "cup.off",        "3holes.off",       "genus3.off",
+                                          "triple_torus.off", "fertility.off",  "fertility_46k.off"};
   // 9handles.off, casting.off and boot.obj (genus 9, 9, 12) are in SharedClosedMeshesOfHighGenus.
   for (const std::string& file : files) {
     SCOPED_TRACE(file);
@@ -346,7 +343,7 @@ TEST(CanonicalBasis, DoublesOfSharedMeshesWithBoundary) {
   // The meshes with boundary up to ~30k faces (doubles up to ~60k); the genus of the double is
   // 2g + b - 1. The larger ones are in DoublesOfLargeSharedMeshes, one case each.
   const std::vector<std::string> files = {"punctured_torus.obj", "eight_hole.off", "lion_head.off",
-                                          "camel_head.off", "cow_head.obj", "demosthenes.obj"};
+                                          "camel_head.off",      "cow_head.obj",   "demosthenes.obj"};
   for (const std::string& file : files) {
     SCOPED_TRACE(file);
     const Input in = double_of(read_mesh((dir / file).string()));
@@ -398,7 +395,8 @@ INSTANTIATE_TEST_SUITE_P(CanonicalBasis, SharedLargeClosedMeshes,
                          testing::Values("kitten.obj", "hand.off", "feline.off", "seahorse.off", "feline_900k.ply"),
                          case_name);
 INSTANTIATE_TEST_SUITE_P(CanonicalBasis, DoublesOfLargeSharedMeshes,
-                         testing::Values("beetle.obj", "bunny_open.obj", "mask.off", "face.obj", "plane_holes.obj", "pizza.obj"),
+                         testing::Values("beetle.obj", "bunny_open.obj", "mask.off", "face.obj", "plane_holes.obj",
+                                         "pizza.obj"),
                          case_name);
 
 // The retry candidates of `structure`: the default first, then farthest-point samples of the

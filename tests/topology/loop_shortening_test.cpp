@@ -39,8 +39,10 @@ TEST(LoopShortening, HyperbolicMetricShortensAndKeepsTheSchema) {
   for (std::size_t i = 0; i < basis.loops.size(); ++i) {
     before += length_in(basis.loops[i], hyperbolic);
     after += length_in(shortened.loops[i], hyperbolic);
-    EXPECT_LE(length_in(shortened.loops[i], hyperbolic), length_in(basis.loops[i], hyperbolic) * (1 + 1e-12)) << basis.names[i];
-    EXPECT_NEAR(shortened.loops[i].length, length_in(shortened.loops[i], basis.refined.lengths), 1e-9 * shortened.loops[i].length);
+    EXPECT_LE(length_in(shortened.loops[i], hyperbolic), length_in(basis.loops[i], hyperbolic) * (1 + 1e-12))
+        << basis.names[i];
+    EXPECT_NEAR(shortened.loops[i].length, length_in(shortened.loops[i], basis.refined.lengths),
+                1e-9 * shortened.loops[i].length);
   }
   EXPECT_NEAR(shortened.total_length_before, before, 1e-9 * before);
   EXPECT_NEAR(shortened.total_length_after, after, 1e-9 * after);

@@ -42,7 +42,8 @@ TEST(RefinedHyperbolicLengths, CarryTheInputsMetricIsometrically) {
   double area = 0;
   for (Index f = 0; f < refined.face_count(); ++f) {
     const Index h0 = refined.face_halfedge(f), h1 = refined.next(h0), h2 = refined.next(h1);
-    const double a = carried[HalfedgeMesh::edge(h0)], b = carried[HalfedgeMesh::edge(h1)], c = carried[HalfedgeMesh::edge(h2)];
+    const double a = carried[HalfedgeMesh::edge(h0)], b = carried[HalfedgeMesh::edge(h1)],
+                 c = carried[HalfedgeMesh::edge(h2)];
     ASSERT_TRUE(a > 0 && b > 0 && c > 0) << "face " << f;
     const std::array<double, 3> angle = corner_angles_from_lengths(a, b, c, Background::Hyperbolic);
     // corner_angles_from_lengths: angle k opposite side k; side a = h0 is opposite tail(h2).
@@ -64,9 +65,11 @@ TEST(RefinedHyperbolicLengths, CarryTheInputsMetricIsometrically) {
   }
   int kept = 0;
   for (Index e = 0; e < refined.edge_count(); ++e) {
-    const SurfacePoint &p = basis.refined.input_point[refined.tail(2 * e)], &q = basis.refined.input_point[refined.head(2 * e)];
+    const SurfacePoint &p = basis.refined.input_point[refined.tail(2 * e)],
+                       &q = basis.refined.input_point[refined.head(2 * e)];
     if (p.input_vertex == kInvalidIndex || q.input_vertex == kInvalidIndex) continue;
-    const auto it = input_edge.find({std::min(p.input_vertex, q.input_vertex), std::max(p.input_vertex, q.input_vertex)});
+    const auto it =
+        input_edge.find({std::min(p.input_vertex, q.input_vertex), std::max(p.input_vertex, q.input_vertex)});
     if (it == input_edge.end()) continue;
     EXPECT_NEAR(carried[e], metric.mesh_lengths[it->second], 1e-12 * metric.mesh_lengths[it->second]);
     ++kept;
@@ -99,12 +102,14 @@ TEST(RefinedHyperbolicLengths, QuadrupleCarryThePolishedMetric) {
   const VertexData<Quad> k = hyperbolic_curvature(basis.refined.mesh, quad);
   double worst_k = 0, worst_relative = 0;
   for (Index v = 0; v < k.size(); ++v) worst_k = std::max(worst_k, double(fabsq(k[v])));
-  for (Index e = 0; e < quad.size(); ++e) worst_relative = std::max(worst_relative, std::abs(double(quad[e]) - rounded[e]) / rounded[e]);
+  for (Index e = 0; e < quad.size(); ++e)
+    worst_relative = std::max(worst_relative, std::abs(double(quad[e]) - rounded[e]) / rounded[e]);
   EXPECT_LT(worst_k, 1e-24);
   // The double refined lengths round to ~1e-16 / l relative (observed 1.5e-14; slivers of the
   // refinement can be 1e-4 long) and the flow moved them by ~1e-14.
   EXPECT_LT(worst_relative, 1e-11);
-  std::printf("refined: max |K| %.3g, largest relative difference from the double lengths %.3g\n", worst_k, worst_relative);
+  std::printf("refined: max |K| %.3g, largest relative difference from the double lengths %.3g\n", worst_k,
+              worst_relative);
 }
 
 }  // namespace

@@ -49,7 +49,15 @@ struct NumTraits<__float128> {
   using NonInteger = __float128;
   using Literal = __float128;
   using Nested = __float128;
-  enum { IsComplex = 0, IsInteger = 0, IsSigned = 1, RequireInitialization = 0, ReadCost = 2, AddCost = 8, MulCost = 16 };
+  enum {
+    IsComplex = 0,
+    IsInteger = 0,
+    IsSigned = 1,
+    RequireInitialization = 0,
+    ReadCost = 2,
+    AddCost = 8,
+    MulCost = 16
+  };
   static Real epsilon() { return Real(1.925929944387236e-34); }
   static Real dummy_precision() { return Real(1e-30); }
   static Real highest() { return Real(std::numeric_limits<double>::max()); }

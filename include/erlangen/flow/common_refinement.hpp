@@ -73,11 +73,11 @@ struct CommonRefinement {
   EdgeData<double> input_lengths;  // the input's (Euclidean) metric, for the basis's searches
   Index input_vertices = 0;
   std::vector<RefinementCrossing> crossings;
-  std::vector<Index> input_face;  // per refinement face: the input face it lies in
-  std::vector<Index> final_face;  // per refinement face: the T' face it lies in
-  Index pieces = 0;               // polygons of the refinement before the fans
-  Index coincident_edges = 0;     // input edges that are T' edges
-  Index longest_route = 0;        // most crossings on one input edge
+  std::vector<Index> input_face;   // per refinement face: the input face it lies in
+  std::vector<Index> final_face;   // per refinement face: the T' face it lies in
+  Index pieces = 0;                // polygons of the refinement before the fans
+  Index coincident_edges = 0;      // input edges that are T' edges
+  Index longest_route = 0;         // most crossings on one input edge
   double max_curvature_error = 0;  // max |2 pi - angle sum| over the refinement's interior vertices
   double area = 0;                 // of the refinement with `lengths`
   // Relative difference of a refinement edge's length measured in its two triangles' frames

@@ -27,8 +27,8 @@ struct ConformalAccuracy {
 };
 
 // `input_lengths` are Euclidean on `input`: its own lengths for a fixed triangulation, its
-// intrinsic Delaunay class (delaunay_class_lengths) for a flow with flips, which runs in that class; `final_lengths` in `background` on `final_mesh`, which
-// is `input` or a flipped copy of it (same edge indices, flip_edge keeps them).
+// intrinsic Delaunay class (delaunay_class_lengths) for a flow with flips, which runs in that class; `final_lengths` in
+// `background` on `final_mesh`, which is `input` or a flipped copy of it (same edge indices, flip_edge keeps them).
 ConformalAccuracy conformal_accuracy(const HalfedgeMesh& input, const EdgeData<double>& input_lengths,
                                      const HalfedgeMesh& final_mesh, const EdgeData<double>& final_lengths,
                                      Background background);

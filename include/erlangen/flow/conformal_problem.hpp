@@ -31,7 +31,8 @@ class ConformalMetricProblem {
   // Lengths of every edge at u.
   virtual EdgeData<double> lengths(const Eigen::VectorXd& u) const = 0;
   // d l_e / d u at the tail and at the head of halfedge 2e, given l = lengths(u).
-  virtual std::array<double, 2> length_derivatives(const Eigen::VectorXd& u, const EdgeData<double>& l, Index e) const = 0;
+  virtual std::array<double, 2> length_derivatives(const Eigen::VectorXd& u, const EdgeData<double>& l,
+                                                   Index e) const = 0;
   // u lies in the scheme's domain and every triangle is valid.
   virtual bool valid(const Eigen::VectorXd& u) const;
   // Schemes whose triangulation follows u (vertex scaling with intrinsic Delaunay flips) change

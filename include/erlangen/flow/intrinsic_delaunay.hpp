@@ -92,7 +92,7 @@ DelaunayFlips make_delaunay(HalfedgeMesh& mesh, EdgeData<double>& lambda, const 
 struct DelaunayClass {
   EdgeData<double> log_lengths;  // lambda* on T's edges
   Index geodesic_flips = 0;      // flips from T to D (0 for an intrinsically Delaunay input)
-  bool valid = true;  // false when a triangle of lambda is not Euclidean: log_lengths is lambda
+  bool valid = true;             // false when a triangle of lambda is not Euclidean: log_lengths is lambda
 };
 DelaunayClass delaunay_class_log_lengths(const HalfedgeMesh& mesh, const EdgeData<double>& lambda,
                                          double tolerance = 1e-12);

@@ -34,10 +34,10 @@ struct QuadFlatMetricOptions {
 };
 
 struct QuadFlatMetric {
-  EdgeData<Quad> length;              // per edge: l_e e^{(w_i + w_j) / 2}
-  double initial_max_curvature = 0;   // max |K| over the free vertices of the given metric, in quad
-  double max_curvature = 0;           // the same after the steps
-  double max_correction = 0;          // max |w_v|: how far the given metric was from flat
+  EdgeData<Quad> length;             // per edge: l_e e^{(w_i + w_j) / 2}
+  double initial_max_curvature = 0;  // max |K| over the free vertices of the given metric, in quad
+  double max_curvature = 0;          // the same after the steps
+  double max_correction = 0;         // max |w_v|: how far the given metric was from flat
   int steps = 0;
 };
 
@@ -48,6 +48,7 @@ struct QuadFlatMetric {
 // themselves are taken as exact: rounding them to double perturbs the metric's conformal class
 // by 1e-16, far below what the flow resolves.
 QuadFlatMetric polish_flat_metric_in_quad(const HalfedgeMesh& mesh, const EdgeData<double>& lengths,
-                                          const std::vector<Index>& fixed_vertices, const QuadFlatMetricOptions& options = {});
+                                          const std::vector<Index>& fixed_vertices,
+                                          const QuadFlatMetricOptions& options = {});
 
 }  // namespace erlangen

@@ -30,13 +30,13 @@ struct QuadPolishOptions {
 };
 
 struct QuadPolishedMetric {
-  EdgeData<Quad> lengths;            // hyperbolic, on the given mesh's edges
-  bool converged = false;            // max |K| reached the tolerance
-  std::string reason;                // when not
-  int steps = 0;                     // Newton steps kept
-  double max_curvature_before = 0;   // max |K| of the double lengths, evaluated in quadruple precision
+  EdgeData<Quad> lengths;           // hyperbolic, on the given mesh's edges
+  bool converged = false;           // max |K| reached the tolerance
+  std::string reason;               // when not
+  int steps = 0;                    // Newton steps kept
+  double max_curvature_before = 0;  // max |K| of the double lengths, evaluated in quadruple precision
   double max_curvature_after = 0;
-  double max_relative_change = 0;    // max over edges of |l_quad - l_double| / l_double
+  double max_relative_change = 0;  // max over edges of |l_quad - l_double| / l_double
   double seconds = 0;
   Outcome outcome() const;  // Ok when converged, or NotConverged with "quadruple-precision polish: REASON"
 };

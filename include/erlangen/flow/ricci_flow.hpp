@@ -86,14 +86,14 @@ struct FlowResult {
   FlowMethod method = FlowMethod::Newton;
   VertexData<double> u;
   VertexData<double> radius;
-  EdgeData<double> lengths;       // the uniformization metric
-  VertexData<double> curvature;   // at the final iterate (also at fixed vertices)
+  EdgeData<double> lengths;      // the uniformization metric
+  VertexData<double> curvature;  // at the final iterate (also at fixed vertices)
   std::vector<FlowIterate> history;
   double max_curvature_error = 0;  // over the free vertices
-  double total_area = 0;          // in the background's geometry
+  double total_area = 0;           // in the background's geometry
   double seconds = 0;
   int iterations = 0;
-  std::string linear_solver;      // Newton: the Cholesky backend
+  std::string linear_solver;  // Newton: the Cholesky backend
   // Vertex scaling with intrinsic Delaunay flips: the flips made, and the triangulation `lengths`
   // and `curvature` live on when it differs from the input's (edge indices kept, connectivity not).
   Index flips = 0;
@@ -127,7 +127,7 @@ FlowResult circle_packing_flow(const HalfedgeMesh& mesh, const CirclePacking& pa
 
 // The vertex-scaling scheme (vertex_scaling.hpp) from the Euclidean input lengths, with intrinsic
 // Delaunay flips unless `delaunay_flips` is false (the fixed triangulation, for comparison).
-FlowResult vertex_scaling_flow(const HalfedgeMesh& mesh, const EdgeData<double>& euclidean_lengths, Background background,
-                               const FlowOptions& options, bool delaunay_flips = true);
+FlowResult vertex_scaling_flow(const HalfedgeMesh& mesh, const EdgeData<double>& euclidean_lengths,
+                               Background background, const FlowOptions& options, bool delaunay_flips = true);
 
 }  // namespace erlangen

@@ -110,7 +110,7 @@ struct SphereRefinement {
   // The closed refinement of the sphere: vertices [0, V) are the input's (the puncture included),
   // V + k is disk.crossings[k]; faces: the disk refinement's, then the star of the puncture.
   HalfedgeMesh mesh;
-  std::vector<Vec3> positions;   // on the unit sphere, with SphericalUniformization::positions' map
+  std::vector<Vec3> positions;    // on the unit sphere, with SphericalUniformization::positions' map
   std::vector<Index> input_face;  // per face of `mesh`: the input face it lies in
   std::vector<Index> final_face;  // per face: its T' face of the disk, kInvalidIndex in the star
   Index inverted_pieces = 0;      // faces of `mesh` facing the centre (the test of inverted_faces)
@@ -119,7 +119,7 @@ struct SphereRefinement {
   // edge's true curve.
   Index subdivided_pieces = 0;
   int subdivision_rounds = 0;
-  double seconds = 0;             // tracking, geometry, placement and orientation test
+  double seconds = 0;  // tracking, geometry, placement and orientation test
 };
 
 struct SphericalUniformization {
@@ -131,11 +131,11 @@ struct SphericalUniformization {
   // of them on a tie); earlier_punctures_failure lists every attempt but the last.
   int puncture_attempts = 1;
   std::string earlier_punctures_failure;
-  Index link_vertices = 0;   // the Dirichlet boundary of the punctured disk
+  Index link_vertices = 0;  // the Dirichlet boundary of the punctured disk
   // Without positions: the weight t of the fast-marching inversion in the flow's start (1 when it
   // was valid as it is, less when it had to be pulled towards the input metric; see the .cpp).
   double start_blend = 1;
-  FlowResult flow;           // on the punctured disk (its vertices: every vertex but the puncture, in order)
+  FlowResult flow;  // on the punctured disk (its vertices: every vertex but the puncture, in order)
   // The flow that gave `flow` flipped edges (flow.flips of them, flow.triangulation is T').
   bool delaunay_flips = false;
   // WhenBlocked, when the fixed flow failed first: why (empty otherwise).
@@ -166,18 +166,18 @@ struct SphericalUniformization {
   // straight_inverted_faces > 0), with the option on; used when valid (refinement_used).
   std::optional<SphereRefinement> refinement;
   bool refinement_used = false;
-  std::vector<Vec3> positions;      // per vertex, on the unit sphere, centred
-  EdgeData<double> image_lengths;   // chord lengths of `positions`
-  Vec3 centroid = Vec3::Zero();     // input-vertex-area weighted centroid of `positions`
+  std::vector<Vec3> positions;     // per vertex, on the unit sphere, centred
+  EdgeData<double> image_lengths;  // chord lengths of `positions`
+  Vec3 centroid = Vec3::Zero();    // input-vertex-area weighted centroid of `positions`
   int centering_iterations = 0;
   bool centered = false;
-  AngleDistortion angle_distortion;       // input corners vs the image's (chord) triangles
+  AngleDistortion angle_distortion;  // input corners vs the image's (chord) triangles
   // Over the input's edges whose two triangles are triangles of T' (or at p): 0 up to rounding,
   // the image is in the input's conformal class there (with flips: the class of its intrinsic
   // Delaunay triangulation, intrinsic_delaunay.hpp). Every edge without flips.
   double max_log_cross_ratio_error = 0;
-  Index cross_ratio_edges = 0;            // the edges compared
-  std::string reason;  // why it failed, when it did
+  Index cross_ratio_edges = 0;  // the edges compared
+  std::string reason;           // why it failed, when it did
   bool converged() const {
     return flow.converged() && centered && (delaunay_flips || (flipped_layout_faces == 0 && inverted_faces == 0));
   }

@@ -21,10 +21,10 @@
 namespace erlangen {
 
 struct StraightenedMetric {
-  EdgeData<double> lengths;   // on the input's edges
-  Index flips = 0;            // flips replayed
-  Index moved_edges = 0;      // input edges whose path is no longer the edge itself
-  Index longest_path = 0;     // most final-triangulation edges on one input edge's path
+  EdgeData<double> lengths;        // on the input's edges
+  Index flips = 0;                 // flips replayed
+  Index moved_edges = 0;           // input edges whose path is no longer the edge itself
+  Index longest_path = 0;          // most final-triangulation edges on one input edge's path
   double max_curvature_error = 0;  // max |K| (radians) of the input with `lengths`
   double area = 0;                 // of the input's triangles with `lengths`
   // Input faces whose geodesic triangle is folded over (negatively oriented in the developed

@@ -17,8 +17,8 @@
 namespace erlangen {
 
 enum class ConformalScheme {
-  CirclePacking,  // the paper's: radii with fixed intersection angles fitted to the input
-  VertexScaling,  // discrete conformal equivalence, exact for the input, intrinsic Delaunay flips
+  CirclePacking,       // the paper's: radii with fixed intersection angles fitted to the input
+  VertexScaling,       // discrete conformal equivalence, exact for the input, intrinsic Delaunay flips
   VertexScalingFixed,  // the same on the input's fixed triangulation (may fail: degenerate triangles)
 };
 // "circle-packing", "vertex-scaling", "vertex-scaling-fixed"
@@ -41,25 +41,25 @@ struct UniformizationOptions {
 
 // How well the double's metric restricts to the original half.
 struct DoubleCoverReport {
-  int genus = 0;                       // of the double: 2g + b - 1
-  Index original_faces = 0;            // faces [0, original_faces) of the double are the input
-  double mirror_symmetry_error = 0;    // max relative difference of an edge's two copies
+  int genus = 0;                           // of the double: 2g + b - 1
+  Index original_faces = 0;                // faces [0, original_faces) of the double are the input
+  double mirror_symmetry_error = 0;        // max relative difference of an edge's two copies
   double boundary_geodesic_curvature = 0;  // max |pi - angle sum| over the input's boundary vertices
 };
 
 struct Uniformization {
   Background background = Background::Hyperbolic;
-  HalfedgeMesh mesh;                // the closed surface the flow ran on: the input or its double
-  EdgeData<double> input_lengths;   // on `mesh`, divided by length_scale
+  HalfedgeMesh mesh;               // the closed surface the flow ran on: the input or its double
+  EdgeData<double> input_lengths;  // on `mesh`, divided by length_scale
   // The given lengths were divided by this power of two (normalizing_length_scale(): 1 unless
   // their median lies beyond 2^+-32), and every Euclidean length and area here is in its units.
   double length_scale = 1;
-  int genus = 0;                    // of `mesh`
+  int genus = 0;  // of `mesh`
   std::optional<DoubleCover> double_cover;
   std::optional<DoubleCoverReport> double_report;
   ConformalScheme scheme = ConformalScheme::VertexScaling;
-  CirclePacking packing;  // circle-packing scheme only
-  FlowResult flow;  // with flips, its lengths live on flow.triangulation
+  CirclePacking packing;       // circle-packing scheme only
+  FlowResult flow;             // with flips, its lengths live on flow.triangulation
   ConformalAccuracy accuracy;  // of flow's metric against input_lengths, on `mesh`
   // With flips (a converged flow whose triangulation changed): the metric brought back to
   // `mesh`'s own edges by their geodesics (straightened_metric.hpp), and whether that is valid.

@@ -38,7 +38,7 @@ struct MobiusCentering {
   // of the sphere, where double coordinates keep only ~1e-5 of the edges (core/quad.hpp).
   std::vector<QuadPoint> quad_points;
   MobiusBoost map = MobiusBoost::Identity();  // the points' map: quad_points = map (input)
-  Vec3 centroid = Vec3::Zero();  // weighted centroid of `points` (|centroid| <= tolerance when converged)
+  Vec3 centroid = Vec3::Zero();               // weighted centroid of `points` (|centroid| <= tolerance when converged)
   int iterations = 0;
   bool converged = false;
 };

@@ -59,10 +59,10 @@ PoincarePoint geodesic_point(const PoincarePoint& p, const PoincarePoint& q, dou
 // orthogonal to the unit circle (|center|² = radius² + 1).
 struct Geodesic {
   bool is_diameter = false;
-  Complex center;        // circle: its center (|center| > 1); diameter: 0
-  double radius = 0;     // circle: its radius; diameter: 0
-  Complex ideal_start;   // the ideal endpoint beyond p (|·| = 1)
-  Complex ideal_end;     // the ideal endpoint beyond q
+  Complex center;       // circle: its center (|center| > 1); diameter: 0
+  double radius = 0;    // circle: its radius; diameter: 0
+  Complex ideal_start;  // the ideal endpoint beyond p (|·| = 1)
+  Complex ideal_end;    // the ideal endpoint beyond q
 };
 Geodesic geodesic_through(const PoincarePoint& p, const PoincarePoint& q, double collinear_tolerance = 1e-12);
 

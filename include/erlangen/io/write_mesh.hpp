@@ -29,16 +29,14 @@ enum class PlyEncoding { BinaryLittleEndian, Ascii };
 // Attributes a format cannot store are not written (OBJ: colours; OFF: everything but the mesh).
 // Text output prints doubles in the shortest form that reads back bitwise equal.
 // Each throws InputError when the file cannot be written or the attributes do not match the mesh.
-void write_obj(const std::string& path, const std::vector<Vec3>& positions,
-               const std::vector<Triangle>& triangles, const MeshAttributes& attributes = {});
-void write_ply(const std::string& path, const std::vector<Vec3>& positions,
-               const std::vector<Triangle>& triangles, const MeshAttributes& attributes = {},
-               PlyEncoding encoding = PlyEncoding::BinaryLittleEndian);
-void write_off(const std::string& path, const std::vector<Vec3>& positions,
-               const std::vector<Triangle>& triangles);
+void write_obj(const std::string& path, const std::vector<Vec3>& positions, const std::vector<Triangle>& triangles,
+               const MeshAttributes& attributes = {});
+void write_ply(const std::string& path, const std::vector<Vec3>& positions, const std::vector<Triangle>& triangles,
+               const MeshAttributes& attributes = {}, PlyEncoding encoding = PlyEncoding::BinaryLittleEndian);
+void write_off(const std::string& path, const std::vector<Vec3>& positions, const std::vector<Triangle>& triangles);
 
 // Dispatches on the extension (.obj .ply .off).
-void write_mesh(const std::string& path, const std::vector<Vec3>& positions,
-                const std::vector<Triangle>& triangles, const MeshAttributes& attributes = {});
+void write_mesh(const std::string& path, const std::vector<Vec3>& positions, const std::vector<Triangle>& triangles,
+                const MeshAttributes& attributes = {});
 
 }  // namespace erlangen

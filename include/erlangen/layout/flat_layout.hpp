@@ -53,7 +53,8 @@ struct FlatDevelopment {
 // `length(h)` as for layout_flat_disk, in Real (a metric polished in quad keeps its last digits).
 // Instantiated for double, long double and Quad.
 template <typename Real>
-FlatDevelopment<Real> develop_flat_disk(const HalfedgeMesh& disk, const std::function<Real(Index)>& length, Index root_face);
+FlatDevelopment<Real> develop_flat_disk(const HalfedgeMesh& disk, const std::function<Real(Index)>& length,
+                                        Index root_face);
 
 using QuadPoint2 = PlanarPoint<Quad>;
 using QuadFlatLayout = FlatDevelopment<Quad>;

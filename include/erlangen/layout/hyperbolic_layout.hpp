@@ -30,7 +30,7 @@ HyperboloidPoint poincare_to_hyperboloid(std::complex<double> z);
 double hyperbolic_distance(const HyperboloidPoint& a, const HyperboloidPoint& b);
 
 struct HyperbolicLayout {
-  std::vector<HyperboloidPoint> hyperboloid;  // per disk vertex
+  std::vector<HyperboloidPoint> hyperboloid;   // per disk vertex
   std::vector<std::complex<double>> poincare;  // per disk vertex
   // Per interior halfedge h: the frame with tail(h) at the origin and head(h) on the positive x
   // axis, face(h) on the left (upper half plane). Kept in quadruple precision: side maps are

@@ -49,9 +49,7 @@ class HalfedgeMesh {
   Index head(Index h) const { return halfedge_vertex_[twin(h)]; }
   Index face(Index h) const { return halfedge_face_[h]; }
   bool is_boundary_halfedge(Index h) const { return halfedge_face_[h] == kInvalidIndex; }
-  bool is_boundary_edge(Index e) const {
-    return is_boundary_halfedge(2 * e) || is_boundary_halfedge(2 * e + 1);
-  }
+  bool is_boundary_edge(Index e) const { return is_boundary_halfedge(2 * e) || is_boundary_halfedge(2 * e + 1); }
 
   // An outgoing halfedge of v. For a boundary vertex it is the interior halfedge that follows
   // the boundary in counter-clockwise order, so rotating with next_outgoing() visits every corner
@@ -61,9 +59,7 @@ class HalfedgeMesh {
   // inverse. Around a boundary vertex the cycle also visits its outgoing boundary halfedge.
   Index next_outgoing(Index h) const { return twin(prev(h)); }
   Index prev_outgoing(Index h) const { return next(twin(h)); }
-  bool is_boundary_vertex(Index v) const {
-    return is_boundary_halfedge(prev_outgoing(vertex_halfedge_[v]));
-  }
+  bool is_boundary_vertex(Index v) const { return is_boundary_halfedge(prev_outgoing(vertex_halfedge_[v])); }
   Index degree(Index v) const;
 
   Index face_halfedge(Index f) const { return face_halfedge_[f]; }

@@ -41,9 +41,13 @@ struct ElementData {
   auto end() const { return values.end(); }
 };
 
-template <typename T> using VertexData = ElementData<ElementKind::Vertex, T>;
-template <typename T> using EdgeData = ElementData<ElementKind::Edge, T>;
-template <typename T> using FaceData = ElementData<ElementKind::Face, T>;
-template <typename T> using HalfedgeData = ElementData<ElementKind::Halfedge, T>;
+template <typename T>
+using VertexData = ElementData<ElementKind::Vertex, T>;
+template <typename T>
+using EdgeData = ElementData<ElementKind::Edge, T>;
+template <typename T>
+using FaceData = ElementData<ElementKind::Face, T>;
+template <typename T>
+using HalfedgeData = ElementData<ElementKind::Halfedge, T>;
 
 }  // namespace erlangen

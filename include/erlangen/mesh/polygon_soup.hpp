@@ -25,7 +25,7 @@ struct PolygonSoup {
   // of that polygon in a text file (0 for binary files). Used to name faces in messages.
   std::vector<Index> triangle_polygon;
   std::vector<long> triangle_line;
-  Index polygon_count = 0;          // faces as stored in the file
+  Index polygon_count = 0;  // faces as stored in the file
   std::vector<std::string> warnings;
 
   // "face 12 (line 40)" or "face 12" when the line is unknown; names a triangle in messages by the

@@ -28,9 +28,9 @@ SurfaceBuildOptions component_choice_from_string(const std::string& text);
 struct Surface {
   std::string source;
   HalfedgeMesh mesh;
-  std::vector<Vec3> positions;       // per mesh vertex
-  std::vector<Index> input_vertex;   // mesh vertex -> vertex of the file
-  std::vector<Index> input_triangle; // mesh face -> triangle of the PolygonSoup
+  std::vector<Vec3> positions;        // per mesh vertex
+  std::vector<Index> input_vertex;    // mesh vertex -> vertex of the file
+  std::vector<Index> input_triangle;  // mesh face -> triangle of the PolygonSoup
   std::vector<std::string> warnings;
 };
 

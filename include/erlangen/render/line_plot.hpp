@@ -23,10 +23,10 @@ enum class LegendPlacement { Best, TopRight, TopLeft, BottomLeft, BottomRight, N
 
 struct PlotOptions {
   std::string title, x_label, y_label;
-  bool log_y = false;  // non-positive y values are skipped (the line breaks there)
-  bool log_x = false;  // likewise for x
-  int width = 900, height = 600;  // pixels
-  bool grid = true;               // light lines at the major ticks
+  bool log_y = false;                              // non-positive y values are skipped (the line breaks there)
+  bool log_x = false;                              // likewise for x
+  int width = 900, height = 600;                   // pixels
+  bool grid = true;                                // light lines at the major ticks
   LegendPlacement legend = LegendPlacement::Best;  // Best: the corner covering the fewest points
 };
 

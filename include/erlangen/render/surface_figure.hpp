@@ -27,7 +27,8 @@ struct SurfaceFigureOptions {
 // `positions`: per vertex of `mesh`; `loops` on `mesh`, named by `names` (drawn in
 // categorical_color(i) and labelled, with a legend); `base_vertex` marked.
 // \throw std::invalid_argument when positions do not fit the mesh or names the loops.
-Scene surface_figure(const HalfedgeMesh& mesh, const std::vector<Vec3>& positions, const std::vector<SurfaceLoop>& loops,
-                     const std::vector<std::string>& names, Index base_vertex, const SurfaceFigureOptions& options = {});
+Scene surface_figure(const HalfedgeMesh& mesh, const std::vector<Vec3>& positions,
+                     const std::vector<SurfaceLoop>& loops, const std::vector<std::string>& names, Index base_vertex,
+                     const SurfaceFigureOptions& options = {});
 
 }  // namespace erlangen::render

@@ -40,11 +40,11 @@ struct AffineChart {
 };
 
 struct AffineTransition {
-  int from = 0, to = 0;                   // chart indices
+  int from = 0, to = 0;                    // chart indices
   std::array<long long, 2> lattice{0, 0};  // (m, n): the translation m w1 + n w2
-  Eigen::Matrix3d matrix;                 // coordinate_to = matrix * coordinate_from (z = 1)
+  Eigen::Matrix3d matrix;                  // coordinate_to = matrix * coordinate_from (z = 1)
   Index shared_vertices = 0;
-  double max_residual = 0;                // relative to |w1|
+  double max_residual = 0;  // relative to |w1|
 };
 
 struct AffineAtlas {
@@ -53,14 +53,16 @@ struct AffineAtlas {
   double max_transition_residual = 0;  // max over transitions, relative to |w1|
   Index uncovered_faces = 0;           // surface faces in no chart (0 for a valid atlas)
   Index first_uncovered_face = kInvalidIndex;
-  Index folded_faces = 0;              // sum over charts of their folded faces (0 for a valid atlas)
+  Index folded_faces = 0;  // sum over charts of their folded faces (0 for a valid atlas)
   Index first_folded_face = kInvalidIndex;
   // Ok when no face is uncovered or folded, otherwise PrecisionLost naming the counts.
   Outcome outcome() const;
 };
 
 // `position` per disk vertex (a flat development of the domain) and the lattice computed from it.
-AffineAtlas affine_atlas(const FundamentalDomain& domain, const std::vector<Eigen::Vector2d>& position, const FlatLattice& lattice);
-AffineAtlas affine_atlas(const FundamentalDomain& domain, const std::vector<QuadPoint2>& position, const FlatLattice& lattice);
+AffineAtlas affine_atlas(const FundamentalDomain& domain, const std::vector<Eigen::Vector2d>& position,
+                         const FlatLattice& lattice);
+AffineAtlas affine_atlas(const FundamentalDomain& domain, const std::vector<QuadPoint2>& position,
+                         const FlatLattice& lattice);
 
 }  // namespace erlangen

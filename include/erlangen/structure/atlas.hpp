@@ -36,9 +36,9 @@ namespace erlangen {
 
 struct AtlasChart {
   std::string name;
-  std::vector<Index> faces;        // faces of the refined surface (= faces of the domain's disk)
-  std::vector<GroupWord> face_words;  // per face: the placement, coordinates = origin^-1 eta(word) layout
-  std::vector<Index> vertices;     // vertices of the refined surface, ascending
+  std::vector<Index> faces;                   // faces of the refined surface (= faces of the domain's disk)
+  std::vector<GroupWord> face_words;          // per face: the placement, coordinates = origin^-1 eta(word) layout
+  std::vector<Index> vertices;                // vertices of the refined surface, ascending
   std::vector<HyperboloidPoint> coordinates;  // per entry of `vertices`
   // Where the chart's coordinates are centred, in the layout's: the layout's frame of the first
   // halfedge of the chart's first face, and the identity for "interior" (which is the layout).
@@ -68,12 +68,12 @@ struct AtlasTransition {
   // generators (which cancels from ~e^(2 reach) per letter at genus >= 5); the one with the
   // smaller residual is kept (see atlas.cpp).
   Eigen::Matrix3d map;
-  QuadFrame quad_map;               // the same in quadruple precision (what the residuals use)
+  QuadFrame quad_map;  // the same in quadruple precision (what the residuals use)
   std::size_t shared_faces = 0;
   std::size_t shared_vertices = 0;  // the vertices of the shared faces, every one checked
   // Both on the charts' quadruple-precision coordinates (`coordinates` are their rounding):
-  double residual = 0;              // max hyperbolic distance between map * z_from and z_to
-  double klein_residual = 0;        // max Euclidean distance of the dehomogenized Klein points
+  double residual = 0;        // max hyperbolic distance between map * z_from and z_to
+  double klein_residual = 0;  // max Euclidean distance of the dehomogenized Klein points
 };
 
 struct HyperbolicAtlas {

@@ -33,7 +33,7 @@ struct ModularReduction {
 ModularReduction reduce_modulus(std::complex<double> tau);
 
 struct FlatLattice {
-  std::vector<std::string> names;          // a1, b1
+  std::vector<std::string> names;  // a1, b1
   // Per side of the domain: T_X as the rigid motion fitted to the side's vertices and its
   // partner's (least squares, rounded to double), and its translation part as a pure translation
   // (the difference of the two sides' centres of mass), in the precision of the positions given
@@ -49,8 +49,8 @@ struct FlatLattice {
   std::complex<double> w1, w2;
   QuadPoint2 exact_w1 = QuadPoint2::Zero(), exact_w2 = QuadPoint2::Zero();
   bool w2_negated = false;
-  std::complex<double> tau;   // w2 / w1
-  ModularReduction reduced;   // of tau; the reduced periods are c w2 + d w1 and a w2 + b w1
+  std::complex<double> tau;  // w2 / w1
+  ModularReduction reduced;  // of tau; the reduced periods are c w2 + d w1 and a w2 + b w1
 };
 
 // Precondition: a genus-1 domain (four sides a1 b1 a1^-1 b1^-1) and its flat development

@@ -37,7 +37,7 @@ struct WordPlacement;  // word_group.hpp
 //   - with `placement` (the word path's, word_group.hpp), the corners' factored SU(1,1) frames,
 //     corner k seen from corner j as (w_j k_j)^-1 (w_k k_k), for reaches beyond that.
 // `corners` stay the layout's (double) points, for figures.
-GeodesicDomain geodesic_domain(const FundamentalDomain& domain, const HyperbolicLayout& layout, const FuchsianGroup& group,
-                               const WordPlacement* placement = nullptr);
+GeodesicDomain geodesic_domain(const FundamentalDomain& domain, const HyperbolicLayout& layout,
+                               const FuchsianGroup& group, const WordPlacement* placement = nullptr);
 
 }  // namespace erlangen

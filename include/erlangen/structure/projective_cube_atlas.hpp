@@ -18,12 +18,12 @@
 namespace erlangen {
 
 struct CubeChart {
-  std::string name;           // "+x", "-x", "+y", "-y", "+z", "-z"
-  Vec3 axis = Vec3::Zero();   // e
+  std::string name;                                          // "+x", "-x", "+y", "-y", "+z", "-z"
+  Vec3 axis = Vec3::Zero();                                  // e
   Eigen::Matrix3d projection = Eigen::Matrix3d::Identity();  // P = [t1; t2; e]
-  std::vector<Index> faces;   // the faces this chart covers
-  Index vertex_count = 0;     // vertices of those faces
-  Index flipped_faces = 0;    // faces whose projection is clockwise (0: locally injective)
+  std::vector<Index> faces;                                  // the faces this chart covers
+  Index vertex_count = 0;                                    // vertices of those faces
+  Index flipped_faces = 0;  // faces whose projection is clockwise (0: locally injective)
 };
 
 struct ChartTransition {
@@ -36,7 +36,7 @@ struct ChartTransition {
 
 struct ProjectiveCubeAtlas {
   std::array<CubeChart, 6> charts;
-  FaceData<int> face_chart;  // which chart covers each face
+  FaceData<int> face_chart;                  // which chart covers each face
   std::vector<ChartTransition> transitions;  // every pair of charts sharing a vertex, from < to
   double max_transition_residual = 0;
 };

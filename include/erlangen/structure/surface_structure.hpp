@@ -59,7 +59,7 @@ enum class QuadPrecision {
   WhenNeeded,
   Always,
 };
-const char* quad_precision_name(QuadPrecision);  // "when-needed", "always"
+const char* quad_precision_name(QuadPrecision);                   // "when-needed", "always"
 QuadPrecision quad_precision_from_name(const std::string& name);  // throws InputError
 
 // Where the Fuchsian group (genus >= 2) comes from.
@@ -70,7 +70,7 @@ enum class GroupPath {
   Words,   // from the words always (with the quadruple-precision metric)
   Direct,  // from the developed domain only; other base points are tried when it misses
 };
-const char* group_path_name(GroupPath);  // "when-needed", "words", "direct"
+const char* group_path_name(GroupPath);                   // "when-needed", "words", "direct"
 GroupPath group_path_from_name(const std::string& name);  // throws InputError
 
 struct StructureOptions {
@@ -127,14 +127,14 @@ struct WordGroupReport {
 };
 
 struct HyperbolicStructure {
-  CanonicalBasis basis;            // on the closed mesh, refined; loops shortened in the metric
+  CanonicalBasis basis;              // on the closed mesh, refined; loops shortened in the metric
   EdgeData<double> refined_lengths;  // the hyperbolic metric on basis.refined.mesh
   LoopShortening shortening;
   FundamentalDomain domain;
   HyperbolicLayout layout;
   FuchsianGroup group;
-  double reach = 0;           // the domain's largest distance from its centre
-  bool quad_lengths = false;  // laid out from the metric polished in quadruple precision
+  double reach = 0;                               // the domain's largest distance from its centre
+  bool quad_lengths = false;                      // laid out from the metric polished in quadruple precision
   std::optional<QuadPolishedMetric> quad_polish;  // its lengths released once laid out
   std::optional<WordGroupReport> word_group;
   std::optional<WordPlacement> placement;  // when the group came as words
@@ -174,7 +174,7 @@ struct FlatStructure {
 
 // A boundary curve of the input on its spherical double (genus 0).
 struct SphereBoundaryCurve {
-  std::vector<Index> vertices;  // of the double, in order
+  std::vector<Index> vertices;       // of the double, in order
   Vec3 plane_normal = Vec3::Zero();  // of the great circle it lies on, towards the original half
   double max_distance_from_great_circle = 0;
   Index original_faces_on_normal_side = 0;
@@ -197,7 +197,9 @@ struct SphericalStructure {
   // The mesh the atlas and the figure use: the common refinement when the map's straight drawing
   // folds (map.refinement_used), else `closed`; and its vertices on the sphere.
   const HalfedgeMesh& drawn_mesh() const { return map.refinement_used ? map.refinement->mesh : closed; }
-  const std::vector<Vec3>& drawn_positions() const { return map.refinement_used ? map.refinement->positions : map.positions; }
+  const std::vector<Vec3>& drawn_positions() const {
+    return map.refinement_used ? map.refinement->positions : map.positions;
+  }
   // The face of the input (or its double) a face of `closed` lies in.
   Index unsubdivided_face(Index f) const { return face_origin.empty() ? f : face_origin[std::size_t(f)]; }
 };

@@ -26,7 +26,7 @@ namespace erlangen {
 
 // The domain's image under a group element.
 struct CoverTile {
-  QuadSu11 element;     // the group element, as computed (quadruple precision)
+  QuadSu11 element;  // the group element, as computed (quadruple precision)
   // The same as a Lorentz matrix rounded to double: right for points near the centre only
   // (its entries reach e^d for an element moving the centre by d).
   Eigen::Matrix3d map;
@@ -34,14 +34,14 @@ struct CoverTile {
   // the first letter acting first, so the letter that led from a tile of the previous layer to
   // this one comes first (word_string() prints it).
   GroupWord word;
-  int layer = 0;        // word length
+  int layer = 0;  // word length
   // The tile's boundary, boundary_cycle(domain)'s vertices carried by the element, in the
   // Poincaré disk (accurate to ~1e-12 in the disk wherever they are drawn).
   std::vector<std::complex<double>> boundary;
 };
 
 struct CoverOptions {
-  int layers = 3;               // word length
+  int layers = 3;  // word length
   // Tiles whose drawn size (the larger side of their bounding box in the Poincaré disk, whose
   // radius is 1, over the corners and every 32nd boundary vertex) is below this are neither
   // drawn nor extended by further letters.
@@ -52,18 +52,19 @@ struct UniversalCover {
   std::vector<CoverTile> tiles;  // tiles[0] is the domain itself
   // Where corner k (the start of side k, a lift of the base point) sits in every tile's boundary.
   std::vector<std::size_t> corners;
-  int candidates = 0;            // distinct reduced words examined
+  int candidates = 0;  // distinct reduced words examined
   // Pairs of kept tiles adjacent across a side (tile t and tile t . eta(letter)), and the largest
   // distance in the disk between the two copies of a vertex of their shared side.
   int shared_sides = 0;
   double max_shared_side_mismatch = 0;
-  std::string placement;         // "words" (the word group's factored placement) or "layout"
+  std::string placement;  // "words" (the word group's factored placement) or "layout"
   double seconds = 0;
 };
 
 // `placement`: the word group's factored per-face elements when the layout came from them (then
 // the vertices are placed from those), else null (the layout's quadruple-precision frames).
-UniversalCover universal_cover(const FundamentalDomain& domain, const HyperbolicLayout& layout, const FuchsianGroup& group,
-                               const WordPlacement* placement, const CoverOptions& options = {});
+UniversalCover universal_cover(const FundamentalDomain& domain, const HyperbolicLayout& layout,
+                               const FuchsianGroup& group, const WordPlacement* placement,
+                               const CoverOptions& options = {});
 
 }  // namespace erlangen

@@ -52,7 +52,7 @@ double displacement(const QuadSu11& x);
 // (Lorentz) where w_f^-1 w_g in SU(1,1) cancels from e^(reach) only. The atlas places its charts
 // from these (hyperbolic_atlas).
 struct WordPlacement {
-  std::vector<QuadSu11> face_element;   // per face of the canonical domain
+  std::vector<QuadSu11> face_element;    // per face of the canonical domain
   std::vector<QuadFrame> compact_frame;  // per halfedge of the canonical domain (zero on the boundary)
   // Per side of the canonical domain, T_X = side_left[X] . side_right[X]^-1, each factor one
   // face's element (times a crossing): w_f^-1 T w_g is formed as (w_f^-1 left)(right^-1 w_g).
@@ -67,15 +67,15 @@ struct WordGroupOptions {
 
 struct WordGroup {
   bool ok = false;
-  std::string reason;  // when not
+  std::string reason;       // when not
   Outcome outcome() const;  // Ok, or Failed with "word group: REASON"
   Index compact_base_vertex = kInvalidIndex;
-  double compact_reach = 0;            // the compact domain's largest distance from its centre
+  double compact_reach = 0;  // the compact domain's largest distance from its centre
   int compact_faces = 0;
-  int crossing_runs = 0;               // maximal runs of the compact cut (each with its partner)
-  double max_crossing_mismatch = 0;    // how well each run's one map glues all its edges
-  double max_word_length = 0;          // longest word (crossings) of a canonical domain face
-  double canonical_reach = 0;          // the canonical domain's reach from its centre of mass, as placed (there at the origin)
+  int crossing_runs = 0;             // maximal runs of the compact cut (each with its partner)
+  double max_crossing_mismatch = 0;  // how well each run's one map glues all its edges
+  double max_word_length = 0;        // longest word (crossings) of a canonical domain face
+  double canonical_reach = 0;  // the canonical domain's reach from its centre of mass, as placed (there at the origin)
   // Per face of the canonical domain (= of the surface): its word's matrix, carrying the
   // compact layout's copy of the face to the canonical domain's.
   std::vector<QuadSu11> face_element;

@@ -23,7 +23,8 @@ int algebraic_intersection(const HalfedgeMesh& mesh, const SurfaceLoop& a, const
 // loops' vertices and, at each vertex several loops share, over its edges and pairs of passes,
 // where 2g separate calls per loop would walk the base's whole ring for each of g(2g - 1) pairs
 // (at high genus the base has thousands of edges).
-std::vector<std::vector<int>> algebraic_intersection_matrix(const HalfedgeMesh& mesh, const std::vector<SurfaceLoop>& loops);
+std::vector<std::vector<int>> algebraic_intersection_matrix(const HalfedgeMesh& mesh,
+                                                            const std::vector<SurfaceLoop>& loops);
 
 // Empty when every loop is a closed edge path starting and ending at `base`, simple (no vertex
 // twice apart from the base at both ends) and any two loops meet only at the base and share no

@@ -44,9 +44,9 @@ struct SurfacePoint {
 // The input mesh refined by edge splits. Vertices 0..n-1 are the input vertices.
 struct RefinedMesh {
   HalfedgeMesh mesh;
-  EdgeData<double> lengths;           // intrinsic: halves of a split edge get half its length,
-                                      // new edges the median of their triangle
-  std::vector<Index> input_face;      // refined face -> the input face containing it
+  EdgeData<double> lengths;               // intrinsic: halves of a split edge get half its length,
+                                          // new edges the median of their triangle
+  std::vector<Index> input_face;          // refined face -> the input face containing it
   std::vector<SurfacePoint> input_point;  // refined vertex -> its place on the input
 };
 

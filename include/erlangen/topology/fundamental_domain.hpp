@@ -11,13 +11,13 @@
 namespace erlangen {
 
 struct DomainSide {
-  std::string label;              // "a1", "b1", "a1^-1", ...
-  int loop = 0;                   // index into CanonicalBasis::loops
-  bool reversed = false;          // true for the "^-1" sides
+  std::string label;      // "a1", "b1", "a1^-1", ...
+  int loop = 0;           // index into CanonicalBasis::loops
+  bool reversed = false;  // true for the "^-1" sides
   // Interior halfedges of the disk along this side, counter-clockwise (the disk on their left),
   // from one copy of the base vertex to the next.
   std::vector<Index> halfedges;
-  int partner = -1;               // the side glued to this one (a1 <-> a1^-1)
+  int partner = -1;  // the side glued to this one (a1 <-> a1^-1)
 };
 
 struct FundamentalDomain {
@@ -25,7 +25,7 @@ struct FundamentalDomain {
   std::vector<Index> surface_vertex;    // disk vertex -> vertex of the refined surface
   std::vector<Index> surface_halfedge;  // disk halfedge -> halfedge of the refined surface
   // Disk face f is face f of the refined surface (CanonicalBasis::refined.input_face maps on).
-  std::vector<DomainSide> sides;        // 4g, in counter-clockwise boundary order from a1
+  std::vector<DomainSide> sides;  // 4g, in counter-clockwise boundary order from a1
 };
 
 // Cuts the refined surface along the basis. Precondition: basis.status == Ok.

@@ -50,7 +50,7 @@ std::string homotopy_basis_status_message(HomotopyBasisStatus status);
 
 struct HomotopyBasis {
   HomotopyBasisStatus status = HomotopyBasisStatus::Ok;
-  std::string reason;             // empty when Ok
+  std::string reason;  // empty when Ok
   Index base_vertex = kInvalidIndex;
   int genus = 0;
   // One loop per edge in neither the tree nor the cotree: tree path base -> u, the edge u -> v,

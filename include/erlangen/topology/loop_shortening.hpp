@@ -26,7 +26,7 @@ struct LoopShortening {
   // The loops, each replaced when a shorter path was found, in basis order and direction.
   // SurfaceLoop::length stays in the basis' own metric (refined.lengths).
   std::vector<SurfaceLoop> loops;
-  int replaced = 0;   // loop replacements accepted over all passes
+  int replaced = 0;  // loop replacements accepted over all passes
   int passes = 0;
   // Sum of the loop lengths in the given metric, before and after.
   double total_length_before = 0;

@@ -10,15 +10,15 @@
 namespace erlangen {
 
 struct MeshReport {
-  Index vertices = 0;               // in the file, referenced or not
+  Index vertices = 0;  // in the file, referenced or not
   Index referenced_vertices = 0;
-  Index edges = 0;                  // undirected, unique
-  Index faces = 0;                  // triangles after fan triangulation
-  Index polygons = 0;               // faces as stored in the file
+  Index edges = 0;                     // undirected, unique
+  Index faces = 0;                     // triangles after fan triangulation
+  Index polygons = 0;                  // faces as stored in the file
   std::vector<Index> component_faces;  // faces per component (edge-connected), largest first
   std::vector<double> boundary_loop_lengths;
   std::vector<Index> boundary_loop_edges;
-  int euler_characteristic = 0;     // referenced vertices - edges + faces
+  int euler_characteristic = 0;  // referenced vertices - edges + faces
   // Genus of each component when the mesh is a manifold and orientable, else empty.
   std::vector<int> component_genus;
   bool manifold = true;
@@ -27,8 +27,8 @@ struct MeshReport {
   Index non_manifold_edges = 0;     // edges with more than two faces
   Index non_manifold_vertices = 0;  // vertices whose faces form more than one fan
   Index duplicate_faces = 0;
-  Index repeated_index_faces = 0;   // a triangle using one vertex twice
-  Index zero_area_faces = 0;        // area <= 1e-12 * (bounding-box diagonal)^2
+  Index repeated_index_faces = 0;                       // a triangle using one vertex twice
+  Index zero_area_faces = 0;                            // area <= 1e-12 * (bounding-box diagonal)^2
   double min_angle_degrees = 0, max_angle_degrees = 0;  // over non-degenerate triangles
   Vec3 bbox_min = Vec3::Zero(), bbox_max = Vec3::Zero();
 

@@ -17,11 +17,13 @@ namespace erlangen {
 // Euclidean lengths of refined.mesh's edges from Euclidean `lengths` on `input` (the mesh the
 // basis was computed on). \throw std::logic_error when a refined face's vertex does not lie on its
 // input face (which a valid refinement rules out).
-EdgeData<double> refined_flat_lengths(const RefinedMesh& refined, const HalfedgeMesh& input, const EdgeData<double>& lengths);
+EdgeData<double> refined_flat_lengths(const RefinedMesh& refined, const HalfedgeMesh& input,
+                                      const EdgeData<double>& lengths);
 // The same in quadruple precision, for a flat metric polished in it (quad_flat_metric.hpp): a
 // refined edge inside a face of size e^-38 (the flat metric of a torus with thin parts) keeps its
 // digits.
-EdgeData<Quad> refined_flat_lengths(const RefinedMesh& refined, const HalfedgeMesh& input, const EdgeData<Quad>& lengths);
+EdgeData<Quad> refined_flat_lengths(const RefinedMesh& refined, const HalfedgeMesh& input,
+                                    const EdgeData<Quad>& lengths);
 
 // Hyperbolic lengths of refined.mesh's edges from hyperbolic `lengths` on `input`: each input
 // face is the hyperbolic triangle of its lengths, a refined vertex the point of it with the same
@@ -29,10 +31,12 @@ EdgeData<Quad> refined_flat_lengths(const RefinedMesh& refined, const HalfedgeMe
 // triangle, which keeps straight segments straight), each refined edge the geodesic between two
 // such points. The refined metric is then hyperbolic (zero curvature at every new vertex) and
 // isometric to the input's. \throw std::logic_error as refined_flat_lengths.
-EdgeData<double> refined_hyperbolic_lengths(const RefinedMesh& refined, const HalfedgeMesh& input, const EdgeData<double>& lengths);
+EdgeData<double> refined_hyperbolic_lengths(const RefinedMesh& refined, const HalfedgeMesh& input,
+                                            const EdgeData<double>& lengths);
 // The same in quadruple precision, for a metric polished in it (quad_polish.hpp): the double
 // version rounds a refined edge of length l to ~1e-16 / l relative (a chord of two points of
 // norm ~1), which leaves the refined vertices a curvature far above the polished metric's.
-EdgeData<Quad> refined_hyperbolic_lengths(const RefinedMesh& refined, const HalfedgeMesh& input, const EdgeData<Quad>& lengths);
+EdgeData<Quad> refined_hyperbolic_lengths(const RefinedMesh& refined, const HalfedgeMesh& input,
+                                          const EdgeData<Quad>& lengths);
 
 }  // namespace erlangen

@@ -17,7 +17,7 @@ struct SoupEdges {
   std::vector<std::array<Index, 2>> vertices;  // per edge, (smaller, larger) vertex index
   std::vector<Index> corner_offsets;           // edge e's corners: corners[offsets[e] .. offsets[e+1])
   std::vector<Index> corners;
-  std::vector<Index> corner_edge;              // per corner; kInvalidIndex when tail == head
+  std::vector<Index> corner_edge;  // per corner; kInvalidIndex when tail == head
 
   Index edge_count() const { return Index(vertices.size()); }
   Index face_count(Index e) const { return corner_offsets[e + 1] - corner_offsets[e]; }
@@ -43,9 +43,9 @@ bool has_repeated_directed_edge(const std::vector<Triangle>& triangles, const So
 // exactly two faces). `flip[t]` says which faces must be reversed; within each component the
 // smaller set is flipped so the majority orientation is kept.
 struct Orientation {
-  bool orientable = true;              // no orientation conflict exists
-  bool consistently_oriented = true;   // no face needs flipping
-  std::vector<char> flip;              // per triangle
+  bool orientable = true;             // no orientation conflict exists
+  bool consistently_oriented = true;  // no face needs flipping
+  std::vector<char> flip;             // per triangle
   Index flip_count = 0;
   // When not orientable: an edge whose two faces cannot be made consistent.
   Index conflict_edge = kInvalidIndex;
