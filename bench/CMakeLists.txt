@@ -15,3 +15,8 @@ target_link_libraries(bench_basis PRIVATE erlangen erlangen_generate benchmark::
 target_compile_options(bench_basis PRIVATE ${ERLANGEN_WARNINGS})
 target_compile_definitions(bench_basis PRIVATE
   ERLANGEN_BENCH_SHARED_MESHES="${PROJECT_SOURCE_DIR}/../shared/data/meshes")
+
+# The whole structure job against one factorization (bench/structure_table.sh runs it per input).
+add_executable(bench_structure bench_structure.cpp)
+target_link_libraries(bench_structure PRIVATE erlangen erlangen_generate erlangen_render)
+target_compile_options(bench_structure PRIVATE ${ERLANGEN_WARNINGS})

@@ -51,7 +51,8 @@ case "$job" in
     echo "            domain_poincare.obj, domain_klein.obj, flow/ (metric.json, lengths.txt, convergence.svg/.png)"
     ;;
   test)
-    build build
+    # Explicit: a tree first built by `demo` has the tests and benchmarks off in its cache.
+    build build -DERLANGEN_BUILD_TESTS=ON -DERLANGEN_BUILD_BENCHMARKS=ON
     (cd build && ctest --output-on-failure -j "$jobs")
     # The same suite under AddressSanitizer + UndefinedBehaviorSanitizer (debug info, -O1).
     mkdir -p build-sanitize

@@ -302,7 +302,7 @@ FlowResult ricci_flow(ConformalMetricProblem& problem, const Eigen::VectorXd& in
   double trust_radius = 1;
   int iteration = 0;
   int polish_left = options.method == FlowMethod::Newton ? options.polish_steps : 0;
-  int blocked_steps = 0;  // consecutive Newton steps cut below 1e-4 of the full step
+  int blocked_steps = 0;  // consecutive Newton steps cut below blocked_step_fraction of the first trial
   for (;; ++iteration) {
     const double error = max_abs(k);
     result.history.push_back({iteration, error, energy, step, clock.seconds()});
@@ -453,12 +453,15 @@ FlowResult ricci_flow(ConformalMetricProblem& problem, const Eigen::VectorXd& in
       trust_radius = step == first_t ? std::max(trust_radius, 4 * length) : std::max(1.0, 2 * length);
     }
     if (accepted && options.method == FlowMethod::Newton) {
-      blocked_steps = step < 1e-4 ? blocked_steps + 1 : 0;
-      if (blocked_steps >= 8) {
+      blocked_steps = step < options.blocked_step_fraction * first_t ? blocked_steps + 1 : 0;
+      if (blocked_steps >= std::max(1, options.blocked_step_limit)) {
+        char text[200];
+        std::snprintf(text, sizeof text,
+                      "Newton's steps are blocked (%d steps below %.3g of the first trial, max |K| = %f): triangles "
+                      "are about to degenerate on this fixed triangulation",
+                      std::max(1, options.blocked_step_limit), options.blocked_step_fraction, max_abs(k));
         result.status = FlowStatus::LineSearchFailed;
-        result.reason =
-            "Newton's steps are blocked (8 steps below 1e-4 of the full step, max |K| = " + std::to_string(max_abs(k)) +
-            "): triangles are about to degenerate on this fixed triangulation";
+        result.reason = text;
         ++iteration;
         result.history.push_back({iteration, max_abs(k), energy, step, clock.seconds()});
         break;

@@ -428,11 +428,22 @@ SphericalUniformization map_punctured_at(const HalfedgeMesh& mesh, const EdgeDat
     h = mesh.next_outgoing(h);
   } while (h != first);
   result.link_vertices = Index(flow.fixed_vertices.size());
-  auto run = [&](bool flips, const Eigen::VectorXd& start) {
+  auto run = [&](bool flips, const Eigen::VectorXd& start, const FlowOptions& flow_options) {
     result.delaunay_flips = flips;
-    result.flow = punctured_disk_flow(disk.mesh, disk_lengths, start, flow, flips, result.start_blend);
+    result.flow = punctured_disk_flow(disk.mesh, disk_lengths, start, flow_options, flips, result.start_blend);
   };
-  run(options.flips == SphereFlipPolicy::Always, u0);
+  // WhenBlocked: the fixed attempt pays only when it converges as Newton does, in a few dozen
+  // steps that the line search seldom cuts. Steps the triangle inequality keeps cutting (a
+  // triangle degenerating) or a crawl at capped steps end it early, and the flipping flow, which
+  // always has a solution, goes on from where it stopped.
+  FlowOptions fixed_attempt = flow;
+  if (options.flips == SphereFlipPolicy::WhenBlocked) {
+    fixed_attempt.blocked_step_limit = 2;
+    fixed_attempt.blocked_step_fraction = 0.25;
+    constexpr int budget = 30;  // the shared meshes whose fixed flow converges take 7-11 steps
+    fixed_attempt.max_iterations = flow.max_iterations > 0 ? std::min(flow.max_iterations, budget) : budget;
+  }
+  run(options.flips == SphereFlipPolicy::Always, u0, options.flips == SphereFlipPolicy::Always ? flow : fixed_attempt);
   if (!result.flow.converged() && options.flips == SphereFlipPolicy::WhenBlocked) {
     result.fixed_flow_failure = std::string(flow_status_name(result.flow.status)) + ": " + result.flow.reason;
     const FlowResult fixed = std::move(result.flow);
@@ -441,7 +452,7 @@ SphericalUniformization map_punctured_at(const HalfedgeMesh& mesh, const EdgeDat
     Eigen::VectorXd start = u0;
     if (fixed.u.size() == disk.mesh.vertex_count())
       for (Index v = 0; v < disk.mesh.vertex_count(); ++v) start[v] = fixed.u[v];
-    run(true, start);
+    run(true, start, flow);
     result.flow.seconds += fixed.seconds;  // the time spent on the attempt counts
   }
   if (!result.flow.converged()) {

@@ -51,7 +51,10 @@ namespace erlangen {
 // When the flow on the punctured disk flips edges (see above).
 enum class SphereFlipPolicy {
   Never,        // the fixed triangulation only; a blocked flow is reported
-  WhenBlocked,  // the fixed triangulation first, and the flipping flow when that one fails
+  // The fixed triangulation first, and the flipping flow from where it stopped when that one
+  // fails: within 30 Newton steps, or as soon as two steps in a row are cut below a quarter of
+  // their first trial (a triangle degenerating ahead).
+  WhenBlocked,
   Always,       // the flipping flow from the start
 };
 const char* sphere_flip_policy_name(SphereFlipPolicy policy);  // "never", "when-blocked", "always"
