@@ -48,9 +48,9 @@ def run_cli(*args, check=True):
 
 
 def without_timings(document):
-    """A JSON document with every timing ("seconds" keys and *_seconds fields) removed."""
+    """A JSON document with every timing ("seconds" and "timings" keys, *_seconds fields) removed."""
     if isinstance(document, dict):
-        return {k: without_timings(v) for k, v in document.items() if k != "seconds" and not k.endswith("_seconds")}
+        return {k: without_timings(v) for k, v in document.items() if k not in ("seconds", "timings") and not k.endswith("_seconds")}
     if isinstance(document, list):
         return [without_timings(v) for v in document]
     return document

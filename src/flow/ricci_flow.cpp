@@ -184,10 +184,13 @@ FlowResult ricci_flow(ConformalMetricProblem& problem, const Eigen::VectorXd& in
   // once per u (its Delaunay scan costs as much as a curvature evaluation; at the same u again it
   // would find nothing to flip).
   Eigen::VectorXd adapted_at;
+  FlowTimings& timings = result.timings;
   auto adapt = [&](const Eigen::VectorXd& at) {
     if (adapted_at.size() == at.size() && adapted_at == at) return;
+    const Stopwatch timer;
     if (problem.adapt_triangulation(at)) solver.triangulation_changed();
     adapted_at = at;
+    timings.triangulation += timer.seconds();
   };
   auto valid = [&](const Eigen::VectorXd& at) {
     adapt(at);
@@ -196,20 +199,26 @@ FlowResult ricci_flow(ConformalMetricProblem& problem, const Eigen::VectorXd& in
   // The curvature the flow drives to zero: that of the free vertices.
   auto curvature = [&](const Eigen::VectorXd& at) -> Eigen::VectorXd {
     adapt(at);
+    const Stopwatch timer;
     Eigen::VectorXd k = problem.curvature(at);
     for (Index v : options.fixed_vertices) k[v] = 0;
+    timings.curvature += timer.seconds();
     return k;
   };
   auto hessian = [&](const Eigen::VectorXd& at) -> const Eigen::SparseMatrix<double>& {
     adapt(at);
-    return solver.hessian(at);
+    const Stopwatch timer;
+    const Eigen::SparseMatrix<double>& H = solver.hessian(at);
+    timings.hessian += timer.seconds();
+    return H;
   };
-  SparseCholesky cholesky;
+  SparseCholesky cholesky(options.fill_ordering);
   int last_cg_iterations = 0;  // of the last solve with a reused factor
   // One symbolic analysis with a fill-reducing ordering; after flips grew the pattern, another
   // one with the same ordering (the fill barely changes, and the ordering is the costly part).
   auto factorize = [&](const Eigen::SparseMatrix<double>& H) {
     const bool grew = solver.take_pattern_growth();
+    const Stopwatch analysis;
     if (!cholesky.analyzed()) {
       cholesky.analyze(H);
       ++result.symbolic_analyses;
@@ -217,9 +226,13 @@ FlowResult ricci_flow(ConformalMetricProblem& problem, const Eigen::VectorXd& in
       cholesky.reanalyze_keeping_ordering(H);
       ++result.symbolic_analyses;
     }
+    timings.symbolic_analysis += analysis.seconds();
     ++result.factorizations;
     last_cg_iterations = 0;
-    return cholesky.factorize(H);
+    const Stopwatch numeric;
+    const bool ok = cholesky.factorize(H);
+    timings.numeric_factorization += numeric.seconds();
+    return ok;
   };
   // Inexact Newton: the Newton system at u solved by conjugate gradients preconditioned with the
   // last factorization, of a Hessian at an earlier iterate. Once the iterates move little the
@@ -237,7 +250,9 @@ FlowResult ricci_flow(ConformalMetricProblem& problem, const Eigen::VectorXd& in
     const int allowed = options.reuse_cg_iterations;
     if (allowed <= 0 || !cholesky.factorized() || (!polish && 2 * last_cg_iterations > allowed)) return {};
     const double tolerance = forcing * error / std::max(minus_k.norm(), error);
+    const Stopwatch timer;
     const PreconditionedCgResult cg = preconditioned_cg(H, cholesky, minus_k, tolerance, allowed);
+    timings.solves += timer.seconds();
     result.cg_iterations += cg.iterations;
     last_cg_iterations = cg.converged ? cg.iterations : allowed;
     if (!cg.converged) return {};
@@ -250,7 +265,10 @@ FlowResult ricci_flow(ConformalMetricProblem& problem, const Eigen::VectorXd& in
     Eigen::VectorXd d = reused_factor_step(H, minus_k, error, forcing, polish);
     if (d.size() > 0) return d;
     if (!factorize(H)) return {};
-    return cholesky.solve(minus_k);
+    const Stopwatch timer;
+    Eigen::VectorXd x = cholesky.solve(minus_k);
+    timings.solves += timer.seconds();
+    return x;
   };
   // (After flips changed the pattern the old factor still preconditions: it is that of a nearby
   // positive definite matrix of the same size; the next factorization re-analyses.)

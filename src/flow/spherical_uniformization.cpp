@@ -454,6 +454,10 @@ SphericalUniformization map_punctured_at(const HalfedgeMesh& mesh, const EdgeDat
       for (Index v = 0; v < disk.mesh.vertex_count(); ++v) start[v] = fixed.u[v];
     run(true, start, flow);
     result.flow.seconds += fixed.seconds;  // the time spent on the attempt counts
+    result.flow.timings += fixed.timings;
+    result.flow.symbolic_analyses += fixed.symbolic_analyses;
+    result.flow.factorizations += fixed.factorizations;
+    result.flow.cg_iterations += fixed.cg_iterations;
   }
   if (!result.flow.converged()) {
     result.reason = "the flat metric of the punctured sphere did not converge (" +

@@ -20,6 +20,13 @@ nlohmann::json flow_summary_json(const FlowResult& flow) {
   j["symbolic_analyses"] = flow.symbolic_analyses;
   j["factorizations"] = flow.factorizations;
   j["cg_iterations"] = flow.cg_iterations;
+  const FlowTimings& t = flow.timings;
+  j["timings"] = {{"triangulation", t.triangulation},
+                  {"curvature", t.curvature},
+                  {"hessian", t.hessian},
+                  {"symbolic_analysis", t.symbolic_analysis},
+                  {"numeric_factorization", t.numeric_factorization},
+                  {"solves", t.solves}};
   nlohmann::json history = nlohmann::json::array();
   for (const FlowIterate& it : flow.history)
     history.push_back({{"iteration", it.iteration},

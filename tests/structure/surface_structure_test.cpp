@@ -234,7 +234,7 @@ void expect_same_document(const nlohmann::json& a, const nlohmann::json& b, cons
   } else if (a.is_object()) {
     if (!b.is_object()) return differ("type");
     for (const auto& [key, value] : a.items()) {
-      if (key.find("seconds") != std::string::npos || key == "reason") continue;
+      if (key.find("seconds") != std::string::npos || key == "timings" || key == "reason") continue;
       if (!b.contains(key)) {
         differ("only in the CLI's: " + key);
         continue;

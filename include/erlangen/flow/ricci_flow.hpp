@@ -19,6 +19,8 @@
 
 #include "erlangen/core/status.hpp"
 
+#include "erlangen/linalg/sparse_cholesky.hpp"
+
 #include <functional>
 #include <optional>
 #include <string>
@@ -72,6 +74,10 @@ struct FlowOptions {
   // energy is not convex everywhere): on a fixed triangulation, a triangle about to degenerate
   // in the step's direction. A caller with a fallback (the map to the sphere's flipping flow)
   // gives up sooner.
+  // Newton's fill-reducing ordering. AMD: the inexact Newton factorizes two or three times, and
+  // METIS's analysis (which FillOrdering::Best adds on large meshes) costs more than its smaller
+  // fill saves in so few factorizations (BENCHMARKS.md, the structure table).
+  FillOrdering fill_ordering = FillOrdering::Amd;
   int blocked_step_limit = 8;
   double blocked_step_fraction = 1e-4;
   // Dirichlet boundary condition: these vertices keep their initial u and only the others are
@@ -84,6 +90,23 @@ struct FlowOptions {
   // Called after every iteration with the problem (its triangulation adapted to u) and u: a test
   // hook, e.g. to check that the Delaunay condition holds after every accepted step.
   std::function<void(const ConformalMetricProblem&, const Eigen::VectorXd&)> on_state;
+};
+
+// Where a flow's wall time went (Newton), in seconds; the rest of FlowResult::seconds is vector
+// arithmetic, validity checks and bookkeeping. `triangulation` is the Delaunay scans and flips
+// of a flipping problem (timed apart from the evaluation that triggered them).
+struct FlowTimings {
+  double triangulation = 0;
+  double curvature = 0;          // curvature and energy-slope evaluations
+  double hessian = 0;            // assembly
+  double symbolic_analysis = 0;  // fill-reducing ordering and supernodal structure
+  double numeric_factorization = 0;
+  double solves = 0;  // triangular solves and preconditioned conjugate gradients
+  FlowTimings& operator+=(const FlowTimings& o) {
+    triangulation += o.triangulation, curvature += o.curvature, hessian += o.hessian;
+    symbolic_analysis += o.symbolic_analysis, numeric_factorization += o.numeric_factorization, solves += o.solves;
+    return *this;
+  }
 };
 
 struct FlowResult {
@@ -118,6 +141,7 @@ struct FlowResult {
   // reused one instead (FlowOptions::reuse_cg_iterations).
   int factorizations = 0;
   int cg_iterations = 0;
+  FlowTimings timings;
   bool converged() const { return status == FlowStatus::Converged; }
   // Ok when converged; otherwise "the flow did not converge (STATUS): REASON" (NoSolution for
   // FlowStatus::NoSolution, NotConverged for the rest).
