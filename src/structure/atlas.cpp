@@ -32,7 +32,6 @@ double chord_distance(const QuadPoint& a, const QuadPoint& b) {
   return double(2 * std::asinh(std::sqrt(std::max(chord2, 0.0L)) / 2));
 }
 
-constexpr int kNoChart = -1;
 // Two positions of one vertex in a chart are the same lift when closer than this (hyperbolic
 // distance): far above the layout's error (~1e-10), far below any edge.
 constexpr double kSeamTolerance = 1e-6;
@@ -399,17 +398,28 @@ HyperbolicAtlas hyperbolic_atlas(const FundamentalDomain& domain, const Hyperbol
 
   // Transitions: per pair of charts, the shared faces grouped by the group element relating the
   // two placements; every vertex of the shared faces is checked with the charts' own coordinates.
-  for (std::size_t i = 0; i < atlas.charts.size(); ++i)
-    for (std::size_t j = i + 1; j < atlas.charts.size(); ++j) {
-      const AtlasChart &ci = atlas.charts[i], &cj = atlas.charts[j];
-      std::vector<int> in_j(std::size_t(disk.face_count()), kNoChart);
-      for (std::size_t s = 0; s < cj.faces.size(); ++s) in_j[std::size_t(cj.faces[s])] = int(s);
-      std::map<GroupWord, std::vector<std::size_t>> pieces;  // word -> shared faces (their entries in ci)
-      for (std::size_t s = 0; s < ci.faces.size(); ++s) {
-        const int t = in_j[std::size_t(ci.faces[s])];
-        if (t == kNoChart) continue;
-        pieces[product({inverse(ci.face_words[s]), cj.face_words[std::size_t(t)]})].push_back(s);
-      }
+  // The pairs come from the charts holding each face (a face lies in a few charts), so the work
+  // grows with the charts' sizes, not with the pairs of charts times the faces (4g + 2 charts
+  // and more at genus g).
+  std::vector<std::vector<std::pair<std::size_t, int>>> holders(std::size_t(disk.face_count()));
+  for (std::size_t c = 0; c < atlas.charts.size(); ++c)
+    for (std::size_t s = 0; s < atlas.charts[c].faces.size(); ++s)
+      holders[std::size_t(atlas.charts[c].faces[s])].emplace_back(c, int(s));
+  for (std::size_t i = 0; i < atlas.charts.size(); ++i) {
+    const AtlasChart& ci = atlas.charts[i];
+    // j -> word -> the shared faces (their entries in ci), in ci's order.
+    std::map<std::size_t, std::map<GroupWord, std::vector<std::size_t>>> shared;
+    for (std::size_t s = 0; s < ci.faces.size(); ++s)
+      for (const auto& [j, t] : holders[std::size_t(ci.faces[s])])
+        if (j > i)
+          shared[j][product({inverse(ci.face_words[s]), atlas.charts[j].face_words[std::size_t(t)]})].push_back(s);
+    for (const auto& [j, pieces] : shared) {
+      const AtlasChart& cj = atlas.charts[j];
+      auto in_j = [&](Index f) -> std::size_t {  // f's entry in cj (f is a shared face)
+        for (const auto& [c, t] : holders[std::size_t(f)])
+          if (c == j) return std::size_t(t);
+        return 0;
+      };
       const ChartPlacement &pi = placements[i], &pj = placements[j];
       auto coordinate = [&](const AtlasChart& c, const ChartPlacement& pc, Index v) -> const QuadPoint& {
         return pc
@@ -436,7 +446,7 @@ HyperbolicAtlas hyperbolic_atlas(const FundamentalDomain& domain, const Hyperbol
         const std::size_t s0 = faces.front();
         const Index f0 = ci.faces[s0];
         const QuadFrame Qi0 = chart_frame(pi, F, disk, f0, ci.face_words[s0]);
-        const QuadFrame Qj0 = chart_frame(pj, F, disk, f0, cj.face_words[std::size_t(in_j[std::size_t(f0)])]);
+        const QuadFrame Qj0 = chart_frame(pj, F, disk, f0, cj.face_words[in_j(f0)]);
         const QuadFrame candidates[2] = {Qj0 * LeftQuotient(Qi0).inverse(),
                                          lorentz_inverse(cj.origin) * quad_word_matrix(group, word) * ci.origin};
         // Each shared vertex is checked as dist(M z_i, z_j) in chart j's coordinates. M has
@@ -496,7 +506,7 @@ HyperbolicAtlas hyperbolic_atlas(const FundamentalDomain& domain, const Hyperbol
           for (std::size_t s : faces) {
             const Index f = ci.faces[s];
             const QuadFrame Qi = chart_frame(pi, F, disk, f, ci.face_words[s]);
-            const QuadFrame Qj = chart_frame(pj, F, disk, f, cj.face_words[std::size_t(in_j[std::size_t(f)])]);
+            const QuadFrame Qj = chart_frame(pj, F, disk, f, cj.face_words[in_j(f)]);
             const QuadFrame local = c == 0 ? QuadFrame(LeftQuotient(Qj)(Qj0) * LeftQuotient(Qi0)(Qi))
                                            : LeftQuotient(Qj)(QuadFrame(candidates[1] * Qi));
             const LeftQuotient from_Qi(Qi);
@@ -540,6 +550,7 @@ HyperbolicAtlas hyperbolic_atlas(const FundamentalDomain& domain, const Hyperbol
         atlas.transitions.push_back(std::move(tr));
       }
     }
+  }
   return atlas;
 }
 
