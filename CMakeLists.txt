@@ -156,9 +156,21 @@ add_library(erlangen_render STATIC
   src/render/universal_cover_figure.cpp
   src/render/structure_figures.cpp
   src/render/structure_outputs.cpp
+  src/render/viewer_page.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/generated/erlangen/render/viewer_sources.hpp
 )
 add_library(erlangen::render ALIAS erlangen_render)
 target_link_libraries(erlangen_render PUBLIC erlangen PRIVATE PkgConfig::CAIRO)
+# viewer.html's sources (viewer/), embedded into the library as byte arrays at build time.
+set(ERLANGEN_VIEWER_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/viewer/viewer.html ${CMAKE_CURRENT_SOURCE_DIR}/viewer/viewer.css
+    ${CMAKE_CURRENT_SOURCE_DIR}/viewer/math.js ${CMAKE_CURRENT_SOURCE_DIR}/viewer/viewer.js)
+add_custom_command(
+  OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/generated/erlangen/render/viewer_sources.hpp
+  COMMAND ${CMAKE_COMMAND} -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/generated/erlangen/render/viewer_sources.hpp
+          "-DSOURCES=${ERLANGEN_VIEWER_SOURCES}" -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/embed_viewer.cmake
+  DEPENDS ${ERLANGEN_VIEWER_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/cmake/embed_viewer.cmake
+  COMMENT "Embedding viewer/ into viewer_sources.hpp" VERBATIM)
+target_include_directories(erlangen_render PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_compile_options(erlangen_render PRIVATE ${ERLANGEN_WARNINGS})
 
 set_target_properties(erlangen erlangen_cgal erlangen_generate erlangen_render PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -56,6 +56,7 @@ Action add_structure_command(CLI::App& app, const GlobalOptions& global) {
     std::string group_path = "when-needed";
     int layers = 3;
     double min_tile_size = 0.01;
+    bool no_viewer = false;
     std::string output = "out";
   };
   auto o = std::make_shared<Options>();
@@ -89,6 +90,7 @@ Action add_structure_command(CLI::App& app, const GlobalOptions& global) {
                  "below this")
       ->check(CLI::Range(1e-6, 1.0))
       ->capture_default_str();
+  app.add_flag("--no-viewer", o->no_viewer, "Do not write viewer.html (the interactive page, docs/viewer.md)");
   app.add_option("-o,--output", o->output, "Output folder")->capture_default_str();
   return [o, &global]() {
     const Stopwatch started;
@@ -132,6 +134,8 @@ Action add_structure_command(CLI::App& app, const GlobalOptions& global) {
     render::StructureOutputOptions outputs;
     outputs.seconds["load"] = load_seconds;
     outputs.started = started;
+    outputs.viewer = !o->no_viewer;
+    outputs.input_positions = surface.positions;
     write_structure_outputs(s, o->output, outputs);
     if (!global.quiet) print_summary(o->output, s, started.seconds());
     return 0;

@@ -4,6 +4,7 @@
 #include "erlangen/io/structure_json.hpp"
 #include "erlangen/io/write_mesh.hpp"
 #include "erlangen/render/structure_figures.hpp"
+#include "erlangen/render/viewer_page.hpp"
 
 #include <future>
 #include <stdexcept>
@@ -80,10 +81,20 @@ std::vector<std::string> write_structure_outputs(const SurfaceStructure& s, cons
     files.insert(files.end(), figure_files.begin(), figure_files.end());
   }
   if (s.hyperbolic()) files.push_back("atlas.json");
+  if (options.viewer) files.push_back("viewer.html");
   files.push_back("structure.json");
   if (s.flat()) seconds["structure"] = options.started.seconds();
   if (s.spherical()) seconds["total"] = options.started.seconds();
-  write_text_file((folder / "structure.json").string(), structure_json(s, files, seconds).dump(2) + "\n");
+  const nlohmann::json document = structure_json(s, files, seconds);
+  if (options.viewer) {
+    ViewerOptions viewer;
+    viewer.max_faces = options.viewer_max_faces;
+    viewer.files = files;
+    viewer.structure_json = &document;
+    viewer.input_positions = options.input_positions;
+    write_viewer_page(s, folder / "viewer.html", viewer);
+  }
+  write_text_file((folder / "structure.json").string(), document.dump(2) + "\n");
   return files;
 }
 
