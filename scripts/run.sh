@@ -13,7 +13,7 @@ jobs=$(nproc 2>/dev/null || echo 2)
 packages=(cmake g++ make pkg-config libeigen3-dev libsuitesparse-dev libopenblas-dev libcli11-dev
           nlohmann-json3-dev libcgal-dev libgmp-dev libmpfr-dev libcairo2-dev fonts-dejavu-core
           libgtest-dev libbenchmark-dev pybind11-dev python3-dev python3-numpy python3-pytest
-          python3-distributed)
+          python3-distributed chromium nodejs)
 
 install_missing() {
   local missing=()
@@ -47,7 +47,7 @@ case "$job" in
     ./build/erlangen info out/genus2.obj --json > out/info.json
     ./build/erlangen flow out/genus2.obj --compare -o out/flow
     ./build/erlangen structure out/genus2.obj -o out
-    echo "wrote out/: genus2.obj, info.json, structure.json, poincare.svg/.png, klein.svg/.png,"
+    echo "wrote out/: genus2.obj, info.json, structure.json, viewer.html (open it in a browser), poincare.svg/.png, klein.svg/.png,"
     echo "            domain_poincare.obj, domain_klein.obj, flow/ (metric.json, lengths.txt, convergence.svg/.png)"
     ;;
   test)

@@ -47,6 +47,7 @@ add_executable(erlangen_tests
   render/line_plot_test.cpp
   render/surface_figure_test.cpp
   render/universal_cover_figure_test.cpp
+  render/viewer_page_test.cpp
   structure/flat_structure_test.cpp
   structure/structure_maps_test.cpp
   structure/fuchsian_group_test.cpp
@@ -143,3 +144,21 @@ add_test(NAME DownstreamPackage.FindPackageBuildAndRun
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/downstream/run.cmake)
 set_tests_properties(DownstreamPackage.FindPackageBuildAndRun PROPERTIES LABELS cli TIMEOUT 300
                      ENVIRONMENT "OPENBLAS_NUM_THREADS=1")
+
+# The viewer (viewer/, docs/viewer.md): its maths (viewer/math.js) under `node --test` against the
+# numbers of structure.json, and the page in Debian's headless chromium, driven over the DevTools
+# protocol by Python's standard library (screenshots in viewer/browser/screenshots/). Both run
+# `erlangen structure` on three small built-in surfaces first, and skip when node or chromium is missing.
+find_program(ERLANGEN_PYTHON3 NAMES python3)
+if(ERLANGEN_PYTHON3)
+  add_test(NAME Viewer.NodeMaths
+           COMMAND ${ERLANGEN_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/viewer/run_viewer_tests.py node
+                   --erlangen $<TARGET_FILE:erlangen_cli> --work ${CMAKE_CURRENT_BINARY_DIR}/viewer)
+  set_tests_properties(Viewer.NodeMaths PROPERTIES LABELS viewer SKIP_RETURN_CODE 77 TIMEOUT 120
+                       ENVIRONMENT "OPENBLAS_NUM_THREADS=1")
+  add_test(NAME Viewer.Browser
+           COMMAND ${ERLANGEN_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/viewer/run_viewer_tests.py browser
+                   --erlangen $<TARGET_FILE:erlangen_cli> --work ${CMAKE_CURRENT_BINARY_DIR}/viewer)
+  set_tests_properties(Viewer.Browser PROPERTIES LABELS "viewer;browser" SKIP_RETURN_CODE 77 TIMEOUT 300
+                       ENVIRONMENT "OPENBLAS_NUM_THREADS=1")
+endif()

@@ -430,6 +430,7 @@ in vec3 v_normal; in vec3 v_disk; in vec3 v_colour; in vec3 v_eye;
 uniform int u_mode;      // 0 hyperbolic texture, 1 flat texture, 2 vertex colour, 3 plain, 4 unlit colour
 uniform vec4 u_elements[${MAX_ELEMENTS}];
 uniform int u_count;
+uniform float u_inner;   // |w|^2 below which w is in the Dirichlet region already
 uniform vec2 u_w1, u_w2;
 out vec4 colour;
 vec2 cmul(vec2 a, vec2 b) { return vec2(a.x * b.x - a.y * b.y, a.x * b.y + a.y * b.x); }
@@ -443,7 +444,7 @@ void main() {
   if (u_mode == 0) {
     vec2 k = v_disk.xy / v_disk.z;                      // Klein (hyperboloid coordinates interpolated)
     vec2 w = k / (1.0 + sqrt(max(0.0, 1.0 - dot(k, k))));  // Poincaré
-    for (int round = 0; round < 4; ++round) {             // into the Dirichlet region of the origin
+    for (int round = 0; round < 4 && dot(w, w) > u_inner; ++round) {  // into the Dirichlet region of the origin
       vec2 best = w; float r = dot(w, w); bool moved = false;
       for (int i = 0; i < u_count; ++i) {
         vec2 p = mobius(u_elements[i], w);
@@ -494,7 +495,7 @@ function makeView(canvas) {
   gl.linkProgram(program);
   if (!gl.getProgramParameter(program, gl.LINK_STATUS)) throw new Error(gl.getProgramInfoLog(program));
   const view = { gl, canvas, program, objects: [], yaw: 0.6, pitch: 0.35, distance: 3, target: [0, 0, 0], radius: 1, uniforms: {} };
-  for (const u of ['u_view', 'u_projection', 'u_point', 'u_bias', 'u_mode', 'u_elements', 'u_count', 'u_w1', 'u_w2'])
+  for (const u of ['u_view', 'u_projection', 'u_point', 'u_bias', 'u_mode', 'u_elements', 'u_count', 'u_inner', 'u_w1', 'u_w2'])
     view.uniforms[u] = gl.getUniformLocation(program, u);
   return view;
 }
@@ -571,6 +572,7 @@ function render(view) {
   if (view.elements) {
     gl.uniform4fv(view.uniforms.u_elements, view.elements);
     gl.uniform1i(view.uniforms.u_count, view.elements.length / 4);
+    gl.uniform1f(view.uniforms.u_inner, view.inner);
   }
   if (view.lattice) gl.uniform2fv(view.uniforms.u_w1, view.lattice[0]), gl.uniform2fv(view.uniforms.u_w2, view.lattice[1]);
   for (const o of view.objects) {
@@ -587,12 +589,31 @@ function render(view) {
   gl.bindVertexArray(null);
 }
 
+// The hovered point, drawn on a 2D canvas over the 3D view (so hovering never redraws the 3D frame).
+function drawOverlay(view) {
+  const c = $('surface-overlay'), ctx = c.getContext('2d');
+  ctx.clearRect(0, 0, c.width, c.height);
+  if (!state.marker || view !== state.surface) return;
+  const m = matrices(view), p = state.marker;
+  const eye = [0, 1, 2, 3].map((i) => m.viewM[i] * p[0] + m.viewM[4 + i] * p[1] + m.viewM[8 + i] * p[2] + m.viewM[12 + i]);
+  const cl = [0, 1, 2, 3].map((i) => m.proj[i] * eye[0] + m.proj[4 + i] * eye[1] + m.proj[8 + i] * eye[2] + m.proj[12 + i] * eye[3]);
+  const x = ((cl[0] / cl[3] + 1) / 2) * c.width, y = ((1 - cl[1] / cl[3]) / 2) * c.height;
+  ctx.fillStyle = 'rgb(230,0,0)';
+  ctx.strokeStyle = '#fff';
+  ctx.lineWidth = 1.5;
+  ctx.beginPath();
+  ctx.arc(x, y, 4.5, 0, 2 * Math.PI);
+  ctx.fill();
+  ctx.stroke();
+}
+
 function scheduleRender(view) {
   if (view.pending) return;
   view.pending = true;
   requestAnimationFrame(() => {
     view.pending = false;
     render(view);
+    drawOverlay(view);
   });
 }
 
@@ -619,6 +640,7 @@ function setupCamera(view, onHover) {
       onHover(rayAt(view, e.offsetX, e.offsetY));
     }
   });
+  c.addEventListener('mouseleave', () => onHover && onHover(null));
   c.addEventListener('wheel', (e) => {
     e.preventDefault();
     view.distance *= Math.exp(e.deltaY * 0.001);
@@ -675,7 +697,7 @@ function vertexNormals(position, faces, surfaceVertex) {
   return out;
 }
 
-const state = { surface: null, texture: true, marker: null };
+const state = { surface: null, texture: true, marker: null };  // marker: the hovered 3D point
 
 function setupSurface() {
   const view = makeView($('surface-canvas'));
@@ -706,8 +728,12 @@ function setupSurface() {
   if (hyperbolic) {
     // The reduction's candidates: the inverses of the elements of the tiles touching the domain.
     const elements = [];
-    for (const g of reductionCandidates(data.tiles).slice(0, MAX_ELEMENTS)) elements.push(g.a[0], g.a[1], g.b[0], g.b[1]);
+    const candidates = reductionCandidates(data.tiles).slice(0, MAX_ELEMENTS);
+    for (const g of candidates) elements.push(g.a[0], g.a[1], g.b[0], g.b[1]);
     view.elements = new Float32Array(elements);
+    // Within half the shortest distance from the origin to its images no candidate brings a point nearer.
+    const shortest = Math.min(...candidates.map((g) => 2 * Math.atanh(Math.min(C.abs(apply(g, [0, 0])), 1 - 1e-16))));
+    view.inner = Math.tanh(shortest / 4) ** 2 * 0.999;
   } else {
     view.lattice = [data.lattice.w1, data.lattice.w2];
   }
@@ -719,31 +745,21 @@ function setupSurface() {
     loopObjects.push(addObject(view, { position: p, colour, primitive: gl.LINE_STRIP, mode: 4 }));
   }
   if (data.base_point) addObject(view, { position: new Float32Array(data.base_point), colour: new Float32Array([0, 0, 0]), primitive: gl.POINTS, mode: 4, point: 9 });
-  state.marker = addObject(view, { position: new Float32Array([0, 0, 0]), colour: new Float32Array([0.9, 0, 0]), primitive: gl.POINTS, mode: 4, point: 8 });
-  state.marker.visible = false;
-  const markerBuffer = gl.createBuffer();
   fit(view, position);
   setupCamera(view, (ray) => {
-    const hit = intersect(ray, position, faces);
+    const hit = ray && intersect(ray, position, faces);
     if (!hit) {
       disk.hover = null;
-      state.marker.visible = false;
+      state.marker = null;
     } else {
       const f = 3 * hit.face, w = [1 - hit.u - hit.v, hit.u, hit.v];
       const idx = [faces[f], faces[f + 1], faces[f + 2]];
       const mix = (array, k) => w[0] * array[3 * idx[0] + k] + w[1] * array[3 * idx[1] + k] + w[2] * array[3 * idx[2] + k];
       const h = [mix(attr, 0), mix(attr, 1), mix(attr, 2)];
       disk.hover = hyperbolic ? kleinToPoincare([h[0] / h[2], h[1] / h[2]]) : [h[0], h[1]];
-      const p = new Float32Array([mix(position, 0), mix(position, 1), mix(position, 2)]);
-      gl.bindVertexArray(state.marker.vao);
-      gl.bindBuffer(gl.ARRAY_BUFFER, markerBuffer);
-      gl.bufferData(gl.ARRAY_BUFFER, p, gl.DYNAMIC_DRAW);
-      const loc = gl.getAttribLocation(view.program, 'a_position');
-      gl.vertexAttribPointer(loc, 3, gl.FLOAT, false, 0, 0);
-      gl.bindVertexArray(null);
-      state.marker.visible = true;
+      state.marker = [mix(position, 0), mix(position, 1), mix(position, 2)];
     }
-    scheduleRender(view);
+    drawOverlay(view);
     drawDisk();
   });
   $('texture').addEventListener('change', (e) => { state.texture = e.target.checked; scheduleRender(view); });
@@ -760,8 +776,8 @@ function setupSurface() {
 // ---- genus 0: the sphere in both views, coloured by chart or by area distortion
 function distortionColour(x) {
   // Diverging blue - white - red over log ratios in [-2, 2].
-  const t = Math.max(-1, Math.min(1, x / 2));
-  return t < 0 ? [1 + t * 0.8, 1 + t * 0.6, 1] : [1, 1 - t * 0.6, 1 - t * 0.8];
+  const t = Math.max(-1, Math.min(1, x / 2)), g = 0.86;  // light grey at no distortion
+  return t < 0 ? [g + t * (g - 0.1), g + t * (g - 0.3), g + t * (g - 1)] : [g + t * (1 - g), g - t * (g - 0.3), g - t * (g - 0.1)];
 }
 
 function setupSphereSurface(view) {
@@ -871,4 +887,13 @@ if (!spherical) drawDisk();
 window.erlangenViewer = {
   ready: true, error, data, disk, diskFrame, diskToScreen, tileAt, showTile,
   webgl: !!(state.surface && state.surface.gl),
+  // Milliseconds of one 3D frame, drawn to the end (gl.finish).
+  timeFrame: () => {
+    if (!state.surface) return null;
+    const t = performance.now();
+    render(state.surface);
+    const gl = state.surface.gl;
+    gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, new Uint8Array(4));  // waits for the frame
+    return performance.now() - t;
+  },
 };

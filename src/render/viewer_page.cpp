@@ -13,7 +13,7 @@
 #include <complex>
 #include <cstdint>
 #include <stdexcept>
-#include <unordered_map>
+#include <array>
 
 namespace erlangen::render {
 
@@ -61,50 +61,60 @@ struct DiskSurface {
   Index input_faces = 0;       // before decimation
 };
 
-// Vertex clustering down to about `max_faces` faces: vertices sharing a cell of a 3D grid and of
-// a coarse grid in the disk are merged into one (a boundary vertex first, so the sides stay on
-// their lines); faces with two corners in one cluster go. The disk grid keeps the two copies of
-// a cut vertex apart (they lie on paired sides, far apart in the disk).
+// Vertex clustering down to about `max_faces` faces: the interior vertices of one cell of a 3D
+// grid that are connected through interior edges inside that cell become one vertex (the first of
+// them); the domain's boundary vertices stay, so the sides keep their places in the disk, and the
+// two sides of the cut are never merged (they are connected only through the boundary). Faces
+// with two corners in one cluster go; the cell grows until few enough faces are left.
 DiskSurface decimated(const DiskSurface& in, Index max_faces) {
-  Vec3 lo = Vec3::Constant(1e300), hi = Vec3::Constant(-1e300);
-  for (const Vec3& p : in.position) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+  const std::size_t n = in.position.size();
+  Vec3 lo = Vec3::Constant(1e300);
+  for (const Vec3& p : in.position) lo = lo.cwiseMin(p);
   double area = 0;
   for (const Triangle& t : in.faces)
     area += 0.5 * (in.position[t[1]] - in.position[t[0]]).cross(in.position[t[2]] - in.position[t[0]]).norm();
   // A cell of side h holds ~h^2 / (area / vertices) vertices; vertices ~ faces / 2.
   double h = std::sqrt(area / (0.5 * double(max_faces)));
-  for (int attempt = 0; attempt < 12; ++attempt, h *= 1.25) {
-    const double disk_cell = 0.02;
-    std::unordered_map<std::uint64_t, Index> cluster_of_cell;
-    std::vector<Index> cluster(in.position.size());
-    DiskSurface out;
-    out.input_faces = in.input_faces;
-    auto cell_key = [&](std::size_t v) {
+  DiskSurface out;
+  for (int attempt = 0; attempt < 16; ++attempt, h *= 1.25) {
+    auto cell = [&](std::size_t v) {
       const Vec3 q = (in.position[v] - lo) / h;
-      const auto x = std::uint64_t(q.x()), y = std::uint64_t(q.y()), z = std::uint64_t(q.z());
-      const auto u = std::uint64_t(std::floor((in.disk[v].real() + 4096) / disk_cell));
-      const auto w = std::uint64_t(std::floor((in.disk[v].imag() + 4096) / disk_cell));
-      return (x & 0x3ff) | (y & 0x3ff) << 10 | (z & 0x3ff) << 20 | (u & 0x3fffff) << 30 | (w & 0xfff) << 52;
+      return std::array<long long, 3>{(long long)q.x(), (long long)q.y(), (long long)q.z()};
     };
-    for (int pass = 0; pass < 2; ++pass)  // boundary vertices first: they represent their clusters
-      for (std::size_t v = 0; v < in.position.size(); ++v) {
-        if (bool(in.boundary[v]) != (pass == 0)) continue;
-        const auto [it, inserted] = cluster_of_cell.try_emplace(cell_key(v), Index(out.position.size()));
-        if (inserted) {
-          out.position.push_back(in.position[v]);
-          out.surface_vertex.push_back(in.surface_vertex[v]);
-          out.disk.push_back(in.disk[v]);
-          out.boundary.push_back(in.boundary[v]);
-        }
-        cluster[v] = it->second;
+    std::vector<Index> parent(n);
+    for (std::size_t v = 0; v < n; ++v) parent[v] = Index(v);
+    auto find = [&](Index v) {
+      while (parent[std::size_t(v)] != v) v = parent[std::size_t(v)] = parent[std::size_t(parent[std::size_t(v)])];
+      return v;
+    };
+    for (const Triangle& t : in.faces)
+      for (int k = 0; k < 3; ++k) {
+        const Index a = t[k], b = t[(k + 1) % 3];
+        if (in.boundary[std::size_t(a)] || in.boundary[std::size_t(b)] || cell(std::size_t(a)) != cell(std::size_t(b))) continue;
+        const Index ra = find(a), rb = find(b);
+        if (ra != rb) parent[std::size_t(std::max(ra, rb))] = std::min(ra, rb);
       }
+    out = DiskSurface{};
+    out.input_faces = in.input_faces;
+    std::vector<Index> cluster(n, kInvalidIndex);
+    for (std::size_t v = 0; v < n; ++v) {
+      const Index r = find(Index(v));
+      if (cluster[std::size_t(r)] == kInvalidIndex) {
+        cluster[std::size_t(r)] = Index(out.position.size());
+        out.position.push_back(in.position[std::size_t(r)]);
+        out.surface_vertex.push_back(in.surface_vertex[std::size_t(r)]);
+        out.disk.push_back(in.disk[std::size_t(r)]);
+        out.boundary.push_back(in.boundary[std::size_t(r)]);
+      }
+      cluster[v] = cluster[std::size_t(r)];
+    }
     for (const Triangle& t : in.faces) {
       const Triangle c = {cluster[t[0]], cluster[t[1]], cluster[t[2]]};
       if (c[0] != c[1] && c[1] != c[2] && c[2] != c[0]) out.faces.push_back(c);
     }
-    if (Index(out.faces.size()) <= max_faces || attempt == 11) return out;
+    if (Index(out.faces.size()) <= max_faces) break;
   }
-  return in;
+  return out;
 }
 
 std::vector<Vec3> refined_positions(const SurfaceStructure& s, const CanonicalBasis& basis) {
