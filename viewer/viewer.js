@@ -33,7 +33,7 @@ function fillPanel() {
   if (spherical && s.sphere) {
     for (const k of ['max_log_cross_ratio_error', 'inverted_faces']) if (s.sphere[k] !== undefined) rows.push([k.replaceAll('_', ' '), fmt(s.sphere[k], 3)]);
   }
-  if (s.seconds) for (const [k, v] of Object.entries(s.seconds)) rows.push([`${k} (s)`, fmt(v, 3)]);
+  if (s.seconds) for (const [k, v] of Object.entries(s.seconds)) if (typeof v === 'number') rows.push([`${k} (s)`, fmt(v, 3)]);
   $('numbers').innerHTML = rows.map(([k, v]) => `<tr><td>${k}</td><td>${v}</td></tr>`).join('');
   $('links').innerHTML = data.files.filter((f) => f !== 'viewer.html').map((f) => `<li><a href="${encodeURI(f)}">${f}</a></li>`).join('');
   let title = `genus ${data.genus}: ` + (hyperbolic ? 'hyperbolic structure' : flat ? 'flat torus' : 'map to the sphere');

@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <complex>
 #include <cstdio>
@@ -356,6 +357,24 @@ TEST(StructureFlat, TorusKnotModulusConvergesUnderSubdivision) {
   }
   EXPECT_LT(gap[1], gap[0] / 3);  // O(h^2) would be / 4
   EXPECT_LT(gap[1], 0.012);
+}
+
+// viewer.html is written beside structure.json and listed in it; --no-viewer skips it.
+TEST(StructureFlat, WritesTheViewerUnlessNoViewer) {
+  const fs::path dir = test::temp_dir("cli_viewer");
+  const fs::path mesh = dir / "torus.obj";
+  ASSERT_EQ(test::run_cli({"generate", "torus", "--faces", "1000", "-o", mesh.string(), "-q"}).exit_code, 0);
+  for (bool viewer : {true, false}) {
+    const fs::path out = dir / (viewer ? "with" : "without");
+    std::vector<std::string> args = {"structure", mesh.string(), "-o", out.string(), "-q"};
+    if (!viewer) args.push_back("--no-viewer");
+    const auto r = test::run_cli(args);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_EQ(fs::exists(out / "viewer.html"), viewer);
+    std::ifstream in(out / "structure.json");
+    const nlohmann::json j = nlohmann::json::parse(in);
+    EXPECT_EQ(std::count(j["files"].begin(), j["files"].end(), "viewer.html"), viewer ? 1 : 0);
+  }
 }
 
 }  // namespace
