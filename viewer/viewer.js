@@ -110,8 +110,10 @@ function sidePoints(points, side) {
   return out;
 }
 
+// The 2D canvases are kept in software (willReadFrequently): a few hundred paths raster fast on
+// the CPU, and a GPU canvas on a software GL (headless SwiftShader) took seconds a frame.
 function drawDisk() {
-  const ctx = disk.canvas.getContext('2d');
+  const ctx = disk.canvas.getContext('2d', { willReadFrequently: true });
   const W = disk.canvas.width, H = disk.canvas.height;
   ctx.setTransform(1, 0, 0, 1, 0, 0);
   ctx.fillStyle = '#ffffff';
@@ -591,7 +593,7 @@ function render(view) {
 
 // The hovered point, drawn on a 2D canvas over the 3D view (so hovering never redraws the 3D frame).
 function drawOverlay(view) {
-  const c = $('surface-overlay'), ctx = c.getContext('2d');
+  const c = $('surface-overlay'), ctx = c.getContext('2d', { willReadFrequently: true });
   ctx.clearRect(0, 0, c.width, c.height);
   if (!state.marker || view !== state.surface) return;
   const m = matrices(view), p = state.marker;
@@ -822,7 +824,7 @@ function setupSphereSurface(view) {
 }
 
 function drawSphereMap() {
-  const c = disk.canvas, ctx = c.getContext('2d');
+  const c = disk.canvas, ctx = c.getContext('2d', { willReadFrequently: true });
   const sp = data.sphere, W = c.width, H = c.height;
   ctx.fillStyle = '#fff';
   ctx.fillRect(0, 0, W, H);

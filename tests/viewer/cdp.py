@@ -16,6 +16,10 @@ import time
 
 
 def find_chromium():
+    """ERLANGEN_CHROMIUM (a path, or "none" to skip the browser tests), else chromium on PATH."""
+    chosen = os.environ.get("ERLANGEN_CHROMIUM")
+    if chosen:
+        return None if chosen == "none" else chosen
     for name in ("chromium", "chromium-browser", "google-chrome"):
         path = shutil.which(name)
         if path:

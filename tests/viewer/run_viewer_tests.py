@@ -85,9 +85,10 @@ def mobius_rotation_form(g, z):
 class Checks:
     def __init__(self):
         self.failures = []
+        self.started = time.time()
 
     def check(self, ok, what):
-        print(("ok    " if ok else "FAIL  ") + what, flush=True)
+        print(("ok    " if ok else "FAIL  ") + f"[{time.time() - self.started:5.1f} s] " + what, flush=True)
         if not ok:
             self.failures.append(what)
 
