@@ -531,11 +531,12 @@ PYBIND11_MODULE(_erlangen, m) {
           "structure.json's document (docs/structure.md)")
       .def(
           "write",
-          [](StructureResult& r, const py::object& folder, bool figures) {
+          [](StructureResult& r, const py::object& folder, bool figures, bool viewer) {
             if (!r.s.ok()) raise_solver_error(location_prefix(r.input->source) + r.s.reason, r.s.outcome(), py::none());
             const std::string path = fspath(folder);
             render::StructureOutputOptions options;
             options.figures = figures;
+            options.viewer = viewer;
             options.seconds["load"] = r.load_seconds;
             options.started = r.started;
             std::vector<std::string> files;
@@ -546,8 +547,9 @@ PYBIND11_MODULE(_erlangen, m) {
             r.files = files;
             return files;
           },
-          "folder"_a, py::kw_only(), "figures"_a = true,
-          "Write every output `erlangen structure -o FOLDER` writes (structure.json last); returns the files' names")
+          "folder"_a, py::kw_only(), "figures"_a = true, "viewer"_a = true,
+          "Write every output `erlangen structure -o FOLDER` writes (structure.json last; viewer=False: no "
+          "viewer.html, as --no-viewer); returns the files' names")
       .def("__repr__", [](const StructureResult& r) {
         return "<erlangen.Structure genus " + std::to_string(r.s.genus) + ", " + geometry_name(r.s) + ", " +
                status_name(r.s.status) + ">";

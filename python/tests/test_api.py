@@ -192,6 +192,8 @@ def test_write_without_figures(builtin, tmp_path):
     files = s.write(tmp_path / "out", figures=False)
     assert "structure.json" in files and "atlas.json" in files and not any(f.endswith(".png") for f in files)
     assert s.to_dict()["files"] == files
+    assert "viewer.html" in files and (tmp_path / "out" / "viewer.html").exists()
+    assert "viewer.html" not in s.write(tmp_path / "bare", figures=False, viewer=False)
 
 
 # ---- the metric against `erlangen flow` ----
