@@ -276,6 +276,7 @@ nlohmann::json matrix_json(const Eigen::Matrix3d& m) {
 void write_hyperbolic(Out& o, const SurfaceStructure& s, const HyperbolicStructure& h, const ViewerOptions& options) {
   const std::vector<Vec3> refined = refined_positions(s, h.basis);
   DiskSurface d = disk_surface(h.domain, refined, h.layout.poincare);
+  if (refined.empty()) d = DiskSurface{};  // no positions: no 3D view, no surface arrays
   if (Index(d.faces.size()) > options.max_faces) d = decimated(d, options.max_faces);
   write_surface(o, d, !refined.empty());
   write_loops(o, h.basis, refined);
@@ -339,6 +340,7 @@ void write_flat(Out& o, const SurfaceStructure& s, const FlatStructure& flat, co
   disk.reserve(flat.position.size());
   for (const Eigen::Vector2d& p : flat.position) disk.emplace_back(p.x(), p.y());
   DiskSurface d = disk_surface(flat.domain, refined, disk);
+  if (refined.empty()) d = DiskSurface{};
   if (Index(d.faces.size()) > options.max_faces) d = decimated(d, options.max_faces);
   write_surface(o, d, !refined.empty());
   write_loops(o, flat.basis, refined);

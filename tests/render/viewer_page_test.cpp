@@ -93,5 +93,22 @@ TEST(RenderViewerPage, WrittenByStructureOutputsUnlessTurnedOff) {
   EXPECT_FALSE(std::filesystem::exists(off / "viewer.html"));
 }
 
+// An intrinsic metric has no positions: the page has no 3D view and carries no surface arrays,
+// the disk and the group as with positions.
+TEST(RenderViewerPage, WithoutPositionsThePageHasTheDiskOnly) {
+  const PolygonSoup soup = test::genus_soup(2, 2000);
+  const Surface surface = build_surface(soup);
+  StructureOptions options;
+  options.metric_source = MetricSource::Lengths;
+  const SurfaceStructure s =
+      surface_structure(surface.mesh, edge_lengths_from_positions(surface.mesh, surface.positions), options);
+  ASSERT_TRUE(s.ok()) << s.reason;
+  const nlohmann::json p = payload_of(render::viewer_page(s));
+  EXPECT_FALSE(p["surface"]["has_positions"].get<bool>());
+  EXPECT_TRUE(p["surface"]["faces"].empty());
+  EXPECT_TRUE(p["loops"].empty());
+  EXPECT_EQ(p["tiles"].size(), s.hyperbolic()->cover.tiles.size());
+}
+
 }  // namespace
 }  // namespace erlangen
