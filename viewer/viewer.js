@@ -865,7 +865,7 @@ function drawSphereMap() {
   else {
     ctx.fillStyle = '#333';
     ctx.font = '13px "DejaVu Sans", sans-serif';
-    ctx.fillText('area distortion: not available for this run (subdivided, doubled or refined mesh)', 8, mapH + 40);
+    ctx.fillText('area distortion: not available for this run (the map subdivided or doubled the input)', 8, mapH + 40);
   }
 }
 

@@ -359,21 +359,35 @@ void write_spherical(Out& o, const SphericalStructure& sphere, const ViewerOptio
   std::vector<Triangle> faces = mesh.triangles();
   std::vector<int> chart(faces.size());
   for (std::size_t f = 0; f < faces.size(); ++f) chart[f] = sphere.atlas.face_chart[Index(f)];
-  // Area distortion: log of (the image's share of the sphere) / (the input face's share of its area).
+  // Area distortion, per face of the input: log of (its image's share of the sphere) / (its share
+  // of the input's area); a piece of the common refinement gets its input face's value. Needs the
+  // sphere's closed mesh to be the input itself (not subdivided, not a double).
   std::vector<double> distortion;
-  const bool plain = sphere.subdivisions == 0 && !sphere.double_cover && !sphere.map.refinement_used;
-  if (plain && options.input_positions.size() == x.size()) {
+  const bool plain = sphere.subdivisions == 0 && !sphere.double_cover;
+  const auto& p = options.input_positions;
+  if (plain && p.size() == std::size_t(sphere.closed.vertex_count())) {
+    const std::vector<Triangle> input = sphere.closed.triangles();
+    auto area = [](const Vec3& a, const Vec3& b, const Vec3& c) { return 0.5 * (b - a).cross(c - a).norm(); };
+    std::vector<double> input_area(input.size()), image_area(input.size(), 0.0);
     double input_total = 0, image_total = 0;
-    std::vector<double> input_area(faces.size()), image_area(faces.size());
+    for (std::size_t f = 0; f < input.size(); ++f) {
+      const Triangle& t = input[f];
+      input_area[f] = area(p[t[0]], p[t[1]], p[t[2]]);
+      input_total += input_area[f];
+    }
     for (std::size_t f = 0; f < faces.size(); ++f) {
       const Triangle& t = faces[f];
-      const auto& p = options.input_positions;
-      input_area[f] = 0.5 * (p[t[1]] - p[t[0]]).cross(p[t[2]] - p[t[0]]).norm();
-      image_area[f] = 0.5 * (x[t[1]] - x[t[0]]).cross(x[t[2]] - x[t[0]]).norm();
-      input_total += input_area[f], image_total += image_area[f];
+      const std::size_t in = sphere.map.refinement_used ? std::size_t(sphere.map.refinement->input_face[f]) : f;
+      const double a = area(x[t[0]], x[t[1]], x[t[2]]);
+      if (in < image_area.size()) image_area[in] += a;
+      image_total += a;
     }
-    for (std::size_t f = 0; f < faces.size(); ++f)
-      distortion.push_back(std::log((image_area[f] / image_total) / std::max(input_area[f] / input_total, 1e-300)));
+    for (std::size_t f = 0; f < faces.size(); ++f) {
+      const std::size_t in = sphere.map.refinement_used ? std::size_t(sphere.map.refinement->input_face[f]) : f;
+      const double share_in = in < input_area.size() ? input_area[in] / input_total : 0;
+      const double share_image = in < image_area.size() ? image_area[in] / image_total : 0;
+      distortion.push_back(share_in > 0 && share_image > 0 ? std::log(share_image / share_in) : 0.0);
+    }
   }
   const Index input_faces = Index(faces.size());
   // Above max_faces: every k-th face (the sphere's faces are small and even; the page says so).

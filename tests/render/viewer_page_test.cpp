@@ -1,5 +1,6 @@
 #include "erlangen/render/viewer_page.hpp"
 
+#include "erlangen/generate/builtin_surface.hpp"
 #include "erlangen/render/structure_outputs.hpp"
 #include "erlangen/structure/surface_structure.hpp"
 
@@ -9,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <cmath>
 
 namespace erlangen {
 namespace {
@@ -108,6 +110,30 @@ TEST(RenderViewerPage, WithoutPositionsThePageHasTheDiskOnly) {
   EXPECT_TRUE(p["surface"]["faces"].empty());
   EXPECT_TRUE(p["loops"].empty());
   EXPECT_EQ(p["tiles"].size(), s.hyperbolic()->cover.tiles.size());
+}
+
+// Genus 0: the sphere's faces with their charts, and with the input's positions the area
+// distortion per face (log of the image's share of the sphere over the input face's share).
+TEST(RenderViewerPage, TheSphereWithItsChartsAndDistortion) {
+  SurfaceOptions generate;
+  generate.kind = SurfaceKind::Sphere;
+  generate.target_faces = 1000;
+  const Surface surface = build_surface(generate_surface(generate));
+  const SurfaceStructure s =
+      surface_structure(surface.mesh, edge_lengths_from_positions(surface.mesh, surface.positions), {}, surface.positions);
+  ASSERT_TRUE(s.ok()) << s.reason;
+  render::ViewerOptions options;
+  nlohmann::json p = payload_of(render::viewer_page(s, options));
+  EXPECT_EQ(p["geometry"], "spherical");
+  const std::size_t faces = p["sphere"]["faces"].size() / 3;
+  EXPECT_EQ(p["sphere"]["chart"].size(), faces);
+  EXPECT_EQ(p["sphere"]["charts"].size(), 6u);
+  EXPECT_TRUE(p["sphere"]["distortion"].is_null());  // no input positions given
+  options.input_positions = surface.positions;
+  p = payload_of(render::viewer_page(s, options));
+  ASSERT_EQ(p["sphere"]["distortion"].size(), faces);
+  // A round sphere's map is close to an isometry: the shares agree to a few per cent.
+  for (const auto& d : p["sphere"]["distortion"]) EXPECT_LT(std::abs(d.get<double>()), 0.2);
 }
 
 }  // namespace

@@ -27,8 +27,8 @@ struct ViewerOptions {
   // Headline numbers shown in the panel: structure.json's document (io/structure_json.hpp), whose
   // summary fields (flow, seconds, group, lattice, ...) are copied in; null: the counts of `s` only.
   const nlohmann::json* structure_json = nullptr;
-  // Genus 0 without subdivision, double or refinement: the input's vertex positions (per vertex
-  // of the sphere's mesh) give the area distortion colour map; empty: the page offers chart colours only.
+  // Genus 0, when the sphere's closed mesh is the input (not subdivided, not a double): the input's
+  // vertex positions give the area distortion colour map; empty: the page offers chart colours only.
   std::span<const Vec3> input_positions;
 };
 
