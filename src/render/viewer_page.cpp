@@ -90,7 +90,8 @@ DiskSurface decimated(const DiskSurface& in, Index max_faces) {
     for (const Triangle& t : in.faces)
       for (int k = 0; k < 3; ++k) {
         const Index a = t[k], b = t[(k + 1) % 3];
-        if (in.boundary[std::size_t(a)] || in.boundary[std::size_t(b)] || cell(std::size_t(a)) != cell(std::size_t(b))) continue;
+        if (in.boundary[std::size_t(a)] || in.boundary[std::size_t(b)] || cell(std::size_t(a)) != cell(std::size_t(b)))
+          continue;
         const Index ra = find(a), rb = find(b);
         if (ra != rb) parent[std::size_t(std::max(ra, rb))] = std::min(ra, rb);
       }
@@ -255,7 +256,8 @@ void write_domain(Out& o, const FundamentalDomain& domain, const std::vector<std
   nlohmann::json sides = nlohmann::json::array();
   std::size_t start = 0;
   for (const DomainSide& side : domain.sides) {
-    sides.push_back({{"label", side.label}, {"partner", side.partner}, {"start", start}, {"count", side.halfedges.size()}});
+    sides.push_back(
+        {{"label", side.label}, {"partner", side.partner}, {"start", start}, {"count", side.halfedges.size()}});
     start += side.halfedges.size();
   }
   o.key("sides");
@@ -314,7 +316,8 @@ void write_hyperbolic(Out& o, const SurfaceStructure& s, const HyperbolicStructu
     nlohmann::json corners = nlohmann::json::array();
     for (std::size_t i = 0; i < tile.boundary.size(); ++i) {
       if (corner[i]) corners.push_back(kept.size());
-      if (corner[i] || kept.empty() || std::abs(tile.boundary[i] - kept.back()) >= 1e-3) kept.push_back(tile.boundary[i]);
+      if (corner[i] || kept.empty() || std::abs(tile.boundary[i] - kept.back()) >= 1e-3)
+        kept.push_back(tile.boundary[i]);
     }
     o.key("corners");
     o.json(corners);

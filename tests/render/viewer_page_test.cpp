@@ -119,8 +119,8 @@ TEST(RenderViewerPage, TheSphereWithItsChartsAndDistortion) {
   generate.kind = SurfaceKind::Sphere;
   generate.target_faces = 1000;
   const Surface surface = build_surface(generate_surface(generate));
-  const SurfaceStructure s =
-      surface_structure(surface.mesh, edge_lengths_from_positions(surface.mesh, surface.positions), {}, surface.positions);
+  const SurfaceStructure s = surface_structure(
+      surface.mesh, edge_lengths_from_positions(surface.mesh, surface.positions), {}, surface.positions);
   ASSERT_TRUE(s.ok()) << s.reason;
   render::ViewerOptions options;
   nlohmann::json p = payload_of(render::viewer_page(s, options));
