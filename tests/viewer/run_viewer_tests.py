@@ -176,8 +176,12 @@ def browser_tests(runs, shots):
             c.check(hover is not None and math.hypot(*hover) < 1, f"genus 2: hovering the surface picks a disk point ({hover})")
             hovered = browser.screenshot(os.path.join(shots, "genus2_hover.png"))
             if hover:
-                marks = hovered.pixels([to_screen(hover)])[0]
-                c.check(marks[0] > 180 and marks[1] < 80 and marks[2] < 80, f"genus 2: the point's image in the domain is marked red ({marks})")
+                red = lambda p: p[0] > 180 and p[1] < 80 and p[2] < 80
+                image = mobius_rotation_form(a1, hover)  # its image in the tile of a1 (structure.json's map)
+                marks = hovered.pixels([to_screen(hover), to_screen(image), on_surface])
+                c.check(red(marks[0]) and red(marks[1]), f"genus 2: the point is marked red in the domain and in the "
+                        f"tile of a1 ({marks[:2]})")
+                c.check(red(marks[2]), f"genus 2: and on the surface under the cursor ({marks[2]})")
 
         # A drag recentres the disk by a Möbius map: the picture changes, the circle stays.
         browser.evaluate("document.getElementById('reset-disk').click()")
