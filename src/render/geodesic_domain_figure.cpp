@@ -65,7 +65,7 @@ Scene geodesic_domain_figure(const UniversalCover& cover, const GeodesicDomain& 
     dot.style.filled = true;
     dot.style.fill = {200, 30, 30};
     dot.style.stroke_width = 0;
-    scene.items.push_back(dot);
+    scene.items.emplace_back(std::move(dot));
   }
   std::vector<Vec2> placed;
   // Each side of the central domain labelled at its hyperbolic midpoint, pulled towards the

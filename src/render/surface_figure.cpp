@@ -72,7 +72,7 @@ void draw_vector(Scene& scene, const HalfedgeMesh& mesh, const std::vector<Vec3>
     style.fill = shaded(0.35 + 0.65 * lambert);
     style.stroke = style.fill;  // a hairline in the fill colour closes the seams between faces
     style.stroke_width = 0.5;
-    items.push_back(Polygon{{screen(a), screen(b), screen(c)}, style});
+    items.emplace_back(Polygon{{screen(a), screen(b), screen(c)}, std::move(style)});
     order.push_back({(a + b + c).dot(view) / 3, items.size() - 1});
   }
   // Loop edges beside a visible face, in front of it: lifted by about one edge length, since a
@@ -86,7 +86,7 @@ void draw_vector(Scene& scene, const HalfedgeMesh& mesh, const std::vector<Vec3>
       Style style;
       style.stroke = categorical_color(int(i));
       style.stroke_width = 3.0;
-      items.push_back(Polyline{{screen(a), screen(b)}, style});
+      items.emplace_back(Polyline{{screen(a), screen(b)}, std::move(style)});
       order.push_back({(a + b).dot(view) / 2 + lift, items.size() - 1});
     }
   std::stable_sort(order.begin(), order.end(), [](const Painted& x, const Painted& y) { return x.depth < y.depth; });

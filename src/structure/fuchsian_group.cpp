@@ -103,18 +103,41 @@ double relation_residual_around_corners(const std::vector<FactoredMap>& generato
     for (const FactoredMap& m : {A, B, FactoredMap{A.from, A.to}, FactoredMap{B.from, B.to}}) word.push_back(m);
   }
   const Point origin(0, 0, 1);
+  // Per letter w and corner k, arrive[w][k] = F_k^-1 T.to and leave[w][k] = T.from^-1 F_k: a
+  // letter's landing corner is the k whose L = arrive[w][k] leave[w][at] moves the origin least.
+  // Only L's last column's z = cosh(distance) is needed to rule a corner out, and a dot product
+  // in double does that where its rounding bound (3 u sum |a_i b_i|, doubled) leaves z above 2:
+  // the (4g)^3 search costs double dot products, not quad matrix products, and picks the same
+  // corner (one within 1e-3 has z < 2 and is always examined in quad).
+  const std::size_t letters = word.size(), n = corners.size();
+  std::vector<Frame> arrive(letters * n), leave(letters * n);
+  std::vector<Eigen::Vector3d> arrive_row(letters * n), leave_column(letters * n);
+  for (std::size_t w = 0; w < letters; ++w) {
+    const Frame from_inverse = lorentz_inverse(word[w].from);
+    for (std::size_t k = 0; k < n; ++k) {
+      arrive[w * n + k] = lorentz_inverse(corners[k]) * word[w].to;
+      leave[w * n + k] = from_inverse * corners[k];
+      arrive_row[w * n + k] = arrive[w * n + k].row(2).transpose().cast<double>();
+      leave_column[w * n + k] = leave[w * n + k].col(2).cast<double>();
+    }
+  }
   double best = std::numeric_limits<double>::infinity();
   for (std::size_t first = 0; first < corners.size(); ++first) {
     std::size_t at = first;
     Frame product = Frame::Identity();
     bool walked = true;
-    for (const FactoredMap& T : word) {
-      const Frame leave = lorentz_inverse(T.from) * corners[at];
+    for (std::size_t w = 0; w < letters; ++w) {
+      const Frame& leaving = leave[w * n + at];
+      const Eigen::Vector3d& b = leave_column[w * n + at];
       std::size_t to = corners.size();
       long double nearest = std::numeric_limits<long double>::infinity();
       Frame local;
-      for (std::size_t k = 0; k < corners.size(); ++k) {
-        const Frame L = (lorentz_inverse(corners[k]) * T.to) * leave;
+      for (std::size_t k = 0; k < n; ++k) {
+        const Eigen::Vector3d& a = arrive_row[w * n + k];
+        const double z = a.dot(b);
+        const double bound = 6 * std::numeric_limits<double>::epsilon() * a.cwiseAbs().dot(b.cwiseAbs());
+        if (std::isfinite(z) && std::isfinite(bound) && z - bound > 2) continue;
+        const Frame L = arrive[w * n + k] * leaving;
         const long double d = distance(L.col(2), origin);
         if (d < nearest) nearest = d, to = k, local = L;
       }
