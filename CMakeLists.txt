@@ -65,6 +65,7 @@ add_library(erlangen STATIC
   src/hyperbolic/mobius.cpp
   src/hyperbolic/poincare.cpp
   src/io/edge_lengths.cpp
+  src/io/group_json.cpp
   src/io/mesh_report_json.cpp
   src/io/metric_json.cpp
   src/io/structure_json.cpp
@@ -75,6 +76,7 @@ add_library(erlangen STATIC
   src/io/read_off.cpp
   src/io/read_ply.cpp
   src/io/read_stl.cpp
+  src/io/read_surface.cpp
   src/io/write_mesh.cpp
   src/layout/flat_layout.cpp
   src/layout/hyperbolic_layout.cpp

@@ -3,7 +3,7 @@
 #include "erlangen/core/error.hpp"
 #include "erlangen/geometry/edge_length_geometry.hpp"
 #include "erlangen/io/edge_lengths.hpp"
-#include "erlangen/io/read_mesh.hpp"
+#include "erlangen/io/read_surface.hpp"
 
 #include <unistd.h>
 
@@ -26,8 +26,6 @@ void add_surface_input_flags(CLI::App& command, SurfaceInput& input) {
 }
 
 Surface load_surface(const SurfaceInput& input, const GlobalOptions& global, bool reject_degenerate_faces) {
-  const PolygonSoup soup = read_mesh(input.mesh_path);
-  print_warnings(soup.warnings, global);
   SurfaceBuildOptions options;
   if (!input.component.empty()) {
     try {
@@ -37,7 +35,8 @@ Surface load_surface(const SurfaceInput& input, const GlobalOptions& global, boo
     }
   }
   options.reject_degenerate_faces = reject_degenerate_faces;
-  Surface surface = build_surface(soup, options);
+  Surface surface = read_surface(input.mesh_path, options,
+                                 [&global](const std::vector<std::string>& w) { print_warnings(w, global); });
   print_warnings(surface.warnings, global);
   return surface;
 }

@@ -117,8 +117,10 @@ class LengthCollector {
 
 EdgeData<double> read_edge_lengths(const std::string& path, const Surface& surface) {
   const FileContents file = read_regular_file(path);
-  const std::string_view text = file.view();
+  return edge_lengths_from_text(file.view(), path, surface);
+}
 
+EdgeData<double> edge_lengths_from_text(std::string_view text, const std::string& path, const Surface& surface) {
   LengthCollector collector(surface, "line");
   long line_number = 0;
   for (std::size_t start = 0; start < text.size();) {

@@ -32,14 +32,17 @@ MeshFormat mesh_format_from_path(const std::string& path) {
 PolygonSoup read_mesh(const std::string& path) {
   const MeshFormat format = mesh_format_from_path(path);
   const FileContents file = read_regular_file(path);
-  const std::string_view bytes = file.view();
+  return read_mesh_bytes(file.view(), format, path);
+}
+
+PolygonSoup read_mesh_bytes(std::string_view bytes, MeshFormat format, const std::string& source) {
   switch (format) {
-    case MeshFormat::Obj: return read_obj(bytes, path);
-    case MeshFormat::Off: return read_off(bytes, path);
-    case MeshFormat::Ply: return read_ply(bytes, path);
-    case MeshFormat::Stl: return read_stl(bytes, path);
+    case MeshFormat::Obj: return read_obj(bytes, source);
+    case MeshFormat::Off: return read_off(bytes, source);
+    case MeshFormat::Ply: return read_ply(bytes, source);
+    case MeshFormat::Stl: return read_stl(bytes, source);
   }
-  throw InputError(location_prefix(path) + "unknown mesh format");
+  throw InputError(location_prefix(source) + "unknown mesh format");
 }
 
 PolygonSoup soup_from_arrays(const std::string& source, std::vector<Vec3> positions,

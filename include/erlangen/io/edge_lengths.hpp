@@ -8,6 +8,7 @@
 
 #include <span>
 #include <string>
+#include <string_view>
 
 namespace erlangen {
 
@@ -16,6 +17,8 @@ namespace erlangen {
 //        given twice, a length that is not positive and finite; for edges with no length; and
 //        GeometryError naming the face whose lengths violate the triangle inequality.
 EdgeData<double> read_edge_lengths(const std::string& path, const Surface& surface);
+// The same on a lengths file's text already in memory; `source` names it in messages.
+EdgeData<double> edge_lengths_from_text(std::string_view text, const std::string& source, const Surface& surface);
 
 // One "i j length" entry: file vertex indices (0-based, either order) and the edge's length.
 struct EdgeLengthRow {

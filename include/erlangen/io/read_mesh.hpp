@@ -22,9 +22,12 @@ enum class MeshFormat { Obj, Off, Ply, Stl };
 // \throw InputError for any other extension.
 MeshFormat mesh_format_from_path(const std::string& path);
 
-// Reads the whole file and dispatches on the extension.
+// Reads the whole file (read_regular_file) and dispatches on the extension (read_mesh_bytes).
 // \throw InputError when the file cannot be opened, is empty or is not a valid mesh of its format.
 PolygonSoup read_mesh(const std::string& path);
+
+// The reader of `format` on a file's bytes already in memory; `source` names them in messages.
+PolygonSoup read_mesh_bytes(std::string_view bytes, MeshFormat format, const std::string& source);
 
 // Readers from memory; `source` names the data in messages. OFF accepts "OFF" headers with the
 // counts on the header line or the next one, '#' comments and CRLF line ends; OBJ accepts v/vt/vn
