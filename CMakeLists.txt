@@ -18,6 +18,8 @@ option(ERLANGEN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanit
 # Tests and benchmarks are only for a build of Erlangen itself, not when it is a subproject.
 option(ERLANGEN_BUILD_TESTS "Build the GoogleTest suite" ${PROJECT_IS_TOP_LEVEL})
 option(ERLANGEN_BUILD_BENCHMARKS "Build the Google Benchmark programs" ${PROJECT_IS_TOP_LEVEL})
+# The libFuzzer targets of fuzz/ (clang only; scripts/fuzz.sh).
+option(ERLANGEN_FUZZ "Build the libFuzzer targets (fuzz/; needs clang)" OFF)
 
 if(ERLANGEN_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
@@ -207,5 +209,8 @@ if(ERLANGEN_BUILD_TESTS)
 endif()
 if(ERLANGEN_BUILD_BENCHMARKS)
   add_subdirectory(bench)
+endif()
+if(ERLANGEN_FUZZ)
+  add_subdirectory(fuzz)
 endif()
 add_subdirectory(python)  # the Python module, when pybind11, Python 3 and NumPy are found (python/CMakeLists.txt)

@@ -2,7 +2,8 @@
 # Set-up and the two jobs of README.md, for a fresh Debian 12 machine.
 #   bash scripts/run.sh demo   install what is missing, build, run the main job into out/
 #   bash scripts/run.sh test   install what is missing, build, run the whole test suite (also
-#                              under AddressSanitizer + UndefinedBehaviorSanitizer)
+#                              under AddressSanitizer + UndefinedBehaviorSanitizer), then fuzz
+#                              every reader for a fixed time (scripts/fuzz.sh)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -13,7 +14,7 @@ jobs=$(nproc 2>/dev/null || echo 2)
 packages=(cmake g++ make pkg-config libeigen3-dev libsuitesparse-dev libopenblas-dev libcli11-dev
           nlohmann-json3-dev libcgal-dev libgmp-dev libmpfr-dev libcairo2-dev fonts-dejavu-core
           libgtest-dev libbenchmark-dev pybind11-dev python3-dev python3-numpy python3-pytest
-          python3-distributed)
+          python3-distributed clang libclang-rt-14-dev)
 
 install_missing() {
   local missing=()
@@ -67,6 +68,9 @@ case "$job" in
     # The Python module's suite (python/tests) on the module in build/python; the system
     # interpreter, whose NumPy, pytest and Dask are Debian's. pytest fails when it collects nothing.
     PYTHONPATH=build/python PYTHONDONTWRITEBYTECODE=1 /usr/bin/python3 -m pytest -p no:cacheprovider -q python/tests
+    # libFuzzer on every reader (clang, ASan + UBSan), 35 s a target, two at a time: a finding fails
+    # (scripts/fuzz.sh; the phase's time is in BENCHMARKS.md "CI time").
+    bash scripts/fuzz.sh 35
     ;;
   *)
     echo "usage: bash scripts/run.sh demo|test" >&2

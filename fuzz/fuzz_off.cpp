@@ -1,0 +1,6 @@
+// libFuzzer target: the OFF reader and the surface validator, as the CLI runs them on a .off file.
+#include "fuzz_support.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  return erlangen::fuzz::mesh_input({reinterpret_cast<const char*>(data), size}, erlangen::MeshFormat::Off, "fuzz.off");
+}

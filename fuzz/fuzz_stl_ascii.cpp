@@ -1,0 +1,7 @@
+// libFuzzer target: the STL reader and the surface validator, as the CLI runs them on a .stl file;
+// seeded with ascii files (fuzz_stl_binary.cpp aims at the binary encoding).
+#include "fuzz_support.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  return erlangen::fuzz::mesh_input({reinterpret_cast<const char*>(data), size}, erlangen::MeshFormat::Stl, "fuzz.stl");
+}
