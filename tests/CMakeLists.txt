@@ -33,6 +33,7 @@ add_executable(erlangen_tests
   hyperbolic/mobius_test.cpp
   io/bad_input_test.cpp
   io/edge_lengths_test.cpp
+  io/group_json_test.cpp
   io/piecewise_file_test.cpp
   io/read_mesh_test.cpp
   io/write_mesh_test.cpp

@@ -27,6 +27,25 @@ Complex read_pair(const nlohmann::json& j, const std::string& file, const std::s
   return c;
 }
 
+// nlohmann's parse message quotes the token it last read, whole and raw: a long string or number
+// would make the message unbounded, and its control bytes (DEL is not escaped) would reach the
+// terminal. The token is cut to its last 40 bytes, control bytes become '?', and the whole stays
+// within 300 bytes, as every refusal's quote of the input (text_scanner.hpp's quote()).
+std::string json_error_text(std::string s) {
+  constexpr std::size_t kToken = 40, kWhole = 300;
+  const std::string marker = "; last read: '";
+  if (const std::size_t p = s.find(marker); p != std::string::npos) {
+    const std::size_t begin = p + marker.size();
+    std::size_t end = s.find("'; expected", begin);
+    if (end == std::string::npos && s.back() == '\'') end = s.size() - 1;
+    if (end != std::string::npos && end - begin > kToken) s.replace(begin, end - begin - kToken, "...");
+  }
+  for (char& c : s)
+    if ((unsigned char)c < 0x20 || c == 0x7f) c = '?';
+  if (s.size() > kWhole) s = s.substr(0, kWhole - 3) + "...";
+  return s;
+}
+
 nlohmann::ordered_json pair(Complex c) { return {c.real(), c.imag()}; }
 
 // a1, b1, …, ag, bg in that order, or an explanation.
@@ -49,7 +68,7 @@ PaperGroup paper_group_from_json(std::string_view text, const std::string& file)
   try {
     doc = nlohmann::json::parse(text);
   } catch (const nlohmann::json::exception& e) {  // a syntax error, or a number beyond double's range
-    throw InputError(location_prefix(file) + "not valid JSON: " + e.what());
+    throw InputError(location_prefix(file) + "not valid JSON: " + json_error_text(e.what()));
   }
   std::string root = "fuchsian_group";
   const nlohmann::json* list = &doc;
