@@ -31,9 +31,10 @@ Surface load_surface(const SurfaceInput& input, const GlobalOptions& global, boo
     try {
       options = component_choice_from_string(input.component);
     } catch (const std::invalid_argument& e) {  // --component's value
-      throw UsageError(e.what());
+      throw UsageError(std::string("--component: ") + e.what());
     }
   }
+  options.component_choice_hint = "--component N (0 is the largest) or --component largest";
   options.reject_degenerate_faces = reject_degenerate_faces;
   Surface surface = read_surface(input.mesh_path, options,
                                  [&global](const std::vector<std::string>& w) { print_warnings(w, global); });

@@ -113,6 +113,7 @@ LoadedInput load_input(const py::object& V, const py::object& F, const py::objec
              py::repr(component).cast<std::string>());
     }
   }
+  options.component_choice_hint = "component=N (0 is the largest) or component='largest'";
   // With lengths given the positions only place figures: flat faces in them are no error.
   options.reject_degenerate_faces = lengths.is_none();
   {

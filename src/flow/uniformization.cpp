@@ -141,7 +141,7 @@ Outcome Uniformization::usable_metric(bool accepts_refinement) const {
           (straightened ? straightened->reason : std::string("the input's edges were not straightened")) +
           (refinement && !refinement->valid ? "; the common refinement failed too: " + refinement->reason
                                             : std::string()) +
-          "; use --scheme vertex-scaling-fixed or circle-packing");
+          "; use the scheme vertex-scaling-fixed or circle-packing");
 }
 
 }  // namespace erlangen

@@ -51,8 +51,7 @@ SurfaceBuildOptions component_choice_from_string(const std::string& text) {
   Index value = -1;
   const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
   if (ec != std::errc() || end != text.data() + text.size() || value < 0)
-    throw std::invalid_argument("--component takes a component number (0 is the largest) or 'largest', not '" + text +
-                                "'");
+    throw std::invalid_argument("a component is a number (0 is the largest) or 'largest', not '" + text + "'");
   options.component = value;
   return options;
 }
@@ -96,7 +95,7 @@ Surface build_surface(const PolygonSoup& soup, const SurfaceBuildOptions& option
         sizes += (c ? ", " : "") + std::to_string(components.face_counts[c]);
       if (component_count > 10) sizes += ", ...";
       throw TopologyError(file + "the mesh has " + std::to_string(component_count) + " connected components (faces: " +
-                          sizes + "); choose one with --component N (0 is the largest) or --component largest");
+                          sizes + "); choose one with " + options.component_choice_hint);
     }
     keep = options.component.value_or(0);
     if (keep >= component_count)

@@ -221,7 +221,7 @@ void flat_structure(SurfaceStructure& result, const StructureOptions& options) {
         warning, sizeof warning,
         "the modulus of the flat metric (%s scheme) and of the holomorphic 1-form differ by %.2g relative; %s",
         conformal_scheme_name(metric.scheme), s.tau_gap,
-        fitted ? "the fitted metric is not conformal to the input here, try --scheme vertex-scaling"
+        fitted ? "the fitted metric is not conformal to the input here, try the scheme vertex-scaling"
                : "the metric is discretely conformal to the input, so the two discretizations of its conformal class "
                  "disagree (slivers, or a mesh coarse for its conformal distortion)");
     log.warn(warning);

@@ -2,8 +2,10 @@
 #include "../test_support.hpp"
 
 #include <gtest/gtest.h>
+
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <fstream>
 #include <sstream>
 
@@ -90,6 +92,9 @@ TEST(CliBadInput, ComponentChoice) {
   EXPECT_NE(missing.err.find("component 7 does not exist: the mesh has 2 components"), std::string::npos);
   const auto bad = test::run_cli({"check", "--component", "big", path});
   EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_EQ(bad.err,
+            "erlangen: usage error: --component: a component is a number (0 is the largest) or 'largest', not 'big' "
+            "(see erlangen --help)\n");
 }
 
 TEST(CliUsage, UsageErrorsExitWithTwo) {
@@ -101,6 +106,12 @@ TEST(CliUsage, UsageErrorsExitWithTwo) {
   EXPECT_EQ(kind.exit_code, 2);
   EXPECT_NE(kind.err.find("klein-bottle"), std::string::npos);
   EXPECT_EQ(test::run_cli({"generate", "genus", "--genus", "11", "-o", "/tmp/x.obj"}).exit_code, 2);
+  // A value outside a generator's range names the option, not the output file (issue 20).
+  const auto radius = test::run_cli({"generate", "torus", "--major-radius", "inf", "-o", "/tmp/x.obj"});
+  EXPECT_EQ(radius.exit_code, 2);
+  EXPECT_EQ(radius.err.rfind("erlangen: usage error: torus radii must satisfy 0 < minor_radius < major_radius", 0), 0u)
+      << radius.err;
+  EXPECT_EQ(std::count(radius.err.begin(), radius.err.end(), '\n'), 1) << radius.err;
   EXPECT_EQ(test::run_cli({"--help"}).exit_code, 0);
 }
 

@@ -99,7 +99,10 @@ TEST(BuildSurface, SeveralComponentsNeedAChoice) {
   soup.triangle_line.pop_back();
   soup.triangle_polygon.pop_back();
   const std::string e = error_of(soup);
-  EXPECT_NE(e.find("the mesh has 2 connected components (faces: 8, 7); choose one with --component"), std::string::npos)
+  // The library names its option; the CLI and the Python module pass their own spelling.
+  EXPECT_NE(e.find("the mesh has 2 connected components (faces: 8, 7); choose one with the component option: a number "
+                   "(0 is the largest) or 'largest'"),
+            std::string::npos)
       << e;
   SurfaceBuildOptions largest;
   largest.largest_component = true;

@@ -20,9 +20,14 @@ struct SurfaceBuildOptions {
   bool largest_component = false;
   // Refuse zero-area faces; off when the metric comes from elsewhere (e.g. --lengths).
   bool reject_degenerate_faces = true;
+  // How the caller's user chooses a component, ending the message for a mesh with several: the
+  // library speaks of its option, the CLI names its flag ("--component N ..."), the Python
+  // module its keyword.
+  std::string component_choice_hint = "the component option: a number (0 is the largest) or 'largest'";
 };
 
-// "largest" or a component number, as given to --component. \throw std::invalid_argument
+// "largest" or a component number (the CLI's --component, the Python module's component=).
+// \throw std::invalid_argument "a component is a number (0 is the largest) or 'largest', not 'x'"
 SurfaceBuildOptions component_choice_from_string(const std::string& text);
 
 struct Surface {
