@@ -228,7 +228,13 @@ void spherical_structure(SurfaceStructure& result, const HalfedgeMesh& surface, 
   // input's, so the boundary curves keep their indices.
   log.stage("projective atlas");
   const Stopwatch atlas_clock;
-  s.atlas = projective_cube_atlas(s.drawn_mesh(), s.drawn_positions());
+  try {
+    s.atlas = projective_cube_atlas(s.drawn_mesh(), s.drawn_positions());
+  } catch (const GeometryError& e) {
+    // A face of the image wider than every chart's hemisphere: the result says so with its status,
+    // like every other stage (surface_structure.hpp), rather than as an exception.
+    fail(Status::Failed, std::string("the projective atlas: ") + e.what());
+  }
   log.add_seconds("atlas", atlas_clock.seconds());
   if (result.doubled)
     s.boundary_curves =
