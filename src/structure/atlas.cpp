@@ -415,7 +415,11 @@ HyperbolicAtlas hyperbolic_atlas(const FundamentalDomain& domain, const Hyperbol
         return pc
             .coordinates[std::size_t(std::lower_bound(c.vertices.begin(), c.vertices.end(), v) - c.vertices.begin())];
       };
-      for (const auto& [word, faces] : pieces) {
+      for (const auto& piece : pieces) {
+        // Named references, not a structured binding: the lambdas below use `faces`, and clang
+        // before 16 cannot capture a structured binding (scripts/tsan.sh builds with clang 14).
+        const GroupWord& word = piece.first;
+        const std::vector<std::size_t>& faces = piece.second;
         AtlasTransition tr;
         tr.from = int(i);
         tr.to = int(j);
