@@ -36,6 +36,7 @@ add_executable(erlangen_tests
   io/group_json_test.cpp
   io/piecewise_file_test.cpp
   io/read_mesh_test.cpp
+  io/reader_refusals_test.cpp
   io/write_mesh_test.cpp
   layout/flat_layout_test.cpp
   linalg/preconditioned_cg_test.cpp
