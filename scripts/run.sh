@@ -69,7 +69,7 @@ case "$job" in
     # interpreter, whose NumPy, pytest and Dask are Debian's. pytest fails when it collects nothing.
     PYTHONPATH=build/python PYTHONDONTWRITEBYTECODE=1 /usr/bin/python3 -m pytest -p no:cacheprovider -q python/tests
     # libFuzzer on every reader (clang, ASan + UBSan), 35 s a target, two at a time: a finding fails
-    # (scripts/fuzz.sh; the phase's time is in BENCHMARKS.md "CI time").
+    # (scripts/fuzz.sh; the phase's time is in BENCHMARKS.md "Fuzzing in CI").
     bash scripts/fuzz.sh 35
     ;;
   *)
