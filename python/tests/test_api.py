@@ -265,6 +265,9 @@ def test_errors_carry_the_clis_one_line_messages(name):
     message = cli.stderr.strip().removeprefix("erlangen: error: ")
     with pytest.raises(erlangen.InputError) as error:
         erlangen.structure(path)
+    if name == "two_components.obj":  # each names its own way to choose: the flag, the keyword
+        message = message.replace("--component N (0 is the largest) or --component largest",
+                                  "component=N (0 is the largest) or component='largest'")
     assert str(error.value) == message and "\n" not in message
     assert isinstance(error.value, ValueError)
 
