@@ -114,7 +114,11 @@ std::vector<Index> banded_frontier_path(Refiner& R, Index base, const std::vecto
       if (blocked[w] && w != base && !R.near_seed_[in]) relax(v, length(in), 2);
     });
   while (!a.heap.empty()) {
-    const auto [d, v] = a.pop();
+    // Not a structured binding: the lambda below captures d and v, which clang before 16 cannot
+    // (scripts/tsan.sh builds with clang 14).
+    const auto popped = a.pop();
+    const double d = popped.first;
+    const Index v = popped.second;
     if (d > a.dist[v]) continue;
     R.for_each_outgoing(v, [&](Index h) {
       const Index w = m.head(h);
