@@ -3,9 +3,9 @@
 # instrumented build of the whole library; its last result is in BENCHMARKS.md "ThreadSanitizer").
 #   bash scripts/tsan.sh [GTEST_FILTER]
 # Threads in Erlangen: std::async beside the main thread (the figures beside atlas.json in
-# render/structure_outputs.cpp and render/structure_figures.cpp, the cover and domain beside the
-# next base point in structure/hyperbolic_structure.cpp, the holomorphic form beside the flat
-# layout in structure/flat_structure.cpp) and OpenMP loops (flow/, structure/holomorphic_form.cpp;
+# render/structure_outputs.cpp and render/structure_figures.cpp, the universal cover and geodesic
+# domain beside the atlas in structure/hyperbolic_structure.cpp, the holomorphic form beside the
+# flat layout in structure/flat_structure.cpp) and OpenMP loops (flow/, structure/holomorphic_form.cpp;
 # most only from core/parallel.hpp's kMinParallelItems items on, the others always). clang with
 # LLVM's OpenMP runtime (libomp) and its Archer tool, which tells ThreadSanitizer about OpenMP's
 # barriers and reductions: GCC's libgomp is not instrumented, so every parallel loop would be
