@@ -37,6 +37,9 @@ for t in "${targets[@]}"; do
 done
 cp tests/data/eight_group.json "$dir/seeds/group/"
 
+# Inputs of at most 8 KB: the seeds are smaller still, and short inputs keep the executions per
+# second high; the size classes (one triangle listed 30,000 times, a polygon with 30,000 corners)
+# are tests/mesh/hostile_mesh_test.cpp's, and -timeout catches an input that is slow at 8 KB.
 run_target() {  # run_target NAME: exit status 0 when the time ran out without a finding
   local t=$1
   ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
