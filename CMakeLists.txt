@@ -18,6 +18,8 @@ option(ERLANGEN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanit
 # Tests and benchmarks are only for a build of Erlangen itself, not when it is a subproject.
 option(ERLANGEN_BUILD_TESTS "Build the GoogleTest suite" ${PROJECT_IS_TOP_LEVEL})
 option(ERLANGEN_BUILD_BENCHMARKS "Build the Google Benchmark programs" ${PROJECT_IS_TOP_LEVEL})
+# The libFuzzer targets of fuzz/ (clang only; scripts/fuzz.sh).
+option(ERLANGEN_FUZZ "Build the libFuzzer targets (fuzz/; needs clang)" OFF)
 
 if(ERLANGEN_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
@@ -65,6 +67,7 @@ add_library(erlangen STATIC
   src/hyperbolic/mobius.cpp
   src/hyperbolic/poincare.cpp
   src/io/edge_lengths.cpp
+  src/io/group_json.cpp
   src/io/mesh_report_json.cpp
   src/io/metric_json.cpp
   src/io/structure_json.cpp
@@ -75,6 +78,7 @@ add_library(erlangen STATIC
   src/io/read_off.cpp
   src/io/read_ply.cpp
   src/io/read_stl.cpp
+  src/io/read_surface.cpp
   src/io/write_mesh.cpp
   src/layout/flat_layout.cpp
   src/layout/hyperbolic_layout.cpp
@@ -217,5 +221,8 @@ if(ERLANGEN_BUILD_TESTS)
 endif()
 if(ERLANGEN_BUILD_BENCHMARKS)
   add_subdirectory(bench)
+endif()
+if(ERLANGEN_FUZZ)
+  add_subdirectory(fuzz)
 endif()
 add_subdirectory(python)  # the Python module, when pybind11, Python 3 and NumPy are found (python/CMakeLists.txt)

@@ -3,7 +3,7 @@
 #include "erlangen/core/error.hpp"
 #include "erlangen/geometry/edge_length_geometry.hpp"
 #include "erlangen/io/edge_lengths.hpp"
-#include "erlangen/io/read_mesh.hpp"
+#include "erlangen/io/read_surface.hpp"
 
 #include <unistd.h>
 
@@ -26,18 +26,18 @@ void add_surface_input_flags(CLI::App& command, SurfaceInput& input) {
 }
 
 Surface load_surface(const SurfaceInput& input, const GlobalOptions& global, bool reject_degenerate_faces) {
-  const PolygonSoup soup = read_mesh(input.mesh_path);
-  print_warnings(soup.warnings, global);
   SurfaceBuildOptions options;
   if (!input.component.empty()) {
     try {
       options = component_choice_from_string(input.component);
     } catch (const std::invalid_argument& e) {  // --component's value
-      throw UsageError(e.what());
+      throw UsageError(std::string("--component: ") + e.what());
     }
   }
+  options.component_choice_hint = "--component N (0 is the largest) or --component largest";
   options.reject_degenerate_faces = reject_degenerate_faces;
-  Surface surface = build_surface(soup, options);
+  Surface surface = read_surface(input.mesh_path, options,
+                                 [&global](const std::vector<std::string>& w) { print_warnings(w, global); });
   print_warnings(surface.warnings, global);
   return surface;
 }

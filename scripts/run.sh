@@ -2,7 +2,8 @@
 # Set-up and the two jobs of README.md, for a fresh Debian 12 machine.
 #   bash scripts/run.sh demo   install what is missing, build, run the main job into out/
 #   bash scripts/run.sh test   install what is missing, build, run the whole test suite (also
-#                              under AddressSanitizer + UndefinedBehaviorSanitizer)
+#                              under AddressSanitizer + UndefinedBehaviorSanitizer), then fuzz
+#                              every reader for a fixed time (scripts/fuzz.sh)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -13,7 +14,7 @@ jobs=$(nproc 2>/dev/null || echo 2)
 packages=(cmake g++ make pkg-config libeigen3-dev libsuitesparse-dev libopenblas-dev libcli11-dev
           nlohmann-json3-dev libcgal-dev libgmp-dev libmpfr-dev libcairo2-dev fonts-dejavu-core
           libgtest-dev libbenchmark-dev pybind11-dev python3-dev python3-numpy python3-pytest
-          python3-distributed chromium nodejs)
+          python3-distributed chromium nodejs clang libclang-rt-14-dev)
 
 install_missing() {
   local missing=()
@@ -35,7 +36,16 @@ build() {  # build DIR [cmake args...]
   cmake --build "$dir" -j "$jobs"
 }
 
+# Each phase's wall time, printed when it ends (CI's budget is in BENCHMARKS.md, "CI time").
+phase_start=$(date +%s)
+phase() {
+  local now; now=$(date +%s)
+  echo "run.sh: $1 took $((now - phase_start)) s" >&2
+  phase_start=$now
+}
+
 install_missing
+phase "set-up (packages)"
 mkdir -p build
 
 case "$job" in
@@ -53,21 +63,30 @@ case "$job" in
   test)
     # Explicit: a tree first built by `demo` has the tests and benchmarks off in its cache.
     build build -DERLANGEN_BUILD_TESTS=ON -DERLANGEN_BUILD_BENCHMARKS=ON
+    phase "release build"
     (cd build && ctest --output-on-failure -j "$jobs")
+    phase "release tests"
     # The same suite under AddressSanitizer + UndefinedBehaviorSanitizer (debug info, -O1).
     mkdir -p build-sanitize
     cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DERLANGEN_SANITIZE=ON \
-      -DERLANGEN_BUILD_BENCHMARKS=OFF > build-sanitize.configure.log 2>&1 ||
+      -DERLANGEN_BUILD_BENCHMARKS=OFF -DERLANGEN_BUILD_PYTHON=OFF > build-sanitize.configure.log 2>&1 ||
       { cat build-sanitize.configure.log; exit 1; }
     cmake --build build-sanitize -j "$jobs"
+    phase "sanitizer build"
     # Under the sanitizers: the unit and CLI tests, and of the real-mesh runs (each of which the
     # release build above ran) the representative subset labelled sanitize-subset (tests/CMakeLists.txt).
     (cd build-sanitize && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
       LSAN_OPTIONS="suppressions=$PWD/../tests/lsan.supp" UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
       ctest --output-on-failure -j "$jobs" -L 'unit|cli|sanitize-subset')
+    phase "sanitizer tests"
     # The Python module's suite (python/tests) on the module in build/python; the system
     # interpreter, whose NumPy, pytest and Dask are Debian's. pytest fails when it collects nothing.
     PYTHONPATH=build/python PYTHONDONTWRITEBYTECODE=1 /usr/bin/python3 -m pytest -p no:cacheprovider -q python/tests
+    phase "python tests"
+    # libFuzzer on every reader (clang, ASan + UBSan), 35 s a target, two at a time: a finding fails
+    # (scripts/fuzz.sh; the phase's time is in BENCHMARKS.md "Fuzzing in CI").
+    bash scripts/fuzz.sh 35
+    phase "fuzzing"
     ;;
   *)
     echo "usage: bash scripts/run.sh demo|test" >&2

@@ -33,8 +33,10 @@ add_executable(erlangen_tests
   hyperbolic/mobius_test.cpp
   io/bad_input_test.cpp
   io/edge_lengths_test.cpp
+  io/group_json_test.cpp
   io/piecewise_file_test.cpp
   io/read_mesh_test.cpp
+  io/reader_refusals_test.cpp
   io/write_mesh_test.cpp
   layout/flat_layout_test.cpp
   linalg/preconditioned_cg_test.cpp
