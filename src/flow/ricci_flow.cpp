@@ -471,13 +471,22 @@ FlowResult ricci_flow(ConformalMetricProblem& problem, const Eigen::VectorXd& in
       trust_radius = step == first_t ? std::max(trust_radius, 4 * length) : std::max(1.0, 2 * length);
     }
     if (accepted && options.method == FlowMethod::Newton) {
-      blocked_steps = step < options.blocked_step_fraction * first_t ? blocked_steps + 1 : 0;
+      const bool blocked = step < options.blocked_step_fraction || step < options.blocked_cut_fraction * first_t;
+      blocked_steps = blocked ? blocked_steps + 1 : 0;
       if (blocked_steps >= std::max(1, options.blocked_step_limit)) {
-        char text[200];
-        std::snprintf(text, sizeof text,
-                      "Newton's steps are blocked (%d steps below %.3g of the first trial, max |K| = %f): triangles "
-                      "are about to degenerate on this fixed triangulation",
-                      std::max(1, options.blocked_step_limit), options.blocked_step_fraction, max_abs(k));
+        char text[240];
+        if (options.blocked_cut_fraction > 0)
+          std::snprintf(text, sizeof text,
+                        "Newton's steps are blocked (%d steps below %.3g of the full step or cut below %.3g of "
+                        "the first trial, max |K| = %f): triangles are about to degenerate on this fixed "
+                        "triangulation",
+                        std::max(1, options.blocked_step_limit), options.blocked_step_fraction,
+                        options.blocked_cut_fraction, max_abs(k));
+        else
+          std::snprintf(text, sizeof text,
+                        "Newton's steps are blocked (%d steps below %.3g of the full step, max |K| = %f): "
+                        "triangles are about to degenerate on this fixed triangulation",
+                        std::max(1, options.blocked_step_limit), options.blocked_step_fraction, max_abs(k));
         result.status = FlowStatus::LineSearchFailed;
         result.reason = text;
         ++iteration;

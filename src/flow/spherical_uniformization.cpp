@@ -439,7 +439,7 @@ SphericalUniformization map_punctured_at(const HalfedgeMesh& mesh, const EdgeDat
   FlowOptions fixed_attempt = flow;
   if (options.flips == SphereFlipPolicy::WhenBlocked) {
     fixed_attempt.blocked_step_limit = 2;
-    fixed_attempt.blocked_step_fraction = 0.25;
+    fixed_attempt.blocked_cut_fraction = 0.25;
     constexpr int budget = 30;  // the shared meshes whose fixed flow converges take 7-11 steps
     fixed_attempt.max_iterations = flow.max_iterations > 0 ? std::min(flow.max_iterations, budget) : budget;
   }

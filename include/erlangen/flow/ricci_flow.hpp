@@ -69,17 +69,19 @@ struct FlowOptions {
   // factorization, up to this many iterations, before a new factorization is made (inexact
   // Newton, see ricci_flow.cpp). 0: factorize at every step (plain Newton, as in the paper).
   int reuse_cg_iterations = 8;
-  // Newton: stop with LineSearchFailed after `blocked_step_limit` consecutive steps that the line
-  // search cut below `blocked_step_fraction` of its first trial (the full step, capped where the
-  // energy is not convex everywhere): on a fixed triangulation, a triangle about to degenerate
-  // in the step's direction. A caller with a fallback (the map to the sphere's flipping flow)
-  // gives up sooner.
   // Newton's fill-reducing ordering. AMD: the inexact Newton factorizes two or three times, and
   // METIS's analysis (which FillOrdering::Best adds on large meshes) costs more than its smaller
   // fill saves in so few factorizations (BENCHMARKS.md, the structure table).
   FillOrdering fill_ordering = FillOrdering::Amd;
+  // Newton: stop with LineSearchFailed after `blocked_step_limit` consecutive steps shorter than
+  // `blocked_step_fraction` of the full Newton step, or (when `blocked_cut_fraction` > 0) that the
+  // line search cut below that fraction of their first trial (the full step capped where the
+  // energy is not convex everywhere): on a fixed triangulation, a triangle about to degenerate in
+  // the step's direction. A caller with a fallback (the map to the sphere's flipping flow) gives
+  // up sooner.
   int blocked_step_limit = 8;
   double blocked_step_fraction = 1e-4;
+  double blocked_cut_fraction = 0;
   // Dirichlet boundary condition: these vertices keep their initial u and only the others are
   // driven to zero curvature (the energy stays strictly convex in the free variables, so no
   // vertex is pinned and no Gauss-Bonnet condition applies). Used by the map to the sphere,
