@@ -102,17 +102,18 @@ Action add_structure_command(CLI::App& app, const GlobalOptions& global) {
     if (o->flow.scheme_given) options.scheme = conformal_scheme_from_name(o->flow.scheme);
     options.flow = flow_options(o->flow, global);
     options.metric_source = metric_source(o->flow);
-    if (o->base_vertex) options.base_vertex = Index(*o->base_vertex);
-    if (o->puncture_vertex) {
-      // A vertex of the file, which the surface may have renumbered (unreferenced vertices dropped).
+    // A vertex of the file, which the surface may have renumbered (unreferenced vertices dropped).
+    auto surface_vertex = [&](const char* flag, long long file_index) {
       const auto& file_vertex = surface.input_vertex;
-      const auto found = std::find(file_vertex.begin(), file_vertex.end(), Index(*o->puncture_vertex));
+      const auto found = std::find(file_vertex.begin(), file_vertex.end(), Index(file_index));
       if (found == file_vertex.end())
-        throw InputError(location_prefix(o->input.mesh_path) + "--puncture-vertex " +
-                         std::to_string(*o->puncture_vertex) + " is not a vertex of the surface (it has " +
-                         std::to_string(surface.mesh.vertex_count()) + " vertices)");
-      options.puncture_vertex = Index(found - file_vertex.begin());
-    }
+        throw InputError(location_prefix(o->input.mesh_path) + flag + " " + std::to_string(file_index) +
+                         " is not a vertex of the surface (it has " + std::to_string(surface.mesh.vertex_count()) +
+                         " vertices)");
+      return Index(found - file_vertex.begin());
+    };
+    if (o->base_vertex) options.base_vertex = surface_vertex("--base-vertex", *o->base_vertex);
+    if (o->puncture_vertex) options.puncture_vertex = surface_vertex("--puncture-vertex", *o->puncture_vertex);
     options.quad_precision = quad_precision_from_name(o->quad_precision);
     options.group_path = group_path_from_name(o->group_path);
     options.cover = {o->layers, o->min_tile_size};

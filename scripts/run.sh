@@ -66,9 +66,13 @@ case "$job" in
     phase "release build"
     (cd build && ctest --output-on-failure -j "$jobs")
     phase "release tests"
-    # The same suite under AddressSanitizer + UndefinedBehaviorSanitizer (debug info, -O1).
+    # The same suite under AddressSanitizer + UndefinedBehaviorSanitizer, at -O1 with line tables
+    # (-g1: enough for the sanitizers' stack traces, and cheaper to compile and link than full
+    # debug info of the Eigen and CGAL templates; this build is half of CI's time: BENCHMARKS.md
+    # "CI time").
     mkdir -p build-sanitize
-    cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DERLANGEN_SANITIZE=ON \
+    cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
+      -DERLANGEN_SANITIZE=ON \
       -DERLANGEN_BUILD_BENCHMARKS=OFF -DERLANGEN_BUILD_PYTHON=OFF > build-sanitize.configure.log 2>&1 ||
       { cat build-sanitize.configure.log; exit 1; }
     cmake --build build-sanitize -j "$jobs"

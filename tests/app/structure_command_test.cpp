@@ -87,6 +87,41 @@ TEST(StructureCommand, GenusTwoPipeline) {
   EXPECT_LT(nlohmann::json::parse(g.out)["relation_residual"].get<double>(), 1e-8);
 }
 
+// --base-vertex is a vertex index of the file: with an unreferenced vertex 0 in front (dropped by
+// the surface, which renumbers the rest), file vertex 8 is the surface's vertex 7, and file vertex
+// 0 is refused with a one-line message naming the flag.
+TEST(StructureCommand, BaseVertexIsAVertexOfTheFile) {
+  const fs::path dir = test::temp_dir("structure_base_vertex_file_index");
+  const fs::path generated = dir / "generated.obj", mesh = dir / "mesh.obj";
+  ASSERT_EQ(
+      test::run_cli({"generate", "genus", "--genus", "2", "--faces", "1000", "-o", generated.string(), "-q"}).exit_code,
+      0);
+  {
+    std::ifstream in(generated);
+    std::ofstream out(mesh);
+    out << "v 9 9 9\n";  // unreferenced: file vertex 0
+    for (std::string line; std::getline(in, line);) {
+      if (line.rfind("f ", 0) != 0) {
+        out << line << "\n";
+        continue;
+      }
+      int a = 0, b = 0, c = 0;
+      ASSERT_EQ(std::sscanf(line.c_str(), "f %d %d %d", &a, &b, &c), 3) << line;
+      out << "f " << a + 1 << " " << b + 1 << " " << c + 1 << "\n";
+    }
+  }
+  const auto r = test::run_cli(
+      {"structure", mesh.string(), "-o", (dir / "out").string(), "-q", "--no-viewer", "--base-vertex", "8"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::ifstream in(dir / "out" / "structure.json");
+  EXPECT_EQ(nlohmann::json::parse(in)["fundamental_group"]["base_vertex"], 7);
+  const auto bad =
+      test::run_cli({"structure", mesh.string(), "-o", (dir / "bad").string(), "-q", "--base-vertex", "0"});
+  EXPECT_EQ(bad.exit_code, 1);
+  EXPECT_NE(bad.err.find("--base-vertex 0 is not a vertex of the surface"), std::string::npos) << bad.err;
+  EXPECT_EQ(bad.err.find('\n'), bad.err.size() - 1) << bad.err;  // one line
+}
+
 TEST(StructureCommand, FlippedVertexScalingMetricIsStraightenedOntoTheInput) {
   // The flipping flow's metric lives on another triangulation; the input's edges are carried
   // through the flips and straightened to geodesics, and the structure runs on the input's faces.
