@@ -16,6 +16,7 @@ namespace erlangen {
 namespace {
 
 using io_detail::fail;
+using io_detail::printable;
 using io_detail::quote;
 
 enum class Type { Int8, UInt8, Int16, UInt16, Int32, UInt32, Float32, Float64 };
@@ -125,7 +126,8 @@ class BinaryReader {
   bool swap_;
 };
 
-std::string element_name(const Element& e, long long i) { return e.name + " " + std::to_string(i); }
+// Names come from the file's header: printable() bounds them (a mutated header can hold any bytes).
+std::string element_name(const Element& e, long long i) { return printable(e.name) + " " + std::to_string(i); }
 
 // Converts a list count or vertex index read as double (exact for every binary integer PLY type;
 // a float type's value beyond long long's range becomes its bound, which every check refuses).
@@ -311,7 +313,7 @@ void read_binary_body(std::string_view body, const Header& h, const Layout& l, S
           }
           sink.face_end(0);
         } else {
-          if (count < 0) fail(source, 0, element_name(e, i) + " has a negative list length for '" + p.name + "'");
+          if (count < 0) fail(source, 0, element_name(e, i) + " has a negative list length for " + quote(p.name));
           if (!in.skip(std::size_t(count) * type_size(p.type))) truncated(i);
         }
       }
@@ -340,13 +342,13 @@ void read_ascii_body(std::string_view body, const Header& h, const Layout& l, Si
       if (!next_line())
         fail(source, 0,
              "file ends after " + std::to_string(i) + " of " + std::to_string(e.count) + " " +
-                 io_detail::plural(e.name) + " (truncated?)");
+                 io_detail::plural(io_detail::printable(e.name)) + " (truncated?)");
       const long ln = lines.line_number();
       io_detail::Tokens tokens(line);
       auto value = [&](Type t, const Property& p) {
         const std::string_view tok = tokens.next();
         if (tok.empty())
-          fail(source, ln, element_name(e, i) + " has too few values (property '" + p.name + "' is missing)");
+          fail(source, ln, element_name(e, i) + " has too few values (property " + quote(p.name) + " is missing)");
         double x;
         long long n;
         if (is_integer(t)) {
@@ -374,7 +376,7 @@ void read_ascii_body(std::string_view body, const Header& h, const Layout& l, Si
           const std::string_view tok = tokens.next();
           long long n;
           if (tok.empty())
-            fail(source, ln, element_name(e, i) + " has too few values (property '" + prop.name + "' is missing)");
+            fail(source, ln, element_name(e, i) + " has too few values (property " + quote(prop.name) + " is missing)");
           if (!io_detail::parse_integer(tok, n))
             fail(source, ln, "bad integer " + quote(tok) + " in " + element_name(e, i));
           return n;
@@ -382,7 +384,7 @@ void read_ascii_body(std::string_view body, const Header& h, const Layout& l, Si
         const long long count = integer(p.count_type, p);
         const bool keep = is_face && int(pi) == l.indices;
         if (keep) sink.face_size(i, count, ln);
-        else if (count < 0) fail(source, ln, element_name(e, i) + " has a negative list length for '" + p.name + "'");
+        else if (count < 0) fail(source, ln, element_name(e, i) + " has a negative list length for " + quote(p.name));
         for (long long k = 0; k < count; ++k) {
           const long long x = integer(p.type, p);
           if (keep) sink.corner(i, x, ln);

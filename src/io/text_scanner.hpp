@@ -19,17 +19,23 @@ namespace erlangen::io_detail {
   throw InputError(location_prefix(source, line) + what);
 }
 
-// Quotes a token from the file for a message: control bytes become '?' and long tokens are cut,
-// so that messages stay on one line and short.
-inline std::string quote(std::string_view token) {
+// A name or token from the file as a message shows it: control bytes become '?' and long ones are
+// cut, so that messages stay on one line and short. quote() adds the quotes.
+inline std::string printable(std::string_view token) {
   constexpr std::size_t kMax = 40;
-  std::string s = "'";
+  std::string s;
   for (std::size_t i = 0; i < token.size() && i < kMax; ++i) {
     const unsigned char c = static_cast<unsigned char>(token[i]);
     s += (c < 0x20 || c == 0x7f) ? '?' : char(c);
   }
   if (token.size() > kMax) s += "...";
-  return s + "'";
+  return s;
+}
+inline std::string quote(std::string_view token) {
+  std::string s = "'";
+  s += printable(token);
+  s += '\'';
+  return s;
 }
 
 inline bool is_space(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f'; }

@@ -52,6 +52,7 @@ TEST(BadInput, EveryManifestFileFailsWithItsMessage) {
       const std::string message = error.what();
       EXPECT_NE(message.find(e.substring), std::string::npos) << "message: " << message;
       EXPECT_EQ(message.find('\n'), std::string::npos) << "message: " << message;
+      EXPECT_LE(message.size(), 300u) << "message: " << message;  // names and tokens from the file are cut
     }
   }
 }
