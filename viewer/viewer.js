@@ -112,6 +112,14 @@ function sidePoints(points, side) {
 
 // The 2D canvases are kept in software (willReadFrequently): a few hundred paths raster fast on
 // the CPU, and a GPU canvas on a software GL (headless SwiftShader) took seconds a frame.
+// One image of the hovered surface point in a tile of the disk view (screen coordinates).
+function hoverMark(ctx, s) {
+  ctx.fillStyle = 'rgb(230,0,0)';
+  ctx.beginPath();
+  ctx.arc(s[0], s[1], 3.5, 0, 2 * Math.PI);
+  ctx.fill();
+}
+
 function drawDisk() {
   const ctx = disk.canvas.getContext('2d', { willReadFrequently: true });
   const W = disk.canvas.width, H = disk.canvas.height;
@@ -179,13 +187,7 @@ function drawHyperbolicDisk(ctx, W, H) {
     ctx.setLineDash([]);
   }
   if (disk.hover) {
-    ctx.fillStyle = 'rgb(230,0,0)';
-    for (const tile of data.tiles) {
-      const s = diskToScreen(apply(su11(tile.su11), disk.hover));
-      ctx.beginPath();
-      ctx.arc(s[0], s[1], 3.5, 0, 2 * Math.PI);
-      ctx.fill();
-    }
+    for (const tile of data.tiles) hoverMark(ctx, diskToScreen(apply(su11(tile.su11), disk.hover)));
   }
   // Side labels, from the domain's side midpoints pulled towards its centre.
   ctx.fillStyle = '#000';
@@ -275,13 +277,7 @@ function drawFlatCover(ctx, W, H) {
     ctx.stroke();
   }
   if (disk.hover) {
-    ctx.fillStyle = 'rgb(230,0,0)';
-    for (const [m, n] of flatTiles()) {
-      const s = flatToScreen(C.add(disk.hover, flatShift(m, n)));
-      ctx.beginPath();
-      ctx.arc(s[0], s[1], 3.5, 0, 2 * Math.PI);
-      ctx.fill();
-    }
+    for (const [m, n] of flatTiles()) hoverMark(ctx, flatToScreen(C.add(disk.hover, flatShift(m, n))));
   }
   ctx.fillStyle = '#000';
   ctx.font = 'bold 14px "DejaVu Sans", sans-serif';
